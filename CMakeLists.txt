@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(rigidcal VERSION 0.1.0 DESCRIPTION "Rigid 3-D calibration of the dVRK, with a MuJoCo validation harness"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RIGIDCAL_BUILD_TESTS "Build the test suite (default: when rigidcal is the top-level project)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(RIGIDCAL_WERROR "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RigidcalTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(RIGIDCAL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Layers, lowest first. Each folder holds one library target (rigidcal::<folder>) and its test/.
+add_subdirectory(calib)        # calibration mathematics; Eigen only
+add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
+add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
+add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
+add_subdirectory(cli)          # the `rigidcal` program
+
+if(RIGIDCAL_BUILD_TESTS)
+  add_subdirectory(tests)      # end-to-end tests of the `rigidcal` program
+endif()

@@ -1,0 +1,39 @@
+#pragma once
+// The calibration board (../shared/method.md, "The cell"): an ArUco marker at the centre and n >= 3
+// reference dots on a circle of radius R around it, placed so that their centroid is the centre; the
+// marker's x axis points at dot 1. The board frame W has its origin at the dot centroid, z along the
+// board normal and x towards dot 1, so the marker frame M coincides with W on a well-made board.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace rigidcal {
+
+struct Board {
+  std::string aruco_dictionary = "DICT_4X4_50";  ///< OpenCV's name of the marker dictionary.
+  int marker_id = 0;
+  double marker_size_m = 0.03;   ///< Side of the marker's black square.
+  double dot_radius_m = 0.05;    ///< R, the dots' distance from the centre.
+  std::vector<double> dot_angles_rad = DefaultDotAngles();  ///< Angle of dot i about W's z from x.
+  double above_height_m = 0.03;  ///< Height of the generated point above the board (Step 2.3).
+
+  /// 8 dots every 45 degrees, dot 1 at angle 0.
+  static std::vector<double> DefaultDotAngles();
+
+  int dot_count() const { return static_cast<int>(dot_angles_rad.size()); }
+
+  /// The dots in W, one column per dot (dot i in column i - 1): (R cos t_i, R sin t_i, 0), metres.
+  Eigen::Matrix3Xd DotsInBoard() const;
+
+  /// The point above the board in W, (0, 0, above_height_m).
+  Eigen::Vector3d AboveInBoard() const { return {0, 0, above_height_m}; }
+
+  /// Why this board cannot be calibrated with, or empty if it can: fewer than 3 dots, a radius,
+  /// marker size or height that is not positive, or a layout whose centroid is not the centre
+  /// (within 1e-5 R, 0.5 um for R = 50 mm, which admits angles written to 6 decimals; the
+  /// method assumes a symmetric layout).
+  std::string WhyInvalid() const;
+};
+
+}  // namespace rigidcal

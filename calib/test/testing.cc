@@ -1,0 +1,71 @@
+#include "calib/test/testing.h"
+
+#include <sstream>
+
+#include "calib/metrics.h"
+#include "calib/transform.h"
+
+namespace rigidcal::testing {
+
+::testing::AssertionResult CompareMatrices(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                           double tolerance) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) {
+    return ::testing::AssertionFailure() << "sizes differ: " << a.rows() << "x" << a.cols()
+                                         << " vs " << b.rows() << "x" << b.cols();
+  }
+  const double error = (a - b).cwiseAbs().maxCoeff();
+  if (error <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "max |a - b| = " << error << " > " << tolerance
+                                       << "\na =\n" << a << "\nb =\n" << b;
+}
+
+::testing::AssertionResult CompareTransforms(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                             double rotation_tolerance_rad,
+                                             double translation_tolerance_m) {
+  const TransformError error = rigidcal::CompareTransforms(a, b);
+  if (error.rotation_rad <= rotation_tolerance_rad &&
+      error.translation_m <= translation_tolerance_m) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "rotation error " << error.rotation_rad << " rad (tolerance " << rotation_tolerance_rad
+         << "), translation error " << error.translation_m << " m (tolerance "
+         << translation_tolerance_m << ")\na =\n" << a.matrix() << "\nb =\n" << b.matrix();
+}
+
+Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+Eigen::Matrix3d RandomRotationByAngle(std::mt19937& rng, double angle_rad) {
+  std::normal_distribution<double> normal;
+  const Eigen::Vector3d axis = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+  return Eigen::AngleAxisd(angle_rad, axis).toRotationMatrix();
+}
+
+Eigen::Isometry3d RandomTransform(std::mt19937& rng, double extent_m) {
+  std::uniform_real_distribution<double> uniform(-extent_m, extent_m);
+  return MakeTransform(RandomRotation(rng), {uniform(rng), uniform(rng), uniform(rng)});
+}
+
+HandEyeMotions MakeHandEyeMotions(std::mt19937& rng, int m, const Eigen::Isometry3d& X_KC,
+                                  const Eigen::Isometry3d& X_BkM, double max_angle_rad) {
+  std::uniform_real_distribution<double> angle(0.3 * max_angle_rad, max_angle_rad);
+  const Eigen::Isometry3d X_BkK0 = MakeTransform(Eigen::Matrix3d::Identity(), {0, 0, -0.1});
+  HandEyeMotions motions;
+  for (int j = 0; j < m; ++j) {
+    // Rotations about the base origin (the ECM's RCM): the tip swings as an ECM's does.
+    const Eigen::Isometry3d turn =
+        j == 0 ? Eigen::Isometry3d::Identity()
+               : MakeTransform(RandomRotationByAngle(rng, angle(rng)), Eigen::Vector3d::Zero());
+    const Eigen::Isometry3d X_BkK = turn * X_BkK0;
+    motions.X_BkK.push_back(X_BkK);
+    // X_BkM = X_BkK X_KC X_CM.
+    motions.X_CM.push_back((X_BkK * X_KC).inverse() * X_BkM);
+  }
+  return motions;
+}
+
+}  // namespace rigidcal::testing

@@ -1,0 +1,40 @@
+#pragma once
+// Test utilities shared by every layer's tests: transform comparisons that print both values
+// (after Drake's CompareMatrices) and seeded generators of poses and hand-eye data.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+#include <string>
+
+#include "calib/hand_eye.h"
+
+namespace rigidcal::testing {
+
+/// Succeeds when |a - b| (max norm of the difference) is at most `tolerance`.
+::testing::AssertionResult CompareMatrices(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                           double tolerance);
+
+/// Succeeds when the rotation angle between the two is at most `rotation_tolerance_rad` and the
+/// translations differ by at most `translation_tolerance_m`.
+::testing::AssertionResult CompareTransforms(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                             double rotation_tolerance_rad,
+                                             double translation_tolerance_m);
+
+/// A rotation uniformly distributed on SO(3).
+Eigen::Matrix3d RandomRotation(std::mt19937& rng);
+
+/// A rotation by `angle_rad` about a uniformly random axis.
+Eigen::Matrix3d RandomRotationByAngle(std::mt19937& rng, double angle_rad);
+
+/// A pose with a uniform random rotation and a translation uniform in [-extent, extent]^3.
+Eigen::Isometry3d RandomTransform(std::mt19937& rng, double extent_m);
+
+/// Exact hand-eye data: m captures of an ECM-like motion (each capture the calibration pose turned
+/// by up to `max_angle_rad` about a random axis through the RCM-like base), a camera at X_KC and a
+/// marker fixed at X_BkM.
+HandEyeMotions MakeHandEyeMotions(std::mt19937& rng, int m, const Eigen::Isometry3d& X_KC,
+                                  const Eigen::Isometry3d& X_BkM, double max_angle_rad);
+
+}  // namespace rigidcal::testing

@@ -1,0 +1,46 @@
+# Helpers shared by every layer's CMakeLists.txt.
+
+# Compiler warnings for the project's own code (third-party headers come in as SYSTEM through their
+# imported targets, so they do not count).
+add_library(rigidcal_warnings INTERFACE)
+target_compile_options(rigidcal_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+  -Wnull-dereference -Wimplicit-fallthrough
+  $<$<BOOL:${RIGIDCAL_WERROR}>:-Werror>)
+
+# The source revision, regenerated at every build (not only at configure time), so that every
+# result file records the commit it was made by. Written only when it changes, so it rebuilds nothing
+# otherwise.
+set(RIGIDCAL_REVISION_FILE ${PROJECT_BINARY_DIR}/generated/rigidcal_revision.cc)
+add_custom_target(rigidcal_revision_stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${RIGIDCAL_REVISION_FILE}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteRevision.cmake
+  BYPRODUCTS ${RIGIDCAL_REVISION_FILE}
+  COMMENT "Stamping the source revision")
+
+# rigidcal_library(NAME SOURCES ... DEPENDS ...): a layer's library target rigidcal_NAME with alias
+# rigidcal::NAME. Headers are included as "NAME/header.h" from the repository root.
+function(rigidcal_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  add_library(rigidcal_${name} STATIC ${ARG_SOURCES})
+  add_library(rigidcal::${name} ALIAS rigidcal_${name})
+  target_include_directories(rigidcal_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  target_link_libraries(rigidcal_${name} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS}
+                        rigidcal_warnings)
+  set_target_properties(rigidcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# rigidcal_test(NAME SOURCES ... DEPENDS ... LABELS ...): a GoogleTest executable registered with
+# ctest; each test case becomes a ctest test carrying LABELS (unit, sim, accuracy, cli, ...).
+function(rigidcal_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main rigidcal_warnings)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
