@@ -1,0 +1,112 @@
+#pragma once
+// The dataset: the one interchange between the simulator, the hardware and the calibration
+// (docs/dataset-format.md). A dataset is a folder:
+//   dataset.yaml   format, version, arms, board, ECM adapter X_KA, camera file, provenance
+//   touches.csv    arm,target,x,y,z,qx,qy,qz,qw      (measured_cp of the tip, metres, ROS quaternion)
+//   captures.csv   id,ecm_*,color,depth,marker_*     (ECM measured_cp, image files, marker pose X_CM)
+//   camera.yaml    intrinsics, ROS camera_calibration YAML
+//   truth.yaml     ground truth, simulated datasets only
+// Readers check everything and throw InputError naming the file, the line and what is wrong.
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "calib/board.h"
+#include "calib/camera_model.h"
+
+namespace rigidcal::dataset {
+
+inline constexpr const char* kFormatName = "rigidcal-dataset";
+inline constexpr int kFormatVersion = 1;
+
+/// Bad input: a file that is missing, malformed or inconsistent. `what()` reads
+/// "FILE:LINE: MESSAGE" (LINE omitted when the problem is not on one line).
+class InputError : public std::runtime_error {
+ public:
+  InputError(const std::filesystem::path& file, int line, const std::string& message);
+  const std::filesystem::path& file() const { return file_; }
+  int line() const { return line_; }
+
+ private:
+  std::filesystem::path file_;
+  int line_;
+};
+
+/// One touch as the arm reported it: its tip's measured_cp in its own base frame.
+struct Touch {
+  std::string arm;
+  int dot = 0;  ///< 1..n, or 0 for the point above the board ("above" in the file).
+  Eigen::Isometry3d X_BTip = Eigen::Isometry3d::Identity();
+  int line = 0;  ///< Line in touches.csv (1 is the header), for messages.
+};
+
+/// One camera capture.
+struct Capture {
+  int id = 0;
+  Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< ECM measured_cp at the capture.
+  std::string color_file;  ///< Relative to the dataset folder; empty when absent.
+  std::string depth_file;
+  std::optional<Eigen::Isometry3d> X_CM;  ///< An externally measured marker pose, when given.
+  int line = 0;
+};
+
+/// Ground truth, present only in simulated datasets.
+struct Truth {
+  std::map<std::string, Eigen::Isometry3d> X_WB;  ///< Each arm's base in W.
+  std::optional<Eigen::Isometry3d> X_WC;          ///< The camera in W at capture 0.
+  std::optional<Eigen::Isometry3d> X_KC;          ///< The camera on the ECM tip.
+};
+
+/// Free-form provenance: generator, version, seed, noise settings with units, source revision.
+/// Kept in file order as text, so that what the generator wrote is what the reader sees.
+using Provenance = std::vector<std::pair<std::string, std::string>>;
+
+struct Dataset {
+  std::filesystem::path folder;
+  int version = kFormatVersion;
+  std::vector<std::string> arms;  ///< Of "PSM1", "PSM2", "ECM".
+  Board board;
+  Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< ECM adapter tip on the ECM tip.
+  std::string camera_file;                                  ///< Relative; empty when absent.
+  std::optional<CameraIntrinsics> camera;
+  Provenance provenance;
+  std::vector<Touch> touches;      ///< In file order.
+  std::vector<Capture> captures;   ///< Row 0 is the calibration pose.
+  std::optional<Truth> truth;
+
+  /// The touches of one arm, sorted by dot (1..n, then above); empty if the arm has none.
+  std::vector<Touch> TouchesOf(const std::string& arm) const;
+};
+
+/// Reads and checks a dataset folder. Throws InputError for anything missing, malformed or
+/// inconsistent: unknown arms, a touch set that is not dots 1..n plus one `above`, NaN or non-unit
+/// quaternions, malformed CSV or YAML, image files that do not exist, captures without ids in
+/// order.
+Dataset ReadDataset(const std::filesystem::path& folder);
+
+/// Writes a dataset folder atomically: everything goes to a temporary sibling folder, which is then
+/// renamed over `folder` (an existing folder of that name is replaced only when the write
+/// succeeded). Image files named by captures must already be in `staged_images` (a folder whose
+/// `images/` is moved in), or be empty.
+void WriteDataset(const Dataset& dataset, const std::filesystem::path& folder,
+                  const std::optional<std::filesystem::path>& staged_images = std::nullopt);
+
+/// Reads camera.yaml (ROS camera_calibration format). Throws InputError.
+CameraIntrinsics ReadCameraYaml(const std::filesystem::path& file);
+
+/// Writes camera.yaml text (ROS camera_calibration format, with projection_matrix and an identity
+/// rectification_matrix).
+std::string CameraYamlText(const CameraIntrinsics& camera);
+
+/// Reads truth.yaml. Throws InputError.
+Truth ReadTruth(const std::filesystem::path& file);
+
+/// The text of truth.yaml for `truth`.
+std::string TruthYamlText(const Truth& truth);
+
+}  // namespace rigidcal::dataset

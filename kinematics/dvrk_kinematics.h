@@ -1,0 +1,59 @@
+#pragma once
+// dVRK arm kinematics in modified Denavit-Hartenberg form (Craig's convention), with the nominal
+// parameters of the public dVRK configuration files (../shared/facts.md, "dVRK arm kinematics").
+// Each arm's base frame is at its RCM; ForwardKinematics gives what the dVRK reports as
+// `local/measured_cp` (the tip relative to the RCM), and `measured_cp = base_frame * local`.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace rigidcal::kinematics {
+
+enum class JointType { kRevolute, kPrismatic };
+
+/// One modified-DH row: the transform from link i-1 to link i is
+/// RotX(alpha) TransX(a) RotZ(theta) TransZ(d), where the joint value q adds to theta (revolute)
+/// or to d (prismatic), after `offset`.
+struct DhJoint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  double alpha_rad = 0;
+  double a_m = 0;
+  double theta_rad = 0;  ///< Fixed theta of a prismatic joint.
+  double d_m = 0;        ///< Fixed d of a revolute joint.
+  double offset = 0;     ///< Radians (revolute) or metres (prismatic), added to q.
+  double lower = 0;      ///< Joint limits, radians or metres.
+  double upper = 0;
+};
+
+/// The kinematic description of an arm (model, never state: see Pinocchio's Model/Data split).
+struct ArmModel {
+  std::string name;
+  std::vector<DhJoint> joints;
+  /// The tool-tip frame in the last DH frame (facts.md: PSM tool tip offset, ECM tip offset).
+  Eigen::Isometry3d X_LastTip = Eigen::Isometry3d::Identity();
+
+  int dof() const { return static_cast<int>(joints.size()); }
+};
+
+/// The transform of one modified-DH row at joint value q.
+Eigen::Isometry3d DhTransform(const DhJoint& joint, double q);
+
+/// The tip in the arm's base (RCM) frame at joint values q: X_BTip = prod_i DhTransform_i * X_LastTip.
+/// Throws std::invalid_argument when q's size is not the arm's dof or q is not finite.
+Eigen::Isometry3d ForwardKinematics(const ArmModel& arm, const Eigen::VectorXd& q);
+
+/// The frame of every link (after joint i, before the tip offset), for models and plots.
+std::vector<Eigen::Isometry3d> LinkFrames(const ArmModel& arm, const Eigen::VectorXd& q);
+
+/// Empty when q is within the arm's joint limits, else which joint is out and by how much.
+std::string WhyOutOfLimits(const ArmModel& arm, const Eigen::VectorXd& q);
+
+/// The 6 kinematic joints of a PSM with the Large Needle Driver (PSM.json, LARGE_NEEDLE_DRIVER_400006).
+ArmModel NominalPsm(const std::string& name = "PSM1");
+
+/// The 4 joints of the ECM with the straight endoscope (ECM.json, ecm-straight.json).
+ArmModel NominalEcm();
+
+}  // namespace rigidcal::kinematics

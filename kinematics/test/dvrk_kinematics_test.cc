@@ -1,0 +1,57 @@
+#include "kinematics/dvrk_kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include "calib/test/testing.h"
+
+namespace rigidcal::kinematics {
+namespace {
+
+TEST(DvrkKinematicsTest, PsmAtZeroPointsTheToolDownThroughTheRcm) {
+  // With yaw, pitch and the wrist at zero the shaft runs along the base's -z through the RCM, and
+  // the tip's distance below the RCM is q3 - 0.4318 (insertion offset) + 0.4162 (tool length)
+  // + 0.0091 (the wrist link, straight at zero).
+  const ArmModel psm = NominalPsm();
+  const Eigen::Isometry3d X_BE = ForwardKinematics(psm, Eigen::VectorXd::Zero(6));
+  // Inserting by dq moves the tip by dq along the shaft direction, away from the RCM.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  q[2] = 0.1;
+  const Eigen::Isometry3d X_BE_inserted = ForwardKinematics(psm, q);
+  const Eigen::Vector3d shaft = (X_BE_inserted.translation() - X_BE.translation()) / 0.1;
+  EXPECT_NEAR(shaft.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(shaft.z(), -1.0, 1e-12) << "insertion goes along the base's -z at q = 0";
+  // The tip lies on the shaft line through the RCM (base origin), at distance q3 - 0.4318 + 0.4162
+  // plus the wrist's 9.1 mm, measured along the shaft.
+  EXPECT_NEAR(X_BE_inserted.translation().head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(-X_BE_inserted.translation().z(), 0.1 - 0.4318 + 0.4162 + 0.0091, 1e-12);
+}
+
+TEST(DvrkKinematicsTest, OuterYawAndPitchRotateAboutTheRcm) {
+  const ArmModel psm = NominalPsm();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+  q << 0.3, -0.2, 0.15, 0.0, 0.0, 0.0;
+  const double distance = ForwardKinematics(psm, q).translation().norm();
+  q[0] = -0.5;
+  q[1] = 0.4;
+  EXPECT_NEAR(ForwardKinematics(psm, q).translation().norm(), distance, 1e-12)
+      << "with the wrist straight, the tip's distance from the RCM depends on insertion alone";
+}
+
+TEST(DvrkKinematicsTest, EcmTipDistanceIsInsertionPlusOffsets) {
+  const ArmModel ecm = NominalEcm();
+  Eigen::VectorXd q(4);
+  q << 0.2, 0.3, 0.1, 0.4;
+  EXPECT_NEAR(ForwardKinematics(ecm, q).translation().norm(), 0.1 - 0.3822 + 0.3829, 1e-12);
+}
+
+TEST(DvrkKinematicsTest, LimitsAndSizesAreChecked) {
+  const ArmModel ecm = NominalEcm();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+  EXPECT_EQ(WhyOutOfLimits(ecm, q), "");
+  q[1] = 1.2;
+  EXPECT_NE(WhyOutOfLimits(ecm, q).find("pitch"), std::string::npos);
+  EXPECT_THROW(ForwardKinematics(ecm, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rigidcal::kinematics

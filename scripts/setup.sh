@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs what rigidcal needs from Debian 12's packages (idempotent; as root, or with sudo), then
+# configures and builds into build/. Safe to run again: it installs only what is missing and
+# rebuilds only what changed.
+#
+#   scripts/setup.sh            install + build
+#   scripts/setup.sh --no-build install only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev                              # calib, kinematics
+  libopencv-dev libopencv-contrib-dev        # ArUco, OpenCV's hand-eye solvers
+  libpcl-dev                                 # point clouds
+  libmujoco-dev                              # the simulator (MuJoCo 2.2.2)
+  libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri   # headless OpenGL through EGL
+  liburdfdom-dev                             # the arm models
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+werror=OFF
+[ -n "${CI:-}" ] && werror=ON
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DRIGIDCAL_WERROR=$werror
+cmake --build build -j"$(nproc)"
