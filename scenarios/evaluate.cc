@@ -1,5 +1,6 @@
 #include "scenarios/evaluate.h"
 
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 
@@ -19,14 +20,26 @@ ErrorRow Compare(const std::string& transform, const std::string& method, const 
   return row;
 }
 
+double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth, const Board& board) {
+  Eigen::Matrix3Xd p_W(3, board.dot_count() + 1);
+  p_W << Eigen::Vector3d::Zero(), board.DotsInBoard();
+  const Eigen::Matrix3Xd difference = X_WB_estimate.inverse() * p_W - X_WB_truth.inverse() * p_W;
+  return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
+}
+
 }  // namespace
 
-std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration, const dataset::Truth& truth) {
+std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration, const dataset::Truth& truth,
+                                          const Board& board) {
   std::vector<ErrorRow> rows;
   for (const auto& [arm, result] : calibration.arms) {
     const auto it = truth.X_WB.find(arm);
     if (it == truth.X_WB.end()) continue;
-    for (const auto& [method, estimate] : result.by_method) rows.push_back(Compare(arm + ".X_WB", method, estimate, it->second));
+    for (const auto& [method, estimate] : result.by_method) {
+      ErrorRow row = Compare(arm + ".X_WB", method, estimate, it->second);
+      if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
+      rows.push_back(row);
+    }
   }
   if (calibration.camera && truth.X_WC) rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
   if (truth.X_KC) {
@@ -38,12 +51,15 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
 std::string FormatErrorTable(const std::vector<ErrorRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s\n", "transform", "method", "rotation_deg", "translation_mm");
+  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s\n", "transform", "method", "rotation_deg",
+                "translation_mm", "board_mm");
   text += line;
   for (const ErrorRow& row : rows) {
     if (row.usable) {
-      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f\n", row.transform.c_str(), row.method.c_str(),
-                    row.rotation_deg, row.translation_mm);
+      char board[32] = "-";
+      if (std::isfinite(row.board_points_rms_mm)) std::snprintf(board, sizeof board, "%.4f", row.board_points_rms_mm);
+      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s\n", row.transform.c_str(), row.method.c_str(),
+                    row.rotation_deg, row.translation_mm, board);
     } else {
       std::snprintf(line, sizeof line, "%-15s %-20s %29s  %s\n", row.transform.c_str(), row.method.c_str(), "unusable",
                     row.reason.c_str());
@@ -63,6 +79,7 @@ nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Prov
     if (row.usable) {
       entry["rotation_deg"] = row.rotation_deg;
       entry["translation_mm"] = row.translation_mm;
+      if (std::isfinite(row.board_points_rms_mm)) entry["board_points_rms_mm"] = row.board_points_rms_mm;
     } else {
       entry["reason"] = row.reason;
     }

@@ -1,5 +1,6 @@
 #include "calib/opencv/opencv_hand_eye.h"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <opencv2/calib3d.hpp>
@@ -121,7 +122,9 @@ HandEyeEstimate SolveHandEyeOpenCv(const HandEyeMotions& motions, OpenCvHandEyeM
         break;
     }
   } catch (const cv::Exception& e) {
-    estimate.summary.reason = std::string("OpenCV failed: ") + e.what();
+    std::string what = e.what();
+    while (!what.empty() && std::isspace(static_cast<unsigned char>(what.back()))) what.pop_back();
+    estimate.summary.reason = "OpenCV failed: " + what;
     return estimate;
   }
   const std::string why_not_rigid = WhyNotRigid(estimate.X_KC.matrix(), 1e-6);

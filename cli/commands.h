@@ -1,0 +1,29 @@
+#pragma once
+// The subcommands of the `rigidcal` program. Each Add*Command registers one CLI11 subcommand whose
+// callback does the work; errors leave as exceptions that main() turns into exit codes:
+//   0  success
+//   1  the calibration could not be made (CalibrationFailed: degenerate data; it says why)
+//   2  bad usage or bad input (CLI11 errors, dataset::InputError naming file and line)
+
+#include <CLI/CLI.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rigidcal::cli {
+
+/// Exit code 1: the data were read, but no trustworthy calibration can be made from them.
+class CalibrationFailed : public std::runtime_error {
+ public:
+  explicit CalibrationFailed(const std::vector<std::string>& reasons);
+  const std::vector<std::string>& reasons() const { return reasons_; }
+
+ private:
+  std::vector<std::string> reasons_;
+};
+
+void AddCalibrateCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
+void AddSynthesizeCommand(CLI::App& app);
+
+}  // namespace rigidcal::cli

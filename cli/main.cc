@@ -1,0 +1,33 @@
+// rigidcal: rigid 3-D calibration of the dVRK, and its validation harness. See README.md.
+#include <iostream>
+
+#include "calib/version.h"
+#include "cli/commands.h"
+#include "dataset/dataset.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"rigidcal: rigid 3-D calibration of the da Vinci Research Kit (PSM1, PSM2, ECM and its RGB-D\n"
+               "camera) by board touches and RGB-D, with a simulated cell to validate it against ground truth."};
+  app.set_version_flag("--version", std::string("rigidcal ") + rigidcal::Version() + " (" +
+                                        rigidcal::SourceRevision() + ")");
+  app.require_subcommand(1);
+  rigidcal::cli::AddCalibrateCommand(app);
+  rigidcal::cli::AddEvaluateCommand(app);
+  rigidcal::cli::AddSynthesizeCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const rigidcal::cli::CalibrationFailed& e) {
+    std::cerr << "rigidcal: the calibration could not be made, nothing was written:\n";
+    for (const std::string& reason : e.reasons()) std::cerr << "  - " << reason << "\n";
+    return 1;
+  } catch (const rigidcal::dataset::InputError& e) {
+    std::cerr << "rigidcal: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "rigidcal: error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
