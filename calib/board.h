@@ -1,8 +1,9 @@
 #pragma once
 // The calibration board (../shared/method.md, "The cell"): an ArUco marker at the centre and n >= 3
-// reference dots on a circle of radius R around it, placed so that their centroid is the centre; the
-// marker's x axis points at dot 1. The board frame W has its origin at the dot centroid, z along the
-// board normal and x towards dot 1, so the marker frame M coincides with W on a well-made board.
+// reference dots on a circle of radius R around it, placed so that their centroid is the centre;
+// the marker's x axis points at dot 1. The board frame W has its origin at the dot centroid, z
+// along the board normal and x towards dot 1, so the marker frame M coincides with W on a well-made
+// board.
 
 #include <Eigen/Core>
 #include <string>
@@ -13,8 +14,8 @@ namespace rigidcal {
 struct Board {
   std::string aruco_dictionary = "DICT_4X4_50";  ///< OpenCV's name of the marker dictionary.
   int marker_id = 0;
-  double marker_size_m = 0.03;   ///< Side of the marker's black square.
-  double dot_radius_m = 0.05;    ///< R, the dots' distance from the centre.
+  double marker_size_m = 0.03;  ///< Side of the marker's black square.
+  double dot_radius_m = 0.05;   ///< R, the dots' distance from the centre.
   std::vector<double> dot_angles_rad = DefaultDotAngles();  ///< Angle of dot i about W's z from x.
   double above_height_m = 0.03;  ///< Height of the generated point above the board (Step 2.3).
 

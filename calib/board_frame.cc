@@ -35,8 +35,8 @@ std::string WhyPlaneDegenerate(const PlaneFit& plane, const Board& board, int n)
 // Fills the layout diagnostics and checks that every dot lies nearer its own board dot than any
 // other, which is exactly when the touches can be matched to the board unambiguously: a reordered,
 // mirrored or shifted touch sequence fails here. Returns the reason, or empty.
-std::string CheckLayout(const BoardPoints& points, const Board& board, const Eigen::Isometry3d& X_FW,
-                        BoardFrameSummary* summary) {
+std::string CheckLayout(const BoardPoints& points, const Board& board,
+                        const Eigen::Isometry3d& X_FW, BoardFrameSummary* summary) {
   const Eigen::Matrix3Xd p_WD_board = board.DotsInBoard();
   const Eigen::Matrix3Xd p_WD_measured = X_FW.inverse() * points.p_FD;
   const int n = board.dot_count();
@@ -116,7 +116,8 @@ BoardFrameEstimate EstimateBoardFrameByDotOne(const BoardPoints& points, const B
   // Step 1.2-1.3: orient the normal towards the point above, then x towards dot 1. l is normalised
   // because p_1 - c need not be exactly perpendicular to u once the touches carry noise.
   const Eigen::Vector3d n_d = (points.p_FAbove - c).normalized();
-  const Eigen::Vector3d u = plane.normal.dot(n_d) >= 0 ? plane.normal : Eigen::Vector3d(-plane.normal);
+  const Eigen::Vector3d u =
+      plane.normal.dot(n_d) >= 0 ? plane.normal : Eigen::Vector3d(-plane.normal);
   const Eigen::Vector3d l = u.cross((points.p_FD.col(0) - c).normalized()).normalized();
   const Eigen::Vector3d f = l.cross(u);
   Eigen::Matrix3d R_FW;
@@ -142,7 +143,8 @@ BoardFrameEstimate EstimateBoardFrameByProcrustes(const BoardPoints& points, con
   // centred (Board::WhyInvalid), so p_FW is the measured centroid.
   const Eigen::Matrix3Xd q_W = board.DotsInBoard();
   const Eigen::Vector3d q_mean = q_W.rowwise().mean();
-  const Eigen::Matrix3d H = (q_W.colwise() - q_mean) * (points.p_FD.colwise() - plane.centroid).transpose();
+  const Eigen::Matrix3d H =
+      (q_W.colwise() - q_mean) * (points.p_FD.colwise() - plane.centroid).transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;

@@ -11,13 +11,14 @@ namespace rigidcal {
 
 struct CameraIntrinsics {
   std::string camera_name = "camera";
-  int width = 0, height = 0;             ///< Pixels.
+  int width = 0, height = 0;              ///< Pixels.
   double fx = 0, fy = 0, cx = 0, cy = 0;  ///< Pixels.
   std::string distortion_model = "plumb_bob";
   std::vector<double> distortion;  ///< Empty (none) or [k1, k2, p1, p2, k3].
 
   /// Why these intrinsics are unusable (sizes or focal lengths not positive, principal point off
-  /// the image, a distortion vector that is neither empty nor 5 values, an unknown model), or empty.
+  /// the image, a distortion vector that is neither empty nor 5 values, an unknown model), or
+  /// empty.
   std::string WhyInvalid() const;
 
   /// The 3 x 3 camera matrix K.

@@ -39,11 +39,13 @@ double PredictedTreRms(const Eigen::Matrix3Xd& fiducials, double fle_rms_m,
 }
 
 double PredictedFreRms(int fiducial_count, double fle_rms_m) {
-  if (fiducial_count < 3) throw std::invalid_argument("PredictedFreRms: needs at least 3 fiducials");
+  if (fiducial_count < 3)
+    throw std::invalid_argument("PredictedFreRms: needs at least 3 fiducials");
   return fle_rms_m * std::sqrt(1.0 - 2.0 / fiducial_count);
 }
 
-double PredictedTreRmsDotOne(const Board& board, double fle_rms_m, const Eigen::Vector3d& p_WTarget) {
+double PredictedTreRmsDotOne(const Board& board, double fle_rms_m,
+                             const Eigen::Vector3d& p_WTarget) {
   if (const std::string why = board.WhyInvalid(); !why.empty()) {
     throw std::invalid_argument("PredictedTreRmsDotOne: invalid board: " + why);
   }

@@ -85,7 +85,8 @@ std::string WhyMotionsDegenerate(const HandEyeMotions& motions) {
   }
   if (widest_rad < kMinAxisSeparation_rad) {
     why << "all ECM rotations between the captures are about parallel axes (at most "
-        << widest_rad * 180 / std::numbers::pi << " degrees apart, " << kMinAxisSeparation_rad * 180 / std::numbers::pi
+        << widest_rad * 180 / std::numbers::pi << " degrees apart, "
+        << kMinAxisSeparation_rad * 180 / std::numbers::pi
         << " needed): AX = XB cannot fix the camera's rotation about that axis";
   }
   return why.str();

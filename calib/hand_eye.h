@@ -45,9 +45,9 @@ struct HandEyeEstimate {
 inline constexpr double kMinMotionAngle_rad = std::numbers::pi / 180.0;
 inline constexpr double kMinAxisSeparation_rad = 5.0 * std::numbers::pi / 180.0;
 
-/// Why these captures cannot determine X_KC, or empty if they can: fewer than 3 captures (2 motions),
-/// sizes that differ, no two informative motions about non-parallel axes. Names the captures by
-/// their index in the vectors.
+/// Why these captures cannot determine X_KC, or empty if they can: fewer than 3 captures (2
+/// motions), sizes that differ, no two informative motions about non-parallel axes. Names the
+/// captures by their index in the vectors.
 std::string WhyMotionsDegenerate(const HandEyeMotions& motions);
 
 /// Tsai and Lenz, "A new technique for fully autonomous and efficient 3D robotics hand/eye

@@ -11,7 +11,8 @@ double RotationAngleBetween(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R
   return std::atan2(0.5 * axis_sin.norm(), 0.5 * (R.trace() - 1.0));
 }
 
-TransformError CompareTransforms(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+TransformError CompareTransforms(const Eigen::Isometry3d& estimate,
+                                 const Eigen::Isometry3d& truth) {
   return {RotationAngleBetween(estimate.linear(), truth.linear()),
           (estimate.translation() - truth.translation()).norm()};
 }

@@ -59,7 +59,8 @@ std::string WhyNotRigid(const Eigen::Matrix4d& matrix, double tolerance) {
 Eigen::Isometry3d TransformFromMatrix(const Eigen::Matrix4d& matrix, double tolerance) {
   const std::string why = WhyNotRigid(matrix, tolerance);
   if (!why.empty()) throw std::invalid_argument("not a rigid transform: " + why);
-  return MakeTransform(NearestRotation(matrix.topLeftCorner<3, 3>()), matrix.topRightCorner<3, 1>());
+  return MakeTransform(NearestRotation(matrix.topLeftCorner<3, 3>()),
+                       matrix.topRightCorner<3, 1>());
 }
 
 Eigen::Matrix3d NearestRotation(const Eigen::Matrix3d& M) {

@@ -20,8 +20,8 @@ Eigen::Isometry3d TransformFromXyzw(const Eigen::Vector3d& p, const Eigen::Vecto
 Eigen::Vector4d XyzwFromTransform(const Eigen::Isometry3d& X);
 
 /// Checks that a 4x4 matrix is a rigid transform: finite, last row (0 0 0 1), rotation block
-/// orthonormal within `tolerance` with determinant +1. Returns an empty string when it is, and what is
-/// wrong otherwise.
+/// orthonormal within `tolerance` with determinant +1. Returns an empty string when it is, and what
+/// is wrong otherwise.
 std::string WhyNotRigid(const Eigen::Matrix4d& matrix, double tolerance = 1e-6);
 
 /// The transform of a 4x4 matrix; throws std::invalid_argument with WhyNotRigid's reason. The

@@ -28,17 +28,20 @@ std::string Get(const dataset::Diagnostics& diagnostics, const std::string& key)
 }
 
 void PrintSummary(const dataset::CalibrationFile& file) {
-  std::printf("%-6s %-20s %-8s %10s %10s %12s\n", "arm", "method", "usable", "plane_mm", "layout_mm", "pred_tre_mm");
+  std::printf("%-6s %-20s %-8s %10s %10s %12s\n", "arm", "method", "usable", "plane_mm",
+              "layout_mm", "pred_tre_mm");
   for (const auto& [arm, result] : file.arms) {
     for (const auto& [method, estimate] : result.by_method) {
-      std::printf("%-6s %-20s %-8s %10s %10s %12s%s\n", arm.c_str(), method.c_str(), estimate.usable ? "yes" : "NO",
-                  Get(estimate.diagnostics, "plane_rms_mm").c_str(), Get(estimate.diagnostics, "layout_rms_mm").c_str(),
+      std::printf("%-6s %-20s %-8s %10s %10s %12s%s\n", arm.c_str(), method.c_str(),
+                  estimate.usable ? "yes" : "NO", Get(estimate.diagnostics, "plane_rms_mm").c_str(),
+                  Get(estimate.diagnostics, "layout_rms_mm").c_str(),
                   Get(estimate.diagnostics, "predicted_tre_centre_mm").c_str(),
                   estimate.usable ? "" : ("  " + estimate.reason).c_str());
     }
   }
   if (file.camera) {
-    std::printf("camera X_WC: %s%s\n", file.camera->usable ? "usable" : "UNUSABLE: ", file.camera->reason.c_str());
+    std::printf("camera X_WC: %s%s\n",
+                file.camera->usable ? "usable" : "UNUSABLE: ", file.camera->reason.c_str());
   }
   std::printf("%-20s %-8s %12s %12s\n", "hand-eye method", "usable", "rot_res_deg", "trans_res_mm");
   for (const auto& [method, estimate] : file.hand_eye) {
@@ -64,13 +67,19 @@ void AddCalibrateCommand(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "calibrate",
-      "Calibrate every arm's base frame and the camera on the ECM from a dataset folder, with every method\n"
-      "(the paper's, the all-dots variant, Tsai-Lenz and OpenCV's solvers). Exit 1 if the data cannot give a\n"
+      "Calibrate every arm's base frame and the camera on the ECM from a dataset folder, with "
+      "every method\n"
+      "(the paper's, the all-dots variant, Tsai-Lenz and OpenCV's solvers). Exit 1 if the data "
+      "cannot give a\n"
       "trustworthy calibration (it says why); 2 for bad input (it names the file and line).");
-  command->add_option("dataset", options->dataset, "dataset folder (docs/dataset-format.md)")->required();
-  command->add_option("-o,--output", options->output, "calibration result (YAML), written atomically")
+  command->add_option("dataset", options->dataset, "dataset folder (docs/dataset-format.md)")
+      ->required();
+  command
+      ->add_option("-o,--output", options->output, "calibration result (YAML), written atomically")
       ->capture_default_str();
-  command->add_option("--arm-method", options->calibrate.arm_method, "arm registration whose X_WB is selected")
+  command
+      ->add_option("--arm-method", options->calibrate.arm_method,
+                   "arm registration whose X_WB is selected")
       ->check(CLI::IsMember({scenarios::kArmMethodDotOne, scenarios::kArmMethodProcrustes}))
       ->capture_default_str();
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");

@@ -6,8 +6,11 @@
 #include "dataset/dataset.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"rigidcal: rigid 3-D calibration of the da Vinci Research Kit (PSM1, PSM2, ECM and its RGB-D\n"
-               "camera) by board touches and RGB-D, with a simulated cell to validate it against ground truth."};
+  CLI::App app{
+      "rigidcal: rigid 3-D calibration of the da Vinci Research Kit (PSM1, PSM2, ECM and its "
+      "RGB-D\n"
+      "camera) by board touches and RGB-D, with a simulated cell to validate it against ground "
+      "truth."};
   app.set_version_flag("--version", std::string("rigidcal ") + rigidcal::Version() + " (" +
                                         rigidcal::SourceRevision() + ")");
   app.require_subcommand(1);

@@ -13,12 +13,15 @@ void AddSynthesizeCommand(CLI::App& app) {
     bool exact = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand(
-      "synthesize",
-      "Write a dataset made by the analytic stand-in cell: plain geometry plus Gaussian noise, marker poses\n"
-      "in captures.csv, no rendering (scenarios/synthetic_cell.h). For fast tests and examples; the MuJoCo\n"
-      "cell (`rigidcal simulate`) is the real harness.");
-  command->add_option("--out", options->out, "dataset folder to write (replaced atomically)")->required();
+  CLI::App* command =
+      app.add_subcommand("synthesize",
+                         "Write a dataset made by the analytic stand-in cell: plain geometry plus "
+                         "Gaussian noise, marker poses\n"
+                         "in captures.csv, no rendering (scenarios/synthetic_cell.h). For fast "
+                         "tests and examples; the MuJoCo\n"
+                         "cell (`rigidcal simulate`) is the real harness.");
+  command->add_option("--out", options->out, "dataset folder to write (replaced atomically)")
+      ->required();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
   command->add_flag("--exact", options->exact, "every noise knob at zero");
   command->callback([options] {

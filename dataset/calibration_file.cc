@@ -13,7 +13,8 @@ void EmitDiagnostics(YAML::Emitter& out, const Diagnostics& diagnostics) {
     if (const bool* flag = std::get_if<bool>(&value)) out << *flag;
     if (const int* count = std::get_if<int>(&value)) out << *count;
     if (const double* number = std::get_if<double>(&value)) out << YamlNumber(*number);
-    if (const std::string* text = std::get_if<std::string>(&value)) out << YAML::DoubleQuoted << *text;
+    if (const std::string* text = std::get_if<std::string>(&value))
+      out << YAML::DoubleQuoted << *text;
   }
   out << YAML::EndMap;
 }
@@ -31,7 +32,8 @@ void EmitEstimate(YAML::Emitter& out, const Estimate& estimate, const char* tran
   out << YAML::EndMap;
 }
 
-Estimate ReadEstimate(const YAML::Node& node, const char* transform_key, const YamlContext& context) {
+Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
+                      const YamlContext& context) {
   Estimate estimate;
   const YAML::Node usable = Require(node, "usable", context);
   if (!usable.IsScalar() || (usable.Scalar() != "true" && usable.Scalar() != "false")) {
@@ -39,8 +41,10 @@ Estimate ReadEstimate(const YAML::Node& node, const char* transform_key, const Y
   }
   estimate.usable = usable.Scalar() == "true";
   if (node["reason"]) estimate.reason = ReadString(node["reason"], context.Child("reason"));
-  if (node[transform_key]) estimate.X = ReadTransform(node[transform_key], context.Child(transform_key));
-  if (estimate.usable && !estimate.X) context.Fail(node, std::string("usable but without ") + transform_key);
+  if (node[transform_key])
+    estimate.X = ReadTransform(node[transform_key], context.Child(transform_key));
+  if (estimate.usable && !estimate.X)
+    context.Fail(node, std::string("usable but without ") + transform_key);
   if (const YAML::Node diagnostics = node["diagnostics"]) {
     for (const auto& entry : diagnostics) {
       const std::string& text = entry.second.Scalar();
@@ -98,12 +102,15 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
 CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
-  if (ReadString(Require(root, "format", context), context.Child("format")) != kCalibrationFormatName) {
-    context.Child("format").Fail(root["format"], std::string("expected '") + kCalibrationFormatName + "'");
+  if (ReadString(Require(root, "format", context), context.Child("format")) !=
+      kCalibrationFormatName) {
+    context.Child("format").Fail(root["format"],
+                                 std::string("expected '") + kCalibrationFormatName + "'");
   }
   CalibrationFile calibration;
   if (const YAML::Node meta = root["meta"]) {
-    for (const auto& entry : meta) calibration.meta.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+    for (const auto& entry : meta)
+      calibration.meta.emplace_back(entry.first.Scalar(), entry.second.Scalar());
   }
   if (const YAML::Node arms = root["arms"]) {
     for (const auto& entry : arms) {
@@ -111,19 +118,25 @@ CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
       const YamlContext arm_context = context.Child("arms").Child(arm);
       if (!IsKnownArm(arm)) arm_context.Fail(entry.first, "unknown arm '" + arm + "'");
       ArmCalibration result;
-      result.method = ReadString(Require(entry.second, "method", arm_context), arm_context.Child("method"));
+      result.method =
+          ReadString(Require(entry.second, "method", arm_context), arm_context.Child("method"));
       for (const auto& method : Require(entry.second, "by_method", arm_context)) {
-        result.by_method.emplace_back(method.first.Scalar(),
-                                      ReadEstimate(method.second, "X_WB", arm_context.Child("by_method").Child(method.first.Scalar())));
+        result.by_method.emplace_back(
+            method.first.Scalar(),
+            ReadEstimate(method.second, "X_WB",
+                         arm_context.Child("by_method").Child(method.first.Scalar())));
       }
       calibration.arms.emplace_back(arm, std::move(result));
     }
   }
-  if (const YAML::Node camera = root["camera"]) calibration.camera = ReadEstimate(camera, "X_WC", context.Child("camera"));
+  if (const YAML::Node camera = root["camera"])
+    calibration.camera = ReadEstimate(camera, "X_WC", context.Child("camera"));
   if (const YAML::Node hand_eye = root["hand_eye"]) {
     for (const auto& method : hand_eye) {
-      calibration.hand_eye.emplace_back(method.first.Scalar(),
-                                        ReadEstimate(method.second, "X_KC", context.Child("hand_eye").Child(method.first.Scalar())));
+      calibration.hand_eye.emplace_back(
+          method.first.Scalar(),
+          ReadEstimate(method.second, "X_KC",
+                       context.Child("hand_eye").Child(method.first.Scalar())));
     }
   }
   return calibration;

@@ -2,9 +2,9 @@
 // The calibration result file (`rigidcal calibrate -o calibration.yaml`; docs/dataset-format.md):
 //   format: rigidcal-calibration, version: 1
 //   meta:      what made it: program version, source revision, dataset, options, dataset provenance
-//   arms:      <ARM>: {X_WB: T, method: M, by_method: {<method>: {usable, reason, X_WB, diagnostics}}}
-//   camera:    {X_WC: T, usable, reason, diagnostics}         (the board in the camera, capture 0)
-//   hand_eye:  <method>: {usable, reason, X_KC: T, diagnostics}
+//   arms:      <ARM>: {X_WB: T, method: M, by_method: {<method>: {usable, reason, X_WB,
+//   diagnostics}}} camera:    {X_WC: T, usable, reason, diagnostics}         (the board in the
+//   camera, capture 0) hand_eye:  <method>: {usable, reason, X_KC: T, diagnostics}
 // A method that could not be used stays in the file with usable: false and its reason.
 
 #include <Eigen/Geometry>
@@ -28,7 +28,7 @@ using Diagnostics = std::vector<std::pair<std::string, DiagnosticValue>>;
 /// One estimate of one transform by one method.
 struct Estimate {
   bool usable = false;
-  std::string reason;  ///< Why not usable; empty when usable.
+  std::string reason;                  ///< Why not usable; empty when usable.
   std::optional<Eigen::Isometry3d> X;  ///< Absent when the method produced nothing.
   Diagnostics diagnostics;
 };
@@ -46,8 +46,8 @@ const T* Find(const Named<T>& named, const std::string& key) {
 }
 
 struct ArmCalibration {
-  std::string method;          ///< The method whose estimate is the arm's X_WB.
-  Named<Estimate> by_method;   ///< X is X_WB, the arm's base in the board frame.
+  std::string method;         ///< The method whose estimate is the arm's X_WB.
+  Named<Estimate> by_method;  ///< X is X_WB, the arm's base in the board frame.
 
   const Estimate* Selected() const { return Find(by_method, method); }
 };

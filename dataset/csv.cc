@@ -34,7 +34,8 @@ int CsvTable::Column(const std::string& name) const {
   throw InputError(file, 1, "the header has no column '" + name + "'");
 }
 
-CsvTable ReadCsv(const std::filesystem::path& file, const std::vector<std::string>& expected_header) {
+CsvTable ReadCsv(const std::filesystem::path& file,
+                 const std::vector<std::string>& expected_header) {
   const std::string text = ReadTextFile(file);
   CsvTable table;
   table.file = file;
@@ -47,20 +48,23 @@ CsvTable ReadCsv(const std::filesystem::path& file, const std::vector<std::strin
     if (number == 1) {
       table.header = SplitFields(line);
       if (table.header != expected_header) {
-        throw InputError(file, 1, "the header is '" + line + "'; expected '" +
-                                      Join(expected_header) + "'");
+        throw InputError(file, 1,
+                         "the header is '" + line + "'; expected '" + Join(expected_header) + "'");
       }
       continue;
     }
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     CsvRow row{number, SplitFields(line)};
     if (row.fields.size() != table.header.size()) {
-      throw InputError(file, number, "has " + std::to_string(row.fields.size()) + " fields; the header has " +
-                                         std::to_string(table.header.size()));
+      throw InputError(file, number,
+                       "has " + std::to_string(row.fields.size()) + " fields; the header has " +
+                           std::to_string(table.header.size()));
     }
     table.rows.push_back(std::move(row));
   }
-  if (number == 0) throw InputError(file, 0, "the file is empty; expected the header '" + Join(expected_header) + "'");
+  if (number == 0)
+    throw InputError(file, 0,
+                     "the file is empty; expected the header '" + Join(expected_header) + "'");
   return table;
 }
 
@@ -73,7 +77,8 @@ std::optional<double> ParseOptionalNumber(const CsvTable& table, const CsvRow& r
   const char* begin = text.data();
   if (!text.empty() && text[0] == '+') ++begin;
   const auto result = std::from_chars(begin, text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+      !std::isfinite(value)) {
     throw InputError(table.file, row.line,
                      "column '" + table.header[static_cast<size_t>(column)] + "': '" + text +
                          "' is not a finite number");

@@ -27,7 +27,8 @@ struct CsvTable {
 /// Reads a CSV file whose header must be exactly `expected_header` (same names, same order).
 /// Throws InputError for a missing file, a different header, or a row with the wrong field count.
 /// Blank lines are skipped.
-CsvTable ReadCsv(const std::filesystem::path& file, const std::vector<std::string>& expected_header);
+CsvTable ReadCsv(const std::filesystem::path& file,
+                 const std::vector<std::string>& expected_header);
 
 /// The value of a numeric field; throws InputError naming file, line, column and text.
 double ParseNumber(const CsvTable& table, const CsvRow& row, int column);

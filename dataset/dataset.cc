@@ -18,10 +18,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTouchesHeader = {"arm", "target", "x", "y", "z", "qx", "qy", "qz", "qw"};
+const std::vector<std::string> kTouchesHeader = {"arm", "target", "x",  "y", "z",
+                                                 "qx",  "qy",     "qz", "qw"};
 const std::vector<std::string> kCapturesHeader = {
-    "id",    "ecm_x", "ecm_y",    "ecm_z",    "ecm_qx",   "ecm_qy",    "ecm_qz",    "ecm_qw",   "color",
-    "depth", "marker_x", "marker_y", "marker_z", "marker_qx", "marker_qy", "marker_qz", "marker_qw"};
+    "id",       "ecm_x",     "ecm_y",     "ecm_z",     "ecm_qx",   "ecm_qy",
+    "ecm_qz",   "ecm_qw",    "color",     "depth",     "marker_x", "marker_y",
+    "marker_z", "marker_qx", "marker_qy", "marker_qz", "marker_qw"};
 
 std::string InputErrorText(const fs::path& file, int line, const std::string& message) {
   std::ostringstream text;
@@ -46,7 +48,8 @@ Eigen::Isometry3d ParsePose(const CsvTable& table, const CsvRow& row, int first)
 void Flatten(const YAML::Node& node, const std::string& prefix, Provenance* out) {
   if (node.IsMap()) {
     for (const auto& entry : node) {
-      Flatten(entry.second, prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar(), out);
+      Flatten(entry.second,
+              prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar(), out);
     }
   } else if (node.IsSequence()) {
     YAML::Emitter emitter;
@@ -58,14 +61,22 @@ void Flatten(const YAML::Node& node, const std::string& prefix, Provenance* out)
 }
 
 Board ReadBoard(const YAML::Node& node, const YamlContext& context) {
-  RejectUnknownKeys(node, {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m", "dot_angles_rad", "above_height_m"}, context);
+  RejectUnknownKeys(node,
+                    {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m",
+                     "dot_angles_rad", "above_height_m"},
+                    context);
   Board board;
-  board.aruco_dictionary = ReadString(Require(node, "aruco_dictionary", context), context.Child("aruco_dictionary"));
+  board.aruco_dictionary =
+      ReadString(Require(node, "aruco_dictionary", context), context.Child("aruco_dictionary"));
   board.marker_id = ReadInteger(Require(node, "marker_id", context), context.Child("marker_id"));
-  board.marker_size_m = ReadNumber(Require(node, "marker_size_m", context), context.Child("marker_size_m"));
-  board.dot_radius_m = ReadNumber(Require(node, "dot_radius_m", context), context.Child("dot_radius_m"));
-  board.dot_angles_rad = ReadNumbers(Require(node, "dot_angles_rad", context), context.Child("dot_angles_rad"));
-  board.above_height_m = ReadNumber(Require(node, "above_height_m", context), context.Child("above_height_m"));
+  board.marker_size_m =
+      ReadNumber(Require(node, "marker_size_m", context), context.Child("marker_size_m"));
+  board.dot_radius_m =
+      ReadNumber(Require(node, "dot_radius_m", context), context.Child("dot_radius_m"));
+  board.dot_angles_rad =
+      ReadNumbers(Require(node, "dot_angles_rad", context), context.Child("dot_angles_rad"));
+  board.above_height_m =
+      ReadNumber(Require(node, "above_height_m", context), context.Child("above_height_m"));
   if (const std::string why = board.WhyInvalid(); !why.empty()) context.Fail(node, why);
   return board;
 }
@@ -79,10 +90,12 @@ void ReadTouches(Dataset* dataset) {
     touch.line = row.line;
     touch.arm = row.fields[0];
     if (!IsKnownArm(touch.arm)) {
-      throw InputError(table.file, row.line, "unknown arm '" + touch.arm + "' (expected PSM1, PSM2 or ECM)");
+      throw InputError(table.file, row.line,
+                       "unknown arm '" + touch.arm + "' (expected PSM1, PSM2 or ECM)");
     }
     if (std::find(dataset->arms.begin(), dataset->arms.end(), touch.arm) == dataset->arms.end()) {
-      throw InputError(table.file, row.line, "arm '" + touch.arm + "' is not listed in dataset.yaml's arms");
+      throw InputError(table.file, row.line,
+                       "arm '" + touch.arm + "' is not listed in dataset.yaml's arms");
     }
     const std::string& target = row.fields[1];
     if (target == "above") {
@@ -90,9 +103,11 @@ void ReadTouches(Dataset* dataset) {
     } else {
       int dot = 0;
       const auto result = std::from_chars(target.data(), target.data() + target.size(), dot);
-      if (result.ec != std::errc() || result.ptr != target.data() + target.size() || dot < 1 || dot > n) {
+      if (result.ec != std::errc() || result.ptr != target.data() + target.size() || dot < 1 ||
+          dot > n) {
         throw InputError(table.file, row.line,
-                         "target '" + target + "' is neither a dot number 1.." + std::to_string(n) + " nor 'above'");
+                         "target '" + target + "' is neither a dot number 1.." + std::to_string(n) +
+                             " nor 'above'");
       }
       touch.dot = dot;
     }
@@ -105,10 +120,11 @@ void ReadTouches(Dataset* dataset) {
   for (const std::string& arm : dataset->arms) {
     for (int dot = 0; dot <= n; ++dot) {
       if (!seen.count({arm, dot})) {
-        throw InputError(table.file, 0, arm + " has no touch of " +
-                                            (dot == 0 ? std::string("the point above the board (target 'above')")
-                                                      : "dot " + std::to_string(dot)) +
-                                            "; every arm touches dots 1.." + std::to_string(n) + " and 'above'");
+        throw InputError(table.file, 0,
+                         arm + " has no touch of " +
+                             (dot == 0 ? std::string("the point above the board (target 'above')")
+                                       : "dot " + std::to_string(dot)) +
+                             "; every arm touches dots 1.." + std::to_string(n) + " and 'above'");
       }
     }
   }
@@ -121,8 +137,9 @@ void ReadCaptures(Dataset* dataset) {
     capture.line = row.line;
     const double id = ParseNumber(table, row, 0);
     if (id != static_cast<double>(dataset->captures.size())) {
-      throw InputError(table.file, row.line, "capture id " + row.fields[0] + " out of order: expected " +
-                                                 std::to_string(dataset->captures.size()) + " (ids count from 0)");
+      throw InputError(table.file, row.line,
+                       "capture id " + row.fields[0] + " out of order: expected " +
+                           std::to_string(dataset->captures.size()) + " (ids count from 0)");
     }
     capture.id = static_cast<int>(id);
     capture.X_BkK = ParsePose(table, row, 1);
@@ -132,10 +149,12 @@ void ReadCaptures(Dataset* dataset) {
       if (name->empty()) continue;
       const fs::path path(*name);
       if (path.is_absolute() || name->find("..") != std::string::npos) {
-        throw InputError(table.file, row.line, "image '" + *name + "' must be a path inside the dataset folder");
+        throw InputError(table.file, row.line,
+                         "image '" + *name + "' must be a path inside the dataset folder");
       }
       if (!fs::is_regular_file(dataset->folder / path)) {
-        throw InputError(table.file, row.line, "image '" + *name + "' does not exist in " + dataset->folder.string());
+        throw InputError(table.file, row.line,
+                         "image '" + *name + "' does not exist in " + dataset->folder.string());
       }
     }
     if (!capture.depth_file.empty() && capture.color_file.empty()) {
@@ -146,7 +165,8 @@ void ReadCaptures(Dataset* dataset) {
     if (present == 7) {
       capture.X_CM = ParsePose(table, row, 10);
     } else if (present != 0) {
-      throw InputError(table.file, row.line, "the marker pose needs all 7 columns marker_x..marker_qw, or none");
+      throw InputError(table.file, row.line,
+                       "the marker pose needs all 7 columns marker_x..marker_qw, or none");
     }
     if (!capture.X_CM && capture.color_file.empty()) {
       throw InputError(table.file, row.line, "the capture has neither images nor a marker pose");
@@ -159,7 +179,8 @@ std::string PoseFields(const Eigen::Isometry3d& X) {
   const Eigen::Vector3d p = X.translation();
   const Eigen::Vector4d q = XyzwFromTransform(X);
   std::string text;
-  for (double v : {p.x(), p.y(), p.z(), q[0], q[1], q[2], q[3]}) text += (text.empty() ? "" : ",") + FormatNumber(v);
+  for (double v : {p.x(), p.y(), p.z(), q[0], q[1], q[2], q[3]})
+    text += (text.empty() ? "" : ",") + FormatNumber(v);
   return text;
 }
 
@@ -221,23 +242,32 @@ CameraIntrinsics ReadCameraYaml(const fs::path& file) {
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
   CameraIntrinsics camera;
-  if (root["camera_name"]) camera.camera_name = ReadString(root["camera_name"], context.Child("camera_name"));
+  if (root["camera_name"])
+    camera.camera_name = ReadString(root["camera_name"], context.Child("camera_name"));
   camera.width = ReadInteger(Require(root, "image_width", context), context.Child("image_width"));
-  camera.height = ReadInteger(Require(root, "image_height", context), context.Child("image_height"));
+  camera.height =
+      ReadInteger(Require(root, "image_height", context), context.Child("image_height"));
   const YAML::Node matrix = Require(root, "camera_matrix", context);
-  const std::vector<double> K = ReadNumbers(Require(matrix, "data", context.Child("camera_matrix")), context.Child("camera_matrix.data"));
-  if (K.size() != 9) context.Child("camera_matrix.data").Fail(matrix, "needs 9 values (3 x 3, row-major)");
+  const std::vector<double> K = ReadNumbers(Require(matrix, "data", context.Child("camera_matrix")),
+                                            context.Child("camera_matrix.data"));
+  if (K.size() != 9)
+    context.Child("camera_matrix.data").Fail(matrix, "needs 9 values (3 x 3, row-major)");
   if (K[1] != 0 || K[3] != 0 || K[6] != 0 || K[7] != 0 || K[8] != 1) {
-    context.Child("camera_matrix.data").Fail(matrix, "is not a pinhole camera matrix [fx 0 cx; 0 fy cy; 0 0 1]");
+    context.Child("camera_matrix.data")
+        .Fail(matrix, "is not a pinhole camera matrix [fx 0 cx; 0 fy cy; 0 0 1]");
   }
   camera.fx = K[0];
   camera.cx = K[2];
   camera.fy = K[4];
   camera.cy = K[5];
-  if (root["distortion_model"]) camera.distortion_model = ReadString(root["distortion_model"], context.Child("distortion_model"));
+  if (root["distortion_model"])
+    camera.distortion_model =
+        ReadString(root["distortion_model"], context.Child("distortion_model"));
   if (const YAML::Node d = root["distortion_coefficients"]) {
-    camera.distortion = ReadNumbers(Require(d, "data", context.Child("distortion_coefficients")), context.Child("distortion_coefficients.data"));
-    if (std::all_of(camera.distortion.begin(), camera.distortion.end(), [](double v) { return v == 0; })) {
+    camera.distortion = ReadNumbers(Require(d, "data", context.Child("distortion_coefficients")),
+                                    context.Child("distortion_coefficients.data"));
+    if (std::all_of(camera.distortion.begin(), camera.distortion.end(),
+                    [](double v) { return v == 0; })) {
       camera.distortion.clear();
     }
   }
@@ -248,8 +278,8 @@ CameraIntrinsics ReadCameraYaml(const fs::path& file) {
 std::string CameraYamlText(const CameraIntrinsics& camera) {
   YAML::Emitter out;
   auto matrix = [&out](const char* name, int rows, int cols, const std::vector<double>& data) {
-    out << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value << rows
-        << YAML::Key << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value;
+    out << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value
+        << rows << YAML::Key << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value;
     EmitNumbers(out, data);
     out << YAML::EndMap;
   };
@@ -259,9 +289,11 @@ std::string CameraYamlText(const CameraIntrinsics& camera) {
   out << YAML::Key << "camera_name" << YAML::Value << camera.camera_name;
   matrix("camera_matrix", 3, 3, {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1});
   out << YAML::Key << "distortion_model" << YAML::Value << "plumb_bob";
-  matrix("distortion_coefficients", 1, 5, camera.distortion.empty() ? std::vector<double>(5, 0.0) : camera.distortion);
+  matrix("distortion_coefficients", 1, 5,
+         camera.distortion.empty() ? std::vector<double>(5, 0.0) : camera.distortion);
   matrix("rectification_matrix", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1});
-  matrix("projection_matrix", 3, 4, {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0});
+  matrix("projection_matrix", 3, 4,
+         {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0});
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -276,7 +308,8 @@ Truth ReadTruth(const fs::path& file) {
       const std::string arm = entry.first.Scalar();
       const YamlContext arm_context = context.Child("arms").Child(arm);
       if (!IsKnownArm(arm)) arm_context.Fail(entry.first, "unknown arm '" + arm + "'");
-      truth.X_WB[arm] = ReadTransform(Require(entry.second, "X_WB", arm_context), arm_context.Child("X_WB"));
+      truth.X_WB[arm] =
+          ReadTransform(Require(entry.second, "X_WB", arm_context), arm_context.Child("X_WB"));
     }
   }
   if (const YAML::Node camera = root["camera"]) {
@@ -317,20 +350,24 @@ Dataset ReadDataset(const fs::path& folder) {
   const fs::path file = folder / "dataset.yaml";
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
-  RejectUnknownKeys(root, {"format", "version", "arms", "board", "ecm_adapter", "camera", "provenance"}, context);
+  RejectUnknownKeys(
+      root, {"format", "version", "arms", "board", "ecm_adapter", "camera", "provenance"}, context);
   if (ReadString(Require(root, "format", context), context.Child("format")) != kFormatName) {
     context.Child("format").Fail(root["format"], std::string("expected '") + kFormatName + "'");
   }
   dataset.version = ReadInteger(Require(root, "version", context), context.Child("version"));
   if (dataset.version < 1 || dataset.version > kFormatVersion) {
-    context.Child("version").Fail(root["version"], "version " + std::to_string(dataset.version) +
-                                                       " is not supported (this rigidcal reads version 1)");
+    context.Child("version").Fail(root["version"],
+                                  "version " + std::to_string(dataset.version) +
+                                      " is not supported (this rigidcal reads version 1)");
   }
   const YAML::Node arms = Require(root, "arms", context);
-  if (!arms.IsSequence() || arms.size() == 0) context.Child("arms").Fail(arms, "expected a list such as [PSM1, PSM2, ECM]");
+  if (!arms.IsSequence() || arms.size() == 0)
+    context.Child("arms").Fail(arms, "expected a list such as [PSM1, PSM2, ECM]");
   for (size_t i = 0; i < arms.size(); ++i) {
     const std::string arm = ReadString(arms[i], context.Child("arms"));
-    if (!IsKnownArm(arm)) context.Child("arms").Fail(arms[i], "unknown arm '" + arm + "' (expected PSM1, PSM2 or ECM)");
+    if (!IsKnownArm(arm))
+      context.Child("arms").Fail(arms[i], "unknown arm '" + arm + "' (expected PSM1, PSM2 or ECM)");
     if (std::find(dataset.arms.begin(), dataset.arms.end(), arm) != dataset.arms.end()) {
       context.Child("arms").Fail(arms[i], "arm '" + arm + "' is listed twice");
     }
@@ -345,27 +382,33 @@ Dataset ReadDataset(const fs::path& folder) {
     dataset.board = ReadBoard(board, context.Child("board"));
   }
   if (const YAML::Node adapter = root["ecm_adapter"]) {
-    dataset.X_KA = ReadTransform(Require(adapter, "X_KA", context.Child("ecm_adapter")), context.Child("ecm_adapter.X_KA"));
+    dataset.X_KA = ReadTransform(Require(adapter, "X_KA", context.Child("ecm_adapter")),
+                                 context.Child("ecm_adapter.X_KA"));
   } else if (std::find(dataset.arms.begin(), dataset.arms.end(), "ECM") != dataset.arms.end()) {
-    context.Fail(root, "the ECM is listed but 'ecm_adapter: {X_KA: ...}' is missing (the touching adapter's offset)");
+    context.Fail(root,
+                 "the ECM is listed but 'ecm_adapter: {X_KA: ...}' is missing (the touching "
+                 "adapter's offset)");
   }
   if (const YAML::Node camera = root["camera"]) {
     dataset.camera_file = ReadString(camera, context.Child("camera"));
     dataset.camera = ReadCameraYaml(folder / dataset.camera_file);
   }
-  if (const YAML::Node provenance = root["provenance"]) Flatten(provenance, "", &dataset.provenance);
+  if (const YAML::Node provenance = root["provenance"])
+    Flatten(provenance, "", &dataset.provenance);
   ReadTouches(&dataset);
   ReadCaptures(&dataset);
   for (const Capture& capture : dataset.captures) {
     if (!capture.color_file.empty() && !dataset.camera) {
-      throw InputError(folder / "captures.csv", capture.line, "images need intrinsics: dataset.yaml has no 'camera: camera.yaml'");
+      throw InputError(folder / "captures.csv", capture.line,
+                       "images need intrinsics: dataset.yaml has no 'camera: camera.yaml'");
     }
   }
   if (fs::is_regular_file(folder / "truth.yaml")) dataset.truth = ReadTruth(folder / "truth.yaml");
   return dataset;
 }
 
-void WriteDataset(const Dataset& dataset, const fs::path& folder, const std::optional<fs::path>& staged_images) {
+void WriteDataset(const Dataset& dataset, const fs::path& folder,
+                  const std::optional<fs::path>& staged_images) {
   const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
   fs::create_directories(parent);
   const fs::path temporary = parent / HiddenSibling(folder, ".tmp-");
@@ -379,7 +422,8 @@ void WriteDataset(const Dataset& dataset, const fs::path& folder, const std::opt
     out << YAML::Key << "arms" << YAML::Value << YAML::Flow << dataset.arms;
     out << YAML::Key << "board" << YAML::Value;
     EmitBoard(out, dataset.board);
-    out << YAML::Key << "ecm_adapter" << YAML::Value << YAML::BeginMap << YAML::Key << "X_KA" << YAML::Value;
+    out << YAML::Key << "ecm_adapter" << YAML::Value << YAML::BeginMap << YAML::Key << "X_KA"
+        << YAML::Value;
     EmitTransform(out, dataset.X_KA);
     out << YAML::EndMap;
     if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
@@ -390,18 +434,21 @@ void WriteDataset(const Dataset& dataset, const fs::path& folder, const std::opt
 
     std::string touches = CsvLine(kTouchesHeader);
     for (const Touch& touch : dataset.touches) {
-      touches += touch.arm + "," + (touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)) + "," +
+      touches += touch.arm + "," +
+                 (touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)) + "," +
                  PoseFields(touch.X_BTip) + "\n";
     }
     WriteFileAtomically(temporary / "touches.csv", touches);
 
     std::string captures = CsvLine(kCapturesHeader);
     for (const Capture& capture : dataset.captures) {
-      captures += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," + capture.color_file + "," +
-                  capture.depth_file + "," + (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
+      captures += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," +
+                  capture.color_file + "," + capture.depth_file + "," +
+                  (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
     }
     WriteFileAtomically(temporary / "captures.csv", captures);
-    if (dataset.camera) WriteFileAtomically(temporary / "camera.yaml", CameraYamlText(*dataset.camera));
+    if (dataset.camera)
+      WriteFileAtomically(temporary / "camera.yaml", CameraYamlText(*dataset.camera));
     if (dataset.truth) WriteFileAtomically(temporary / "truth.yaml", TruthYamlText(*dataset.truth));
     if (staged_images && fs::is_directory(*staged_images / "images")) {
       fs::rename(*staged_images / "images", temporary / "images");

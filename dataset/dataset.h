@@ -2,10 +2,10 @@
 // The dataset: the one interchange between the simulator, the hardware and the calibration
 // (docs/dataset-format.md). A dataset is a folder:
 //   dataset.yaml   format, version, arms, board, ECM adapter X_KA, camera file, provenance
-//   touches.csv    arm,target,x,y,z,qx,qy,qz,qw      (measured_cp of the tip, metres, ROS quaternion)
-//   captures.csv   id,ecm_*,color,depth,marker_*     (ECM measured_cp, image files, marker pose X_CM)
-//   camera.yaml    intrinsics, ROS camera_calibration YAML
-//   truth.yaml     ground truth, simulated datasets only
+//   touches.csv    arm,target,x,y,z,qx,qy,qz,qw      (measured_cp of the tip, metres, ROS
+//   quaternion) captures.csv   id,ecm_*,color,depth,marker_*     (ECM measured_cp, image files,
+//   marker pose X_CM) camera.yaml    intrinsics, ROS camera_calibration YAML truth.yaml     ground
+//   truth, simulated datasets only
 // Readers check everything and throw InputError naming the file, the line and what is wrong.
 
 #include <Eigen/Geometry>
@@ -72,11 +72,11 @@ struct Dataset {
   std::vector<std::string> arms;  ///< Of "PSM1", "PSM2", "ECM".
   Board board;
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< ECM adapter tip on the ECM tip.
-  std::string camera_file;                                  ///< Relative; empty when absent.
+  std::string camera_file;                                 ///< Relative; empty when absent.
   std::optional<CameraIntrinsics> camera;
   Provenance provenance;
-  std::vector<Touch> touches;      ///< In file order.
-  std::vector<Capture> captures;   ///< Row 0 is the calibration pose.
+  std::vector<Touch> touches;     ///< In file order.
+  std::vector<Capture> captures;  ///< Row 0 is the calibration pose.
   std::optional<Truth> truth;
 
   /// The touches of one arm, sorted by dot (1..n, then above); empty if the arm has none.

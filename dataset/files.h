@@ -1,6 +1,6 @@
 #pragma once
-// Writing result files so that a crash or an error never leaves one half-written: the text goes to a
-// temporary file beside the target, is flushed, and is renamed over it.
+// Writing result files so that a crash or an error never leaves one half-written: the text goes to
+// a temporary file beside the target, is flushed, and is renamed over it.
 
 #include <filesystem>
 #include <string>

@@ -45,7 +45,8 @@ double ReadNumber(const YAML::Node& node, const YamlContext& context) {
   const std::string& text = node.Scalar();
   double value = 0;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+      !std::isfinite(value)) {
     context.Fail(node, "'" + text + "' is not a finite number");
   }
   return value;
@@ -74,12 +75,17 @@ std::vector<double> ReadNumbers(const YAML::Node& node, const YamlContext& conte
 }
 
 Eigen::Isometry3d ReadTransform(const YAML::Node& node, const YamlContext& context) {
-  if (!node.IsMap()) context.Fail(node, "expected a transform (a map with 'matrix' or 'translation_m' and 'quaternion_xyzw')");
+  if (!node.IsMap())
+    context.Fail(
+        node,
+        "expected a transform (a map with 'matrix' or 'translation_m' and 'quaternion_xyzw')");
   if (const YAML::Node matrix = node["matrix"]) {
-    if (!matrix.IsSequence() || matrix.size() != 4) context.Fail(matrix, "'matrix' must be 4 rows of 4 numbers");
+    if (!matrix.IsSequence() || matrix.size() != 4)
+      context.Fail(matrix, "'matrix' must be 4 rows of 4 numbers");
     Eigen::Matrix4d M;
     for (int r = 0; r < 4; ++r) {
-      const std::vector<double> row = ReadNumbers(matrix[static_cast<size_t>(r)], context.Child("matrix"));
+      const std::vector<double> row =
+          ReadNumbers(matrix[static_cast<size_t>(r)], context.Child("matrix"));
       if (row.size() != 4) context.Fail(matrix, "'matrix' must be 4 rows of 4 numbers");
       for (int c = 0; c < 4; ++c) M(r, c) = row[static_cast<size_t>(c)];
     }
@@ -87,8 +93,10 @@ Eigen::Isometry3d ReadTransform(const YAML::Node& node, const YamlContext& conte
     if (!why.empty()) context.Fail(matrix, "not a rigid transform: " + why);
     return TransformFromMatrix(M);
   }
-  const std::vector<double> p = ReadNumbers(Require(node, "translation_m", context), context.Child("translation_m"));
-  const std::vector<double> q = ReadNumbers(Require(node, "quaternion_xyzw", context), context.Child("quaternion_xyzw"));
+  const std::vector<double> p =
+      ReadNumbers(Require(node, "translation_m", context), context.Child("translation_m"));
+  const std::vector<double> q =
+      ReadNumbers(Require(node, "quaternion_xyzw", context), context.Child("quaternion_xyzw"));
   if (p.size() != 3) context.Fail(node["translation_m"], "translation_m must have 3 values");
   if (q.size() != 4) context.Fail(node["quaternion_xyzw"], "quaternion_xyzw must have 4 values");
   try {

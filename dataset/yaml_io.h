@@ -1,7 +1,8 @@
 #pragma once
 // Reading and writing the project's YAML files (yaml-cpp), with messages that name the file, the
 // line and the key. A transform T is a map with `matrix` (4 x 4 row-major, metres) or with
-// `translation_m` and `quaternion_xyzw` (ROS order); readers accept either, writers write all three.
+// `translation_m` and `quaternion_xyzw` (ROS order); readers accept either, writers write all
+// three.
 
 #include <yaml-cpp/yaml.h>
 
@@ -20,7 +21,9 @@ struct YamlContext {
   std::filesystem::path file;
   std::string key;
 
-  YamlContext Child(const std::string& name) const { return {file, key.empty() ? name : key + "." + name}; }
+  YamlContext Child(const std::string& name) const {
+    return {file, key.empty() ? name : key + "." + name};
+  }
   /// Throws InputError at the node's line: "FILE:LINE: KEY: message".
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const;
 };

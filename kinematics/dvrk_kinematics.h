@@ -40,8 +40,8 @@ struct ArmModel {
 /// The transform of one modified-DH row at joint value q.
 Eigen::Isometry3d DhTransform(const DhJoint& joint, double q);
 
-/// The tip in the arm's base (RCM) frame at joint values q: X_BTip = prod_i DhTransform_i * X_LastTip.
-/// Throws std::invalid_argument when q's size is not the arm's dof or q is not finite.
+/// The tip in the arm's base (RCM) frame at joint values q: X_BTip = prod_i DhTransform_i *
+/// X_LastTip. Throws std::invalid_argument when q's size is not the arm's dof or q is not finite.
 Eigen::Isometry3d ForwardKinematics(const ArmModel& arm, const Eigen::VectorXd& q);
 
 /// The frame of every link (after joint i, before the tip offset), for models and plots.
@@ -50,7 +50,8 @@ std::vector<Eigen::Isometry3d> LinkFrames(const ArmModel& arm, const Eigen::Vect
 /// Empty when q is within the arm's joint limits, else which joint is out and by how much.
 std::string WhyOutOfLimits(const ArmModel& arm, const Eigen::VectorXd& q);
 
-/// The 6 kinematic joints of a PSM with the Large Needle Driver (PSM.json, LARGE_NEEDLE_DRIVER_400006).
+/// The 6 kinematic joints of a PSM with the Large Needle Driver (PSM.json,
+/// LARGE_NEEDLE_DRIVER_400006).
 ArmModel NominalPsm(const std::string& name = "PSM1");
 
 /// The 4 joints of the ECM with the straight endoscope (ECM.json, ecm-straight.json).

@@ -2,9 +2,9 @@
 
 #include <map>
 #include <numbers>
-#include <string_view>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "calib/board_frame.h"
 #include "calib/camera_registration.h"
@@ -76,16 +76,19 @@ Estimate ToEstimate(const HandEyeEstimate& estimate) {
 // Adds the error the data themselves predict: the localisation error estimated from the
 // all-dots fit's residual (<FRE^2> = (1 - 2/N) <FLE^2>, Fitzpatrick et al.), and the target
 // registration error that FLE implies at the board centre and at a dot (facts.md).
-void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes, bool dot_one, Estimate* estimate) {
+void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes, bool dot_one,
+                        Estimate* estimate) {
   if (!procrustes.usable) return;
   const int n = board.dot_count();
   const double fle_m = procrustes.layout_rms_m / std::sqrt(1.0 - 2.0 / n);
   const Eigen::Vector3d dot_1 = board.DotsInBoard().col(0);
   auto predict = [&](const Eigen::Vector3d& target) {
-    return dot_one ? PredictedTreRmsDotOne(board, fle_m, target) : PredictedTreRms(board.DotsInBoard(), fle_m, target);
+    return dot_one ? PredictedTreRmsDotOne(board, fle_m, target)
+                   : PredictedTreRms(board.DotsInBoard(), fle_m, target);
   };
   estimate->diagnostics.emplace_back("fle_estimate_mm", fle_m * kMm);
-  estimate->diagnostics.emplace_back("predicted_tre_centre_mm", predict(Eigen::Vector3d::Zero()) * kMm);
+  estimate->diagnostics.emplace_back("predicted_tre_centre_mm",
+                                     predict(Eigen::Vector3d::Zero()) * kMm);
   estimate->diagnostics.emplace_back("predicted_tre_dot_1_mm", predict(dot_1) * kMm);
 }
 
@@ -96,7 +99,8 @@ Estimate NotRun(const std::string& reason) { return Estimate{false, reason, std:
 const std::vector<std::string>& HandEyeMethods() {
   static const std::vector<std::string> methods = [] {
     std::vector<std::string> all = {kArmMethodDotOne, kArmMethodProcrustes, "tsai"};
-    for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) all.emplace_back(OpenCvHandEyeKey(method));
+    for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods())
+      all.emplace_back(OpenCvHandEyeKey(method));
     return all;
   }();
   return methods;
@@ -105,7 +109,8 @@ const std::vector<std::string>& HandEyeMethods() {
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
   MarkerPoses poses;
   poses.source = "captures.csv marker columns";
-  for (const dataset::Capture& capture : dataset.captures) poses.X_CM_per_capture.push_back(capture.X_CM);
+  for (const dataset::Capture& capture : dataset.captures)
+    poses.X_CM_per_capture.push_back(capture.X_CM);
   if (!dataset.captures.empty()) {
     poses.X_CM_calibration = dataset.captures[0].X_CM;
     if (!poses.X_CM_calibration) poses.reason = "capture 0 has no marker pose";
@@ -118,17 +123,16 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
 CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses& marker_poses,
                              const CalibrateOptions& options) {
   if (options.arm_method != kArmMethodDotOne && options.arm_method != kArmMethodProcrustes) {
-    throw std::invalid_argument("unknown arm method '" + options.arm_method + "' (rigidcal or rigidcal_procrustes)");
+    throw std::invalid_argument("unknown arm method '" + options.arm_method +
+                                "' (rigidcal or rigidcal_procrustes)");
   }
   CalibrationOutcome outcome;
   dataset::CalibrationFile& file = outcome.file;
-  file.meta = {{"generator", "rigidcal calibrate"},
-               {"version", Version()},
-               {"source_revision", SourceRevision()},
-               {"dataset", dataset.folder.string()},
-               {"arm_method", options.arm_method},
-               {"marker_poses", marker_poses.source}};
-  for (const auto& [key, value] : dataset.provenance) file.meta.emplace_back("dataset_provenance." + key, value);
+  file.meta = {{"generator", "rigidcal calibrate"},   {"version", Version()},
+               {"source_revision", SourceRevision()}, {"dataset", dataset.folder.string()},
+               {"arm_method", options.arm_method},    {"marker_poses", marker_poses.source}};
+  for (const auto& [key, value] : dataset.provenance)
+    file.meta.emplace_back("dataset_provenance." + key, value);
 
   // Step 1 for every arm, both methods. X_BW from the touches; the file keeps X_WB.
   std::map<std::string, std::map<std::string, BoardFrameEstimate>> arm_estimates;
@@ -141,11 +145,13 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     result.method = options.arm_method;
     for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
       Estimate estimate = ToEstimate(estimates[method], /*invert=*/true);
-      AddPredictedErrors(dataset.board, estimates[kArmMethodProcrustes].summary, std::string_view(method) == kArmMethodDotOne, &estimate);
+      AddPredictedErrors(dataset.board, estimates[kArmMethodProcrustes].summary,
+                         std::string_view(method) == kArmMethodDotOne, &estimate);
       result.by_method.emplace_back(method, std::move(estimate));
     }
     const BoardFrameSummary& selected = estimates[options.arm_method].summary;
-    if (!selected.usable) outcome.failures.push_back(arm + " (" + options.arm_method + "): " + selected.reason);
+    if (!selected.usable)
+      outcome.failures.push_back(arm + " (" + options.arm_method + "): " + selected.reason);
     file.arms.emplace_back(arm, std::move(result));
   }
 
@@ -168,13 +174,15 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   const bool has_ecm = arm_estimates.count("ECM") > 0;
   for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
     if (!has_ecm || !camera) {
-      file.hand_eye.emplace_back(method, NotRun(!has_ecm ? "the dataset has no ECM touches" : "no camera registration"));
+      file.hand_eye.emplace_back(
+          method, NotRun(!has_ecm ? "the dataset has no ECM touches" : "no camera registration"));
       continue;
     }
     const BoardFrameEstimate& ecm = arm_estimates["ECM"][method];
     if (!ecm.summary.usable || !camera->summary.usable) {
-      file.hand_eye.emplace_back(method, NotRun(!ecm.summary.usable ? "ECM registration unusable: " + ecm.summary.reason
-                                                                    : "camera registration unusable"));
+      file.hand_eye.emplace_back(
+          method, NotRun(!ecm.summary.usable ? "ECM registration unusable: " + ecm.summary.reason
+                                             : "camera registration unusable"));
       continue;
     }
     Estimate estimate;
@@ -201,15 +209,18 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     const std::string degenerate = WhyMotionsDegenerate(motions);
     if (!degenerate.empty()) {
       why_no_motions = degenerate;
-      outcome.failures.push_back("AX = XB (captures.csv rows 0.." + std::to_string(dataset.captures.size() - 1) + "): " + degenerate);
+      outcome.failures.push_back("AX = XB (captures.csv rows 0.." +
+                                 std::to_string(dataset.captures.size() - 1) + "): " + degenerate);
     }
   }
   if (!why_no_motions.empty()) {
-    for (size_t k = 2; k < HandEyeMethods().size(); ++k) file.hand_eye.emplace_back(HandEyeMethods()[k], NotRun(why_no_motions));
+    for (size_t k = 2; k < HandEyeMethods().size(); ++k)
+      file.hand_eye.emplace_back(HandEyeMethods()[k], NotRun(why_no_motions));
   } else {
     file.hand_eye.emplace_back("tsai", ToEstimate(SolveHandEyeTsaiLenz(motions)));
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
-      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), ToEstimate(SolveHandEyeOpenCv(motions, method)));
+      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)),
+                                 ToEstimate(SolveHandEyeOpenCv(motions, method)));
     }
   }
   return outcome;

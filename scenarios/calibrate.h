@@ -1,7 +1,7 @@
 #pragma once
 // The calibration job (`rigidcal calibrate`): every method of ../shared/method.md run on one
-// dataset, with each estimate's diagnostics. Library code: it returns what it found, the command line
-// decides what to print and whether to write.
+// dataset, with each estimate's diagnostics. Library code: it returns what it found, the command
+// line decides what to print and whether to write.
 
 #include <optional>
 #include <string>

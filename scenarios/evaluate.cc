@@ -9,8 +9,8 @@
 namespace rigidcal::scenarios {
 namespace {
 
-ErrorRow Compare(const std::string& transform, const std::string& method, const dataset::Estimate& estimate,
-                 const Eigen::Isometry3d& truth) {
+ErrorRow Compare(const std::string& transform, const std::string& method,
+                 const dataset::Estimate& estimate, const Eigen::Isometry3d& truth) {
   ErrorRow row{transform, method, estimate.usable, estimate.reason, 0, 0};
   if (estimate.usable && estimate.X) {
     const TransformError error = CompareTransforms(*estimate.X, truth);
@@ -20,7 +20,8 @@ ErrorRow Compare(const std::string& transform, const std::string& method, const 
   return row;
 }
 
-double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth, const Board& board) {
+double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth,
+                        const Board& board) {
   Eigen::Matrix3Xd p_W(3, board.dot_count() + 1);
   p_W << Eigen::Vector3d::Zero(), board.DotsInBoard();
   const Eigen::Matrix3Xd difference = X_WB_estimate.inverse() * p_W - X_WB_truth.inverse() * p_W;
@@ -29,8 +30,8 @@ double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Iso
 
 }  // namespace
 
-std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration, const dataset::Truth& truth,
-                                          const Board& board) {
+std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
+                                          const dataset::Truth& truth, const Board& board) {
   std::vector<ErrorRow> rows;
   for (const auto& [arm, result] : calibration.arms) {
     const auto it = truth.X_WB.find(arm);
@@ -41,9 +42,11 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       rows.push_back(row);
     }
   }
-  if (calibration.camera && truth.X_WC) rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
+  if (calibration.camera && truth.X_WC)
+    rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
   if (truth.X_KC) {
-    for (const auto& [method, estimate] : calibration.hand_eye) rows.push_back(Compare("hand_eye.X_KC", method, estimate, *truth.X_KC));
+    for (const auto& [method, estimate] : calibration.hand_eye)
+      rows.push_back(Compare("hand_eye.X_KC", method, estimate, *truth.X_KC));
   }
   return rows;
 }
@@ -51,18 +54,19 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
 std::string FormatErrorTable(const std::vector<ErrorRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s\n", "transform", "method", "rotation_deg",
-                "translation_mm", "board_mm");
+  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s\n", "transform", "method",
+                "rotation_deg", "translation_mm", "board_mm");
   text += line;
   for (const ErrorRow& row : rows) {
     if (row.usable) {
       char board[32] = "-";
-      if (std::isfinite(row.board_points_rms_mm)) std::snprintf(board, sizeof board, "%.4f", row.board_points_rms_mm);
-      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s\n", row.transform.c_str(), row.method.c_str(),
-                    row.rotation_deg, row.translation_mm, board);
+      if (std::isfinite(row.board_points_rms_mm))
+        std::snprintf(board, sizeof board, "%.4f", row.board_points_rms_mm);
+      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s\n", row.transform.c_str(),
+                    row.method.c_str(), row.rotation_deg, row.translation_mm, board);
     } else {
-      std::snprintf(line, sizeof line, "%-15s %-20s %29s  %s\n", row.transform.c_str(), row.method.c_str(), "unusable",
-                    row.reason.c_str());
+      std::snprintf(line, sizeof line, "%-15s %-20s %29s  %s\n", row.transform.c_str(),
+                    row.method.c_str(), "unusable", row.reason.c_str());
     }
     text += line;
   }
@@ -75,11 +79,13 @@ nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Prov
   for (const auto& [key, value] : meta) json["meta"][key] = value;
   json["errors"] = nlohmann::json::array();
   for (const ErrorRow& row : rows) {
-    nlohmann::json entry = {{"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
+    nlohmann::json entry = {
+        {"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
     if (row.usable) {
       entry["rotation_deg"] = row.rotation_deg;
       entry["translation_mm"] = row.translation_mm;
-      if (std::isfinite(row.board_points_rms_mm)) entry["board_points_rms_mm"] = row.board_points_rms_mm;
+      if (std::isfinite(row.board_points_rms_mm))
+        entry["board_points_rms_mm"] = row.board_points_rms_mm;
     } else {
       entry["reason"] = row.reason;
     }

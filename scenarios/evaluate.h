@@ -1,6 +1,6 @@
 #pragma once
-// Ground-truth errors of a calibration (`rigidcal evaluate`): per transform and method, the rotation
-// error (degrees, geodesic) and the translation error (mm).
+// Ground-truth errors of a calibration (`rigidcal evaluate`): per transform and method, the
+// rotation error (degrees, geodesic) and the translation error (mm).
 
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -30,13 +30,15 @@ struct ErrorRow {
 /// One row per estimate that has a truth to compare with; unusable estimates are rows too, with
 /// their reason (a method that fails says so rather than vanishing).
 /// `board` gives the points of board_points_rms_mm.
-std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration, const dataset::Truth& truth,
+std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
+                                          const dataset::Truth& truth,
                                           const Board& board = Board{});
 
 /// A fixed-width table for the terminal.
 std::string FormatErrorTable(const std::vector<ErrorRow>& rows);
 
-/// {"meta": {...}, "errors": [{"transform", "method", "usable", "reason", "rotation_deg", "translation_mm"}]}
+/// {"meta": {...}, "errors": [{"transform", "method", "usable", "reason", "rotation_deg",
+/// "translation_mm"}]}
 nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Provenance& meta);
 
 }  // namespace rigidcal::scenarios

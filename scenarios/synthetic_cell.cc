@@ -11,20 +11,27 @@
 namespace rigidcal::scenarios {
 namespace {
 
-Eigen::Matrix3d RotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d RotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d RotX(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d RotZ(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 // A small rotation exp([theta]x), theta in the given frame's axes.
 Eigen::Matrix3d SmallRotation(const Eigen::Vector3d& theta) {
   const double angle = theta.norm();
-  return angle == 0 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
+  return angle == 0 ? Eigen::Matrix3d::Identity()
+                    : Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
 }
 
 class Noise {
  public:
   explicit Noise(std::uint64_t seed) : rng_(seed) {}
   double operator()(double sigma) { return sigma == 0 ? 0.0 : sigma * normal_(rng_); }
-  Eigen::Vector3d Vector(double sx, double sy, double sz) { return {(*this)(sx), (*this)(sy), (*this)(sz)}; }
+  Eigen::Vector3d Vector(double sx, double sy, double sz) {
+    return {(*this)(sx), (*this)(sy), (*this)(sz)};
+  }
 
  private:
   std::mt19937_64 rng_;
@@ -84,13 +91,15 @@ dataset::Dataset MakeSyntheticDataset(const SyntheticCellConfig& config, std::ui
   const Eigen::Matrix3Xd p_WD = config.board.DotsInBoard();
   const Eigen::Vector3d p_WAbove(0.01, 0.015, 0.04);
   const kinematics::ArmModel ecm = kinematics::NominalEcm();
-  const Eigen::Isometry3d X_BkK_calibration = kinematics::ForwardKinematics(ecm, cell.q_ecm_calibration);
+  const Eigen::Isometry3d X_BkK_calibration =
+      kinematics::ForwardKinematics(ecm, cell.q_ecm_calibration);
   for (const std::string& arm : out.arms) {
     const Eigen::Isometry3d X_BW = cell.X_WB.at(arm).inverse();
     for (int k = 1; k <= config.board.dot_count() + 1; ++k) {
       const int dot = k % (config.board.dot_count() + 1);
       const Eigen::Vector3d p_WQ = dot == 0 ? p_WAbove : Eigen::Vector3d(p_WD.col(dot - 1));
-      const Eigen::Vector3d p_BQ = X_BW * p_WQ + noise.Vector(n.touch_sigma_m, n.touch_sigma_m, n.touch_sigma_m);
+      const Eigen::Vector3d p_BQ =
+          X_BW * p_WQ + noise.Vector(n.touch_sigma_m, n.touch_sigma_m, n.touch_sigma_m);
       Eigen::Isometry3d X_BTip;
       if (arm == "ECM") {
         // The ECM touches with its adapter tip A: record the K pose that puts A on the point.
@@ -106,23 +115,29 @@ dataset::Dataset MakeSyntheticDataset(const SyntheticCellConfig& config, std::ui
   // Captures: the calibration pose, then ECM motions in yaw, pitch and roll about the RCM.
   const Eigen::Isometry3d X_WBk = cell.X_WB.at("ECM");
   const double a = config.ecm_motion_rad;
-  const std::vector<Eigen::Vector4d> offsets = {{0, 0, 0, 0}, {a, 0, 0, 0}, {0, a, 0, 0}, {0, 0, 0, a},
+  const std::vector<Eigen::Vector4d> offsets = {{0, 0, 0, 0},         {a, 0, 0, 0},
+                                                {0, a, 0, 0},         {0, 0, 0, a},
                                                 {-a, -a, 0, 0.5 * a}, {0.5 * a, -a, 0, -a}};
   for (int j = 0; j <= config.ecm_motions; ++j) {
-    const Eigen::VectorXd q = cell.q_ecm_calibration + offsets[static_cast<size_t>(j) % offsets.size()] *
-                                                           (1.0 + 0.1 * static_cast<double>(j / offsets.size()));
+    const Eigen::VectorXd q =
+        cell.q_ecm_calibration + offsets[static_cast<size_t>(j) % offsets.size()] *
+                                     (1.0 + 0.1 * static_cast<double>(j / offsets.size()));
     const Eigen::Isometry3d X_BkK = kinematics::ForwardKinematics(ecm, q);
     const Eigen::Isometry3d X_CM = (X_WBk * X_BkK * cell.X_KC).inverse();  // M is W
     dataset::Capture capture;
     capture.id = j;
-    capture.X_BkK = MakeTransform(SmallRotation(noise.Vector(n.ecm_rotation_sigma_rad, n.ecm_rotation_sigma_rad,
-                                                             n.ecm_rotation_sigma_rad)) * X_BkK.linear(),
-                                  X_BkK.translation() + noise.Vector(n.ecm_position_sigma_m, n.ecm_position_sigma_m,
-                                                                     n.ecm_position_sigma_m));
-    capture.X_CM = MakeTransform(SmallRotation(noise.Vector(n.marker_tilt_sigma_rad, n.marker_tilt_sigma_rad,
-                                                            n.marker_roll_sigma_rad)) * X_CM.linear(),
-                                 X_CM.translation() + noise.Vector(n.marker_lateral_sigma_m, n.marker_lateral_sigma_m,
-                                                                   n.marker_depth_sigma_m));
+    capture.X_BkK = MakeTransform(
+        SmallRotation(noise.Vector(n.ecm_rotation_sigma_rad, n.ecm_rotation_sigma_rad,
+                                   n.ecm_rotation_sigma_rad)) *
+            X_BkK.linear(),
+        X_BkK.translation() +
+            noise.Vector(n.ecm_position_sigma_m, n.ecm_position_sigma_m, n.ecm_position_sigma_m));
+    capture.X_CM = MakeTransform(
+        SmallRotation(noise.Vector(n.marker_tilt_sigma_rad, n.marker_tilt_sigma_rad,
+                                   n.marker_roll_sigma_rad)) *
+            X_CM.linear(),
+        X_CM.translation() + noise.Vector(n.marker_lateral_sigma_m, n.marker_lateral_sigma_m,
+                                          n.marker_depth_sigma_m));
     out.captures.push_back(capture);
     if (j == 0) {
       dataset::Truth truth;

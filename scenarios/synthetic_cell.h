@@ -2,15 +2,15 @@
 // An analytic stand-in for the simulated cell: datasets made by plain geometry and Gaussian noise,
 // with no rendering and no MuJoCo. It is named as a stand-in wherever it appears (the dataset's
 // provenance says "analytic stand-in"); the MuJoCo cell in sim/ is the real harness. It serves the
-// example dataset shipped in examples/, fast tests of the calibration job, and (issue 6) sweeps that
-// need thousands of trials.
+// example dataset shipped in examples/, fast tests of the calibration job, and (issue 6) sweeps
+// that need thousands of trials.
 //
 // The noise model (modelling choices, with facts.md figures where they exist):
 //   touches      isotropic Gaussian on every recorded tip point, sigma per axis (facts.md: the
 //                dVRK's tip error is about 1 mm mean; a hand-guided touch adds the operator's)
 //   marker pose  Gaussian in the camera frame: position across the view, depth along it, tilt about
-//                the image axes and roll about the optical axis (a small marker's 2-D pose is weakest
-//                in depth and tilt, method.md Step 2.2)
+//                the image axes and roll about the optical axis (a small marker's 2-D pose is
+//                weakest in depth and tilt, method.md Step 2.2)
 //   ECM reading  Gaussian on the reported measured_cp at each capture, position and rotation
 
 #include <cstdint>
@@ -41,8 +41,8 @@ struct SyntheticCellConfig {
 };
 
 /// A complete dataset (dataset.yaml, touches, captures with marker poses, camera.yaml, truth) of
-/// PSM1, PSM2 and the ECM, reproducible from `seed` (the same seed gives the same bytes with the same
-/// standard library).
+/// PSM1, PSM2 and the ECM, reproducible from `seed` (the same seed gives the same bytes with the
+/// same standard library).
 dataset::Dataset MakeSyntheticDataset(const SyntheticCellConfig& config, std::uint64_t seed);
 
 }  // namespace rigidcal::scenarios

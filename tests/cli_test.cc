@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "calib/test/testing.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "scenarios/synthetic_cell.h"
@@ -21,8 +22,9 @@ struct ProgramRun {
 };
 
 ProgramRun RunRigidcal(const std::string& arguments) {
-  const fs::path log = fs::temp_directory_path() / "rigidcal_cli_test.log";
-  const std::string command = std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const fs::path log = testing::TestTempPath("rigidcal.log");
+  const std::string command =
+      std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
@@ -30,8 +32,7 @@ ProgramRun RunRigidcal(const std::string& arguments) {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() /
-              ("rigidcal_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    folder_ = testing::TestTempPath("work");
     fs::remove_all(folder_);
     scenarios::SyntheticCellConfig config;
     dataset::WriteDataset(scenarios::MakeSyntheticDataset(config, 3), folder_ / "data");
@@ -41,18 +42,22 @@ class CliTest : public ::testing::Test {
   void Edit(const std::string& file, const std::string& pattern, const std::string& replacement) {
     const fs::path path = folder_ / "data" / file;
     const std::string text = dataset::ReadTextFile(path);
-    const std::string edited = std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+    const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
+                                                  std::regex_constants::format_first_only);
     ASSERT_NE(text, edited) << "pattern not found: " << pattern;
     dataset::WriteFileAtomically(path, edited);
   }
 
   // Replaces every touch of `arm` at dot `dot` (1..n) with position p (metres, in its base).
-  void MoveTouch(const std::string& arm, int dot, const std::string& x, const std::string& y, const std::string& z) {
+  void MoveTouch(const std::string& arm, int dot, const std::string& x, const std::string& y,
+                 const std::string& z) {
     Edit("touches.csv", "\n" + arm + "," + std::to_string(dot) + ",[^,]*,[^,]*,[^,]*,",
          "\n" + arm + "," + std::to_string(dot) + "," + x + "," + y + "," + z + ",");
   }
 
-  ProgramRun Calibrate() { return RunRigidcal("calibrate " + (folder_ / "data").string() + " -o " + Output().string()); }
+  ProgramRun Calibrate() {
+    return RunRigidcal("calibrate " + (folder_ / "data").string() + " -o " + Output().string());
+  }
   fs::path Output() const { return folder_ / "calibration.yaml"; }
 
   fs::path folder_;
@@ -63,11 +68,13 @@ TEST_F(CliTest, CalibratesAndEvaluates) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(fs::exists(Output()));
   const std::string text = dataset::ReadTextFile(Output());
-  for (const char* key : {"source_revision:", "dataset_provenance.seed: \"3\"", "dataset_provenance.noise.touch_sigma_m",
+  for (const char* key : {"source_revision:", "dataset_provenance.seed: \"3\"",
+                          "dataset_provenance.noise.touch_sigma_m",
                           "hand_eye:", "opencv_li:", "X_KC:", "by_method:"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
-  const ProgramRun evaluate = RunRigidcal("evaluate " + Output().string() + " --truth " + (folder_ / "data" / "truth.yaml").string());
+  const ProgramRun evaluate = RunRigidcal("evaluate " + Output().string() + " --truth " +
+                                          (folder_ / "data" / "truth.yaml").string());
   ASSERT_EQ(evaluate.exit_code, 0) << evaluate.output;
   EXPECT_NE(evaluate.output.find("camera.X_WC"), std::string::npos);
   EXPECT_TRUE(fs::exists(folder_ / "evaluation.json"));
@@ -97,7 +104,8 @@ TEST_F(CliTest, CollinearTouchesCannotCalibrate) {
   for (int dot = 1; dot <= 8; ++dot) MoveTouch("PSM1", dot, std::to_string(0.01 * dot), "0", "0.1");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("PSM1 (rigidcal): the dot touches are collinear"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("PSM1 (rigidcal): the dot touches are collinear"), std::string::npos)
+      << run.output;
   EXPECT_FALSE(fs::exists(Output()));
 }
 
@@ -105,7 +113,8 @@ TEST_F(CliTest, CoincidentTouchesCannotCalibrate) {
   for (int dot = 1; dot <= 8; ++dot) MoveTouch("ECM", dot, "0.1", "0.2", "-0.3");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("ECM (rigidcal): the 8 dot touches coincide"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("ECM (rigidcal): the 8 dot touches coincide"), std::string::npos)
+      << run.output;
   EXPECT_FALSE(fs::exists(Output()));
 }
 
@@ -113,7 +122,9 @@ TEST_F(CliTest, MissingAboveTouchIsBadInput) {
   Edit("touches.csv", "\nPSM2,above,[^\n]*", "");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("touches.csv: PSM2 has no touch of the point above the board"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("touches.csv: PSM2 has no touch of the point above the board"),
+            std::string::npos)
+      << run.output;
   EXPECT_FALSE(fs::exists(Output()));
 }
 
@@ -124,7 +135,8 @@ TEST_F(CliTest, TouchesOutOfDotOrderCannotCalibrate) {
   Edit("touches.csv", "\nPSM2,X,", "\nPSM2,4,");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("PSM2 (rigidcal): the touches do not follow the board's dot order"), std::string::npos)
+  EXPECT_NE(run.output.find("PSM2 (rigidcal): the touches do not follow the board's dot order"),
+            std::string::npos)
       << run.output;
   EXPECT_FALSE(fs::exists(Output()));
 }
@@ -133,7 +145,9 @@ TEST_F(CliTest, NanIsBadInputWithItsRow) {
   Edit("touches.csv", "\nPSM1,4,[^,]*,[^,]*,", "\nPSM1,4,0.1,NaN,");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.output.find("touches.csv:5: column 'y': 'NaN' is not a finite number"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("touches.csv:5: column 'y': 'NaN' is not a finite number"),
+            std::string::npos)
+      << run.output;
 }
 
 TEST_F(CliTest, NonUnitQuaternionIsBadInputWithItsRow) {
@@ -177,7 +191,8 @@ TEST_F(CliTest, OneEcmMotionIsTooFewForAxXb) {
   dataset::WriteFileAtomically(folder_ / "data" / "captures.csv", kept);
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.output.find("AX = XB (captures.csv rows 0..1): AX = XB needs at least 3 captures"), std::string::npos)
+  EXPECT_NE(run.output.find("AX = XB (captures.csv rows 0..1): AX = XB needs at least 3 captures"),
+            std::string::npos)
       << run.output;
   EXPECT_FALSE(fs::exists(Output()));
 }
@@ -188,11 +203,16 @@ TEST_F(CliTest, ParallelRotationAxesCannotCalibrateAxXb) {
   std::string text = dataset::ReadTextFile(folder_ / "data" / "captures.csv");
   for (int id = 1; id <= 4; ++id) {
     const double half = 0.5 * id * 5 * 3.14159265358979323846 / 180;
-    const std::string q = "0,0," + std::to_string(std::sin(half)) + "," + std::to_string(std::cos(half));
-    text = std::regex_replace(text, std::regex("\n" + std::to_string(id) + ",([^,]*),([^,]*),([^,]*),[^,]*,[^,]*,[^,]*,[^,]*,"),
-                              "\n" + std::to_string(id) + ",$1,$2,$3," + q + ",");
+    const std::string q =
+        "0,0," + std::to_string(std::sin(half)) + "," + std::to_string(std::cos(half));
+    text = std::regex_replace(
+        text,
+        std::regex("\n" + std::to_string(id) + ",([^,]*),([^,]*),([^,]*),[^,]*,[^,]*,[^,]*,[^,]*,"),
+        "\n" + std::to_string(id) + ",$1,$2,$3," + q + ",");
   }
-  text = std::regex_replace(text, std::regex("\n0,([^,]*),([^,]*),([^,]*),[^,]*,[^,]*,[^,]*,[^,]*,"), "\n0,$1,$2,$3,0,0,0,1,");
+  text =
+      std::regex_replace(text, std::regex("\n0,([^,]*),([^,]*),([^,]*),[^,]*,[^,]*,[^,]*,[^,]*,"),
+                         "\n0,$1,$2,$3,0,0,0,1,");
   dataset::WriteFileAtomically(folder_ / "data" / "captures.csv", text);
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);

@@ -36,8 +36,10 @@ Eigen::Isometry3d FromCv(const cv::Mat& R_cv, const cv::Mat& t_cv) {
   return X;
 }
 
-// The classic eye-in-hand form: R_gripper2base = R_BkK, R_target2cam = R_CM, output cam2gripper X_KC.
-Eigen::Isometry3d SolveEyeInHand(const HandEyeMotions& motions, cv::HandEyeCalibrationMethod method) {
+// The classic eye-in-hand form: R_gripper2base = R_BkK, R_target2cam = R_CM, output cam2gripper
+// X_KC.
+Eigen::Isometry3d SolveEyeInHand(const HandEyeMotions& motions,
+                                 cv::HandEyeCalibrationMethod method) {
   std::vector<cv::Mat> R_gripper2base, t_gripper2base, R_target2cam, t_target2cam;
   for (size_t j = 0; j < motions.X_BkK.size(); ++j) {
     const CvPose K = ToCv(motions.X_BkK[j]), M = ToCv(motions.X_CM[j]);
@@ -74,21 +76,28 @@ Eigen::Isometry3d SolveRobotWorld(const HandEyeMotions& motions,
 
 const std::vector<OpenCvHandEyeMethod>& AllOpenCvHandEyeMethods() {
   static const std::vector<OpenCvHandEyeMethod> all = {
-      OpenCvHandEyeMethod::kTsai,       OpenCvHandEyeMethod::kPark, OpenCvHandEyeMethod::kHoraud,
-      OpenCvHandEyeMethod::kAndreff,    OpenCvHandEyeMethod::kDaniilidis,
-      OpenCvHandEyeMethod::kShah,       OpenCvHandEyeMethod::kLi};
+      OpenCvHandEyeMethod::kTsai,    OpenCvHandEyeMethod::kPark,       OpenCvHandEyeMethod::kHoraud,
+      OpenCvHandEyeMethod::kAndreff, OpenCvHandEyeMethod::kDaniilidis, OpenCvHandEyeMethod::kShah,
+      OpenCvHandEyeMethod::kLi};
   return all;
 }
 
 std::string_view OpenCvHandEyeKey(OpenCvHandEyeMethod method) {
   switch (method) {
-    case OpenCvHandEyeMethod::kTsai: return "opencv_tsai";
-    case OpenCvHandEyeMethod::kPark: return "opencv_park";
-    case OpenCvHandEyeMethod::kHoraud: return "opencv_horaud";
-    case OpenCvHandEyeMethod::kAndreff: return "opencv_andreff";
-    case OpenCvHandEyeMethod::kDaniilidis: return "opencv_daniilidis";
-    case OpenCvHandEyeMethod::kShah: return "opencv_shah";
-    case OpenCvHandEyeMethod::kLi: return "opencv_li";
+    case OpenCvHandEyeMethod::kTsai:
+      return "opencv_tsai";
+    case OpenCvHandEyeMethod::kPark:
+      return "opencv_park";
+    case OpenCvHandEyeMethod::kHoraud:
+      return "opencv_horaud";
+    case OpenCvHandEyeMethod::kAndreff:
+      return "opencv_andreff";
+    case OpenCvHandEyeMethod::kDaniilidis:
+      return "opencv_daniilidis";
+    case OpenCvHandEyeMethod::kShah:
+      return "opencv_shah";
+    case OpenCvHandEyeMethod::kLi:
+      return "opencv_li";
   }
   return "opencv_unknown";
 }

@@ -1,6 +1,7 @@
 #pragma once
 // OpenCV 4.6's hand-eye solvers as further rows of the comparison (../shared/method.md, "The
-// baseline"). This is the one place where OpenCV's R_gripper2base naming meets the project's frames:
+// baseline"). This is the one place where OpenCV's R_gripper2base naming meets the project's
+// frames:
 //   gripper = K (ECM tip), base = Bk (ECM base), target = M (marker), cam = C (camera),
 //   world (robot-world methods) = M.
 // OpenCV 4.6 predates a 2024 fix for pairs with near-zero rotation in Tsai and for quaternion signs
@@ -18,13 +19,13 @@
 namespace rigidcal {
 
 enum class OpenCvHandEyeMethod {
-  kTsai,         ///< cv::CALIB_HAND_EYE_TSAI
-  kPark,         ///< cv::CALIB_HAND_EYE_PARK
-  kHoraud,       ///< cv::CALIB_HAND_EYE_HORAUD
-  kAndreff,      ///< cv::CALIB_HAND_EYE_ANDREFF
-  kDaniilidis,   ///< cv::CALIB_HAND_EYE_DANIILIDIS
-  kShah,         ///< cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH (AX = ZB)
-  kLi,           ///< cv::CALIB_ROBOT_WORLD_HAND_EYE_LI (AX = ZB)
+  kTsai,        ///< cv::CALIB_HAND_EYE_TSAI
+  kPark,        ///< cv::CALIB_HAND_EYE_PARK
+  kHoraud,      ///< cv::CALIB_HAND_EYE_HORAUD
+  kAndreff,     ///< cv::CALIB_HAND_EYE_ANDREFF
+  kDaniilidis,  ///< cv::CALIB_HAND_EYE_DANIILIDIS
+  kShah,        ///< cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH (AX = ZB)
+  kLi,          ///< cv::CALIB_ROBOT_WORLD_HAND_EYE_LI (AX = ZB)
 };
 
 /// Every OpenCV method, in the order of the comparison tables.

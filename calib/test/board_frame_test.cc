@@ -22,8 +22,8 @@ class BoardFrameTest : public ::testing::TestWithParam<Estimator> {};
 
 TEST_P(BoardFrameTest, ExactTouchesRecoverTheBoardFrame) {
   std::mt19937 rng(1);
-  for (const auto& angles : {Board::DefaultDotAngles(), std::vector<double>{0, 2.0943951023931957,
-                                                                            4.1887902047863905}}) {
+  for (const auto& angles : {Board::DefaultDotAngles(),
+                             std::vector<double>{0, 2.0943951023931957, 4.1887902047863905}}) {
     Board board;
     board.dot_angles_rad = angles;
     for (int trial = 0; trial < 20; ++trial) {
@@ -44,7 +44,8 @@ TEST_P(BoardFrameTest, CollinearTouchesAreUnusable) {
   for (int i = 0; i < board.dot_count(); ++i) points.p_FD.col(i) << 0.01 * i, 0.0, 0.0;
   const BoardFrameEstimate estimate = GetParam()(points, board);
   EXPECT_FALSE(estimate.summary.usable);
-  EXPECT_NE(estimate.summary.reason.find("collinear"), std::string::npos) << estimate.summary.reason;
+  EXPECT_NE(estimate.summary.reason.find("collinear"), std::string::npos)
+      << estimate.summary.reason;
 }
 
 TEST_P(BoardFrameTest, CoincidentTouchesAreUnusable) {
@@ -62,14 +63,15 @@ TEST_P(BoardFrameTest, TouchesOutOfOrderAreUnusable) {
   points.p_FD.col(1).swap(points.p_FD.col(2));  // dots 2 and 3 touched in each other's place
   const BoardFrameEstimate estimate = GetParam()(points, board);
   EXPECT_FALSE(estimate.summary.usable);
-  EXPECT_NE(estimate.summary.reason.find("dot order"), std::string::npos) << estimate.summary.reason;
+  EXPECT_NE(estimate.summary.reason.find("dot order"), std::string::npos)
+      << estimate.summary.reason;
 }
 
 TEST_P(BoardFrameTest, TouchesStartingAtTheWrongDotCannotBeToldFromTheTouches) {
   // A ring of equally spaced dots looks the same turned by one step, so touches that start at dot 2
-  // and go round in order fit the layout exactly, in a frame turned by 45 degrees about z. No check on
-  // the touches alone can see it: only the marker's x axis identifies dot 1 (method.md). This test
-  // pins that limit down, so nobody mistakes the layout check for a guard against it.
+  // and go round in order fit the layout exactly, in a frame turned by 45 degrees about z. No check
+  // on the touches alone can see it: only the marker's x axis identifies dot 1 (method.md). This
+  // test pins that limit down, so nobody mistakes the layout check for a guard against it.
   const Board board;
   BoardPoints points = ExactTouches(board, Eigen::Isometry3d::Identity());
   Eigen::Matrix3Xd shifted(3, board.dot_count());
@@ -79,9 +81,9 @@ TEST_P(BoardFrameTest, TouchesStartingAtTheWrongDotCannotBeToldFromTheTouches) {
   points.p_FD = shifted;
   const BoardFrameEstimate estimate = GetParam()(points, board);
   EXPECT_TRUE(estimate.summary.usable) << estimate.summary.reason;
-  const Eigen::Isometry3d turned =
-      MakeTransform(Eigen::AngleAxisd(board.dot_angles_rad[1], Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                    Eigen::Vector3d::Zero());
+  const Eigen::Isometry3d turned = MakeTransform(
+      Eigen::AngleAxisd(board.dot_angles_rad[1], Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+      Eigen::Vector3d::Zero());
   EXPECT_TRUE(testing::CompareTransforms(estimate.X_FW, turned, 1e-12, 1e-12));
 }
 
@@ -117,9 +119,9 @@ INSTANTIATE_TEST_SUITE_P(BothEstimators, BoardFrameTest,
                                            &EstimateBoardFrameByProcrustes));
 
 // Monte-Carlo against the error theory. Each trial: the default board at a random pose in B, every
-// touch perturbed by isotropic Gaussian noise of sigma per axis; the error of a target point r given
-// in W is |X_BW_estimate r - X_BW_true r|. The mean of its square over trials is compared with the
-// prediction.
+// touch perturbed by isotropic Gaussian noise of sigma per axis; the error of a target point r
+// given in W is |X_BW_estimate r - X_BW_true r|. The mean of its square over trials is compared
+// with the prediction.
 struct MonteCarlo {
   double mean_sq_error_m2 = 0;
   double mean_sq_error_sem_m2 = 0;  // standard error of that mean
@@ -164,11 +166,13 @@ class ProcrustesTheoryTest : public ::testing::TestWithParam<Eigen::Vector3d> {}
 TEST_P(ProcrustesTheoryTest, MeanSquaredTargetErrorMatchesFitzpatrickWest) {
   const Eigen::Vector3d p_WTarget = GetParam();
   const double fle_rms_m = std::sqrt(3.0) * kSigma_m;
-  const double predicted = std::pow(PredictedTreRms(Board{}.DotsInBoard(), fle_rms_m, p_WTarget), 2);
-  const MonteCarlo mc = RunMonteCarlo(&EstimateBoardFrameByProcrustes, p_WTarget, kSigma_m, kTrials, 17);
+  const double predicted =
+      std::pow(PredictedTreRms(Board{}.DotsInBoard(), fle_rms_m, p_WTarget), 2);
+  const MonteCarlo mc =
+      RunMonteCarlo(&EstimateBoardFrameByProcrustes, p_WTarget, kSigma_m, kTrials, 17);
   EXPECT_NEAR(mc.mean_sq_error_m2 / predicted, 1.0, kRelativeTolerance)
-      << "measured " << mc.mean_sq_error_m2 << " +- " << mc.mean_sq_error_sem_m2 << " m^2, predicted "
-      << predicted;
+      << "measured " << mc.mean_sq_error_m2 << " +- " << mc.mean_sq_error_sem_m2
+      << " m^2, predicted " << predicted;
 }
 
 INSTANTIATE_TEST_SUITE_P(OriginAndOffBoard, ProcrustesTheoryTest,

@@ -19,7 +19,8 @@ CameraIntrinsics D435Colour() {
 
 TEST(CameraModelTest, ProjectsTheOpticalAxisToThePrincipalPoint) {
   const CameraIntrinsics camera = D435Colour();
-  EXPECT_TRUE(testing::CompareMatrices(ProjectToPixel(camera, {0, 0, 0.4}), Eigen::Vector2d(639.5, 359.5), 1e-12));
+  EXPECT_TRUE(testing::CompareMatrices(ProjectToPixel(camera, {0, 0, 0.4}),
+                                       Eigen::Vector2d(639.5, 359.5), 1e-12));
   // x right, y down: a point right of and below the axis lands right of and below the centre.
   const Eigen::Vector2d pixel = ProjectToPixel(camera, {0.01, 0.02, 0.4});
   EXPECT_NEAR(pixel.x(), 639.5 + 920 * 0.025, 1e-9);
@@ -29,7 +30,8 @@ TEST(CameraModelTest, ProjectsTheOpticalAxisToThePrincipalPoint) {
 TEST(CameraModelTest, BackProjectionInvertsProjectionWithDistortion) {
   CameraIntrinsics camera = D435Colour();
   camera.distortion = {0.05, -0.1, 0.001, -0.0005, 0.02};
-  for (const Eigen::Vector3d& p_CQ : {Eigen::Vector3d(0.1, -0.05, 0.4), Eigen::Vector3d(-0.15, 0.08, 0.35)}) {
+  for (const Eigen::Vector3d& p_CQ :
+       {Eigen::Vector3d(0.1, -0.05, 0.4), Eigen::Vector3d(-0.15, 0.08, 0.35)}) {
     const Eigen::Vector2d pixel = ProjectToPixel(camera, p_CQ);
     EXPECT_TRUE(testing::CompareMatrices(BackProjectPixel(camera, pixel, p_CQ.z()), p_CQ, 1e-9));
   }

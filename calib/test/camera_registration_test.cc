@@ -21,10 +21,11 @@ TEST(CameraRegistrationTest, BoardFrameInCameraIsTheMarkerPoseOnAWellMadeBoard) 
 
 TEST(CameraRegistrationTest, GeneratedPointsAreTheLayoutSeenFromTheCamera) {
   const Board board;
-  const Eigen::Isometry3d X_CM =
-      MakeTransform(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix(), {0, 0, 0.4});
+  const Eigen::Isometry3d X_CM = MakeTransform(
+      Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix(), {0, 0, 0.4});
   const BoardPoints points = BoardPointsInCamera(X_CM, board);
-  EXPECT_TRUE(testing::CompareMatrices(points.p_FD.col(0), X_CM * Eigen::Vector3d(0.05, 0, 0), 1e-15));
+  EXPECT_TRUE(
+      testing::CompareMatrices(points.p_FD.col(0), X_CM * Eigen::Vector3d(0.05, 0, 0), 1e-15));
   EXPECT_TRUE(testing::CompareMatrices(points.p_FAbove, X_CM * Eigen::Vector3d(0, 0, 0.03), 1e-15));
 }
 
@@ -41,9 +42,9 @@ TEST(CameraRegistrationTest, HandEyeFromBoardRecoversTheCameraOnTheEcm) {
 }
 
 TEST(CameraRegistrationTest, AdapterTipIsTheOffsetInTheTipFrame) {
-  const Eigen::Isometry3d X_BkK =
-      MakeTransform(Eigen::AngleAxisd(0.5 * 3.14159265358979, Eigen::Vector3d::UnitY()).toRotationMatrix(),
-                    {0.1, 0.2, 0.3});
+  const Eigen::Isometry3d X_BkK = MakeTransform(
+      Eigen::AngleAxisd(0.5 * 3.14159265358979, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+      {0.1, 0.2, 0.3});
   const Eigen::Isometry3d X_KA = MakeTransform(Eigen::Matrix3d::Identity(), {0, 0, 0.012});
   EXPECT_TRUE(testing::CompareMatrices(AdapterTipInBase(X_BkK, X_KA),
                                        Eigen::Vector3d(0.112, 0.2, 0.3), 1e-12));

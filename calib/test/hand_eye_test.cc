@@ -61,7 +61,8 @@ TEST(TsaiLenzTest, ParallelRotationAxesAreUnusable) {
   }
   const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
   EXPECT_FALSE(estimate.summary.usable);
-  EXPECT_NE(estimate.summary.reason.find("parallel axes"), std::string::npos) << estimate.summary.reason;
+  EXPECT_NE(estimate.summary.reason.find("parallel axes"), std::string::npos)
+      << estimate.summary.reason;
 }
 
 TEST(TsaiLenzTest, NoRotationIsUnusable) {
@@ -96,10 +97,12 @@ TEST(TsaiLenzTest, NoisyMarkerPosesGiveErrorsThatShrinkWithLargerMotions) {
     const int trials = 200;
     for (int t = 0; t < trials; ++t) {
       const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
-      HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 6, X_KC, testing::RandomTransform(rng, 0.3), max_angle_rad);
+      HandEyeMotions motions = testing::MakeHandEyeMotions(
+          rng, 6, X_KC, testing::RandomTransform(rng, 0.3), max_angle_rad);
       for (auto& X_CM : motions.X_CM) {
         const Eigen::Vector3d dtheta = 1e-3 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-        X_CM.linear() = Eigen::AngleAxisd(dtheta.norm(), dtheta.normalized()).toRotationMatrix() * X_CM.linear();
+        X_CM.linear() = Eigen::AngleAxisd(dtheta.norm(), dtheta.normalized()).toRotationMatrix() *
+                        X_CM.linear();
         X_CM.translation() += 0.5e-3 * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
       }
       const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);

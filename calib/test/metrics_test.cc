@@ -11,8 +11,10 @@ namespace {
 
 TEST(MetricsTest, RotationAngleIsGeodesicAndAccurateWhenSmall) {
   for (double angle : {1e-9, 1e-4, 0.3, 2.0, std::numbers::pi - 1e-6}) {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-    EXPECT_NEAR(RotationAngleBetween(Eigen::Matrix3d::Identity(), R), angle, 1e-12 * std::max(1.0, angle))
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    EXPECT_NEAR(RotationAngleBetween(Eigen::Matrix3d::Identity(), R), angle,
+                1e-12 * std::max(1.0, angle))
         << angle;
   }
 }

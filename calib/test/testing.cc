@@ -15,8 +15,10 @@ namespace rigidcal::testing {
   }
   const double error = (a - b).cwiseAbs().maxCoeff();
   if (error <= tolerance) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "max |a - b| = " << error << " > " << tolerance
-                                       << "\na =\n" << a << "\nb =\n" << b;
+  return ::testing::AssertionFailure()
+         << "max |a - b| = " << error << " > " << tolerance << "\na =\n"
+         << a << "\nb =\n"
+         << b;
 }
 
 ::testing::AssertionResult CompareTransforms(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
@@ -30,7 +32,21 @@ namespace rigidcal::testing {
   return ::testing::AssertionFailure()
          << "rotation error " << error.rotation_rad << " rad (tolerance " << rotation_tolerance_rad
          << "), translation error " << error.translation_m << " m (tolerance "
-         << translation_tolerance_m << ")\na =\n" << a.matrix() << "\nb =\n" << b.matrix();
+         << translation_tolerance_m << ")\na =\n"
+         << a.matrix() << "\nb =\n"
+         << b.matrix();
+}
+
+std::filesystem::path TestTempPath(const std::string& name) {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string unique = "rigidcal_";
+  if (info != nullptr)
+    unique.append(info->test_suite_name()).append("_").append(info->name()).append("_");
+  unique.append(name);
+  for (char& c : unique) {
+    if (c == '/') c = '_';  // parameterised test names contain '/'
+  }
+  return std::filesystem::temp_directory_path() / unique;
 }
 
 Eigen::Matrix3d RandomRotation(std::mt19937& rng) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -21,6 +22,10 @@ namespace rigidcal::testing {
 ::testing::AssertionResult CompareTransforms(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
                                              double rotation_tolerance_rad,
                                              double translation_tolerance_m);
+
+/// A path in the temporary folder unique to the running test case (ctest runs test cases in
+/// parallel processes): TMP/rigidcal_<suite>_<test>_<name>. Nothing is created.
+std::filesystem::path TestTempPath(const std::string& name);
 
 /// A rotation uniformly distributed on SO(3).
 Eigen::Matrix3d RandomRotation(std::mt19937& rng);

@@ -13,8 +13,10 @@ TEST(TransformTest, RosQuaternionOrderIsXyzw) {
   // 90 degrees about z: (x, y, z, w) = (0, 0, sin 45, cos 45) maps x onto y.
   const double s = std::sqrt(0.5);
   const Eigen::Isometry3d X_AB = TransformFromXyzw({1, 2, 3}, {0, 0, s, s});
-  EXPECT_TRUE(testing::CompareMatrices(X_AB * Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 3, 3), 1e-12));
-  EXPECT_TRUE(testing::CompareMatrices(XyzwFromTransform(X_AB), Eigen::Vector4d(0, 0, s, s), 1e-12));
+  EXPECT_TRUE(
+      testing::CompareMatrices(X_AB * Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 3, 3), 1e-12));
+  EXPECT_TRUE(
+      testing::CompareMatrices(XyzwFromTransform(X_AB), Eigen::Vector4d(0, 0, s, s), 1e-12));
 }
 
 TEST(TransformTest, XyzwRoundTripKeepsWPositive) {

@@ -14,20 +14,26 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   calibration.meta = {{"generator", "test"}, {"revision", "abc"}};
   ArmCalibration arm;
   arm.method = "rigidcal";
-  arm.by_method.emplace_back("rigidcal", Estimate{true, "", testing::RandomTransform(rng, 0.3), {{"dots_used", 8}, {"plane_rms_mm", 0.1}}});
+  arm.by_method.emplace_back(
+      "rigidcal",
+      Estimate{
+          true, "", testing::RandomTransform(rng, 0.3), {{"dots_used", 8}, {"plane_rms_mm", 0.1}}});
   arm.by_method.emplace_back("rigidcal_procrustes", Estimate{false, "collinear", std::nullopt, {}});
   calibration.arms.emplace_back("PSM1", arm);
   calibration.camera = Estimate{true, "", testing::RandomTransform(rng, 0.3), {}};
-  calibration.hand_eye.emplace_back("tsai", Estimate{false, "AX = XB needs at least 3 captures", std::nullopt, {}});
-  calibration.hand_eye.emplace_back("rigidcal", Estimate{true, "", testing::RandomTransform(rng, 0.1), {}});
+  calibration.hand_eye.emplace_back(
+      "tsai", Estimate{false, "AX = XB needs at least 3 captures", std::nullopt, {}});
+  calibration.hand_eye.emplace_back("rigidcal",
+                                    Estimate{true, "", testing::RandomTransform(rng, 0.1), {}});
 
-  const auto file = std::filesystem::temp_directory_path() / "rigidcal_calibration_test.yaml";
+  const auto file = testing::TestTempPath("calibration.yaml");
   WriteFileAtomically(file, CalibrationYamlText(calibration));
   const CalibrationFile read = ReadCalibrationFile(file);
   ASSERT_EQ(read.arms.size(), 1u);
   const ArmCalibration& psm1 = read.arms[0].second;
   ASSERT_NE(psm1.Selected(), nullptr);
-  EXPECT_TRUE(testing::CompareTransforms(*psm1.Selected()->X, *arm.by_method[0].second.X, 1e-15, 0));
+  EXPECT_TRUE(
+      testing::CompareTransforms(*psm1.Selected()->X, *arm.by_method[0].second.X, 1e-15, 0));
   const Estimate* procrustes = Find(psm1.by_method, "rigidcal_procrustes");
   ASSERT_NE(procrustes, nullptr);
   EXPECT_FALSE(procrustes->usable);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "calib/test/testing.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 
@@ -11,7 +12,7 @@ namespace rigidcal::dataset {
 namespace {
 
 std::filesystem::path Write(const std::string& text) {
-  const auto file = std::filesystem::temp_directory_path() / "rigidcal_csv_test.csv";
+  const auto file = testing::TestTempPath("table.csv");
   WriteFileAtomically(file, text);
   return file;
 }
@@ -36,8 +37,14 @@ TEST(CsvTest, ReadsRowsWithLineNumbersAndCrLf) {
 }
 
 TEST(CsvTest, BadInputNamesFileLineAndColumn) {
-  EXPECT_NE(ErrorOf([] { ReadCsv(Write("a,c\n1,2\n"), {"a", "b"}); }).find(":1: the header is 'a,c'"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ReadCsv(Write("a,b\n1,2,3\n"), {"a", "b"}); }).find(":2: has 3 fields"), std::string::npos);
+  EXPECT_NE(ErrorOf([] {
+              ReadCsv(Write("a,c\n1,2\n"), {"a", "b"});
+            }).find(":1: the header is 'a,c'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([] {
+              ReadCsv(Write("a,b\n1,2,3\n"), {"a", "b"});
+            }).find(":2: has 3 fields"),
+            std::string::npos);
   EXPECT_NE(ErrorOf([] {
               const CsvTable t = ReadCsv(Write("a,b\n1,x\n"), {"a", "b"});
               ParseNumber(t, t.rows[0], 1);

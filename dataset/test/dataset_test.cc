@@ -20,7 +20,8 @@ Dataset MakeDataset() {
   Dataset dataset;
   dataset.arms = {"PSM1", "ECM"};
   dataset.X_KA = MakeTransform(Eigen::Matrix3d::Identity(), {0, 0, 0.012});
-  dataset.provenance = {{"generator", "dataset_test"}, {"seed", "3"}, {"noise.touch_sigma_m", "0.0005"}};
+  dataset.provenance = {
+      {"generator", "dataset_test"}, {"seed", "3"}, {"noise.touch_sigma_m", "0.0005"}};
   // Rows in the order an operator records them: dots 1..n, then the point above (dot 0).
   for (const std::string arm : {"PSM1", "ECM"}) {
     for (int k = 1; k <= dataset.board.dot_count() + 1; ++k) {
@@ -45,8 +46,7 @@ Dataset MakeDataset() {
 class DatasetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("rigidcal_dataset_test_" +
-                                           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    folder_ = testing::TestTempPath("dataset");
     fs::remove_all(folder_);
     WriteDataset(MakeDataset(), folder_);
   }
@@ -81,37 +81,44 @@ TEST_F(DatasetTest, RoundTripIsExact) {
     EXPECT_EQ(read.touches[i].arm, written.touches[i].arm);
     EXPECT_EQ(read.touches[i].dot, written.touches[i].dot);
     // Shortest round-trip numbers: the pose comes back to round-off of the quaternion conversion.
-    EXPECT_TRUE(testing::CompareTransforms(read.touches[i].X_BTip, written.touches[i].X_BTip, 1e-15, 0));
+    EXPECT_TRUE(
+        testing::CompareTransforms(read.touches[i].X_BTip, written.touches[i].X_BTip, 1e-15, 0));
   }
   ASSERT_EQ(read.captures.size(), 2u);
-  EXPECT_TRUE(testing::CompareTransforms(*read.captures[1].X_CM, *written.captures[1].X_CM, 1e-15, 0));
+  EXPECT_TRUE(
+      testing::CompareTransforms(*read.captures[1].X_CM, *written.captures[1].X_CM, 1e-15, 0));
   EXPECT_EQ(read.board.dot_count(), 8);
   EXPECT_TRUE(testing::CompareTransforms(read.X_KA, written.X_KA, 0, 0));
   ASSERT_TRUE(read.truth.has_value());
-  EXPECT_TRUE(testing::CompareTransforms(read.truth->X_WB.at("PSM1"), written.truth->X_WB.at("PSM1"), 1e-15, 0));
+  EXPECT_TRUE(testing::CompareTransforms(read.truth->X_WB.at("PSM1"),
+                                         written.truth->X_WB.at("PSM1"), 1e-15, 0));
   EXPECT_EQ(read.provenance, written.provenance);
   EXPECT_EQ(read.TouchesOf("PSM1").back().dot, 0) << "the point above comes last";
 }
 
 TEST_F(DatasetTest, WritingTwiceIsByteIdentical) {
-  const std::string first = ReadTextFile(folder_ / "touches.csv") + ReadTextFile(folder_ / "dataset.yaml");
+  const std::string first =
+      ReadTextFile(folder_ / "touches.csv") + ReadTextFile(folder_ / "dataset.yaml");
   WriteDataset(MakeDataset(), folder_);
   EXPECT_EQ(ReadTextFile(folder_ / "touches.csv") + ReadTextFile(folder_ / "dataset.yaml"), first);
 }
 
 TEST_F(DatasetTest, UnknownArmNamesTheRow) {
   Edit("touches.csv", "\nECM,1,", "\nECN,1,");
-  EXPECT_NE(ReadError().find("touches.csv:11: unknown arm 'ECN'"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("touches.csv:11: unknown arm 'ECN'"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, UnknownArmInTheListNamesTheLine) {
   Edit("dataset.yaml", "ECM\\]", "PSM3]");
-  EXPECT_NE(ReadError().find("dataset.yaml:3: arms: unknown arm 'PSM3'"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("dataset.yaml:3: arms: unknown arm 'PSM3'"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, MissingAboveTouchIsNamed) {
   Edit("touches.csv", "\nPSM1,above,[^\n]*", "");
-  EXPECT_NE(ReadError().find("PSM1 has no touch of the point above the board"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("PSM1 has no touch of the point above the board"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, MissingDotIsNamed) {
@@ -121,45 +128,54 @@ TEST_F(DatasetTest, MissingDotIsNamed) {
 
 TEST_F(DatasetTest, DuplicateTouchNamesTheRow) {
   Edit("touches.csv", "\nPSM1,2,", "\nPSM1,3,");
-  EXPECT_NE(ReadError().find("touches.csv:4: PSM1 touches 3 a second time"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("touches.csv:4: PSM1 touches 3 a second time"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, DotBeyondTheBoardIsRefused) {
   Edit("touches.csv", "\nPSM1,2,", "\nPSM1,9,");
-  EXPECT_NE(ReadError().find("touches.csv:3: target '9' is neither a dot number 1..8 nor 'above'"), std::string::npos)
+  EXPECT_NE(ReadError().find("touches.csv:3: target '9' is neither a dot number 1..8 nor 'above'"),
+            std::string::npos)
       << ReadError();
 }
 
 TEST_F(DatasetTest, NanInATouchNamesRowAndColumn) {
   Edit("touches.csv", "\nPSM1,1,[^,]*,", "\nPSM1,1,nan,");
-  EXPECT_NE(ReadError().find("touches.csv:2: column 'x': 'nan' is not a finite number"), std::string::npos)
+  EXPECT_NE(ReadError().find("touches.csv:2: column 'x': 'nan' is not a finite number"),
+            std::string::npos)
       << ReadError();
 }
 
 TEST_F(DatasetTest, NonUnitQuaternionNamesTheRow) {
   Edit("touches.csv", ",([^,\n]*)\nPSM1,2,", ",0.3\nPSM1,2,");
-  EXPECT_NE(ReadError().find("touches.csv:2: TransformFromXyzw: quaternion"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("touches.csv:2: TransformFromXyzw: quaternion"), std::string::npos)
+      << ReadError();
   EXPECT_NE(ReadError().find("is not a unit quaternion"), std::string::npos);
 }
 
 TEST_F(DatasetTest, MalformedCsvRowIsNamed) {
   Edit("captures.csv", "\n1,", "\n1,2,");
-  EXPECT_NE(ReadError().find("captures.csv:3: has 18 fields; the header has 17"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("captures.csv:3: has 18 fields; the header has 17"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, CaptureIdsMustCountFromZero) {
   Edit("captures.csv", "\n1,", "\n2,");
-  EXPECT_NE(ReadError().find("captures.csv:3: capture id 2 out of order"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("captures.csv:3: capture id 2 out of order"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, PartialMarkerPoseIsRefused) {
   Edit("captures.csv", ",([^,\n]*)\n1,", ",\n1,");
-  EXPECT_NE(ReadError().find("captures.csv:2: the marker pose needs all 7 columns"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("captures.csv:2: the marker pose needs all 7 columns"),
+            std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, MissingImageIsNamed) {
   Edit("captures.csv", "\n1,([^,]*,){7},", "\n1,0,0,0,0,0,0,1,images/none.png,");
-  EXPECT_NE(ReadError().find("image 'images/none.png' does not exist"), std::string::npos) << ReadError();
+  EXPECT_NE(ReadError().find("image 'images/none.png' does not exist"), std::string::npos)
+      << ReadError();
 }
 
 TEST_F(DatasetTest, MalformedYamlNamesTheLine) {
@@ -175,7 +191,8 @@ TEST_F(DatasetTest, MisspeltKeyIsRefused) {
 
 TEST_F(DatasetTest, BoardWithTwoDotsIsRefused) {
   Edit("dataset.yaml", "dot_angles_rad: \\[[^\\]]*\\]", "dot_angles_rad: [0, 3.141592653589793]");
-  EXPECT_NE(ReadError().find("board: the board has 2 dots; the method needs at least 3"), std::string::npos)
+  EXPECT_NE(ReadError().find("board: the board has 2 dots; the method needs at least 3"),
+            std::string::npos)
       << ReadError();
 }
 
@@ -200,7 +217,7 @@ TEST(CameraYamlTest, RosCameraCalibrationRoundTrip) {
   camera.cx = 640.25;
   camera.cy = 359.75;
   camera.distortion = {0.1, -0.2, 0.001, 0.002, 0.05};
-  const fs::path file = fs::temp_directory_path() / "rigidcal_camera_test.yaml";
+  const fs::path file = testing::TestTempPath("camera.yaml");
   WriteFileAtomically(file, CameraYamlText(camera));
   const CameraIntrinsics read = ReadCameraYaml(file);
   EXPECT_EQ(read.width, 1280);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <random>
 
+#include "calib/test/testing.h"
 #include "dataset/dataset.h"
 
 namespace rigidcal::dataset {
@@ -28,13 +29,14 @@ TEST(FilesTest, FormatNumberRoundTripsExactlyAndShortly) {
 }
 
 TEST(FilesTest, AtomicWriteReplacesAndLeavesNoTemporary) {
-  const auto folder = std::filesystem::temp_directory_path() / "rigidcal_files_test";
+  const auto folder = testing::TestTempPath("folder");
   std::filesystem::remove_all(folder);
   WriteFileAtomically(folder / "sub" / "a.txt", "one");
   WriteFileAtomically(folder / "sub" / "a.txt", "two");
   EXPECT_EQ(ReadTextFile(folder / "sub" / "a.txt"), "two");
   int entries = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder / "sub")) ++entries;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder / "sub"))
+    ++entries;
   EXPECT_EQ(entries, 1);
   std::filesystem::remove_all(folder);
 }
@@ -44,7 +46,8 @@ TEST(FilesTest, ReadingAMissingFileNamesIt) {
     ReadTextFile("/nonexistent/file.yaml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/file.yaml: file not found"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/file.yaml: file not found"),
+              std::string::npos);
   }
 }
 

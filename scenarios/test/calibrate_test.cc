@@ -24,7 +24,8 @@ TEST(CalibrateTest, ExactDataRecoverEveryTransform) {
   for (const ErrorRow& row : rows) {
     // OpenCV's Andreff and Li refuse RCM motions (calib/opencv/test); all others must be exact.
     if (!row.usable) {
-      EXPECT_TRUE(row.method == "opencv_andreff" || row.method == "opencv_li") << row.method << ": " << row.reason;
+      EXPECT_TRUE(row.method == "opencv_andreff" || row.method == "opencv_li")
+          << row.method << ": " << row.reason;
       continue;
     }
     EXPECT_LT(row.rotation_deg, 1e-9 * 180 / 3.14159) << row.transform << " " << row.method;
@@ -50,11 +51,13 @@ TEST(CalibrateTest, NoisyDataCalibrateAndTheSelectedMethodIsReported) {
 TEST(CalibrateTest, CollinearTouchesFailTheCalibrationWithTheArmNamed) {
   dataset::Dataset data = ExactDataset();
   for (dataset::Touch& touch : data.touches) {
-    if (touch.arm == "PSM2" && touch.dot > 0) touch.X_BTip.translation() = Eigen::Vector3d(0.01 * touch.dot, 0, 0);
+    if (touch.arm == "PSM2" && touch.dot > 0)
+      touch.X_BTip.translation() = Eigen::Vector3d(0.01 * touch.dot, 0, 0);
   }
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 1u);
-  EXPECT_NE(outcome.failures[0].find("PSM2 (rigidcal): the dot touches are collinear"), std::string::npos)
+  EXPECT_NE(outcome.failures[0].find("PSM2 (rigidcal): the dot touches are collinear"),
+            std::string::npos)
       << outcome.failures[0];
 }
 
@@ -77,7 +80,8 @@ TEST(CalibrateTest, OneMotionIsTooFewForAxXb) {
   data.captures.resize(2);
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 1u);
-  EXPECT_NE(outcome.failures[0].find("at least 3 captures"), std::string::npos) << outcome.failures[0];
+  EXPECT_NE(outcome.failures[0].find("at least 3 captures"), std::string::npos)
+      << outcome.failures[0];
 }
 
 TEST(CalibrateTest, ParallelEcmRotationsFailAxXb) {

@@ -8,16 +8,20 @@ namespace rigidcal::scenarios {
 namespace {
 
 TEST(EvaluateTest, AKnownMiscalibrationIsReportedExactly) {
-  // PSM1's base estimated 3 mm off in x and turned by 2 degrees: the table must say 3 mm and 2 degrees.
+  // PSM1's base estimated 3 mm off in x and turned by 2 degrees: the table must say 3 mm and 2
+  // degrees.
   const Eigen::Isometry3d X_WB_truth = MakeTransform(Eigen::Matrix3d::Identity(), {0.1, 0.2, 0.3});
   Eigen::Isometry3d X_WB_estimate = X_WB_truth;
   X_WB_estimate.translation().x() += 0.003;
-  X_WB_estimate.linear() = Eigen::AngleAxisd(2 * 3.14159265358979323846 / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_WB_estimate.linear() =
+      Eigen::AngleAxisd(2 * 3.14159265358979323846 / 180, Eigen::Vector3d::UnitY())
+          .toRotationMatrix();
   dataset::CalibrationFile calibration;
   dataset::ArmCalibration arm;
   arm.method = "rigidcal";
   arm.by_method.emplace_back("rigidcal", dataset::Estimate{true, "", X_WB_estimate, {}});
-  arm.by_method.emplace_back("rigidcal_procrustes", dataset::Estimate{false, "collinear", std::nullopt, {}});
+  arm.by_method.emplace_back("rigidcal_procrustes",
+                             dataset::Estimate{false, "collinear", std::nullopt, {}});
   calibration.arms.emplace_back("PSM1", arm);
   dataset::Truth truth;
   truth.X_WB["PSM1"] = X_WB_truth;

@@ -17,7 +17,8 @@ TEST(SyntheticCellTest, ExactDataTouchesTheTrueDots) {
   for (const dataset::Touch& touch : data.touches) {
     if (touch.dot == 0 || touch.arm == "ECM") continue;
     const Eigen::Vector3d p_W = data.truth->X_WB.at(touch.arm) * touch.X_BTip.translation();
-    EXPECT_TRUE(testing::CompareMatrices(p_W, p_WD.col(touch.dot - 1), 1e-12)) << touch.arm << " dot " << touch.dot;
+    EXPECT_TRUE(testing::CompareMatrices(p_W, p_WD.col(touch.dot - 1), 1e-12))
+        << touch.arm << " dot " << touch.dot;
   }
 }
 

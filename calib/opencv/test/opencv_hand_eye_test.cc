@@ -46,13 +46,15 @@ TEST_P(OpenCvHandEyeTest, NoUsableEstimateIsWrongOnArbitraryMotions) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, OpenCvHandEyeTest, ::testing::ValuesIn(AllOpenCvHandEyeMethods()),
-                         [](const auto& param_info) { return std::string(OpenCvHandEyeKey(param_info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(OpenCvHandEyeKey(param_info.param));
+                         });
 
 // Motions as an ECM makes them: rotations of up to 30 degrees about the RCM. Five of the seven
 // OpenCV solvers recover the truth to 1e-9 here; Andreff and Li throw inside OpenCV 4.6
 // ("Rotation normalization issue: determinant(R) is null") and must come back unusable with the
-// reason. This pins the behaviour of the installed OpenCV: if a newer one fixes them, this test says
-// so and the table can be updated.
+// reason. This pins the behaviour of the installed OpenCV: if a newer one fixes them, this test
+// says so and the table can be updated.
 TEST(OpenCvHandEyeRcmTest, RcmMotionsAreSolvedByFiveMethodsAndRefusedByAndreffAndLi) {
   std::mt19937 rng(11);
   std::map<OpenCvHandEyeMethod, int> usable;
@@ -64,16 +66,18 @@ TEST(OpenCvHandEyeRcmTest, RcmMotionsAreSolvedByFiveMethodsAndRefusedByAndreffAn
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
       const HandEyeEstimate estimate = SolveHandEyeOpenCv(motions, method);
       if (!estimate.summary.usable) {
-        EXPECT_NE(estimate.summary.reason.find("OpenCV"), std::string::npos) << estimate.summary.reason;
+        EXPECT_NE(estimate.summary.reason.find("OpenCV"), std::string::npos)
+            << estimate.summary.reason;
         continue;
       }
       ++usable[method];
-      EXPECT_TRUE(testing::CompareTransforms(estimate.X_KC, X_KC, 1e-9, 1e-9)) << OpenCvHandEyeKey(method);
+      EXPECT_TRUE(testing::CompareTransforms(estimate.X_KC, X_KC, 1e-9, 1e-9))
+          << OpenCvHandEyeKey(method);
     }
   }
-  for (OpenCvHandEyeMethod method : {OpenCvHandEyeMethod::kTsai, OpenCvHandEyeMethod::kPark,
-                                     OpenCvHandEyeMethod::kHoraud, OpenCvHandEyeMethod::kDaniilidis,
-                                     OpenCvHandEyeMethod::kShah}) {
+  for (OpenCvHandEyeMethod method :
+       {OpenCvHandEyeMethod::kTsai, OpenCvHandEyeMethod::kPark, OpenCvHandEyeMethod::kHoraud,
+        OpenCvHandEyeMethod::kDaniilidis, OpenCvHandEyeMethod::kShah}) {
     EXPECT_EQ(usable[method], trials) << OpenCvHandEyeKey(method);
   }
   EXPECT_EQ(usable[OpenCvHandEyeMethod::kAndreff], 0);
