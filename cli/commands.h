@@ -25,5 +25,6 @@ class CalibrationFailed : public std::runtime_error {
 void AddCalibrateCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddSynthesizeCommand(CLI::App& app);
+void AddExportCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

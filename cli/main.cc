@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddCalibrateCommand(app);
   rigidcal::cli::AddEvaluateCommand(app);
   rigidcal::cli::AddSynthesizeCommand(app);
+  rigidcal::cli::AddExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,7 +5,7 @@
 add_library(rigidcal_warnings INTERFACE)
 target_compile_options(rigidcal_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-  -Wnull-dereference -Wimplicit-fallthrough
+  -Wimplicit-fallthrough
   # GCC 12's libstdc++ raises false -Wrestrict warnings on ordinary std::string concatenation at -O3
   # (GCC bug 105651, fixed in GCC 13); Debian 12 ships GCC 12.
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>

@@ -80,6 +80,16 @@ TEST_F(CliTest, CalibratesAndEvaluates) {
   EXPECT_TRUE(fs::exists(folder_ / "evaluation.json"));
 }
 
+TEST_F(CliTest, ExportsTheDvrkJson) {
+  ASSERT_EQ(Calibrate().exit_code, 0);
+  const fs::path json = folder_ / "dvrk.json";
+  const ProgramRun run = RunRigidcal("export " + Output().string() + " --format dvrk-2.4 -o " + json.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(dataset::ReadTextFile(json).find("\"base_frame\""), std::string::npos);
+  EXPECT_EQ(RunRigidcal("export " + Output().string() + " --format pdf").exit_code, 2);
+  EXPECT_EQ(RunRigidcal("export " + Output().string() + " --format easy-handeye --hand-eye-method opencv_li").exit_code, 2);
+}
+
 TEST_F(CliTest, VersionHelpAndUsage) {
   EXPECT_EQ(RunRigidcal("--version").exit_code, 0);
   const ProgramRun help = RunRigidcal("calibrate --help");
