@@ -18,7 +18,9 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(RigidcalTargets)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d imgproc imgcodecs aruco)
+# PCL only for the point-cloud plane fit of vision/ (kept inside vision/*.cc, never in a header).
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -31,6 +33,7 @@ endif()
 
 # Layers, lowest first. Each folder holds one library target (rigidcal::<folder>) and its test/.
 add_subdirectory(calib)        # calibration mathematics; Eigen only
+add_subdirectory(vision)       # image pipeline: ArUco, depth alignment (OpenCV, PCL)
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
 add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs

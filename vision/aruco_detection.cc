@@ -1,0 +1,215 @@
+#include "vision/aruco_detection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "vision/cv_conversions.h"
+#include "vision/images.h"
+
+namespace rigidcal::vision {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+std::string IdList(const std::vector<int>& ids) {
+  std::ostringstream list;
+  list << "[";
+  for (size_t i = 0; i < ids.size(); ++i) list << (i ? ", " : "") << ids[i];
+  list << "]";
+  return list.str();
+}
+
+cv::Ptr<cv::aruco::DetectorParameters> RefiningParameters() {
+  cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  // OpenCV's default stops refining at 0.1 px, which is the accuracy we want to reach, not the
+  // step at which to stop; 0.01 px and more iterations let cornerSubPix converge.
+  parameters->cornerRefinementMinAccuracy = 0.01;
+  parameters->cornerRefinementMaxIterations = 100;
+  return parameters;
+}
+
+struct RawDetections {
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+};
+
+RawDetections Detect(const cv::Mat& gray, int dictionary_id) {
+  RawDetections raw;
+  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(dictionary_id), raw.corners,
+                           raw.ids, RefiningParameters());
+  return raw;
+}
+
+// "no marker of DICT_4X4_50 is in the colour image" with, where another dictionary finds markers,
+// which ones: the usual cause is a board file naming the wrong dictionary.
+std::string NothingFoundReason(const cv::Mat& gray, const Board& board, bool diagnose) {
+  std::ostringstream why;
+  why << "marker not found: no marker of " << board.aruco_dictionary << " is in the colour image";
+  if (!diagnose) return why.str();
+  const int board_dictionary = ArucoDictionaryId(board.aruco_dictionary);
+  std::vector<std::string> others;
+  for (size_t id = 0; id < ArucoDictionaryNames().size(); ++id) {
+    if (static_cast<int>(id) == board_dictionary) continue;
+    RawDetections raw = Detect(gray, static_cast<int>(id));
+    if (raw.ids.empty()) continue;
+    std::sort(raw.ids.begin(), raw.ids.end());
+    others.push_back(ArucoDictionaryNames()[id] + " ids " + IdList(raw.ids));
+  }
+  if (!others.empty()) {
+    why << ", but markers of other dictionaries are (";
+    for (size_t i = 0; i < others.size(); ++i) why << (i ? "; " : "") << others[i];
+    why << "): is the board's aruco_dictionary right?";
+  }
+  return why.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& ArucoDictionaryNames() {
+  // In the order of cv::aruco::PREDEFINED_DICTIONARY_NAME (OpenCV 4.6, aruco/dictionary.hpp).
+  static const std::vector<std::string> names = {
+      "DICT_4X4_50",         "DICT_4X4_100",        "DICT_4X4_250",        "DICT_4X4_1000",
+      "DICT_5X5_50",         "DICT_5X5_100",        "DICT_5X5_250",        "DICT_5X5_1000",
+      "DICT_6X6_50",         "DICT_6X6_100",        "DICT_6X6_250",        "DICT_6X6_1000",
+      "DICT_7X7_50",         "DICT_7X7_100",        "DICT_7X7_250",        "DICT_7X7_1000",
+      "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_16h5",  "DICT_APRILTAG_25h9",  "DICT_APRILTAG_36h10",
+      "DICT_APRILTAG_36h11"};
+  return names;
+}
+
+int ArucoDictionaryId(const std::string& name) {
+  const std::vector<std::string>& names = ArucoDictionaryNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    std::string known;
+    for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("ArucoDictionaryId: unknown ArUco dictionary '" + name +
+                                "' (OpenCV 4.6 knows " + known + ")");
+  }
+  return static_cast<int>(it - names.begin());
+}
+
+Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m) {
+  const double h = marker_size_m / 2;
+  Eigen::Matrix<double, 3, 4> p_MCorner;
+  p_MCorner << -h, h, h, -h,  //
+      h, h, -h, -h,           //
+      0, 0, 0, 0;
+  return p_MCorner;
+}
+
+MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
+                             const Board& board, const MarkerDetectionOptions& options) {
+  if (const std::string why = camera.WhyInvalid(); !why.empty()) {
+    throw std::invalid_argument("DetectMarker: invalid intrinsics: " + why);
+  }
+  if (const std::string why = WhyColorImageInvalid(color_rgb8, camera); !why.empty()) {
+    throw std::invalid_argument("DetectMarker: " + why);
+  }
+  if (!(board.marker_size_m > 0)) {
+    throw std::invalid_argument("DetectMarker: marker_size_m = " +
+                                std::to_string(board.marker_size_m) + " is not positive");
+  }
+  const int dictionary_id = ArucoDictionaryId(board.aruco_dictionary);
+
+  cv::Mat gray;
+  cv::cvtColor(color_rgb8, gray, cv::COLOR_RGB2GRAY);
+  const RawDetections raw = Detect(gray, dictionary_id);
+
+  MarkerDetection detection;
+  detection.ids_seen = raw.ids;
+  std::sort(detection.ids_seen.begin(), detection.ids_seen.end());
+  const auto matches = std::count(raw.ids.begin(), raw.ids.end(), board.marker_id);
+  if (raw.ids.empty()) {
+    detection.reason = NothingFoundReason(gray, board, options.diagnose_other_dictionaries);
+    return detection;
+  }
+  if (matches == 0) {
+    detection.reason = "marker not found: the colour image shows " + board.aruco_dictionary +
+                       " ids " + IdList(detection.ids_seen) + " but the board's marker is id " +
+                       std::to_string(board.marker_id);
+    return detection;
+  }
+  if (matches > 1) {
+    detection.reason = "marker id " + std::to_string(board.marker_id) + " is seen " +
+                       std::to_string(matches) + " times: which one is the board's is ambiguous";
+    return detection;
+  }
+  detection.found = true;
+  const size_t index = static_cast<size_t>(
+      std::find(raw.ids.begin(), raw.ids.end(), board.marker_id) - raw.ids.begin());
+  std::vector<cv::Point2d> image_points;
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2f& corner = raw.corners[index][static_cast<size_t>(k)];
+    detection.corners_px[static_cast<size_t>(k)] = Eigen::Vector2d(corner.x, corner.y);
+    image_points.emplace_back(corner.x, corner.y);
+  }
+
+  // Pose: IPPE for a square (Collins and Bartoli, "Infinitesimal plane-based pose estimation",
+  // IJCV 2014) gives both solutions of the planar ambiguity; the better is refined by
+  // Levenberg-Marquardt on the reprojection error (the maximum-likelihood pose for Gaussian corner
+  // noise).
+  const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(board.marker_size_m);
+  std::vector<cv::Point3d> object_points;
+  for (int k = 0; k < 4; ++k) {
+    object_points.emplace_back(p_MCorner(0, k), p_MCorner(1, k), p_MCorner(2, k));
+  }
+  const cv::Mat K = CameraMatrixCv(camera), distortion = DistortionCv(camera);
+  std::vector<cv::Mat> rvecs, tvecs;
+  cv::Mat reprojection_errors;
+  const int solutions =
+      cv::solvePnPGeneric(object_points, image_points, K, distortion, rvecs, tvecs, false,
+                          cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), reprojection_errors);
+  if (solutions < 1) {
+    detection.reason = "marker pose: OpenCV's IPPE found no pose for the detected corners";
+    return detection;
+  }
+  cv::Mat rvec = rvecs[0].clone(), tvec = tvecs[0].clone();
+  if (solutions > 1) {
+    const double best = reprojection_errors.at<double>(0), other = reprojection_errors.at<double>(1);
+    detection.ambiguity_ratio = best > 0 ? other / best : std::numeric_limits<double>::infinity();
+  }
+  cv::solvePnPRefineLM(object_points, image_points, K, distortion, rvec, tvec);
+  detection.X_CM = TransformFromRvecTvec(cv::Vec3d(rvec), cv::Vec3d(tvec));
+
+  double squared = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d predicted = ProjectToPixel(camera, detection.X_CM * p_MCorner.col(k));
+    squared += (predicted - detection.corners_px[static_cast<size_t>(k)]).squaredNorm();
+  }
+  detection.reprojection_rms_px = std::sqrt(squared / 8);
+  detection.min_side_px = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < 4; ++k) {
+    detection.min_side_px = std::min(
+        detection.min_side_px, (detection.corners_px[k] - detection.corners_px[(k + 1) % 4]).norm());
+  }
+  const Eigen::Vector3d towards_camera = -detection.X_CM.translation().normalized();
+  const Eigen::Vector3d z_M = detection.X_CM.linear().col(2);
+  detection.viewing_angle_rad = std::acos(std::clamp(z_M.dot(towards_camera), -1.0, 1.0));
+
+  std::ostringstream why;
+  why.precision(3);
+  if (detection.viewing_angle_rad > options.max_viewing_angle_rad) {
+    why << "marker seen too obliquely: " << detection.viewing_angle_rad * kDegPerRad
+        << " degrees between its normal and the viewing ray (limit "
+        << options.max_viewing_angle_rad * kDegPerRad << ")";
+  } else if (detection.min_side_px < options.min_side_px) {
+    why << "marker too small to trust: its shortest side is " << detection.min_side_px
+        << " px (limit " << options.min_side_px << " px)";
+  } else if (detection.reprojection_rms_px > options.max_reprojection_rms_px) {
+    why << "marker corners do not fit a flat square: reprojection RMS "
+        << detection.reprojection_rms_px << " px (limit " << options.max_reprojection_rms_px
+        << " px; wrong intrinsics or a bent print?)";
+  }
+  detection.reason = why.str();
+  detection.usable = detection.reason.empty();
+  return detection;
+}
+
+}  // namespace rigidcal::vision

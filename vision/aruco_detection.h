@@ -1,0 +1,85 @@
+#pragma once
+// Step 2.1 of ../shared/method.md: the board's ArUco marker in the colour image and its pose X_CM
+// from the corners and the intrinsics (OpenCV 4.6 contrib aruco, sub-pixel corner refinement).
+//
+// M is OpenCV's marker frame (calib/frames.h): origin at the marker centre, x to the right of the
+// marker image, y up, z out of the marker towards the viewer; corner k of a detection is, in M,
+//   0 (-s/2, +s/2, 0)  1 (+s/2, +s/2, 0)  2 (+s/2, -s/2, 0)  3 (-s/2, -s/2, 0),  s = marker side,
+// i.e. top-left, top-right, bottom-right, bottom-left of the marker as printed.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <limits>
+#include <numbers>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "calib/board.h"
+#include "calib/camera_model.h"
+
+namespace rigidcal::vision {
+
+struct MarkerDetectionOptions {
+  /// The marker's shortest side in the image must be at least this long. Below it the pose is not
+  /// worth trusting: corner refinement is good to about 0.1 px, so the apparent size (which gives
+  /// the range, Z = f s_m / s_px) is uncertain by about 0.14 px / s_px = 0.5 % at 30 px, and the
+  /// 4x4 code's cells are 5 px wide there (6 cells with the border), the least at which the
+  /// detector decodes reliably through blur and JPEG-like loss. A 30 mm marker at 0.35 m on a D435
+  /// (fx 920) spans 79 px.
+  double min_side_px = 30;
+  /// The angle between the marker's normal and the viewing ray to its centre must not exceed this.
+  /// At 60 degrees the marker is foreshortened to half its width across the tilt, and the D435's
+  /// stereo matching on a surface this oblique degrades (Intel's tuning guide advises against
+  /// grazing views); the paper's set-up looks at the board within about 45 degrees.
+  double max_viewing_angle_rad = 60.0 * std::numbers::pi / 180.0;
+  /// The four refined corners must fit the square's projection this well (RMS over the 8
+  /// coordinates). A flat printed square seen by a calibrated camera fits to about 0.1 px; a pose
+  /// fitted to 2 px residuals means a bent print, wrong intrinsics or a mis-detected corner.
+  double max_reprojection_rms_px = 1.5;
+  /// When the board's dictionary finds nothing, look for markers of the other predefined
+  /// dictionaries so that the reason can say "wrong dictionary" (costs one detection per
+  /// dictionary, on the failure path only).
+  bool diagnose_other_dictionaries = true;
+};
+
+/// What the detector found and the pose of the board's marker. Diagnostics are filled as far as the
+/// detection got: the corners and pose of a marker that is found but too small or too oblique are
+/// reported (with usable = false).
+struct MarkerDetection {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  bool found = false;   ///< The board's marker (dictionary and id) was detected exactly once.
+  bool usable = false;  ///< Found and within every limit of MarkerDetectionOptions.
+  std::string reason;   ///< Why it is not usable; empty when it is.
+  std::vector<int> ids_seen;  ///< All ids of the board's dictionary in the image, ascending.
+  std::array<Eigen::Vector2d, 4> corners_px{};  ///< Refined corners, OpenCV order (see above).
+  /// The marker pose from the colour image alone (IPPE for squares, refined by Levenberg-Marquardt
+  /// on the corners' reprojection error), distortion from camera.yaml included. Metres.
+  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
+  double reprojection_rms_px = kNaN;  ///< RMS over the 8 corner coordinates of the pose above.
+  /// The reprojection RMS of IPPE's other solution (the mirror pose tilted the other way) over
+  /// that of the chosen one: near 1 the colour image cannot tell the two tilts apart.
+  double ambiguity_ratio = kNaN;
+  double min_side_px = kNaN;          ///< The shortest of the four sides in the image.
+  double viewing_angle_rad = kNaN;    ///< Between the marker normal and the ray to its centre.
+};
+
+/// Detects the board's marker in `color_rgb8` (CV_8UC3, RGB order, the camera's size) and estimates
+/// X_CM from its corners. Degenerate but valid images (no marker, another id or dictionary, a marker
+/// too small or too oblique) come back with usable = false and the reason. Throws
+/// std::invalid_argument for an image of the wrong type or size, invalid intrinsics, or a board
+/// whose dictionary OpenCV does not know.
+MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
+                             const Board& board, const MarkerDetectionOptions& options = {});
+
+/// OpenCV's predefined dictionary id (cv::aruco::PREDEFINED_DICTIONARY_NAME) for a name such as
+/// "DICT_4X4_50". Throws std::invalid_argument for an unknown name, listing the known ones.
+int ArucoDictionaryId(const std::string& name);
+
+/// The names of OpenCV 4.6's predefined dictionaries, in enum order.
+const std::vector<std::string>& ArucoDictionaryNames();
+
+/// The corners of a marker of side `marker_size_m` in M, in OpenCV's order (3 x 4, metres).
+Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m);
+
+}  // namespace rigidcal::vision
