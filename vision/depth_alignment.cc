@@ -193,16 +193,16 @@ DepthAlignment AlignMarkerOnDepth(const cv::Mat& depth_mm, const CameraIntrinsic
   alignment.plane_point_C = plane.point;
   alignment.plane_normal_C = plane.normal.dot(plane.point) > 0 ? -plane.normal : plane.normal;
 
-  if (alignment.inlier_fraction < options.min_inlier_fraction) {
+  if (alignment.residual_scale_m > options.max_residual_ratio * alignment.expected_rms_m) {
+    why << "the plane fit's residual is implausible for the sensor: robust RMS "
+        << alignment.residual_scale_m * 1e3 << " mm, more than " << options.max_residual_ratio
+        << " times the " << alignment.expected_rms_m * 1e3 << " mm expected at "
+        << alignment.median_depth_m << " m (a noisy depth image, or the region is not the flat board)";
+  } else if (alignment.inlier_fraction < options.min_inlier_fraction) {
     why << "the board region is not one plane: only " << 100 * alignment.inlier_fraction
         << " % of its " << alignment.valid_points << " depth points lie within "
         << alignment.inlier_threshold_m * 1e3 << " mm of the best plane (at least "
         << 100 * options.min_inlier_fraction << " % needed)";
-  } else if (alignment.residual_scale_m > options.max_residual_ratio * alignment.expected_rms_m) {
-    why << "the plane fit's residual is implausible for the sensor: robust RMS "
-        << alignment.residual_scale_m * 1e3 << " mm, more than " << options.max_residual_ratio
-        << " times the " << alignment.expected_rms_m * 1e3 << " mm expected at "
-        << alignment.median_depth_m << " m";
   }
   if (!why.str().empty()) {
     alignment.reason = why.str();
@@ -214,7 +214,11 @@ DepthAlignment AlignMarkerOnDepth(const cv::Mat& depth_mm, const CameraIntrinsic
     alignment.reason = "the board plane in the depth image is edge-on to the viewing ray";
     return alignment;
   }
-  alignment.X_CM = AlignPoseOnPlane(X_CM_colour, alignment.plane_point_C, alignment.plane_normal_C);
+  // kColourRange: the same construction on the plane moved parallel through the colour centre.
+  const Eigen::Vector3d& p_CP = options.centre == MarkerCentre::kOnDepthPlane
+                                    ? alignment.plane_point_C
+                                    : X_CM_colour.translation();
+  alignment.X_CM = AlignPoseOnPlane(X_CM_colour, p_CP, alignment.plane_normal_C);
   alignment.correction_translation_m =
       (alignment.X_CM.translation() - X_CM_colour.translation()).norm();
   alignment.correction_rotation_rad =

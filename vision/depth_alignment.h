@@ -11,6 +11,7 @@
 //   3. the marker centre moved to where its viewing ray (camera centre to the colour pose's marker
 //      centre) meets that plane, the plane normal (facing the camera) taken as the marker z axis,
 //      the colour pose's x axis projected onto the plane as the marker x axis.
+//      (AlignmentOptions::centre can keep the colour range instead; see MarkerCentre.)
 
 #include <Eigen/Geometry>
 #include <limits>
@@ -23,8 +24,19 @@
 
 namespace rigidcal::vision {
 
+/// Where the aligned marker centre goes along its viewing ray.
+enum class MarkerCentre {
+  /// Where the ray meets the depth plane (method.md Step 2.2): the range from the depth image.
+  kOnDepthPlane,
+  /// Where the colour pose put it: only the orientation comes from the depth. An alternative for a
+  /// depth image with an uncalibrated scale bias (the D435's absolute accuracy is 2 % of range, 7 mm
+  /// at 0.35 m, where the colour range from a 79 px marker is good to about 1 mm).
+  kColourRange,
+};
+
 struct AlignmentOptions {
-  DepthNoiseModel noise;  ///< The sensor's expected depth noise; thresholds scale with it.
+  DepthNoiseModel noise;
+  MarkerCentre centre = MarkerCentre::kOnDepthPlane;  ///< The sensor's expected depth noise; thresholds scale with it.
   /// The region reaches this far beyond the dot circle. The board extends at least to the dots'
   /// outer edge; 5 mm is a dot's radius on the printed board. Pixels off the board are RANSAC's
   /// outliers anyway.
@@ -50,6 +62,8 @@ struct AlignmentOptions {
   /// The plane is implausible for the sensor when the robust residual scale (1.4826 x the median
   /// absolute distance of all valid region points from the plane, which is the RMS for Gaussian
   /// noise and stays so with up to 50 % outliers) exceeds this many times the expected reading RMS.
+  /// Checked before the inlier fraction: heavy noise fails here, a region that is mostly another
+  /// surface fails either.
   /// 3 leaves room for a subpixel s up to 0.24 (the D435's range is 0.03 to 0.1) and for the
   /// spatially correlated noise of a real unit.
   double max_residual_ratio = 3.0;
