@@ -112,7 +112,7 @@ cv::Mat DrawCalibrationReport(const cv::Mat& color_rgb8, const CameraIntrinsics&
     }
   }
   if (estimate.usable) {
-    DrawAxes(report, camera, estimate.X_CW, board.dot_radius_m / 2, 2);
+    DrawAxes(report, camera, estimate.X_CW, board.dot_radius_m, 1);
     const auto origin = Project(camera, estimate.X_CW.translation());
     if (origin) {
       cv::putText(report, "W", cv::Point(static_cast<int>(origin->x) - 20,
@@ -122,6 +122,11 @@ cv::Mat DrawCalibrationReport(const cv::Mat& color_rgb8, const CameraIntrinsics&
   }
   DrawText(report, DescribeEstimate(estimate),
            estimate.usable ? report_colours::kText : report_colours::kTextUnusable);
+  cv::putText(report,
+              "green: detected marker (corner 0 ringed); axes x red, y green, z blue: thin colour-only "
+              "pose, thick depth-aligned, long thin W; magenta: generated dots; yellow: depth region",
+              cv::Point(8, report.rows - 10), cv::FONT_HERSHEY_SIMPLEX, 0.4, report_colours::kText,
+              1, cv::LINE_AA);
   return report;
 }
 

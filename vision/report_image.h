@@ -24,7 +24,8 @@ inline const cv::Scalar kText(255, 255, 255), kTextUnusable(255, 80, 80);
 /// the detected marker outline (corner 0 ringed), the colour-only marker axes (thin) and the
 /// aligned ones (thick; x red, y green, z blue, one marker side long), the board region the depth
 /// was taken from, the dots generated from the marker pose (numbered from 1), the board frame W's
-/// axes (half the dot radius long) at X_CW, and DescribeEstimate's lines (red when unusable).
+/// axes (thin, one dot radius long: x ends on dot 1) at X_CW, DescribeEstimate's lines (red when
+/// unusable) and a legend.
 /// Drawing uses calib's camera model, distortion included. Throws std::invalid_argument for an
 /// image of the wrong type or size.
 cv::Mat DrawCalibrationReport(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
