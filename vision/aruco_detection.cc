@@ -24,9 +24,11 @@ std::string IdList(const std::vector<int>& ids) {
   return list.str();
 }
 
-cv::Ptr<cv::aruco::DetectorParameters> RefiningParameters() {
+cv::Ptr<cv::aruco::DetectorParameters> RefiningParameters(CornerRefinement refinement) {
   cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  parameters->cornerRefinementMethod = refinement == CornerRefinement::kContour
+                                           ? cv::aruco::CORNER_REFINE_CONTOUR
+                                           : cv::aruco::CORNER_REFINE_SUBPIX;
   // OpenCV's default stops refining at 0.1 px, which is the accuracy we want to reach, not the
   // step at which to stop; 0.01 px and more iterations let cornerSubPix converge.
   parameters->cornerRefinementMinAccuracy = 0.01;
@@ -39,24 +41,25 @@ struct RawDetections {
   std::vector<int> ids;
 };
 
-RawDetections Detect(const cv::Mat& gray, int dictionary_id) {
+RawDetections Detect(const cv::Mat& gray, int dictionary_id, CornerRefinement refinement) {
   RawDetections raw;
   cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(dictionary_id), raw.corners,
-                           raw.ids, RefiningParameters());
+                           raw.ids, RefiningParameters(refinement));
   return raw;
 }
 
 // "no marker of DICT_4X4_50 is in the colour image" with, where another dictionary finds markers,
 // which ones: the usual cause is a board file naming the wrong dictionary.
-std::string NothingFoundReason(const cv::Mat& gray, const Board& board, bool diagnose) {
+std::string NothingFoundReason(const cv::Mat& gray, const Board& board,
+                               const MarkerDetectionOptions& options) {
   std::ostringstream why;
   why << "marker not found: no marker of " << board.aruco_dictionary << " is in the colour image";
-  if (!diagnose) return why.str();
+  if (!options.diagnose_other_dictionaries) return why.str();
   const int board_dictionary = ArucoDictionaryId(board.aruco_dictionary);
   std::vector<std::string> others;
   for (size_t id = 0; id < ArucoDictionaryNames().size(); ++id) {
     if (static_cast<int>(id) == board_dictionary) continue;
-    RawDetections raw = Detect(gray, static_cast<int>(id));
+    RawDetections raw = Detect(gray, static_cast<int>(id), options.corner_refinement);
     if (raw.ids.empty()) continue;
     std::sort(raw.ids.begin(), raw.ids.end());
     others.push_back(ArucoDictionaryNames()[id] + " ids " + IdList(raw.ids));
@@ -120,14 +123,14 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
 
   cv::Mat gray;
   cv::cvtColor(color_rgb8, gray, cv::COLOR_RGB2GRAY);
-  const RawDetections raw = Detect(gray, dictionary_id);
+  const RawDetections raw = Detect(gray, dictionary_id, options.corner_refinement);
 
   MarkerDetection detection;
   detection.ids_seen = raw.ids;
   std::sort(detection.ids_seen.begin(), detection.ids_seen.end());
   const auto matches = std::count(raw.ids.begin(), raw.ids.end(), board.marker_id);
   if (raw.ids.empty()) {
-    detection.reason = NothingFoundReason(gray, board, options.diagnose_other_dictionaries);
+    detection.reason = NothingFoundReason(gray, board, options);
     return detection;
   }
   if (matches == 0) {

@@ -20,7 +20,18 @@
 
 namespace rigidcal::vision {
 
+/// OpenCV's corner refinement. Measured on the synthetic board (vision/test): kSubpix (cornerSubPix)
+/// leaves every corner 0.03 to 0.19 px inside the true one, which the colour pose reads as a range
+/// 0.2 to 1.6 mm too far, and, on a marker turned against the pixel grid, 0.2 px along the outline
+/// in the same sense at all four corners, which turns the pose by up to 0.33 degrees about its
+/// normal. kContour (line fits to the outline) has a 0.6 to 1 px inward bias (colour range up to
+/// 8 mm off) but turns the pose by at most 0.16 degrees: worse for the colour-only pose, better
+/// once the depth has replaced the range.
+enum class CornerRefinement { kSubpix, kContour };
+
 struct MarkerDetectionOptions {
+  /// Sub-pixel refinement by cornerSubPix, as the classic AX = XB methods use ArUco in practice.
+  CornerRefinement corner_refinement = CornerRefinement::kSubpix;
   /// The marker's shortest side in the image must be at least this long. Below it the pose is not
   /// worth trusting: corner refinement is good to about 0.1 px, so the apparent size (which gives
   /// the range, Z = f s_m / s_px) is uncertain by about 0.14 px / s_px = 0.5 % at 30 px, and the

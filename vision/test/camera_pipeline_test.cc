@@ -125,6 +125,23 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
   EXPECT_NEAR(worst_depth.in_plane_rad, worst_colour.in_plane_rad, 0.01 * kDeg);
 }
 
+// The alternative corner refinement (see CornerRefinement): with the depth replacing the range,
+// line fits to the outline turn the marker less than cornerSubPix does, and the recovery stays
+// within 0.5 mm (measured: 0.20 mm worst over the 12 viewpoints, 0.35 mm with kSubpix).
+TEST_F(CameraPipelineTest, ContourRefinementAlsoRecoversTheCameraPose) {
+  CameraPipelineOptions options;
+  options.detection.corner_refinement = CornerRefinement::kContour;
+  for (size_t i = 1; i < kViewpoints.size(); i += 3) {
+    const Viewpoint& view = kViewpoints[i];
+    const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
+        view.distance_m, view.tilt_deg * kDeg, view.azimuth_deg * kDeg, view.roll_deg * kDeg);
+    const RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW);
+    const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_, options);
+    ASSERT_TRUE(estimate.usable) << estimate.reason;
+    EXPECT_LT(Errors(estimate.X_CW, X_CW, board_).max_point_m, 0.5e-3) << i;
+  }
+}
+
 // With the D435's Gaussian depth noise (0.31 mm at 0.35 m, before the 1 mm quantisation) the
 // plane is still fitted to ~65000 points: the noise moves its normal by about
 // 0.42 mm / (sqrt(65000) x 27 mm) = 0.06 mrad (0.003 mm at the dots) and its range by
