@@ -77,7 +77,8 @@ struct DepthAlignment {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   bool usable = false;
   std::string reason;  ///< Why the alignment is not usable; empty when it is.
-  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();  ///< The aligned marker pose, metres.
+  /// The aligned marker pose (metres); the colour pose, unchanged, when not usable.
+  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
   double region_radius_m = kNaN;  ///< Of the board region about the marker centre.
   int region_pixels = 0;   ///< Pixels in the board region.
   int valid_points = 0;    ///< Of them, pixels with depth.
