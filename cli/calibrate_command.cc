@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -62,6 +64,8 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string dataset;
     std::string output = "calibration.yaml";
     scenarios::CalibrateOptions calibrate;
+    std::string alignment = "depth-plane";
+    std::string report;
     bool quiet = false;
   };
   auto options = std::make_shared<Options>();
@@ -82,16 +86,47 @@ void AddCalibrateCommand(CLI::App& app) {
                    "arm registration whose X_WB is selected")
       ->check(CLI::IsMember({scenarios::kArmMethodDotOne, scenarios::kArmMethodProcrustes}))
       ->capture_default_str();
+  command->add_option("--camera-alignment", options->alignment,
+                      "how the depth image corrects the marker pose: depth-plane (method.md Step 2.2: the marker\n"
+                      "centre on the depth plane) or colour-range (orientation from depth, range from colour: for a\n"
+                      "depth camera with a scale bias)")
+      ->check(CLI::IsMember({"depth-plane", "colour-range"}))
+      ->capture_default_str();
+  command->add_option("--report", options->report,
+                      "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
+                      "drawn on capture 0; default: calibration_report.png beside the output, when there are images)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   command->callback([options] {
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
-    const scenarios::CalibrationOutcome outcome =
-        scenarios::Calibrate(data, scenarios::MarkerPosesFromCaptures(data), options->calibrate);
-    if (!outcome.failures.empty()) throw CalibrationFailed(outcome.failures);
-    dataset::WriteFileAtomically(options->output, dataset::CalibrationYamlText(outcome.file));
+    const bool has_images = std::any_of(data.captures.begin(), data.captures.end(),
+                                        [](const dataset::Capture& capture) { return !capture.color_file.empty(); });
+    const std::filesystem::path output(options->output);
+    std::filesystem::path report = options->report;
+    if (report.empty() && has_images) report = output.parent_path() / "calibration_report.png";
+    // The report is drawn to a temporary name and renamed with the result, so that a failed
+    // calibration leaves neither behind.
+    const std::filesystem::path report_temporary =
+        report.empty() ? report : report.parent_path() / ("." + report.filename().string() + ".tmp.png");
+    const scenarios::MarkerPoses poses =
+        has_images ? scenarios::MarkerPosesFromImages(data,
+                                                      options->alignment == "depth-plane"
+                                                          ? scenarios::CameraAlignment::kDepthPlane
+                                                          : scenarios::CameraAlignment::kColourRange,
+                                                      report_temporary)
+                   : scenarios::MarkerPosesFromCaptures(data);
+    const scenarios::CalibrationOutcome outcome = scenarios::Calibrate(data, poses, options->calibrate);
+    if (!outcome.failures.empty()) {
+      if (!report_temporary.empty()) std::filesystem::remove(report_temporary);
+      throw CalibrationFailed(outcome.failures);
+    }
+    dataset::WriteFileAtomically(output, dataset::CalibrationYamlText(outcome.file));
+    if (!report_temporary.empty() && std::filesystem::exists(report_temporary)) {
+      std::filesystem::rename(report_temporary, report);
+    }
     if (!options->quiet) {
       PrintSummary(outcome.file);
       std::printf("wrote %s\n", options->output.c_str());
+      if (!report.empty() && std::filesystem::exists(report)) std::printf("wrote %s\n", report.c_str());
     }
   });
 }

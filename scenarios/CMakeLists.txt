@@ -2,7 +2,7 @@
 rigidcal_library(scenarios
   SOURCES calibrate.cc evaluate.cc export.cc synthetic_cell.cc
   PUBLIC_DEPENDS rigidcal::dataset nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics)
+  PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics rigidcal::vision)
 
 if(RIGIDCAL_BUILD_TESTS)
   foreach(name calibrate evaluate export synthetic_cell)

@@ -12,6 +12,9 @@
 #include "calib/hand_eye.h"
 #include "calib/opencv/opencv_hand_eye.h"
 #include "calib/version.h"
+#include "vision/camera_pipeline.h"
+#include "vision/images.h"
+#include "vision/report_image.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -94,6 +97,19 @@ void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes,
 
 Estimate NotRun(const std::string& reason) { return Estimate{false, reason, std::nullopt, {}}; }
 
+// The captures' ECM poses with the given marker poses; why they cannot be used for AX = XB (a
+// capture without a marker pose, or no motion at all), or empty.
+std::string CollectMotions(const dataset::Dataset& dataset, const std::vector<std::optional<Eigen::Isometry3d>>& X_CM,
+                           HandEyeMotions* motions) {
+  if (dataset.captures.size() <= 1) return "not run: captures.csv has no ECM motions (AX = XB needs at least 3 captures)";
+  for (size_t j = 0; j < dataset.captures.size(); ++j) {
+    if (j >= X_CM.size() || !X_CM[j]) return "capture " + std::to_string(j) + " has no usable marker pose";
+    motions->X_BkK.push_back(dataset.captures[j].X_BkK);
+    motions->X_CM.push_back(*X_CM[j]);
+  }
+  return {};
+}
+
 }  // namespace
 
 const std::vector<std::string>& HandEyeMethods() {
@@ -117,6 +133,57 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
   } else {
     poses.reason = "captures.csv has no capture";
   }
+  return poses;
+}
+
+MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, CameraAlignment alignment,
+                                  const std::filesystem::path& report_image) {
+  MarkerPoses poses = MarkerPosesFromCaptures(dataset);
+  vision::CameraPipelineOptions options;
+  options.alignment.centre = alignment == CameraAlignment::kDepthPlane ? vision::MarkerCentre::kOnDepthPlane
+                                                                       : vision::MarkerCentre::kColourRange;
+  bool any_depth = false;
+  for (size_t j = 0; j < dataset.captures.size(); ++j) {
+    const dataset::Capture& capture = dataset.captures[j];
+    poses.X_CM_depth_per_capture.push_back(capture.X_CM);
+    if (capture.color_file.empty()) continue;
+    const vision::RgbdFrame frame =
+        capture.depth_file.empty()
+            ? vision::RgbdFrame{vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera), {}}
+            : vision::ReadRgbdFrame(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
+                                    *dataset.camera);
+    const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
+        frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly, options);
+    poses.X_CM_per_capture[j] = colour.usable ? std::optional(colour.X_CM) : std::nullopt;
+    if (capture.depth_file.empty()) continue;
+    any_depth = true;
+    const vision::CameraEstimate estimate = vision::EstimateCameraFromRgbd(frame, *dataset.camera, dataset.board, options);
+    poses.X_CM_depth_per_capture[j] = estimate.usable ? std::optional(estimate.marker.X_CM) : std::nullopt;
+    if (j != 0) continue;
+    // Capture 0 is the calibration pose: its depth-aligned pose and diagnostics feed Step 2.
+    const vision::MarkerDetection& d = estimate.marker.detection;
+    const vision::DepthAlignment& a = estimate.marker.alignment;
+    poses.source = std::string("images (") +
+                   (alignment == CameraAlignment::kDepthPlane ? "depth-aligned, centre on the depth plane"
+                                                              : "depth-aligned orientation, colour range") + ")";
+    poses.diagnostics = {{"marker_found", d.found},
+                         {"corner_reprojection_rms_px", d.reprojection_rms_px},
+                         {"marker_side_px", d.min_side_px},
+                         {"viewing_angle_deg", d.viewing_angle_rad * kDeg},
+                         {"depth_valid_fraction", a.valid_fraction},
+                         {"plane_inliers", a.plane_inliers},
+                         {"plane_rms_mm", a.plane_rms_m * kMm},
+                         {"expected_depth_rms_mm", a.expected_rms_m * kMm},
+                         {"depth_correction_mm", a.correction_translation_m * kMm},
+                         {"depth_correction_deg", a.correction_rotation_rad * kDeg}};
+    poses.X_CM_calibration = estimate.usable ? std::optional(estimate.marker.X_CM) : std::nullopt;
+    poses.reason = estimate.usable ? "" : "capture 0 (" + capture.color_file + "): " + estimate.reason;
+    if (!report_image.empty()) {
+      vision::SaveReportImage(report_image,
+                              vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, estimate));
+    }
+  }
+  if (!any_depth) poses.X_CM_depth_per_capture.clear();
   return poses;
 }
 
@@ -194,34 +261,31 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
 
   // The AX = XB baselines, on every capture's colour-only marker pose.
   HandEyeMotions motions;
-  std::string why_no_motions;
-  for (size_t j = 0; j < dataset.captures.size(); ++j) {
-    if (!marker_poses.X_CM_per_capture[j]) {
-      why_no_motions = "capture " + std::to_string(j) + " has no marker pose";
-      break;
-    }
-    motions.X_BkK.push_back(dataset.captures[j].X_BkK);
-    motions.X_CM.push_back(*marker_poses.X_CM_per_capture[j]);
-  }
-  if (why_no_motions.empty() && dataset.captures.size() <= 1) {
-    why_no_motions = "not run: captures.csv has no ECM motions (AX = XB needs at least 3 captures)";
-  } else if (why_no_motions.empty()) {
+  std::string why_no_motions = CollectMotions(dataset, marker_poses.X_CM_per_capture, &motions);
+  if (why_no_motions.empty()) {
     const std::string degenerate = WhyMotionsDegenerate(motions);
     if (!degenerate.empty()) {
       why_no_motions = degenerate;
-      outcome.failures.push_back("AX = XB (captures.csv rows 0.." +
-                                 std::to_string(dataset.captures.size() - 1) + "): " + degenerate);
+      outcome.failures.push_back("AX = XB (captures.csv rows 0.." + std::to_string(dataset.captures.size() - 1) +
+                                 "): " + degenerate);
     }
   }
   if (!why_no_motions.empty()) {
-    for (size_t k = 2; k < HandEyeMethods().size(); ++k)
+    for (size_t k = 2; k < HandEyeMethods().size(); ++k) {
       file.hand_eye.emplace_back(HandEyeMethods()[k], NotRun(why_no_motions));
+    }
   } else {
     file.hand_eye.emplace_back("tsai", ToEstimate(SolveHandEyeTsaiLenz(motions)));
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
-      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)),
-                                 ToEstimate(SolveHandEyeOpenCv(motions, method)));
+      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), ToEstimate(SolveHandEyeOpenCv(motions, method)));
     }
+  }
+  // The extra row: Tsai-Lenz on the depth-aligned marker poses (method.md, Step 2.2 applied to the
+  // baseline's input), when the captures have depth.
+  if (!marker_poses.X_CM_depth_per_capture.empty()) {
+    HandEyeMotions depth_motions;
+    const std::string why = CollectMotions(dataset, marker_poses.X_CM_depth_per_capture, &depth_motions);
+    file.hand_eye.emplace_back(kTsaiDepth, why.empty() ? ToEstimate(SolveHandEyeTsaiLenz(depth_motions)) : NotRun(why));
   }
   return outcome;
 }

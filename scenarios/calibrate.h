@@ -3,6 +3,7 @@
 // dataset, with each estimate's diagnostics. Library code: it returns what it found, the command
 // line decides what to print and whether to write.
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ namespace rigidcal::scenarios {
 /// Arm registration methods: the paper's construction and the all-dots variant.
 inline constexpr const char* kArmMethodDotOne = "rigidcal";
 inline constexpr const char* kArmMethodProcrustes = "rigidcal_procrustes";
+
+/// The extra comparison row: the project's Tsai-Lenz on depth-aligned marker poses.
+inline constexpr const char* kTsaiDepth = "tsai_depth";
 
 /// Hand-eye methods, in table order: the paper's chain through each arm method, the project's
 /// Tsai-Lenz, then OpenCV 4.6's solvers.
@@ -35,10 +39,26 @@ struct MarkerPoses {
   std::string reason;  ///< Why there is no usable pose at capture 0, when there is none.
   /// For AX = XB: one marker pose per capture (colour only, as those methods are used in practice).
   std::vector<std::optional<Eigen::Isometry3d>> X_CM_per_capture;
+  /// The same, aligned on depth: the extra row `tsai_depth`. Empty when the captures have no depth.
+  std::vector<std::optional<Eigen::Isometry3d>> X_CM_depth_per_capture;
 };
 
 /// The marker poses given in captures.csv.
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset);
+
+/// How the image pipeline places the marker centre (vision/depth_alignment.h).
+enum class CameraAlignment {
+  kDepthPlane,   ///< method.md Step 2.2: the centre where its viewing ray meets the depth plane.
+  kColourRange,  ///< Orientation from depth, range from the colour pose (robust to a depth scale bias).
+};
+
+/// The marker poses measured on the images of the captures (vision/camera_pipeline.h): capture 0
+/// depth-aligned for the paper's camera registration, every capture colour-only for AX = XB (and
+/// depth-aligned in `X_CM_depth_per_capture`, the extra comparison row). Captures without images
+/// fall back to their captures.csv marker pose. Throws vision::ImageError for a missing,
+/// unreadable or mismatched image (bad input).
+MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, CameraAlignment alignment,
+                                  const std::filesystem::path& report_image = {});
 
 struct CalibrationOutcome {
   dataset::CalibrationFile file;
