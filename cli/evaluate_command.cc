@@ -1,5 +1,6 @@
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "calib/version.h"
 #include "cli/commands.h"
@@ -32,13 +33,19 @@ void AddEvaluateCommand(CLI::App& app) {
     const dataset::CalibrationFile calibration = dataset::ReadCalibrationFile(options->calibration);
     const dataset::Truth truth = dataset::ReadTruth(options->truth);
     // truth.yaml lives in its dataset's folder: the board there gives the points of board_mm.
+    // Its provenance may state the touch error of its noise model, for the predicted column.
     Board board;
-    const std::filesystem::path dataset_folder =
-        std::filesystem::path(options->truth).parent_path();
-    if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml"))
-      board = dataset::ReadDataset(dataset_folder).board;
+    std::optional<double> touch_fle_m;
+    const std::filesystem::path dataset_folder = std::filesystem::path(options->truth).parent_path();
+    if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml")) {
+      const dataset::Dataset data = dataset::ReadDataset(dataset_folder);
+      board = data.board;
+      for (const auto& [key, value] : data.provenance) {
+        if (key == scenarios::kTouchFleKey) touch_fle_m = std::stod(value);
+      }
+    }
     const std::vector<scenarios::ErrorRow> rows =
-        scenarios::EvaluateCalibration(calibration, truth, board);
+        scenarios::EvaluateCalibration(calibration, truth, board, touch_fle_m);
     std::cout << scenarios::FormatErrorTable(rows);
     const std::filesystem::path json_file =
         options->json.empty()

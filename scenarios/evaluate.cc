@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "calib/error_theory.h"
 #include "calib/metrics.h"
 
 namespace rigidcal::scenarios {
@@ -20,18 +21,44 @@ ErrorRow Compare(const std::string& transform, const std::string& method,
   return row;
 }
 
-double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth,
-                        const Board& board) {
+// The board centre and its dots, in W: the points board_points_rms_mm is taken over.
+Eigen::Matrix3Xd BoardPoints(const Board& board) {
   Eigen::Matrix3Xd p_W(3, board.dot_count() + 1);
   p_W << Eigen::Vector3d::Zero(), board.DotsInBoard();
+  return p_W;
+}
+
+double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth,
+                        const Board& board) {
+  const Eigen::Matrix3Xd p_W = BoardPoints(board);
   const Eigen::Matrix3Xd difference = X_WB_estimate.inverse() * p_W - X_WB_truth.inverse() * p_W;
   return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
 }
 
+std::string Millimetres(double value) {
+  if (!std::isfinite(value)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", value);
+  return text;
+}
+
 }  // namespace
 
+double PredictedBoardPointsRms(const Board& board, const std::string& method, double fle_m) {
+  const Eigen::Matrix3Xd p_W = BoardPoints(board);
+  double sum = 0;
+  for (Eigen::Index i = 0; i < p_W.cols(); ++i) {
+    const double tre = method == "rigidcal_procrustes"
+                           ? PredictedTreRms(board.DotsInBoard(), fle_m, p_W.col(i))
+                           : PredictedTreRmsDotOne(board, fle_m, p_W.col(i));
+    sum += tre * tre;
+  }
+  return std::sqrt(sum / static_cast<double>(p_W.cols()));
+}
+
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
-                                          const dataset::Truth& truth, const Board& board) {
+                                          const dataset::Truth& truth, const Board& board,
+                                          std::optional<double> touch_fle_m) {
   std::vector<ErrorRow> rows;
   for (const auto& [arm, result] : calibration.arms) {
     const auto it = truth.X_WB.find(arm);
@@ -39,14 +66,19 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
     for (const auto& [method, estimate] : result.by_method) {
       ErrorRow row = Compare(arm + ".X_WB", method, estimate, it->second);
       if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
+      if (touch_fle_m) {
+        row.predicted_board_points_rms_mm = PredictedBoardPointsRms(board, method, *touch_fle_m) * 1e3;
+      }
       rows.push_back(row);
     }
   }
-  if (calibration.camera && truth.X_WC)
+  if (calibration.camera && truth.X_WC) {
     rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
+  }
   if (truth.X_KC) {
-    for (const auto& [method, estimate] : calibration.hand_eye)
+    for (const auto& [method, estimate] : calibration.hand_eye) {
       rows.push_back(Compare("hand_eye.X_KC", method, estimate, *truth.X_KC));
+    }
   }
   return rows;
 }
@@ -54,16 +86,15 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
 std::string FormatErrorTable(const std::vector<ErrorRow>& rows) {
   std::string text;
   char line[512];
-  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s\n", "transform", "method",
-                "rotation_deg", "translation_mm", "board_mm");
+  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s %14s\n", "transform", "method",
+                "rotation_deg", "translation_mm", "board_mm", "predicted_mm");
   text += line;
   for (const ErrorRow& row : rows) {
     if (row.usable) {
-      char board[32] = "-";
-      if (std::isfinite(row.board_points_rms_mm))
-        std::snprintf(board, sizeof board, "%.4f", row.board_points_rms_mm);
-      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s\n", row.transform.c_str(),
-                    row.method.c_str(), row.rotation_deg, row.translation_mm, board);
+      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s %14s\n",
+                    row.transform.c_str(), row.method.c_str(), row.rotation_deg, row.translation_mm,
+                    Millimetres(row.board_points_rms_mm).c_str(),
+                    Millimetres(row.predicted_board_points_rms_mm).c_str());
     } else {
       std::snprintf(line, sizeof line, "%-15s %-20s %29s  %s\n", row.transform.c_str(),
                     row.method.c_str(), "unusable", row.reason.c_str());
@@ -79,15 +110,16 @@ nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Prov
   for (const auto& [key, value] : meta) json["meta"][key] = value;
   json["errors"] = nlohmann::json::array();
   for (const ErrorRow& row : rows) {
-    nlohmann::json entry = {
-        {"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
+    nlohmann::json entry = {{"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
     if (row.usable) {
       entry["rotation_deg"] = row.rotation_deg;
       entry["translation_mm"] = row.translation_mm;
-      if (std::isfinite(row.board_points_rms_mm))
-        entry["board_points_rms_mm"] = row.board_points_rms_mm;
+      if (std::isfinite(row.board_points_rms_mm)) entry["board_points_rms_mm"] = row.board_points_rms_mm;
     } else {
       entry["reason"] = row.reason;
+    }
+    if (std::isfinite(row.predicted_board_points_rms_mm)) {
+      entry["predicted_board_points_rms_mm"] = row.predicted_board_points_rms_mm;
     }
     json["errors"].push_back(entry);
   }

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,28 @@ struct ErrorRow {
   /// far away at the RCM, and is dominated by the rotation error times that lever arm). NaN for
   /// the other transforms.
   double board_points_rms_mm = std::numeric_limits<double>::quiet_NaN();
+  /// What the error theory predicts for board_points_rms_mm from the noise settings (facts.md):
+  /// Fitzpatrick-West for rigidcal_procrustes, this project's first-order derivation for the paper's
+  /// construction (calib/error_theory.h), RMS over the same points. NaN when the dataset does not
+  /// state its touch error (provenance key `predicted.touch_fle_m`) or for other transforms.
+  double predicted_board_points_rms_mm = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// The dataset provenance key under which a generator states the 3-D RMS localisation error
+/// sqrt(<FLE^2>) of its touches, in metres (its own noise model's figure).
+inline constexpr const char* kTouchFleKey = "predicted.touch_fle_m";
 
 /// One row per estimate that has a truth to compare with; unusable estimates are rows too, with
 /// their reason (a method that fails says so rather than vanishing).
 /// `board` gives the points of board_points_rms_mm.
+/// `board` gives the points of board_points_rms_mm; `touch_fle_m`, when known, the predictions.
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
-                                          const dataset::Truth& truth,
-                                          const Board& board = Board{});
+                                          const dataset::Truth& truth, const Board& board = Board{},
+                                          std::optional<double> touch_fle_m = std::nullopt);
+
+/// The predicted RMS error over the board centre and dots of an arm registration by `method`
+/// (rigidcal or rigidcal_procrustes) with touches of 3-D RMS error fle_m; metres.
+double PredictedBoardPointsRms(const Board& board, const std::string& method, double fle_m);
 
 /// A fixed-width table for the terminal.
 std::string FormatErrorTable(const std::vector<ErrorRow>& rows);

@@ -1,5 +1,6 @@
 #include "scenarios/synthetic_cell.h"
 
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -84,6 +85,7 @@ dataset::Dataset MakeSyntheticDataset(const SyntheticCellConfig& config, std::ui
                     {"noise.marker_roll_sigma_rad", Text(n.marker_roll_sigma_rad)},
                     {"noise.ecm_position_sigma_m", Text(n.ecm_position_sigma_m)},
                     {"noise.ecm_rotation_sigma_rad", Text(n.ecm_rotation_sigma_rad)},
+                    {"predicted.touch_fle_m", Text(std::sqrt(3.0) * n.touch_sigma_m)},
                     {"ecm_motions", std::to_string(config.ecm_motions)},
                     {"ecm_motion_rad", Text(config.ecm_motion_rad)}};
 
