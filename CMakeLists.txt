@@ -22,6 +22,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)                      # sim: the simulated cell
+find_package(urdfdom REQUIRED)                         # sim: the arm models
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)    # sim: headless rendering through EGL
 
 if(RIGIDCAL_BUILD_TESTS)
   enable_testing()
@@ -32,6 +35,8 @@ endif()
 # Layers, lowest first. Each folder holds one library target (rigidcal::<folder>) and its test/.
 add_subdirectory(calib)        # calibration mathematics; Eigen only
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
+add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; Eigen only
+add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
 add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
 add_subdirectory(cli)          # the `rigidcal` program

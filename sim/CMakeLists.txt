@@ -1,0 +1,1 @@
+# rigidcal::sim (being written): the simulated cell.
