@@ -1,0 +1,91 @@
+#include "scenarios/evaluate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "calib/metrics.h"
+
+namespace rigidcal::scenarios {
+namespace {
+
+ErrorRow Compare(const std::string& transform, const std::string& method, const dataset::Estimate& estimate,
+                 const Eigen::Isometry3d& truth) {
+  ErrorRow row{transform, method, estimate.usable, estimate.reason, 0, 0};
+  if (estimate.usable && estimate.X) {
+    const TransformError error = CompareTransforms(*estimate.X, truth);
+    row.rotation_deg = error.rotation_rad * 180.0 / std::numbers::pi;
+    row.translation_mm = error.translation_m * 1e3;
+  }
+  return row;
+}
+
+double BoardPointsRmsMm(const Eigen::Isometry3d& X_WB_estimate, const Eigen::Isometry3d& X_WB_truth, const Board& board) {
+  Eigen::Matrix3Xd p_W(3, board.dot_count() + 1);
+  p_W << Eigen::Vector3d::Zero(), board.DotsInBoard();
+  const Eigen::Matrix3Xd difference = X_WB_estimate.inverse() * p_W - X_WB_truth.inverse() * p_W;
+  return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
+}
+
+}  // namespace
+
+std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration, const dataset::Truth& truth,
+                                          const Board& board) {
+  std::vector<ErrorRow> rows;
+  for (const auto& [arm, result] : calibration.arms) {
+    const auto it = truth.X_WB.find(arm);
+    if (it == truth.X_WB.end()) continue;
+    for (const auto& [method, estimate] : result.by_method) {
+      ErrorRow row = Compare(arm + ".X_WB", method, estimate, it->second);
+      if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
+      rows.push_back(row);
+    }
+  }
+  if (calibration.camera && truth.X_WC) rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
+  if (truth.X_KC) {
+    for (const auto& [method, estimate] : calibration.hand_eye) rows.push_back(Compare("hand_eye.X_KC", method, estimate, *truth.X_KC));
+  }
+  return rows;
+}
+
+std::string FormatErrorTable(const std::vector<ErrorRow>& rows) {
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-15s %-20s %14s %14s %12s\n", "transform", "method", "rotation_deg",
+                "translation_mm", "board_mm");
+  text += line;
+  for (const ErrorRow& row : rows) {
+    if (row.usable) {
+      char board[32] = "-";
+      if (std::isfinite(row.board_points_rms_mm)) std::snprintf(board, sizeof board, "%.4f", row.board_points_rms_mm);
+      std::snprintf(line, sizeof line, "%-15s %-20s %14.4f %14.4f %12s\n", row.transform.c_str(), row.method.c_str(),
+                    row.rotation_deg, row.translation_mm, board);
+    } else {
+      std::snprintf(line, sizeof line, "%-15s %-20s %29s  %s\n", row.transform.c_str(), row.method.c_str(), "unusable",
+                    row.reason.c_str());
+    }
+    text += line;
+  }
+  return text;
+}
+
+nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Provenance& meta) {
+  nlohmann::json json;
+  json["meta"] = nlohmann::json::object();
+  for (const auto& [key, value] : meta) json["meta"][key] = value;
+  json["errors"] = nlohmann::json::array();
+  for (const ErrorRow& row : rows) {
+    nlohmann::json entry = {{"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
+    if (row.usable) {
+      entry["rotation_deg"] = row.rotation_deg;
+      entry["translation_mm"] = row.translation_mm;
+      if (std::isfinite(row.board_points_rms_mm)) entry["board_points_rms_mm"] = row.board_points_rms_mm;
+    } else {
+      entry["reason"] = row.reason;
+    }
+    json["errors"].push_back(entry);
+  }
+  return json;
+}
+
+}  // namespace rigidcal::scenarios
