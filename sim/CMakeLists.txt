@@ -1,1 +1,44 @@
-# rigidcal::sim (being written): the simulated cell.
+# rigidcal::sim, the simulated dVRK cell: MuJoCo 2.2.2 rendering through EGL, the arms from URDF
+# (urdfdom), the noise models, and a backend of rig/'s interface. Depends on calib, kinematics, rig
+# and dataset; nothing below it depends on it.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+
+rigidcal_library(sim
+  SOURCES
+    mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
+    rgbd_noise.cc simulator.cc simulate.cc
+  PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig rigidcal::dataset mujoco::mujoco
+    Eigen3::Eigen
+  PRIVATE_DEPENDS urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
+    opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
+target_compile_definitions(rigidcal_sim PRIVATE
+  RIGIDCAL_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+
+# Writes models/psm.urdf and models/ecm.urdf from the DH tables (the checked-in files are its output).
+add_executable(rigidcal_write_models tools/write_models.cc)
+target_link_libraries(rigidcal_write_models PRIVATE rigidcal::sim rigidcal_warnings)
+
+add_executable(rigidcal_render_bench bench/render_bench.cc)
+target_link_libraries(rigidcal_render_bench PRIVATE rigidcal::sim rigidcal_warnings)
+
+if(RIGIDCAL_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/mujoco_fixture.cc)
+  add_library(rigidcal_sim_testing STATIC test/mujoco_fixture.cc)
+  target_link_libraries(rigidcal_sim_testing PUBLIC rigidcal::sim GTest::gtest PRIVATE rigidcal_warnings)
+  foreach(name mujoco_support config urdf_arm arm_error rgbd_noise)
+    rigidcal_test(sim_${name}_test
+      SOURCES test/${name}_test.cc
+      DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing
+      LABELS unit)
+  endforeach()
+  # These render (EGL, llvmpipe on CI): a handful of frames each.
+  foreach(name egl_context mjcf renderer simulator simulate)
+    rigidcal_test(sim_${name}_test
+      SOURCES test/${name}_test.cc
+      DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing opencv_aruco opencv_imgcodecs
+      LABELS sim)
+  endforeach()
+endif()
+
+add_executable(rigidcal_render_view tools/render_view.cc)
+target_link_libraries(rigidcal_render_view PRIVATE rigidcal::sim opencv_imgcodecs opencv_imgproc
+                      rigidcal_warnings)

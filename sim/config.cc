@@ -1,0 +1,376 @@
+#include "sim/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "calib/frames.h"
+
+namespace rigidcal::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy_rad) {
+  return (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
+  const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0);
+  return {ypr.z(), ypr.y(), ypr.x()};
+}
+
+Eigen::VectorXd Joints(std::initializer_list<double> values) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) q[i++] = v;
+  return q;
+}
+
+// Reads one YAML mapping, remembering which keys were used, so that unknown ones can be refused.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string file, std::string path)
+      : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    if (node_ && !node_.IsMap()) Fail(path_, "expected a mapping");
+  }
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
+    throw ConfigError(file_ + ": " + key + ": " + message);
+  }
+  std::string Key(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  template <typename T>
+  void Read(const std::string& key, T& value) {
+    if (!node_ || !node_[key]) return;
+    used_.insert(key);
+    try {
+      value = node_[key].as<T>();
+    } catch (const YAML::Exception& e) {
+      Fail(Key(key), std::string("not a valid value (") + e.what() + ")");
+    }
+  }
+  void ReadVector(const std::string& key, Eigen::VectorXd& value, int size = -1) {
+    std::vector<double> numbers;
+    if (!Has(key)) return;
+    Read(key, numbers);
+    if (size >= 0 && static_cast<int>(numbers.size()) != size) {
+      Fail(Key(key), "expected " + std::to_string(size) + " numbers, got " +
+                         std::to_string(numbers.size()));
+    }
+    value = Eigen::Map<Eigen::VectorXd>(numbers.data(), static_cast<Eigen::Index>(numbers.size()));
+  }
+  void ReadVector3(const std::string& key, Eigen::Vector3d& value) {
+    Eigen::VectorXd v = value;
+    ReadVector(key, v, 3);
+    value = v;
+  }
+  bool Has(const std::string& key) const { return node_ && node_[key]; }
+  MapReader Child(const std::string& key) {
+    if (Has(key)) used_.insert(key);
+    return MapReader(node_ ? node_[key] : YAML::Node(), file_, Key(key));
+  }
+  std::vector<std::string> Keys() {
+    std::vector<std::string> keys;
+    if (!node_) return keys;
+    for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+    return keys;
+  }
+  void MarkUsed(const std::string& key) { used_.insert(key); }
+  // Throws for any key of this mapping that no Read asked for.
+  void RefuseUnknown() const {
+    if (!node_) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!used_.count(key)) Fail(Key(key), "unknown key");
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> used_;
+};
+
+std::string Number(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.12g", value);
+  return text;
+}
+
+std::string List(const Eigen::VectorXd& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + Number(v[i]);
+  return text + "]";
+}
+
+}  // namespace
+
+NoiseConfig NoiseConfig::Zero() {
+  NoiseConfig zero;
+  zero.kinematic_error_mean_mm = 0;
+  zero.joint_noise_rad = zero.joint_noise_m = 0;
+  zero.base_position_jitter_mm = zero.base_rotation_jitter_deg = 0;
+  zero.touch_placement_mm = zero.adapter_tolerance_mm = 0;
+  zero.depth_subpixel = 0;
+  zero.depth_scale_bias = 0;
+  zero.depth_quantisation_mm = 0;
+  zero.disparity_search_px = 0;
+  zero.grazing_margin_deg = 0;
+  zero.depth_edge_jump_mm = 0;
+  zero.color_noise_sigma = 0;
+  return zero;
+}
+
+Eigen::Isometry3d DesignedBasePose(const ArmPlacement& placement) {
+  Eigen::Matrix3d R_WB;
+  if (placement.vertical) {
+    R_WB = Eigen::AngleAxisd(placement.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  } else {
+    // z from the board centre to the RCM, y horizontal, then turned by yaw about z.
+    const Eigen::Vector3d z = placement.p_WB.normalized();
+    Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(z);
+    if (y.norm() < 1e-9) y = Eigen::Vector3d::UnitY();
+    y.normalize();
+    const Eigen::Vector3d x = y.cross(z);
+    R_WB.col(0) = x;
+    R_WB.col(1) = y;
+    R_WB.col(2) = z;
+    R_WB = R_WB * Eigen::AngleAxisd(placement.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = R_WB;
+  X_WB.translation() = placement.p_WB;
+  return X_WB;
+}
+
+SimulationConfig DefaultSimulationConfig() {
+  SimulationConfig config;
+  CellConfig& cell = config.cell;
+  for (double y : {0.07, 0.0, -0.07}) {
+    for (double x : {-0.07, 0.0, 0.07}) cell.ring_locations.emplace_back(x, y);
+  }
+  cell.arms[std::string(kPsm1)] = {Eigen::Vector3d(0.0, -0.11, 0.10), false, 0.0};
+  cell.arms[std::string(kPsm2)] = {Eigen::Vector3d(0.0, 0.11, 0.10), false, 0.0};
+  cell.arms[std::string(kEcm)] = {Eigen::Vector3d(0.0, 0.0, 0.25), true, 0.0};
+  cell.X_KC.linear() = RotationFromRpy(Eigen::Vector3d(0, -10, 0) * kDeg);
+  cell.X_KC.translation() = Eigen::Vector3d(0.10, 0.0, -0.12);
+  cell.X_KA.translation() = Eigen::Vector3d(0.0, 0.0, 0.03);
+
+  ProcedureConfig& procedure = config.procedure;
+  procedure.ecm_calibration_jp = Joints({0, 0, 0, 0});
+  procedure.ecm_further_jp = {Joints({0.12, 0.0, 0.0, 0.2}), Joints({0.0, 0.12, 0.0, -0.2}),
+                              Joints({-0.10, -0.08, 0.02, 0.3}), Joints({0.08, -0.12, 0.0, -0.3})};
+  procedure.park_jp[std::string(kPsm1)] = Eigen::VectorXd::Zero(6);
+  procedure.park_jp[std::string(kPsm2)] = Eigen::VectorXd::Zero(6);
+  return config;
+}
+
+SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file.string() + ": cannot read: " + e.what());
+  }
+  const std::string name = file.string();
+  SimulationConfig config = DefaultSimulationConfig();
+  MapReader top(root, name, "");
+
+  MapReader cell = top.Child("cell");
+  {
+    CellConfig& c = config.cell;
+    MapReader board = cell.Child("board");
+    board.Read("aruco_dictionary", c.board.aruco_dictionary);
+    board.Read("marker_id", c.board.marker_id);
+    board.Read("marker_size_m", c.board.marker_size_m);
+    board.Read("dot_radius_m", c.board.dot_radius_m);
+    board.Read("above_height_m", c.board.above_height_m);
+    if (board.Has("dot_angles_deg")) {
+      std::vector<double> angles_deg;
+      board.Read("dot_angles_deg", angles_deg);
+      c.board.dot_angles_rad.clear();
+      for (double a : angles_deg) c.board.dot_angles_rad.push_back(a * kDeg);
+    }
+    board.RefuseUnknown();
+    if (const std::string why = c.board.WhyInvalid(); !why.empty()) board.Fail("cell.board", why);
+    cell.Read("board_size_m", c.board_size_m);
+    cell.Read("dot_diameter_m", c.dot_diameter_m);
+    cell.Read("ring_outer_diameter_m", c.ring_outer_diameter_m);
+    cell.Read("ring_tube_diameter_m", c.ring_tube_diameter_m);
+    cell.Read("psm1_marker_diameter_m", c.psm1_marker_diameter_m);
+    if (cell.Has("ring_locations_m")) {
+      std::vector<std::vector<double>> locations;
+      cell.Read("ring_locations_m", locations);
+      c.ring_locations.clear();
+      for (const auto& xy : locations) {
+        if (xy.size() != 2) cell.Fail("cell.ring_locations_m", "each location is [x, y]");
+        c.ring_locations.emplace_back(xy[0], xy[1]);
+      }
+    }
+    MapReader arms = cell.Child("arms");
+    for (const std::string& arm : arms.Keys()) {
+      if (!IsKnownArm(arm)) arms.Fail("cell.arms." + arm, "unknown arm (PSM1, PSM2, ECM)");
+      MapReader placement = arms.Child(arm);
+      ArmPlacement& p = c.arms[arm];
+      placement.ReadVector3("rcm_m", p.p_WB);
+      placement.Read("vertical", p.vertical);
+      double yaw_deg = p.yaw_rad / kDeg;
+      placement.Read("yaw_deg", yaw_deg);
+      p.yaw_rad = yaw_deg * kDeg;
+      placement.RefuseUnknown();
+    }
+    arms.RefuseUnknown();
+    MapReader mount = cell.Child("camera_mount");
+    Eigen::Vector3d p_KC = c.X_KC.translation(), rpy_deg = RpyFromRotation(c.X_KC.linear()) / kDeg;
+    mount.ReadVector3("p_KC_m", p_KC);
+    mount.ReadVector3("rpy_KC_deg", rpy_deg);
+    mount.RefuseUnknown();
+    c.X_KC.linear() = RotationFromRpy(rpy_deg * kDeg);
+    c.X_KC.translation() = p_KC;
+    MapReader adapter = cell.Child("adapter");
+    Eigen::Vector3d p_KA = c.X_KA.translation();
+    adapter.ReadVector3("p_KA_m", p_KA);
+    adapter.RefuseUnknown();
+    c.X_KA.translation() = p_KA;
+    cell.RefuseUnknown();
+  }
+
+  MapReader camera = top.Child("camera");
+  camera.Read("width_px", config.camera.width);
+  camera.Read("height_px", config.camera.height);
+  camera.Read("fovy_deg", config.camera.fovy_deg);
+  camera.RefuseUnknown();
+  if (config.camera.width <= 0 || config.camera.height <= 0 || config.camera.fovy_deg <= 0 ||
+      config.camera.fovy_deg >= 180) {
+    camera.Fail("camera", "width_px, height_px must be positive and fovy_deg in (0, 180)");
+  }
+
+  MapReader noise = top.Child("noise");
+  {
+    NoiseConfig& n = config.noise;
+    noise.Read("kinematic_error_mean_mm", n.kinematic_error_mean_mm);
+    noise.Read("joint_noise_rad", n.joint_noise_rad);
+    noise.Read("joint_noise_m", n.joint_noise_m);
+    noise.Read("base_position_jitter_mm", n.base_position_jitter_mm);
+    noise.Read("base_rotation_jitter_deg", n.base_rotation_jitter_deg);
+    noise.Read("touch_placement_mm", n.touch_placement_mm);
+    noise.Read("adapter_tolerance_mm", n.adapter_tolerance_mm);
+    noise.Read("depth_subpixel", n.depth_subpixel);
+    noise.Read("depth_focal_px", n.depth_focal_px);
+    noise.Read("depth_baseline_m", n.depth_baseline_m);
+    noise.Read("depth_scale_bias", n.depth_scale_bias);
+    noise.Read("depth_quantisation_mm", n.depth_quantisation_mm);
+    noise.Read("disparity_search_px", n.disparity_search_px);
+    noise.Read("grazing_margin_deg", n.grazing_margin_deg);
+    noise.Read("depth_edge_jump_mm", n.depth_edge_jump_mm);
+    noise.Read("color_noise_sigma", n.color_noise_sigma);
+    noise.RefuseUnknown();
+    for (double value : {n.kinematic_error_mean_mm, n.joint_noise_rad, n.joint_noise_m,
+                         n.base_position_jitter_mm, n.base_rotation_jitter_deg, n.touch_placement_mm,
+                         n.adapter_tolerance_mm, n.depth_subpixel, n.depth_quantisation_mm,
+                         n.disparity_search_px, n.grazing_margin_deg, n.depth_edge_jump_mm,
+                         n.color_noise_sigma}) {
+      if (!(value >= 0) || !std::isfinite(value)) {
+        noise.Fail("noise", "every noise knob but depth_scale_bias must be a finite value >= 0");
+      }
+    }
+    if (!(n.depth_focal_px > 0) || !(n.depth_baseline_m > 0)) {
+      noise.Fail("noise", "depth_focal_px and depth_baseline_m must be positive");
+    }
+  }
+
+  MapReader procedure = top.Child("procedure");
+  {
+    ProcedureConfig& p = config.procedure;
+    procedure.ReadVector("ecm_calibration_jp", p.ecm_calibration_jp, 4);
+    if (procedure.Has("ecm_further_jp")) {
+      std::vector<std::vector<double>> goals;
+      procedure.Read("ecm_further_jp", goals);
+      p.ecm_further_jp.clear();
+      for (auto& goal : goals) {
+        if (goal.size() != 4) procedure.Fail("procedure.ecm_further_jp", "each goal has 4 joints");
+        p.ecm_further_jp.push_back(Eigen::Map<Eigen::VectorXd>(goal.data(), 4));
+      }
+    }
+    MapReader park = procedure.Child("park_jp");
+    for (const std::string& arm : park.Keys()) {
+      if (arm != kPsm1 && arm != kPsm2) park.Fail("procedure.park_jp." + arm, "only PSMs park");
+      park.ReadVector(arm, p.park_jp[arm], 6);
+    }
+    park.RefuseUnknown();
+    procedure.RefuseUnknown();
+  }
+  top.RefuseUnknown();
+  return config;
+}
+
+std::string SimulationConfigYaml(const SimulationConfig& config) {
+  std::ostringstream y;
+  const CellConfig& c = config.cell;
+  y << "cell:\n  board:\n"
+    << "    aruco_dictionary: " << c.board.aruco_dictionary << "\n"
+    << "    marker_id: " << c.board.marker_id << "\n"
+    << "    marker_size_m: " << Number(c.board.marker_size_m) << "\n"
+    << "    dot_radius_m: " << Number(c.board.dot_radius_m) << "\n"
+    << "    above_height_m: " << Number(c.board.above_height_m) << "\n"
+    << "    dot_angles_deg: [";
+  for (size_t i = 0; i < c.board.dot_angles_rad.size(); ++i) {
+    y << (i ? ", " : "") << Number(c.board.dot_angles_rad[i] / kDeg);
+  }
+  y << "]\n  board_size_m: " << Number(c.board_size_m) << "\n"
+    << "  dot_diameter_m: " << Number(c.dot_diameter_m) << "\n"
+    << "  ring_outer_diameter_m: " << Number(c.ring_outer_diameter_m) << "\n"
+    << "  ring_tube_diameter_m: " << Number(c.ring_tube_diameter_m) << "\n"
+    << "  psm1_marker_diameter_m: " << Number(c.psm1_marker_diameter_m) << "\n"
+    << "  ring_locations_m: [";
+  for (size_t i = 0; i < c.ring_locations.size(); ++i) {
+    y << (i ? ", " : "") << "[" << Number(c.ring_locations[i].x()) << ", "
+      << Number(c.ring_locations[i].y()) << "]";
+  }
+  y << "]\n  arms:\n";
+  for (const auto& [arm, p] : c.arms) {
+    y << "    " << arm << ": {rcm_m: " << List(p.p_WB) << ", vertical: "
+      << (p.vertical ? "true" : "false") << ", yaw_deg: " << Number(p.yaw_rad / kDeg) << "}\n";
+  }
+  y << "  camera_mount: {p_KC_m: " << List(c.X_KC.translation())
+    << ", rpy_KC_deg: " << List(RpyFromRotation(c.X_KC.linear()) / kDeg) << "}\n"
+    << "  adapter: {p_KA_m: " << List(c.X_KA.translation()) << "}\n";
+  y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
+    << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
+  const NoiseConfig& n = config.noise;
+  y << "noise:\n"
+    << "  kinematic_error_mean_mm: " << Number(n.kinematic_error_mean_mm) << "\n"
+    << "  joint_noise_rad: " << Number(n.joint_noise_rad) << "\n"
+    << "  joint_noise_m: " << Number(n.joint_noise_m) << "\n"
+    << "  base_position_jitter_mm: " << Number(n.base_position_jitter_mm) << "\n"
+    << "  base_rotation_jitter_deg: " << Number(n.base_rotation_jitter_deg) << "\n"
+    << "  touch_placement_mm: " << Number(n.touch_placement_mm) << "\n"
+    << "  adapter_tolerance_mm: " << Number(n.adapter_tolerance_mm) << "\n"
+    << "  depth_subpixel: " << Number(n.depth_subpixel) << "\n"
+    << "  depth_focal_px: " << Number(n.depth_focal_px) << "\n"
+    << "  depth_baseline_m: " << Number(n.depth_baseline_m) << "\n"
+    << "  depth_scale_bias: " << Number(n.depth_scale_bias) << "\n"
+    << "  depth_quantisation_mm: " << Number(n.depth_quantisation_mm) << "\n"
+    << "  disparity_search_px: " << Number(n.disparity_search_px) << "\n"
+    << "  grazing_margin_deg: " << Number(n.grazing_margin_deg) << "\n"
+    << "  depth_edge_jump_mm: " << Number(n.depth_edge_jump_mm) << "\n"
+    << "  color_noise_sigma: " << Number(n.color_noise_sigma) << "\n";
+  const ProcedureConfig& p = config.procedure;
+  y << "procedure:\n  ecm_calibration_jp: " << List(p.ecm_calibration_jp) << "\n"
+    << "  ecm_further_jp: [";
+  for (size_t i = 0; i < p.ecm_further_jp.size(); ++i) {
+    y << (i ? ", " : "") << List(p.ecm_further_jp[i]);
+  }
+  y << "]\n  park_jp:\n";
+  for (const auto& [arm, q] : p.park_jp) y << "    " << arm << ": " << List(q) << "\n";
+  return y.str();
+}
+
+}  // namespace rigidcal::sim

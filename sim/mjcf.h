@@ -1,0 +1,54 @@
+#pragma once
+// The MuJoCo world (MJCF), generated from the project's own models, never kept by hand: the board with
+// its ArUco marker (a texture made with OpenCV), dots, the ring and the table, the arms from their URDF
+// (urdf_arm.h) at their base placements, the D435 on its mount on the endoscope, the touching adapter,
+// and the coloured marker on PSM1's tip. MuJoCo's world frame is the board frame W.
+//
+// Names in the model: joints "<ARM>/<joint>_joint", sites "<ARM>/tip" (the tip frame E or K),
+// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap body "ring".
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/config.h"
+#include "sim/urdf_arm.h"
+
+namespace rigidcal::sim {
+
+inline constexpr const char* kCameraName = "d435";
+inline constexpr const char* kRingBody = "ring";
+inline constexpr const char* kMarkerTextureFile = "aruco_marker.png";
+/// The board's top is this far below W's x-y plane, where the printed marker and dots are (their
+/// print is that thick), so that the renderer never has to decide between coplanar faces.
+inline constexpr double kPrintThickness_m = 5e-5;
+/// Near and far clipping planes (metres); the depth buffer's linearisation depends on them.
+inline constexpr double kNearClip_m = 0.01;
+inline constexpr double kFarClip_m = 5.0;
+
+/// What the MJCF needs that the configuration does not hold: the arms as they truly are.
+struct CellTruthGeometry {
+  std::map<std::string, UrdfArm> arms;             ///< The true arms (perturbed), from URDF.
+  std::map<std::string, Eigen::Isometry3d> X_WB;   ///< Their true base placements.
+  Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< The true adapter tip.
+};
+
+/// The MJCF text of the cell. It names kMarkerTextureFile, to be given to LoadModelFromXml with the
+/// bytes of MarkerTexturePng.
+std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
+                     const CellTruthGeometry& truth);
+
+/// The ArUco marker of `board` as a PNG image (cv::aruco::drawMarker), 100 pixels per marker cell.
+/// Throws std::invalid_argument for an unknown dictionary name.
+std::vector<std::uint8_t> MarkerTexturePng(const Board& board);
+
+/// OpenCV's predefined dictionary number of a name such as "DICT_4X4_50"; throws
+/// std::invalid_argument for an unknown name.
+int ArucoDictionaryId(const std::string& name);
+
+/// The joint's name in the model.
+std::string MjcfJointName(const std::string& arm, const std::string& urdf_joint);
+
+}  // namespace rigidcal::sim

@@ -1,0 +1,105 @@
+#include "sim/renderer.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "sim/mujoco_support.h"
+
+namespace rigidcal::sim {
+
+Eigen::Isometry3d X_GC() {
+  return Eigen::Isometry3d(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+}
+
+double LinearDepth(double d, double near_m, double far_m) {
+  return near_m / (1.0 - d * (1.0 - near_m / far_m));
+}
+
+CameraIntrinsics MujocoCameraIntrinsics(const mjModel& model, int camera_id, int width, int height) {
+  if (camera_id < 0 || camera_id >= model.ncam) {
+    throw std::invalid_argument("MujocoCameraIntrinsics: no camera " + std::to_string(camera_id));
+  }
+  const double fovy_rad = model.cam_fovy[camera_id] * std::numbers::pi / 180.0;
+  CameraIntrinsics camera;
+  camera.camera_name = mj_id2name(&model, mjOBJ_CAMERA, camera_id);
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = 0.5 * height / std::tan(0.5 * fovy_rad);
+  camera.cx = 0.5 * (width - 1);
+  camera.cy = 0.5 * (height - 1);
+  camera.distortion = {0, 0, 0, 0, 0};
+  return camera;
+}
+
+Eigen::Isometry3d CameraPoseInWorld(const mjModel& model, const mjData& data, int camera_id) {
+  (void)model;
+  return PoseFromMujocoFrame(data.cam_xpos + 3 * camera_id, data.cam_xmat + 9 * camera_id) * X_GC();
+}
+
+Renderer::Renderer(const mjModel& model, std::shared_ptr<EglContext> context, int width, int height)
+    : model_(model), context_(std::move(context)), width_(width), height_(height) {
+  InstallMujocoHandlers();
+  if (model.vis.global.offwidth < width || model.vis.global.offheight < height) {
+    std::ostringstream message;
+    message << "the model's offscreen buffer is " << model.vis.global.offwidth << " x "
+            << model.vis.global.offheight << ", smaller than the " << width << " x " << height
+            << " requested (visual/global offwidth, offheight)";
+    throw MujocoError(message.str());
+  }
+  context_->MakeCurrent();
+  mjv_defaultScene(&scene_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&gl_);
+  mjv_makeScene(&model_, &scene_, 2000);
+  mjr_makeContext(&model_, &gl_, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+  if (gl_.currentBuffer != mjFB_OFFSCREEN) {
+    throw MujocoError("MuJoCo could not make its offscreen framebuffer current");
+  }
+  raw_rgb_.resize(static_cast<size_t>(width) * height * 3);
+  raw_depth_.resize(static_cast<size_t>(width) * height);
+}
+
+Renderer::~Renderer() {
+  mjr_freeContext(&gl_);
+  mjv_freeScene(&scene_);
+}
+
+void Renderer::RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* depth) {
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = camera_id;
+  mjv_updateScene(&model_, &data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_render(viewport, &scene_, &gl_);
+  mjr_readPixels(rgb, depth, viewport, &gl_);
+}
+
+RenderedFrame Renderer::Render(mjData& data, int camera_id) {
+  context_->MakeCurrent();
+  RenderRaw(data, camera_id, raw_rgb_.data(), raw_depth_.data());
+  const double extent = model_.stat.extent;
+  const double near_m = model_.vis.map.znear * extent, far_m = model_.vis.map.zfar * extent;
+  RenderedFrame frame;
+  frame.width = width_;
+  frame.height = height_;
+  frame.rgb.resize(raw_rgb_.size());
+  frame.depth_m.resize(raw_depth_.size());
+  const size_t row_rgb = static_cast<size_t>(width_) * 3;
+  for (int row = 0; row < height_; ++row) {
+    // mjr_readPixels fills rows bottom-up; OpenCV's images are top-down.
+    const size_t from = static_cast<size_t>(height_ - 1 - row), to = static_cast<size_t>(row);
+    std::copy_n(raw_rgb_.data() + from * row_rgb, row_rgb, frame.rgb.data() + to * row_rgb);
+    const float* d = raw_depth_.data() + from * static_cast<size_t>(width_);
+    float* z = frame.depth_m.data() + to * static_cast<size_t>(width_);
+    for (int col = 0; col < width_; ++col) {
+      // d = 1 is the far plane: nothing there.
+      z[col] = d[col] >= 1.0f ? 0.0f : static_cast<float>(LinearDepth(d[col], near_m, far_m));
+    }
+  }
+  return frame;
+}
+
+}  // namespace rigidcal::sim

@@ -1,0 +1,152 @@
+#include "sim/simulate.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "calib/frames.h"
+#include "calib/version.h"
+#include "rig/touching.h"
+#include "sim/simulator.h"
+#include "sim/urdf_arm.h"
+
+namespace rigidcal::sim {
+namespace {
+
+void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
+  // Fixed PNG settings, so the bytes depend on the pixels alone.
+  const std::vector<int> parameters = {cv::IMWRITE_PNG_COMPRESSION, 3};
+  if (!cv::imwrite(file.string(), image, parameters)) {
+    throw std::runtime_error(file.string() + ": cannot write the image");
+  }
+}
+
+void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
+                const std::filesystem::path& depth_file) {
+  const int W = frame.camera.width, H = frame.camera.height;
+  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // imwrite takes BGR; the file holds rgb8 as PNG does
+  WritePng(color_file, bgr);
+  cv::Mat depth(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data()));
+  WritePng(depth_file, depth);
+}
+
+void WriteText(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+dataset::Provenance MakeProvenance(const SimulationConfig& config, std::uint64_t seed,
+                                   const std::string& generator) {
+  dataset::Provenance provenance = {{"generator", generator},
+                                    {"version", Version()},
+                                    {"source_revision", SourceRevision()},
+                                    {"seed", std::to_string(seed)}};
+  // Every knob, flattened with its unit in its name, from the same text a config file would hold.
+  std::istringstream yaml(SimulationConfigYaml(config));
+  std::string line, section, subsection;
+  while (std::getline(yaml, line)) {
+    const size_t indent = line.find_first_not_of(' ');
+    const size_t colon = line.find(':');
+    if (indent == std::string::npos || colon == std::string::npos) continue;
+    const std::string key = line.substr(indent, colon - indent);
+    std::string value = colon + 1 < line.size() ? line.substr(colon + 2) : "";
+    if (indent == 0) {
+      section = key;
+      subsection.clear();
+      if (!value.empty()) provenance.emplace_back("config." + key, value);
+    } else if (value.empty()) {
+      subsection = key;
+    } else {
+      const std::string prefix =
+          "config." + section + "." + (indent > 2 && !subsection.empty() ? subsection + "." : "");
+      provenance.emplace_back(prefix + key, value);
+    }
+  }
+  return provenance;
+}
+
+dataset::Truth MakeTruth(const Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0) {
+  dataset::Truth truth;
+  for (std::string_view arm : kArmNames) {
+    truth.X_WB[std::string(arm)] = simulator.true_X_WB(std::string(arm));
+  }
+  truth.X_WC = simulator.TrueCameraPoseAt(q_ecm_capture0);
+  truth.X_KC = simulator.true_X_KC();
+  return truth;
+}
+
+rig::TouchingPlan PlanOf(const SimulationConfig& config) {
+  rig::TouchingPlan plan;
+  plan.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
+  plan.dot_count = config.cell.board.dot_count();
+  plan.park_jp = config.procedure.park_jp;
+  plan.ecm_calibration_jp = config.procedure.ecm_calibration_jp;
+  plan.ecm_further_jp = config.procedure.ecm_further_jp;
+  return plan;
+}
+
+std::string ImageName(const char* kind, int id) {
+  char name[64];
+  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
+  return name;
+}
+
+}  // namespace
+
+std::filesystem::path DefaultConfigPath() { return ModelsDirectory() / "cell.yaml"; }
+
+dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
+                                 const std::filesystem::path& image_dir) {
+  Simulator simulator(config, seed);
+  SimulatedOperator touch_operator(simulator);
+  const rig::TouchingRecord record =
+      rig::RunTouchingProcedure(simulator, touch_operator, PlanOf(config));
+
+  dataset::Dataset dataset;
+  dataset.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
+  dataset.board = config.cell.board;
+  dataset.X_KA = config.cell.X_KA;  // the design: what the calibration knows
+  dataset.camera_file = "camera.yaml";
+  dataset.camera = simulator.intrinsics();
+  dataset.provenance = MakeProvenance(config, seed, "rigidcal simulate");
+  for (const rig::RecordedTouch& touch : record.touches) {
+    dataset::Touch row;
+    row.arm = touch.arm;
+    row.dot = touch.target.dot;
+    row.X_BTip = touch.measured_cp.X_BTip;
+    dataset.touches.push_back(row);
+  }
+  std::filesystem::create_directories(image_dir / "images");
+  for (const rig::RecordedCapture& capture : record.captures) {
+    dataset::Capture row;
+    row.id = capture.id;
+    row.X_BkK = capture.ecm_measured_cp.X_BTip;
+    row.color_file = ImageName("color", capture.id);
+    row.depth_file = ImageName("depth", capture.id);
+    WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
+    dataset.captures.push_back(row);
+  }
+  dataset.truth = MakeTruth(simulator, config.procedure.ecm_calibration_jp);
+  return dataset;
+}
+
+void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,
+                           const std::filesystem::path& out_dir) {
+  Simulator simulator(config, seed);
+  for (const auto& [arm, q] : config.procedure.park_jp) simulator.arm(arm).move_jp(q);
+  simulator.arm(kEcm).move_jp(config.procedure.ecm_calibration_jp);
+  const rig::RgbdFrame frame = simulator.camera().capture();
+  std::filesystem::create_directories(out_dir);
+  WriteFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  WriteText(out_dir / "camera.yaml", dataset::CameraYamlText(frame.camera));
+  WriteText(out_dir / "truth.yaml",
+            dataset::TruthYamlText(MakeTruth(simulator, config.procedure.ecm_calibration_jp)));
+}
+
+}  // namespace rigidcal::sim
