@@ -21,7 +21,7 @@ target_link_libraries(rigidcal_write_models PRIVATE rigidcal::sim rigidcal_warni
 add_executable(rigidcal_render_bench bench/render_bench.cc)
 target_link_libraries(rigidcal_render_bench PRIVATE rigidcal::sim rigidcal_warnings)
 
-if(RIGIDCAL_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/mujoco_fixture.cc)
+if(RIGIDCAL_BUILD_TESTS)
   add_library(rigidcal_sim_testing STATIC test/mujoco_fixture.cc)
   target_link_libraries(rigidcal_sim_testing PUBLIC rigidcal::sim GTest::gtest PRIVATE rigidcal_warnings)
   foreach(name mujoco_support config urdf_arm arm_error rgbd_noise)

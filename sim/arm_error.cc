@@ -55,8 +55,9 @@ std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal, const Eig
     int attempts = 0;
     while (static_cast<int>(samples.size()) < count) {
       if (++attempts > 4 * count) {
-        throw std::runtime_error("WorkspaceSamples(" + nominal.name +
-                                 "): the board's workspace is mostly out of reach");
+        throw std::runtime_error(nominal.name +
+                                 " cannot reach most of the board's workspace from its base: "
+                                 "move its RCM (cell.arms." + nominal.name + ".rcm_m) nearer");
       }
       const Eigen::Vector3d p_W(0.18 * unit(rng) - 0.09, 0.18 * unit(rng) - 0.09, 0.06 * unit(rng));
       const kinematics::IkResult result =
@@ -86,17 +87,15 @@ double MeanTipError(const ArmModel& nominal, const ArmModel& truth,
 
 TrueArm DrawTrueArm(const ArmModel& nominal, const Eigen::Isometry3d& X_WB, double mean_tip_error_m,
                     std::mt19937_64& rng) {
-  // Draw the direction and the samples whatever the figure, so that the random streams after this do
-  // not depend on it.
   std::normal_distribution<double> gauss(0.0, 1.0);
   constexpr double kReach_m = 0.2;
   DhDeltas direction(static_cast<size_t>(nominal.dof()));
   for (Eigen::Vector4d& delta : direction) {
     delta << gauss(rng), kReach_m * gauss(rng), gauss(rng), kReach_m * gauss(rng);
   }
-  const std::vector<Eigen::VectorXd> samples = WorkspaceSamples(nominal, X_WB, 64, rng);
   TrueArm truth{nominal, DhDeltas(direction.size(), Eigen::Vector4d::Zero()), 0.0};
-  if (mean_tip_error_m <= 0) return truth;
+  if (mean_tip_error_m <= 0) return truth;  // nothing else draws from this arm's stream
+  const std::vector<Eigen::VectorXd> samples = WorkspaceSamples(nominal, X_WB, 64, rng);
   auto scaled = [&](double scale) {
     DhDeltas deltas = direction;
     for (Eigen::Vector4d& delta : deltas) delta *= scale;

@@ -38,8 +38,9 @@ Eigen::VectorXd Joints(std::initializer_list<double> values) {
 class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string file, std::string path)
-      : node_(node), file_(std::move(file)), path_(std::move(path)) {
-    if (node_ && !node_.IsMap()) Fail(path_, "expected a mapping");
+      : node_(node), file_(std::move(file)), path_(std::move(path)),
+        present_(node.IsDefined() && !node.IsNull()) {
+    if (present_ && !node_.IsMap()) Fail(path_, "expected a mapping");
   }
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const {
     throw ConfigError(file_ + ": " + key + ": " + message);
@@ -48,10 +49,10 @@ class MapReader {
 
   template <typename T>
   void Read(const std::string& key, T& value) {
-    if (!node_ || !node_[key]) return;
+    if (!Has(key)) return;
     used_.insert(key);
     try {
-      value = node_[key].as<T>();
+      value = Get(key).as<T>();
     } catch (const YAML::Exception& e) {
       Fail(Key(key), std::string("not a valid value (") + e.what() + ")");
     }
@@ -71,30 +72,34 @@ class MapReader {
     ReadVector(key, v, 3);
     value = v;
   }
-  bool Has(const std::string& key) const { return node_ && node_[key]; }
+  bool Has(const std::string& key) const { return present_ && Get(key).IsDefined(); }
   MapReader Child(const std::string& key) {
-    if (Has(key)) used_.insert(key);
-    return MapReader(node_ ? node_[key] : YAML::Node(), file_, Key(key));
+    if (!Has(key)) return MapReader(YAML::Node(YAML::NodeType::Undefined), file_, Key(key));
+    used_.insert(key);
+    return MapReader(Get(key), file_, Key(key));
   }
-  std::vector<std::string> Keys() {
+  std::vector<std::string> Keys() const {
     std::vector<std::string> keys;
-    if (!node_) return keys;
+    if (!present_) return keys;
     for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
     return keys;
   }
-  void MarkUsed(const std::string& key) { used_.insert(key); }
   // Throws for any key of this mapping that no Read asked for.
   void RefuseUnknown() const {
-    if (!node_) return;
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+    for (const std::string& key : Keys()) {
       if (!used_.count(key)) Fail(Key(key), "unknown key");
     }
   }
 
  private:
+  // Const access: looking a key up must not insert it.
+  YAML::Node Get(const std::string& key) const {
+    const YAML::Node& node = node_;
+    return node[key];
+  }
   YAML::Node node_;
   std::string file_, path_;
+  bool present_;
   std::set<std::string> used_;
 };
 

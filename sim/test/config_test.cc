@@ -1,0 +1,73 @@
+#include "sim/config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "sim/simulate.h"
+
+namespace rigidcal::sim {
+namespace {
+
+std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(ConfigTest, TheDocumentedFileHoldsTheCompiledDefaults) {
+  const SimulationConfig from_file = LoadSimulationConfig(DefaultConfigPath());
+  EXPECT_EQ(SimulationConfigYaml(from_file), SimulationConfigYaml(DefaultSimulationConfig()));
+}
+
+TEST(ConfigTest, TextRoundTrips) {
+  SimulationConfig config = DefaultSimulationConfig();
+  config.noise.depth_subpixel = 0.05;
+  config.camera.width = 640;
+  config.cell.arms["PSM1"].p_WB.x() = 0.01;
+  const std::filesystem::path file = WriteFile("rigidcal_config_round_trip.yaml",
+                                               SimulationConfigYaml(config));
+  EXPECT_EQ(SimulationConfigYaml(LoadSimulationConfig(file)), SimulationConfigYaml(config));
+}
+
+TEST(ConfigTest, UnknownKeysAndBadValuesAreRefusedWithFileAndKey) {
+  const std::filesystem::path file =
+      WriteFile("rigidcal_config_unknown.yaml", "noise:\n  depth_subpixle: 0.1\n");
+  try {
+    LoadSimulationConfig(file);
+    FAIL() << "a misspelt key was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("noise.depth_subpixle"), std::string::npos) << what;
+  }
+  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_neg.yaml", "noise: {joint_noise_rad: -1}\n")),
+               ConfigError);
+  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_arm.yaml", "cell: {arms: {PSM3: {}}}\n")),
+               ConfigError);
+  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_jp.yaml",
+                                              "procedure: {ecm_calibration_jp: [0, 0]}\n")),
+               ConfigError);
+  EXPECT_THROW(LoadSimulationConfig("/nonexistent/cell.yaml"), ConfigError);
+}
+
+TEST(ConfigTest, ZeroNoiseHasEveryKnobAtZero) {
+  const NoiseConfig zero = NoiseConfig::Zero();
+  EXPECT_EQ(zero.kinematic_error_mean_mm, 0);
+  EXPECT_EQ(zero.depth_subpixel, 0);
+  EXPECT_EQ(zero.color_noise_sigma, 0);
+  EXPECT_EQ(zero.disparity_search_px, 0);
+  // The physical constants of the D435 stay: they are not noise.
+  EXPECT_EQ(zero.depth_focal_px, 640);
+}
+
+TEST(ConfigTest, TiltedBasesPointTheirZFromTheBoardCentreToTheRcm) {
+  const ArmPlacement placement{Eigen::Vector3d(0, -0.11, 0.1), false, 0.0};
+  const Eigen::Isometry3d X_WB = DesignedBasePose(placement);
+  EXPECT_LT((X_WB.linear().col(2) - placement.p_WB.normalized()).norm(), 1e-12);
+  EXPECT_NEAR(X_WB.linear().col(1).z(), 0.0, 1e-12) << "y is horizontal";
+  EXPECT_NEAR(X_WB.linear().determinant(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace rigidcal::sim
