@@ -35,7 +35,8 @@ Residual Evaluate(const ArmModel& arm, const Eigen::Isometry3d& X_BGoal, const E
       r.jacobian = J.topRows(3);
       break;
     case IkTask::kPositionAndApproach: {
-      // e = z_tip x z_goal vanishes when the approach axes agree; d e/dt = [z_goal]x [z_tip]x omega.
+      // e = z_tip x z_goal vanishes when the approach axes agree; d e/dt = [z_goal]x [z_tip]x
+      // omega.
       const Eigen::Vector3d z_tip = X_BTip.linear().col(2), z_goal = X_BGoal.linear().col(2);
       const Eigen::Vector3d e = z_tip.cross(z_goal);
       r.orientation_rad = std::atan2(e.norm(), z_tip.dot(z_goal));
@@ -74,7 +75,8 @@ Eigen::MatrixXd TipJacobian(const ArmModel& arm, const Eigen::VectorXd& q) {
   const Eigen::Vector3d p_BTip = (frames.back() * arm.X_LastTip).translation();
   Eigen::MatrixXd J(6, arm.dof());
   for (int i = 0; i < arm.dof(); ++i) {
-    // In modified DH, joint i moves about (or along) the z axis of frame i, whose origin lies on it.
+    // In modified DH, joint i moves about (or along) the z axis of frame i, whose origin lies on
+    // it.
     const Eigen::Isometry3d& X_Bi = frames[static_cast<size_t>(i)];
     const Eigen::Vector3d z = X_Bi.linear().col(2);
     if (arm.joints[static_cast<size_t>(i)].type == JointType::kRevolute) {
@@ -86,8 +88,8 @@ Eigen::MatrixXd TipJacobian(const ArmModel& arm, const Eigen::VectorXd& q) {
   return J;
 }
 
-IkResult SolveIk(const ArmModel& arm, const Eigen::Isometry3d& X_BGoal, const Eigen::VectorXd& q_seed,
-                 const IkOptions& options) {
+IkResult SolveIk(const ArmModel& arm, const Eigen::Isometry3d& X_BGoal,
+                 const Eigen::VectorXd& q_seed, const IkOptions& options) {
   if (q_seed.size() != arm.dof()) {
     std::ostringstream message;
     message << "SolveIk(" << arm.name << "): seed has " << q_seed.size() << " values for "
@@ -108,8 +110,8 @@ IkResult SolveIk(const ArmModel& arm, const Eigen::Isometry3d& X_BGoal, const Ei
   Residual r = Evaluate(arm, X_BGoal, result.q, options);
   for (; result.iterations < options.max_iterations && !done(r); ++result.iterations) {
     const Eigen::MatrixXd& J = r.jacobian;
-    const Eigen::MatrixXd JJt = J * J.transpose() +
-                                lambda2 * Eigen::MatrixXd::Identity(J.rows(), J.rows());
+    const Eigen::MatrixXd JJt =
+        J * J.transpose() + lambda2 * Eigen::MatrixXd::Identity(J.rows(), J.rows());
     Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(r.error);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > options.max_step) dq *= options.max_step / largest;

@@ -13,3 +13,5 @@ if(RIGIDCAL_BUILD_TESTS)
       LABELS unit)
   endforeach()
 endif()
+
+add_subdirectory(replay)

@@ -12,8 +12,8 @@ std::string UnreachableMessage(const std::string& arm, const std::string& target
                                const std::string& why) {
   std::ostringstream message;
   message << arm << " cannot reach " << target << ": best attempt misses by "
-          << position_residual_m * 1e3 << " mm and " << orientation_residual_rad * 180 / std::numbers::pi
-          << " deg";
+          << position_residual_m * 1e3 << " mm and "
+          << orientation_residual_rad * 180 / std::numbers::pi << " deg";
   if (!why.empty()) message << " (" << why << ")";
   return message.str();
 }

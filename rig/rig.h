@@ -1,12 +1,12 @@
 #pragma once
-// The backend boundary: one interface for "the rig" (the dVRK's arms and the RGB-D camera), named after
-// CRTK (../shared/facts.md, "dVRK software interfaces") so that a ROS backend for a real dVRK can
-// implement it without the code above it changing. The simulator (sim/simulator.h) implements it, and a
-// recorded dataset can replay through it. Ground truth is never reachable through this interface: only
-// through a backend's own API (sim::Simulator's truth accessors).
+// The backend boundary: one interface for "the rig" (the dVRK's arms and the RGB-D camera), named
+// after CRTK (../shared/facts.md, "dVRK software interfaces") so that a ROS backend for a real dVRK
+// can implement it without the code above it changing. The simulator (sim/simulator.h) implements
+// it, and a recorded dataset can replay through it. Ground truth is never reachable through this
+// interface: only through a backend's own API (sim::Simulator's truth accessors).
 //
-// Frames (calib/frames.h): each arm reports in its own base frame B (at its RCM); the tip is E for a PSM
-// and K for the ECM. SI units: metres, radians, seconds.
+// Frames (calib/frames.h): each arm reports in its own base frame B (at its RCM); the tip is E for
+// a PSM and K for the ECM. SI units: metres, radians, seconds.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -19,8 +19,8 @@
 
 namespace rigidcal::rig {
 
-/// A goal that the arm cannot reach within its joint limits. what() names the arm, the target and the
-/// residual of the best attempt.
+/// A goal that the arm cannot reach within its joint limits. what() names the arm, the target and
+/// the residual of the best attempt.
 class UnreachableError : public std::runtime_error {
  public:
   UnreachableError(std::string arm, std::string target, double position_residual_m,
@@ -105,16 +105,16 @@ class Rig {
   virtual Camera& camera() = 0;
 };
 
-/// A target of the touching procedure (../shared/method.md, Step 1): dot 1..n, or the point above the
-/// board (dot = 0).
+/// A target of the touching procedure (../shared/method.md, Step 1): dot 1..n, or the point above
+/// the board (dot = 0).
 struct TouchTarget {
   int dot = 0;
   bool is_above() const { return dot == 0; }
   std::string label() const { return is_above() ? "above" : "dot " + std::to_string(dot); }
 };
 
-/// Whoever places an arm's tip (a PSM's tool tip, the ECM's adapter tip) on a board target by hand: a
-/// person at a real dVRK, the simulated operator in simulation. Returns when the tip is there.
+/// Whoever places an arm's tip (a PSM's tool tip, the ECM's adapter tip) on a board target by hand:
+/// a person at a real dVRK, the simulated operator in simulation. Returns when the tip is there.
 class Operator {
  public:
   virtual ~Operator() = default;

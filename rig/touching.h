@@ -1,9 +1,9 @@
 #pragma once
-// The touching procedure on the rig (../shared/method.md, Step 1, and the captures of Steps 2-3 and of
-// the Tsai-Lenz baseline): each arm's tip is placed on dots 1..n and on a point above the board by the
-// operator, and what the arm reports is recorded; then the ECM moves the camera to the calibration pose
-// and to m further poses, and the camera captures at each. Backend-neutral: it runs the same on the
-// simulator and on a real dVRK.
+// The touching procedure on the rig (../shared/method.md, Step 1, and the captures of Steps 2-3 and
+// of the Tsai-Lenz baseline): each arm's tip is placed on dots 1..n and on a point above the board
+// by the operator, and what the arm reports is recorded; then the ECM moves the camera to the
+// calibration pose and to m further poses, and the camera captures at each. Backend-neutral: it
+// runs the same on the simulator and on a real dVRK.
 
 #include <Eigen/Geometry>
 #include <map>
@@ -17,7 +17,8 @@ namespace rigidcal::rig {
 struct TouchingPlan {
   std::vector<std::string> arms = {"PSM1", "PSM2", "ECM"};  ///< Touching order.
   int dot_count = 8;                                        ///< Dots 1..n, then "above".
-  /// Joint goals each arm moves to after its touches, out of the camera's view (arms not listed stay).
+  /// Joint goals each arm moves to after its touches, out of the camera's view (arms not listed
+  /// stay).
   std::map<std::string, Eigen::VectorXd> park_jp;
   /// The ECM's joint goal for the calibration capture (capture 0).
   Eigen::VectorXd ecm_calibration_jp;
@@ -42,8 +43,8 @@ struct RecordedCapture {
 };
 
 struct TouchingRecord {
-  std::vector<RecordedTouch> touches;    ///< In the order touched.
-  std::vector<RecordedCapture> captures; ///< 0: the calibration pose, then the further poses.
+  std::vector<RecordedTouch> touches;     ///< In the order touched.
+  std::vector<RecordedCapture> captures;  ///< 0: the calibration pose, then the further poses.
 };
 
 /// Why `plan` cannot run on `rig` (an arm it lacks, fewer than 3 dots, an ECM joint goal of the

@@ -37,14 +37,15 @@ Eigen::Isometry3d ReachGoal(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d
   const Eigen::Vector3d down_B = X_WB.linear().transpose() * -Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d approach_B = (shaft_B + down_B).normalized();
   Eigen::Isometry3d X_BGoal = Eigen::Isometry3d::Identity();
-  X_BGoal.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), approach_B)
-                         .toRotationMatrix();
+  X_BGoal.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), approach_B).toRotationMatrix();
   X_BGoal.translation() = p_BTarget;
   return X_BGoal;
 }
 
-std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal, const Eigen::Isometry3d& X_WB,
-                                              int count, std::mt19937_64& rng) {
+std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal,
+                                              const Eigen::Isometry3d& X_WB, int count,
+                                              std::mt19937_64& rng) {
   std::vector<Eigen::VectorXd> samples;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   if (nominal.dof() == 6) {
@@ -57,7 +58,8 @@ std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal, const Eig
       if (++attempts > 4 * count) {
         throw std::runtime_error(nominal.name +
                                  " cannot reach most of the board's workspace from its base: "
-                                 "move its RCM (cell.arms." + nominal.name + ".rcm_m) nearer");
+                                 "move its RCM (cell.arms." +
+                                 nominal.name + ".rcm_m) nearer");
       }
       const Eigen::Vector3d p_W(0.18 * unit(rng) - 0.09, 0.18 * unit(rng) - 0.09, 0.06 * unit(rng));
       const kinematics::IkResult result =

@@ -38,7 +38,9 @@ Eigen::VectorXd Joints(std::initializer_list<double> values) {
 class MapReader {
  public:
   MapReader(const YAML::Node& node, std::string file, std::string path)
-      : node_(node), file_(std::move(file)), path_(std::move(path)),
+      : node_(node),
+        file_(std::move(file)),
+        path_(std::move(path)),
         present_(node.IsDefined() && !node.IsNull()) {
     if (present_ && !node_.IsMap()) Fail(path_, "expected a mapping");
   }
@@ -62,8 +64,8 @@ class MapReader {
     if (!Has(key)) return;
     Read(key, numbers);
     if (size >= 0 && static_cast<int>(numbers.size()) != size) {
-      Fail(Key(key), "expected " + std::to_string(size) + " numbers, got " +
-                         std::to_string(numbers.size()));
+      Fail(Key(key),
+           "expected " + std::to_string(size) + " numbers, got " + std::to_string(numbers.size()));
     }
     value = Eigen::Map<Eigen::VectorXd>(numbers.data(), static_cast<Eigen::Index>(numbers.size()));
   }
@@ -277,11 +279,11 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     noise.Read("depth_edge_jump_mm", n.depth_edge_jump_mm);
     noise.Read("color_noise_sigma", n.color_noise_sigma);
     noise.RefuseUnknown();
-    for (double value : {n.kinematic_error_mean_mm, n.joint_noise_rad, n.joint_noise_m,
-                         n.base_position_jitter_mm, n.base_rotation_jitter_deg, n.touch_placement_mm,
-                         n.adapter_tolerance_mm, n.depth_subpixel, n.depth_quantisation_mm,
-                         n.disparity_search_px, n.grazing_margin_deg, n.depth_edge_jump_mm,
-                         n.color_noise_sigma}) {
+    for (double value :
+         {n.kinematic_error_mean_mm, n.joint_noise_rad, n.joint_noise_m, n.base_position_jitter_mm,
+          n.base_rotation_jitter_deg, n.touch_placement_mm, n.adapter_tolerance_mm,
+          n.depth_subpixel, n.depth_quantisation_mm, n.disparity_search_px, n.grazing_margin_deg,
+          n.depth_edge_jump_mm, n.color_noise_sigma}) {
       if (!(value >= 0) || !std::isfinite(value)) {
         noise.Fail("noise", "every noise knob but depth_scale_bias must be a finite value >= 0");
       }
@@ -341,8 +343,9 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   }
   y << "]\n  arms:\n";
   for (const auto& [arm, p] : c.arms) {
-    y << "    " << arm << ": {rcm_m: " << List(p.p_WB) << ", vertical: "
-      << (p.vertical ? "true" : "false") << ", yaw_deg: " << Number(p.yaw_rad / kDeg) << "}\n";
+    y << "    " << arm << ": {rcm_m: " << List(p.p_WB)
+      << ", vertical: " << (p.vertical ? "true" : "false")
+      << ", yaw_deg: " << Number(p.yaw_rad / kDeg) << "}\n";
   }
   y << "  camera_mount: {p_KC_m: " << List(c.X_KC.translation())
     << ", rpy_KC_deg: " << List(RpyFromRotation(c.X_KC.linear()) / kDeg) << "}\n"

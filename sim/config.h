@@ -1,9 +1,9 @@
 #pragma once
 // The configuration of the simulated cell: its layout (board, arms' RCM placements, camera mount,
-// adapter, markers), the camera, the noise models and the touching plan. A plain struct loaded from one
-// YAML file (models/cell.yaml documents every knob with its unit), printed into every result. The
-// compiled defaults are models/cell.yaml's values, and a test keeps the two equal. Every noise knob at
-// zero gives exact data.
+// adapter, markers), the camera, the noise models and the touching plan. A plain struct loaded from
+// one YAML file (models/cell.yaml documents every knob with its unit), printed into every result.
+// The compiled defaults are models/cell.yaml's values, and a test keeps the two equal. Every noise
+// knob at zero gives exact data.
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -26,16 +26,16 @@ class ConfigError : public std::runtime_error {
 /// setup-joint jitter of NoiseConfig).
 struct ArmPlacement {
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();  ///< The RCM in W, metres.
-  /// The base's z axis points from the board centre to the RCM ("tilt"), turned by yaw_rad about it;
-  /// or, when `vertical` is set, straight up, turned by yaw_rad about W's z.
+  /// The base's z axis points from the board centre to the RCM ("tilt"), turned by yaw_rad about
+  /// it; or, when `vertical` is set, straight up, turned by yaw_rad about W's z.
   bool vertical = false;
   double yaw_rad = 0;
 };
 
 struct CellConfig {
-  Board board;                       ///< Marker, dots (calib/board.h).
-  double board_size_m = 0.22;        ///< Side of the square board.
-  double dot_diameter_m = 0.005;     ///< Printed dots.
+  Board board;                    ///< Marker, dots (calib/board.h).
+  double board_size_m = 0.22;     ///< Side of the square board.
+  double dot_diameter_m = 0.005;  ///< Printed dots.
   double ring_outer_diameter_m = 0.015;
   double ring_tube_diameter_m = 0.003;
   /// The 9 ring locations in W's x-y plane (metres), a 3 x 3 grid covering the board.
@@ -51,7 +51,7 @@ struct CellConfig {
 
 struct CameraConfig {
   int width = 1280, height = 720;  ///< Colour (and aligned depth) resolution, pixels.
-  double fovy_deg = 42.76;         ///< Vertical field of view: fy = (H/2)/tan(fovy/2) = 920 px at 720.
+  double fovy_deg = 42.76;  ///< Vertical field of view: fy = (H/2)/tan(fovy/2) = 920 px at 720.
 };
 
 struct NoiseConfig {
@@ -59,29 +59,31 @@ struct NoiseConfig {
   double kinematic_error_mean_mm = 1.02;  ///< Mean tip error of the true arm over its workspace.
   double joint_noise_rad = 7.7e-6;        ///< Per-reading noise (1 sigma) of revolute joints.
   double joint_noise_m = 1.3e-6;          ///< Per-reading noise (1 sigma) of prismatic joints.
-  double base_position_jitter_mm = 10;    ///< Setup joints: true RCM off its design, 1 sigma per axis.
-  double base_rotation_jitter_deg = 1;    ///< Setup joints: true base rotation off design, 1 sigma.
-  double touch_placement_mm = 0.25;       ///< Operator's tip placement on a dot, 1 sigma per axis in-plane.
-  double adapter_tolerance_mm = 0.1;      ///< True adapter tip off its design, 1 sigma per axis.
+  double base_position_jitter_mm =
+      10;  ///< Setup joints: true RCM off its design, 1 sigma per axis.
+  double base_rotation_jitter_deg = 1;  ///< Setup joints: true base rotation off design, 1 sigma.
+  double touch_placement_mm =
+      0.25;  ///< Operator's tip placement on a dot, 1 sigma per axis in-plane.
+  double adapter_tolerance_mm = 0.1;  ///< True adapter tip off its design, 1 sigma per axis.
   // The D435 (facts.md, "RealSense D435").
-  double depth_subpixel = 0.08;           ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
-  double depth_focal_px = 640;            ///< f of the depth imager at 1280 x 720.
-  double depth_baseline_m = 0.05;         ///< B.
-  double depth_scale_bias = -0.0193;      ///< Relative depth scale error (980.7 mm for 1000 mm).
-  double depth_quantisation_mm = 1;       ///< Depth rounded to this step (the 16UC1 format is mm).
-  double disparity_search_px = 126;       ///< Z_min = f B / this; 0 = no minimum range.
-  double grazing_margin_deg = 5;          ///< Invalid where the incidence angle exceeds 90 - this.
-  double depth_edge_jump_mm = 10;         ///< Invalid where a 4-neighbour's depth jumps by more; 0 = off.
-  double color_noise_sigma = 2;           ///< Colour noise, 8-bit levels, 1 sigma per channel.
+  double depth_subpixel = 0.08;       ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
+  double depth_focal_px = 640;        ///< f of the depth imager at 1280 x 720.
+  double depth_baseline_m = 0.05;     ///< B.
+  double depth_scale_bias = -0.0193;  ///< Relative depth scale error (980.7 mm for 1000 mm).
+  double depth_quantisation_mm = 1;   ///< Depth rounded to this step (the 16UC1 format is mm).
+  double disparity_search_px = 126;   ///< Z_min = f B / this; 0 = no minimum range.
+  double grazing_margin_deg = 5;      ///< Invalid where the incidence angle exceeds 90 - this.
+  double depth_edge_jump_mm = 10;  ///< Invalid where a 4-neighbour's depth jumps by more; 0 = off.
+  double color_noise_sigma = 2;    ///< Colour noise, 8-bit levels, 1 sigma per channel.
 
   /// Every knob at zero: exact data.
   static NoiseConfig Zero();
 };
 
 struct ProcedureConfig {
-  Eigen::VectorXd ecm_calibration_jp;                ///< ECM joints at capture 0.
-  std::vector<Eigen::VectorXd> ecm_further_jp;       ///< ECM joints at captures 1..m (AX = XB).
-  std::map<std::string, Eigen::VectorXd> park_jp;    ///< PSM joints out of the view after touching.
+  Eigen::VectorXd ecm_calibration_jp;              ///< ECM joints at capture 0.
+  std::vector<Eigen::VectorXd> ecm_further_jp;     ///< ECM joints at captures 1..m (AX = XB).
+  std::map<std::string, Eigen::VectorXd> park_jp;  ///< PSM joints out of the view after touching.
 };
 
 struct SimulationConfig {
@@ -98,7 +100,8 @@ SimulationConfig DefaultSimulationConfig();
 /// Throws ConfigError naming the file and the key.
 SimulationConfig LoadSimulationConfig(const std::filesystem::path& file);
 
-/// The configuration as YAML text in LoadSimulationConfig's format (for provenance and round trips).
+/// The configuration as YAML text in LoadSimulationConfig's format (for provenance and round
+/// trips).
 std::string SimulationConfigYaml(const SimulationConfig& config);
 
 /// The true base pose X_WB of an arm placed as designed (no jitter).

@@ -48,11 +48,21 @@ Attempt ContextOn(EGLDisplay display) {
     attempt.failure = "eglInitialize failed (" + EglErrorText(eglGetError()) + ")";
     return attempt;
   }
-  const EGLint config_attributes[] = {EGL_RED_SIZE,        8, EGL_GREEN_SIZE, 8,
-                                      EGL_BLUE_SIZE,       8, EGL_ALPHA_SIZE, 8,
-                                      EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT,
-                                      EGL_DEPTH_SIZE,      24, EGL_RENDERABLE_TYPE,
-                                      EGL_OPENGL_BIT,      EGL_NONE};
+  const EGLint config_attributes[] = {EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_ALPHA_SIZE,
+                                      8,
+                                      EGL_SURFACE_TYPE,
+                                      EGL_PBUFFER_BIT,
+                                      EGL_DEPTH_SIZE,
+                                      24,
+                                      EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT,
+                                      EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (eglChooseConfig(display, config_attributes, &config, 1, &count) != EGL_TRUE || count < 1) {
@@ -79,7 +89,8 @@ Attempt ContextOn(EGLDisplay display) {
     return attempt;
   }
   if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context) != EGL_TRUE) {
-    attempt.failure = "eglMakeCurrent without a surface failed (" + EglErrorText(eglGetError()) + ")";
+    attempt.failure =
+        "eglMakeCurrent without a surface failed (" + EglErrorText(eglGetError()) + ")";
     eglDestroyContext(display, context);
     eglTerminate(display);
     return attempt;
@@ -113,8 +124,8 @@ Attempt TryDevice() {
   for (EGLint i = 0; i < count; ++i) {
     const char* extensions = query_device_string(devices[static_cast<size_t>(i)], EGL_EXTENSIONS);
     if (HasExtension(extensions, "EGL_MESA_device_software")) continue;  // llvmpipe: not a GPU
-    Attempt attempt =
-        ContextOn(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<size_t>(i)], nullptr));
+    Attempt attempt = ContextOn(
+        get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[static_cast<size_t>(i)], nullptr));
     if (attempt.context != EGL_NO_CONTEXT) return attempt;
     failures += " device " + std::to_string(i) + ": " + attempt.failure + ";";
   }
@@ -129,7 +140,8 @@ Attempt TrySurfaceless() {
   }
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!get_platform_display) return {EGL_NO_DISPLAY, EGL_NO_CONTEXT, "eglGetPlatformDisplayEXT missing"};
+  if (!get_platform_display)
+    return {EGL_NO_DISPLAY, EGL_NO_CONTEXT, "eglGetPlatformDisplayEXT missing"};
   return ContextOn(
       get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
 }
@@ -139,10 +151,13 @@ Attempt TrySurfaceless() {
 std::unique_ptr<EglContext> EglContext::Create(EglPlatform platform) {
   if (platform == EglPlatform::kAuto) {
     if (const char* forced = std::getenv("RIGIDCAL_EGL_PLATFORM")) {
-      if (std::strcmp(forced, "device") == 0) platform = EglPlatform::kDevice;
-      else if (std::strcmp(forced, "surfaceless") == 0) platform = EglPlatform::kSurfacelessMesa;
-      else throw EglError(std::string("RIGIDCAL_EGL_PLATFORM='") + forced +
-                          "' is neither 'device' nor 'surfaceless'");
+      if (std::strcmp(forced, "device") == 0)
+        platform = EglPlatform::kDevice;
+      else if (std::strcmp(forced, "surfaceless") == 0)
+        platform = EglPlatform::kSurfacelessMesa;
+      else
+        throw EglError(std::string("RIGIDCAL_EGL_PLATFORM='") + forced +
+                       "' is neither 'device' nor 'surfaceless'");
     }
   }
   std::string failures;

@@ -1,11 +1,13 @@
 #pragma once
-// The MuJoCo world (MJCF), generated from the project's own models, never kept by hand: the board with
-// its ArUco marker (a texture made with OpenCV), dots, the ring and the table, the arms from their URDF
-// (urdf_arm.h) at their base placements, the D435 on its mount on the endoscope, the touching adapter,
-// and the coloured marker on PSM1's tip. MuJoCo's world frame is the board frame W.
+// The MuJoCo world (MJCF), generated from the project's own models, never kept by hand: the board
+// with its ArUco marker (a texture made with OpenCV), dots, the ring and the table, the arms from
+// their URDF (urdf_arm.h) at their base placements, the D435 on its mount on the endoscope, the
+// touching adapter, and the coloured marker on PSM1's tip. MuJoCo's world frame is the board frame
+// W.
 //
 // Names in the model: joints "<ARM>/<joint>_joint", sites "<ARM>/tip" (the tip frame E or K),
-// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap body "ring".
+// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap body
+// "ring".
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -30,8 +32,8 @@ inline constexpr double kFarClip_m = 5.0;
 
 /// What the MJCF needs that the configuration does not hold: the arms as they truly are.
 struct CellTruthGeometry {
-  std::map<std::string, UrdfArm> arms;             ///< The true arms (perturbed), from URDF.
-  std::map<std::string, Eigen::Isometry3d> X_WB;   ///< Their true base placements.
+  std::map<std::string, UrdfArm> arms;            ///< The true arms (perturbed), from URDF.
+  std::map<std::string, Eigen::Isometry3d> X_WB;  ///< Their true base placements.
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< The true adapter tip.
 };
 

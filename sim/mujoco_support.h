@@ -50,8 +50,8 @@ Eigen::Isometry3d PoseFromMujoco(const mjtNum* pos, const mjtNum* quat_wxyz);
 /// The pose of a frame from MuJoCo's position and row-major 3 x 3 rotation (xpos/xmat, site_xmat).
 Eigen::Isometry3d PoseFromMujocoFrame(const mjtNum* pos, const mjtNum* mat_row_major);
 
-/// MJCF attribute text for a pose: pos="x y z" quat="w x y z", every number to 17 significant digits
-/// so that the model MuJoCo compiles is the one described (to double round-off).
+/// MJCF attribute text for a pose: pos="x y z" quat="w x y z", every number to 17 significant
+/// digits so that the model MuJoCo compiles is the one described (to double round-off).
 std::string MjcfPoseAttributes(const Eigen::Isometry3d& X_ParentChild);
 
 /// Numbers as MJCF attribute text, 17 significant digits, space separated.

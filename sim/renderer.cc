@@ -16,7 +16,8 @@ double LinearDepth(double d, double near_m, double far_m) {
   return near_m / (1.0 - d * (1.0 - near_m / far_m));
 }
 
-CameraIntrinsics MujocoCameraIntrinsics(const mjModel& model, int camera_id, int width, int height) {
+CameraIntrinsics MujocoCameraIntrinsics(const mjModel& model, int camera_id, int width,
+                                        int height) {
   if (camera_id < 0 || camera_id >= model.ncam) {
     throw std::invalid_argument("MujocoCameraIntrinsics: no camera " + std::to_string(camera_id));
   }

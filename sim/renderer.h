@@ -1,11 +1,11 @@
 #pragma once
-// RGB-D rendering of a MuJoCo camera, converted once into OpenCV's conventions: rows top-first, depth
-// linearised to metres along the optical axis (../shared/facts.md, "MuJoCo 2.2.2"), the camera frame G
-// (looking along -z, y up) turned into the optical frame C (z forward, y down) by a rotation of pi about
-// x, and intrinsics with square pixels and the principal point at the image centre. MuJoCo's
-// rasteriser samples pixel (i, j) at its centre, so a ray through the principal axis lands at
-// cx = (W - 1)/2, cy = (H - 1)/2 in OpenCV's pixel coordinates (origin at the top-left pixel's
-// centre); the projection test checks this against rendered images.
+// RGB-D rendering of a MuJoCo camera, converted once into OpenCV's conventions: rows top-first,
+// depth linearised to metres along the optical axis (../shared/facts.md, "MuJoCo 2.2.2"), the
+// camera frame G (looking along -z, y up) turned into the optical frame C (z forward, y down) by a
+// rotation of pi about x, and intrinsics with square pixels and the principal point at the image
+// centre. MuJoCo's rasteriser samples pixel (i, j) at its centre, so a ray through the principal
+// axis lands at cx = (W - 1)/2, cy = (H - 1)/2 in OpenCV's pixel coordinates (origin at the
+// top-left pixel's centre); the projection test checks this against rendered images.
 
 #include <mujoco/mujoco.h>
 
@@ -19,7 +19,8 @@
 
 namespace rigidcal::sim {
 
-/// X_GC: the optical frame C in MuJoCo's camera frame G (a rotation of pi about x; its own inverse).
+/// X_GC: the optical frame C in MuJoCo's camera frame G (a rotation of pi about x; its own
+/// inverse).
 Eigen::Isometry3d X_GC();
 
 /// Linear depth (metres along the optical axis) of a depth-buffer value d in [0, 1] for clipping
@@ -37,11 +38,11 @@ Eigen::Isometry3d CameraPoseInWorld(const mjModel& model, const mjData& data, in
 struct RenderedFrame {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb;  ///< height x width x 3.
-  std::vector<float> depth_m;     ///< height x width; metres along C's z; 0 where nothing (far plane).
+  std::vector<float> depth_m;  ///< height x width; metres along C's z; 0 where nothing (far plane).
 };
 
-/// Renders a model's cameras offscreen into an EGL context. Model apart from state: the renderer holds
-/// the GPU copies of one mjModel (which must outlive it), and each call takes the state.
+/// Renders a model's cameras offscreen into an EGL context. Model apart from state: the renderer
+/// holds the GPU copies of one mjModel (which must outlive it), and each call takes the state.
 class Renderer {
  public:
   /// Throws MujocoError when the model's offscreen buffer (visual/global offwidth, offheight) is
@@ -51,8 +52,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  /// Renders camera `camera_id` in state `data` (positions computed, e.g. by mj_forward) and converts
-  /// it as the header says.
+  /// Renders camera `camera_id` in state `data` (positions computed, e.g. by mj_forward) and
+  /// converts it as the header says.
   RenderedFrame Render(mjData& data, int camera_id);
 
   /// What a bare MuJoCo loop does: update the scene, render, read the pixels (bottom-up, raw depth

@@ -22,8 +22,9 @@ void ApplyDepthNoise(const NoiseConfig& noise, const CameraIntrinsics& camera, R
   auto at = [&](int u, int v) { return z[static_cast<size_t>(v) * W + u]; };
   std::vector<std::uint8_t> invalid(z.size(), 0);
   const double edge_jump_m = noise.depth_edge_jump_mm * 1e-3;
-  const double cos_limit =
-      noise.grazing_margin_deg > 0 ? std::sin(noise.grazing_margin_deg * std::numbers::pi / 180) : 0;
+  const double cos_limit = noise.grazing_margin_deg > 0
+                               ? std::sin(noise.grazing_margin_deg * std::numbers::pi / 180)
+                               : 0;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const float z0 = at(u, v);
@@ -31,20 +32,23 @@ void ApplyDepthNoise(const NoiseConfig& noise, const CameraIntrinsics& camera, R
       const bool inside = u > 0 && v > 0 && u + 1 < W && v + 1 < H;
       if (edge_jump_m > 0 && inside) {
         for (float zn : {at(u - 1, v), at(u + 1, v), at(u, v - 1), at(u, v + 1)}) {
-          if (zn <= 0 || std::abs(zn - z0) > edge_jump_m) invalid[static_cast<size_t>(v) * W + u] = 1;
+          if (zn <= 0 || std::abs(zn - z0) > edge_jump_m)
+            invalid[static_cast<size_t>(v) * W + u] = 1;
         }
       }
       const bool neighbours_valid =
           inside && at(u - 1, v) > 0 && at(u + 1, v) > 0 && at(u, v - 1) > 0 && at(u, v + 1) > 0;
       if (cos_limit > 0 && neighbours_valid) {
-        // The surface normal from the back-projected neighbours (pinhole rays: the rendered image has
-        // no distortion); the incidence angle's cosine is |n . ray|. Grazing where it is below
+        // The surface normal from the back-projected neighbours (pinhole rays: the rendered image
+        // has no distortion); the incidence angle's cosine is |n . ray|. Grazing where it is below
         // sin(margin), i.e. where the angle exceeds 90 deg - margin.
         auto point = [&](int uu, int vv) {
           const double zz = at(uu, vv);
-          return Eigen::Vector3d((uu - camera.cx) / camera.fx * zz, (vv - camera.cy) / camera.fy * zz, zz);
+          return Eigen::Vector3d((uu - camera.cx) / camera.fx * zz,
+                                 (vv - camera.cy) / camera.fy * zz, zz);
         };
-        const Eigen::Vector3d n = (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
+        const Eigen::Vector3d n =
+            (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
         const Eigen::Vector3d ray = point(u, v);
         if (std::abs(n.dot(ray)) < cos_limit * n.norm() * ray.norm()) {
           invalid[static_cast<size_t>(v) * W + u] = 1;

@@ -1,10 +1,10 @@
 #pragma once
-// The D435's noise, applied to an exact rendered frame (../shared/facts.md, "RealSense D435"), and the
-// conversion to what the RealSense ROS driver publishes (depth as uint16 millimetres, 0 for no data).
-// In order: pixels the D435 would not measure are invalidated on the exact depth (grazing incidence,
-// depth edges, nearer than the minimum range); then the scale bias, the white depth noise with
-// RMS_z = Z^2 s / (f B) (not squared), the quantisation; colour noise is independent Gaussian per
-// channel. Every knob at zero leaves the data exact.
+// The D435's noise, applied to an exact rendered frame (../shared/facts.md, "RealSense D435"), and
+// the conversion to what the RealSense ROS driver publishes (depth as uint16 millimetres, 0 for no
+// data). In order: pixels the D435 would not measure are invalidated on the exact depth (grazing
+// incidence, depth edges, nearer than the minimum range); then the scale bias, the white depth
+// noise with RMS_z = Z^2 s / (f B) (not squared), the quantisation; colour noise is independent
+// Gaussian per channel. Every knob at zero leaves the data exact.
 
 #include <cstdint>
 #include <random>

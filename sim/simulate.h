@@ -1,6 +1,6 @@
 #pragma once
-// The simulator's jobs for the command line (`rigidcal simulate`, `rigidcal render`), at scenario level:
-// configuration in, files out. Library code: nothing printed, errors thrown.
+// The simulator's jobs for the command line (`rigidcal simulate`, `rigidcal render`), at scenario
+// level: configuration in, files out. Library code: nothing printed, errors thrown.
 //
 //   SimulationConfig config = LoadSimulationConfig(path);   // or DefaultSimulationConfig()
 //   dataset::Dataset dataset = SimulateDataset(config, seed, staging_dir);
@@ -19,14 +19,14 @@ namespace rigidcal::sim {
 std::filesystem::path DefaultConfigPath();
 
 /// Runs the touching procedure (rig/touching.h) on the simulated cell through the rig interface:
-/// PSM1, PSM2 and the ECM (with its adapter) touch dots 1..n and the point above the board, the PSMs
-/// park, and the camera captures at the calibration pose and at the further ECM poses. Writes each
-/// capture's images into image_dir/images/ (color_NNN.png rgb8, depth_NNN.png 16-bit millimetres) and
-/// returns the dataset naming them relative to image_dir, with provenance (generator, version,
-/// source revision, seed, every configuration knob with its unit) and the truth from the simulator's
-/// own API (arms' X_WB, X_WC at capture 0, X_KC). The same config and seed give the same bytes.
-/// Throws rig::UnreachableError (arm, target, residual) when the configured cell cannot be touched,
-/// EglError without OpenGL, ConfigError, MujocoError.
+/// PSM1, PSM2 and the ECM (with its adapter) touch dots 1..n and the point above the board, the
+/// PSMs park, and the camera captures at the calibration pose and at the further ECM poses. Writes
+/// each capture's images into image_dir/images/ (color_NNN.png rgb8, depth_NNN.png 16-bit
+/// millimetres) and returns the dataset naming them relative to image_dir, with provenance
+/// (generator, version, source revision, seed, every configuration knob with its unit) and the
+/// truth from the simulator's own API (arms' X_WB, X_WC at capture 0, X_KC). The same config and
+/// seed give the same bytes. Throws rig::UnreachableError (arm, target, residual) when the
+/// configured cell cannot be touched, EglError without OpenGL, ConfigError, MujocoError.
 dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
                                  const std::filesystem::path& image_dir);
 

@@ -26,9 +26,12 @@ std::string Millimetres(const Eigen::Vector3d& p) {
 
 kinematics::IkTask TaskOf(rig::GoalConstraint constraint) {
   switch (constraint) {
-    case rig::GoalConstraint::kPose: return kinematics::IkTask::kPose;
-    case rig::GoalConstraint::kPositionAndApproach: return kinematics::IkTask::kPositionAndApproach;
-    case rig::GoalConstraint::kPosition: return kinematics::IkTask::kPosition;
+    case rig::GoalConstraint::kPose:
+      return kinematics::IkTask::kPose;
+    case rig::GoalConstraint::kPositionAndApproach:
+      return kinematics::IkTask::kPositionAndApproach;
+    case rig::GoalConstraint::kPosition:
+      return kinematics::IkTask::kPosition;
   }
   return kinematics::IkTask::kPose;
 }
@@ -55,9 +58,11 @@ class Simulator::SimArm : public rig::Arm {
     const NoiseConfig& noise = sim_.config_.noise;
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (int i = 0; i < arm.dof(); ++i) {
-      const bool revolute = arm.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+      const bool revolute =
+          arm.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
       const double sigma = revolute ? noise.joint_noise_rad : noise.joint_noise_m;
-      const double draw = gauss(sim_.joint_rng_);  // drawn always: the stream does not depend on sigma
+      const double draw =
+          gauss(sim_.joint_rng_);  // drawn always: the stream does not depend on sigma
       q[i] += sigma * draw;
     }
     return {q, sim_.time_s_};
@@ -70,8 +75,9 @@ class Simulator::SimArm : public rig::Arm {
 
   void move_jp(const Eigen::VectorXd& goal) override {
     if (goal.size() != dof()) {
-      throw std::invalid_argument("move_jp(" + name_ + "): goal has " + std::to_string(goal.size()) +
-                                  " joints, the arm " + std::to_string(dof()));
+      throw std::invalid_argument("move_jp(" + name_ + "): goal has " +
+                                  std::to_string(goal.size()) + " joints, the arm " +
+                                  std::to_string(dof()));
     }
     sim_.SetTrueJoints(name_, goal);  // the controller servos the encoders onto the goal
     sim_.time_s_ += kMoveDuration_s;
@@ -84,9 +90,9 @@ class Simulator::SimArm : public rig::Arm {
     const kinematics::IkResult result =
         kinematics::SolveIk(arm, goal.X_BTip, measured_js().position, options);
     if (!result.converged) {
-      throw rig::UnreachableError(name_, "Cartesian goal at " + Millimetres(goal.X_BTip.translation()),
-                                  result.position_residual_m, result.orientation_residual_rad,
-                                  result.why);
+      throw rig::UnreachableError(
+          name_, "Cartesian goal at " + Millimetres(goal.X_BTip.translation()),
+          result.position_residual_m, result.orientation_residual_rad, result.why);
     }
     move_jp(result.q);
   }
@@ -224,7 +230,8 @@ Eigen::Isometry3d Simulator::true_X_WB(const std::string& arm) const {
 Eigen::VectorXd Simulator::true_joints(const std::string& arm) const {
   const std::vector<int>& address = qpos_address_.at(arm);
   Eigen::VectorXd q(static_cast<Eigen::Index>(address.size()));
-  for (size_t i = 0; i < address.size(); ++i) q[static_cast<Eigen::Index>(i)] = data_->qpos[address[i]];
+  for (size_t i = 0; i < address.size(); ++i)
+    q[static_cast<Eigen::Index>(i)] = data_->qpos[address[i]];
   return q;
 }
 
@@ -237,7 +244,8 @@ void Simulator::SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q) 
     throw rig::UnreachableError(arm, "joint goal", 0.0, 0.0, why);
   }
   const std::vector<int>& address = qpos_address_.at(arm);
-  for (size_t i = 0; i < address.size(); ++i) data_->qpos[address[i]] = q[static_cast<Eigen::Index>(i)];
+  for (size_t i = 0; i < address.size(); ++i)
+    data_->qpos[address[i]] = q[static_cast<Eigen::Index>(i)];
   Forward();
 }
 
@@ -303,8 +311,9 @@ SimulatedOperator::SimulatedOperator(Simulator& simulator)
 void SimulatedOperator::PlaceTip(rig::Arm& arm, const rig::TouchTarget& target) {
   const std::string name = arm.name();
   const Board& board = simulator_.config().cell.board;
-  Eigen::Vector3d p_WTarget =
-      target.is_above() ? board.AboveInBoard() : Eigen::Vector3d(board.DotsInBoard().col(target.dot - 1));
+  Eigen::Vector3d p_WTarget = target.is_above()
+                                  ? board.AboveInBoard()
+                                  : Eigen::Vector3d(board.DotsInBoard().col(target.dot - 1));
   std::normal_distribution<double> gauss(0.0, 1.0);
   const double dx = gauss(rng_), dy = gauss(rng_);  // drawn always: the stream keeps its pace
   if (!target.is_above()) {

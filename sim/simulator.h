@@ -1,16 +1,17 @@
 #pragma once
-// The simulated dVRK cell, a rig backend (rig/rig.h). From a configuration and a seed it draws the true
-// cell (arms' DH perturbation, base placements off their design by the setup-joint jitter, the
+// The simulated dVRK cell, a rig backend (rig/rig.h). From a configuration and a seed it draws the
+// true cell (arms' DH perturbation, base placements off their design by the setup-joint jitter, the
 // adapter's manufacturing error), generates the MJCF from the arms' URDF (mjcf.h) and simulates the
 // true robot with MuJoCo, kinematically: a move sets the joints and waits; the arms report the
-// nominal forward kinematics of noisy joint readings (facts.md, "dVRK accuracy"); the camera renders
-// the D435 and applies its noise (rgbd_noise.h).
+// nominal forward kinematics of noisy joint readings (facts.md, "dVRK accuracy"); the camera
+// renders the D435 and applies its noise (rgbd_noise.h).
 //
 // Ground truth is reachable only through this class's own accessors, never through rig::Rig.
 //
 // Determinism: every random quantity comes from its own std::mt19937_64 stream, seeded by
-// (seed, stream) through std::seed_seq, so the same seed gives the same cell and the same data (with
-// the same standard library and the same OpenGL renderer), and one stream's use never shifts another.
+// (seed, stream) through std::seed_seq, so the same seed gives the same cell and the same data
+// (with the same standard library and the same OpenGL renderer), and one stream's use never shifts
+// another.
 
 #include <mujoco/mujoco.h>
 
@@ -34,7 +35,13 @@ namespace rigidcal::sim {
 
 /// The random streams of a simulation.
 enum class RandomStream : std::uint32_t {
-  kKinematicError = 1, kBasePlacement, kAdapter, kJointReading, kTouchPlacement, kDepth, kColor,
+  kKinematicError = 1,
+  kBasePlacement,
+  kAdapter,
+  kJointReading,
+  kTouchPlacement,
+  kDepth,
+  kColor,
 };
 
 /// A generator for one stream of a seed.
@@ -115,10 +122,10 @@ class Simulator : public rig::Rig {
   double time_s_ = 0;
 };
 
-/// The simulated operator of the touching procedure: aims at the true targets (the board's dots in W,
-/// the point above) with the true arm, off by the configured placement error in the board's plane,
-/// and moves the arm there by hand (Simulator::SetTrueJoints). What gets recorded is what the arm
-/// then reports. Throws rig::UnreachableError when the true arm cannot reach a target.
+/// The simulated operator of the touching procedure: aims at the true targets (the board's dots in
+/// W, the point above) with the true arm, off by the configured placement error in the board's
+/// plane, and moves the arm there by hand (Simulator::SetTrueJoints). What gets recorded is what
+/// the arm then reports. Throws rig::UnreachableError when the true arm cannot reach a target.
 class SimulatedOperator : public rig::Operator {
  public:
   explicit SimulatedOperator(Simulator& simulator);

@@ -61,9 +61,9 @@ UrdfVisual Block(const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
   return visual;
 }
 
-// Geometry per link, in DH frame i (see the header): simple shapes where the real arm has its parts.
-// The PSM and ECM share the layout of their outer links (yaw housing on the yaw axis, the parallelogram
-// behind the RCM, the carriage at the back of the instrument); the last links differ.
+// Geometry per link, in DH frame i (see the header): simple shapes where the real arm has its
+// parts. The PSM and ECM share the layout of their outer links (yaw housing on the yaw axis, the
+// parallelogram behind the RCM, the carriage at the back of the instrument); the last links differ.
 std::vector<std::vector<UrdfVisual>> ArmGeometry(const ArmModel& arm) {
   const bool psm = arm.dof() == 6;
   const std::array<double, 4> arm_grey = {0.55, 0.58, 0.62, 1}, dark = {0.15, 0.15, 0.17, 1},
@@ -71,8 +71,8 @@ std::vector<std::vector<UrdfVisual>> ArmGeometry(const ArmModel& arm) {
   std::vector<std::vector<UrdfVisual>> links(static_cast<size_t>(arm.dof()) + 1);
   // link 1 (yaw): a housing on the yaw axis (z1), away from the RCM.
   links[1] = {Rod({0, 0, 0.14}, {0, 0, 0.30}, 0.03, arm_grey)};
-  // link 2 (pitch): the parallelogram, parallel to the instrument (along +y2, away from the patient)
-  // and offset behind it along x2.
+  // link 2 (pitch): the parallelogram, parallel to the instrument (along +y2, away from the
+  // patient) and offset behind it along x2.
   links[2] = {Block({0.07, 0.22, 0}, {0.05, 0.30, 0.05}, arm_grey),
               Rod({0, 0.04, 0}, {0, 0.09, 0}, 0.007, dark)};  // the cannula's top at the RCM
   // link 3 (insertion carriage) at the back end of the instrument.
@@ -101,9 +101,10 @@ std::string JointTypeName(JointType type) {
 
 Eigen::Isometry3d FromUrdfPose(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return X;
 }
@@ -145,7 +146,8 @@ std::string ArmUrdf(const ArmModel& arm) {
     const DhJoint& joint = arm.joints[static_cast<size_t>(i)];
     const std::string parent = i == 0 ? "base" : arm.joints[static_cast<size_t>(i - 1)].name;
     link(joint.name, geometry[static_cast<size_t>(i) + 1]);
-    u << "  <joint name=\"" << joint.name << "_joint\" type=\"" << JointTypeName(joint.type) << "\">\n"
+    u << "  <joint name=\"" << joint.name << "_joint\" type=\"" << JointTypeName(joint.type)
+      << "\">\n"
       << "    <parent link=\"" << parent << "\"/>\n    <child link=\"" << joint.name << "\"/>\n"
       << "    " << Origin(JointOrigin(joint)) << "\n    <axis xyz=\"0 0 1\"/>\n"
       << "    <limit lower=\"" << Number(joint.lower) << "\" upper=\"" << Number(joint.upper)
@@ -223,7 +225,8 @@ UrdfArm ParseArmUrdf(const std::string& urdf_text) {
     j.type = joint->type == urdf::Joint::REVOLUTE ? JointType::kRevolute : JointType::kPrismatic;
     j.X_ParentJoint = FromUrdfPose(joint->parent_to_joint_origin_transform);
     j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
-    if (!joint->limits) throw std::runtime_error(arm.name + ": joint '" + j.name + "' has no limits");
+    if (!joint->limits)
+      throw std::runtime_error(arm.name + ": joint '" + j.name + "' has no limits");
     j.lower = joint->limits->lower;
     j.upper = joint->limits->upper;
     arm.joints.push_back(j);

@@ -1,12 +1,13 @@
 #pragma once
 // The dVRK arms as URDF: written by this project from the modified-DH table of kinematics/ (nominal
-// kinematics, joint limits, tool-tip offset) with simple but recognisable geometry, and read back with
-// urdfdom. models/psm.urdf and models/ecm.urdf are ArmUrdf(NominalPsm()) and ArmUrdf(NominalEcm())
-// (a test keeps them so); the simulator's MJCF is generated from what ReadArmUrdf returns.
+// kinematics, joint limits, tool-tip offset) with simple but recognisable geometry, and read back
+// with urdfdom. models/psm.urdf and models/ecm.urdf are ArmUrdf(NominalPsm()) and
+// ArmUrdf(NominalEcm()) (a test keeps them so); the simulator's MJCF is generated from what
+// ReadArmUrdf returns.
 //
-// Link i's frame is modified-DH frame i: joint i's URDF origin is RotX(alpha) TransX(a) RotZ(theta0)
-// TransZ(d0) of its DH row at q = 0 (offsets included), and the joint moves about or along its z axis.
-// A fixed joint "tool_tip" carries the tip offset X_LastTip.
+// Link i's frame is modified-DH frame i: joint i's URDF origin is RotX(alpha) TransX(a)
+// RotZ(theta0) TransZ(d0) of its DH row at q = 0 (offsets included), and the joint moves about or
+// along its z axis. A fixed joint "tool_tip" carries the tip offset X_LastTip.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -40,8 +41,8 @@ struct UrdfLink {
   std::vector<UrdfVisual> visuals;
 };
 
-/// A serial arm as read from URDF: links[0] is the base (the RCM frame), joints[i] moves links[i + 1]
-/// relative to links[i], and the tip is X_LastTip in the last link.
+/// A serial arm as read from URDF: links[0] is the base (the RCM frame), joints[i] moves links[i +
+/// 1] relative to links[i], and the tip is X_LastTip in the last link.
 struct UrdfArm {
   std::string name;
   std::vector<UrdfLink> links;

@@ -18,7 +18,8 @@ Eigen::VectorXd RandomInnerJoints(const ArmModel& arm, std::mt19937& rng) {
   Eigen::VectorXd q(arm.dof());
   for (int i = 0; i < arm.dof(); ++i) {
     const DhJoint& joint = arm.joints[static_cast<size_t>(i)];
-    const double middle = 0.5 * (joint.lower + joint.upper), half = 0.25 * (joint.upper - joint.lower);
+    const double middle = 0.5 * (joint.lower + joint.upper),
+                 half = 0.25 * (joint.upper - joint.lower);
     q[i] = std::uniform_real_distribution<double>(middle - half, middle + half)(rng);
   }
   return q;
@@ -59,8 +60,8 @@ TEST(InverseKinematicsTest, RecoversReachableGoalsForEveryTask) {
         IkOptions options;
         options.task = task;
         const IkResult result = SolveIk(arm, X_BGoal, q_seed, options);
-        ASSERT_TRUE(result.converged) << arm.name << " task " << static_cast<int>(task) << ": "
-                                      << result.why;
+        ASSERT_TRUE(result.converged)
+            << arm.name << " task " << static_cast<int>(task) << ": " << result.why;
         EXPECT_EQ(WhyOutOfLimits(arm, result.q), "");
         const Eigen::Isometry3d X_BTip = ForwardKinematics(arm, result.q);
         // The solver stops at 1e-10 m; its report is what forward kinematics says.

@@ -8,8 +8,9 @@
 namespace rigidcal::rig {
 namespace {
 
-// A rig whose arms report, as measured_cp, a translation that encodes the last target placed on, and
-// whose camera stamps each frame with the ECM's first joint: enough to check what is recorded when.
+// A rig whose arms report, as measured_cp, a translation that encodes the last target placed on,
+// and whose camera stamps each frame with the ECM's first joint: enough to check what is recorded
+// when.
 class FakeArm : public Arm {
  public:
   FakeArm(std::string name, int dof) : name_(std::move(name)), q_(Eigen::VectorXd::Zero(dof)) {}
@@ -112,8 +113,9 @@ TEST(TouchingTest, CapturesAtTheCalibrationPoseFirstThenTheFurtherPoses) {
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(record.captures[static_cast<size_t>(j)].id, j);
     EXPECT_DOUBLE_EQ(record.captures[static_cast<size_t>(j)].frame.timestamp_s, 0.1 * (j + 1));
-    EXPECT_DOUBLE_EQ(record.captures[static_cast<size_t>(j)].ecm_measured_cp.X_BTip.translation().y(),
-                     0.1 * (j + 1));
+    EXPECT_DOUBLE_EQ(
+        record.captures[static_cast<size_t>(j)].ecm_measured_cp.X_BTip.translation().y(),
+        0.1 * (j + 1));
   }
 }
 

@@ -1,7 +1,9 @@
 // Render throughput of the simulated D435 (../shared/facts.md: about 15-20 frames per second at
-// 1280 x 720 on 2 cores with llvmpipe), next to a bare MuJoCo loop of the same scene in the same run:
+// 1280 x 720 on 2 cores with llvmpipe), next to a bare MuJoCo loop of the same scene in the same
+// run:
 //   bare:    mjv_updateScene + mjr_render + mjr_readPixels
-//   ours:    the same, plus row flip, depth linearisation, the D435 noise model and the conversion to
+//   ours:    the same, plus row flip, depth linearisation, the D435 noise model and the conversion
+//   to
 //            uint16 millimetres (Simulator's camera().capture())
 //   rigidcal_render_bench [FRAMES] [WIDTH HEIGHT]
 // Prints one line per loop; not a test.
@@ -44,7 +46,8 @@ int main(int argc, char** argv) {
   mju_copy(data->qpos, simulator.data().qpos, model.nq);
   mj_forward(&model, data.get());
   Renderer bare(model, context, config.camera.width, config.camera.height);
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(config.camera.width) * config.camera.height * 3);
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(config.camera.width) * config.camera.height *
+                                3);
   std::vector<float> depth(static_cast<size_t>(config.camera.width) * config.camera.height);
   const double bare_fps =
       FramesPerSecond(frames, [&] { bare.RenderRaw(*data, camera_id, rgb.data(), depth.data()); });
@@ -52,8 +55,8 @@ int main(int argc, char** argv) {
   std::cout << "renderer: " << context->description() << "\n"
             << "resolution: " << config.camera.width << " x " << config.camera.height << ", "
             << frames << " frames each\n"
-            << "bare MuJoCo (update + render + read): " << bare_fps << " fps, "
-            << 1e3 / bare_fps << " ms/frame\n"
+            << "bare MuJoCo (update + render + read): " << bare_fps << " fps, " << 1e3 / bare_fps
+            << " ms/frame\n"
             << "rigidcal capture (+ flip, linearise, noise, uint16 mm): " << ours_fps << " fps, "
             << 1e3 / ours_fps << " ms/frame\n";
   return 0;

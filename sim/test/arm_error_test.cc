@@ -35,7 +35,8 @@ TEST(ArmErrorTest, DefaultPerturbationGivesTheConfiguredMeanTipErrorOnFreshSampl
       // tens of per cent over the workspace, so the mean of 64 is within a few per cent; the
       // issue's 20 % is the bound.
       std::mt19937_64 fresh(1000 + seed);
-      const double mean = MeanTipError(nominal, truth.model, WorkspaceSamples(nominal, X_WB, 200, fresh));
+      const double mean =
+          MeanTipError(nominal, truth.model, WorkspaceSamples(nominal, X_WB, 200, fresh));
       EXPECT_NEAR(mean, target_m, 0.2 * target_m) << arm << " seed " << seed;
     }
   }

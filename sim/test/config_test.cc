@@ -25,8 +25,8 @@ TEST(ConfigTest, TextRoundTrips) {
   config.noise.depth_subpixel = 0.05;
   config.camera.width = 640;
   config.cell.arms["PSM1"].p_WB.x() = 0.01;
-  const std::filesystem::path file = WriteFile("rigidcal_config_round_trip.yaml",
-                                               SimulationConfigYaml(config));
+  const std::filesystem::path file =
+      WriteFile("rigidcal_config_round_trip.yaml", SimulationConfigYaml(config));
   EXPECT_EQ(SimulationConfigYaml(LoadSimulationConfig(file)), SimulationConfigYaml(config));
 }
 
@@ -41,10 +41,12 @@ TEST(ConfigTest, UnknownKeysAndBadValuesAreRefusedWithFileAndKey) {
     EXPECT_NE(what.find(file.string()), std::string::npos) << what;
     EXPECT_NE(what.find("noise.depth_subpixle"), std::string::npos) << what;
   }
-  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_neg.yaml", "noise: {joint_noise_rad: -1}\n")),
-               ConfigError);
-  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_arm.yaml", "cell: {arms: {PSM3: {}}}\n")),
-               ConfigError);
+  EXPECT_THROW(
+      LoadSimulationConfig(WriteFile("rigidcal_config_neg.yaml", "noise: {joint_noise_rad: -1}\n")),
+      ConfigError);
+  EXPECT_THROW(
+      LoadSimulationConfig(WriteFile("rigidcal_config_arm.yaml", "cell: {arms: {PSM3: {}}}\n")),
+      ConfigError);
   EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_jp.yaml",
                                               "procedure: {ecm_calibration_jp: [0, 0]}\n")),
                ConfigError);

@@ -19,7 +19,7 @@ TEST_F(MjcfTest, TheMarkerTextureIsTheBoardsMarker) {
   cv::Mat image = cv::imdecode(png, cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(image.empty());
   EXPECT_EQ(image.cols, 600);  // 6 cells of 100 px for DICT_4X4
-  cv::Mat padded;  // detection needs the white quiet zone the board gives it
+  cv::Mat padded;              // detection needs the white quiet zone the board gives it
   cv::copyMakeBorder(image, padded, 100, 100, 100, 100, cv::BORDER_CONSTANT, cv::Scalar(255));
   std::vector<int> ids;
   std::vector<std::vector<cv::Point2f>> corners;

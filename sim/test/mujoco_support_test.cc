@@ -23,12 +23,12 @@ TEST_F(MujocoSupportTest, PosesConvertFromMujocosConventions) {
       "0.70710678118654752'><geom size='0.1'/></body></worldbody></mujoco>");
   const int b = mj_name2id(&model, mjOBJ_BODY, "b");
   const Eigen::Vector3d expected(1, 3, 3);
-  EXPECT_TRUE(CompareMatrices(PoseFromMujoco(model.body_pos + 3 * b, model.body_quat + 4 * b) *
-                                  Eigen::Vector3d(1, 0, 0),
-                              expected, 1e-12));
-  EXPECT_TRUE(CompareMatrices(PoseFromMujocoFrame(data().xpos + 3 * b, data().xmat + 9 * b) *
-                                  Eigen::Vector3d(1, 0, 0),
-                              expected, 1e-12));
+  EXPECT_TRUE(CompareMatrices(
+      PoseFromMujoco(model.body_pos + 3 * b, model.body_quat + 4 * b) * Eigen::Vector3d(1, 0, 0),
+      expected, 1e-12));
+  EXPECT_TRUE(CompareMatrices(
+      PoseFromMujocoFrame(data().xpos + 3 * b, data().xmat + 9 * b) * Eigen::Vector3d(1, 0, 0),
+      expected, 1e-12));
 }
 
 TEST_F(MujocoSupportTest, PoseAttributesRoundTripToRoundOff) {

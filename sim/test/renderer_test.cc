@@ -39,12 +39,16 @@ std::string EdgeScene(double x_edge_m, double y_edge_m, double depth_m) {
   auto n = [](double v) { return std::to_string(v); };
   return "<mujoco><statistic extent='1' center='0 0 0'/>"
          "<visual><global offwidth='64' offheight='48'/><map znear='0.01' zfar='5'/>"
-         "<quality offsamples='0'/><headlight ambient='1 1 1' diffuse='0 0 0' specular='0 0 0'/></visual>"
+         "<quality offsamples='0'/><headlight ambient='1 1 1' diffuse='0 0 0' specular='0 0 "
+         "0'/></visual>"
          "<worldbody>"
          "<geom type='box' size='1 1 0.001' pos='0 0 -0.001' rgba='1 1 1 1'/>"
-         "<geom type='box' size='0.5 0.5 0.0005' pos='" + n(x_edge_m - 0.5) + " " + n(y_edge_m + 0.5) +
+         "<geom type='box' size='0.5 0.5 0.0005' pos='" +
+         n(x_edge_m - 0.5) + " " + n(y_edge_m + 0.5) +
          " 0.0005' rgba='0 0 0 1'/>"
-         "<camera name='down' pos='0 0 " + n(depth_m) + "' fovy='40'/>"
+         "<camera name='down' pos='0 0 " +
+         n(depth_m) +
+         "' fovy='40'/>"
          "</worldbody></mujoco>";
 }
 

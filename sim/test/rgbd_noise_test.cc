@@ -91,12 +91,14 @@ TEST(RgbdNoiseTest, GrazingPixelsAreInvalid) {
   RenderedFrame frame = Flat(40, 30, 0.4f);
   // A plane through (0, 0, 0.4) whose normal is 87 deg off the optical axis: the ray through pixel
   // (20, 15) meets it at 86 deg incidence (cos = 0.065 < sin 5 deg = 0.087).
-  const Eigen::Vector3d n(std::sin(87 * std::numbers::pi / 180), 0, std::cos(87 * std::numbers::pi / 180));
+  const Eigen::Vector3d n(std::sin(87 * std::numbers::pi / 180), 0,
+                          std::cos(87 * std::numbers::pi / 180));
   for (int v = 0; v < 30; ++v) {
     for (int u = 0; u < 40; ++u) {
       const Eigen::Vector3d ray((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1);
       const double z = n.dot(Eigen::Vector3d(0, 0, 0.4)) / n.dot(ray);
-      frame.depth_m[static_cast<size_t>(v) * 40 + u] = z > 0 && z < 5 ? static_cast<float>(z) : 0.0f;
+      frame.depth_m[static_cast<size_t>(v) * 40 + u] =
+          z > 0 && z < 5 ? static_cast<float>(z) : 0.0f;
     }
   }
   RenderedFrame facing = Flat(40, 30, 0.4f);

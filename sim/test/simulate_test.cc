@@ -23,8 +23,8 @@ std::filesystem::path Fresh(const std::string& name) {
   return dir;
 }
 
-// Quarter resolution: the procedure and the files are what is tested here, and 5 frames at full size
-// would cost seconds on CI's two cores.
+// Quarter resolution: the procedure and the files are what is tested here, and 5 frames at full
+// size would cost seconds on CI's two cores.
 SimulationConfig SmallConfig() {
   SimulationConfig config = DefaultSimulationConfig();
   config.camera.width = 640;
@@ -67,7 +67,8 @@ TEST_F(SimulateTest, TheDatasetReadsBackWithTouchesCapturesAndTruth) {
   ASSERT_TRUE(dataset.camera.has_value());
   EXPECT_EQ(dataset.camera->width, 640);
   bool has_seed = false;
-  for (const auto& [key, value] : dataset.provenance) has_seed = has_seed || (key == "seed" && value == "12");
+  for (const auto& [key, value] : dataset.provenance)
+    has_seed = has_seed || (key == "seed" && value == "12");
   EXPECT_TRUE(has_seed);
 }
 

@@ -22,7 +22,8 @@ SimulationConfig ExactConfig() {
   return config;
 }
 
-// One exact rendering of the calibration pose, shared by the image tests (rendering is the slow part).
+// One exact rendering of the calibration pose, shared by the image tests (rendering is the slow
+// part).
 class CalibrationView : public testing::MujocoTest {
  protected:
   static void SetUpTestSuite() {
@@ -48,20 +49,24 @@ TEST_F(CalibrationView, BoardDepthMatchesTheAnalyticDepthFromTheTrueCameraPose) 
   int board_pixels = 0, marker_pixels = 0;
   for (int v = 0; v < camera.height; v += 2) {
     for (int u = 0; u < camera.width; u += 2) {
-      const Eigen::Vector3d ray_W = X_WC.linear() * BackProjectPixel(camera, Eigen::Vector2d(u, v), 1.0);
+      const Eigen::Vector3d ray_W =
+          X_WC.linear() * BackProjectPixel(camera, Eigen::Vector2d(u, v), 1.0);
       // Where the ray meets W's plane z = 0 (the print) and the bare board's top z = -print.
       const double t0 = -X_WC.translation().z() / ray_W.z();
       const Eigen::Vector3d p_W = X_WC.translation() + t0 * ray_W;
       const double half = cell.board_size_m / 2 - 0.002;  // 2 mm in from the edges
       if (std::abs(p_W.x()) > half || std::abs(p_W.y()) > half) continue;
       const double marker_half = cell.board.marker_size_m / 2;
-      bool on_print = std::abs(p_W.x()) < marker_half - 5e-4 && std::abs(p_W.y()) < marker_half - 5e-4;
-      bool near_print = std::abs(p_W.x()) < marker_half + 5e-4 && std::abs(p_W.y()) < marker_half + 5e-4;
+      bool on_print =
+          std::abs(p_W.x()) < marker_half - 5e-4 && std::abs(p_W.y()) < marker_half - 5e-4;
+      bool near_print =
+          std::abs(p_W.x()) < marker_half + 5e-4 && std::abs(p_W.y()) < marker_half + 5e-4;
       for (int i = 0; i < p_WD.cols(); ++i) {
         const double r = (p_W.head<2>() - p_WD.col(i).head<2>()).norm();
         near_print = near_print || r < cell.dot_diameter_m / 2 + 5e-4;
       }
-      if (near_print && !on_print) continue;  // the print's edges: which surface is a matter of 50 um
+      if (near_print && !on_print)
+        continue;  // the print's edges: which surface is a matter of 50 um
       const double z_plane = on_print ? 0.0 : -kPrintThickness_m;
       const double t = (z_plane - X_WC.translation().z()) / ray_W.z();
       // BackProjectPixel at depth 1 gives a ray with C-z = 1, so t is the depth along C's z.
@@ -73,7 +78,8 @@ TEST_F(CalibrationView, BoardDepthMatchesTheAnalyticDepthFromTheTrueCameraPose) 
   }
   EXPECT_GT(board_pixels, 20000) << "the whole board is in view";
   EXPECT_GT(marker_pixels, 500);
-  // The bound is 0.2 mm; the 24-bit depth buffer resolves z^2 / near * 2^-24 = 1 um at 0.4 m.
+  // The bound is 0.2 mm; the 24-bit depth buffer resolves z^2 / near * 2^-24 = 1 um at 0.4
+  // m, and about 12 um is measured (pixels beside the print's edges, resolved from 4 samples).
   EXPECT_LT(worst_m, 0.2e-3);
   RecordProperty("worst_depth_error_um", std::to_string(worst_m * 1e6));
 }
@@ -88,37 +94,47 @@ TEST_F(CalibrationView, MarkerCornersAndDotsProjectWhereOpenCvDetectsThem) {
   parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
   std::vector<int> ids;
   std::vector<std::vector<cv::Point2f>> corners;
-  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners,
-                           ids, parameters);
-  ASSERT_EQ(ids.size(), 1u) << "the marker is seen, once, and decodes (so the texture is not mirrored)";
+  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
+                           corners, ids, parameters);
+  ASSERT_EQ(ids.size(), 1u)
+      << "the marker is seen, once, and decodes (so the texture is not mirrored)";
   EXPECT_EQ(ids[0], 0);
   // OpenCV's corner order: top-left, top-right, bottom-right, bottom-left of the marker image, i.e.
   // (-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2) in M, whose axes are W's.
   const double s = simulator_->config().cell.board.marker_size_m / 2;
   const Eigen::Vector3d p_WCorner[4] = {{-s, s, 0}, {s, s, 0}, {s, -s, 0}, {-s, -s, 0}};
+  double worst_px = 0;
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d projected = ProjectToPixel(camera, X_CW * p_WCorner[k]);
-    const Eigen::Vector2d detected(corners[0][static_cast<size_t>(k)].x, corners[0][static_cast<size_t>(k)].y);
-    EXPECT_LT((projected - detected).norm(), 0.5) << "corner " << k << ": projected "
-                                                  << projected.transpose() << ", detected "
-                                                  << detected.transpose();
+    const Eigen::Vector2d detected(corners[0][static_cast<size_t>(k)].x,
+                                   corners[0][static_cast<size_t>(k)].y);
+    worst_px = std::max(worst_px, (projected - detected).norm());
+    EXPECT_LT((projected - detected).norm(), 0.5)
+        << "corner " << k << ": projected " << projected.transpose() << ", detected "
+        << detected.transpose();
   }
-  // The dots: dark blobs' centroids. A 5 mm disc seen at 0.37 m under a few degrees of tilt projects
-  // to an ellipse whose centroid is within 0.01 px of the projected centre.
+  RecordProperty("worst_corner_error_px", std::to_string(worst_px));
+  // The dots: dark blobs' centroids. A 5 mm disc seen at 0.37 m under a few degrees of tilt
+  // projects to an ellipse whose centroid is within 0.01 px of the projected centre.
   cv::Mat dark = gray < 100;
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(dark, labels, stats, centroids);
   const Eigen::Matrix3Xd p_WD = simulator_->config().cell.board.DotsInBoard();
+  double worst_dot_px = 0;
   for (int i = 0; i < p_WD.cols(); ++i) {
     const Eigen::Vector2d projected = ProjectToPixel(camera, X_CW * Eigen::Vector3d(p_WD.col(i)));
     double nearest = 1e9;
     for (int c = 1; c < count; ++c) {
       if (stats.at<int>(c, cv::CC_STAT_AREA) > 400) continue;  // the marker, the arms
-      nearest = std::min(nearest, (Eigen::Vector2d(centroids.at<double>(c, 0), centroids.at<double>(c, 1)) -
-                                   projected).norm());
+      nearest = std::min(
+          nearest,
+          (Eigen::Vector2d(centroids.at<double>(c, 0), centroids.at<double>(c, 1)) - projected)
+              .norm());
     }
     EXPECT_LT(nearest, 0.5) << "dot " << i + 1;
+    worst_dot_px = std::max(worst_dot_px, nearest);
   }
+  RecordProperty("worst_dot_error_px", std::to_string(worst_dot_px));
 }
 
 class SimulatorTest : public testing::MujocoTest {};
@@ -143,7 +159,8 @@ TEST_F(SimulatorTest, MujocoAndNominalKinematicsAgreeWithoutPerturbation) {
                                     kinematics::ForwardKinematics(nominal, q), 1e-12, 1e-12))
           << "exact readings report the nominal kinematics";
       if (arm == "ECM") {
-        EXPECT_TRUE(CompareTransforms(simulator.true_X_WC(), simulator.TrueCameraPoseAt(q), 1e-9, 1e-9));
+        EXPECT_TRUE(
+            CompareTransforms(simulator.true_X_WC(), simulator.TrueCameraPoseAt(q), 1e-9, 1e-9));
       }
     }
   }
@@ -155,10 +172,12 @@ TEST_F(SimulatorTest, ThePerturbedArmReportsNominalKinematicsWhileMujocoFollowsT
   q << 0.1, 0.2, 0.15, 0.3, -0.2, 0.1;
   simulator.SetTrueJoints("PSM1", q);
   const TrueArm& truth = simulator.true_arm("PSM1");
-  EXPECT_TRUE(CompareTransforms(simulator.true_X_WB("PSM1").inverse() * simulator.true_X_WTip("PSM1"),
-                                kinematics::ForwardKinematics(truth.model, q), 1e-9, 1e-9));
+  EXPECT_TRUE(
+      CompareTransforms(simulator.true_X_WB("PSM1").inverse() * simulator.true_X_WTip("PSM1"),
+                        kinematics::ForwardKinematics(truth.model, q), 1e-9, 1e-9));
   const double error_m = (kinematics::ForwardKinematics(truth.model, q).translation() -
-                          simulator.arm("PSM1").measured_cp().X_BTip.translation()).norm();
+                          simulator.arm("PSM1").measured_cp().X_BTip.translation())
+                             .norm();
   EXPECT_GT(error_m, 1e-5) << "the true arm differs from the nominal";
   EXPECT_LT(error_m, 1e-2);
 }

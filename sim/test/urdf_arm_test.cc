@@ -44,8 +44,8 @@ TEST(UrdfArmTest, UrdfKinematicsEqualTheDhTable) {
         q[i] = std::uniform_real_distribution<double>(joint.lower, joint.upper)(rng);
       }
       // rpy written to 17 digits and converted back: round-off only, ~1e-15 per joint.
-      EXPECT_TRUE(CompareTransforms(UrdfForwardKinematics(urdf, q), kinematics::ForwardKinematics(dh, q),
-                                    1e-12, 1e-12))
+      EXPECT_TRUE(CompareTransforms(UrdfForwardKinematics(urdf, q),
+                                    kinematics::ForwardKinematics(dh, q), 1e-12, 1e-12))
           << file;
     }
     EXPECT_FALSE(urdf.links[4].visuals.empty()) << "the shaft / endoscope has geometry";

@@ -1,5 +1,6 @@
 // Writes the arm models of models/ from the DH tables: models/psm.urdf and models/ecm.urdf. The
-// checked-in files are this program's output (sim/test/urdf_arm_test.cc checks that they still are).
+// checked-in files are this program's output (sim/test/urdf_arm_test.cc checks that they still
+// are).
 //   rigidcal_write_models [MODELS_DIR]
 #include <fstream>
 #include <iostream>
