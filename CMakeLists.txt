@@ -24,6 +24,9 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)                      # sim: the simulated cell
+find_package(urdfdom REQUIRED)                         # sim: the arm models
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)    # sim: headless rendering through EGL
 
 if(RIGIDCAL_BUILD_TESTS)
   enable_testing()
@@ -35,6 +38,8 @@ endif()
 add_subdirectory(calib)        # calibration mathematics; Eigen only
 add_subdirectory(vision)       # image pipeline: ArUco, depth alignment (OpenCV, PCL)
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
+add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; Eigen only
+add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
 add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
 add_subdirectory(cli)          # the `rigidcal` program
