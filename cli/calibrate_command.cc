@@ -107,6 +107,9 @@ void AddCalibrateCommand(CLI::App& app) {
     // calibration leaves neither behind.
     const std::filesystem::path report_temporary =
         report.empty() ? report : report.parent_path() / ("." + report.filename().string() + ".tmp.png");
+    if (!report_temporary.empty() && !report_temporary.parent_path().empty()) {
+      std::filesystem::create_directories(report_temporary.parent_path());
+    }
     const scenarios::MarkerPoses poses =
         has_images ? scenarios::MarkerPosesFromImages(data,
                                                       options->alignment == "depth-plane"

@@ -26,5 +26,7 @@ void AddCalibrateCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddSynthesizeCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

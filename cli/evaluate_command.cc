@@ -35,17 +35,15 @@ void AddEvaluateCommand(CLI::App& app) {
     // truth.yaml lives in its dataset's folder: the board there gives the points of board_mm.
     // Its provenance may state the touch error of its noise model, for the predicted column.
     Board board;
-    std::optional<double> touch_fle_m;
+    std::optional<scenarios::TouchErrorModel> touch_error;
     const std::filesystem::path dataset_folder = std::filesystem::path(options->truth).parent_path();
     if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml")) {
       const dataset::Dataset data = dataset::ReadDataset(dataset_folder);
       board = data.board;
-      for (const auto& [key, value] : data.provenance) {
-        if (key == scenarios::kTouchFleKey) touch_fle_m = std::stod(value);
-      }
+      touch_error = scenarios::TouchErrorModelOf(data.provenance);
     }
     const std::vector<scenarios::ErrorRow> rows =
-        scenarios::EvaluateCalibration(calibration, truth, board, touch_fle_m);
+        scenarios::EvaluateCalibration(calibration, truth, board, touch_error);
     std::cout << scenarios::FormatErrorTable(rows);
     const std::filesystem::path json_file =
         options->json.empty()

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("rigidcal ") + rigidcal::Version() + " (" +
                                         rigidcal::SourceRevision() + ")");
   app.require_subcommand(1);
+  rigidcal::cli::AddSimulateCommand(app);
+  rigidcal::cli::AddRenderCommand(app);
   rigidcal::cli::AddCalibrateCommand(app);
   rigidcal::cli::AddEvaluateCommand(app);
   rigidcal::cli::AddSynthesizeCommand(app);

@@ -56,9 +56,23 @@ double PredictedBoardPointsRms(const Board& board, const std::string& method, do
   return std::sqrt(sum / static_cast<double>(p_W.cols()));
 }
 
+std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& provenance) {
+  std::optional<TouchErrorModel> model;
+  for (const auto& [key, value] : provenance) {
+    if (key == kTouchFleKey) {
+      if (!model) model = TouchErrorModel{};
+      model->fle_m = std::stod(value);
+    } else if (key == kTouchSystematicKey) {
+      if (!model) model = TouchErrorModel{};
+      model->systematic_m = std::stod(value);
+    }
+  }
+  return model;
+}
+
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
                                           const dataset::Truth& truth, const Board& board,
-                                          std::optional<double> touch_fle_m) {
+                                          std::optional<TouchErrorModel> touch_error) {
   std::vector<ErrorRow> rows;
   for (const auto& [arm, result] : calibration.arms) {
     const auto it = truth.X_WB.find(arm);
@@ -66,8 +80,9 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
     for (const auto& [method, estimate] : result.by_method) {
       ErrorRow row = Compare(arm + ".X_WB", method, estimate, it->second);
       if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
-      if (touch_fle_m) {
-        row.predicted_board_points_rms_mm = PredictedBoardPointsRms(board, method, *touch_fle_m) * 1e3;
+      if (touch_error) {
+        const double random_m = PredictedBoardPointsRms(board, method, touch_error->fle_m);
+        row.predicted_board_points_rms_mm = std::hypot(random_m, touch_error->systematic_m) * 1e3;
       }
       rows.push_back(row);
     }

@@ -29,21 +29,33 @@ struct ErrorRow {
   /// What the error theory predicts for board_points_rms_mm from the noise settings (facts.md):
   /// Fitzpatrick-West for rigidcal_procrustes, this project's first-order derivation for the paper's
   /// construction (calib/error_theory.h), RMS over the same points. NaN when the dataset does not
-  /// state its touch error (provenance key `predicted.touch_fle_m`) or for other transforms.
+  /// state its touch error (provenance keys below) or for other transforms.
   double predicted_board_points_rms_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The dataset provenance key under which a generator states the 3-D RMS localisation error
-/// sqrt(<FLE^2>) of its touches, in metres (its own noise model's figure).
+/// What a generator states of its own noise model in the dataset provenance, in metres: the 3-D RMS
+/// of the independent part of each touch's error, sqrt(<FLE^2>), and the RMS of a systematic part
+/// common to all touches of an arm (its kinematic error over the small board), which adds to the
+/// registration error in quadrature and is not reduced by more dots.
 inline constexpr const char* kTouchFleKey = "predicted.touch_fle_m";
+inline constexpr const char* kTouchSystematicKey = "predicted.touch_systematic_m";
+
+struct TouchErrorModel {
+  double fle_m = 0;
+  double systematic_m = 0;
+};
 
 /// One row per estimate that has a truth to compare with; unusable estimates are rows too, with
 /// their reason (a method that fails says so rather than vanishing).
 /// `board` gives the points of board_points_rms_mm.
-/// `board` gives the points of board_points_rms_mm; `touch_fle_m`, when known, the predictions.
+/// `board` gives the points of board_points_rms_mm; `touch_error`, when known, the predictions
+/// sqrt(theory(fle)^2 + systematic^2).
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
                                           const dataset::Truth& truth, const Board& board = Board{},
-                                          std::optional<double> touch_fle_m = std::nullopt);
+                                          std::optional<TouchErrorModel> touch_error = std::nullopt);
+
+/// The touch error model a dataset's provenance states, if it does.
+std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& provenance);
 
 /// The predicted RMS error over the board centre and dots of an arm registration by `method`
 /// (rigidcal or rigidcal_procrustes) with touches of 3-D RMS error fle_m; metres.

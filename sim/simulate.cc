@@ -1,5 +1,6 @@
 #include "sim/simulate.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -8,6 +9,7 @@
 
 #include "calib/frames.h"
 #include "calib/version.h"
+#include "dataset/files.h"
 #include "rig/touching.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
@@ -67,6 +69,16 @@ dataset::Provenance MakeProvenance(const SimulationConfig& config, std::uint64_t
       provenance.emplace_back(prefix + key, value);
     }
   }
+  // What the error theory needs to predict the arms' registration error (scenarios/evaluate.h): the
+  // independent part of each touch's error, as a 3-D RMS (the operator's placement, 1 sigma on each
+  // of the 2 in-plane axes; the joint reading noise is three orders smaller), and the systematic
+  // part, the true arm's kinematic error, which over a 10 cm board is nearly a common offset: its
+  // RMS is about 1.085 times its mean for an isotropic Gaussian error (sqrt(3) / sqrt(8 / pi)).
+  const NoiseConfig& noise = config.noise;
+  provenance.emplace_back("predicted.touch_fle_m",
+                          dataset::FormatNumber(std::sqrt(2.0) * noise.touch_placement_mm * 1e-3));
+  provenance.emplace_back("predicted.touch_systematic_m",
+                          dataset::FormatNumber(1.085 * noise.kinematic_error_mean_mm * 1e-3));
   return provenance;
 }
 
