@@ -42,8 +42,10 @@ void PrintSummary(const dataset::CalibrationFile& file) {
     }
   }
   if (file.camera) {
-    std::printf("camera X_WC: %s%s\n",
-                file.camera->usable ? "usable" : "UNUSABLE: ", file.camera->reason.c_str());
+    for (const auto& [method, estimate] : file.camera->by_method) {
+      std::printf("%-6s %-20s %-8s %s\n", "camera", method.c_str(), estimate.usable ? "yes" : "NO",
+                  estimate.usable ? "" : estimate.reason.c_str());
+    }
   }
   std::printf("%-20s %-8s %12s %12s\n", "hand-eye method", "usable", "rot_res_deg", "trans_res_mm");
   for (const auto& [method, estimate] : file.hand_eye) {
@@ -64,7 +66,6 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string dataset;
     std::string output = "calibration.yaml";
     scenarios::CalibrateOptions calibrate;
-    std::string alignment = "depth-plane";
     std::string report;
     bool quiet = false;
   };
@@ -86,11 +87,11 @@ void AddCalibrateCommand(CLI::App& app) {
                    "arm registration whose X_WB is selected")
       ->check(CLI::IsMember({scenarios::kArmMethodDotOne, scenarios::kArmMethodProcrustes}))
       ->capture_default_str();
-  command->add_option("--camera-alignment", options->alignment,
-                      "how the depth image corrects the marker pose: depth-plane (method.md Step 2.2: the marker\n"
-                      "centre on the depth plane) or colour-range (orientation from depth, range from colour: for a\n"
-                      "depth camera with a scale bias)")
-      ->check(CLI::IsMember({"depth-plane", "colour-range"}))
+  command->add_option("--camera-method", options->calibrate.camera_method,
+                      "camera registration whose X_WC is selected: rigidcal (method.md Step 2.2, the marker\n"
+                      "centre on the depth plane) or rigidcal_colour_range (orientation from depth, range from\n"
+                      "colour: for a depth camera with an uncalibrated scale bias; needs images)")
+      ->check(CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange}))
       ->capture_default_str();
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
@@ -104,24 +105,23 @@ void AddCalibrateCommand(CLI::App& app) {
     std::filesystem::path report = options->report;
     if (report.empty() && has_images) report = output.parent_path() / "calibration_report.png";
     // The report is drawn to a temporary name and renamed with the result, so that a failed
-    // calibration leaves neither behind.
+    // calibration (or bad input found after capture 0) leaves neither behind.
     const std::filesystem::path report_temporary =
         report.empty() ? report : report.parent_path() / ("." + report.filename().string() + ".tmp.png");
+    struct RemoveUnlessKept {
+      std::filesystem::path file;
+      ~RemoveUnlessKept() {
+        std::error_code ignored;
+        if (!file.empty()) std::filesystem::remove(file, ignored);
+      }
+    } temporary_guard{report_temporary};
     if (!report_temporary.empty() && !report_temporary.parent_path().empty()) {
       std::filesystem::create_directories(report_temporary.parent_path());
     }
-    const scenarios::MarkerPoses poses =
-        has_images ? scenarios::MarkerPosesFromImages(data,
-                                                      options->alignment == "depth-plane"
-                                                          ? scenarios::CameraAlignment::kDepthPlane
-                                                          : scenarios::CameraAlignment::kColourRange,
-                                                      report_temporary)
-                   : scenarios::MarkerPosesFromCaptures(data);
+    const scenarios::MarkerPoses poses = has_images ? scenarios::MarkerPosesFromImages(data, report_temporary)
+                                                    : scenarios::MarkerPosesFromCaptures(data);
     const scenarios::CalibrationOutcome outcome = scenarios::Calibrate(data, poses, options->calibrate);
-    if (!outcome.failures.empty()) {
-      if (!report_temporary.empty()) std::filesystem::remove(report_temporary);
-      throw CalibrationFailed(outcome.failures);
-    }
+    if (!outcome.failures.empty()) throw CalibrationFailed(outcome.failures);
     dataset::WriteFileAtomically(output, dataset::CalibrationYamlText(outcome.file));
     if (!report_temporary.empty() && std::filesystem::exists(report_temporary)) {
       std::filesystem::rename(report_temporary, report);

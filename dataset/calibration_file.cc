@@ -58,6 +58,35 @@ Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
   return estimate;
 }
 
+// {X: T (the selected method's), method: M, by_method: {<method>: estimate}}.
+void EmitEstimatesByMethod(YAML::Emitter& out, const EstimatesByMethod& estimates,
+                           const char* transform_key) {
+  out << YAML::BeginMap;
+  if (const Estimate* selected = estimates.Selected(); selected && selected->X) {
+    out << YAML::Key << transform_key << YAML::Value;
+    EmitTransform(out, *selected->X);
+  }
+  out << YAML::Key << "method" << YAML::Value << estimates.method;
+  out << YAML::Key << "by_method" << YAML::Value << YAML::BeginMap;
+  for (const auto& [method, estimate] : estimates.by_method) {
+    out << YAML::Key << method << YAML::Value;
+    EmitEstimate(out, estimate, transform_key);
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+EstimatesByMethod ReadEstimatesByMethod(const YAML::Node& node, const char* transform_key,
+                                        const YamlContext& context) {
+  EstimatesByMethod estimates;
+  estimates.method = ReadString(Require(node, "method", context), context.Child("method"));
+  for (const auto& method : Require(node, "by_method", context)) {
+    estimates.by_method.emplace_back(
+        method.first.Scalar(),
+        ReadEstimate(method.second, transform_key, context.Child("by_method").Child(method.first.Scalar())));
+  }
+  return estimates;
+}
+
 }  // namespace
 
 std::string CalibrationYamlText(const CalibrationFile& calibration) {
@@ -72,23 +101,13 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
   out << YAML::EndMap;
   out << YAML::Key << "arms" << YAML::Value << YAML::BeginMap;
   for (const auto& [arm, result] : calibration.arms) {
-    out << YAML::Key << arm << YAML::Value << YAML::BeginMap;
-    if (const Estimate* selected = result.Selected(); selected && selected->X) {
-      out << YAML::Key << "X_WB" << YAML::Value;
-      EmitTransform(out, *selected->X);
-    }
-    out << YAML::Key << "method" << YAML::Value << result.method;
-    out << YAML::Key << "by_method" << YAML::Value << YAML::BeginMap;
-    for (const auto& [method, estimate] : result.by_method) {
-      out << YAML::Key << method << YAML::Value;
-      EmitEstimate(out, estimate, "X_WB");
-    }
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::Key << arm << YAML::Value;
+    EmitEstimatesByMethod(out, result, "X_WB");
   }
   out << YAML::EndMap;
   if (calibration.camera) {
     out << YAML::Key << "camera" << YAML::Value;
-    EmitEstimate(out, *calibration.camera, "X_WC");
+    EmitEstimatesByMethod(out, *calibration.camera, "X_WC");
   }
   out << YAML::Key << "hand_eye" << YAML::Value << YAML::BeginMap;
   for (const auto& [method, estimate] : calibration.hand_eye) {
@@ -117,20 +136,12 @@ CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
       const std::string arm = entry.first.Scalar();
       const YamlContext arm_context = context.Child("arms").Child(arm);
       if (!IsKnownArm(arm)) arm_context.Fail(entry.first, "unknown arm '" + arm + "'");
-      ArmCalibration result;
-      result.method =
-          ReadString(Require(entry.second, "method", arm_context), arm_context.Child("method"));
-      for (const auto& method : Require(entry.second, "by_method", arm_context)) {
-        result.by_method.emplace_back(
-            method.first.Scalar(),
-            ReadEstimate(method.second, "X_WB",
-                         arm_context.Child("by_method").Child(method.first.Scalar())));
-      }
-      calibration.arms.emplace_back(arm, std::move(result));
+      calibration.arms.emplace_back(arm, ReadEstimatesByMethod(entry.second, "X_WB", arm_context));
     }
   }
-  if (const YAML::Node camera = root["camera"])
-    calibration.camera = ReadEstimate(camera, "X_WC", context.Child("camera"));
+  if (const YAML::Node camera = root["camera"]) {
+    calibration.camera = ReadEstimatesByMethod(camera, "X_WC", context.Child("camera"));
+  }
   if (const YAML::Node hand_eye = root["hand_eye"]) {
     for (const auto& method : hand_eye) {
       calibration.hand_eye.emplace_back(

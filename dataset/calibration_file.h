@@ -45,17 +45,18 @@ const T* Find(const Named<T>& named, const std::string& key) {
   return nullptr;
 }
 
-struct ArmCalibration {
-  std::string method;         ///< The method whose estimate is the arm's X_WB.
-  Named<Estimate> by_method;  ///< X is X_WB, the arm's base in the board frame.
+/// The estimates of one transform by every method, and the method selected for use.
+struct EstimatesByMethod {
+  std::string method;         ///< The selected method (whose X is written beside by_method).
+  Named<Estimate> by_method;
 
   const Estimate* Selected() const { return Find(by_method, method); }
 };
 
 struct CalibrationFile {
   Provenance meta;
-  Named<ArmCalibration> arms;
-  std::optional<Estimate> camera;  ///< X is X_WC at capture 0.
+  Named<EstimatesByMethod> arms;            ///< X is X_WB, the arm's base in the board frame.
+  std::optional<EstimatesByMethod> camera;  ///< X is X_WC, the camera in W at capture 0.
   Named<Estimate> hand_eye;        ///< X is X_KC.
 };
 

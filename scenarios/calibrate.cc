@@ -124,24 +124,56 @@ const std::vector<std::string>& HandEyeMethods() {
 
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
   MarkerPoses poses;
-  poses.source = "captures.csv marker columns";
-  for (const dataset::Capture& capture : dataset.captures)
-    poses.X_CM_per_capture.push_back(capture.X_CM);
-  if (!dataset.captures.empty()) {
-    poses.X_CM_calibration = dataset.captures[0].X_CM;
-    if (!poses.X_CM_calibration) poses.reason = "capture 0 has no marker pose";
+  for (const dataset::Capture& capture : dataset.captures) poses.X_CM_per_capture.push_back(capture.X_CM);
+  CameraMeasurement given{kCameraMethodDepthPlane, std::nullopt, "captures.csv marker columns", {}, ""};
+  if (dataset.captures.empty()) {
+    given.reason = "captures.csv has no capture";
   } else {
-    poses.reason = "captures.csv has no capture";
+    given.X_CM = dataset.captures[0].X_CM;
+    if (!given.X_CM) given.reason = "capture 0 has no marker pose";
   }
+  poses.calibration.push_back(given);
   return poses;
 }
 
-MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, CameraAlignment alignment,
-                                  const std::filesystem::path& report_image) {
-  MarkerPoses poses = MarkerPosesFromCaptures(dataset);
+namespace {
+
+// The marker pose at capture 0 by one camera method, with the pipeline's diagnostics.
+CameraMeasurement MeasureCalibrationCapture(const vision::RgbdFrame& frame, const dataset::Dataset& dataset,
+                                            const std::string& method, vision::CameraEstimate* estimate) {
   vision::CameraPipelineOptions options;
-  options.alignment.centre = alignment == CameraAlignment::kDepthPlane ? vision::MarkerCentre::kOnDepthPlane
-                                                                       : vision::MarkerCentre::kColourRange;
+  options.alignment.centre = method == kCameraMethodDepthPlane ? vision::MarkerCentre::kOnDepthPlane
+                                                               : vision::MarkerCentre::kColourRange;
+  *estimate = vision::EstimateCameraFromRgbd(frame, *dataset.camera, dataset.board, options);
+  const vision::MarkerDetection& d = estimate->marker.detection;
+  const vision::DepthAlignment& a = estimate->marker.alignment;
+  CameraMeasurement measurement;
+  measurement.method = method;
+  measurement.source = method == kCameraMethodDepthPlane
+                           ? "images: marker aligned on the depth plane (method.md Step 2.2)"
+                           : "images: orientation from the depth plane, range from the colour pose";
+  measurement.diagnostics = {{"marker_found", d.found},
+                             {"corner_reprojection_rms_px", d.reprojection_rms_px},
+                             {"marker_side_px", d.min_side_px},
+                             {"viewing_angle_deg", d.viewing_angle_rad * kDeg},
+                             {"depth_valid_fraction", a.valid_fraction},
+                             {"plane_inliers", a.plane_inliers},
+                             {"plane_rms_mm", a.plane_rms_m * kMm},
+                             {"expected_depth_rms_mm", a.expected_rms_m * kMm},
+                             {"depth_correction_mm", a.correction_translation_m * kMm},
+                             {"depth_correction_deg", a.correction_rotation_rad * kDeg}};
+  if (estimate->usable) {
+    measurement.X_CM = estimate->marker.X_CM;
+  } else {
+    measurement.reason = "capture 0 (" + dataset.captures[0].color_file + "): " + estimate->reason;
+  }
+  return measurement;
+}
+
+}  // namespace
+
+MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image) {
+  MarkerPoses poses = MarkerPosesFromCaptures(dataset);
   bool any_depth = false;
   for (size_t j = 0; j < dataset.captures.size(); ++j) {
     const dataset::Capture& capture = dataset.captures[j];
@@ -153,34 +185,21 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, CameraAlignme
             : vision::ReadRgbdFrame(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
                                     *dataset.camera);
     const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
-        frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly, options);
+        frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly);
     poses.X_CM_per_capture[j] = colour.usable ? std::optional(colour.X_CM) : std::nullopt;
     if (capture.depth_file.empty()) continue;
     any_depth = true;
-    const vision::CameraEstimate estimate = vision::EstimateCameraFromRgbd(frame, *dataset.camera, dataset.board, options);
-    poses.X_CM_depth_per_capture[j] = estimate.usable ? std::optional(estimate.marker.X_CM) : std::nullopt;
+    vision::CameraEstimate paper;
+    const CameraMeasurement measurement = MeasureCalibrationCapture(frame, dataset, kCameraMethodDepthPlane, &paper);
+    poses.X_CM_depth_per_capture[j] = measurement.X_CM;
     if (j != 0) continue;
-    // Capture 0 is the calibration pose: its depth-aligned pose and diagnostics feed Step 2.
-    const vision::MarkerDetection& d = estimate.marker.detection;
-    const vision::DepthAlignment& a = estimate.marker.alignment;
-    poses.source = std::string("images (") +
-                   (alignment == CameraAlignment::kDepthPlane ? "depth-aligned, centre on the depth plane"
-                                                              : "depth-aligned orientation, colour range") + ")";
-    poses.diagnostics = {{"marker_found", d.found},
-                         {"corner_reprojection_rms_px", d.reprojection_rms_px},
-                         {"marker_side_px", d.min_side_px},
-                         {"viewing_angle_deg", d.viewing_angle_rad * kDeg},
-                         {"depth_valid_fraction", a.valid_fraction},
-                         {"plane_inliers", a.plane_inliers},
-                         {"plane_rms_mm", a.plane_rms_m * kMm},
-                         {"expected_depth_rms_mm", a.expected_rms_m * kMm},
-                         {"depth_correction_mm", a.correction_translation_m * kMm},
-                         {"depth_correction_deg", a.correction_rotation_rad * kDeg}};
-    poses.X_CM_calibration = estimate.usable ? std::optional(estimate.marker.X_CM) : std::nullopt;
-    poses.reason = estimate.usable ? "" : "capture 0 (" + capture.color_file + "): " + estimate.reason;
+    // Capture 0 is the calibration pose: both camera methods measure it for Step 2.
+    vision::CameraEstimate colour_range;
+    poses.calibration = {measurement,
+                         MeasureCalibrationCapture(frame, dataset, kCameraMethodColourRange, &colour_range)};
     if (!report_image.empty()) {
       vision::SaveReportImage(report_image,
-                              vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, estimate));
+                              vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, paper));
     }
   }
   if (!any_depth) poses.X_CM_depth_per_capture.clear();
@@ -197,7 +216,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   dataset::CalibrationFile& file = outcome.file;
   file.meta = {{"generator", "rigidcal calibrate"},   {"version", Version()},
                {"source_revision", SourceRevision()}, {"dataset", dataset.folder.string()},
-               {"arm_method", options.arm_method},    {"marker_poses", marker_poses.source}};
+               {"arm_method", options.arm_method},    {"camera_method", options.camera_method}};
   for (const auto& [key, value] : dataset.provenance)
     file.meta.emplace_back("dataset_provenance." + key, value);
 
@@ -208,7 +227,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     auto& estimates = arm_estimates[arm];
     estimates[kArmMethodDotOne] = EstimateBoardFrameByDotOne(points, dataset.board);
     estimates[kArmMethodProcrustes] = EstimateBoardFrameByProcrustes(points, dataset.board);
-    dataset::ArmCalibration result;
+    dataset::EstimatesByMethod result;
     result.method = options.arm_method;
     for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
       Estimate estimate = ToEstimate(estimates[method], /*invert=*/true);
@@ -222,42 +241,52 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     file.arms.emplace_back(arm, std::move(result));
   }
 
-  // Step 2: the board in the camera at capture 0.
-  std::optional<BoardFrameEstimate> camera;
-  if (marker_poses.X_CM_calibration) {
-    camera = EstimateBoardFrameInCamera(*marker_poses.X_CM_calibration, dataset.board);
-    Estimate estimate = ToEstimate(*camera, /*invert=*/true);
-    estimate.diagnostics.emplace_back("marker_pose_source", marker_poses.source);
-    for (const auto& entry : marker_poses.diagnostics) estimate.diagnostics.push_back(entry);
-    if (!estimate.usable) outcome.failures.push_back("camera: " + estimate.reason);
-    file.camera = std::move(estimate);
-  } else if (!dataset.captures.empty()) {
-    file.camera = NotRun(marker_poses.reason);
-    file.camera->diagnostics = marker_poses.diagnostics;
-    outcome.failures.push_back("camera: " + marker_poses.reason);
+  // Step 2: the board in the camera at capture 0, by each camera method measured.
+  std::map<std::string, BoardFrameEstimate> cameras;
+  if (!dataset.captures.empty()) {
+    dataset::EstimatesByMethod result;
+    result.method = options.camera_method;
+    for (const CameraMeasurement& measurement : marker_poses.calibration) {
+      Estimate estimate;
+      if (measurement.X_CM) {
+        cameras[measurement.method] = EstimateBoardFrameInCamera(*measurement.X_CM, dataset.board);
+        estimate = ToEstimate(cameras[measurement.method], /*invert=*/true);
+      } else {
+        estimate = NotRun(measurement.reason);
+      }
+      estimate.diagnostics.emplace_back("marker_pose_source", measurement.source);
+      for (const auto& entry : measurement.diagnostics) estimate.diagnostics.push_back(entry);
+      result.by_method.emplace_back(measurement.method, std::move(estimate));
+    }
+    const Estimate* selected = result.Selected();
+    if (selected == nullptr) {
+      throw std::invalid_argument("camera method '" + options.camera_method + "' needs images in the captures");
+    }
+    if (!selected->usable) outcome.failures.push_back("camera (" + options.camera_method + "): " + selected->reason);
+    file.camera = std::move(result);
   }
 
-  // Step 3: the paper's hand-eye, through each arm method's ECM registration.
+  // Step 3: the paper's hand-eye, through each arm method's ECM registration and the paper's
+  // camera registration; then through the colour-range camera registration, when measured.
   const bool has_ecm = arm_estimates.count("ECM") > 0;
-  for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
-    if (!has_ecm || !camera) {
-      file.hand_eye.emplace_back(
-          method, NotRun(!has_ecm ? "the dataset has no ECM touches" : "no camera registration"));
-      continue;
+  auto paper_hand_eye = [&](const std::string& arm_method, const std::string& camera_method) {
+    const auto camera = cameras.find(camera_method);
+    if (!has_ecm) return NotRun("the dataset has no ECM touches");
+    if (camera == cameras.end() || !camera->second.summary.usable) {
+      return NotRun("camera registration (" + camera_method + ") unusable");
     }
-    const BoardFrameEstimate& ecm = arm_estimates["ECM"][method];
-    if (!ecm.summary.usable || !camera->summary.usable) {
-      file.hand_eye.emplace_back(
-          method, NotRun(!ecm.summary.usable ? "ECM registration unusable: " + ecm.summary.reason
-                                             : "camera registration unusable"));
-      continue;
-    }
+    const BoardFrameEstimate& ecm = arm_estimates["ECM"][arm_method];
+    if (!ecm.summary.usable) return NotRun("ECM registration unusable: " + ecm.summary.reason);
     Estimate estimate;
     estimate.usable = true;
-    estimate.X = HandEyeFromBoard(ecm.X_FW, dataset.captures[0].X_BkK, camera->X_FW);
-    estimate.diagnostics = {{"captures_used", 1}};
-    file.hand_eye.emplace_back(method, std::move(estimate));
-  }
+    estimate.X = HandEyeFromBoard(ecm.X_FW, dataset.captures[0].X_BkK, camera->second.X_FW);
+    estimate.diagnostics = {{"captures_used", 1},
+                            {"arm_method", arm_method},
+                            {"camera_method", camera_method}};
+    return estimate;
+  };
+  file.hand_eye.emplace_back(kArmMethodDotOne, paper_hand_eye(kArmMethodDotOne, kCameraMethodDepthPlane));
+  file.hand_eye.emplace_back(kArmMethodProcrustes, paper_hand_eye(kArmMethodProcrustes, kCameraMethodDepthPlane));
 
   // The AX = XB baselines, on every capture's colour-only marker pose.
   HandEyeMotions motions;
@@ -279,6 +308,9 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
       file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), ToEstimate(SolveHandEyeOpenCv(motions, method)));
     }
+  }
+  if (marker_poses.calibration.size() > 1) {
+    file.hand_eye.emplace_back(kCameraMethodColourRange, paper_hand_eye(kArmMethodDotOne, kCameraMethodColourRange));
   }
   // The extra row: Tsai-Lenz on the depth-aligned marker poses (method.md, Step 2.2 applied to the
   // baseline's input), when the captures have depth.

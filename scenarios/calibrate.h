@@ -21,22 +21,33 @@ inline constexpr const char* kArmMethodProcrustes = "rigidcal_procrustes";
 inline constexpr const char* kTsaiDepth = "tsai_depth";
 
 /// Hand-eye methods, in table order: the paper's chain through each arm method, the project's
-/// Tsai-Lenz, then OpenCV 4.6's solvers.
+/// Tsai-Lenz, then OpenCV 4.6's solvers (and, with images, rigidcal_colour_range and tsai_depth
+/// after them).
 const std::vector<std::string>& HandEyeMethods();
 
-struct CalibrateOptions {
-  std::string arm_method = kArmMethodDotOne;  ///< Whose estimate becomes each arm's X_WB.
+
+/// Camera registration methods (Step 2), by how the marker pose at capture 0 is measured:
+///   rigidcal               method.md Step 2.2: the marker centre where its viewing ray meets the
+///                          depth plane, the plane's normal as the marker's z (or, without images,
+///                          the marker pose given in captures.csv)
+///   rigidcal_colour_range  the depth plane's orientation, the colour pose's range: immune to a
+///                          depth scale bias (the D435's absolute accuracy is 2 % of range)
+inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
+inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
+
+/// One measurement of the marker pose at the calibration capture.
+struct CameraMeasurement {
+  std::string method;                       ///< kCameraMethodDepthPlane or kCameraMethodColourRange.
+  std::optional<Eigen::Isometry3d> X_CM;    ///< Absent when it could not be measured.
+  std::string source;                       ///< In words, for the result's meta data.
+  dataset::Diagnostics diagnostics;
+  std::string reason;                       ///< Why X_CM is absent.
 };
 
-/// Where the camera's marker poses come from. The dataset's captures.csv may give them directly;
-/// with images, the image pipeline measures them (issue 4).
+/// The camera's measurements of the marker.
 struct MarkerPoses {
-  /// The marker pose used for the paper's camera registration at capture 0 (depth-aligned when
-  /// images are available), and its source in words.
-  std::optional<Eigen::Isometry3d> X_CM_calibration;
-  std::string source;
-  dataset::Diagnostics diagnostics;
-  std::string reason;  ///< Why there is no usable pose at capture 0, when there is none.
+  /// Capture 0, one entry per camera method available (the first is the paper's).
+  std::vector<CameraMeasurement> calibration;
   /// For AX = XB: one marker pose per capture (colour only, as those methods are used in practice).
   std::vector<std::optional<Eigen::Isometry3d>> X_CM_per_capture;
   /// The same, aligned on depth: the extra row `tsai_depth`. Empty when the captures have no depth.
@@ -46,19 +57,18 @@ struct MarkerPoses {
 /// The marker poses given in captures.csv.
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset);
 
-/// How the image pipeline places the marker centre (vision/depth_alignment.h).
-enum class CameraAlignment {
-  kDepthPlane,   ///< method.md Step 2.2: the centre where its viewing ray meets the depth plane.
-  kColourRange,  ///< Orientation from depth, range from the colour pose (robust to a depth scale bias).
-};
-
 /// The marker poses measured on the images of the captures (vision/camera_pipeline.h): capture 0
-/// depth-aligned for the paper's camera registration, every capture colour-only for AX = XB (and
-/// depth-aligned in `X_CM_depth_per_capture`, the extra comparison row). Captures without images
-/// fall back to their captures.csv marker pose. Throws vision::ImageError for a missing,
-/// unreadable or mismatched image (bad input).
-MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, CameraAlignment alignment,
+/// by both camera methods, every capture colour-only for AX = XB and depth-aligned for tsai_depth.
+/// Captures without images fall back to their captures.csv marker pose. Draws the calibration
+/// report of capture 0 (the paper's method) into `report_image` when it is not empty. Throws
+/// vision::ImageError for a missing, unreadable or mismatched image (bad input).
+MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
                                   const std::filesystem::path& report_image = {});
+
+struct CalibrateOptions {
+  std::string arm_method = kArmMethodDotOne;           ///< Whose estimate becomes each arm's X_WB.
+  std::string camera_method = kCameraMethodDepthPlane;  ///< Whose estimate becomes the camera's X_WC.
+};
 
 struct CalibrationOutcome {
   dataset::CalibrationFile file;

@@ -87,12 +87,25 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       rows.push_back(row);
     }
   }
+  // The camera and the hand-eye are judged at the same board points as seen by the true camera at
+  // capture 0 (p_C = X_CW p_W): where the estimate puts them in W, and in K.
+  const std::optional<Eigen::Matrix3Xd> p_C =
+      truth.X_WC ? std::optional<Eigen::Matrix3Xd>(truth.X_WC->inverse() * BoardPoints(board)) : std::nullopt;
+  auto rms_mm = [](const Eigen::Matrix3Xd& difference) {
+    return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
+  };
   if (calibration.camera && truth.X_WC) {
-    rows.push_back(Compare("camera.X_WC", "rigidcal", *calibration.camera, *truth.X_WC));
+    for (const auto& [method, estimate] : calibration.camera->by_method) {
+      ErrorRow row = Compare("camera.X_WC", method, estimate, *truth.X_WC);
+      if (row.usable) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_WC * *p_C);
+      rows.push_back(row);
+    }
   }
   if (truth.X_KC) {
     for (const auto& [method, estimate] : calibration.hand_eye) {
-      rows.push_back(Compare("hand_eye.X_KC", method, estimate, *truth.X_KC));
+      ErrorRow row = Compare("hand_eye.X_KC", method, estimate, *truth.X_KC);
+      if (row.usable && p_C) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
+      rows.push_back(row);
     }
   }
   return rows;

@@ -20,11 +20,11 @@ struct ErrorRow {
   std::string reason;
   double rotation_deg = 0;
   double translation_mm = 0;
-  /// For an arm's X_WB: RMS over the board centre and its dots of the distance between where the
-  /// estimate and the truth put each point in the arm's base frame. This is the error that
-  /// matters for reaching on the board (the translation error of X_WB is that of the base origin,
-  /// far away at the RCM, and is dominated by the rotation error times that lever arm). NaN for
-  /// the other transforms.
+  /// RMS over the board centre and its dots of the distance between where the estimate and the
+  /// truth put each point: for an arm's X_WB in the arm's base frame, for X_WC in W and for X_KC in
+  /// K (the points as the true camera sees them at capture 0). This is the error that matters for
+  /// reaching on the board: a transform's translation error is that of a far-away origin (the RCM,
+  /// the camera) and is dominated by its rotation error times that lever arm.
   double board_points_rms_mm = std::numeric_limits<double>::quiet_NaN();
   /// What the error theory predicts for board_points_rms_mm from the noise settings (facts.md):
   /// Fitzpatrick-West for rigidcal_procrustes, this project's first-order derivation for the paper's

@@ -21,7 +21,7 @@ nlohmann::json MatrixJson(const Eigen::Isometry3d& X) {
 std::vector<std::pair<std::string, Eigen::Isometry3d>> BaseFrames(const dataset::CalibrationFile& calibration,
                                                                   ExportReference reference) {
   auto X_WB_of = [&](const std::string& arm) -> Eigen::Isometry3d {
-    const dataset::ArmCalibration* result = dataset::Find(calibration.arms, arm);
+    const dataset::EstimatesByMethod* result = dataset::Find(calibration.arms, arm);
     if (result == nullptr) throw std::invalid_argument("the calibration has no arm " + arm);
     const dataset::Estimate* selected = result->Selected();
     if (selected == nullptr || !selected->usable || !selected->X) {

@@ -12,7 +12,7 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   std::mt19937 rng(5);
   CalibrationFile calibration;
   calibration.meta = {{"generator", "test"}, {"revision", "abc"}};
-  ArmCalibration arm;
+  EstimatesByMethod arm;
   arm.method = "rigidcal";
   arm.by_method.emplace_back(
       "rigidcal",
@@ -20,7 +20,10 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
           true, "", testing::RandomTransform(rng, 0.3), {{"dots_used", 8}, {"plane_rms_mm", 0.1}}});
   arm.by_method.emplace_back("rigidcal_procrustes", Estimate{false, "collinear", std::nullopt, {}});
   calibration.arms.emplace_back("PSM1", arm);
-  calibration.camera = Estimate{true, "", testing::RandomTransform(rng, 0.3), {}};
+  EstimatesByMethod camera;
+  camera.method = "rigidcal";
+  camera.by_method.emplace_back("rigidcal", Estimate{true, "", testing::RandomTransform(rng, 0.3), {}});
+  calibration.camera = camera;
   calibration.hand_eye.emplace_back(
       "tsai", Estimate{false, "AX = XB needs at least 3 captures", std::nullopt, {}});
   calibration.hand_eye.emplace_back("rigidcal",
@@ -30,7 +33,7 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   WriteFileAtomically(file, CalibrationYamlText(calibration));
   const CalibrationFile read = ReadCalibrationFile(file);
   ASSERT_EQ(read.arms.size(), 1u);
-  const ArmCalibration& psm1 = read.arms[0].second;
+  const EstimatesByMethod& psm1 = read.arms[0].second;
   ASSERT_NE(psm1.Selected(), nullptr);
   EXPECT_TRUE(
       testing::CompareTransforms(*psm1.Selected()->X, *arm.by_method[0].second.X, 1e-15, 0));
@@ -41,6 +44,9 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   ASSERT_EQ(read.hand_eye.size(), 2u);
   EXPECT_EQ(read.hand_eye[0].first, "tsai") << "order of methods is kept";
   EXPECT_FALSE(read.hand_eye[0].second.X.has_value());
+  ASSERT_TRUE(read.camera.has_value());
+  ASSERT_NE(read.camera->Selected(), nullptr);
+  EXPECT_TRUE(testing::CompareTransforms(*read.camera->Selected()->X, *camera.by_method[0].second.X, 1e-15, 0));
   // The file carries the arm's selected X_WB at the top of the arm, as the layout asks.
   EXPECT_NE(ReadTextFile(file).find("PSM1:\n    X_WB:"), std::string::npos) << ReadTextFile(file);
 }

@@ -17,7 +17,7 @@ TEST(EvaluateTest, AKnownMiscalibrationIsReportedExactly) {
       Eigen::AngleAxisd(2 * 3.14159265358979323846 / 180, Eigen::Vector3d::UnitY())
           .toRotationMatrix();
   dataset::CalibrationFile calibration;
-  dataset::ArmCalibration arm;
+  dataset::EstimatesByMethod arm;
   arm.method = "rigidcal";
   arm.by_method.emplace_back("rigidcal", dataset::Estimate{true, "", X_WB_estimate, {}});
   arm.by_method.emplace_back("rigidcal_procrustes",

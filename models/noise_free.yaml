@@ -1,0 +1,18 @@
+# The default cell (models/cell.yaml) with every noise knob at zero: exact data. What remains in the
+# results is the renderer's, the detector's and the methods' own error (rigidcal simulate --config
+# models/noise_free.yaml). The base placement jitter is a noise knob too: the true bases are then the
+# design ones.
+noise:
+  kinematic_error_mean_mm: 0
+  joint_noise_rad: 0
+  joint_noise_m: 0
+  base_position_jitter_mm: 0
+  base_rotation_jitter_deg: 0
+  touch_placement_mm: 0
+  adapter_tolerance_mm: 0
+  depth_subpixel: 0
+  depth_scale_bias: 0
+  depth_quantisation_mm: 0
+  grazing_margin_deg: 0
+  depth_edge_jump_mm: 0
+  color_noise_sigma: 0
