@@ -74,9 +74,31 @@ void ApplyDepthNoise(const NoiseConfig& noise, const CameraIntrinsics& camera, R
 
 void ApplyColorNoise(const NoiseConfig& noise, RenderedFrame& frame, std::mt19937_64& rng) {
   if (noise.color_noise_sigma <= 0) return;
-  std::normal_distribution<double> gauss(0.0, noise.color_noise_sigma);
+  // round(c + g) = c + round(g) for an integer level c, so the noise is an integer k with
+  // P(k) = Phi((k + 1/2) / sigma) - Phi((k - 1/2) / sigma). It is drawn by inverse CDF from 16-bit
+  // uniforms, four from each 64-bit draw: the same distribution to 2^-16 in probability, and several
+  // times faster than a normal_distribution per channel (2.8 million channels a frame at 1280 x 720).
+  const double sigma = noise.color_noise_sigma;
+  const int reach = static_cast<int>(std::ceil(6.0 * sigma));
+  auto Phi = [sigma](double x) { return 0.5 * std::erfc(-x / (sigma * std::sqrt(2.0))); };
+  std::vector<std::int16_t> level_of_uniform(65536);
+  int k = -reach;
+  for (int u = 0; u < 65536; ++u) {
+    const double p = (u + 0.5) / 65536.0;
+    while (k < reach && Phi(k + 0.5) < p) ++k;
+    level_of_uniform[static_cast<size_t>(u)] = static_cast<std::int16_t>(k);
+  }
+  std::uint64_t bits = 0;
+  int left = 0;
   for (std::uint8_t& channel : frame.rgb) {
-    channel = static_cast<std::uint8_t>(std::clamp(std::round(channel + gauss(rng)), 0.0, 255.0));
+    if (left == 0) {
+      bits = rng();
+      left = 4;
+    }
+    const int offset = level_of_uniform[bits & 0xffff];
+    bits >>= 16;
+    --left;
+    channel = static_cast<std::uint8_t>(std::clamp(channel + offset, 0, 255));
   }
 }
 

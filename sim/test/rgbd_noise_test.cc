@@ -110,3 +110,33 @@ TEST(RgbdNoiseTest, GrazingPixelsAreInvalid) {
 
 }  // namespace
 }  // namespace rigidcal::sim
+
+namespace rigidcal::sim {
+namespace {
+
+TEST(RgbdNoiseTest, ColourNoiseHasTheConfiguredSpreadAndNoBias) {
+  // A uniform grey frame: after noise and rounding each channel is 128 + round(g), g ~ N(0, sigma^2),
+  // whose variance is sigma^2 + 1/12 to within 1e-3 for sigma >= 1 (Sheppard's correction). With
+  // 2.8 million channels the sample standard deviation's own spread is about 0.05 %, so 1 % is a
+  // bound that only a wrong distribution fails; the mean must stay at 128 within 0.01 levels.
+  NoiseConfig noise = NoiseConfig::Zero();
+  noise.color_noise_sigma = 2.0;
+  RenderedFrame frame;
+  frame.width = 1280;
+  frame.height = 720;
+  frame.rgb.assign(1280 * 720 * 3, 128);
+  std::mt19937_64 rng(5);
+  ApplyColorNoise(noise, frame, rng);
+  double sum = 0, sum_sq = 0;
+  for (std::uint8_t channel : frame.rgb) {
+    sum += channel;
+    sum_sq += static_cast<double>(channel) * channel;
+  }
+  const double n = static_cast<double>(frame.rgb.size());
+  const double mean = sum / n, std_dev = std::sqrt(sum_sq / n - mean * mean);
+  EXPECT_NEAR(mean, 128.0, 0.01);
+  EXPECT_NEAR(std_dev / std::sqrt(4.0 + 1.0 / 12.0), 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace rigidcal::sim
