@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # README's first command: installs and builds what is missing (scripts/setup.sh), then runs the main
-# job: calibrate a dataset with every method and evaluate the result against its ground truth.
-# Results go to results/quickstart/ (calibration.yaml, evaluation.json).
+# job on the built-in simulator: simulate the dVRK cell (MuJoCo, rendered RGB-D), calibrate it from
+# the touches and the rendered images with every method, and evaluate each estimate against the
+# simulator's ground truth. Everything goes to results/quickstart/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 rigidcal=build/cli/rigidcal
 out=results/quickstart
 mkdir -p "$out"
-"$rigidcal" calibrate examples/synthetic -o "$out/calibration.yaml"
-"$rigidcal" evaluate "$out/calibration.yaml" --truth examples/synthetic/truth.yaml --json "$out/evaluation.json"
+"$rigidcal" simulate --out "$out/dataset" --seed 7
+"$rigidcal" calibrate "$out/dataset" -o "$out/calibration.yaml"
+"$rigidcal" evaluate "$out/calibration.yaml" --truth "$out/dataset/truth.yaml" --json "$out/evaluation.json"
