@@ -21,7 +21,7 @@ camera: camera.yaml
 provenance:
   generator: rigidcal synthesize (analytic stand-in, no rendering)
   version: 0.1.0
-  source_revision: 8b4fbced6f32-dirty
+  source_revision: 196a59a325c6-dirty
   seed: 7
   noise:
     touch_sigma_m: 5e-04
@@ -31,5 +31,7 @@ provenance:
     marker_roll_sigma_rad: 0.0017453292519943296
     ecm_position_sigma_m: 1e-04
     ecm_rotation_sigma_rad: 0.00034906585039886593
+  predicted:
+    touch_fle_m: 0.0008660254037844386
   ecm_motions: 4
   ecm_motion_rad: 0.17453292519943295

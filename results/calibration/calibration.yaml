@@ -4,7 +4,7 @@ meta:
   generator: "rigidcal calibrate"
   version: "0.1.0"
   source_revision: "196a59a325c6-dirty"
-  dataset: "/tmp/canon/dataset"
+  dataset: "/tmp/tmp.eBiLdtHOTe/dataset"
   arm_method: "rigidcal"
   camera_method: "rigidcal"
   dataset_provenance.generator: "rigidcal simulate"
