@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "calib/error_theory.h"
@@ -65,6 +66,9 @@ std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& prov
     } else if (key == kTouchSystematicKey) {
       if (!model) model = TouchErrorModel{};
       model->systematic_m = std::stod(value);
+    } else if (key == kCameraDepthPlaneKey) {
+      if (!model) model = TouchErrorModel{};
+      model->camera_depth_plane_m = std::stod(value);
     }
   }
   return model;
@@ -94,10 +98,14 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   auto rms_mm = [](const Eigen::Matrix3Xd& difference) {
     return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
   };
+  const double camera_m = touch_error && touch_error->camera_depth_plane_m
+                              ? *touch_error->camera_depth_plane_m
+                              : std::numeric_limits<double>::quiet_NaN();
   if (calibration.camera && truth.X_WC) {
     for (const auto& [method, estimate] : calibration.camera->by_method) {
       ErrorRow row = Compare("camera.X_WC", method, estimate, *truth.X_WC);
       if (row.usable) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_WC * *p_C);
+      if (std::isfinite(camera_m) && method == "rigidcal") row.predicted_board_points_rms_mm = camera_m * 1e3;
       rows.push_back(row);
     }
   }
@@ -105,6 +113,11 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
     for (const auto& [method, estimate] : calibration.hand_eye) {
       ErrorRow row = Compare("hand_eye.X_KC", method, estimate, *truth.X_KC);
       if (row.usable && p_C) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
+      if (std::isfinite(camera_m) && (method == "rigidcal" || method == "rigidcal_procrustes")) {
+        const double ecm_m =
+            std::hypot(PredictedBoardPointsRms(board, method, touch_error->fle_m), touch_error->systematic_m);
+        row.predicted_board_points_rms_mm = std::hypot(ecm_m, camera_m) * 1e3;
+      }
       rows.push_back(row);
     }
   }

@@ -29,7 +29,11 @@ struct ErrorRow {
   /// What the error theory predicts for board_points_rms_mm from the noise settings (facts.md):
   /// Fitzpatrick-West for rigidcal_procrustes, this project's first-order derivation for the paper's
   /// construction (calib/error_theory.h), RMS over the same points. NaN when the dataset does not
-  /// state its touch error (provenance keys below) or for other transforms.
+  /// state its touch error (provenance keys below). For the paper's camera registration
+  /// (camera rigidcal) the depth-bias term below; for the paper's hand-eye chains (rigidcal,
+  /// rigidcal_procrustes) the ECM registration's and the camera's predictions in quadrature (first
+  /// order, independent errors). NaN where no theory applies (the AX = XB methods, whose error
+  /// depends on the motions: the sweeps measure it).
   double predicted_board_points_rms_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -40,9 +44,15 @@ struct ErrorRow {
 inline constexpr const char* kTouchFleKey = "predicted.touch_fle_m";
 inline constexpr const char* kTouchSystematicKey = "predicted.touch_systematic_m";
 
+/// And the error of the paper's camera registration (the depth-plane alignment) at the board, in
+/// metres: the depth scale bias times the range, which dominates it.
+inline constexpr const char* kCameraDepthPlaneKey = "predicted.camera_depth_plane_m";
+
+/// What the noise settings predict, as a dataset's generator states them.
 struct TouchErrorModel {
   double fle_m = 0;
   double systematic_m = 0;
+  std::optional<double> camera_depth_plane_m;  ///< Absent when the generator does not say.
 };
 
 /// One row per estimate that has a truth to compare with; unusable estimates are rows too, with

@@ -144,6 +144,12 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
     dataset.captures.push_back(row);
   }
   dataset.truth = MakeTruth(simulator, config.procedure.ecm_calibration_jp);
+  // The camera's predictable error (scenarios/evaluate.h): aligned on the depth plane, the marker
+  // centre moves along its ray by the depth scale bias times the ray's length; the depth image's
+  // white noise averages out over the tens of thousands of board points (under 0.02 mm).
+  const double range_m = (dataset.truth->X_WC->inverse().translation()).norm();
+  dataset.provenance.emplace_back("predicted.camera_depth_plane_m",
+                                  dataset::FormatNumber(std::abs(config.noise.depth_scale_bias) * range_m));
   return dataset;
 }
 

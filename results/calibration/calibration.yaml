@@ -3,13 +3,13 @@ version: 1
 meta:
   generator: "rigidcal calibrate"
   version: "0.1.0"
-  source_revision: "196a59a325c6-dirty"
-  dataset: "/tmp/tmp.eBiLdtHOTe/dataset"
+  source_revision: "13efadfcda86-dirty"
+  dataset: "/tmp/tmp.zRT7O0mPT3/dataset"
   arm_method: "rigidcal"
   camera_method: "rigidcal"
   dataset_provenance.generator: "rigidcal simulate"
   dataset_provenance.version: "0.1.0"
-  dataset_provenance.source_revision: "196a59a325c6-dirty"
+  dataset_provenance.source_revision: "13efadfcda86-dirty"
   dataset_provenance.seed: "7"
   dataset_provenance.config.cell.board.aruco_dictionary: "DICT_4X4_50"
   dataset_provenance.config.cell.board.marker_id: "0"
@@ -51,6 +51,7 @@ meta:
   dataset_provenance.config.procedure.park_jp.PSM2: "[0, 0, 0, 0, 0, 0]"
   dataset_provenance.predicted.touch_fle_m: "0.0003535533905932738"
   dataset_provenance.predicted.touch_systematic_m: "0.0011067"
+  dataset_provenance.predicted.camera_depth_plane_m: "0.00699031917913008"
 arms:
   PSM1:
     X_WB:
