@@ -33,17 +33,23 @@ function(rigidcal_library name)
   set_target_properties(rigidcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-# rigidcal_test(NAME SOURCES ... DEPENDS ... LABELS ...): a GoogleTest executable registered with
-# ctest; each test case becomes a ctest test carrying LABELS (unit, sim, accuracy, cli, ...).
+# rigidcal_test(NAME SOURCES ... DEPENDS ... LABELS L): a GoogleTest executable registered with
+# ctest; each test case becomes a ctest test carrying the label L (unit, sim, accuracy, cli).
 function(rigidcal_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # One label per test executable: gtest_discover_tests flattens a list of labels into separate
+  # property arguments (CMake 3.25), so a second label would be read as a property name.
+  list(LENGTH ARG_LABELS label_count)
+  if(NOT label_count EQUAL 1)
+    message(FATAL_ERROR "rigidcal_test(${name}): give exactly one label, not '${ARG_LABELS}'")
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main rigidcal_warnings)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS ${ARG_LABELS} TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()

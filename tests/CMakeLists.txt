@@ -12,12 +12,12 @@ add_dependencies(cli_test rigidcal)
 rigidcal_test(end_to_end_test
   SOURCES end_to_end_test.cc
   DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::dataset rigidcal::calib_testing
-  LABELS sim accuracy)
+  LABELS accuracy)
 
 # The program on rendered images that are missing, broken or show no usable board.
 rigidcal_test(cli_images_test
   SOURCES cli_images_test.cc
   DEPENDS rigidcal::sim rigidcal::vision rigidcal::dataset rigidcal::calib_testing
-  LABELS cli sim)
+  LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
