@@ -45,5 +45,6 @@ add_subdirectory(scenarios)    # composes the layers into the jobs the command l
 add_subdirectory(cli)          # the `rigidcal` program
 
 if(RIGIDCAL_BUILD_TESTS)
+  add_subdirectory(benchmarks) # speed measurements (Google Benchmark); built with the tests
   add_subdirectory(tests)      # end-to-end tests of the `rigidcal` program
 endif()
