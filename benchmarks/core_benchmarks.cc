@@ -163,6 +163,7 @@ void BM_FullTrialRendered(benchmark::State& state) {
     dataset::WriteDataset(sim::SimulateDataset(sim::DefaultSimulationConfig(), seed++, staging), folder, staging);
     const dataset::Dataset data = dataset::ReadDataset(folder);
     benchmark::DoNotOptimize(scenarios::Calibrate(data, scenarios::MarkerPosesFromImages(data), {}));
+    std::filesystem::remove_all(staging);
   }
   std::filesystem::remove_all(folder);
 }
