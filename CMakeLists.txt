@@ -42,6 +42,7 @@ add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-name
 add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
 add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
+add_subdirectory(bench)        # the benchmarks on the simulated cell, every method vs the truth
 add_subdirectory(cli)          # the `rigidcal` program
 
 if(RIGIDCAL_BUILD_TESTS)

@@ -28,5 +28,6 @@ void AddSynthesizeCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

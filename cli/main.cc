@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddEvaluateCommand(app);
   rigidcal::cli::AddSynthesizeCommand(app);
   rigidcal::cli::AddExportCommand(app);
+  rigidcal::cli::AddBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

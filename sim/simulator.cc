@@ -263,6 +263,12 @@ Eigen::Isometry3d Simulator::TrueCameraPoseAt(const Eigen::VectorXd& q_ecm) cons
   return true_X_WB(ecm) * kinematics::ForwardKinematics(true_arm(ecm).model, q_ecm) * true_X_KC();
 }
 
+void Simulator::SeedReadingNoise(std::uint32_t run) {
+  joint_rng_ = MakeRandom(seed_, RandomStream::kJointReading, run);
+  depth_rng_ = MakeRandom(seed_, RandomStream::kDepth, run);
+  color_rng_ = MakeRandom(seed_, RandomStream::kColor, run);
+}
+
 void Simulator::PlaceRing(int location) {
   const auto& locations = config_.cell.ring_locations;
   if (location < 0 || location > static_cast<int>(locations.size())) {

@@ -82,6 +82,11 @@ class Simulator : public rig::Rig {
   /// Puts an arm's joints at q exactly (an operator's hands; no command, no noise). Throws
   /// rig::UnreachableError outside the limits.
   void SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q);
+  /// Restarts the per-reading noise streams (joint readings, depth, colour) as run `run` of the
+  /// seed: the same true cell, fresh noise. Run 0 is what the constructor starts with, so a second
+  /// simulator of the same seed (a benchmark after the dataset) asks for run 1 to draw noise that
+  /// is independent of the first one's.
+  void SeedReadingNoise(std::uint32_t run);
   /// Puts the ring at location 1..9 of the cell (0 hides it under the table).
   void PlaceRing(int location);
   /// The D435's frame without noise (exact colour and linear depth, metres).

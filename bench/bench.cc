@@ -1,0 +1,136 @@
+#include "bench/bench.h"
+
+#include <chrono>
+
+#include "bench/simulated_cell.h"
+#include "calib/frames.h"
+#include "calib/version.h"
+#include "scenarios/calibrate.h"
+#include "sim/simulate.h"
+#include "sim/simulator.h"
+
+namespace rigidcal::bench {
+namespace {
+
+class Stopwatch {
+ public:
+  double Lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - start_).count();
+    start_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+Eigen::VectorXd Joints(std::initializer_list<double> values) {
+  Eigen::VectorXd q(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index i = 0;
+  for (double v : values) q[i++] = v;
+  return q;
+}
+
+}  // namespace
+
+std::vector<Eigen::VectorXd> DefaultMovingEcmPoses() {
+  return {Joints({0.10, 0.08, 0.01, -0.25}), Joints({-0.12, 0.05, 0.0, 0.35}),
+          Joints({0.05, -0.10, 0.015, 0.10})};
+}
+
+BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint64_t seed,
+                                 bool quick) {
+  BenchOptions options;
+  options.config = config;
+  options.seed = seed;
+  options.quick = quick;
+  options.grasping.ecm_jp = {config.procedure.ecm_calibration_jp};
+  options.grasping.park_jp = config.procedure.park_jp;
+  options.moving_ecm.ecm_jp = DefaultMovingEcmPoses();
+  options.moving_ecm.park_jp = config.procedure.park_jp;
+  options.moving_ecm.reaches_per_location = 3;
+  options.grasping.ready_jp = options.moving_ecm.ready_jp = options.dual_arm.ready_jp =
+      DefaultReadyJp();
+  if (quick) {
+    options.grasping.locations = {1, 5, 9};
+    options.grasping.reaches_per_location = 2;
+    options.moving_ecm.locations = {1, 5, 9};
+    options.moving_ecm.reaches_per_location = 1;
+    options.moving_ecm.ecm_jp.resize(1);
+    options.dual_arm.plane_step_deg = 30;
+    options.dual_arm.circle_step_deg = 30;
+    options.spiral.frames = 12;
+  }
+  return options;
+}
+
+BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& work_dir,
+                     const ProgressFn& progress) {
+  BenchResult result;
+  result.options = options;
+  result.version = Version();
+  result.source_revision = SourceRevision();
+  Stopwatch clock;
+
+  if (progress) progress("simulate", 0, 1);
+  std::filesystem::create_directories(work_dir);
+  result.dataset = sim::SimulateDataset(options.config, options.seed, work_dir);
+  result.dataset.folder = work_dir;
+  result.timings_s.emplace_back("simulate", clock.Lap());
+  if (progress) progress("simulate", 1, 1);
+
+  if (progress) progress("calibrate", 0, 1);
+  const scenarios::MarkerPoses poses =
+      scenarios::MarkerPosesFromImages(result.dataset, scenarios::CameraAlignment::kDepthPlane);
+  scenarios::CalibrationOutcome outcome =
+      scenarios::Calibrate(result.dataset, poses, scenarios::CalibrateOptions{});
+  result.calibration = std::move(outcome.file);
+  result.calibration_failures = std::move(outcome.failures);
+  result.calibration_errors = scenarios::EvaluateCalibration(
+      result.calibration, result.dataset.truth.value(), result.dataset.board,
+      scenarios::TouchErrorModelOf(result.dataset.provenance));
+  result.methods = MethodsOf(result.calibration);
+  result.timings_s.emplace_back("calibrate", clock.Lap());
+  if (progress) progress("calibrate", 1, 1);
+
+  // The same true cell (config and seed), with reading noise independent of the dataset's.
+  sim::Simulator simulator(options.config, options.seed);
+  simulator.SeedReadingNoise(1);
+  SimulatedCell cell(simulator);
+  result.camera = simulator.intrinsics();
+  int captures_before = 0;
+  double seconds_before = 0;
+  const auto note_captures = [&](const std::string& stage) {
+    result.capture_timings.push_back({stage, cell.capture_count() - captures_before,
+                                      cell.capture_seconds() - seconds_before});
+    captures_before = cell.capture_count();
+    seconds_before = cell.capture_seconds();
+  };
+
+  result.grasping = RunGrasping(cell, result.methods, options.grasping, "grasping", progress);
+  result.timings_s.emplace_back("grasping", clock.Lap());
+  note_captures("grasping");
+
+  result.dual_arm = RunDualArm(cell, result.methods, options.dual_arm, progress);
+  result.timings_s.emplace_back("dual_arm", clock.Lap());
+  note_captures("dual_arm");
+
+  const std::string psm2(kPsm2);
+  const auto park = options.config.procedure.park_jp.find(psm2);
+  const Eigen::VectorXd park_psm2 =
+      park != options.config.procedure.park_jp.end() ? park->second : Eigen::VectorXd::Zero(6);
+  for (const auto& [arm, q] : options.config.procedure.park_jp) simulator.arm(arm).move_jp(q);
+  simulator.arm(kEcm).move_jp(options.config.procedure.ecm_calibration_jp);
+  result.spiral = RunSpiral(cell, result.methods, options.spiral, park_psm2,
+                            DefaultReadyJp().at(std::string(kPsm1)), progress);
+  result.timings_s.emplace_back("spiral", clock.Lap());
+  note_captures("spiral");
+
+  result.moving_ecm = RunGrasping(cell, result.methods, options.moving_ecm, "moving_ecm", progress);
+  result.timings_s.emplace_back("moving_ecm", clock.Lap());
+  note_captures("moving_ecm");
+  return result;
+}
+
+}  // namespace rigidcal::bench

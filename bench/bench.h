@@ -1,0 +1,86 @@
+#pragma once
+// `rigidcal bench`: the published validation replayed in the simulated cell, for every calibration
+// method, against ground truth (../shared/method.md, Benchmarks; docs/benchmarks.md).
+//
+//   simulate a dataset (sim::SimulateDataset, config and seed)
+//   -> calibrate it with every method (scenarios::Calibrate on the images' marker poses)
+//   -> a fresh simulator of the same config and seed (the same true cell: arms, bases, adapter;
+//      fresh reading noise, Simulator::SeedReadingNoise(1)) runs, through the rig interface,
+//      grasping (1), dual-arm (2), spiral (3) and the moving endoscope (4) for every method.
+//
+// Library code: it reports progress through a callback and returns the measurements; report.h
+// writes them.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bench/cell.h"
+#include "bench/dual_arm.h"
+#include "bench/grasping.h"
+#include "bench/methods.h"
+#include "bench/spiral.h"
+#include "calib/camera_model.h"
+#include "dataset/calibration_file.h"
+#include "dataset/dataset.h"
+#include "scenarios/evaluate.h"
+#include "sim/config.h"
+
+namespace rigidcal::bench {
+
+struct BenchOptions {
+  sim::SimulationConfig config;
+  std::uint64_t seed = 7;
+  bool quick = false;
+  GraspingOptions grasping;    ///< ecm_jp: the calibration pose.
+  GraspingOptions moving_ecm;  ///< ecm_jp: poses the ECM never had during calibration.
+  DualArmOptions dual_arm;
+  SpiralOptions spiral;
+};
+
+/// The default benchmark on `config`: 9 locations x 10 reaches; dual-arm at r = 10..40 mm, planes
+/// every 10 degrees, waypoints every 10 degrees; an 80-frame spiral; 3 new ECM poses x 9
+/// locations x 3 reaches. `quick` (for tests and a first look): 3 locations x 2 reaches, planes
+/// every 30 degrees and waypoints every 30 degrees, 12 spiral frames, 1 new ECM pose x 3 locations
+/// x 1 reach.
+BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint64_t seed,
+                                 bool quick);
+
+/// The ECM poses of benchmark 4 (yaw rad, pitch rad, insertion m, roll rad): within the joint
+/// limits, away from the calibration poses, the board in view.
+std::vector<Eigen::VectorXd> DefaultMovingEcmPoses();
+
+struct BenchResult {
+  BenchOptions options;
+  std::string version, source_revision;
+  CameraIntrinsics camera;
+  dataset::Dataset dataset;  ///< Its truth is the true cell's.
+  dataset::CalibrationFile calibration;
+  std::vector<std::string> calibration_failures;
+  std::vector<scenarios::ErrorRow> calibration_errors;
+  std::vector<Method> methods;
+  GraspingResult grasping, moving_ecm;
+  std::vector<DualArmRow> dual_arm;
+  SpiralResult spiral;
+  /// Wall-clock seconds per stage: simulate, calibrate, grasping, dual_arm, spiral, moving_ecm
+  /// (report.h adds report).
+  std::vector<std::pair<std::string, double>> timings_s;
+  /// Per stage: the captures rendered and the seconds spent in capture() (rendering and noise),
+  /// to tell where the time goes.
+  struct CaptureTiming {
+    std::string stage;
+    int captures = 0;
+    double seconds = 0;
+  };
+  std::vector<CaptureTiming> capture_timings;
+};
+
+/// Runs everything. `work_dir` holds the simulated dataset's images (created; the caller removes
+/// it). Throws what the stages throw (rig::UnreachableError for an unreachable touch, EglError
+/// without OpenGL, ...); a method that fails is a row with its reason, never an exception.
+BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& work_dir,
+                     const ProgressFn& progress = {});
+
+}  // namespace rigidcal::bench

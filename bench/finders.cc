@@ -1,0 +1,328 @@
+#include "bench/finders.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
+#include <pcl/search/kdtree.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "calib/plane_fit.h"
+
+namespace rigidcal::bench {
+namespace {
+
+constexpr double kHuber_m = 0.5e-3;
+constexpr int kIterations = 30;
+
+double HuberWeight(double residual) {
+  const double a = std::abs(residual);
+  return a <= kHuber_m ? 1.0 : kHuber_m / a;
+}
+
+std::string WhyFrameInvalid(const rig::RgbdFrame& frame) {
+  const size_t pixels = static_cast<size_t>(frame.camera.width) * frame.camera.height;
+  if (pixels == 0) return "the frame has no pixels";
+  if (frame.rgb.size() != 3 * pixels) return "the colour image does not match the intrinsics";
+  if (frame.depth_mm.size() != pixels) return "the depth image does not match the intrinsics";
+  return {};
+}
+
+cv::Mat ColourOf(const rig::RgbdFrame& frame) {
+  return cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
+                 const_cast<std::uint8_t*>(frame.rgb.data()));
+}
+
+cv::Mat DepthOf(const rig::RgbdFrame& frame) {
+  return cv::Mat(frame.camera.height, frame.camera.width, CV_16UC1,
+                 const_cast<std::uint16_t*>(frame.depth_mm.data()));
+}
+
+/// The back-projected points of the pixels of `mask` with valid depth, and their pixels.
+Eigen::Matrix3Xd PointsOf(const rig::RgbdFrame& frame, const cv::Mat& mask,
+                          std::vector<cv::Point>* pixels = nullptr) {
+  std::vector<Eigen::Vector3d> points;
+  const cv::Mat depth = DepthOf(frame);
+  for (int v = 0; v < mask.rows; ++v) {
+    const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
+    const std::uint16_t* d = depth.ptr<std::uint16_t>(v);
+    for (int u = 0; u < mask.cols; ++u) {
+      if (m[u] == 0 || d[u] == 0) continue;
+      points.push_back(BackProjectPixel(frame.camera, Eigen::Vector2d(u, v), d[u] * 1e-3));
+      if (pixels) pixels->emplace_back(u, v);
+    }
+  }
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = points[i];
+  return out;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr CloudOf(const Eigen::Matrix3Xd& p) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(static_cast<size_t>(p.cols()));
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(p(0, i)), static_cast<float>(p(1, i)),
+                                   static_cast<float>(p(2, i))));
+  }
+  return cloud;
+}
+
+Eigen::Matrix3Xd Columns(const Eigen::Matrix3Xd& p, const std::vector<int>& indices) {
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(indices.size()));
+  for (size_t i = 0; i < indices.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = p.col(indices[i]);
+  return out;
+}
+
+/// The indices of the largest Euclidean cluster: points joined when closer than `tolerance_m`
+/// (region growing on PCL's k-d tree; pcl::EuclideanClusterExtraction's algorithm, without
+/// pcl_segmentation, whose CMake package drags in VTK).
+std::vector<int> LargestCluster(const Eigen::Matrix3Xd& p, double tolerance_m) {
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = CloudOf(p);
+  pcl::search::KdTree<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  std::vector<int> label(cloud->size(), -1), best;
+  std::vector<int> neighbours;
+  std::vector<float> distances;
+  int next = 0;
+  for (size_t seed = 0; seed < cloud->size(); ++seed) {
+    if (label[seed] >= 0) continue;
+    std::vector<int> members = {static_cast<int>(seed)};
+    label[seed] = next;
+    for (size_t k = 0; k < members.size(); ++k) {
+      tree.radiusSearch((*cloud)[static_cast<size_t>(members[k])], tolerance_m, neighbours, distances);
+      for (int n : neighbours) {
+        if (label[static_cast<size_t>(n)] < 0) {
+          label[static_cast<size_t>(n)] = next;
+          members.push_back(n);
+        }
+      }
+    }
+    ++next;
+    if (members.size() > best.size()) best = std::move(members);
+  }
+  std::sort(best.begin(), best.end());
+  return best;
+}
+
+/// The indices of the RANSAC plane's inliers (PCL), `threshold_m` from the plane.
+std::vector<int> PlaneInliers(const Eigen::Matrix3Xd& p, double threshold_m) {
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = CloudOf(p);
+  const pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
+      new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold_m);
+  ransac.setMaxIterations(200);
+  if (!ransac.computeModel()) return {};
+  std::vector<int> inliers;
+  ransac.getInliers(inliers);
+  return inliers;
+}
+
+}  // namespace
+
+ColourRange RingColour() { return {175, 13, 140, 60}; }
+ColourRange MarkerColour() { return {45, 85, 120, 50}; }
+
+cv::Mat SegmentColour(const cv::Mat& color_rgb8, const ColourRange& range) {
+  cv::Mat hsv;
+  cv::cvtColor(color_rgb8, hsv, cv::COLOR_RGB2HSV);
+  cv::Mat mask;
+  if (range.hue_low <= range.hue_high) {
+    cv::inRange(hsv, cv::Scalar(range.hue_low, range.saturation_min, range.value_min),
+                cv::Scalar(range.hue_high, 255, 255), mask);
+  } else {
+    cv::Mat upper, lower;
+    cv::inRange(hsv, cv::Scalar(range.hue_low, range.saturation_min, range.value_min),
+                cv::Scalar(180, 255, 255), upper);
+    cv::inRange(hsv, cv::Scalar(0, range.saturation_min, range.value_min),
+                cv::Scalar(range.hue_high, 255, 255), lower);
+    mask = upper | lower;
+  }
+  cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  return mask;
+}
+
+Eigen::Vector3d FitSphereCentre(const Eigen::Matrix3Xd& points, double radius_m,
+                                const Eigen::Vector3d& initial, double* rms_m) {
+  Eigen::Vector3d c = initial;
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jte = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const Eigen::Vector3d d = points.col(i) - c;
+      const double distance = d.norm();
+      if (distance < 1e-12) continue;
+      const double e = distance - radius_m;
+      const Eigen::Vector3d J = -d / distance;
+      const double w = HuberWeight(e);
+      JtJ += w * J * J.transpose();
+      Jte += w * J * e;
+    }
+    const Eigen::Vector3d step = JtJ.ldlt().solve(-Jte);
+    c += step;
+    if (step.norm() < 1e-12) break;
+  }
+  if (rms_m) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const double e = (points.col(i) - c).norm() - radius_m;
+      sum += e * e;
+    }
+    *rms_m = points.cols() > 0 ? std::sqrt(sum / static_cast<double>(points.cols())) : 0.0;
+  }
+  return c;
+}
+
+Eigen::Vector3d FitTorusCentre(const Eigen::Matrix3Xd& points, double centre_line_radius_m,
+                               double tube_radius_m, const Eigen::Vector3d& axis,
+                               const Eigen::Vector3d& plane_point, double* rms_m) {
+  const Eigen::Vector3d n = axis.normalized();
+  // An in-plane basis (u, v).
+  const Eigen::Vector3d helper =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  const Eigen::Vector3d centroid = points.rowwise().mean();
+  const Eigen::Vector3d origin = centroid - n.dot(centroid - plane_point) * n;
+  Eigen::Vector2d ab = Eigen::Vector2d::Zero();
+  const auto residual = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& c, Eigen::Vector2d* J) {
+    const Eigen::Vector3d d = p - c;
+    const double h = d.dot(n);
+    const Eigen::Vector3d w = d - h * n;
+    const double rho = std::max(w.norm(), 1e-12);
+    const double s = std::max(std::hypot(rho - centre_line_radius_m, h), 1e-12);
+    if (J) {
+      const double drho_scale = (rho - centre_line_radius_m) / s / rho;
+      (*J)(0) = drho_scale * w.dot(-u);
+      (*J)(1) = drho_scale * w.dot(-v);
+    }
+    return s - tube_radius_m;
+  };
+  for (int iteration = 0; iteration < kIterations; ++iteration) {
+    const Eigen::Vector3d c = origin + ab(0) * u + ab(1) * v;
+    Eigen::Matrix2d JtJ = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d Jte = Eigen::Vector2d::Zero();
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      Eigen::Vector2d J;
+      const double e = residual(points.col(i), c, &J);
+      const double weight = HuberWeight(e);
+      JtJ += weight * J * J.transpose();
+      Jte += weight * J * e;
+    }
+    const Eigen::Vector2d step = JtJ.ldlt().solve(-Jte);
+    ab += step;
+    if (step.norm() < 1e-12) break;
+  }
+  const Eigen::Vector3d c = origin + ab(0) * u + ab(1) * v;
+  if (rms_m) {
+    double sum = 0;
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const double e = residual(points.col(i), c, nullptr);
+      sum += e * e;
+    }
+    *rms_m = points.cols() > 0 ? std::sqrt(sum / static_cast<double>(points.cols())) : 0.0;
+  }
+  return c;
+}
+
+RingDetection FindRing(const rig::RgbdFrame& frame, const RingGeometry& ring) {
+  RingDetection detection;
+  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
+    detection.reason = why;
+    return detection;
+  }
+  const cv::Mat colour = ColourOf(frame);
+  const cv::Mat mask = SegmentColour(colour, RingColour());
+  std::vector<cv::Point> pixels;
+  const Eigen::Matrix3Xd all = PointsOf(frame, mask, &pixels);
+  constexpr int kMinRingPoints = 30;
+  if (all.cols() < kMinRingPoints) {
+    detection.reason = "no ring in view (" + std::to_string(all.cols()) + " ring-coloured pixels with depth)";
+    return detection;
+  }
+  // Strays (noise, a partly seen object of the same colour) are dropped: the largest cluster wins.
+  const std::vector<int> cluster = LargestCluster(all, 2e-3);
+  if (static_cast<int>(cluster.size()) < kMinRingPoints) {
+    detection.reason = "the ring's points do not form a cluster";
+    return detection;
+  }
+  const Eigen::Matrix3Xd ring_points = Columns(all, cluster);
+  std::vector<cv::Point> ring_pixels;
+  for (int index : cluster) ring_pixels.push_back(pixels[static_cast<size_t>(index)]);
+  // The board around the ring: a box twice the ring's image size, less the ring (dilated).
+  const cv::Rect box = cv::boundingRect(ring_pixels);
+  const int margin = std::max(box.width, box.height);
+  const cv::Rect region = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
+                                   box.height + 2 * margin) &
+                          cv::Rect(0, 0, colour.cols, colour.rows);
+  cv::Mat ring_area = cv::Mat::zeros(colour.size(), CV_8UC1);
+  for (const cv::Point& pixel : ring_pixels) ring_area.at<std::uint8_t>(pixel) = 255;
+  cv::dilate(ring_area, ring_area, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
+  cv::Mat board_mask = cv::Mat::zeros(colour.size(), CV_8UC1);
+  board_mask(region).setTo(255);
+  board_mask.setTo(0, ring_area);
+  const Eigen::Matrix3Xd board_all = PointsOf(frame, board_mask);
+  if (board_all.cols() < 50) {
+    detection.reason = "too little board around the ring to fit its plane";
+    return detection;
+  }
+  const std::vector<int> inliers = PlaneInliers(board_all, 1.5e-3);
+  if (inliers.size() < 50) {
+    detection.reason = "no plane in the depth around the ring";
+    return detection;
+  }
+  const PlaneFit plane = FitPlane(Columns(board_all, inliers));
+  Eigen::Vector3d n = plane.normal;
+  if (n.dot(plane.centroid) > 0) n = -n;  // towards the camera (at C's origin)
+  const double tube_radius = ring.tube_diameter_m / 2;
+  double rms = 0;
+  // The ring lies on the board: its centre is half a tube above the plane.
+  detection.p_C = FitTorusCentre(ring_points, ring.centre_line_radius_m(), tube_radius, n,
+                                 plane.centroid + tube_radius * n, &rms);
+  detection.n_C = n;
+  detection.ring_points = static_cast<int>(ring_points.cols());
+  detection.board_points = static_cast<int>(inliers.size());
+  detection.fit_rms_m = rms;
+  detection.found = true;
+  return detection;
+}
+
+MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
+  MarkerDetection detection;
+  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
+    detection.reason = why;
+    return detection;
+  }
+  cv::Mat mask = SegmentColour(ColourOf(frame), MarkerColour());
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0, best_area = 0;
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area > best_area) best = label, best_area = area;
+  }
+  constexpr int kMinPixels = 12;
+  if (best == 0 || best_area < kMinPixels) {
+    detection.reason = "the marker is not in view (" + std::to_string(best_area) + " marker pixels)";
+    return detection;
+  }
+  mask = labels == best;
+  const Eigen::Matrix3Xd points = PointsOf(frame, mask);
+  if (points.cols() < kMinPixels) {
+    detection.reason = "the marker's pixels have no depth";
+    return detection;
+  }
+  const Eigen::Vector3d centroid = points.rowwise().mean();
+  // The depth holds the near surface; start one radius behind it along the ray.
+  const Eigen::Vector3d initial = centroid + radius_m * centroid.normalized();
+  detection.p_C = FitSphereCentre(points, radius_m, initial, &detection.fit_rms_m);
+  detection.pixel = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  detection.points = static_cast<int>(points.cols());
+  detection.found = true;
+  return detection;
+}
+
+}  // namespace rigidcal::bench

@@ -1,0 +1,92 @@
+#include "bench/methods.h"
+
+#include <stdexcept>
+
+#include "calib/frames.h"
+
+namespace rigidcal::bench {
+
+Eigen::Isometry3d Method::CameraPoseInW(const Eigen::Isometry3d& X_BkK) const {
+  return X_WB.at(std::string(kEcm)) * X_BkK * X_KC;
+}
+
+Eigen::Vector3d Method::CameraPointInW(const Eigen::Isometry3d& X_BkK,
+                                       const Eigen::Vector3d& p_C) const {
+  return CameraPoseInW(X_BkK) * p_C;
+}
+
+Eigen::Vector3d Method::WorldPointInBase(const std::string& arm,
+                                         const Eigen::Vector3d& p_W) const {
+  const auto found = X_WB.find(arm);
+  if (found == X_WB.end()) throw std::out_of_range("method " + name + " has no X_WB of " + arm);
+  return found->second.inverse() * p_W;
+}
+
+rig::CartesianGoal ReachGoal(const Method& method, const std::string& arm,
+                             const Eigen::Vector3d& p_W) {
+  const Eigen::Isometry3d& X_WB = method.X_WB.at(arm);
+  const Eigen::Vector3d p_B = X_WB.inverse() * p_W;
+  const Eigen::Vector3d shaft_B = p_B.normalized();  // from the RCM, the base origin
+  const Eigen::Vector3d down_B = X_WB.linear().transpose() * -Eigen::Vector3d::UnitZ();
+  rig::CartesianGoal goal;
+  goal.X_BTip.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (shaft_B + down_B).normalized())
+          .toRotationMatrix();
+  goal.X_BTip.translation() = p_B;
+  goal.constraint = rig::GoalConstraint::kPositionAndApproach;
+  return goal;
+}
+
+void MoveTipTo(rig::Arm& arm, const Method& method, const Eigen::Vector3d& p_W) {
+  rig::CartesianGoal goal = ReachGoal(method, arm.name(), p_W);
+  try {
+    arm.move_cp(goal);
+  } catch (const rig::UnreachableError&) {
+    goal.constraint = rig::GoalConstraint::kPosition;
+    arm.move_cp(goal);
+  }
+}
+
+std::string ArmMethodFor(const std::string& hand_eye_method) {
+  if (hand_eye_method == "rigidcal" || hand_eye_method == "rigidcal_procrustes") {
+    return hand_eye_method;
+  }
+  return "rigidcal";
+}
+
+std::vector<Method> MethodsOf(const dataset::CalibrationFile& calibration) {
+  std::vector<Method> methods;
+  for (const auto& [hand_eye_name, hand_eye] : calibration.hand_eye) {
+    Method method;
+    method.name = hand_eye_name;
+    method.hand_eye_method = hand_eye_name;
+    method.arm_method = ArmMethodFor(hand_eye_name);
+    method.usable = true;
+    for (std::string_view arm_view : kArmNames) {
+      const std::string arm(arm_view);
+      const dataset::ArmCalibration* arm_calibration = dataset::Find(calibration.arms, arm);
+      const dataset::Estimate* estimate =
+          arm_calibration ? dataset::Find(arm_calibration->by_method, method.arm_method) : nullptr;
+      if (!estimate || !estimate->usable || !estimate->X) {
+        method.usable = false;
+        method.reason = arm + " registration (" + method.arm_method + ") " +
+                        (estimate ? "unusable: " + estimate->reason : "missing");
+        break;
+      }
+      method.X_WB[arm] = *estimate->X;
+    }
+    if (method.usable) {
+      if (!hand_eye.usable || !hand_eye.X) {
+        method.usable = false;
+        method.reason = "hand-eye unusable: " + hand_eye.reason;
+      } else {
+        method.X_KC = *hand_eye.X;
+      }
+    }
+    if (!method.usable) method.X_WB.clear();
+    methods.push_back(std::move(method));
+  }
+  return methods;
+}
+
+}  // namespace rigidcal::bench

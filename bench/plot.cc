@@ -1,0 +1,224 @@
+#include "bench/plot.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "dataset/files.h"
+
+namespace rigidcal::bench::plot {
+namespace {
+
+const cv::Scalar kBlack(0, 0, 0), kGrey(200, 200, 200), kDarkGrey(90, 90, 90);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+}  // namespace
+
+cv::Scalar SeriesColour(int index) {
+  // Tableau 10, as BGR.
+  static const std::array<cv::Scalar, 10> palette = {
+      cv::Scalar(180, 119, 31),  cv::Scalar(14, 127, 255),  cv::Scalar(44, 160, 44),
+      cv::Scalar(40, 39, 214),   cv::Scalar(189, 103, 148), cv::Scalar(75, 86, 140),
+      cv::Scalar(194, 119, 227), cv::Scalar(127, 127, 127), cv::Scalar(34, 189, 188),
+      cv::Scalar(207, 190, 23)};
+  return palette[static_cast<size_t>(std::abs(index)) % palette.size()];
+}
+
+cv::Scalar Viridis(double t) {
+  // Samples of matplotlib's viridis (RGB), linearly interpolated.
+  static const std::array<std::array<double, 3>, 9> rgb = {{{68, 1, 84},
+                                                            {71, 44, 122},
+                                                            {59, 81, 139},
+                                                            {44, 113, 142},
+                                                            {33, 144, 141},
+                                                            {39, 173, 129},
+                                                            {92, 200, 99},
+                                                            {170, 220, 50},
+                                                            {253, 231, 37}}};
+  if (!std::isfinite(t)) return cv::Scalar(220, 220, 220);
+  t = std::clamp(t, 0.0, 1.0) * (rgb.size() - 1);
+  const size_t i = std::min(static_cast<size_t>(t), rgb.size() - 2);
+  const double f = t - static_cast<double>(i);
+  std::array<double, 3> c;
+  for (int k = 0; k < 3; ++k) c[k] = rgb[i][k] * (1 - f) + rgb[i + 1][k] * f;
+  return cv::Scalar(c[2], c[1], c[0]);
+}
+
+std::vector<double> NiceTicks(double low, double high, int count) {
+  if (!(high > low)) high = low + 1;
+  const double raw = (high - low) / std::max(count - 1, 1);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = power;
+  for (double factor : {1.0, 2.0, 5.0, 10.0}) {
+    step = factor * power;
+    if (step >= raw) break;
+  }
+  std::vector<double> ticks;
+  for (double v = std::ceil(low / step - 1e-9) * step; v <= high + 1e-9 * step; v += step) {
+    ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+  }
+  return ticks;
+}
+
+std::string TickLabel(double value, double step) {
+  const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", std::clamp(decimals, 0, 6), value);
+  return text;
+}
+
+void Text(cv::Mat& image, const std::string& text, cv::Point origin, double scale,
+          const cv::Scalar& colour, int thickness) {
+  cv::putText(image, text, origin, kFont, scale, colour, thickness, cv::LINE_AA);
+}
+
+void CentredText(cv::Mat& image, const std::string& text, int centre_x, int baseline_y,
+                 double scale, const cv::Scalar& colour, int thickness) {
+  int base = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, scale, thickness, &base);
+  Text(image, text, cv::Point(centre_x - size.width / 2, baseline_y), scale, colour, thickness);
+}
+
+void VerticalText(cv::Mat& image, const std::string& text, cv::Point centre, double scale) {
+  int base = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, scale, 1, &base);
+  cv::Mat strip(size.height + base + 4, size.width + 4, CV_8UC3, cv::Scalar(255, 255, 255));
+  Text(strip, text, cv::Point(2, size.height + 1), scale);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Rect target(centre.x - turned.cols / 2, centre.y - turned.rows / 2, turned.cols,
+                        turned.rows);
+  const cv::Rect clipped = target & cv::Rect(0, 0, image.cols, image.rows);
+  if (clipped.area() == 0) return;
+  turned(cv::Rect(clipped.x - target.x, clipped.y - target.y, clipped.width, clipped.height))
+      .copyTo(image(clipped));
+}
+
+cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size) {
+  cv::Mat image(size, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int legend_width = 250;
+  const cv::Rect plot(80, 50, size.width - 80 - legend_width - 20, size.height - 50 - 70);
+  double x_min = axes.x_min, x_max = axes.x_max, y_min = axes.y_min, y_max = axes.y_max;
+  double data_x_min = INFINITY, data_x_max = -INFINITY, data_y_min = INFINITY,
+         data_y_max = -INFINITY;
+  for (const Series& s : series) {
+    for (size_t i = 0; i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      data_x_min = std::min(data_x_min, s.x[i]);
+      data_x_max = std::max(data_x_max, s.x[i]);
+      const double low = s.y_low.empty() ? s.y[i] : s.y_low[i];
+      const double high = s.y_high.empty() ? s.y[i] : s.y_high[i];
+      data_y_min = std::min(data_y_min, low);
+      data_y_max = std::max(data_y_max, high);
+    }
+  }
+  if (!std::isfinite(data_x_min)) data_x_min = 0, data_x_max = 1, data_y_min = 0, data_y_max = 1;
+  if (std::isnan(x_min)) x_min = data_x_min;
+  if (std::isnan(x_max)) x_max = data_x_max;
+  if (std::isnan(y_min)) y_min = data_y_min >= 0 ? 0.0 : data_y_min;
+  if (std::isnan(y_max)) y_max = data_y_max + 0.05 * (data_y_max - y_min);
+  if (!(x_max > x_min)) x_max = x_min + 1;
+  if (!(y_max > y_min)) y_max = y_min + 1;
+  const auto px = [&](double x) {
+    return plot.x + static_cast<int>(std::lround((x - x_min) / (x_max - x_min) * plot.width));
+  };
+  const auto py = [&](double y) {
+    return plot.y + plot.height -
+           static_cast<int>(std::lround((y - y_min) / (y_max - y_min) * plot.height));
+  };
+  // Grid and ticks.
+  const std::vector<double> y_ticks = NiceTicks(y_min, y_max);
+  const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1;
+  for (double y : y_ticks) {
+    cv::line(image, {plot.x, py(y)}, {plot.x + plot.width, py(y)}, kGrey, 1);
+    const std::string label = TickLabel(y, y_step);
+    int base = 0;
+    const cv::Size text = cv::getTextSize(label, kFont, 0.45, 1, &base);
+    Text(image, label, {plot.x - 8 - text.width, py(y) + 5}, 0.45);
+  }
+  std::vector<std::pair<double, std::string>> x_ticks = axes.x_ticks;
+  if (x_ticks.empty()) {
+    const std::vector<double> ticks = NiceTicks(x_min, x_max);
+    const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+    for (double x : ticks) x_ticks.emplace_back(x, TickLabel(x, step));
+  }
+  for (const auto& [x, label] : x_ticks) {
+    cv::line(image, {px(x), plot.y + plot.height}, {px(x), plot.y + plot.height + 5}, kBlack, 1);
+    CentredText(image, label, px(x), plot.y + plot.height + 22, 0.45);
+  }
+  cv::rectangle(image, plot, kBlack, 1);
+  CentredText(image, axes.title, plot.x + plot.width / 2, 30, 0.65, kBlack, 1);
+  CentredText(image, axes.x_label, plot.x + plot.width / 2, size.height - 18, 0.55);
+  VerticalText(image, axes.y_label, {22, plot.y + plot.height / 2}, 0.55);
+  // Data, clipped to the plot.
+  cv::Mat area = image(plot);
+  const cv::Point shift(plot.x, plot.y);
+  for (const Series& s : series) {
+    std::vector<cv::Point> points;
+    for (size_t i = 0; i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i])) {
+        if (s.line && points.size() > 1) cv::polylines(area, points, false, s.colour, 2, cv::LINE_AA);
+        points.clear();
+        continue;
+      }
+      const cv::Point p(px(s.x[i]), py(s.y[i]));
+      points.push_back(p - shift);
+      if (!s.y_low.empty()) {
+        const cv::Point low(px(s.x[i]), py(s.y_low[i])), high(px(s.x[i]), py(s.y_high[i]));
+        cv::line(area, low - shift, high - shift, s.colour, 1, cv::LINE_AA);
+        cv::line(area, low - shift + cv::Point(-4, 0), low - shift + cv::Point(4, 0), s.colour, 1);
+        cv::line(area, high - shift + cv::Point(-4, 0), high - shift + cv::Point(4, 0), s.colour, 1);
+      }
+      if (s.markers) cv::circle(area, p - shift, 4, s.colour, cv::FILLED, cv::LINE_AA);
+    }
+    if (s.line && points.size() > 1) cv::polylines(area, points, false, s.colour, 2, cv::LINE_AA);
+  }
+  // Legend.
+  int y = plot.y + 10;
+  const int x = plot.x + plot.width + 20;
+  for (const Series& s : series) {
+    if (s.label.empty()) continue;
+    if (s.line) cv::line(image, {x, y}, {x + 26, y}, s.colour, 2, cv::LINE_AA);
+    if (s.markers) cv::circle(image, {x + 13, y}, 4, s.colour, cv::FILLED, cv::LINE_AA);
+    Text(image, s.label, {x + 34, y + 5}, 0.45);
+    y += 22;
+  }
+  return image;
+}
+
+cv::Mat Tile(const std::vector<cv::Mat>& panels, int columns) {
+  if (panels.empty()) return cv::Mat(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Size cell = panels.front().size();
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  const int used_columns = std::min(columns, static_cast<int>(panels.size()));
+  cv::Mat out(rows * cell.height, used_columns * cell.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (size_t i = 0; i < panels.size(); ++i) {
+    cv::Mat panel;
+    cv::resize(panels[i], panel, cell);
+    const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
+    panel.copyTo(out(cv::Rect(c * cell.width, r * cell.height, cell.width, cell.height)));
+  }
+  return out;
+}
+
+cv::Mat WithTitle(const cv::Mat& image, const std::string& title, double scale) {
+  cv::Mat out(image.rows + 44, image.cols, CV_8UC3, cv::Scalar(255, 255, 255));
+  image.copyTo(out(cv::Rect(0, 44, image.cols, image.rows)));
+  CentredText(out, title, out.cols / 2, 30, scale, kBlack, 1);
+  (void)kDarkGrey;
+  return out;
+}
+
+void WritePng(const std::filesystem::path& file, const cv::Mat& bgr) {
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", bgr, bytes, {cv::IMWRITE_PNG_COMPRESSION, 9})) {
+    throw std::runtime_error(file.string() + ": cannot encode the figure");
+  }
+  dataset::WriteFileAtomically(file, std::string(bytes.begin(), bytes.end()));
+}
+
+}  // namespace rigidcal::bench::plot

@@ -1,0 +1,23 @@
+#pragma once
+// Summary statistics of a benchmark's errors, as the published tables give them: max, mean and the
+// sample standard deviation, in millimetres (the report's unit; the errors are computed in metres
+// and converted once, here).
+
+#include <limits>
+#include <vector>
+
+namespace rigidcal::bench {
+
+struct ErrorStats {
+  int count = 0;  ///< Errors summarised (finite ones only).
+  double max_mm = std::numeric_limits<double>::quiet_NaN();
+  double mean_mm = std::numeric_limits<double>::quiet_NaN();
+  /// Sample standard deviation (n - 1 in the denominator); 0 for a single error.
+  double std_mm = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The statistics of `errors_m` (metres; non-finite entries are skipped). All NaN, count 0, when
+/// there is none.
+ErrorStats StatsOf(const std::vector<double>& errors_m);
+
+}  // namespace rigidcal::bench

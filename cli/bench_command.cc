@@ -1,0 +1,117 @@
+// `rigidcal bench`: the benchmarks of ../shared/method.md on the simulated cell (bench/bench.h),
+// with a progress line on the terminal (stderr, only when it is a terminal).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "bench/bench.h"
+#include "bench/report.h"
+#include "cli/commands.h"
+#include "sim/config.h"
+
+namespace rigidcal::cli {
+namespace {
+
+/// "\r[stage] done/total  elapsed" on stderr when it is a terminal; silent otherwise.
+class ProgressLine {
+ public:
+  ProgressLine() : enabled_(::isatty(2) == 1) {}
+  ~ProgressLine() { Finish(); }
+  void Update(const std::string& stage, int done, int total) {
+    if (!enabled_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "\r\033[K[%s] %d/%d  %.0f s", stage.c_str(), done, total, elapsed);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void Finish() {
+    if (enabled_ && shown_) std::fprintf(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+std::string Mm(const nlohmann::json& value) {
+  if (!value.is_number() || !std::isfinite(value.get<double>())) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value.get<double>());
+  return text;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app) {
+  struct Options {
+    std::string out = "results";
+    std::string config;
+    std::uint64_t seed = 7;
+    bool quick = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "bench",
+      "Replay the published validation in the simulated cell for every calibration method, "
+      "against ground\n"
+      "truth: grasping, dual-arm, spiral projection, moving endoscope (docs/benchmarks.md). Writes "
+      "summary.json,\n"
+      "CSVs, report.md and PNG figures into the output folder.");
+  command->add_option("--out", options->out, "output folder")->capture_default_str();
+  command->add_option("--seed", options->seed, "random seed (the simulated cell and its noise)")
+      ->capture_default_str();
+  command->add_option("--config", options->config,
+                      "simulation configuration (default: models/cell.yaml's values)");
+  command->add_flag("--quick", options->quick,
+                    "a short run: 3 locations, fewer reaches, coarse dual-arm sphere, 12 spiral "
+                    "frames, 1 new ECM pose");
+  command->callback([options] {
+    const sim::SimulationConfig config = options->config.empty()
+                                             ? sim::DefaultSimulationConfig()
+                                             : sim::LoadSimulationConfig(options->config);
+    const bench::BenchOptions bench_options =
+        bench::DefaultBenchOptions(config, options->seed, options->quick);
+    const std::filesystem::path out(options->out);
+    const std::filesystem::path work =
+        std::filesystem::temp_directory_path() /
+        ("rigidcal-bench-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(work);
+    ProgressLine progress;
+    bench::BenchResult result;
+    try {
+      result = bench::RunBench(bench_options, work, [&progress](const std::string& stage, int done,
+                                                                int total) {
+        progress.Update(stage, done, total);
+      });
+    } catch (...) {
+      progress.Finish();
+      std::filesystem::remove_all(work);
+      throw;
+    }
+    std::filesystem::remove_all(work);
+    progress.Update("report", 0, 1);
+    const nlohmann::json summary = bench::WriteBenchOutputs(result, out);
+    progress.Finish();
+    std::printf("%-22s %12s %12s %12s %12s\n", "method", "grasp_mean", "dual_r40_mean",
+                "spiral_mean", "moving_mean");
+    for (const bench::Method& method : result.methods) {
+      std::printf("%-22s %12s %12s %12s %12s%s\n", method.name.c_str(),
+                  Mm(summary["grasping"][method.name]["mean_mm"]).c_str(),
+                  Mm(summary["dual_arm"][method.name]["r40"]["mean_mm"]).c_str(),
+                  Mm(summary["spiral"][method.name]["mean_mm"]).c_str(),
+                  Mm(summary["moving_ecm"][method.name]["mean_mm"]).c_str(),
+                  method.usable ? "" : ("  unusable: " + method.reason).c_str());
+    }
+    std::printf("total %.0f s; wrote %s (summary.json, report.md, CSVs, figures)\n",
+                summary["meta"]["timings_s"]["total"].get<double>(), out.string().c_str());
+  });
+}
+
+}  // namespace rigidcal::cli
