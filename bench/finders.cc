@@ -1,5 +1,6 @@
 #include "bench/finders.h"
 
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
@@ -116,7 +117,12 @@ std::vector<int> PlaneInliers(const Eigen::Matrix3Xd& p, double threshold_m) {
       new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
   pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold_m);
   ransac.setMaxIterations(200);
-  if (!ransac.computeModel()) return {};
+  // PCL prints a line for every degenerate sample it draws; library code prints nothing.
+  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  const bool found = ransac.computeModel();
+  pcl::console::setVerbosityLevel(verbosity);
+  if (!found) return {};
   std::vector<int> inliers;
   ransac.getInliers(inliers);
   return inliers;

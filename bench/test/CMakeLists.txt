@@ -1,1 +1,17 @@
+# The benchmarks' tests. Unit tests run the error computations on constructed cells with known
+# answers (fake_cell.h: ideal arms, no rendering); the sim-labelled ones render (EGL, llvmpipe).
+add_library(rigidcal_bench_testing INTERFACE)
+target_include_directories(rigidcal_bench_testing INTERFACE ${PROJECT_SOURCE_DIR})
 
+foreach(name statistics methods grasping dual_arm spiral finders plot figures report)
+  rigidcal_test(bench_${name}_test
+    SOURCES ${name}_test.cc
+    DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc
+    LABELS unit)
+endforeach()
+foreach(name simulated_cell bench)
+  rigidcal_test(bench_${name}_test
+    SOURCES ${name}_test.cc
+    DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc
+    LABELS sim)
+endforeach()

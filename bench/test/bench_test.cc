@@ -1,0 +1,74 @@
+#include "bench/bench.h"
+
+#include <gtest/gtest.h>
+
+#include "bench/statistics.h"
+#include "calib/test/testing.h"
+
+namespace rigidcal::bench {
+namespace {
+
+double MaxOf(const std::vector<double>& errors_m) { return StatsOf(errors_m).max_mm * 1e-3; }
+
+// With every noise knob at zero the calibration of the arms is exact, and what is left of every
+// benchmark's error is the camera's measurement floor, which the simulator sets, not the method:
+//  - MuJoCo's multisampled depth (offsamples 4) reads back one sample's depth, about (-1/8, -3/8)
+//    px off the pixel centre: 0.17 mm at the ring's 0.37 m; without multisampling the ring finder
+//    on exact depth is within 0.01 mm (docs/benchmarks.md);
+//  - the 16UC1 depth stream's 1 mm steps, which no noise knob removes (0.05 to 0.1 mm on the ring);
+//  - the board's white top 0.05 mm below W (the print's thickness, sim/mjcf.h).
+// The camera registration inherits the same floor (0.1 mm in X_WC). The arm-only benchmark
+// (dual-arm) is exact. The bounds below are those floors with a margin of about 1.5.
+constexpr double kRingFloor_m = 0.4e-3;     // measured 0.26 mm (ring finder 0.24 mm)
+constexpr double kMarkerFloor_m = 0.9e-3;   // measured 0.62 mm (6 mm sphere, partly hidden)
+
+TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
+  sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  config.noise = sim::NoiseConfig::Zero();
+  BenchOptions options = DefaultBenchOptions(config, 7, /*quick=*/true);
+  const std::filesystem::path work = rigidcal::testing::TestTempPath("work");
+  const BenchResult result = RunBench(options, work);
+  std::filesystem::remove_all(work);
+  ASSERT_FALSE(result.methods.empty());
+  const Method& rigidcal = result.methods.front();
+  ASSERT_EQ(rigidcal.name, "rigidcal");
+  ASSERT_TRUE(rigidcal.usable) << rigidcal.reason;
+  for (const scenarios::ErrorRow& row : result.calibration_errors) {
+    if (row.transform.find("X_WB") != std::string::npos) {
+      EXPECT_LT(row.translation_mm, 1e-6) << row.transform << " " << row.method;
+    }
+  }
+  std::vector<double> grasp, finder, moving, dual, spiral_kc, spiral_marker;
+  for (const GraspRow& row : result.grasping.rows) {
+    if (row.method == "rigidcal" && row.reached) grasp.push_back(row.error_m);
+  }
+  for (const RingObservation& o : result.grasping.observations) finder.push_back(o.finder_error_m());
+  for (const GraspRow& row : result.moving_ecm.rows) {
+    if (row.method == "rigidcal" && row.reached) moving.push_back(row.error_m);
+  }
+  for (const DualArmRow& row : result.dual_arm) {
+    if (row.method == "rigidcal" && row.reached) dual.push_back(row.deviation_m);
+  }
+  for (const SpiralRow& row : result.spiral.rows) {
+    if (row.method == "rigidcal" && row.measured) spiral_kc.push_back(row.kinematic_vs_camera_m);
+  }
+  for (const SpiralFrame& f : result.spiral.frames) spiral_marker.push_back(f.finder_error_m());
+  ASSERT_FALSE(grasp.empty());
+  ASSERT_FALSE(dual.empty());
+  ASSERT_FALSE(spiral_kc.empty());
+  EXPECT_LT(MaxOf(dual), 1e-6);  // exact arms, exact registration: nothing but round-off
+  EXPECT_LT(MaxOf(grasp), kRingFloor_m);
+  EXPECT_LT(MaxOf(moving), kRingFloor_m);
+  EXPECT_LT(MaxOf(finder), kRingFloor_m);
+  EXPECT_LT(MaxOf(spiral_kc), kMarkerFloor_m);
+  EXPECT_LT(MaxOf(spiral_marker), kMarkerFloor_m);
+  // The arms are exact, so the spiral's kinematic trajectory is the truth.
+  for (const SpiralRow& row : result.spiral.rows) {
+    if (row.method == "rigidcal" && row.measured) {
+      EXPECT_LT(row.kinematic_vs_true_m, 1e-6);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rigidcal::bench

@@ -1,0 +1,29 @@
+#include "bench/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rigidcal::bench {
+namespace {
+
+TEST(StatsOf, MaxMeanAndSampleStdInMillimetres) {
+  const ErrorStats s = StatsOf({0.001, 0.002, 0.003});
+  EXPECT_EQ(s.count, 3);
+  EXPECT_NEAR(s.max_mm, 3.0, 1e-12);
+  EXPECT_NEAR(s.mean_mm, 2.0, 1e-12);
+  EXPECT_NEAR(s.std_mm, 1.0, 1e-12);  // sqrt(((1)^2 + 0 + 1^2) / (3 - 1))
+}
+
+TEST(StatsOf, SkipsNonFiniteAndIsNanWhenEmpty) {
+  const ErrorStats s = StatsOf({NAN, 0.004});
+  EXPECT_EQ(s.count, 1);
+  EXPECT_NEAR(s.mean_mm, 4.0, 1e-12);
+  EXPECT_EQ(s.std_mm, 0.0);
+  const ErrorStats none = StatsOf({NAN});
+  EXPECT_EQ(none.count, 0);
+  EXPECT_TRUE(std::isnan(none.mean_mm));
+}
+
+}  // namespace
+}  // namespace rigidcal::bench
