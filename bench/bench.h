@@ -41,7 +41,7 @@ struct BenchOptions {
 };
 
 /// The default benchmark on `config`: 9 locations x 10 reaches; dual-arm at r = 10..40 mm, planes
-/// every 10 degrees, waypoints every 10 degrees; an 80-frame spiral; 3 new ECM poses x 9
+/// every 10 degrees, waypoints every 15 degrees; an 80-frame spiral; 3 new ECM poses x 9
 /// locations x 3 reaches. `quick` (for tests and a first look): 3 locations x 2 reaches, planes
 /// every 30 degrees and waypoints every 30 degrees, 12 spiral frames, 1 new ECM pose x 3 locations
 /// x 1 reach.

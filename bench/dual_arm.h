@@ -25,7 +25,7 @@ struct DualArmOptions {
   std::vector<double> radii_m = {0.010, 0.020, 0.030, 0.040};
   double centre_height_m = 0.045;
   double plane_step_deg = 10;   ///< Planes at 0, step, ... < 180 degrees about z.
-  double circle_step_deg = 10;  ///< Waypoints at 0, step, ... < 360 degrees around each circle.
+  double circle_step_deg = 15;  ///< Waypoints at 0, step, ... < 360 degrees around each circle.
   /// Where both PSMs start each method's sweep (grasping.h DefaultReadyJp), so that every method
   /// follows the waypoints from the same joints.
   std::map<std::string, Eigen::VectorXd> ready_jp;

@@ -322,7 +322,7 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
                 static_cast<int>(hi.x() - lo.x()) + 2 * margin,
                 static_cast<int>(hi.y() - lo.y()) + 2 * margin);
   crop &= cv::Rect(0, 0, image.cols, image.rows);
-  const double zoom = std::clamp(900.0 / std::max(crop.width, crop.height), 1.0, 4.0);
+  const double zoom = std::clamp(800.0 / std::max(crop.width, crop.height), 1.0, 4.0);
   cv::Mat view;
   cv::resize(image(crop), view, cv::Size(), zoom, zoom, cv::INTER_CUBIC);
   const auto to_view = [&](const Eigen::Vector2d& p) {
@@ -332,8 +332,8 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
   for (const Eigen::Vector2d& p : truth) cv::circle(view, to_view(p), 5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   for (const Eigen::Vector2d& p : detected) {
     const cv::Point q = to_view(p);
-    cv::line(view, q + cv::Point(-4, -4), q + cv::Point(4, 4), cv::Scalar(255, 255, 255), 1);
-    cv::line(view, q + cv::Point(-4, 4), q + cv::Point(4, -4), cv::Scalar(255, 255, 255), 1);
+    cv::line(view, q + cv::Point(-4, -4), q + cv::Point(4, 4), cv::Scalar(40, 40, 40), 2);
+    cv::line(view, q + cv::Point(-4, 4), q + cv::Point(4, -4), cv::Scalar(40, 40, 40), 2);
   }
   for (const auto& [name, pixels] : tracks) {
     std::vector<cv::Point> points;
@@ -351,17 +351,21 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
   plot::Text(out, "tool positions reprojected", {x, y}, 0.5);
   y += 18;
   plot::Text(out, "(frame " + std::to_string(spiral.overlay_index) + ", x" + Format("%.1f", zoom) + " zoom)", {x, y}, 0.42);
-  y += 26;
+  y += 18;
+  plot::Text(out, "lines: PSM1's kinematics through each", {x, y}, 0.42);
+  y += 16;
+  plot::Text(out, "method's X_WB1, into the image by its X_WC", {x, y}, 0.42);
+  y += 24;
   for (const auto& [name, pixels] : tracks) {
     cv::line(out, {x, y}, {x + 26, y}, plot::SeriesColour(MethodIndex(result, name)), 2, cv::LINE_AA);
-    plot::Text(out, name + " (kinematics, its X_WB1 and X_WC)", {x + 32, y + 5}, 0.4);
+    plot::Text(out, name, {x + 32, y + 5}, 0.45);
     y += 20;
   }
   cv::circle(out, {x + 13, y}, 5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   plot::Text(out, "true marker centre", {x + 32, y + 5}, 0.4);
   y += 20;
-  cv::line(out, {x + 9, y - 4}, {x + 17, y + 4}, cv::Scalar(120, 120, 120), 2);
-  cv::line(out, {x + 9, y + 4}, {x + 17, y - 4}, cv::Scalar(120, 120, 120), 2);
+  cv::line(out, {x + 9, y - 4}, {x + 17, y + 4}, cv::Scalar(40, 40, 40), 2);
+  cv::line(out, {x + 9, y + 4}, {x + 17, y - 4}, cv::Scalar(40, 40, 40), 2);
   plot::Text(out, "marker centre found by the camera", {x + 32, y + 5}, 0.4);
   return out;
 }

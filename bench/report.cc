@@ -258,11 +258,13 @@ std::string DualArmCsv(const BenchResult& result) {
                           : "unreachable")
                    : "method unusable";
     }
-    text += dataset::CsvLine({r.method, Fixed(r.waypoint.radius_m * kMm, 1),
-                              Fixed(r.waypoint.plane_deg, 1), Fixed(r.waypoint.circle_deg, 1),
-                              angle, latitude, r.reached ? "1" : "0", r.reached ? Mm(d.x()) : "",
-                              r.reached ? Mm(d.y()) : "", r.reached ? Mm(d.z()) : "",
-                              Mm(r.deviation_m), reason});
+    // Micrometres are enough here (the file is the largest of the outputs).
+    const auto um = [](double m) { return std::isfinite(m) ? Fixed(m * kMm, 3) : std::string(); };
+    text += dataset::CsvLine({r.method, Fixed(r.waypoint.radius_m * kMm, 0),
+                              Fixed(r.waypoint.plane_deg, 0), Fixed(r.waypoint.circle_deg, 0),
+                              angle, latitude, r.reached ? "1" : "0", r.reached ? um(d.x()) : "",
+                              r.reached ? um(d.y()) : "", r.reached ? um(d.z()) : "",
+                              um(r.deviation_m), reason});
   }
   return text;
 }

@@ -12,6 +12,7 @@ namespace {
 
 TEST(DualArmWaypoints, CirclesInPlanesTurnedAboutZ) {
   DualArmOptions options;
+  options.circle_step_deg = 10;
   const std::vector<DualArmWaypoint> w = DualArmWaypoints(options);
   ASSERT_EQ(w.size(), 4u * 18u * 36u);
   for (const DualArmWaypoint& p : w) {
