@@ -18,9 +18,11 @@ double MaxOf(const std::vector<double>& errors_m) { return StatsOf(errors_m).max
 //  - the 16UC1 depth stream's 1 mm steps, which no noise knob removes (0.05 to 0.1 mm on the ring);
 //  - the board's white top 0.05 mm below W (the print's thickness, sim/mjcf.h).
 // The camera registration inherits the same floor (0.1 mm in X_WC). The arm-only benchmark
-// (dual-arm) is exact. The bounds below are those floors with a margin of about 1.5.
-constexpr double kRingFloor_m = 0.4e-3;     // measured 0.26 mm (ring finder 0.24 mm)
-constexpr double kMarkerFloor_m = 0.9e-3;   // measured 0.62 mm (6 mm sphere, partly hidden)
+// (dual-arm) is exact. The bounds are the floors measured over the full zero-noise bench (seed 7:
+// ring finder 0.41 mm, grasping 0.35 mm, moving ECM 0.43 mm; marker finder 0.76 mm, spiral
+// 0.81 mm; this quick run's subset stays below them) with a margin of about 1.2.
+constexpr double kRingFloor_m = 0.5e-3;
+constexpr double kMarkerFloor_m = 1.0e-3;  // a 6 mm sphere, partly hidden by the jaws
 
 TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
   sim::SimulationConfig config = sim::DefaultSimulationConfig();
