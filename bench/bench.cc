@@ -82,7 +82,7 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
 
   if (progress) progress("calibrate", 0, 1);
   const scenarios::MarkerPoses poses =
-      scenarios::MarkerPosesFromImages(result.dataset, scenarios::CameraAlignment::kDepthPlane);
+      scenarios::MarkerPosesFromImages(result.dataset);
   scenarios::CalibrationOutcome outcome =
       scenarios::Calibrate(result.dataset, poses, scenarios::CalibrateOptions{});
   result.calibration = std::move(outcome.file);

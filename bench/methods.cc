@@ -64,7 +64,7 @@ std::vector<Method> MethodsOf(const dataset::CalibrationFile& calibration) {
     method.usable = true;
     for (std::string_view arm_view : kArmNames) {
       const std::string arm(arm_view);
-      const dataset::ArmCalibration* arm_calibration = dataset::Find(calibration.arms, arm);
+      const dataset::EstimatesByMethod* arm_calibration = dataset::Find(calibration.arms, arm);
       const dataset::Estimate* estimate =
           arm_calibration ? dataset::Find(arm_calibration->by_method, method.arm_method) : nullptr;
       if (!estimate || !estimate->usable || !estimate->X) {

@@ -19,7 +19,7 @@ dataset::CalibrationFile ExampleFile() {
   dataset::CalibrationFile file;
   const auto bases = testing::ExampleBases();
   for (const auto& [arm, X] : bases) {
-    dataset::ArmCalibration a;
+    dataset::EstimatesByMethod a;
     a.method = "rigidcal";
     a.by_method.emplace_back("rigidcal", Usable(X));
     Eigen::Isometry3d shifted = X;
