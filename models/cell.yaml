@@ -22,9 +22,10 @@ cell:
   arms:
     # The RCM (base origin) in W. Tilted bases (vertical: false) have z from the board centre to the
     # RCM, y horizontal; vertical ones z up; both then turned by yaw_deg about z. The PSMs' RCMs
-    # reach every dot and ring location within joint limits (tip at most 0.2335 m from the RCM).
-    PSM1: {rcm_m: [0, -0.11, 0.1], vertical: false, yaw_deg: 0}
-    PSM2: {rcm_m: [0, 0.11, 0.1], vertical: false, yaw_deg: 0}
+    # reach every dot and ring location within joint limits (tip at most 0.2335 m from the RCM; the
+    # farthest ring location is 0.204 m away, which leaves 3 sigma of the base placement jitter).
+    PSM1: {rcm_m: [0, -0.1, 0.09], vertical: false, yaw_deg: 0}
+    PSM2: {rcm_m: [0, 0.1, 0.09], vertical: false, yaw_deg: 0}
     ECM: {rcm_m: [0, 0, 0.25], vertical: true, yaw_deg: 0}
   # The D435's optical frame C on the ECM tip K (x, y, z in K; roll, pitch, yaw in degrees,
   # R = Rz Ry Rx): 10 cm beside the endoscope, 12 cm behind its tip, tilted 10 deg towards it. At the

@@ -163,8 +163,8 @@ SimulationConfig DefaultSimulationConfig() {
   for (double y : {0.07, 0.0, -0.07}) {
     for (double x : {-0.07, 0.0, 0.07}) cell.ring_locations.emplace_back(x, y);
   }
-  cell.arms[std::string(kPsm1)] = {Eigen::Vector3d(0.0, -0.11, 0.10), false, 0.0};
-  cell.arms[std::string(kPsm2)] = {Eigen::Vector3d(0.0, 0.11, 0.10), false, 0.0};
+  cell.arms[std::string(kPsm1)] = {Eigen::Vector3d(0.0, -0.10, 0.09), false, 0.0};
+  cell.arms[std::string(kPsm2)] = {Eigen::Vector3d(0.0, 0.10, 0.09), false, 0.0};
   cell.arms[std::string(kEcm)] = {Eigen::Vector3d(0.0, 0.0, 0.25), true, 0.0};
   cell.X_KC.linear() = RotationFromRpy(Eigen::Vector3d(0, -10, 0) * kDeg);
   cell.X_KC.translation() = Eigen::Vector3d(0.10, 0.0, -0.12);
