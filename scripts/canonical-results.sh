@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the canonical results committed under results/ (README.md shows them):
 #   results/calibration/  simulate (seed 7, models/cell.yaml) -> calibrate -> evaluate
+#   results/bench/        rigidcal bench --seed 7 (the four benchmarks; docs/benchmarks.md)
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
 # the configuration in each result's meta data regenerate it byte for byte.
 set -euo pipefail
@@ -14,3 +15,4 @@ mkdir -p results/calibration
   --report results/calibration/calibration_report.png
 "$rigidcal" evaluate results/calibration/calibration.yaml --truth "$work/dataset/truth.yaml" \
   --json results/calibration/evaluation.json | grep -v '^wrote' > results/calibration/evaluation.txt
+"$rigidcal" bench --out results/bench --seed 7

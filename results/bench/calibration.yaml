@@ -4,7 +4,7 @@ meta:
   generator: "rigidcal calibrate"
   version: "0.1.0"
   source_revision: "9537c8c77dac-dirty"
-  dataset: "/tmp/rigidcal-bench-9464"
+  dataset: "/tmp/rigidcal-bench-9794"
   arm_method: "rigidcal"
   camera_method: "rigidcal"
   dataset_provenance.generator: "rigidcal simulate"
