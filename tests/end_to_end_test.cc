@@ -2,6 +2,9 @@
 // simulator's ground truth: the "done when" of the end-to-end calibration (issue 4).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <numbers>
 
 #include "calib/metrics.h"
@@ -25,7 +28,11 @@ struct SimulatedRun {
 };
 
 SimulatedRun SimulateAndCalibrate(const sim::SimulationConfig& config, std::uint64_t seed) {
-  const fs::path staging = testing::TestTempPath("staging"), folder = testing::TestTempPath("dataset");
+  // Per process and seed: ctest runs the test cases in parallel processes, and a suite's set-up has
+  // no test name to tell them apart.
+  const std::string unique = std::to_string(::getpid()) + "_" + std::to_string(seed);
+  const fs::path staging = testing::TestTempPath("staging_" + unique);
+  const fs::path folder = testing::TestTempPath("dataset_" + unique);
   fs::remove_all(staging);
   fs::remove_all(folder);
   dataset::WriteDataset(sim::SimulateDataset(config, seed, staging), folder, staging);
@@ -103,6 +110,95 @@ TEST(EndToEndTest, WithDefaultNoiseThePapersChainBeatsTsaiAndTheDepthBiasShowsAs
   // Keeping the colour range removes the bias: then the chain beats Tsai in both.
   EXPECT_LT(colour_range.translation_m, tsai.translation_m);
   EXPECT_LT(colour_range.rotation_rad, tsai.rotation_rad);
+}
+
+// Accuracy regression over seeds: each method's ground-truth error against the bound the error theory
+// and the noise settings give (scenarios/evaluate.h states the predictions), not against what the
+// code reaches today. 8 seeds of the rendered cell with the default noise, about 15 s.
+class AccuracyRegressionTest : public ::testing::Test {
+ protected:
+  static constexpr int kSeeds = 8;
+  static void SetUpTestSuite() {
+    const sim::SimulationConfig config = sim::DefaultSimulationConfig();
+    for (int k = 0; k < kSeeds; ++k) runs_.push_back(SimulateAndCalibrate(config, 100 + static_cast<std::uint64_t>(k)));
+  }
+  static void TearDownTestSuite() { runs_.clear(); }
+
+  // (measured board-point RMS error, predicted) of one transform and method over every seed, mm.
+  static std::vector<std::pair<double, double>> Errors(const std::string& transform, const std::string& method) {
+    std::vector<std::pair<double, double>> errors;
+    for (const SimulatedRun& run : runs_) {
+      EXPECT_TRUE(run.failures.empty());
+      const auto rows = scenarios::EvaluateCalibration(run.calibration, *run.data.truth, run.data.board,
+                                                       scenarios::TouchErrorModelOf(run.data.provenance));
+      for (const scenarios::ErrorRow& row : rows) {
+        if (row.transform.find(transform) == std::string::npos || row.method != method) continue;
+        EXPECT_TRUE(row.usable) << row.transform << " " << method << ": " << row.reason;
+        errors.emplace_back(row.board_points_rms_mm, row.predicted_board_points_rms_mm);
+      }
+    }
+    return errors;
+  }
+
+  static std::vector<SimulatedRun> runs_;
+};
+std::vector<SimulatedRun> AccuracyRegressionTest::runs_;
+
+TEST_F(AccuracyRegressionTest, ArmRegistrationsStayWithinTheTheorysBounds) {
+  // Each arm's board-point error e is, to first order, a zero-mean Gaussian error of predicted RMS
+  // p (Fitzpatrick-West or the dot-one derivation for the random part, the kinematic error as a
+  // common offset in quadrature), so sum(e^2) / sum(p^2) over 3 arms x 8 seeds is about
+  // chi-square with some 70 degrees of freedom over 70: its 99.9 % quantile is 1.6 and its 0.1 %
+  // quantile 0.55. The upper bound catches a registration that got worse; the lower one, loosened
+  // to 0.3 for the offset model's approximation, catches noise that is no longer applied (beating
+  // the theory is a bug, facts.md).
+  for (const char* method : {"rigidcal", "rigidcal_procrustes"}) {
+    double measured = 0, predicted = 0;
+    for (const auto& [e, p] : Errors(".X_WB", method)) {
+      ASSERT_TRUE(std::isfinite(p)) << "the simulator states its noise model";
+      measured += e * e;
+      predicted += p * p;
+    }
+    EXPECT_LT(measured / predicted, 1.6) << method;
+    EXPECT_GT(measured / predicted, 0.3) << method;
+  }
+}
+
+TEST_F(AccuracyRegressionTest, PapersCameraIsOffByTheDepthBiasAndNoMore) {
+  // The paper's camera registration is off by the depth scale bias times the range (the simulator
+  // states it); everything else (the in-plane rotation from four corners, up to 0.3 degrees, 0.3 mm
+  // at the dots; depth white noise over 60 000 points, under 0.02 mm) adds to those 7 mm in
+  // quadrature, well under 0.1 mm. Each seed within 0.5 mm of the prediction, the mean within
+  // 0.25 mm: a regression of the alignment (a tilt, a wrong ray) moves it by millimetres.
+  double sum = 0, sum_predicted = 0;
+  const auto errors = Errors("camera.X_WC", "rigidcal");
+  for (const auto& [e, p] : errors) {
+    ASSERT_TRUE(std::isfinite(p));
+    EXPECT_NEAR(e, p, 0.5);
+    sum += e;
+    sum_predicted += p;
+  }
+  EXPECT_NEAR(sum / errors.size(), sum_predicted / errors.size(), 0.25);
+}
+
+TEST_F(AccuracyRegressionTest, PapersHandEyeStaysWithinItsPredictedBound) {
+  // The chain X_KC = inverse(X_WK) inverse(X_CW) adds the ECM registration's and the camera's
+  // errors; their predictions in quadrature are an upper estimate (the two may partly cancel).
+  // 1.3 leaves room for the first-order model; a worse chain fails.
+  for (const char* method : {"rigidcal", "rigidcal_procrustes"}) {
+    for (const auto& [e, p] : Errors("hand_eye.X_KC", method)) EXPECT_LT(e, 1.3 * p) << method;
+  }
+}
+
+TEST_F(AccuracyRegressionTest, PapersChainRotatesBetterThanTsaiOnEverySeed) {
+  // No closed form bounds AX = XB here; facts.md says its rotation error grows as 1 / motion angle,
+  // and the RCM keeps the ECM's motions small: on every seed the depth-aligned chain must turn less
+  // wrongly than Tsai-Lenz. (The comparison, not a number: a change that breaks either shows.)
+  for (const SimulatedRun& run : runs_) {
+    const TransformError paper = CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *run.data.truth->X_KC);
+    const TransformError tsai = CompareTransforms(*Get(run.calibration.hand_eye, "tsai").X, *run.data.truth->X_KC);
+    EXPECT_LT(paper.rotation_rad, tsai.rotation_rad);
+  }
 }
 
 }  // namespace
