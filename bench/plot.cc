@@ -19,12 +19,13 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 }  // namespace
 
 cv::Scalar SeriesColour(int index) {
-  // Tableau 10, as BGR.
-  static const std::array<cv::Scalar, 10> palette = {
+  // Tableau 10 and two more (black, olive-brown), BGR: the comparison has 12 methods, and a
+  // colour that wrapped round would make two of them look alike.
+  static const std::array<cv::Scalar, 12> palette = {
       cv::Scalar(180, 119, 31),  cv::Scalar(14, 127, 255),  cv::Scalar(44, 160, 44),
       cv::Scalar(40, 39, 214),   cv::Scalar(189, 103, 148), cv::Scalar(75, 86, 140),
       cv::Scalar(194, 119, 227), cv::Scalar(127, 127, 127), cv::Scalar(34, 189, 188),
-      cv::Scalar(207, 190, 23)};
+      cv::Scalar(207, 190, 23),  cv::Scalar(0, 0, 0),       cv::Scalar(30, 80, 120)};
   return palette[static_cast<size_t>(std::abs(index)) % palette.size()];
 }
 
