@@ -21,7 +21,7 @@ camera: camera.yaml
 provenance:
   generator: rigidcal synthesize (analytic stand-in, no rendering)
   version: 0.1.0
-  source_revision: 196a59a325c6-dirty
+  source_revision: 13fbad925840
   seed: 7
   noise:
     touch_sigma_m: 5e-04
