@@ -9,6 +9,7 @@
 #include "calib/board_frame.h"
 #include "calib/camera_registration.h"
 #include "calib/error_theory.h"
+#include "calib/frames.h"
 #include "calib/hand_eye.h"
 #include "calib/opencv/opencv_hand_eye.h"
 #include "calib/version.h"
@@ -31,7 +32,7 @@ BoardPoints ArmPoints(const dataset::Dataset& dataset, const std::string& arm) {
   BoardPoints points;
   points.p_FD.resize(3, dataset.board.dot_count());
   for (const dataset::Touch& touch : touches) {
-    const Eigen::Vector3d p_B = arm == "ECM" ? AdapterTipInBase(touch.X_BTip, dataset.X_KA)
+    const Eigen::Vector3d p_B = arm == kEcm ? AdapterTipInBase(touch.X_BTip, dataset.X_KA)
                                              : Eigen::Vector3d(touch.X_BTip.translation());
     if (touch.dot == 0) {
       points.p_FAbove = p_B;
@@ -268,14 +269,14 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
 
   // Step 3: the paper's hand-eye, through each arm method's ECM registration and the paper's
   // camera registration; then through the colour-range camera registration, when measured.
-  const bool has_ecm = arm_estimates.count("ECM") > 0;
+  const bool has_ecm = arm_estimates.count(std::string(kEcm)) > 0;
   auto paper_hand_eye = [&](const std::string& arm_method, const std::string& camera_method) {
     const auto camera = cameras.find(camera_method);
     if (!has_ecm) return NotRun("the dataset has no ECM touches");
     if (camera == cameras.end() || !camera->second.summary.usable) {
       return NotRun("camera registration (" + camera_method + ") unusable");
     }
-    const BoardFrameEstimate& ecm = arm_estimates["ECM"][arm_method];
+    const BoardFrameEstimate& ecm = arm_estimates[std::string(kEcm)][arm_method];
     if (!ecm.summary.usable) return NotRun("ECM registration unusable: " + ecm.summary.reason);
     Estimate estimate;
     estimate.usable = true;
