@@ -89,7 +89,7 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   result.calibration_failures = std::move(outcome.failures);
   result.calibration_errors = scenarios::EvaluateCalibration(
       result.calibration, result.dataset.truth.value(), result.dataset.board,
-      scenarios::TouchErrorModelOf(result.dataset.provenance));
+      scenarios::StatedNoiseModelOf(result.dataset.provenance));
   result.methods = MethodsOf(result.calibration);
   result.timings_s.emplace_back("calibrate", clock.Lap());
   if (progress) progress("calibrate", 1, 1);

@@ -35,15 +35,15 @@ void AddEvaluateCommand(CLI::App& app) {
     // truth.yaml lives in its dataset's folder: the board there gives the points of board_mm.
     // Its provenance may state the touch error of its noise model, for the predicted column.
     Board board;
-    std::optional<scenarios::TouchErrorModel> touch_error;
+    std::optional<scenarios::StatedNoiseModel> stated_noise;
     const std::filesystem::path dataset_folder = std::filesystem::path(options->truth).parent_path();
     if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml")) {
       const dataset::Dataset data = dataset::ReadDataset(dataset_folder);
       board = data.board;
-      touch_error = scenarios::TouchErrorModelOf(data.provenance);
+      stated_noise = scenarios::StatedNoiseModelOf(data.provenance);
     }
     const std::vector<scenarios::ErrorRow> rows =
-        scenarios::EvaluateCalibration(calibration, truth, board, touch_error);
+        scenarios::EvaluateCalibration(calibration, truth, board, stated_noise);
     std::cout << scenarios::FormatErrorTable(rows);
     const std::filesystem::path json_file =
         options->json.empty()

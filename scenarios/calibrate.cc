@@ -139,9 +139,10 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
 
 namespace {
 
-// The marker pose at capture 0 by one camera method, with the pipeline's diagnostics.
-CameraMeasurement MeasureCalibrationCapture(const vision::RgbdFrame& frame, const dataset::Dataset& dataset,
-                                            const std::string& method, vision::CameraEstimate* estimate) {
+// The marker pose of one capture by one camera method, with the pipeline's diagnostics.
+CameraMeasurement MeasureCapture(const vision::RgbdFrame& frame, const dataset::Dataset& dataset,
+                                 const dataset::Capture& capture, const std::string& method,
+                                 vision::CameraEstimate* estimate) {
   vision::CameraPipelineOptions options;
   options.alignment.centre = method == kCameraMethodDepthPlane ? vision::MarkerCentre::kOnDepthPlane
                                                                : vision::MarkerCentre::kColourRange;
@@ -166,7 +167,7 @@ CameraMeasurement MeasureCalibrationCapture(const vision::RgbdFrame& frame, cons
   if (estimate->usable) {
     measurement.X_CM = estimate->marker.X_CM;
   } else {
-    measurement.reason = "capture 0 (" + dataset.captures[0].color_file + "): " + estimate->reason;
+    measurement.reason = "capture " + std::to_string(capture.id) + " (" + capture.color_file + "): " + estimate->reason;
   }
   return measurement;
 }
@@ -185,19 +186,26 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::fi
             ? vision::RgbdFrame{vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera), {}}
             : vision::ReadRgbdFrame(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
                                     *dataset.camera);
-    const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
-        frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly);
-    poses.X_CM_per_capture[j] = colour.usable ? std::optional(colour.X_CM) : std::nullopt;
-    if (capture.depth_file.empty()) continue;
+    if (capture.depth_file.empty()) {
+      const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
+          frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly);
+      poses.X_CM_per_capture[j] = colour.usable ? std::optional(colour.X_CM) : std::nullopt;
+      continue;
+    }
     any_depth = true;
+    // One pass gives both: the depth-aligned pose, and in its detection the colour-only pose that
+    // the AX = XB baselines use (detection runs before, and regardless of, the depth alignment).
     vision::CameraEstimate paper;
-    const CameraMeasurement measurement = MeasureCalibrationCapture(frame, dataset, kCameraMethodDepthPlane, &paper);
+    const CameraMeasurement measurement =
+        MeasureCapture(frame, dataset, capture, kCameraMethodDepthPlane, &paper);
     poses.X_CM_depth_per_capture[j] = measurement.X_CM;
+    const vision::MarkerDetection& detection = paper.marker.detection;
+    poses.X_CM_per_capture[j] = detection.usable ? std::optional(detection.X_CM) : std::nullopt;
     if (j != 0) continue;
     // Capture 0 is the calibration pose: both camera methods measure it for Step 2.
     vision::CameraEstimate colour_range;
     poses.calibration = {measurement,
-                         MeasureCalibrationCapture(frame, dataset, kCameraMethodColourRange, &colour_range)};
+                         MeasureCapture(frame, dataset, capture, kCameraMethodColourRange, &colour_range)};
     if (!report_image.empty()) {
       vision::SaveReportImage(report_image,
                               vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, paper));

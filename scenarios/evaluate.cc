@@ -57,17 +57,17 @@ double PredictedBoardPointsRms(const Board& board, const std::string& method, do
   return std::sqrt(sum / static_cast<double>(p_W.cols()));
 }
 
-std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& provenance) {
-  std::optional<TouchErrorModel> model;
+std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance) {
+  std::optional<StatedNoiseModel> model;
   for (const auto& [key, value] : provenance) {
     if (key == kTouchFleKey) {
-      if (!model) model = TouchErrorModel{};
-      model->fle_m = std::stod(value);
+      if (!model) model = StatedNoiseModel{};
+      model->touch_fle_m = std::stod(value);
     } else if (key == kTouchSystematicKey) {
-      if (!model) model = TouchErrorModel{};
-      model->systematic_m = std::stod(value);
+      if (!model) model = StatedNoiseModel{};
+      model->touch_systematic_m = std::stod(value);
     } else if (key == kCameraDepthPlaneKey) {
-      if (!model) model = TouchErrorModel{};
+      if (!model) model = StatedNoiseModel{};
       model->camera_depth_plane_m = std::stod(value);
     }
   }
@@ -76,7 +76,7 @@ std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& prov
 
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
                                           const dataset::Truth& truth, const Board& board,
-                                          std::optional<TouchErrorModel> touch_error) {
+                                          std::optional<StatedNoiseModel> stated_noise) {
   std::vector<ErrorRow> rows;
   for (const auto& [arm, result] : calibration.arms) {
     const auto it = truth.X_WB.find(arm);
@@ -84,9 +84,9 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
     for (const auto& [method, estimate] : result.by_method) {
       ErrorRow row = Compare(arm + ".X_WB", method, estimate, it->second);
       if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
-      if (touch_error) {
-        const double random_m = PredictedBoardPointsRms(board, method, touch_error->fle_m);
-        row.predicted_board_points_rms_mm = std::hypot(random_m, touch_error->systematic_m) * 1e3;
+      if (stated_noise) {
+        const double random_m = PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m);
+        row.predicted_board_points_rms_mm = std::hypot(random_m, stated_noise->touch_systematic_m) * 1e3;
       }
       rows.push_back(row);
     }
@@ -98,8 +98,8 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   auto rms_mm = [](const Eigen::Matrix3Xd& difference) {
     return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
   };
-  const double camera_m = touch_error && touch_error->camera_depth_plane_m
-                              ? *touch_error->camera_depth_plane_m
+  const double camera_m = stated_noise && stated_noise->camera_depth_plane_m
+                              ? *stated_noise->camera_depth_plane_m
                               : std::numeric_limits<double>::quiet_NaN();
   if (calibration.camera && truth.X_WC) {
     for (const auto& [method, estimate] : calibration.camera->by_method) {
@@ -115,7 +115,7 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       if (row.usable && p_C) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
       if (std::isfinite(camera_m) && (method == "rigidcal" || method == "rigidcal_procrustes")) {
         const double ecm_m =
-            std::hypot(PredictedBoardPointsRms(board, method, touch_error->fle_m), touch_error->systematic_m);
+            std::hypot(PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m), stated_noise->touch_systematic_m);
         row.predicted_board_points_rms_mm = std::hypot(ecm_m, camera_m) * 1e3;
       }
       rows.push_back(row);

@@ -49,23 +49,23 @@ inline constexpr const char* kTouchSystematicKey = "predicted.touch_systematic_m
 inline constexpr const char* kCameraDepthPlaneKey = "predicted.camera_depth_plane_m";
 
 /// What the noise settings predict, as a dataset's generator states them.
-struct TouchErrorModel {
-  double fle_m = 0;
-  double systematic_m = 0;
+struct StatedNoiseModel {
+  double touch_fle_m = 0;         ///< kTouchFleKey
+  double touch_systematic_m = 0;  ///< kTouchSystematicKey
   std::optional<double> camera_depth_plane_m;  ///< Absent when the generator does not say.
 };
 
 /// One row per estimate that has a truth to compare with; unusable estimates are rows too, with
 /// their reason (a method that fails says so rather than vanishing).
 /// `board` gives the points of board_points_rms_mm.
-/// `board` gives the points of board_points_rms_mm; `touch_error`, when known, the predictions
+/// `board` gives the points of board_points_rms_mm; `stated_noise`, when known, the predictions
 /// sqrt(theory(fle)^2 + systematic^2).
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
                                           const dataset::Truth& truth, const Board& board = Board{},
-                                          std::optional<TouchErrorModel> touch_error = std::nullopt);
+                                          std::optional<StatedNoiseModel> stated_noise = std::nullopt);
 
 /// The touch error model a dataset's provenance states, if it does.
-std::optional<TouchErrorModel> TouchErrorModelOf(const dataset::Provenance& provenance);
+std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance);
 
 /// The predicted RMS error over the board centre and dots of an arm registration by `method`
 /// (rigidcal or rigidcal_procrustes) with touches of 3-D RMS error fle_m; metres.

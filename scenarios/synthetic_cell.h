@@ -14,6 +14,7 @@
 //   ECM reading  Gaussian on the reported measured_cp at each capture, position and rotation
 
 #include <cstdint>
+#include <numbers>
 
 #include "calib/board.h"
 #include "dataset/dataset.h"
@@ -24,10 +25,10 @@ struct SyntheticNoise {
   double touch_sigma_m = 0.5e-3;
   double marker_lateral_sigma_m = 0.1e-3;
   double marker_depth_sigma_m = 1.0e-3;
-  double marker_tilt_sigma_rad = 0.5 * 3.14159265358979323846 / 180;
-  double marker_roll_sigma_rad = 0.1 * 3.14159265358979323846 / 180;
+  double marker_tilt_sigma_rad = 0.5 * std::numbers::pi / 180;
+  double marker_roll_sigma_rad = 0.1 * std::numbers::pi / 180;
   double ecm_position_sigma_m = 0.1e-3;
-  double ecm_rotation_sigma_rad = 0.02 * 3.14159265358979323846 / 180;
+  double ecm_rotation_sigma_rad = 0.02 * std::numbers::pi / 180;
 
   /// Every knob at zero: exact data.
   static SyntheticNoise None() { return {0, 0, 0, 0, 0, 0, 0}; }
@@ -37,7 +38,7 @@ struct SyntheticCellConfig {
   Board board;
   SyntheticNoise noise;
   int ecm_motions = 4;                                        ///< Captures after capture 0.
-  double ecm_motion_rad = 10 * 3.14159265358979323846 / 180;  ///< Joint excursion per motion.
+  double ecm_motion_rad = 10 * std::numbers::pi / 180;  ///< Joint excursion per motion.
 };
 
 /// A complete dataset (dataset.yaml, touches, captures with marker poses, camera.yaml, truth) of

@@ -130,7 +130,7 @@ class AccuracyRegressionTest : public ::testing::Test {
     for (const SimulatedRun& run : runs_) {
       EXPECT_TRUE(run.failures.empty());
       const auto rows = scenarios::EvaluateCalibration(run.calibration, *run.data.truth, run.data.board,
-                                                       scenarios::TouchErrorModelOf(run.data.provenance));
+                                                       scenarios::StatedNoiseModelOf(run.data.provenance));
       for (const scenarios::ErrorRow& row : rows) {
         if (row.transform.find(transform) == std::string::npos || row.method != method) continue;
         EXPECT_TRUE(row.usable) << row.transform << " " << method << ": " << row.reason;
