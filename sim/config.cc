@@ -121,18 +121,49 @@ std::string List(const Eigen::VectorXd& v) {
 
 NoiseConfig NoiseConfig::Zero() {
   NoiseConfig zero;
-  zero.kinematic_error_mean_mm = 0;
-  zero.joint_noise_rad = zero.joint_noise_m = 0;
-  zero.base_position_jitter_mm = zero.base_rotation_jitter_deg = 0;
-  zero.touch_placement_mm = zero.adapter_tolerance_mm = 0;
-  zero.depth_subpixel = 0;
-  zero.depth_scale_bias = 0;
-  zero.depth_quantisation_mm = 0;
-  zero.disparity_search_px = 0;
-  zero.grazing_margin_deg = 0;
-  zero.depth_edge_jump_mm = 0;
-  zero.color_noise_sigma = 0;
+  for (const NoiseKnob& knob : NoiseKnobs()) {
+    if (!knob.must_be_positive) zero.*knob.member = 0;
+  }
   return zero;
+}
+
+const std::vector<NoiseKnob>& NoiseKnobs() {
+  using N = NoiseConfig;
+  static const std::vector<NoiseKnob> knobs = {
+      {"kinematic_error_mean_mm", "mean tip error of the true arm over its workspace",
+       &N::kinematic_error_mean_mm},
+      {"joint_noise_rad", "per-reading noise of revolute joints, 1 sigma", &N::joint_noise_rad},
+      {"joint_noise_m", "per-reading noise of prismatic joints, 1 sigma", &N::joint_noise_m},
+      {"base_position_jitter_mm", "true RCM off its design, 1 sigma per axis",
+       &N::base_position_jitter_mm},
+      {"base_rotation_jitter_deg", "true base rotation off its design, 1 sigma",
+       &N::base_rotation_jitter_deg},
+      {"touch_placement_mm", "operator's tip placement on a dot, 1 sigma per in-plane axis",
+       &N::touch_placement_mm},
+      {"adapter_tolerance_mm", "true ECM adapter tip off its design, 1 sigma per axis",
+       &N::adapter_tolerance_mm},
+      {"depth_subpixel", "s in RMS_z = Z^2 s / (f B), 0 = no depth noise", &N::depth_subpixel},
+      {"depth_focal_px", "f of the depth imager", &N::depth_focal_px, false, true},
+      {"depth_baseline_m", "B of the depth imager", &N::depth_baseline_m, false, true},
+      {"depth_scale_bias", "relative depth scale error", &N::depth_scale_bias, true},
+      {"depth_quantisation_mm", "depth rounded to this step", &N::depth_quantisation_mm},
+      {"disparity_search_px", "Z_min = f B / this, 0 = no minimum range",
+       &N::disparity_search_px},
+      {"grazing_margin_deg", "invalid where the incidence angle exceeds 90 - this",
+       &N::grazing_margin_deg},
+      {"depth_edge_jump_mm", "invalid where a 4-neighbour's depth jumps by more, 0 = off",
+       &N::depth_edge_jump_mm},
+      {"color_noise_sigma", "colour noise, 8-bit levels, 1 sigma per channel",
+       &N::color_noise_sigma},
+  };
+  return knobs;
+}
+
+const NoiseKnob* FindNoiseKnob(std::string_view name) {
+  for (const NoiseKnob& knob : NoiseKnobs()) {
+    if (name == knob.name) return &knob;
+  }
+  return nullptr;
 }
 
 Eigen::Isometry3d DesignedBasePose(const ArmPlacement& placement) {
@@ -262,34 +293,17 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
   MapReader noise = top.Child("noise");
   {
     NoiseConfig& n = config.noise;
-    noise.Read("kinematic_error_mean_mm", n.kinematic_error_mean_mm);
-    noise.Read("joint_noise_rad", n.joint_noise_rad);
-    noise.Read("joint_noise_m", n.joint_noise_m);
-    noise.Read("base_position_jitter_mm", n.base_position_jitter_mm);
-    noise.Read("base_rotation_jitter_deg", n.base_rotation_jitter_deg);
-    noise.Read("touch_placement_mm", n.touch_placement_mm);
-    noise.Read("adapter_tolerance_mm", n.adapter_tolerance_mm);
-    noise.Read("depth_subpixel", n.depth_subpixel);
-    noise.Read("depth_focal_px", n.depth_focal_px);
-    noise.Read("depth_baseline_m", n.depth_baseline_m);
-    noise.Read("depth_scale_bias", n.depth_scale_bias);
-    noise.Read("depth_quantisation_mm", n.depth_quantisation_mm);
-    noise.Read("disparity_search_px", n.disparity_search_px);
-    noise.Read("grazing_margin_deg", n.grazing_margin_deg);
-    noise.Read("depth_edge_jump_mm", n.depth_edge_jump_mm);
-    noise.Read("color_noise_sigma", n.color_noise_sigma);
+    for (const NoiseKnob& knob : NoiseKnobs()) noise.Read(knob.name, n.*knob.member);
     noise.RefuseUnknown();
-    for (double value :
-         {n.kinematic_error_mean_mm, n.joint_noise_rad, n.joint_noise_m, n.base_position_jitter_mm,
-          n.base_rotation_jitter_deg, n.touch_placement_mm, n.adapter_tolerance_mm,
-          n.depth_subpixel, n.depth_quantisation_mm, n.disparity_search_px, n.grazing_margin_deg,
-          n.depth_edge_jump_mm, n.color_noise_sigma}) {
-      if (!(value >= 0) || !std::isfinite(value)) {
-        noise.Fail("noise", "every noise knob but depth_scale_bias must be a finite value >= 0");
+    for (const NoiseKnob& knob : NoiseKnobs()) {
+      const double value = n.*knob.member;
+      if (knob.must_be_positive && !(value > 0 && std::isfinite(value))) {
+        noise.Fail(noise.Key(knob.name), "must be a finite value > 0");
       }
-    }
-    if (!(n.depth_focal_px > 0) || !(n.depth_baseline_m > 0)) {
-      noise.Fail("noise", "depth_focal_px and depth_baseline_m must be positive");
+      if (!std::isfinite(value) || (!knob.may_be_negative && value < 0)) {
+        noise.Fail(noise.Key(knob.name), knob.may_be_negative ? "must be finite"
+                                                   : "must be a finite value >= 0");
+      }
     }
   }
 
@@ -353,23 +367,10 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
     << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
   const NoiseConfig& n = config.noise;
-  y << "noise:\n"
-    << "  kinematic_error_mean_mm: " << Number(n.kinematic_error_mean_mm) << "\n"
-    << "  joint_noise_rad: " << Number(n.joint_noise_rad) << "\n"
-    << "  joint_noise_m: " << Number(n.joint_noise_m) << "\n"
-    << "  base_position_jitter_mm: " << Number(n.base_position_jitter_mm) << "\n"
-    << "  base_rotation_jitter_deg: " << Number(n.base_rotation_jitter_deg) << "\n"
-    << "  touch_placement_mm: " << Number(n.touch_placement_mm) << "\n"
-    << "  adapter_tolerance_mm: " << Number(n.adapter_tolerance_mm) << "\n"
-    << "  depth_subpixel: " << Number(n.depth_subpixel) << "\n"
-    << "  depth_focal_px: " << Number(n.depth_focal_px) << "\n"
-    << "  depth_baseline_m: " << Number(n.depth_baseline_m) << "\n"
-    << "  depth_scale_bias: " << Number(n.depth_scale_bias) << "\n"
-    << "  depth_quantisation_mm: " << Number(n.depth_quantisation_mm) << "\n"
-    << "  disparity_search_px: " << Number(n.disparity_search_px) << "\n"
-    << "  grazing_margin_deg: " << Number(n.grazing_margin_deg) << "\n"
-    << "  depth_edge_jump_mm: " << Number(n.depth_edge_jump_mm) << "\n"
-    << "  color_noise_sigma: " << Number(n.color_noise_sigma) << "\n";
+  y << "noise:\n";
+  for (const NoiseKnob& knob : NoiseKnobs()) {
+    y << "  " << knob.name << ": " << Number(n.*knob.member) << "\n";
+  }
   const ProcedureConfig& p = config.procedure;
   y << "procedure:\n  ecm_calibration_jp: " << List(p.ecm_calibration_jp) << "\n"
     << "  ecm_further_jp: [";

@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "calib/board.h"
@@ -92,6 +93,20 @@ struct SimulationConfig {
   NoiseConfig noise;
   ProcedureConfig procedure;
 };
+
+/// One knob of NoiseConfig by name: its key in the configuration file (which carries its unit), a
+/// word on what it is, and the member it sets. NoiseKnobs() lists all of them in the file's order;
+/// the configuration file, its YAML text and the sweeps (sweep/) all go through this table.
+struct NoiseKnob {
+  const char* name;         ///< "touch_placement_mm"
+  const char* description;  ///< "operator's tip placement on a dot, 1 sigma per in-plane axis"
+  double NoiseConfig::*member;
+  bool may_be_negative = false;  ///< depth_scale_bias only.
+  bool must_be_positive = false;  ///< depth_focal_px, depth_baseline_m: parameters, not noise.
+};
+const std::vector<NoiseKnob>& NoiseKnobs();
+/// The knob called `name`, or nullptr.
+const NoiseKnob* FindNoiseKnob(std::string_view name);
 
 /// The defaults (facts.md's figures; the layout of models/cell.yaml).
 SimulationConfig DefaultSimulationConfig();
