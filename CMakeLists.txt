@@ -43,6 +43,7 @@ add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; 
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
 add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
 add_subdirectory(bench)        # the benchmarks on the simulated cell, every method vs the truth
+add_subdirectory(sweep)        # noise sweeps: seeded trials, shards, resume, merge, plots
 add_subdirectory(cli)          # the `rigidcal` program
 
 if(RIGIDCAL_BUILD_TESTS)

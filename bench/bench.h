@@ -30,7 +30,12 @@
 
 namespace rigidcal::bench {
 
+/// TEMPORARY (replaced by the fast-mode branch): how the camera's measurements are made.
+enum class SensorMode { kRendered, kAnalytic };
+
 struct BenchOptions {
+  SensorMode sensor = SensorMode::kRendered;
+  bool run_grasping = true, run_dual_arm = true, run_spiral = true, run_moving_ecm = true;
   sim::SimulationConfig config;
   std::uint64_t seed = 7;
   bool quick = false;

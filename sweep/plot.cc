@@ -1,0 +1,255 @@
+#include "sweep/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench/plot.h"
+#include "dataset/files.h"
+#include "scenarios/calibrate.h"
+#include "sweep/rows.h"
+#include "sweep/run.h"
+
+namespace rigidcal::sweep {
+namespace {
+
+struct Stat {
+  int n = 0, trials = 0;  ///< Finite values, and rows (trials) that could have one.
+  double mean = NAN, sd = NAN;
+};
+
+Stat StatOf(const std::vector<double>& values, int trials) {
+  Stat s;
+  s.trials = trials;
+  double sum = 0;
+  for (double v : values) {
+    if (std::isfinite(v)) ++s.n, sum += v;
+  }
+  if (s.n == 0) return s;
+  s.mean = sum / s.n;
+  double ss = 0;
+  for (double v : values) {
+    if (std::isfinite(v)) ss += (v - s.mean) * (v - s.mean);
+  }
+  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0;
+  return s;
+}
+
+double ParseOrNan(const std::string& text) {
+  if (text.empty()) return NAN;
+  try {
+    return std::stod(text);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+// The table by source, then level, then method.
+struct Level {
+  double value = 0;
+  int trials = 0;  ///< Distinct trials, failed ones included.
+  int failed = 0;  ///< Trials whose cell failed (no method ran).
+  std::map<std::string, std::vector<const Row*>> by_method;
+};
+struct Source {
+  std::string knob;
+  std::map<int, Level> levels;  ///< By level_index.
+};
+
+std::string Cell(const Stat& s) {
+  if (s.n == 0) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g ± %.2g", s.mean, s.sd);
+  std::string cell = text;
+  if (s.n < s.trials) cell += " (" + std::to_string(s.n) + "/" + std::to_string(s.trials) + ")";
+  return cell;
+}
+
+std::string FileSafe(std::string name) {
+  for (char& c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
+  }
+  return name;
+}
+
+}  // namespace
+
+std::vector<SweepMetric> ReportMetrics(const std::vector<std::string>& benchmarks_present) {
+  using namespace scenarios;
+  std::vector<SweepMetric> metrics = {
+      {"PSM1.X_WB.board_points_mm", "PSM1 base (X_WB): board points RMS, mm",
+       {kArmMethodDotOne, kArmMethodProcrustes}, "PSM1.X_WB.predicted_board_points_mm"},
+      {"camera.X_WC.board_points_mm", "camera in W at the calibration pose (X_WC): board points RMS, mm",
+       {kArmMethodDotOne, kCameraMethodColourRange}, "camera.X_WC.predicted_board_points_mm"},
+      {"hand_eye.X_KC.board_points_mm", "camera on the ECM tip (X_KC): board points RMS, mm", {},
+       "hand_eye.X_KC.predicted_board_points_mm"},
+  };
+  const std::map<std::string, std::string> titles = {
+      {"grasping", "benchmark 1, grasping: mean tip-to-ring error, mm"},
+      {"dual_arm", "benchmark 2, dual-arm: mean deviation, mm"},
+      {"spiral", "benchmark 3, spiral: mean camera-to-truth error, mm"},
+      {"moving_ecm", "benchmark 4, moving endoscope: mean tip-to-ring error, mm"}};
+  for (const std::string& benchmark : benchmarks_present) {
+    metrics.push_back({benchmark + ".mean_mm", titles.at(benchmark), {}, ""});
+  }
+  return metrics;
+}
+
+PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem::path& out_dir) {
+  const TableContents contents = ReadTable(table, "");
+  std::filesystem::path meta_file = table;
+  meta_file.replace_extension(".yaml");
+  if (table.filename() == "rows.csv") meta_file = table.parent_path() / "sweep.yaml";
+  const bool has_meta = std::filesystem::exists(meta_file);
+  const TableMeta meta = has_meta ? ReadMeta(meta_file) : TableMeta{};
+
+  std::vector<Source> sources;
+  std::vector<std::string> methods;
+  std::vector<std::string> benchmarks;
+  const int c_source = ColumnIndex("source");
+  // First the sources (in table order) and their levels (in the order of their values: the sweep
+  // file may list them in any order).
+  std::map<std::string, std::map<double, int>> level_order;
+  for (const Row& row : contents.rows) {
+    const std::string& knob = row[c_source];
+    if (std::none_of(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; })) {
+      sources.push_back(Source{knob, {}});
+    }
+    level_order[knob].emplace(std::stod(row[ColumnIndex("level")]), 0);
+  }
+  std::map<std::string, std::set<std::string>> trials_seen;
+  for (const Row& row : contents.rows) {
+    const std::string& knob = row[c_source];
+    Source& source = *std::find_if(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; });
+    const double value = std::stod(row[ColumnIndex("level")]);
+    const auto& order = level_order[knob];
+    Level& level = source.levels[static_cast<int>(std::distance(order.begin(), order.find(value)))];
+    level.value = value;
+    if (trials_seen[knob].insert(row[ColumnIndex("trial_index")]).second) ++level.trials;
+    const std::string& method = row[ColumnIndex("method")];
+    if (method == "-") {
+      ++level.failed;
+      continue;
+    }
+    level.by_method[method].push_back(&row);
+    if (std::find(methods.begin(), methods.end(), method) == methods.end()) methods.push_back(method);
+    for (const std::string& benchmark : BenchmarkNames()) {
+      if (!row[ColumnIndex(benchmark + ".count")].empty() &&
+          std::find(benchmarks.begin(), benchmarks.end(), benchmark) == benchmarks.end()) {
+        benchmarks.push_back(benchmark);
+      }
+    }
+  }
+  std::sort(benchmarks.begin(), benchmarks.end(), [](const std::string& a, const std::string& b) {
+    const auto& names = BenchmarkNames();
+    return std::find(names.begin(), names.end(), a) < std::find(names.begin(), names.end(), b);
+  });
+  const std::vector<SweepMetric> metrics = ReportMetrics(benchmarks);
+
+  PlotSummary summary;
+  std::ostringstream md;
+  md << "# Noise sweep: " << table.filename().string() << "\n\n";
+  if (has_meta) {
+    md << "Config id `" << meta.config_id << "`, " << meta.total_trials << " trials, sensor mode **"
+       << meta.sensor << "**" << (meta.sensor == "analytic" ? " (fast mode: no rendering)" : "")
+       << ", source revision `" << meta.source_revision << "`. The configuration is in `"
+       << meta_file.filename().string() << "`.\n\n";
+  }
+  md << "Each cell: mean ± sample standard deviation over the trials at that level (with `(n/N)` when\n"
+        "only n of the N trials gave a value: the method was unusable in the others). `theory`: the\n"
+        "error theory's prediction for the paper's method (scenarios/evaluate.h), mean over the trials.\n";
+
+  for (const Source& source : sources) {
+    md << "\n## " << source.knob << "\n\n";
+    int failed = 0, trials = 0;
+    for (const auto& [index, level] : source.levels) failed += level.failed, trials += level.trials;
+    if (failed > 0) {
+      md << failed << " of " << trials << " trials failed (the arms could not touch the cell drawn): ";
+      for (const auto& [index, level] : source.levels) {
+        if (level.failed) md << level.failed << " at " << dataset::FormatNumber(level.value) << "; ";
+      }
+      md << "\n\n";
+    }
+    std::vector<cv::Mat> panels;
+    for (const SweepMetric& metric : metrics) {
+      const std::vector<std::string>& metric_methods = metric.methods.empty() ? methods : metric.methods;
+      const int column = ColumnIndex(metric.column);
+      bench::plot::Axes axes;
+      axes.title = metric.title;
+      axes.x_label = source.knob;
+      axes.y_label = "mm";
+      std::vector<bench::plot::Series> series;
+      md << "**" << metric.title << "**\n\n| method |";
+      for (const auto& [index, level] : source.levels) md << " " << dataset::FormatNumber(level.value) << " |";
+      md << "\n|---|";
+      for (size_t i = 0; i < source.levels.size(); ++i) md << "---|";
+      md << "\n";
+      int colour = 0;
+      for (const std::string& method : metric_methods) {
+        bench::plot::Series s;
+        s.label = method;
+        s.colour = bench::plot::SeriesColour(colour++);
+        s.markers = true;
+        bool any = false;
+        md << "| " << method << " |";
+        for (const auto& [index, level] : source.levels) {
+          std::vector<double> values;
+          const auto it = level.by_method.find(method);
+          if (it != level.by_method.end()) {
+            for (const Row* row : it->second) values.push_back(ParseOrNan((*row)[column]));
+          }
+          const Stat stat = StatOf(values, level.trials);
+          any = any || stat.n > 0;
+          s.x.push_back(level.value);
+          s.y.push_back(stat.mean);
+          s.y_low.push_back(stat.mean - stat.sd);
+          s.y_high.push_back(stat.mean + stat.sd);
+          md << " " << Cell(stat) << " |";
+        }
+        md << "\n";
+        if (any) series.push_back(std::move(s));
+      }
+      if (!metric.predicted_column.empty()) {
+        // The theory of the paper's method (the first method of the metric, or rigidcal).
+        const std::string method = metric.methods.empty() ? scenarios::kArmMethodDotOne : metric.methods.front();
+        bench::plot::Series theory;
+        theory.label = "theory (" + method + ")";
+        theory.colour = cv::Scalar(120, 120, 120);
+        bool any = false;
+        md << "| theory (" << method << ") |";
+        for (const auto& [index, level] : source.levels) {
+          std::vector<double> values;
+          const auto it = level.by_method.find(method);
+          if (it != level.by_method.end()) {
+            for (const Row* row : it->second) {
+              values.push_back(ParseOrNan((*row)[ColumnIndex(metric.predicted_column)]));
+            }
+          }
+          const Stat stat = StatOf(values, level.trials);
+          any = any || stat.n > 0;
+          theory.x.push_back(level.value);
+          theory.y.push_back(stat.mean);
+          md << " " << (stat.n ? dataset::FormatNumber(std::round(stat.mean * 1000) / 1000) : "-") << " |";
+        }
+        md << "\n";
+        if (any) series.push_back(std::move(theory));
+      }
+      md << "\n";
+      panels.push_back(bench::plot::Chart(axes, series, {1100, 560}));
+    }
+    const cv::Mat figure = bench::plot::WithTitle(
+        bench::plot::Tile(panels, 2), "noise sweep: " + source.knob + " (mean +- 1 sd over trials; grey: theory)");
+    const std::filesystem::path file = out_dir / (FileSafe(source.knob) + ".png");
+    bench::plot::WritePng(file, figure);
+    summary.figures.push_back(file);
+    md << "![" << source.knob << "](" << file.filename().string() << ")\n";
+  }
+  summary.report = out_dir / "report.md";
+  dataset::WriteFileAtomically(summary.report, md.str());
+  return summary;
+}
+
+}  // namespace rigidcal::sweep

@@ -1,0 +1,300 @@
+// The sweep machinery on a stand-in trial runner (rows made from the trial's seed, no simulation):
+// configuration, seeds, shards, durable tables, resume after an interruption, merge and its
+// refusals. The real trials (the simulator in fast mode, a real kill of the program) are tested in
+// tests/sweep_cli_test.cc.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <set>
+
+#include "calib/test/testing.h"
+#include "dataset/csv.h"
+#include "dataset/dataset.h"
+#include "dataset/files.h"
+#include "sweep/merge.h"
+#include "sweep/plot.h"
+#include "sweep/rows.h"
+#include "sweep/run.h"
+#include "sweep/sweep_config.h"
+#include "sweep/trials.h"
+
+namespace rigidcal::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using rigidcal::testing::TestTempPath;
+
+fs::path WriteFile(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  return file;
+}
+
+SweepConfig SmallConfig() {
+  const fs::path file = WriteFile(TestTempPath("sweep.yaml"),
+                                  "seed: 3\ntrials: 4\nsources:\n"
+                                  "  touch_placement_mm: [0, 0.5, 1]\n"
+                                  "  depth_scale_bias: [-0.02, 0]\n");
+  return LoadSweepConfig(file);
+}
+
+// Rows that depend on the trial alone (as a real trial's do): two "methods" per trial, the second
+// failing on odd trials, with the seed in an error column.
+std::vector<Row> StandInRows(const SweepConfig& config, const Trial& trial) {
+  bench::BenchResult result;
+  for (const char* name : {"rigidcal", "tsai"}) {
+    bench::Method method;
+    method.name = method.hand_eye_method = name;
+    method.arm_method = "rigidcal";
+    method.usable = !(trial.trial % 2 == 1 && std::string(name) == "tsai");
+    if (!method.usable) method.reason = "degenerate, for the test";
+    result.methods.push_back(method);
+  }
+  scenarios::ErrorRow error;
+  error.transform = "hand_eye.X_KC";
+  error.method = "rigidcal";
+  error.usable = true;
+  error.board_points_rms_mm = static_cast<double>(trial.seed % 1000) / 100;
+  error.predicted_board_points_rms_mm = 5;
+  result.calibration_errors.push_back(error);
+  return TrialRows(config, trial, result);
+}
+
+std::string Read(const fs::path& file) { return dataset::ReadTextFile(file); }
+
+TEST(SweepConfigTest, ReadsTheFileAndRefusesWhatItCannotRun) {
+  const SweepConfig config = SmallConfig();
+  EXPECT_EQ(config.seed, 3u);
+  EXPECT_EQ(config.trials, 4);
+  ASSERT_EQ(config.sources.size(), 2u);
+  EXPECT_EQ(config.sources[0].knob, "touch_placement_mm");
+  EXPECT_EQ(config.sources[1].levels, (std::vector<double>{-0.02, 0}));
+  EXPECT_EQ(config.sensor, bench::SensorMode::kAnalytic);  // the fast mode is the default
+
+  const auto refuses = [](const std::string& text, const std::string& expected) {
+    const fs::path file = WriteFile(TestTempPath("bad.yaml"), text);
+    try {
+      LoadSweepConfig(file);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const dataset::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    }
+  };
+  refuses("sources: {touch_mm: [1]}\n", "unknown noise knob 'touch_mm'");
+  refuses("sources: {touch_placement_mm: [-1]}\n", "levels must be >= 0");
+  refuses("sources: {depth_focal_px: [0]}\n", "levels must be > 0");
+  refuses("sources: {touch_placement_mm: [1, 1]}\n", "a level given twice");
+  refuses("sources: {touch_placement_mm: []}\n", "no level");
+  refuses("trials: 0\nsources: {touch_placement_mm: [1]}\n", "trials: must be >= 1");
+  refuses("sensor: gpu\nsources: {touch_placement_mm: [1]}\n", "not analytic");
+  refuses("benchmarks: [grasp]\nsources: {touch_placement_mm: [1]}\n", "unknown benchmark 'grasp'");
+  refuses("seeds: 1\nsources: {touch_placement_mm: [1]}\n", "seeds");
+  refuses("trials: 4\n", "sources");
+  refuses("cell: missing.yaml\nsources: {touch_placement_mm: [1]}\n", "missing.yaml");
+}
+
+TEST(SweepConfigTest, TheIdChangesWithAnythingThatChangesTheRows) {
+  const SweepConfig config = SmallConfig();
+  SweepConfig other = config;
+  EXPECT_EQ(ConfigId(config), ConfigId(other));
+  other.trials = 5;
+  EXPECT_NE(ConfigId(config), ConfigId(other));
+  other = config;
+  other.cell.noise.color_noise_sigma += 1;  // a knob that is not swept
+  EXPECT_NE(ConfigId(config), ConfigId(other));
+  other = config;
+  other.sensor = bench::SensorMode::kRendered;
+  EXPECT_NE(ConfigId(config), ConfigId(other));
+}
+
+TEST(SweepConfigTest, TrialCellSetsTheKnobAndOptionallyZeroesTheOthers) {
+  SweepConfig config = SmallConfig();
+  sim::SimulationConfig cell = TrialCell(config, "touch_placement_mm", 0.7);
+  EXPECT_EQ(cell.noise.touch_placement_mm, 0.7);
+  EXPECT_EQ(cell.noise.kinematic_error_mean_mm, config.cell.noise.kinematic_error_mean_mm);
+  config.others_zero = true;
+  cell = TrialCell(config, "touch_placement_mm", 0.7);
+  EXPECT_EQ(cell.noise.touch_placement_mm, 0.7);
+  EXPECT_EQ(cell.noise.kinematic_error_mean_mm, 0);
+  EXPECT_EQ(cell.noise.depth_focal_px, config.cell.noise.depth_focal_px);  // a parameter, not noise
+}
+
+TEST(TrialsTest, SeedsDependOnTheTrialNotOnItsPlace) {
+  const SweepConfig config = SmallConfig();
+  const std::vector<Trial> trials = EnumerateTrials(config);
+  ASSERT_EQ(trials.size(), 4u * 5u);
+  std::set<std::uint64_t> seeds;
+  for (const Trial& t : trials) seeds.insert(t.seed);
+  EXPECT_EQ(seeds.size(), trials.size());
+  // Adding a level before the others leaves every existing trial's seed as it was.
+  SweepConfig more = config;
+  more.sources[0].levels.insert(more.sources[0].levels.begin(), 2.0);
+  for (const Trial& t : EnumerateTrials(more)) {
+    if (t.source == "touch_placement_mm" && t.level == 2.0) continue;
+    EXPECT_EQ(t.seed, TrialSeed(config.seed, t.source, t.level, t.trial));
+  }
+  EXPECT_EQ(trials[5].seed, TrialSeed(3, "touch_placement_mm", 0.5, 1));
+  EXPECT_NE(TrialSeed(3, "touch_placement_mm", 0.5, 1), TrialSeed(4, "touch_placement_mm", 0.5, 1));
+}
+
+TEST(TrialsTest, ShardsPartitionTheTrials) {
+  const std::vector<Trial> trials = EnumerateTrials(SmallConfig());
+  for (int count : {1, 2, 3, 7, 30}) {
+    std::vector<int> owners(trials.size(), 0);
+    for (int i = 0; i < count; ++i) {
+      for (const Trial& t : trials) owners[t.index] += Shard{i, count}.Holds(t);
+    }
+    for (int owner : owners) EXPECT_EQ(owner, 1) << count << " parts";
+  }
+  EXPECT_EQ(ParseShard("2/5").index, 2);
+  EXPECT_EQ(ParseShard("2/5").count, 5);
+  EXPECT_THROW(ParseShard("5/5"), std::invalid_argument);
+  EXPECT_THROW(ParseShard("-1/5"), std::invalid_argument);
+  EXPECT_THROW(ParseShard("1"), std::invalid_argument);
+  EXPECT_THROW(ParseShard("a/2"), std::invalid_argument);
+}
+
+TEST(TrialsTest, SlurmArrayVariablesGiveTheShard) {
+  setenv("SLURM_ARRAY_TASK_ID", "4", 1);
+  setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
+  setenv("SLURM_ARRAY_TASK_MIN", "1", 1);  // --array=1-4
+  Shard shard = ShardFromEnvironment();
+  EXPECT_EQ(shard.index, 3);
+  EXPECT_EQ(shard.count, 4);
+  unsetenv("SLURM_ARRAY_TASK_MIN");  // --array=0-3 sets MIN=0; without it 0 is assumed
+  EXPECT_THROW(ShardFromEnvironment(), std::invalid_argument);  // 4 of 0..3
+  unsetenv("SLURM_ARRAY_TASK_ID");
+  unsetenv("SLURM_ARRAY_TASK_COUNT");
+  shard = ShardFromEnvironment();
+  EXPECT_EQ(shard.count, 1);
+}
+
+SweepOptions Options(const fs::path& out, Shard shard = {}, int threads = 2) {
+  SweepOptions options;
+  options.out_dir = out;
+  options.shard = shard;
+  options.threads = threads;
+  options.runner = [](const SweepConfig& c, const Trial& t, const fs::path&) { return StandInRows(c, t); };
+  return options;
+}
+
+TEST(RunSweepTest, AWholeSweepEqualsItsThreeShardsMerged) {
+  const SweepConfig config = SmallConfig();
+  const fs::path whole = TestTempPath("whole"), parts = TestTempPath("parts"), merged = TestTempPath("merged");
+  const SweepSummary summary = RunSweep(config, Options(whole));
+  EXPECT_EQ(summary.trials, 20);
+  EXPECT_EQ(summary.ran, 20);
+  for (int i = 0; i < 3; ++i) RunSweep(config, Options(parts, {i, 3}, 1 + i % 2));
+  const MergeSummary merge = MergeShards({parts}, merged);
+  EXPECT_EQ(merge.parts, 3);
+  EXPECT_EQ(merge.trials, 20);
+  EXPECT_EQ(merge.rows, 40);
+  EXPECT_EQ(Read(whole / "rows.csv"), Read(merged / "rows.csv"));
+  EXPECT_EQ(Read(whole / "sweep.yaml"), Read(merged / "sweep.yaml"));
+  // One row per trial and method, every trial once.
+  const TableContents contents = ReadTable(whole / "rows.csv", ConfigId(config));
+  EXPECT_EQ(contents.rows.size(), 40u);
+  EXPECT_EQ(std::set<int>(contents.finished_trials.begin(), contents.finished_trials.end()).size(), 20u);
+}
+
+TEST(RunSweepTest, AnInterruptedSweepResumesWithoutLosingOrRepeatingATrial) {
+  const SweepConfig config = SmallConfig();
+  const fs::path reference = TestTempPath("reference"), out = TestTempPath("interrupted");
+  RunSweep(config, Options(reference));
+
+  // First run: stops (throws) at its 8th trial, as a crash would.
+  std::atomic<int> calls{0};
+  SweepOptions first = Options(out, {}, 1);
+  first.runner = [&](const SweepConfig& c, const Trial& t, const fs::path&) {
+    if (++calls == 8) throw std::runtime_error("interrupted");
+    return StandInRows(c, t);
+  };
+  EXPECT_THROW(RunSweep(config, first), std::runtime_error);
+  EXPECT_EQ(ReadTable(out / "rows.csv", ConfigId(config)).finished_trials.size(), 7u);
+
+  // A kill mid-write leaves half a trial (its first row) and a torn line.
+  const std::vector<Row> next = StandInRows(config, EnumerateTrials(config)[19]);
+  std::ofstream(out / "rows.csv", std::ios::app) << dataset::CsvLine(next[0]) << "cut sh";
+
+  std::set<int> ran;
+  SweepOptions second = Options(out, {}, 2);
+  std::mutex mutex;
+  second.runner = [&](const SweepConfig& c, const Trial& t, const fs::path&) {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_TRUE(ran.insert(t.index).second) << "trial " << t.index << " ran twice";
+    return StandInRows(c, t);
+  };
+  const SweepSummary summary = RunSweep(config, second);
+  EXPECT_EQ(summary.resumed, 7);
+  EXPECT_EQ(summary.ran, 13);  // the 13 unfinished, the half-written one included
+  EXPECT_EQ(Read(out / "rows.csv"), Read(reference / "rows.csv"));
+
+  // Run again: nothing left to do, nothing changes.
+  const SweepSummary again = RunSweep(config, Options(out));
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(Read(out / "rows.csv"), Read(reference / "rows.csv"));
+}
+
+TEST(RunSweepTest, RefusesAFolderOfAnotherSweep) {
+  const SweepConfig config = SmallConfig();
+  const fs::path out = TestTempPath("taken");
+  RunSweep(config, Options(out));
+  const std::string before = Read(out / "rows.csv");
+  SweepConfig other = config;
+  other.trials = 2;
+  EXPECT_THROW(RunSweep(other, Options(out)), dataset::InputError);
+  EXPECT_EQ(Read(out / "rows.csv"), before);
+}
+
+TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
+  const SweepConfig config = SmallConfig();
+  SweepConfig other = config;
+  other.seed = 4;
+  const fs::path a = TestTempPath("a"), b = TestTempPath("b"), out = TestTempPath("out");
+  for (int i = 0; i < 2; ++i) RunSweep(config, Options(a, {i, 2}));
+  RunSweep(other, Options(b, {1, 2}));
+  const auto refuses = [&](const std::vector<fs::path>& inputs, const std::string& expected) {
+    try {
+      MergeShards(inputs, out);
+      ADD_FAILURE() << "merged";
+    } catch (const dataset::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out / "rows.csv"));
+  };
+  refuses({a / "part-000-of-002.csv", b / "part-001-of-002.csv"}, "another sweep");
+  refuses({a / "part-000-of-002.csv"}, "parts missing of 2: 1");
+  refuses({a / "part-000-of-002.csv", a / "part-000-of-002.csv"}, "given twice");
+  // An unfinished part: drop its last trial's rows.
+  const fs::path c = TestTempPath("c");
+  fs::create_directories(c);
+  for (const char* name : {"part-000-of-002.csv", "part-000-of-002.yaml", "part-001-of-002.csv", "part-001-of-002.yaml"}) {
+    fs::copy_file(a / name, c / name);
+  }
+  std::string text = Read(c / "part-001-of-002.csv");
+  text.erase(text.rfind('\n', text.size() - 2) + 1);
+  dataset::WriteFileAtomically(c / "part-001-of-002.csv", text);
+  refuses({c}, "unfinished");
+  fs::remove(c / "part-000-of-002.yaml");
+  refuses({c}, "no record");
+}
+
+TEST(PlotTest, WritesAFigurePerSourceAndAReport) {
+  const SweepConfig config = SmallConfig();
+  const fs::path out = TestTempPath("plotted");
+  RunSweep(config, Options(out));
+  const PlotSummary plots = PlotSweep(out / "rows.csv", out / "plots");
+  ASSERT_EQ(plots.figures.size(), 2u);
+  EXPECT_TRUE(fs::exists(out / "plots" / "touch_placement_mm.png"));
+  const std::string report = Read(plots.report);
+  EXPECT_NE(report.find("## depth_scale_bias"), std::string::npos);
+  EXPECT_NE(report.find("| theory (rigidcal) | 5 | 5 | 5 |"), std::string::npos) << report;
+  // tsai is unusable in the odd trials: 2 of the 4 trials at each level give it a value; the
+  // stand-in gives it no X_KC error at all, so its cells are empty.
+  EXPECT_NE(report.find("| tsai | - | - | - |"), std::string::npos) << report;
+}
+
+}  // namespace
+}  // namespace rigidcal::sweep
