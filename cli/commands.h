@@ -29,5 +29,8 @@ void AddExportCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddSweepCommand(CLI::App& app);
+void AddMergeCommand(CLI::App& app);
+void AddPlotCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddSynthesizeCommand(app);
   rigidcal::cli::AddExportCommand(app);
   rigidcal::cli::AddBenchCommand(app);
+  rigidcal::cli::AddSweepCommand(app);
+  rigidcal::cli::AddMergeCommand(app);
+  rigidcal::cli::AddPlotCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,3 +21,12 @@ rigidcal_test(cli_images_test
   LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
+
+# Noise sweeps end to end: whole vs shards merged, a real kill and resume, bad arguments.
+rigidcal_test(sweep_cli_test
+  SOURCES sweep_cli_test.cc
+  DEPENDS rigidcal::sweep rigidcal::dataset rigidcal::calib_testing
+  LABELS cli)
+target_compile_definitions(sweep_cli_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>"
+                           RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sweep_cli_test rigidcal)

@@ -1,0 +1,150 @@
+// `rigidcal sweep | merge | plot` end to end, on real trials of the simulated cell in fast mode
+// (the analytic sensor model: no rendering) so that they run in seconds: a sweep run whole equals
+// its 3 shards run as separate processes and merged; a sweep killed (SIGKILL) mid-way and started
+// again ends with the same table as one that was never interrupted; merge refuses parts of another
+// sweep.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "calib/test/testing.h"
+#include "dataset/files.h"
+#include "sweep/run.h"
+#include "sweep/sweep_config.h"
+
+namespace rigidcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProgramRun {
+  int exit_code;
+  std::string output;
+};
+
+ProgramRun RunRigidcal(const std::string& arguments, const std::string& environment = "") {
+  const fs::path log = testing::TestTempPath("rigidcal.log");
+  const std::string command = environment + " " + std::string(RIGIDCAL_BINARY) + " " + arguments +
+                              " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
+}
+
+fs::path WriteSweepFile(const std::string& name, int trials, int seed = 11) {
+  const fs::path file = testing::TestTempPath(name);
+  std::ofstream(file) << "sensor: analytic\nseed: " << seed << "\ntrials: " << trials
+                      << "\nbenchmarks: []\n"
+                         "sources:\n  touch_placement_mm: [0.1, 1]\n  depth_scale_bias: [-0.02]\n";
+  return file;
+}
+
+std::string Read(const fs::path& file) { return dataset::ReadTextFile(file); }
+
+// Finished trials in a table that a running sweep is appending to.
+size_t FinishedTrials(const fs::path& table) {
+  if (!fs::exists(table)) return 0;
+  try {
+    return sweep::ReadTable(table, "").finished_trials.size();
+  } catch (const std::exception&) {
+    return 0;  // read while the header is being written
+  }
+}
+
+TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
+  const fs::path config = WriteSweepFile("sweep.yaml", 3);
+  const fs::path whole = testing::TestTempPath("whole"), parts = testing::TestTempPath("parts"),
+                 merged = testing::TestTempPath("merged");
+  const ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + whole.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("9 trials"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(whole / "plots" / "report.md"));
+  EXPECT_TRUE(fs::exists(whole / "plots" / "touch_placement_mm.png"));
+
+  // Part 0 by --shard; parts 1 and 2 by the example Slurm script, as an array --array=1-3 runs it
+  // (the part from SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT).
+  ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard 0/3").exit_code, 0);
+  for (int id : {2, 3}) {
+    const std::string command =
+        "RIGIDCAL=" + std::string(RIGIDCAL_BINARY) + " SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
+        " SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 SLURM_CPUS_PER_TASK=1 bash " +
+        RIGIDCAL_SOURCE_DIR "/examples/sweeps/slurm_array.sh " + config.string() + " " + parts.string() +
+        " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  const ProgramRun merge = RunRigidcal("merge " + parts.string() + " --out " + merged.string());
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_EQ(Read(whole / "rows.csv"), Read(merged / "rows.csv"));
+
+  // Every parameter in the row: the seed, the knob swept and the others.
+  const sweep::TableContents table = sweep::ReadTable(whole / "rows.csv", "");
+  ASSERT_FALSE(table.rows.empty());
+  const sweep::Row& row = table.rows.front();
+  EXPECT_EQ(row[sweep::ColumnIndex("noise.touch_placement_mm")], "0.1");
+  EXPECT_EQ(row[sweep::ColumnIndex("noise.kinematic_error_mean_mm")], "1.02");
+  EXPECT_EQ(row[sweep::ColumnIndex("sensor")], "analytic");
+  EXPECT_FALSE(row[sweep::ColumnIndex("hand_eye.X_KC.board_points_mm")].empty());
+
+  // A part of another sweep is refused, and nothing is written.
+  const fs::path other_config = WriteSweepFile("other.yaml", 3, 12);
+  const fs::path other = testing::TestTempPath("other"), refused = testing::TestTempPath("refused");
+  ASSERT_EQ(RunRigidcal("sweep --config " + other_config.string() + " --out " + other.string() + " --shard 1/3").exit_code, 0);
+  const ProgramRun bad = RunRigidcal("merge " + (parts / "part-000-of-003.csv").string() + " " +
+                                     (other / "part-001-of-003.csv").string() + " " +
+                                     (parts / "part-002-of-003.csv").string() + " --out " + refused.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("a part of another sweep"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(refused / "rows.csv"));
+}
+
+TEST(SweepCliTest, AKilledSweepResumesToTheSameTable) {
+  // 30 trials on one thread: long enough (a few seconds) to be killed after a few have finished.
+  const fs::path config = WriteSweepFile("sweep.yaml", 10);
+  const fs::path reference = testing::TestTempPath("reference"), out = testing::TestTempPath("killed");
+  ASSERT_EQ(RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + reference.string()).exit_code, 0);
+
+  const fs::path pid_file = testing::TestTempPath("pid");
+  const std::string start = std::string(RIGIDCAL_BINARY) + " sweep --no-plot --threads 1 --config " +
+                            config.string() + " --out " + out.string() + " > " +
+                            testing::TestTempPath("killed.log").string() + " 2>&1 & echo $! > " +
+                            pid_file.string();
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  const pid_t pid = std::stoi(Read(pid_file));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (FinishedTrials(out / "rows.csv") < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the shell reaps it
+  const size_t finished = FinishedTrials(out / "rows.csv");
+  ASSERT_GE(finished, 3u);
+  ASSERT_LT(finished, 30u) << "the sweep finished before it could be killed: the test proves nothing";
+
+  const ProgramRun resumed = RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(finished) + " found done"), std::string::npos) << resumed.output;
+  EXPECT_EQ(Read(out / "rows.csv"), Read(reference / "rows.csv"));
+}
+
+TEST(SweepCliTest, BadArgumentsAreRefused) {
+  const fs::path config = WriteSweepFile("sweep.yaml", 1);
+  const fs::path out = testing::TestTempPath("bad");
+  ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string() + " --shard 3/3");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("part 3 is not in 0..2"), std::string::npos) << run.output;
+  run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string(),
+                    "SLURM_ARRAY_TASK_ID=x SLURM_ARRAY_TASK_COUNT=2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("SLURM_ARRAY_TASK_ID=x"), std::string::npos) << run.output;
+  run = RunRigidcal("plot " + (out / "nothing.csv").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out / "rows.csv"));
+}
+
+}  // namespace
+}  // namespace rigidcal
