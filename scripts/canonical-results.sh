@@ -2,6 +2,8 @@
 # Regenerates the canonical results committed under results/ (README.md shows them):
 #   results/calibration/  simulate (seed 7, models/cell.yaml) -> calibrate -> evaluate
 #   results/bench/        rigidcal bench --seed 7 (the four benchmarks; docs/benchmarks.md)
+#   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
+#                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
 # the configuration in each result's meta data regenerate it byte for byte.
 set -euo pipefail
@@ -9,6 +11,10 @@ cd "$(dirname "$0")/.."
 rigidcal=build/cli/rigidcal
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+sweeps=yes main=yes
+[ "${1:-}" = "--no-sweeps" ] && sweeps=no
+[ "${1:-}" = "--only-sweeps" ] && main=no
+if [ $main = yes ]; then
 "$rigidcal" simulate --out "$work/dataset" --seed 7
 mkdir -p results/calibration
 "$rigidcal" calibrate "$work/dataset" -o results/calibration/calibration.yaml \
@@ -16,3 +22,12 @@ mkdir -p results/calibration
 "$rigidcal" evaluate results/calibration/calibration.yaml --truth "$work/dataset/truth.yaml" \
   --json results/calibration/evaluation.json | grep -v '^wrote' > results/calibration/evaluation.txt
 "$rigidcal" bench --out results/bench --seed 7
+fi
+if [ $sweeps = yes ]; then
+  for config in examples/sweeps/*.yaml; do
+    knob=$(basename "$config" .yaml)
+    # A fresh folder: a canonical result is one uninterrupted run of this revision.
+    rm -rf "results/sweeps/$knob"
+    "$rigidcal" sweep --config "$config" --out "results/sweeps/$knob"
+  done
+fi
