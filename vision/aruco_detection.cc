@@ -147,11 +147,25 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
   detection.found = true;
   const size_t index = static_cast<size_t>(
       std::find(raw.ids.begin(), raw.ids.end(), board.marker_id) - raw.ids.begin());
-  std::vector<cv::Point2d> image_points;
+  std::array<Eigen::Vector2d, 4> corners_px;
   for (int k = 0; k < 4; ++k) {
     const cv::Point2f& corner = raw.corners[index][static_cast<size_t>(k)];
-    detection.corners_px[static_cast<size_t>(k)] = Eigen::Vector2d(corner.x, corner.y);
-    image_points.emplace_back(corner.x, corner.y);
+    corners_px[static_cast<size_t>(k)] = Eigen::Vector2d(corner.x, corner.y);
+  }
+  EstimateMarkerPoseFromCorners(corners_px, camera, board, options, &detection);
+  return detection;
+}
+
+void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners_px,
+                                   const CameraIntrinsics& camera, const Board& board,
+                                   const MarkerDetectionOptions& options,
+                                   MarkerDetection* detection_out) {
+  MarkerDetection& detection = *detection_out;
+  std::vector<cv::Point2d> image_points;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d& corner = corners_px[static_cast<size_t>(k)];
+    detection.corners_px[static_cast<size_t>(k)] = corner;
+    image_points.emplace_back(corner.x(), corner.y());
   }
 
   // Pose: IPPE for a square (Collins and Bartoli, "Infinitesimal plane-based pose estimation",
@@ -171,7 +185,8 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
                           cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), reprojection_errors);
   if (solutions < 1) {
     detection.reason = "marker pose: OpenCV's IPPE found no pose for the detected corners";
-    return detection;
+    detection.usable = false;
+    return;
   }
   cv::Mat rvec = rvecs[0].clone(), tvec = tvecs[0].clone();
   if (solutions > 1) {
@@ -212,7 +227,6 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
   }
   detection.reason = why.str();
   detection.usable = detection.reason.empty();
-  return detection;
 }
 
 }  // namespace rigidcal::vision

@@ -83,6 +83,16 @@ struct MarkerDetection {
 MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
                              const Board& board, const MarkerDetectionOptions& options = {});
 
+/// DetectMarker's second half: the pose X_CM of the board's marker from its four corners (pixels,
+/// OpenCV's order, see above) and every check of `options`, written into `detection` (corners_px,
+/// X_CM, reprojection RMS, ambiguity ratio, side, viewing angle, usable, reason; found, ids_seen
+/// untouched). DetectMarker calls it on the refined corners; the analytic sensor model of the fast
+/// mode (sim/analytic_sensor.h) on projected corners plus noise, so that both solve the pose alike.
+void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners_px,
+                                   const CameraIntrinsics& camera, const Board& board,
+                                   const MarkerDetectionOptions& options,
+                                   MarkerDetection* detection);
+
 /// OpenCV's predefined dictionary id (cv::aruco::PREDEFINED_DICTIONARY_NAME) for a name such as
 /// "DICT_4X4_50". Throws std::invalid_argument for an unknown name, listing the known ones.
 int ArucoDictionaryId(const std::string& name);
