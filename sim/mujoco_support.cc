@@ -53,6 +53,11 @@ ModelPtr LoadModelFromXml(const std::string& mjcf,
   char error[1024] = "";
   mjModel* model = nullptr;
   try {
+    // One load at a time in the process: MuJoCo 2.2.2's XML loader keeps the last model in a
+    // global (for mj_saveLastXML), and its documentation does not promise it is thread-safe; the
+    // sweeps build simulators in several threads at once.
+    static std::mutex load_mutex;
+    const std::lock_guard<std::mutex> lock(load_mutex);
     model = mj_loadXML(model_name.c_str(), vfs.get(), error, sizeof error);
   } catch (...) {
     mj_deleteVFS(vfs.get());

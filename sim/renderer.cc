@@ -1,6 +1,7 @@
 #include "sim/renderer.h"
 
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -53,7 +54,13 @@ Renderer::Renderer(const mjModel& model, std::shared_ptr<EglContext> context, in
   mjv_defaultOption(&option_);
   mjr_defaultContext(&gl_);
   mjv_makeScene(&model_, &scene_, 2000);
-  mjr_makeContext(&model_, &gl_, mjFONTSCALE_100);
+  {
+    // One at a time in the process: mjr_makeContext loads the OpenGL function pointers into
+    // MuJoCo's globals, and simulators in several threads create their contexts at once.
+    static std::mutex make_context_mutex;
+    const std::lock_guard<std::mutex> lock(make_context_mutex);
+    mjr_makeContext(&model_, &gl_, mjFONTSCALE_100);
+  }
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
   if (gl_.currentBuffer != mjFB_OFFSCREEN) {
     throw MujocoError("MuJoCo could not make its offscreen framebuffer current");
@@ -63,11 +70,19 @@ Renderer::Renderer(const mjModel& model, std::shared_ptr<EglContext> context, in
 }
 
 Renderer::~Renderer() {
+  try {
+    context_->MakeCurrent();  // mjr_freeContext frees this context's objects
+  } catch (const EglError&) {
+    // Nothing to free them in; the context's own destruction releases them.
+  }
   mjr_freeContext(&gl_);
   mjv_freeScene(&scene_);
 }
 
 void Renderer::RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* depth) {
+  // This renderer's context, current in the calling thread (another simulator may have made its
+  // own current here since, or this one may render from another thread than the one that made it).
+  context_->MakeCurrent();
   mjvCamera camera;
   mjv_defaultCamera(&camera);
   camera.type = mjCAMERA_FIXED;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/aruco.hpp>
+#include <thread>
 #include <opencv2/imgproc.hpp>
 
 #include "calib/test/testing.h"
@@ -227,6 +228,52 @@ TEST_F(SimulatorTest, TheOperatorPutsTheTrueTipOnTheTrueDot) {
       EXPECT_NEAR(p_WTip.z(), 0.0, 1e-9) << "on the board";
     }
   }
+}
+
+
+// The sweeps run trials in several threads at once, each with its own simulator: model loading is
+// serialised (mujoco_support.cc), and each simulator creates its own OpenGL context in its own
+// thread at its first capture (Mesa's llvmpipe through EGL here). Two simulators capturing in two
+// threads must give the frames that each gives alone.
+TEST(SimulatorThreadsTest, TwoSimulatorsCaptureInTwoThreadsAsEachDoesAlone) {
+  InstallMujocoHandlers();
+  SimulationConfig config = DefaultSimulationConfig();
+  config.camera.width = 320;  // small frames: the threads are what is tested
+  config.camera.height = 180;
+  auto capture_two = [&](std::uint64_t seed) {
+    Simulator simulator(config, seed);
+    std::vector<rig::RgbdFrame> frames;
+    frames.push_back(simulator.camera().capture());
+    simulator.arm("ECM").move_jp(config.procedure.ecm_further_jp.at(0));
+    frames.push_back(simulator.camera().capture());
+    return frames;
+  };
+  std::vector<rig::RgbdFrame> alone[2], threaded[2];
+  std::string errors[2];
+  {
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 2; ++k) {
+      threads.emplace_back([&, k] {
+        try {
+          threaded[k] = capture_two(21 + static_cast<std::uint64_t>(k));
+        } catch (const std::exception& e) {
+          errors[k] = e.what();
+        }
+      });
+    }
+    for (std::thread& thread : threads) thread.join();
+  }
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_TRUE(errors[k].empty()) << "thread " << k << ": " << errors[k];
+    alone[k] = capture_two(21 + static_cast<std::uint64_t>(k));
+    ASSERT_EQ(threaded[k].size(), 2u);
+    for (size_t j = 0; j < 2; ++j) {
+      EXPECT_EQ(threaded[k][j].rgb, alone[k][j].rgb) << "seed " << 21 + k << " capture " << j;
+      EXPECT_EQ(threaded[k][j].depth_mm, alone[k][j].depth_mm) << "seed " << 21 + k << " capture " << j;
+    }
+  }
+  // And the two seeds' cells differ (the test would pass trivially on blank frames otherwise).
+  EXPECT_NE(alone[0][0].depth_mm, alone[1][0].depth_mm);
 }
 
 }  // namespace
