@@ -1,15 +1,16 @@
 # rigidcal::sim, the simulated dVRK cell: MuJoCo 2.2.2 rendering through EGL, the arms from URDF
 # (urdfdom), the noise models, and a backend of rig/'s interface. Depends on calib, kinematics, rig
-# and dataset; nothing below it depends on it.
+# and dataset, and privately on vision (the fast mode's analytic sensor model solves the marker pose
+# as the pipeline does); nothing below it depends on it.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 
 rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
-    rgbd_noise.cc simulator.cc simulate.cc
+    rgbd_noise.cc simulator.cc simulate.cc analytic_sensor.cc
   PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig rigidcal::dataset mujoco::mujoco
     Eigen3::Eigen
-  PRIVATE_DEPENDS urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
+  PRIVATE_DEPENDS rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
     opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 target_compile_definitions(rigidcal_sim PRIVATE
   RIGIDCAL_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
@@ -24,17 +25,18 @@ target_link_libraries(rigidcal_render_bench PRIVATE rigidcal::sim rigidcal_warni
 if(RIGIDCAL_BUILD_TESTS)
   add_library(rigidcal_sim_testing STATIC test/mujoco_fixture.cc)
   target_link_libraries(rigidcal_sim_testing PUBLIC rigidcal::sim GTest::gtest PRIVATE rigidcal_warnings)
-  foreach(name mujoco_support config urdf_arm arm_error rgbd_noise)
+  foreach(name mujoco_support config urdf_arm arm_error rgbd_noise analytic_sensor)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing
       LABELS unit)
   endforeach()
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator simulate)
+  foreach(name egl_context mjcf renderer simulator simulate analytic_sensor_rendered)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
-      DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing opencv_aruco opencv_imgcodecs
+      DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco
+        opencv_imgcodecs
       LABELS sim)
   endforeach()
 endif()

@@ -11,6 +11,7 @@
 #include "calib/version.h"
 #include "dataset/files.h"
 #include "rig/touching.h"
+#include "sim/analytic_sensor.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
 
@@ -108,6 +109,71 @@ std::string ImageName(const char* kind, int id) {
   return name;
 }
 
+// The dataset of a touching record without its images: arms, board, design adapter, intrinsics,
+// provenance, touches, and the captures' ECM readings.
+dataset::Dataset DatasetOf(const Simulator& simulator, const rig::TouchingRecord& record,
+                           const std::string& generator) {
+  const SimulationConfig& config = simulator.config();
+  dataset::Dataset dataset;
+  dataset.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
+  dataset.board = config.cell.board;
+  dataset.X_KA = config.cell.X_KA;  // the design: what the calibration knows
+  dataset.camera_file = "camera.yaml";
+  dataset.camera = simulator.intrinsics();
+  dataset.provenance = MakeProvenance(config, simulator.seed(), generator);
+  for (const rig::RecordedTouch& touch : record.touches) {
+    dataset::Touch row;
+    row.arm = touch.arm;
+    row.dot = touch.target.dot;
+    row.X_BTip = touch.measured_cp.X_BTip;
+    dataset.touches.push_back(row);
+  }
+  for (const rig::RecordedCapture& capture : record.captures) {
+    dataset::Capture row;
+    row.id = capture.id;
+    row.X_BkK = capture.ecm_measured_cp.X_BTip;
+    dataset.captures.push_back(row);
+  }
+  return dataset;
+}
+
+// The truth, and the camera's predictable error (scenarios/evaluate.h): aligned on the depth plane,
+// the marker centre moves along its ray by the depth scale bias times the ray's length; the depth
+// image's white noise averages out over the tens of thousands of board points (under 0.02 mm).
+void AddTruth(const Simulator& simulator, dataset::Dataset* dataset) {
+  const SimulationConfig& config = simulator.config();
+  dataset->truth = MakeTruth(simulator, config.procedure.ecm_calibration_jp);
+  const double range_m = (dataset->truth->X_WC->inverse().translation()).norm();
+  dataset->provenance.emplace_back(
+      "predicted.camera_depth_plane_m",
+      dataset::FormatNumber(std::abs(config.noise.depth_scale_bias) * range_m));
+}
+
+// The simulator's rig for the fast mode: the same arms, and a camera that renders nothing. A
+// capture returns a frame with the intrinsics and no pixels and notes where the camera truly is;
+// the analytic sensor model measures from that. The arms' reading noise is drawn exactly as in the
+// rendered mode (a capture draws none of it), so the touches and ECM readings are the same.
+class AnalyticCaptureRig : public rig::Rig, rig::Camera {
+ public:
+  explicit AnalyticCaptureRig(Simulator& simulator) : simulator_(simulator) {}
+  std::vector<std::string> arm_names() const override { return simulator_.arm_names(); }
+  rig::Arm& arm(std::string_view name) override { return simulator_.arm(name); }
+  rig::Camera& camera() override { return *this; }
+  CameraIntrinsics intrinsics() const override { return simulator_.intrinsics(); }
+  rig::RgbdFrame capture() override {
+    X_WC_.push_back(simulator_.true_X_WC());
+    rig::RgbdFrame frame;
+    frame.camera = simulator_.intrinsics();
+    frame.timestamp_s = simulator_.time_s();
+    return frame;
+  }
+  const std::vector<Eigen::Isometry3d>& X_WC_at_capture() const { return X_WC_; }
+
+ private:
+  Simulator& simulator_;
+  std::vector<Eigen::Isometry3d> X_WC_;
+};
+
 }  // namespace
 
 std::filesystem::path DefaultConfigPath() { return ModelsDirectory() / "cell.yaml"; }
@@ -118,39 +184,48 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
   SimulatedOperator touch_operator(simulator);
   const rig::TouchingRecord record =
       rig::RunTouchingProcedure(simulator, touch_operator, PlanOf(config));
-
-  dataset::Dataset dataset;
-  dataset.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
-  dataset.board = config.cell.board;
-  dataset.X_KA = config.cell.X_KA;  // the design: what the calibration knows
-  dataset.camera_file = "camera.yaml";
-  dataset.camera = simulator.intrinsics();
-  dataset.provenance = MakeProvenance(config, seed, "rigidcal simulate");
-  for (const rig::RecordedTouch& touch : record.touches) {
-    dataset::Touch row;
-    row.arm = touch.arm;
-    row.dot = touch.target.dot;
-    row.X_BTip = touch.measured_cp.X_BTip;
-    dataset.touches.push_back(row);
-  }
+  dataset::Dataset dataset = DatasetOf(simulator, record, "rigidcal simulate");
   std::filesystem::create_directories(image_dir / "images");
-  for (const rig::RecordedCapture& capture : record.captures) {
-    dataset::Capture row;
-    row.id = capture.id;
-    row.X_BkK = capture.ecm_measured_cp.X_BTip;
+  for (size_t j = 0; j < record.captures.size(); ++j) {
+    const rig::RecordedCapture& capture = record.captures[j];
+    dataset::Capture& row = dataset.captures[j];
     row.color_file = ImageName("color", capture.id);
     row.depth_file = ImageName("depth", capture.id);
     WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
-    dataset.captures.push_back(row);
   }
-  dataset.truth = MakeTruth(simulator, config.procedure.ecm_calibration_jp);
-  // The camera's predictable error (scenarios/evaluate.h): aligned on the depth plane, the marker
-  // centre moves along its ray by the depth scale bias times the ray's length; the depth image's
-  // white noise averages out over the tens of thousands of board points (under 0.02 mm).
-  const double range_m = (dataset.truth->X_WC->inverse().translation()).norm();
-  dataset.provenance.emplace_back("predicted.camera_depth_plane_m",
-                                  dataset::FormatNumber(std::abs(config.noise.depth_scale_bias) * range_m));
+  AddTruth(simulator, &dataset);
   return dataset;
+}
+
+AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uint64_t seed) {
+  Simulator simulator(config, seed);
+  SimulatedOperator touch_operator(simulator);
+  AnalyticCaptureRig rig(simulator);
+  const rig::TouchingRecord record = rig::RunTouchingProcedure(rig, touch_operator, PlanOf(config));
+  AnalyticDataset out;
+  out.model = AnalyticSensorModelOf(config);
+  out.dataset = DatasetOf(simulator, record, "rigidcal simulate, analytic sensor model (fast mode)");
+  out.dataset.provenance.emplace_back(
+      "camera_measurements",
+      "analytic sensor model (fast mode): the true geometry projected with the intrinsics plus the "
+      "configured noise, nothing rendered (sim/analytic_sensor.h, docs/fast-mode.md)");
+  out.dataset.provenance.emplace_back("analytic.corner_sigma_px",
+                                      dataset::FormatNumber(out.model.corner_sigma_px));
+  std::mt19937_64 rng = MakeRandom(seed, RandomStream::kAnalyticCamera);
+  for (size_t j = 0; j < record.captures.size(); ++j) {
+    AnalyticCapture capture;
+    capture.id = record.captures[j].id;
+    capture.X_WC_true = rig.X_WC_at_capture().at(j);
+    // The board's marker frame M is W (calib/board.h: on a well-made board they coincide; the MJCF
+    // prints the marker so).
+    capture.marker = ObserveMarker(out.model, capture.X_WC_true.inverse(), rng);
+    if (capture.marker.depth_plane.usable) {
+      out.dataset.captures[j].X_CM = capture.marker.depth_plane.X_CM;
+    }
+    out.captures.push_back(capture);
+  }
+  AddTruth(simulator, &out.dataset);
+  return out;
 }
 
 void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,

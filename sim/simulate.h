@@ -7,10 +7,13 @@
 //   dataset::WriteDataset(dataset, out_dir, staging_dir);
 //   RenderCalibrationView(config, seed, out_dir);
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "dataset/dataset.h"
+#include "sim/analytic_sensor.h"
 #include "sim/config.h"
 
 namespace rigidcal::sim {
@@ -29,6 +32,32 @@ std::filesystem::path DefaultConfigPath();
 /// configured cell cannot be touched, EglError without OpenGL, ConfigError, MujocoError.
 dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
                                  const std::filesystem::path& image_dir);
+
+/// One capture of the fast mode: where the camera truly was and what the analytic sensor model
+/// measured of the marker there.
+struct AnalyticCapture {
+  int id = 0;
+  Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();
+  AnalyticMarkerObservation marker;
+};
+
+/// The fast mode's dataset: no images; each capture's marker measurements instead.
+struct AnalyticDataset {
+  /// As SimulateDataset's, without image files: the same touches, ECM readings, truth and
+  /// predicted.* provenance keys for the same config and seed; its generator and its
+  /// "camera_measurements" key say "analytic sensor model (fast mode)". Each capture's X_CM (the
+  /// captures.csv marker columns) holds the depth-plane pose, the paper's measurement, when usable.
+  dataset::Dataset dataset;
+  std::vector<AnalyticCapture> captures;  ///< In capture order.
+  AnalyticSensorModel model;              ///< The model that measured them.
+};
+
+/// The fast mode of SimulateDataset (issue 6): the same simulator and touching procedure, but the
+/// captures render nothing; the marker measurements come from the analytic sensor model
+/// (sim/analytic_sensor.h, a stand-in for rendering and the vision pipeline) on the camera's true
+/// pose, drawn from the seed's RandomStream::kAnalyticCamera. Writes no file; needs no OpenGL.
+/// Throws rig::UnreachableError, ConfigError, MujocoError as SimulateDataset.
+AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uint64_t seed);
 
 /// Renders the calibration pose (PSMs parked, ECM at procedure.ecm_calibration_jp) into out_dir:
 /// color.png (rgb8 as PNG), depth.png (16-bit millimetres, 0 = no data), camera.yaml (ROS

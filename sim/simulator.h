@@ -42,6 +42,8 @@ enum class RandomStream : std::uint32_t {
   kTouchPlacement,
   kDepth,
   kColor,
+  /// The fast mode's camera measurements (sim/analytic_sensor.h), instead of kDepth and kColor.
+  kAnalyticCamera,
 };
 
 /// A generator for one stream of a seed.

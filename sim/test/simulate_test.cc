@@ -83,5 +83,50 @@ TEST_F(SimulateTest, RenderWritesTheCalibrationView) {
   EXPECT_EQ(dataset::ReadCameraYaml(out / "camera.yaml").width, 640);
 }
 
+
+// The fast mode (issue 6) changes only the camera's measurements: the same seed gives the same true
+// cell, the same touches, ECM readings and truth as the rendered mode, and the dataset says that
+// its camera measurements come from the analytic sensor model.
+TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTruth) {
+  const std::filesystem::path staging = Fresh("rigidcal_sim_staging_analytic");
+  const dataset::Dataset rendered = SimulateDataset(SmallConfig(), 14, staging);
+  const AnalyticDataset analytic = SimulateDatasetAnalytic(SmallConfig(), 14);
+  const dataset::Dataset& fast = analytic.dataset;
+  ASSERT_EQ(fast.touches.size(), rendered.touches.size());
+  for (size_t i = 0; i < fast.touches.size(); ++i) {
+    EXPECT_EQ(fast.touches[i].arm, rendered.touches[i].arm);
+    EXPECT_EQ(fast.touches[i].dot, rendered.touches[i].dot);
+    EXPECT_TRUE(fast.touches[i].X_BTip.isApprox(rendered.touches[i].X_BTip, 0)) << "touch " << i;
+  }
+  ASSERT_EQ(fast.captures.size(), rendered.captures.size());
+  ASSERT_EQ(analytic.captures.size(), rendered.captures.size());
+  for (size_t j = 0; j < fast.captures.size(); ++j) {
+    EXPECT_TRUE(fast.captures[j].X_BkK.isApprox(rendered.captures[j].X_BkK, 0)) << "capture " << j;
+    EXPECT_TRUE(fast.captures[j].color_file.empty());
+    EXPECT_TRUE(analytic.captures[j].marker.colour_only.usable) << analytic.captures[j].marker.colour_only.reason;
+    EXPECT_TRUE(analytic.captures[j].marker.depth_plane.usable) << analytic.captures[j].marker.depth_plane.reason;
+  }
+  for (const auto& [arm, X_WB] : rendered.truth->X_WB) {
+    EXPECT_TRUE(fast.truth->X_WB.at(arm).isApprox(X_WB, 0)) << arm;
+  }
+  EXPECT_TRUE(fast.truth->X_WC->isApprox(*rendered.truth->X_WC, 0));
+  // Capture 0's true camera pose is the truth's X_WC.
+  EXPECT_TRUE(analytic.captures[0].X_WC_true.isApprox(*rendered.truth->X_WC, 1e-12));
+  auto value = [](const dataset::Provenance& provenance, const std::string& key) {
+    for (const auto& [k, v] : provenance) {
+      if (k == key) return v;
+    }
+    return std::string("(absent)");
+  };
+  for (const char* key : {"predicted.touch_fle_m", "predicted.touch_systematic_m",
+                          "predicted.camera_depth_plane_m", "seed", "config.noise.depth_scale_bias"}) {
+    EXPECT_EQ(value(fast.provenance, key), value(rendered.provenance, key)) << key;
+  }
+  EXPECT_NE(value(fast.provenance, "generator").find("analytic sensor model (fast mode)"), std::string::npos);
+  EXPECT_NE(value(fast.provenance, "camera_measurements").find("analytic sensor model (fast mode)"),
+            std::string::npos);
+  std::filesystem::remove_all(staging);
+}
+
 }  // namespace
 }  // namespace rigidcal::sim
