@@ -5,7 +5,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree)
 
 rigidcal_library(bench
   SOURCES
-    statistics.cc methods.cc simulated_cell.cc finders.cc grasping.cc dual_arm.cc spiral.cc
+    statistics.cc methods.cc simulated_cell.cc finders.cc camera_measurements.cc grasping.cc dual_arm.cc spiral.cc
     bench.cc plot.cc figures.cc report.cc
   PUBLIC_DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::rig rigidcal::calib rigidcal::dataset
     opencv_core nlohmann_json::nlohmann_json
@@ -15,3 +15,7 @@ rigidcal_library(bench
 if(RIGIDCAL_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# docs/fast-mode.md's comparison of the fast mode with the rendered mode on the same seeds.
+add_executable(rigidcal_fast_mode_compare tools/fast_mode_compare.cc)
+target_link_libraries(rigidcal_fast_mode_compare PRIVATE rigidcal::bench rigidcal_warnings)

@@ -1,6 +1,8 @@
 #include "bench/bench.h"
 
 #include <chrono>
+#include <memory>
+#include <optional>
 
 #include "bench/simulated_cell.h"
 #include "calib/frames.h"
@@ -74,15 +76,21 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   Stopwatch clock;
 
   if (progress) progress("simulate", 0, 1);
-  std::filesystem::create_directories(work_dir);
-  result.dataset = sim::SimulateDataset(options.config, options.seed, work_dir);
-  result.dataset.folder = work_dir;
+  std::optional<sim::AnalyticDataset> analytic;
+  if (options.sensor == SensorMode::kAnalytic) {
+    analytic = sim::SimulateDatasetAnalytic(options.config, options.seed);
+    result.dataset = analytic->dataset;
+  } else {
+    std::filesystem::create_directories(work_dir);
+    result.dataset = sim::SimulateDataset(options.config, options.seed, work_dir);
+    result.dataset.folder = work_dir;
+  }
   result.timings_s.emplace_back("simulate", clock.Lap());
   if (progress) progress("simulate", 1, 1);
 
   if (progress) progress("calibrate", 0, 1);
-  const scenarios::MarkerPoses poses =
-      scenarios::MarkerPosesFromImages(result.dataset);
+  const scenarios::MarkerPoses poses = analytic ? MarkerPosesFromAnalytic(*analytic)
+                                                : scenarios::MarkerPosesFromImages(result.dataset);
   scenarios::CalibrationOutcome outcome =
       scenarios::Calibrate(result.dataset, poses, scenarios::CalibrateOptions{});
   result.calibration = std::move(outcome.file);
@@ -91,14 +99,27 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
       result.calibration, result.dataset.truth.value(), result.dataset.board,
       scenarios::StatedNoiseModelOf(result.dataset.provenance));
   result.methods = MethodsOf(result.calibration);
+  result.camera = result.dataset.camera.value_or(CameraIntrinsics{});
   result.timings_s.emplace_back("calibrate", clock.Lap());
   if (progress) progress("calibrate", 1, 1);
+  if (!options.run_grasping && !options.run_dual_arm && !options.run_spiral &&
+      !options.run_moving_ecm) {
+    return result;
+  }
 
   // The same true cell (config and seed), with reading noise independent of the dataset's.
   sim::Simulator simulator(options.config, options.seed);
   simulator.SeedReadingNoise(1);
   SimulatedCell cell(simulator);
   result.camera = simulator.intrinsics();
+  ImageMeasurements images;
+  std::unique_ptr<AnalyticMeasurements> analytic_measurements;
+  if (analytic) {
+    analytic_measurements = std::make_unique<AnalyticMeasurements>(
+        analytic->model, sim::MakeRandom(options.seed, sim::RandomStream::kAnalyticCamera, 1));
+  }
+  CameraMeasurements& measurements =
+      analytic_measurements ? static_cast<CameraMeasurements&>(*analytic_measurements) : images;
   int captures_before = 0;
   double seconds_before = 0;
   const auto note_captures = [&](const std::string& stage) {
@@ -108,28 +129,38 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
     seconds_before = cell.capture_seconds();
   };
 
-  result.grasping = RunGrasping(cell, result.methods, options.grasping, "grasping", progress);
-  result.timings_s.emplace_back("grasping", clock.Lap());
-  note_captures("grasping");
+  if (options.run_grasping) {
+    result.grasping =
+        RunGrasping(cell, measurements, result.methods, options.grasping, "grasping", progress);
+    result.timings_s.emplace_back("grasping", clock.Lap());
+    note_captures("grasping");
+  }
 
-  result.dual_arm = RunDualArm(cell, result.methods, options.dual_arm, progress);
-  result.timings_s.emplace_back("dual_arm", clock.Lap());
-  note_captures("dual_arm");
+  if (options.run_dual_arm) {
+    result.dual_arm = RunDualArm(cell, result.methods, options.dual_arm, progress);
+    result.timings_s.emplace_back("dual_arm", clock.Lap());
+    note_captures("dual_arm");
+  }
 
-  const std::string psm2(kPsm2);
-  const auto park = options.config.procedure.park_jp.find(psm2);
-  const Eigen::VectorXd park_psm2 =
-      park != options.config.procedure.park_jp.end() ? park->second : Eigen::VectorXd::Zero(6);
-  for (const auto& [arm, q] : options.config.procedure.park_jp) simulator.arm(arm).move_jp(q);
-  simulator.arm(kEcm).move_jp(options.config.procedure.ecm_calibration_jp);
-  result.spiral = RunSpiral(cell, result.methods, options.spiral, park_psm2,
-                            DefaultReadyJp().at(std::string(kPsm1)), progress);
-  result.timings_s.emplace_back("spiral", clock.Lap());
-  note_captures("spiral");
+  if (options.run_spiral) {
+    const std::string psm2(kPsm2);
+    const auto park = options.config.procedure.park_jp.find(psm2);
+    const Eigen::VectorXd park_psm2 =
+        park != options.config.procedure.park_jp.end() ? park->second : Eigen::VectorXd::Zero(6);
+    for (const auto& [arm, q] : options.config.procedure.park_jp) simulator.arm(arm).move_jp(q);
+    simulator.arm(kEcm).move_jp(options.config.procedure.ecm_calibration_jp);
+    result.spiral = RunSpiral(cell, measurements, result.methods, options.spiral, park_psm2,
+                              DefaultReadyJp().at(std::string(kPsm1)), progress);
+    result.timings_s.emplace_back("spiral", clock.Lap());
+    note_captures("spiral");
+  }
 
-  result.moving_ecm = RunGrasping(cell, result.methods, options.moving_ecm, "moving_ecm", progress);
-  result.timings_s.emplace_back("moving_ecm", clock.Lap());
-  note_captures("moving_ecm");
+  if (options.run_moving_ecm) {
+    result.moving_ecm = RunGrasping(cell, measurements, result.methods, options.moving_ecm,
+                                    "moving_ecm", progress);
+    result.timings_s.emplace_back("moving_ecm", clock.Lap());
+    note_captures("moving_ecm");
+  }
   return result;
 }
 

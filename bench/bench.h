@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/camera_measurements.h"
 #include "bench/cell.h"
 #include "bench/dual_arm.h"
 #include "bench/grasping.h"
@@ -34,6 +35,14 @@ struct BenchOptions {
   sim::SimulationConfig config;
   std::uint64_t seed = 7;
   bool quick = false;
+  /// Where the camera's measurements come from (bench/camera_measurements.h): rendered images
+  /// through the pipeline and the finders, or the fast mode's analytic sensor model, which renders
+  /// nothing and writes no file.
+  SensorMode sensor = SensorMode::kRendered;
+  /// Which benchmarks run; one that does not leaves its result empty. With none of them, RunBench
+  /// is simulate + calibrate + evaluate (one sweep trial of the calibration alone) and builds no
+  /// second simulator.
+  bool run_grasping = true, run_dual_arm = true, run_spiral = true, run_moving_ecm = true;
   GraspingOptions grasping;    ///< ecm_jp: the calibration pose.
   GraspingOptions moving_ecm;  ///< ecm_jp: poses the ECM never had during calibration.
   DualArmOptions dual_arm;
@@ -64,7 +73,8 @@ struct BenchResult {
   GraspingResult grasping, moving_ecm;
   std::vector<DualArmRow> dual_arm;
   SpiralResult spiral;
-  /// Wall-clock seconds per stage: simulate, calibrate, grasping, dual_arm, spiral, moving_ecm
+  /// Wall-clock seconds per stage: simulate, calibrate, then each benchmark that ran (grasping,
+  /// dual_arm, spiral, moving_ecm; a second simulator's construction counts to the first of them)
   /// (report.h adds report).
   std::vector<std::pair<std::string, double>> timings_s;
   /// Per stage: the captures rendered and the seconds spent in capture() (rendering and noise),
@@ -77,8 +87,10 @@ struct BenchResult {
   std::vector<CaptureTiming> capture_timings;
 };
 
-/// Runs everything. `work_dir` holds the simulated dataset's images (created; the caller removes
-/// it). Throws what the stages throw (rig::UnreachableError for an unreachable touch, EglError
+/// Runs everything that `options` selects. `work_dir` holds the simulated dataset's images in the
+/// rendered mode (created; the caller removes it; the analytic mode leaves it alone). Safe to run
+/// in several threads at once, each with its own options and work_dir (each builds its own
+/// simulators; the rendered mode one OpenGL context per simulator, current in its thread). Throws what the stages throw (rig::UnreachableError for an unreachable touch, EglError
 /// without OpenGL, ...); a method that fails is a row with its reason, never an exception.
 BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& work_dir,
                      const ProgressFn& progress = {});

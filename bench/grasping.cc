@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "bench/camera_measurements.h"
 #include "calib/frames.h"
 
 namespace rigidcal::bench {
@@ -58,6 +59,13 @@ std::map<std::string, Eigen::VectorXd> DefaultReadyJp() {
 GraspingResult RunGrasping(BenchCell& cell, const std::vector<Method>& methods,
                            const GraspingOptions& options, const std::string& stage,
                            const ProgressFn& progress) {
+  ImageMeasurements images;
+  return RunGrasping(cell, images, methods, options, stage, progress);
+}
+
+GraspingResult RunGrasping(BenchCell& cell, CameraMeasurements& measurements,
+                           const std::vector<Method>& methods, const GraspingOptions& options,
+                           const std::string& stage, const ProgressFn& progress) {
   GraspingResult result;
   const int total = static_cast<int>(options.ecm_jp.size() * options.locations.size()) *
                     options.reaches_per_location;
@@ -76,7 +84,7 @@ GraspingResult RunGrasping(BenchCell& cell, const std::vector<Method>& methods,
         observation.p_W_ring_true = cell.TrueRingCentreInW();
         observation.X_BkK = rig.arm(kEcm).measured_cp().X_BTip;
         observation.X_WC_true = cell.TrueCameraInW();
-        observation.ring = FindRing(rig.camera().capture(), cell.ring());
+        observation.ring = measurements.MeasureRing(cell);
         std::vector<GraspRow> rows = ReachObservedRing(cell, methods, observation, options.arms, options.ready_jp);
         result.rows.insert(result.rows.end(), rows.begin(), rows.end());
         result.observations.push_back(std::move(observation));

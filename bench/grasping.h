@@ -81,7 +81,15 @@ struct GraspingResult {
   std::vector<GraspRow> rows;
 };
 
-/// Runs the benchmark. `progress` (may be empty) gets `stage` and the captures done.
+class CameraMeasurements;  // bench/camera_measurements.h
+
+/// Runs the benchmark, the ring measured by `measurements` at every reach (images or the fast
+/// mode's analytic sensor model). `progress` (may be empty) gets `stage` and the captures done.
+GraspingResult RunGrasping(BenchCell& cell, CameraMeasurements& measurements,
+                           const std::vector<Method>& methods, const GraspingOptions& options,
+                           const std::string& stage, const ProgressFn& progress = {});
+
+/// The same on images (ImageMeasurements: a capture and FindRing per reach).
 GraspingResult RunGrasping(BenchCell& cell, const std::vector<Method>& methods,
                            const GraspingOptions& options, const std::string& stage,
                            const ProgressFn& progress = {});

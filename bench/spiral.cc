@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bench/camera_measurements.h"
 #include "calib/frames.h"
 
 namespace rigidcal::bench {
@@ -54,6 +55,14 @@ SpiralResult RunSpiral(BenchCell& cell, const std::vector<Method>& methods,
                        const SpiralOptions& options, const Eigen::VectorXd& park_psm2_jp,
                        const Eigen::VectorXd& ready_psm1_jp,
                        const ProgressFn& progress) {
+  ImageMeasurements images;
+  return RunSpiral(cell, images, methods, options, park_psm2_jp, ready_psm1_jp, progress);
+}
+
+SpiralResult RunSpiral(BenchCell& cell, CameraMeasurements& measurements,
+                       const std::vector<Method>& methods, const SpiralOptions& options,
+                       const Eigen::VectorXd& park_psm2_jp, const Eigen::VectorXd& ready_psm1_jp,
+                       const ProgressFn& progress) {
   SpiralResult result;
   rig::Rig& rig = cell.rig();
   const std::string psm1(kPsm1), psm2(kPsm2);
@@ -87,12 +96,13 @@ SpiralResult RunSpiral(BenchCell& cell, const std::vector<Method>& methods,
       frame.X_BkK = rig.arm(kEcm).measured_cp().X_BTip;
       frame.p_W_true = cell.TrueTipInW(psm1);
       frame.X_WC_true = cell.TrueCameraInW();
-      rig::RgbdFrame image = rig.camera().capture();
-      frame.marker = FindTipMarker(image, cell.tip_marker_radius_m());
+      frame.marker = measurements.MeasureTipMarker(cell);
       if (i == total / 2) {
-        result.overlay_frame = std::move(image);
-        result.overlay_index = i;
-        result.X_WC_true_overlay = cell.TrueCameraInW();
+        result.overlay_frame = measurements.TakeLastFrame();
+        if (!result.overlay_frame.rgb.empty()) {  // images only
+          result.overlay_index = i;
+          result.X_WC_true_overlay = cell.TrueCameraInW();
+        }
       }
     }
     for (const Method& method : methods) result.rows.push_back(SpiralErrors(method, frame));

@@ -71,8 +71,17 @@ struct SpiralResult {
   Eigen::Isometry3d X_WC_true_overlay = Eigen::Isometry3d::Identity();
 };
 
+class CameraMeasurements;  // bench/camera_measurements.h
+
 /// Runs the benchmark: PSM2 parks at `park_psm2_jp` (out of view), PSM1 starts from
-/// `ready_psm1_jp` and follows the spiral.
+/// `ready_psm1_jp` and follows the spiral; `measurements` finds the tip marker in every frame
+/// (images, or the fast mode's analytic sensor model, which leaves overlay_frame empty).
+SpiralResult RunSpiral(BenchCell& cell, CameraMeasurements& measurements,
+                       const std::vector<Method>& methods, const SpiralOptions& options,
+                       const Eigen::VectorXd& park_psm2_jp, const Eigen::VectorXd& ready_psm1_jp,
+                       const ProgressFn& progress = {});
+
+/// The same on images (ImageMeasurements: a capture and FindTipMarker per frame).
 SpiralResult RunSpiral(BenchCell& cell, const std::vector<Method>& methods,
                        const SpiralOptions& options, const Eigen::VectorXd& park_psm2_jp,
                        const Eigen::VectorXd& ready_psm1_jp,

@@ -3,7 +3,8 @@
 //   depth image to points, against a plain copy of the same bytes;
 //   ArUco detection and the whole camera pipeline on one 1280 x 720 RGB-D pair;
 //   one rendered capture, against the bare MuJoCo render-and-read loop of the same scene;
-//   one full trial (simulate + calibrate), on the rendered cell and on the analytic stand-in.
+//   one full trial (simulate + calibrate), on the rendered cell and on the analytic stand-in;
+//   one sweep trial of the fast mode (issue 6), with and without the quick benchmarks.
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -11,6 +12,7 @@
 #include <numbers>
 #include <random>
 
+#include "bench/bench.h"
 #include "calib/board_frame.h"
 #include "calib/hand_eye.h"
 #include "calib/opencv/opencv_hand_eye.h"
@@ -178,6 +180,44 @@ void BM_FullTrialAnalytic(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FullTrialAnalytic)->Unit(benchmark::kMillisecond);
+
+
+// The fast mode (issue 6): one sweep trial through RunBench with the analytic sensor model, the
+// same simulator and touching procedure as the rendered cell but nothing rendered: simulate +
+// calibrate (every method) + evaluate; and the same with the quick benchmarks (grasping, dual-arm,
+// spiral, moving ECM). Beside them the rendered mode's calibration trial through RunBench.
+void BM_FastModeTrial(benchmark::State& state) {
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    options.sensor = bench::SensorMode::kAnalytic;
+    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+    benchmark::DoNotOptimize(bench::RunBench(options, {}));
+  }
+}
+BENCHMARK(BM_FastModeTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FastModeTrialQuickBenchmarks(benchmark::State& state) {
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    options.sensor = bench::SensorMode::kAnalytic;
+    benchmark::DoNotOptimize(bench::RunBench(options, {}));
+  }
+}
+BENCHMARK(BM_FastModeTrialQuickBenchmarks)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_RenderedModeTrial(benchmark::State& state) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rigidcal_benchmark_rendered_trial";
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+    benchmark::DoNotOptimize(bench::RunBench(options, folder));
+    std::filesystem::remove_all(folder);
+  }
+}
+BENCHMARK(BM_RenderedModeTrial)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 }  // namespace rigidcal

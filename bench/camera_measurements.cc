@@ -1,0 +1,136 @@
+#include "bench/camera_measurements.h"
+
+#include <numbers>
+#include <utility>
+
+#include "sim/simulate.h"
+
+namespace rigidcal::bench {
+namespace {
+
+constexpr double kMm = 1e3;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::optional<Eigen::Isometry3d> PoseOf(const sim::AnalyticMarkerPose& pose) {
+  return pose.usable ? std::optional(pose.X_CM) : std::nullopt;
+}
+
+scenarios::CameraMeasurement CalibrationMeasurement(const sim::AnalyticCapture& capture,
+                                                    const std::string& method) {
+  const sim::AnalyticMarkerObservation& o = capture.marker;
+  const bool depth_plane = method == scenarios::kCameraMethodDepthPlane;
+  const sim::AnalyticMarkerPose& pose = depth_plane ? o.depth_plane : o.colour_range;
+  scenarios::CameraMeasurement measurement;
+  measurement.method = method;
+  measurement.source =
+      std::string("analytic sensor model (fast mode): ") +
+      (depth_plane ? "marker aligned on the depth plane (method.md Step 2.2)"
+                   : "orientation from the depth plane, range from the colour pose");
+  measurement.diagnostics = {{"marker_found", o.marker_found},
+                             {"corner_reprojection_rms_px", o.reprojection_rms_px},
+                             {"marker_side_px", o.min_side_px},
+                             {"viewing_angle_deg", o.viewing_angle_rad * kDeg},
+                             {"depth_valid_fraction", o.valid_fraction},
+                             {"plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
+                             {"expected_depth_rms_mm", o.expected_rms_m * kMm},
+                             {"depth_correction_mm", o.correction_translation_m * kMm}};
+  if (pose.usable) {
+    measurement.X_CM = pose.X_CM;
+  } else {
+    measurement.reason = "capture " + std::to_string(capture.id) + " (analytic): " + pose.reason;
+  }
+  return measurement;
+}
+
+}  // namespace
+
+std::string SensorModeName(SensorMode mode) {
+  return mode == SensorMode::kAnalytic ? "analytic" : "rendered";
+}
+
+CameraMeasurements::~CameraMeasurements() = default;
+
+RingDetection ImageMeasurements::MeasureRing(BenchCell& cell) {
+  last_ = cell.rig().camera().capture();
+  return FindRing(last_, cell.ring());
+}
+
+MarkerDetection ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
+  last_ = cell.rig().camera().capture();
+  return FindTipMarker(last_, cell.tip_marker_radius_m());
+}
+
+rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
+
+AnalyticMeasurements::AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng)
+    : model_(std::move(model)), rng_(std::move(rng)) {}
+
+RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
+  const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
+  const Eigen::Vector3d p_W = cell.TrueRingCentreInW();
+  const Eigen::Vector3d p_C = X_CW * p_W;
+  Eigen::Vector3d n_C = X_CW.linear() * Eigen::Vector3d::UnitZ();
+  if (n_C.dot(p_C) > 0) n_C = -n_C;
+  // Drawn whatever the outcome, so that every capture takes the same share of the stream.
+  const sim::AnalyticPoint point = sim::ObserveRingCentre(model_, p_C, n_C, rng_);
+  RingDetection detection;
+  if (p_W.z() < 0) {
+    detection.reason = "no ring in view (it is under the table)";
+    return detection;
+  }
+  detection.found = point.found;
+  detection.reason = point.reason;
+  detection.p_C = point.p_C;
+  detection.n_C = n_C;
+  detection.ring_points = point.points;
+  return detection;
+}
+
+MarkerDetection AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
+  const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
+  const sim::AnalyticPoint point =
+      sim::ObserveSphereCentre(model_, X_CW * cell.TrueTipInW("PSM1"), rng_);
+  MarkerDetection detection;
+  detection.found = point.found;
+  detection.reason = point.reason;
+  detection.p_C = point.p_C;
+  detection.pixel = point.pixel;
+  detection.points = point.points;
+  return detection;
+}
+
+scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analytic) {
+  scenarios::MarkerPoses poses;
+  for (const sim::AnalyticCapture& capture : analytic.captures) {
+    poses.X_CM_per_capture.push_back(PoseOf(capture.marker.colour_only));
+    poses.X_CM_depth_per_capture.push_back(PoseOf(capture.marker.depth_plane));
+  }
+  if (analytic.captures.empty()) {
+    poses.calibration.push_back(
+        {scenarios::kCameraMethodDepthPlane, std::nullopt, "analytic sensor model (fast mode)", {},
+         "the dataset has no capture"});
+    return poses;
+  }
+  poses.calibration = {
+      CalibrationMeasurement(analytic.captures.front(), scenarios::kCameraMethodDepthPlane),
+      CalibrationMeasurement(analytic.captures.front(), scenarios::kCameraMethodColourRange)};
+  return poses;
+}
+
+SimulatedMeasurements SimulateMeasurements(const sim::SimulationConfig& config, std::uint64_t seed,
+                                           SensorMode mode, const std::filesystem::path& work_dir) {
+  SimulatedMeasurements out;
+  if (mode == SensorMode::kAnalytic) {
+    const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
+    out.dataset = analytic.dataset;
+    out.marker_poses = MarkerPosesFromAnalytic(analytic);
+    return out;
+  }
+  std::filesystem::create_directories(work_dir);
+  out.dataset = sim::SimulateDataset(config, seed, work_dir);
+  out.dataset.folder = work_dir;
+  out.marker_poses = scenarios::MarkerPosesFromImages(out.dataset);
+  return out;
+}
+
+}  // namespace rigidcal::bench

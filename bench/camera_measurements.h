@@ -1,0 +1,94 @@
+#pragma once
+// Where the benchmarks' and the calibration's camera measurements come from (issue 6):
+//   kRendered  the D435 rendered by MuJoCo, its noise applied to the pixels, and the vision
+//              pipeline and the finders on the images (the validation harness proper);
+//   kAnalytic  the fast mode: the analytic sensor model (sim/analytic_sensor.h), a stand-in for
+//              rendering and the pipeline, draws the measurements from the true geometry plus the
+//              configured noise. Nothing is rendered, no image is written, no OpenGL is needed.
+// The arms, the touches and the ECM's readings are the same simulator's in both, so that the same
+// config and seed give the same true cell and the same robot data; only the camera's measurements
+// differ (docs/fast-mode.md compares their error statistics).
+
+#include <cstdint>
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "bench/cell.h"
+#include "bench/finders.h"
+#include "dataset/dataset.h"
+#include "rig/rig.h"
+#include "scenarios/calibrate.h"
+#include "sim/analytic_sensor.h"
+#include "sim/config.h"
+#include "sim/simulate.h"
+
+namespace rigidcal::bench {
+
+enum class SensorMode { kRendered, kAnalytic };
+
+/// "rendered" or "analytic".
+std::string SensorModeName(SensorMode mode);
+
+/// The camera's measurements of a benchmark, one call per capture.
+class CameraMeasurements {
+ public:
+  virtual ~CameraMeasurements();
+  /// The ring where it lies now (bench/finders.h FindRing's result).
+  virtual RingDetection MeasureRing(BenchCell& cell) = 0;
+  /// PSM1's tip sphere where it is now (FindTipMarker's result).
+  virtual MarkerDetection MeasureTipMarker(BenchCell& cell) = 0;
+  /// The frame of the last measurement when it came from an image (for the spiral's reprojection
+  /// figure), moved out; an empty frame otherwise.
+  virtual rig::RgbdFrame TakeLastFrame() { return {}; }
+};
+
+/// Today's measurements: a frame captured through cell.rig().camera(), and FindRing or
+/// FindTipMarker on it.
+class ImageMeasurements : public CameraMeasurements {
+ public:
+  RingDetection MeasureRing(BenchCell& cell) override;
+  MarkerDetection MeasureTipMarker(BenchCell& cell) override;
+  rig::RgbdFrame TakeLastFrame() override;
+
+ private:
+  rig::RgbdFrame last_;
+};
+
+/// The fast mode's: the cell's truth (TrueCameraInW, TrueRingCentreInW, TrueTipInW("PSM1")) through
+/// the analytic sensor model, with its own generator. Captures nothing.
+class AnalyticMeasurements : public CameraMeasurements {
+ public:
+  AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng);
+  RingDetection MeasureRing(BenchCell& cell) override;
+  MarkerDetection MeasureTipMarker(BenchCell& cell) override;
+  const sim::AnalyticSensorModel& model() const { return model_; }
+
+ private:
+  sim::AnalyticSensorModel model_;
+  std::mt19937_64 rng_;
+};
+
+/// The calibration's inputs, by either mode.
+struct SimulatedMeasurements {
+  /// Rendered: sim::SimulateDataset's (images in work_dir/images, dataset.folder = work_dir).
+  /// Analytic: sim::SimulateDatasetAnalytic's (no files; provenance says "analytic sensor model
+  /// (fast mode)"). The same touches, ECM readings, truth and predicted.* keys for the same seed.
+  dataset::Dataset dataset;
+  /// Rendered: scenarios::MarkerPosesFromImages. Analytic: the model's observations in the same
+  /// layout: calibration = {rigidcal (depth plane), rigidcal_colour_range} at capture 0,
+  /// X_CM_per_capture colour-only, X_CM_depth_per_capture depth-plane.
+  scenarios::MarkerPoses marker_poses;
+};
+
+/// Simulates the cell of (config, seed) and measures the marker poses in `mode`. `work_dir` holds
+/// the rendered mode's images (created; the caller removes it); the analytic mode does not touch
+/// it. Throws what SimulateDataset throws.
+SimulatedMeasurements SimulateMeasurements(const sim::SimulationConfig& config, std::uint64_t seed,
+                                           SensorMode mode, const std::filesystem::path& work_dir);
+
+/// The analytic observations of a fast-mode dataset as scenarios::MarkerPoses (the layout above),
+/// with the pipeline's diagnostics where the model has them.
+scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analytic);
+
+}  // namespace rigidcal::bench

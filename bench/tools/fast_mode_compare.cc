@@ -1,0 +1,100 @@
+// Compares the fast mode (the analytic sensor model) with the rendered mode on the same seeds, for
+// docs/fast-mode.md: per calibration estimate, the ground-truth board-point error (mean and sample
+// sd over the seeds) in each mode and their paired difference; the quick grasping benchmark's mean
+// error per method; and the mean seconds per stage of RunBench in each mode.
+//
+//   rigidcal_fast_mode_compare [SEEDS [FIRST_SEED [noise-free|default [grasping]]]]
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "bench/bench.h"
+#include "bench/statistics.h"
+#include "sim/config.h"
+
+namespace {
+
+using namespace rigidcal;
+
+struct Stats {
+  double mean = 0, sd = 0;
+  int n = 0;
+};
+
+Stats Of(const std::vector<double>& values) {
+  Stats s;
+  s.n = static_cast<int>(values.size());
+  if (s.n == 0) return s;
+  for (double v : values) s.mean += v;
+  s.mean /= s.n;
+  double sum2 = 0;
+  for (double v : values) sum2 += (v - s.mean) * (v - s.mean);
+  s.sd = s.n > 1 ? std::sqrt(sum2 / (s.n - 1)) : 0;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 6;
+  const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 100;
+  const bool noise_free = argc > 3 && std::string(argv[3]) == "noise-free";
+  const bool grasping = argc > 4 && std::string(argv[4]) == "grasping";
+  sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  if (noise_free) config.noise = sim::NoiseConfig::Zero();
+  std::map<std::string, std::vector<double>> errors[2];
+  std::map<std::string, std::vector<double>> difference;
+  std::map<std::string, std::vector<double>> seconds[2];
+  const bench::SensorMode modes[2] = {bench::SensorMode::kRendered, bench::SensorMode::kAnalytic};
+  const std::filesystem::path work =
+      std::filesystem::temp_directory_path() / ("rigidcal_fast_compare_" + std::to_string(::getpid()));
+  for (int k = 0; k < seeds; ++k) {
+    std::map<std::string, double> row[2];
+    for (int m = 0; m < 2; ++m) {
+      bench::BenchOptions options = bench::DefaultBenchOptions(config, first + k, /*quick=*/true);
+      options.sensor = modes[m];
+      options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+      options.run_grasping = grasping;
+      const bench::BenchResult result = bench::RunBench(options, work);
+      std::filesystem::remove_all(work);
+      for (const auto& [stage, s] : result.timings_s) seconds[m][stage].push_back(s);
+      for (const scenarios::ErrorRow& e : result.calibration_errors) {
+        if (!e.usable) continue;
+        row[m][e.transform + " " + e.method] = e.board_points_rms_mm;
+      }
+      if (grasping) {
+        std::map<std::string, std::vector<double>> per_method;
+        for (const bench::GraspRow& g : result.grasping.rows) {
+          if (g.reached) per_method[g.method].push_back(g.error_m * 1e3);
+        }
+        for (const auto& [method, v] : per_method) row[m]["grasping " + method] = Of(v).mean;
+      }
+    }
+    for (int m = 0; m < 2; ++m) {
+      for (const auto& [key, v] : row[m]) errors[m][key].push_back(v);
+    }
+    for (const auto& [key, v] : row[0]) {
+      if (row[1].count(key)) difference[key].push_back(v - row[1][key]);
+    }
+    std::fprintf(stderr, "seed %llu done\n", static_cast<unsigned long long>(first + k));
+  }
+  std::printf("%s noise, %d seeds from %llu (board-point RMS error in mm; grasping: mean of the seeds' mean error)\n",
+              noise_free ? "zero" : "default", seeds, static_cast<unsigned long long>(first));
+  std::printf("| estimate | rendered mean +- sd | analytic mean +- sd | rendered - analytic (paired) mean +- sd |\n");
+  std::printf("| --- | ---: | ---: | ---: |\n");
+  for (const auto& [key, v] : errors[0]) {
+    const Stats r = Of(v), a = Of(errors[1][key]), d = Of(difference[key]);
+    std::printf("| %s | %.3f +- %.3f (%d) | %.3f +- %.3f (%d) | %+.3f +- %.3f |\n", key.c_str(), r.mean, r.sd, r.n,
+                a.mean, a.sd, a.n, d.mean, d.sd);
+  }
+  for (int m = 0; m < 2; ++m) {
+    std::printf("%s seconds per stage:", m == 0 ? "rendered" : "analytic");
+    for (const auto& [stage, v] : seconds[m]) std::printf(" %s %.3f", stage.c_str(), Of(v).mean);
+    std::printf("\n");
+  }
+  return 0;
+}
