@@ -21,3 +21,10 @@ rigidcal_test(cli_images_test
   LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
+
+# The fast mode (the analytic sensor model) against the rendered mode on the same seeds: their
+# error statistics agree within the Monte-Carlo spread and the rendered mode's zero-noise floor.
+rigidcal_test(fast_mode_agreement_test
+  SOURCES fast_mode_agreement_test.cc
+  DEPENDS rigidcal::bench rigidcal::sim rigidcal::calib_testing
+  LABELS accuracy)

@@ -4,6 +4,8 @@
 // error per method; and the mean seconds per stage of RunBench in each mode.
 //
 //   rigidcal_fast_mode_compare [SEEDS [FIRST_SEED [noise-free|default [grasping]]]]
+//   rigidcal_fast_mode_compare profile [TRIALS]   where an analytic trial's time goes, by step
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +16,11 @@
 
 #include "bench/bench.h"
 #include "bench/statistics.h"
+#include "scenarios/calibrate.h"
+#include "scenarios/evaluate.h"
 #include "sim/config.h"
+#include "sim/simulate.h"
+#include "sim/simulator.h"
 
 namespace {
 
@@ -39,7 +45,51 @@ Stats Of(const std::vector<double>& values) {
 
 }  // namespace
 
+double Seconds(const std::chrono::steady_clock::time_point& start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The fast mode's trial step by step (what RunBench's "simulate" and "calibrate" stages hold).
+int Profile(int trials) {
+  const sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  std::map<std::string, std::vector<double>> seconds;
+  for (int k = 0; k < trials; ++k) {
+    const std::uint64_t seed = 500 + static_cast<std::uint64_t>(k);
+    auto start = std::chrono::steady_clock::now();
+    { const sim::Simulator simulator(config, seed); }
+    seconds["1 Simulator construction (true cell, URDF, MJCF, mj_loadXML)"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
+    seconds["2 SimulateDatasetAnalytic (construction + touching + analytic captures)"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    const scenarios::MarkerPoses poses = bench::MarkerPosesFromAnalytic(analytic);
+    seconds["3 MarkerPosesFromAnalytic"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    const scenarios::CalibrationOutcome outcome = scenarios::Calibrate(analytic.dataset, poses, {});
+    seconds["4 Calibrate (every method, OpenCV's 7 solvers)"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    const auto errors = scenarios::EvaluateCalibration(outcome.file, *analytic.dataset.truth, analytic.dataset.board,
+                                                       scenarios::StatedNoiseModelOf(analytic.dataset.provenance));
+    seconds["5 EvaluateCalibration"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 100; ++i) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(i));
+      const sim::AnalyticMarkerObservation o = sim::ObserveMarker(analytic.model, analytic.captures[0].X_WC_true.inverse(), rng);
+      if (!o.depth_plane.usable) return 1;
+    }
+    seconds["6 ObserveMarker (one capture)"].push_back(Seconds(start) / 100);
+    bench::BenchOptions options = bench::DefaultBenchOptions(config, seed, /*quick=*/true);
+    options.sensor = bench::SensorMode::kAnalytic;
+    const bench::BenchResult result = bench::RunBench(options, {});
+    for (const auto& [stage, s] : result.timings_s) seconds["7 RunBench quick, stage " + stage].push_back(s);
+  }
+  std::printf("analytic trial, mean seconds over %d trials (default noise):\n", trials);
+  for (const auto& [step, v] : seconds) std::printf("  %-75s %.4f\n", step.c_str(), Of(v).mean);
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "profile") return Profile(argc > 2 ? std::atoi(argv[2]) : 5);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 6;
   const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 100;
   const bool noise_free = argc > 3 && std::string(argv[3]) == "noise-free";
