@@ -72,5 +72,54 @@ TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
   }
 }
 
+
+// The fast mode: one RunBench call renders nothing, writes nothing, and still measures every
+// benchmark; the analytic sensor is exact without noise but for the depth stream's 1 mm step, so
+// the zero-noise camera benchmarks are within a few hundredths of a millimetre of the truth.
+TEST(RunBench, TheAnalyticModeRendersNothingAndMeasuresEveryBenchmark) {
+  sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  config.noise = sim::NoiseConfig::Zero();
+  BenchOptions options = DefaultBenchOptions(config, 7, /*quick=*/true);
+  options.sensor = SensorMode::kAnalytic;
+  const std::filesystem::path work = rigidcal::testing::TestTempPath("analytic_work_never_made");
+  std::filesystem::remove_all(work);
+  const BenchResult result = RunBench(options, work);
+  EXPECT_FALSE(std::filesystem::exists(work));
+  ASSERT_TRUE(result.calibration_failures.empty()) << result.calibration_failures.front();
+  for (const BenchResult::CaptureTiming& timing : result.capture_timings) {
+    EXPECT_EQ(timing.captures, 0) << timing.stage;
+  }
+  ASSERT_FALSE(result.methods.empty());
+  const std::string paper = result.methods.front().name;
+  // What is left is the 1 mm depth step's white share (0.29 mm / sqrt(N) per axis): over the board
+  // region's 60 000 pixels nothing, over the ring's ~500 0.013 mm and the sphere's ~170 0.022 mm;
+  // the 3-D norm of such an error stays below 4.03 sigma (chi with 3 degrees of freedom, 99.9 %):
+  // 0.06 mm for the ring, 0.1 mm for the sphere.
+  for (const GraspRow& row : result.grasping.rows) {
+    if (row.method != paper) continue;
+    ASSERT_TRUE(row.reached) << row.reason;
+    EXPECT_LT(row.error_m, 0.06e-3) << "location " << row.location;
+  }
+  int spiral_measured = 0;
+  for (const SpiralRow& row : result.spiral.rows) {
+    if (row.method != paper) continue;
+    ASSERT_TRUE(row.measured) << row.reason;
+    EXPECT_LT(row.kinematic_vs_camera_m, 0.1e-3) << "frame " << row.frame;
+    ++spiral_measured;
+  }
+  EXPECT_EQ(spiral_measured, options.spiral.frames);
+  EXPECT_EQ(result.spiral.overlay_index, -1);  // no image to overlay
+  EXPECT_FALSE(result.moving_ecm.rows.empty());
+  EXPECT_FALSE(result.dual_arm.empty());
+  // And a selection: the calibration alone builds no second simulator and leaves the rest empty.
+  options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+  const BenchResult calibration_only = RunBench(options, work);
+  EXPECT_FALSE(calibration_only.calibration_errors.empty());
+  EXPECT_TRUE(calibration_only.grasping.rows.empty());
+  EXPECT_TRUE(calibration_only.dual_arm.empty());
+  EXPECT_TRUE(calibration_only.spiral.rows.empty());
+  EXPECT_TRUE(calibration_only.moving_ecm.rows.empty());
+}
+
 }  // namespace
 }  // namespace rigidcal::bench
