@@ -95,7 +95,7 @@ void AddSweepCommand(CLI::App& app) {
     run.threads = options->threads;
     run.progress = SweepProgress();
     std::fprintf(stderr, "sweep %s: %s mode, config id %s, part %d of %d, %d threads, into %s\n",
-                 options->config.c_str(), sweep::SensorModeName(config.sensor).c_str(),
+                 options->config.c_str(), bench::SensorModeName(config.sensor).c_str(),
                  sweep::ConfigId(config).c_str(), run.shard.index, run.shard.count, run.threads,
                  run.out_dir.string().c_str());
     const sweep::SweepSummary summary = sweep::RunSweep(config, run);

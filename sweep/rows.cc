@@ -82,7 +82,7 @@ void SetTrial(RowBuilder& row, const SweepConfig& config, const Trial& trial, in
   row.Set("level", dataset::FormatNumber(trial.level));
   row.Set("trial", std::to_string(trial.trial));
   row.Set("seed", std::to_string(trial.seed));
-  row.Set("sensor", SensorModeName(config.sensor));
+  row.Set("sensor", bench::SensorModeName(config.sensor));
   row.Set("trial_rows", std::to_string(trial_rows));
   const sim::SimulationConfig cell = TrialCell(config, trial.source, trial.level);
   for (const sim::NoiseKnob& knob : sim::NoiseKnobs()) {

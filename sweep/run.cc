@@ -100,7 +100,7 @@ TableMeta MetaOf(const SweepConfig& config, const Shard& shard) {
   meta.total_trials = static_cast<int>(trials.size());
   meta.trials_in_shard = static_cast<int>(
       std::count_if(trials.begin(), trials.end(), [&](const Trial& t) { return shard.Holds(t); }));
-  meta.sensor = SensorModeName(config.sensor);
+  meta.sensor = bench::SensorModeName(config.sensor);
   meta.config_text = CanonicalText(config);
   return meta;
 }

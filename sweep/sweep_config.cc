@@ -37,10 +37,6 @@ std::uint64_t Fnv1a64(const std::string& text) {
 
 }  // namespace
 
-std::string SensorModeName(bench::SensorMode mode) {
-  return mode == bench::SensorMode::kAnalytic ? "analytic" : "rendered";
-}
-
 SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
   const YAML::Node root = dataset::LoadYamlFile(file);
   const dataset::YamlContext context{file, ""};
@@ -140,7 +136,7 @@ std::string CanonicalText(const SweepConfig& config) {
   std::ostringstream text;
   text << "seed: " << config.seed << "\n"
        << "trials: " << config.trials << "\n"
-       << "sensor: " << SensorModeName(config.sensor) << "\n"
+       << "sensor: " << bench::SensorModeName(config.sensor) << "\n"
        << "others: " << (config.others_zero ? "zero" : "as_configured") << "\n"
        << "benchmarks: [";
   for (size_t i = 0; i < config.benchmarks.size(); ++i) {

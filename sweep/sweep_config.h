@@ -57,9 +57,6 @@ std::string CanonicalText(const SweepConfig& config);
 /// 16 hex digits of a 64-bit FNV-1a hash of CanonicalText(): equal for equal configurations.
 std::string ConfigId(const SweepConfig& config);
 
-/// The sensor mode's name in files: "analytic" (fast mode) or "rendered".
-std::string SensorModeName(bench::SensorMode mode);
-
 /// The cell of one trial: the sweep's cell with `knob` at `level` (and the other knobs at zero when
 /// others_zero).
 sim::SimulationConfig TrialCell(const SweepConfig& config, const std::string& knob, double level);

@@ -30,3 +30,10 @@ rigidcal_test(sweep_cli_test
 target_compile_definitions(sweep_cli_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>"
                            RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_cli_test rigidcal)
+
+# The fast mode (the analytic sensor model) against the rendered mode on the same seeds: their
+# error statistics agree within the Monte-Carlo spread and the rendered mode's zero-noise floor.
+rigidcal_test(fast_mode_agreement_test
+  SOURCES fast_mode_agreement_test.cc
+  DEPENDS rigidcal::bench rigidcal::sim rigidcal::calib_testing
+  LABELS accuracy)

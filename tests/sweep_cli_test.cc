@@ -44,6 +44,14 @@ fs::path WriteSweepFile(const std::string& name, int trials, int seed = 11) {
   return file;
 }
 
+// A test's own path, emptied first: a sweep resumes whatever it finds in its folder, so a folder
+// left by an earlier run of the test would change what the test sees.
+fs::path FreshPath(const std::string& name) {
+  const fs::path path = testing::TestTempPath(name);
+  fs::remove_all(path);
+  return path;
+}
+
 std::string Read(const fs::path& file) { return dataset::ReadTextFile(file); }
 
 // Finished trials in a table that a running sweep is appending to.
@@ -58,8 +66,8 @@ size_t FinishedTrials(const fs::path& table) {
 
 TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
   const fs::path config = WriteSweepFile("sweep.yaml", 3);
-  const fs::path whole = testing::TestTempPath("whole"), parts = testing::TestTempPath("parts"),
-                 merged = testing::TestTempPath("merged");
+  const fs::path whole = FreshPath("whole"), parts = FreshPath("parts"),
+                 merged = FreshPath("merged");
   const ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + whole.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("9 trials"), std::string::npos) << run.output;
@@ -92,7 +100,7 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
 
   // A part of another sweep is refused, and nothing is written.
   const fs::path other_config = WriteSweepFile("other.yaml", 3, 12);
-  const fs::path other = testing::TestTempPath("other"), refused = testing::TestTempPath("refused");
+  const fs::path other = FreshPath("other"), refused = FreshPath("refused");
   ASSERT_EQ(RunRigidcal("sweep --config " + other_config.string() + " --out " + other.string() + " --shard 1/3").exit_code, 0);
   const ProgramRun bad = RunRigidcal("merge " + (parts / "part-000-of-003.csv").string() + " " +
                                      (other / "part-001-of-003.csv").string() + " " +
@@ -105,7 +113,7 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
 TEST(SweepCliTest, AKilledSweepResumesToTheSameTable) {
   // 30 trials on one thread: long enough (a few seconds) to be killed after a few have finished.
   const fs::path config = WriteSweepFile("sweep.yaml", 10);
-  const fs::path reference = testing::TestTempPath("reference"), out = testing::TestTempPath("killed");
+  const fs::path reference = FreshPath("reference"), out = FreshPath("killed");
   ASSERT_EQ(RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + reference.string()).exit_code, 0);
 
   const fs::path pid_file = testing::TestTempPath("pid");
@@ -133,7 +141,7 @@ TEST(SweepCliTest, AKilledSweepResumesToTheSameTable) {
 
 TEST(SweepCliTest, BadArgumentsAreRefused) {
   const fs::path config = WriteSweepFile("sweep.yaml", 1);
-  const fs::path out = testing::TestTempPath("bad");
+  const fs::path out = FreshPath("bad");
   ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string() + " --shard 3/3");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("part 3 is not in 0..2"), std::string::npos) << run.output;

@@ -23,7 +23,14 @@ namespace rigidcal::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-using rigidcal::testing::TestTempPath;
+
+// A test's own folder, emptied first: a sweep resumes whatever it finds in its folder, so a folder
+// left by an earlier run of the test would change what the test sees.
+fs::path TestTempPath(const std::string& name) {
+  const fs::path path = rigidcal::testing::TestTempPath(name);
+  fs::remove_all(path);
+  return path;
+}
 
 fs::path WriteFile(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
