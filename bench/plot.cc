@@ -157,12 +157,34 @@ cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size
   VerticalText(image, axes.y_label, {22, plot.y + plot.height / 2}, 0.55);
   // Data, clipped to the plot.
   cv::Mat area = image(plot);
+  const auto draw_line = [&](const std::vector<cv::Point>& points, const Series& s) {
+    if (!s.dashed) {
+      cv::polylines(area, points, false, s.colour, 2, cv::LINE_AA);
+      return;
+    }
+    // 10 px on, 6 px off, carried across the vertices.
+    double phase = 0;
+    for (size_t i = 1; i < points.size(); ++i) {
+      const cv::Point2d a = points[i - 1], b = points[i];
+      const double length = cv::norm(b - a);
+      for (double t = 0; t < length;) {
+        const double in_period = std::fmod(phase + t, 16.0);
+        const double step = std::min(length - t, in_period < 10 ? 10 - in_period : 16 - in_period);
+        if (in_period < 10 && length > 0) {
+          cv::line(area, a + (b - a) * (t / length), a + (b - a) * ((t + step) / length), s.colour, 2,
+                   cv::LINE_AA);
+        }
+        t += step;
+      }
+      phase = std::fmod(phase + length, 16.0);
+    }
+  };
   const cv::Point shift(plot.x, plot.y);
   for (const Series& s : series) {
     std::vector<cv::Point> points;
     for (size_t i = 0; i < s.y.size(); ++i) {
       if (!std::isfinite(s.y[i])) {
-        if (s.line && points.size() > 1) cv::polylines(area, points, false, s.colour, 2, cv::LINE_AA);
+        if (s.line && points.size() > 1) draw_line(points, s);
         points.clear();
         continue;
       }
@@ -176,14 +198,18 @@ cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size
       }
       if (s.markers) cv::circle(area, p - shift, 4, s.colour, cv::FILLED, cv::LINE_AA);
     }
-    if (s.line && points.size() > 1) cv::polylines(area, points, false, s.colour, 2, cv::LINE_AA);
+    if (s.line && points.size() > 1) draw_line(points, s);
   }
   // Legend.
   int y = plot.y + 10;
   const int x = plot.x + plot.width + 20;
   for (const Series& s : series) {
     if (s.label.empty()) continue;
-    if (s.line) cv::line(image, {x, y}, {x + 26, y}, s.colour, 2, cv::LINE_AA);
+    if (s.line && !s.dashed) cv::line(image, {x, y}, {x + 26, y}, s.colour, 2, cv::LINE_AA);
+    if (s.line && s.dashed) {
+      cv::line(image, {x, y}, {x + 10, y}, s.colour, 2, cv::LINE_AA);
+      cv::line(image, {x + 16, y}, {x + 26, y}, s.colour, 2, cv::LINE_AA);
+    }
     if (s.markers) cv::circle(image, {x + 13, y}, 4, s.colour, cv::FILLED, cv::LINE_AA);
     Text(image, s.label, {x + 34, y + 5}, 0.45);
     y += 22;

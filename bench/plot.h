@@ -37,6 +37,7 @@ struct Series {
   std::vector<double> y_low, y_high;  ///< Optional error bars (same size as y).
   cv::Scalar colour = cv::Scalar(0, 0, 0);
   bool line = true;
+  bool dashed = false;  ///< The line drawn in dashes (a prediction beside the measurements).
   bool markers = false;
 };
 

@@ -151,16 +151,18 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
 
   PlotSummary summary;
   std::ostringstream md;
-  md << "# Noise sweep: " << table.filename().string() << "\n\n";
+  md << "# Noise sweep " << table.parent_path().filename().string() << "\n\n";
   if (has_meta) {
     md << "Config id `" << meta.config_id << "`, " << meta.total_trials << " trials, sensor mode **"
        << meta.sensor << "**" << (meta.sensor == "analytic" ? " (fast mode: no rendering)" : "")
        << ", source revision `" << meta.source_revision << "`. The configuration is in `"
        << meta_file.filename().string() << "`.\n\n";
   }
-  md << "Each cell: mean ± sample standard deviation over the trials at that level (with `(n/N)` when\n"
-        "only n of the N trials gave a value: the method was unusable in the others). `theory`: the\n"
-        "error theory's prediction for the paper's method (scenarios/evaluate.h), mean over the trials.\n";
+  md << "Figures: one per noise knob below; the dashed line is the theory's prediction.\n"
+        "Each cell: mean ± sample standard deviation over the trials at that level (with `(n/N)` when\n"
+        "only n of the N trials gave a value: the method was unusable in the others). `theory (m)`: the\n"
+        "error theory's prediction for method m (scenarios/evaluate.h), mean over the trials; none\n"
+        "exists for the AX = XB methods.\n";
 
   for (const Source& source : sources) {
     md << "\n## " << source.knob << "\n\n";
@@ -212,14 +214,16 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
         md << "\n";
         if (any) series.push_back(std::move(s));
       }
-      if (!metric.predicted_column.empty()) {
-        // The theory of the paper's method (the first method of the metric, or rigidcal).
-        const std::string method = metric.methods.empty() ? scenarios::kArmMethodDotOne : metric.methods.front();
+      // The theory of each method that has one (a dashed line in the method's colour): the paper's
+      // arm registration and Procrustes (Fitzpatrick-West), the paper's camera, the paper's chains.
+      for (size_t m = 0; m < metric_methods.size() && !metric.predicted_column.empty(); ++m) {
+        const std::string& method = metric_methods[m];
         bench::plot::Series theory;
         theory.label = "theory (" + method + ")";
-        theory.colour = cv::Scalar(120, 120, 120);
+        theory.colour = bench::plot::SeriesColour(static_cast<int>(m));
+        theory.dashed = true;
+        std::string cells;
         bool any = false;
-        md << "| theory (" << method << ") |";
         for (const auto& [index, level] : source.levels) {
           std::vector<double> values;
           const auto it = level.by_method.find(method);
@@ -232,16 +236,18 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
           any = any || stat.n > 0;
           theory.x.push_back(level.value);
           theory.y.push_back(stat.mean);
-          md << " " << (stat.n ? dataset::FormatNumber(std::round(stat.mean * 1000) / 1000) : "-") << " |";
+          cells += " " + (stat.n ? dataset::FormatNumber(std::round(stat.mean * 1000) / 1000) : std::string("-")) + " |";
         }
-        md << "\n";
-        if (any) series.push_back(std::move(theory));
+        if (!any) continue;
+        md << "| theory (" << method << ") |" << cells << "\n";
+        series.push_back(std::move(theory));
       }
       md << "\n";
       panels.push_back(bench::plot::Chart(axes, series, {1100, 560}));
     }
     const cv::Mat figure = bench::plot::WithTitle(
-        bench::plot::Tile(panels, 2), "noise sweep: " + source.knob + " (mean +- 1 sd over trials; grey: theory)");
+        bench::plot::Tile(panels, 2),
+        "noise sweep: " + source.knob + " (mean +- 1 sd over the trials; dashed: the error theory's prediction)");
     const std::filesystem::path file = out_dir / (FileSafe(source.knob) + ".png");
     bench::plot::WritePng(file, figure);
     summary.figures.push_back(file);
