@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -56,8 +57,11 @@ int Profile(int trials) {
   for (int k = 0; k < trials; ++k) {
     const std::uint64_t seed = 500 + static_cast<std::uint64_t>(k);
     auto start = std::chrono::steady_clock::now();
-    { const sim::Simulator simulator(config, seed); }
+    auto simulator = std::make_unique<sim::Simulator>(config, seed);
     seconds["1 Simulator construction (true cell, URDF, MJCF, mj_loadXML)"].push_back(Seconds(start));
+    start = std::chrono::steady_clock::now();
+    simulator.reset();
+    seconds["1b Simulator destruction"].push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
     const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
     seconds["2 SimulateDatasetAnalytic (construction + touching + analytic captures)"].push_back(Seconds(start));
