@@ -26,14 +26,15 @@ scenarios::CameraMeasurement CalibrationMeasurement(const sim::AnalyticCapture& 
       std::string("analytic sensor model (fast mode): ") +
       (depth_plane ? "marker aligned on the depth plane (method.md Step 2.2)"
                    : "orientation from the depth plane, range from the colour pose");
-  measurement.diagnostics = {{"marker_found", o.marker_found},
-                             {"corner_reprojection_rms_px", o.reprojection_rms_px},
-                             {"marker_side_px", o.min_side_px},
-                             {"viewing_angle_deg", o.viewing_angle_rad * kDeg},
-                             {"depth_valid_fraction", o.valid_fraction},
-                             {"plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
-                             {"expected_depth_rms_mm", o.expected_rms_m * kMm},
-                             {"depth_correction_mm", o.correction_translation_m * kMm}};
+  measurement.diagnostics = {
+      {"marker_found", o.marker_found},
+      {"corner_reprojection_rms_px", o.reprojection_rms_px},
+      {"marker_side_px", o.min_side_px},
+      {"viewing_angle_deg", o.viewing_angle_rad * kDeg},
+      {"depth_valid_fraction", o.valid_fraction},
+      {"plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
+      {"expected_depth_rms_mm", o.expected_rms_m * kMm},
+      {"depth_correction_mm", o.correction_translation_m * kMm}};
   if (pose.usable) {
     measurement.X_CM = pose.X_CM;
   } else {
@@ -106,9 +107,11 @@ scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analy
     poses.X_CM_depth_per_capture.push_back(PoseOf(capture.marker.depth_plane));
   }
   if (analytic.captures.empty()) {
-    poses.calibration.push_back(
-        {scenarios::kCameraMethodDepthPlane, std::nullopt, "analytic sensor model (fast mode)", {},
-         "the dataset has no capture"});
+    poses.calibration.push_back({scenarios::kCameraMethodDepthPlane,
+                                 std::nullopt,
+                                 "analytic sensor model (fast mode)",
+                                 {},
+                                 "the dataset has no capture"});
     return poses;
   }
   poses.calibration = {

@@ -35,7 +35,7 @@ namespace {
 //               color_noise_sigma 24 gave 0.0805 px per coordinate against the bound's 0.0408 px
 //               (contrast 234 measured on the same frames), a factor 1.97.
 //               sim/test/analytic_sensor_rendered_test.cc checks the model at another noise level.
-constexpr double kGreyWeight = 0.6683;  // sqrt(0.299^2 + 0.587^2 + 0.114^2)
+constexpr double kGreyWeight = 0.6683;   // sqrt(0.299^2 + 0.587^2 + 0.114^2)
 constexpr double kContrastLevels = 234;  // measured: white 244.7, black 11.0 (grey levels)
 constexpr double kBlurPx = 0.5;
 constexpr double kEdgePx = 5;
@@ -168,8 +168,8 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
   observation.colour_only = {true, "", X_CM_colour};
 
   // Step 2.2's board region about the colour pose's centre: which of it has depth (in the image,
-  // in front, beyond the minimum range), sampled evenly over the disc's area, and how many pixels it
-  // covers (the area of its projected outline times the in-image fraction).
+  // in front, beyond the minimum range), sampled evenly over the disc's area, and how many pixels
+  // it covers (the area of its projected outline times the in-image fraction).
   const double R = model.region_radius_m;
   constexpr int kRings = 10, kSpokes = 24, kOutline = 72;
   int inside = 0, valid = 0;
@@ -273,13 +273,13 @@ AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::V
   const double inner = outer - 2 * tube;
   const Eigen::Vector3d n = n_C.dot(p_C_true) > 0 ? Eigen::Vector3d(-n_C) : n_C;
   const Eigen::Vector3d ray = p_C_true.normalized();
-  point.points = FinderPixels(camera, std::numbers::pi * (outer * outer - inner * inner),
-                              2 * std::numbers::pi * (outer + inner), p_C_true.z(),
-                              std::abs(n.dot(ray)));
+  point.points =
+      FinderPixels(camera, std::numbers::pi * (outer * outer - inner * inner),
+                   2 * std::numbers::pi * (outer + inner), p_C_true.z(), std::abs(n.dot(ray)));
   constexpr int kMinRingPoints = 30;  // FindRing's
   if (point.points < kMinRingPoints) {
-    point.reason = "no ring in view (" + std::to_string(point.points) +
-                   " ring-coloured pixels with depth)";
+    point.reason =
+        "no ring in view (" + std::to_string(point.points) + " ring-coloured pixels with depth)";
     return point;
   }
   // The biased depth scales the board under the ring about the camera; the fit keeps the ring's
@@ -311,8 +311,8 @@ AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen:
     return point;
   }
   const double r = model.tip_sphere_radius_m;
-  point.points = FinderPixels(camera, std::numbers::pi * r * r, 2 * std::numbers::pi * r,
-                              p_C_true.z(), 1.0);
+  point.points =
+      FinderPixels(camera, std::numbers::pi * r * r, 2 * std::numbers::pi * r, p_C_true.z(), 1.0);
   constexpr int kMinPixels = 12;  // FindTipMarker's
   if (point.points < kMinPixels) {
     point.reason = "the marker is not in view (" + std::to_string(point.points) + " marker pixels)";

@@ -9,8 +9,8 @@
 //                             Levenberg-Marquardt refinement, the same limits:
 //                             vision::EstimateMarkerPoseFromCorners)
 //   depth-plane marker pose   method.md Step 2.2 on the board plane as the depth would give it:
-//                             every back-projected point is scaled by (1 + depth_scale_bias), so the
-//                             plane's point moves along its ray by the bias and its normal is
+//                             every back-projected point is scaled by (1 + depth_scale_bias), so
+//                             the plane's point moves along its ray by the bias and its normal is
 //                             unchanged; the least-squares plane's offset and tilt carry the white
 //                             reading noise (stereo RMS and quantisation) over the board region's
 //                             pixels; then vision::AlignPoseOnPlane, as the pipeline
@@ -25,9 +25,9 @@
 //
 // What it leaves out (docs/fast-mode.md measures it): the renderer's own floor (MuJoCo's
 // multisampled depth read off the pixel centre, the print's thickness), OpenCV's corner bias on
-// rendered edges (0.03 to 0.19 px inwards), per-pixel invalidation at grazing incidence and at depth
-// edges (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial correlation of a
-// real sensor's noise.
+// rendered edges (0.03 to 0.19 px inwards), per-pixel invalidation at grazing incidence and at
+// depth edges (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial
+// correlation of a real sensor's noise.
 //
 // Frames (calib/frames.h): C the camera's optical frame (OpenCV axes), M the marker, W the board.
 // Metres, radians, pixels.
@@ -101,9 +101,9 @@ struct AnalyticMarkerObservation {
   bool marker_found = false;
   std::array<Eigen::Vector2d, 4> corners_px{};  ///< With their noise.
   double reprojection_rms_px = 0, min_side_px = 0, viewing_angle_rad = 0;
-  int region_pixels = 0;       ///< The board region's pixels in the image (estimated).
-  double valid_fraction = 0;   ///< Of them, with depth.
-  double expected_rms_m = 0;   ///< DepthReadingRms_m at the marker's depth.
+  int region_pixels = 0;                ///< The board region's pixels in the image (estimated).
+  double valid_fraction = 0;            ///< Of them, with depth.
+  double expected_rms_m = 0;            ///< DepthReadingRms_m at the marker's depth.
   double correction_translation_m = 0;  ///< |depth-plane centre - colour centre|.
 };
 
@@ -116,8 +116,8 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
 /// A centre measured by a finder.
 struct AnalyticPoint {
   bool found = false;
-  std::string reason;  ///< Why not found; empty when found.
-  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  ///< Metres, in C.
+  std::string reason;                               ///< Why not found; empty when found.
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();    ///< Metres, in C.
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< The true centre's projection.
   int points = 0;  ///< The pixels the finder would fit (estimated from the projected area).
 };

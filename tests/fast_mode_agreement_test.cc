@@ -7,7 +7,6 @@
 // floor the rendered mode's own zero-noise error, which the analytic model leaves out by design
 // (docs/fast-mode.md measures it; each allowance below cites its measurement).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -30,12 +29,14 @@ namespace fs = std::filesystem;
 // board region) and the rendered mode keeps what the stand-in leaves out. Measured with
 // `rigidcal_fast_mode_compare 12 300 noise-free grasping` (docs/fast-mode.md), mm:
 //   camera.X_WC / hand_eye.X_KC rigidcal      0.069  MuJoCo's multisampled depth read off the pixel
-//                                                    centre, the print's 0.05 mm (docs/benchmarks.md)
-//   rigidcal_colour_range                     0.430  OpenCV's corner bias on rendered edges (0.03 to
+//                                                    centre, the print's 0.05 mm
+//                                                    (docs/benchmarks.md)
+//   rigidcal_colour_range                     0.430  OpenCV's corner bias on rendered edges (0.03
+//   to
 //                                                    0.19 px inwards) read as a colour range error
 //   tsai and OpenCV's AX = XB solvers         7.154  the same corner bias, as a tilt error of every
-//                                                    capture's colour-only pose, over the RCM's small
-//                                                    motions (Tsai; OpenCV's 4.0 to 8.6)
+//                                                    capture's colour-only pose, over the RCM's
+//                                                    small motions (Tsai; OpenCV's 4.0 to 8.6)
 //   tsai_depth                                1.402  the corner bias's in-plane part and the depth
 //                                                    floor on depth-aligned poses
 //   quick grasping, the paper's chains        0.256  the ring finder on multisampled depth
@@ -57,7 +58,8 @@ struct Trial {
 };
 
 Trial RunTrial(std::uint64_t seed, bench::SensorMode mode, const fs::path& work_dir) {
-  bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed, /*quick=*/true);
+  bench::BenchOptions options =
+      bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed, /*quick=*/true);
   options.sensor = mode;
   options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
   Trial trial;
@@ -65,7 +67,8 @@ Trial RunTrial(std::uint64_t seed, bench::SensorMode mode, const fs::path& work_
   fs::remove_all(work_dir);
   if (!result.calibration_failures.empty()) trial.failure = result.calibration_failures.front();
   for (const scenarios::ErrorRow& row : result.calibration_errors) {
-    if (row.usable) trial.board_points_mm[row.transform + " " + row.method] = row.board_points_rms_mm;
+    if (row.usable)
+      trial.board_points_mm[row.transform + " " + row.method] = row.board_points_rms_mm;
   }
   std::map<std::string, std::pair<double, int>> sums;
   for (const bench::GraspRow& row : result.grasping.rows) {
@@ -103,7 +106,8 @@ class FastModeAgreementTest : public ::testing::Test {
     std::vector<std::thread> threads;
     for (int t = 0; t < 2; ++t) {
       threads.emplace_back([t] {
-        const fs::path work = testing::TestTempPath("fast_mode_" + std::to_string(::getpid()) + "_" + std::to_string(t));
+        const fs::path work = testing::TestTempPath("fast_mode_" + std::to_string(::getpid()) +
+                                                    "_" + std::to_string(t));
         for (int k = t; k < kSeeds; k += 2) {
           const std::uint64_t seed = kFirstSeed + static_cast<std::uint64_t>(k);
           try {
@@ -137,10 +141,12 @@ class FastModeAgreementTest : public ::testing::Test {
     const double spread = 3 * std::sqrt(sr.sd * sr.sd / sr.n + sa.sd * sa.sd / sa.n);
     // A stand-in that leaves error sources out may be better than the rendered mode by up to their
     // floor, never worse beyond the spread.
-    EXPECT_LT(sa.mean - sr.mean, spread) << key << ": analytic " << sa.mean << " mm, rendered " << sr.mean;
+    EXPECT_LT(sa.mean - sr.mean, spread)
+        << key << ": analytic " << sa.mean << " mm, rendered " << sr.mean;
     EXPECT_LT(std::abs(sr.mean - sa.mean), spread + floor_mm)
-        << key << ": rendered " << sr.mean << " +- " << sr.sd << " mm, analytic " << sa.mean << " +- "
-        << sa.sd << " mm over " << kSeeds << " seeds; 3 standard errors " << spread << " mm, floor " << floor_mm;
+        << key << ": rendered " << sr.mean << " +- " << sr.sd << " mm, analytic " << sa.mean
+        << " +- " << sa.sd << " mm over " << kSeeds << " seeds; 3 standard errors " << spread
+        << " mm, floor " << floor_mm;
   }
 
   static std::vector<Trial> rendered_, analytic_;
@@ -154,8 +160,10 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
   {
     SCOPED_TRACE("EveryTrialRunsInBothModes");
     for (int k = 0; k < kSeeds; ++k) {
-      EXPECT_TRUE(rendered_[k].failure.empty()) << "seed " << kFirstSeed + k << ": " << rendered_[k].failure;
-      EXPECT_TRUE(analytic_[k].failure.empty()) << "seed " << kFirstSeed + k << ": " << analytic_[k].failure;
+      EXPECT_TRUE(rendered_[k].failure.empty())
+          << "seed " << kFirstSeed + k << ": " << rendered_[k].failure;
+      EXPECT_TRUE(analytic_[k].failure.empty())
+          << "seed " << kFirstSeed + k << ": " << analytic_[k].failure;
     }
   }
   {
@@ -183,7 +191,8 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
     // white noise's share, which the analytic model draws independently.
     for (int k = 0; k < kSeeds; ++k) {
       const std::string key = "camera.X_WC rigidcal";
-      if (!rendered_[k].board_points_mm.count(key) || !analytic_[k].board_points_mm.count(key)) continue;
+      if (!rendered_[k].board_points_mm.count(key) || !analytic_[k].board_points_mm.count(key))
+        continue;
       EXPECT_NEAR(rendered_[k].board_points_mm.at(key), analytic_[k].board_points_mm.at(key),
                   FLOOR_CAMERA_RIGIDCAL + 0.03)
           << "seed " << kFirstSeed + k;
@@ -201,12 +210,13 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
   }
   {
     SCOPED_TRACE("OpenCvsSolversAgreeUpToTheCornerBias");
-    // Each solver's own zero-noise floor (same measurement as above). OpenCV's Andreff is refused in
-    // both modes (its solution does not fit RCM motions) and has no error to compare.
-    const std::map<std::string, double> floors = {{"opencv_tsai", 7.108}, {"opencv_park", 7.102},
-                                                  {"opencv_horaud", 7.103}, {"opencv_daniilidis", 5.361},
-                                                  {"opencv_shah", 3.996}, {"opencv_li", 8.646}};
-    for (const auto& [method, floor_mm] : floors) ExpectAgreement("hand_eye.X_KC " + method, floor_mm);
+    // Each solver's own zero-noise floor (same measurement as above). OpenCV's Andreff is refused
+    // in both modes (its solution does not fit RCM motions) and has no error to compare.
+    const std::map<std::string, double> floors = {
+        {"opencv_tsai", 7.108},       {"opencv_park", 7.102}, {"opencv_horaud", 7.103},
+        {"opencv_daniilidis", 5.361}, {"opencv_shah", 3.996}, {"opencv_li", 8.646}};
+    for (const auto& [method, floor_mm] : floors)
+      ExpectAgreement("hand_eye.X_KC " + method, floor_mm);
   }
   {
     SCOPED_TRACE("TheQuickGraspingBenchmarkAgrees");

@@ -5,6 +5,8 @@
 //
 //   rigidcal_fast_mode_compare [SEEDS [FIRST_SEED [noise-free|default [grasping]]]]
 //   rigidcal_fast_mode_compare profile [TRIALS]   where an analytic trial's time goes, by step
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +14,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "bench/bench.h"
@@ -58,13 +59,15 @@ int Profile(int trials) {
     const std::uint64_t seed = 500 + static_cast<std::uint64_t>(k);
     auto start = std::chrono::steady_clock::now();
     auto simulator = std::make_unique<sim::Simulator>(config, seed);
-    seconds["1 Simulator construction (true cell, URDF, MJCF, mj_loadXML)"].push_back(Seconds(start));
+    seconds["1 Simulator construction (true cell, URDF, MJCF, mj_loadXML)"].push_back(
+        Seconds(start));
     start = std::chrono::steady_clock::now();
     simulator.reset();
     seconds["1b Simulator destruction"].push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
     const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
-    seconds["2 SimulateDatasetAnalytic (construction + touching + analytic captures)"].push_back(Seconds(start));
+    seconds["2 SimulateDatasetAnalytic (construction + touching + analytic captures)"].push_back(
+        Seconds(start));
     start = std::chrono::steady_clock::now();
     const scenarios::MarkerPoses poses = bench::MarkerPosesFromAnalytic(analytic);
     seconds["3 MarkerPosesFromAnalytic"].push_back(Seconds(start));
@@ -72,20 +75,23 @@ int Profile(int trials) {
     const scenarios::CalibrationOutcome outcome = scenarios::Calibrate(analytic.dataset, poses, {});
     seconds["4 Calibrate (every method, OpenCV's 7 solvers)"].push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
-    const auto errors = scenarios::EvaluateCalibration(outcome.file, *analytic.dataset.truth, analytic.dataset.board,
-                                                       scenarios::StatedNoiseModelOf(analytic.dataset.provenance));
+    const auto errors = scenarios::EvaluateCalibration(
+        outcome.file, *analytic.dataset.truth, analytic.dataset.board,
+        scenarios::StatedNoiseModelOf(analytic.dataset.provenance));
     seconds["5 EvaluateCalibration"].push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
     for (int i = 0; i < 100; ++i) {
       std::mt19937_64 rng(static_cast<std::uint64_t>(i));
-      const sim::AnalyticMarkerObservation o = sim::ObserveMarker(analytic.model, analytic.captures[0].X_WC_true.inverse(), rng);
+      const sim::AnalyticMarkerObservation o =
+          sim::ObserveMarker(analytic.model, analytic.captures[0].X_WC_true.inverse(), rng);
       if (!o.depth_plane.usable) return 1;
     }
     seconds["6 ObserveMarker (one capture)"].push_back(Seconds(start) / 100);
     bench::BenchOptions options = bench::DefaultBenchOptions(config, seed, /*quick=*/true);
     options.sensor = bench::SensorMode::kAnalytic;
     const bench::BenchResult result = bench::RunBench(options, {});
-    for (const auto& [stage, s] : result.timings_s) seconds["7 RunBench quick, stage " + stage].push_back(s);
+    for (const auto& [stage, s] : result.timings_s)
+      seconds["7 RunBench quick, stage " + stage].push_back(s);
   }
   std::printf("analytic trial, mean seconds over %d trials (default noise):\n", trials);
   for (const auto& [step, v] : seconds) std::printf("  %-75s %.4f\n", step.c_str(), Of(v).mean);
@@ -93,7 +99,8 @@ int Profile(int trials) {
 }
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "profile") return Profile(argc > 2 ? std::atoi(argv[2]) : 5);
+  if (argc > 1 && std::string(argv[1]) == "profile")
+    return Profile(argc > 2 ? std::atoi(argv[2]) : 5);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 6;
   const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 100;
   const bool noise_free = argc > 3 && std::string(argv[3]) == "noise-free";
@@ -104,8 +111,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::vector<double>> difference;
   std::map<std::string, std::vector<double>> seconds[2];
   const bench::SensorMode modes[2] = {bench::SensorMode::kRendered, bench::SensorMode::kAnalytic};
-  const std::filesystem::path work =
-      std::filesystem::temp_directory_path() / ("rigidcal_fast_compare_" + std::to_string(::getpid()));
+  const std::filesystem::path work = std::filesystem::temp_directory_path() /
+                                     ("rigidcal_fast_compare_" + std::to_string(::getpid()));
   for (int k = 0; k < seeds; ++k) {
     std::map<std::string, double> row[2];
     for (int m = 0; m < 2; ++m) {
@@ -136,14 +143,18 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "seed %llu done\n", static_cast<unsigned long long>(first + k));
   }
-  std::printf("%s noise, %d seeds from %llu (board-point RMS error in mm; grasping: mean of the seeds' mean error)\n",
-              noise_free ? "zero" : "default", seeds, static_cast<unsigned long long>(first));
-  std::printf("| estimate | rendered mean +- sd | analytic mean +- sd | rendered - analytic (paired) mean +- sd |\n");
+  std::printf(
+      "%s noise, %d seeds from %llu (board-point RMS error in mm; grasping: mean of the seeds' "
+      "mean error)\n",
+      noise_free ? "zero" : "default", seeds, static_cast<unsigned long long>(first));
+  std::printf(
+      "| estimate | rendered mean +- sd | analytic mean +- sd | rendered - analytic (paired) mean "
+      "+- sd |\n");
   std::printf("| --- | ---: | ---: | ---: |\n");
   for (const auto& [key, v] : errors[0]) {
     const Stats r = Of(v), a = Of(errors[1][key]), d = Of(difference[key]);
-    std::printf("| %s | %.3f +- %.3f (%d) | %.3f +- %.3f (%d) | %+.3f +- %.3f |\n", key.c_str(), r.mean, r.sd, r.n,
-                a.mean, a.sd, a.n, d.mean, d.sd);
+    std::printf("| %s | %.3f +- %.3f (%d) | %.3f +- %.3f (%d) | %+.3f +- %.3f |\n", key.c_str(),
+                r.mean, r.sd, r.n, a.mean, a.sd, a.n, d.mean, d.sd);
   }
   for (int m = 0; m < 2; ++m) {
     std::printf("%s seconds per stage:", m == 0 ? "rendered" : "analytic");

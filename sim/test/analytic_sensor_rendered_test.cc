@@ -44,7 +44,8 @@ TEST_F(AnalyticSensorRenderedTest, CornerNoiseMatchesTheRenderedSpread) {
       const Eigen::Vector2d c = detection.corners_px[0], d = detection.corners_px[2];
       const Eigen::Vector2d inward = (d - c).normalized();
       auto grey = [&](const Eigen::Vector2d& p) {
-        const cv::Vec3b v = rgb.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())), static_cast<int>(std::lround(p.x())));
+        const cv::Vec3b v = rgb.at<cv::Vec3b>(static_cast<int>(std::lround(p.y())),
+                                              static_cast<int>(std::lround(p.x())));
         return 0.299 * v[0] + 0.587 * v[1] + 0.114 * v[2];
       };
       for (int k = 3; k < 6; ++k) {
@@ -68,11 +69,11 @@ TEST_F(AnalyticSensorRenderedTest, CornerNoiseMatchesTheRenderedSpread) {
   RecordProperty("model_corner_sigma_px", std::to_string(model.corner_sigma_px));
   RecordProperty("contrast_levels", std::to_string(white - black));
   std::cout << "corner sigma: rendered " << measured_px << " px, model " << model.corner_sigma_px
-            << " px; contrast " << white - black << " levels (white " << white << ", black " << black
-            << ")\n";
-  // 24 frames x 8 coordinates (176 degrees of freedom): the sample sd is within 16 % of the true one
-  // with probability 0.997 (relative sd 1 / sqrt(2 x 176) = 5.3 %) if the corners were independent;
-  // a corner's two coordinates share its window, so 25 % is allowed.
+            << " px; contrast " << white - black << " levels (white " << white << ", black "
+            << black << ")\n";
+  // 24 frames x 8 coordinates (176 degrees of freedom): the sample sd is within 16 % of the true
+  // one with probability 0.997 (relative sd 1 / sqrt(2 x 176) = 5.3 %) if the corners were
+  // independent; a corner's two coordinates share its window, so 25 % is allowed.
   EXPECT_NEAR(model.corner_sigma_px, measured_px, 0.25 * measured_px);
 }
 

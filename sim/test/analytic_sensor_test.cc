@@ -104,7 +104,8 @@ TEST(AnalyticSensorTest, NoiseStatisticsFollowTheModel) {
   for (int i = 0; i < kDraws; ++i) {
     const AnalyticMarkerObservation o = ObserveMarker(model, X_CM, rng);
     ASSERT_TRUE(o.marker_found);
-    corner_sum2 += (o.corners_px[0] - ProjectToPixel(model.camera, p_C_corner.col(0))).squaredNorm();
+    corner_sum2 +=
+        (o.corners_px[0] - ProjectToPixel(model.camera, p_C_corner.col(0))).squaredNorm();
     ring = ObserveRingCentre(model, p_ring, Eigen::Vector3d(0, 0, -1), rng);
     const double t = config.cell.ring_tube_diameter_m / 2;
     const Eigen::Vector3d expected =
@@ -125,7 +126,8 @@ TEST(AnalyticSensorTest, WhatTheCameraCannotSeeIsNotFoundWithTheReason) {
   behind.translation().z() = -0.3;
   AnalyticMarkerObservation o = ObserveMarker(model, behind, rng);
   EXPECT_FALSE(o.colour_only.usable);
-  EXPECT_NE(o.colour_only.reason.find("behind the camera"), std::string::npos) << o.colour_only.reason;
+  EXPECT_NE(o.colour_only.reason.find("behind the camera"), std::string::npos)
+      << o.colour_only.reason;
   Eigen::Isometry3d aside = MarkerSeenFromAbove();
   aside.translation().x() = 0.3;  // 0.3 m aside at 0.37 m: 750 px off the centre
   o = ObserveMarker(model, aside, rng);
@@ -141,7 +143,9 @@ TEST(AnalyticSensorTest, WhatTheCameraCannotSeeIsNotFoundWithTheReason) {
   o = ObserveMarker(model, MarkerSeenFromAbove(1.2), rng);
   EXPECT_FALSE(o.colour_only.usable);
   EXPECT_NE(o.colour_only.reason.find("too small"), std::string::npos) << o.colour_only.reason;
-  EXPECT_FALSE(ObserveRingCentre(model, Eigen::Vector3d(0.5, 0, 0.37), Eigen::Vector3d(0, 0, -1), rng).found);
+  EXPECT_FALSE(
+      ObserveRingCentre(model, Eigen::Vector3d(0.5, 0, 0.37), Eigen::Vector3d(0, 0, -1), rng)
+          .found);
   EXPECT_FALSE(ObserveSphereCentre(model, Eigen::Vector3d(0, 0, -0.1), rng).found);
   EXPECT_FALSE(ObserveSphereCentre(model, Eigen::Vector3d(0, 0, 0.2), rng).found);
 }
