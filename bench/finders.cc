@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -117,7 +118,11 @@ std::vector<int> PlaneInliers(const Eigen::Matrix3Xd& p, double threshold_m) {
       new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
   pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold_m);
   ransac.setMaxIterations(200);
-  // PCL prints a line for every degenerate sample it draws; library code prints nothing.
+  // PCL prints a line for every degenerate sample it draws; library code prints nothing. The
+  // verbosity is PCL's global: one finder at a time sets and restores it (sweeps run trials in
+  // several threads).
+  static std::mutex verbosity_mutex;
+  const std::lock_guard<std::mutex> lock(verbosity_mutex);
   const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const bool found = ransac.computeModel();
