@@ -4,4 +4,4 @@ find_package(benchmark REQUIRED)
 add_executable(rigidcal_benchmarks core_benchmarks.cc)
 target_link_libraries(rigidcal_benchmarks PRIVATE
   rigidcal::calib rigidcal::calib_opencv rigidcal::vision rigidcal::vision_testing rigidcal::sim
-  rigidcal::scenarios rigidcal::bench rigidcal::calib_testing benchmark::benchmark rigidcal_warnings)
+  rigidcal::scenarios rigidcal::bench rigidcal::sweep rigidcal::calib_testing benchmark::benchmark rigidcal_warnings)

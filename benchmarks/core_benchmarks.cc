@@ -4,7 +4,8 @@
 //   ArUco detection and the whole camera pipeline on one 1280 x 720 RGB-D pair;
 //   one rendered capture, against the bare MuJoCo render-and-read loop of the same scene;
 //   one full trial (simulate + calibrate), on the rendered cell and on the analytic stand-in;
-//   one sweep trial of the fast mode (issue 6), with and without the quick benchmarks.
+//   one sweep trial of the fast mode (issue 6), with and without the quick benchmarks;
+//   a sweep's trial throughput through sweep::RunSweep with 1 and 2 threads (items/s = trials/s).
 #include <benchmark/benchmark.h>
 
 #include <cstring>
@@ -26,6 +27,8 @@
 #include "sim/renderer.h"
 #include "sim/simulate.h"
 #include "sim/simulator.h"
+#include "sweep/run.h"
+#include "sweep/sweep_config.h"
 #include "vision/aruco_detection.h"
 #include "vision/camera_pipeline.h"
 #include "vision/depth_points.h"
@@ -218,6 +221,28 @@ void BM_RenderedModeTrial(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderedModeTrial)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// A sweep of 40 fast-mode trials (calibration only: 2 levels x 20 trials of touch_placement_mm),
+// through the sweep's own thread pool and durable table, with state.range(0) threads: the
+// throughput the sweeps get, against one thread in the same run.
+void BM_SweepThroughput(benchmark::State& state) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rigidcal_benchmark_sweep";
+  sweep::SweepConfig config;
+  config.cell = sim::DefaultSimulationConfig();
+  config.trials = 20;
+  config.sources = {{"touch_placement_mm", {0.25, 1.0}}};
+  int trials = 0;
+  for (auto _ : state) {
+    std::filesystem::remove_all(folder);
+    sweep::SweepOptions options;
+    options.out_dir = folder;
+    options.threads = static_cast<int>(state.range(0));
+    trials += sweep::RunSweep(config, options).ran;
+  }
+  std::filesystem::remove_all(folder);
+  state.SetItemsProcessed(trials);
+}
+BENCHMARK(BM_SweepThroughput)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace rigidcal

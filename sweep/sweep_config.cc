@@ -7,6 +7,7 @@
 
 #include "dataset/dataset.h"
 #include "dataset/yaml_io.h"
+#include "sim/analytic_sensor.h"
 
 namespace rigidcal::sweep {
 namespace {
@@ -119,6 +120,15 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
       at.Fail(entry.first, "unknown noise knob '" + knob_name + "' (one of: " + names + ")");
     }
     const dataset::YamlContext knob_at = at.Child(knob_name);
+    // A sweep of a knob that the fast mode's sensor model leaves out would draw flat lines that
+    // look like a finding.
+    const std::vector<std::string> ignored = sim::KnobsWithoutEffectInAnalyticMode();
+    if (config.sensor == bench::SensorMode::kAnalytic &&
+        std::find(ignored.begin(), ignored.end(), knob_name) != ignored.end()) {
+      at.Fail(entry.first, "'" + knob_name +
+                               "' has no effect in the analytic sensor mode (it acts on the rendered "
+                               "depth image's validity; docs/fast-mode.md): use sensor: rendered");
+    }
     NoiseSource source{knob_name, dataset::ReadNumbers(entry.second, knob_at)};
     if (source.levels.empty()) knob_at.Fail(entry.second, "no level");
     for (size_t i = 0; i < source.levels.size(); ++i) {

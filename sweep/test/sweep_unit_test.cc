@@ -99,6 +99,7 @@ TEST(SweepConfigTest, ReadsTheFileAndRefusesWhatItCannotRun) {
   refuses("benchmarks: [grasp]\nsources: {touch_placement_mm: [1]}\n", "unknown benchmark 'grasp'");
   refuses("seeds: 1\nsources: {touch_placement_mm: [1]}\n", "seeds");
   refuses("trials: 4\n", "sources");
+  refuses("sources: {grazing_margin_deg: [0, 5]}\n", "no effect in the analytic sensor mode");
   refuses("cell: missing.yaml\nsources: {touch_placement_mm: [1]}\n", "missing.yaml");
 }
 
