@@ -44,3 +44,9 @@ endif()
 add_executable(rigidcal_render_view tools/render_view.cc)
 target_link_libraries(rigidcal_render_view PRIVATE rigidcal::sim opencv_imgcodecs opencv_imgproc
                       rigidcal_warnings)
+
+# docs/fast-mode.md's measurement of the rendered pipeline's ArUco corner error (the analytic sensor
+# model's corner terms).
+add_executable(rigidcal_corner_error tools/corner_error.cc)
+target_link_libraries(rigidcal_corner_error PRIVATE rigidcal::sim rigidcal::vision opencv_core
+                      rigidcal_warnings)
