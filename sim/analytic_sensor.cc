@@ -77,6 +77,43 @@ int FinderPixels(const CameraIntrinsics& camera, double area_m2, double outline_
 
 }  // namespace
 
+CornerFrame CornerFrameOf(const std::array<Eigen::Vector2d, 4>& corners_px, int k) {
+  const Eigen::Vector2d& corner = corners_px[static_cast<size_t>(k)];
+  const Eigen::Vector2d to_next = (corners_px[static_cast<size_t>((k + 1) % 4)] - corner).normalized();
+  const Eigen::Vector2d to_previous =
+      (corners_px[static_cast<size_t>((k + 3) % 4)] - corner).normalized();
+  CornerFrame frame;
+  frame.inward = (to_next + to_previous).normalized();
+  frame.tangential = Eigen::Vector2d(-frame.inward.y(), frame.inward.x());
+  const double turn = std::atan2(to_next.y(), to_next.x());
+  frame.grid_turn_rad = turn - 0.5 * std::numbers::pi * std::round(turn / (0.5 * std::numbers::pi));
+  return frame;
+}
+
+// The rendered pipeline's corner error, measured by sim/tools/corner_error.cc (docs/fast-mode.md,
+// "The rendered corner error"): over 1260 corners (seeds 1..40 of the default cell, 5 procedure
+// captures and 5 further views each, marker sides 60 to 95 px, viewing angles 5 to 30 degrees,
+// colour noise off, so the renderer and OpenCV alone):
+//   inward      mean 0.122 px, sd 0.079 px; weakly smaller on larger markers (-0.002 px per px of
+//               side) and at larger sub-pixel phase (0.16 px near a pixel centre to 0.09 px half a
+//               pixel off), both inside the sd and drawn as its residual;
+//   tangential  -0.204 sin(4 theta) px (theta the marker's turn against the pixel grid: zero along
+//               the grid and along its diagonal, 0.2 px at 22.5 degrees, the same sense at all four
+//               corners, so it turns the colour pose about the marker's normal by up to 0.2 deg),
+//               residual sd 0.097 px.
+// The residuals' correlation between a view's corners is +0.04 to +0.10, between the same capture
+// of consecutive seeds +0.05: independent draws. Colour noise at the default 2 levels changes
+// every figure by under 0.001 px.
+Eigen::Vector2d RenderedCornerError(const AnalyticSensorModel& model,
+                                    const std::array<Eigen::Vector2d, 4>& true_corners_px, int k,
+                                    double g_inward, double g_tangential) {
+  const CornerFrame frame = CornerFrameOf(true_corners_px, k);
+  const double inward = model.corner_inward_bias_px + model.corner_inward_sd_px * g_inward;
+  const double tangential = -model.corner_turn_amplitude_px * std::sin(4 * frame.grid_turn_rad) +
+                            model.corner_tangential_sd_px * g_tangential;
+  return inward * frame.inward + tangential * frame.tangential;
+}
+
 double AnalyticSensorModel::DepthReadingRms_m(double z_m) const {
   const double stereo = depth_stereo_rms_per_m2 * z_m * z_m;
   return std::sqrt(stereo * stereo + depth_step_m * depth_step_m / 12.0);
@@ -128,6 +165,7 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
                                         const Eigen::Isometry3d& X_CM_true, std::mt19937_64& rng) {
   const std::array<double, 8> corner_noise = Draw<8>(rng);
   const std::array<double, 3> plane_noise = Draw<3>(rng);
+  const std::array<double, 8> corner_residual = Draw<8>(rng);
   AnalyticMarkerObservation observation;
   const CameraIntrinsics& camera = model.camera;
   observation.expected_rms_m = model.DepthReadingRms_m(X_CM_true.translation().z());
@@ -140,11 +178,15 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
         Unusable("marker not found: " + why, Eigen::Isometry3d::Identity());
     return observation;
   };
-  std::array<Eigen::Vector2d, 4> corners_px;
+  std::array<Eigen::Vector2d, 4> true_px, corners_px;
   for (int k = 0; k < 4; ++k) {
     if (!(p_CCorner(2, k) > 0)) return not_found("the marker is behind the camera");
+    true_px[static_cast<size_t>(k)] = ProjectToPixel(camera, p_CCorner.col(k));
+  }
+  for (int k = 0; k < 4; ++k) {
     corners_px[static_cast<size_t>(k)] =
-        ProjectToPixel(camera, p_CCorner.col(k)) +
+        true_px[static_cast<size_t>(k)] +
+        RenderedCornerError(model, true_px, k, corner_residual[2 * k], corner_residual[2 * k + 1]) +
         model.corner_sigma_px * Eigen::Vector2d(corner_noise[2 * k], corner_noise[2 * k + 1]);
     if (!InImage(camera, corners_px[static_cast<size_t>(k)])) {
       return not_found("its corner " + std::to_string(k) + " at " +

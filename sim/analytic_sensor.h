@@ -4,9 +4,12 @@
 // (the marker, the ring, PSM1's tip sphere, seen from the camera's true pose), projected with the
 // camera's intrinsics, plus the configured noise carried through to what the pipeline measures:
 //
-//   colour-only marker pose   the true corners projected, plus Gaussian corner noise of
-//                             corner_sigma_px, solved exactly as vision/ does (OpenCV IPPE_SQUARE,
-//                             Levenberg-Marquardt refinement, the same limits:
+//   colour-only marker pose   the true corners projected, plus the rendered pipeline's measured
+//                             corner localisation error (an inward bias, a tangential error that
+//                             follows the marker's turn against the pixel grid, and a per-corner
+//                             residual: RenderedCornerError), plus Gaussian corner noise of
+//                             corner_sigma_px from the colour noise, solved exactly as vision/ does
+//                             (OpenCV IPPE_SQUARE, Levenberg-Marquardt refinement, the same limits:
 //                             vision::EstimateMarkerPoseFromCorners)
 //   depth-plane marker pose   method.md Step 2.2 on the board plane as the depth would give it:
 //                             every back-projected point is scaled by (1 + depth_scale_bias), so
@@ -23,11 +26,12 @@
 // image is "not found" with the reason; so is a board region with too little valid depth (nearer
 // than the D435's minimum range).
 //
-// What it leaves out (docs/fast-mode.md measures it): the renderer's own floor (MuJoCo's
-// multisampled depth read off the pixel centre, the print's thickness), OpenCV's corner bias on
-// rendered edges (0.03 to 0.19 px inwards), per-pixel invalidation at grazing incidence and at
-// depth edges (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial
-// correlation of a real sensor's noise.
+// What it leaves out (docs/fast-mode.md measures it): the renderer's own depth floor (MuJoCo's
+// multisampled depth read off the pixel centre, the print's thickness), the corner error's finer
+// dependence on the sub-pixel phase and the apparent size (drawn as a residual instead),
+// per-pixel invalidation at grazing incidence and at depth edges
+// (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial correlation of a real
+// sensor's noise.
 //
 // Frames (calib/frames.h): C the camera's optical frame (OpenCV axes), M the marker, W the board.
 // Metres, radians, pixels.
@@ -49,8 +53,19 @@ namespace rigidcal::sim {
 struct AnalyticSensorModel {
   CameraIntrinsics camera;  ///< The colour camera (depth aligned to it): pinhole, no distortion.
   Board board;
-  /// ArUco corner localisation noise, 1 sigma per image coordinate, pixels.
+  /// ArUco corner localisation noise from the colour noise, 1 sigma per image coordinate, pixels.
   double corner_sigma_px = 0;
+  /// The rendered pipeline's corner localisation error (RenderedCornerError): OpenCV's
+  /// cornerSubPix on MuJoCo's anti-aliased marker edges, measured once on rendered frames
+  /// (sim/tools/corner_error.cc, docs/fast-mode.md: 1260 corners of 315 views, seeds 1..40 of the
+  /// default cell, each with the procedure's 5 captures and 5 further views, colour noise off).
+  /// The rendered mode's reference; a real camera has its own corner error of this kind. It is a
+  /// property of the renderer and OpenCV, not of a noise knob: present at NoiseConfig::Zero() too
+  /// (as in the rendered mode). Pixels.
+  double corner_inward_bias_px = 0.122;    ///< b: mean, along the bisector, inwards.
+  double corner_inward_sd_px = 0.079;      ///< The inward residual's sd per corner.
+  double corner_turn_amplitude_px = 0.204;  ///< a: the tangential error -a sin(4 theta).
+  double corner_tangential_sd_px = 0.097;  ///< The tangential residual's sd per corner.
   /// Relative depth scale error (NoiseConfig::depth_scale_bias).
   double depth_scale_bias = 0;
   /// Stereo RMS_z = Z^2 s / (f B) at 1 m (the coefficient of Z^2), metres^-1.
@@ -80,6 +95,27 @@ struct AnalyticSensorModel {
 ///   blurred step edge's position scaled by cornerSubPix's measured efficiency (the .cc derives
 ///   and calibrates each factor against the rendered cell); depth terms straight from NoiseConfig.
 AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config);
+
+/// The frame of corner k of a marker's image corners (OpenCV's order, pixels): `inward` the unit
+/// bisector of its two edges, towards the marker's inside; `tangential` that turned +90 degrees in
+/// the image (x right, y down), which points the same way round the outline at all four corners;
+/// `grid_turn_rad` the angle of the edge from corner k to k + 1 against the pixel grid, reduced to
+/// (-pi/4, pi/4].
+struct CornerFrame {
+  Eigen::Vector2d inward = Eigen::Vector2d::Zero(), tangential = Eigen::Vector2d::Zero();
+  double grid_turn_rad = 0;
+};
+CornerFrame CornerFrameOf(const std::array<Eigen::Vector2d, 4>& corners_px, int k);
+
+/// The rendered pipeline's corner localisation error at corner k of the true projected corners,
+/// detected minus true (pixels), given two standard normals for its residual:
+///   e_k = (b + s_in g_in) inward_k + (-a sin(4 theta_k) + s_tan g_tan) tangential_k,
+/// b, s_in, a, s_tan the model's corner_* terms, theta_k the corner's grid turn (CornerFrameOf).
+/// The residuals are drawn independently per corner and per view: their measured correlation
+/// between the corners of a view is at most +0.10 and between views at most +0.06.
+Eigen::Vector2d RenderedCornerError(const AnalyticSensorModel& model,
+                                    const std::array<Eigen::Vector2d, 4>& true_corners_px, int k,
+                                    double g_inward, double g_tangential);
 
 /// The NoiseConfig knobs that act only in the rendered mode, by name (as in models/cell.yaml), so
 /// that a sweep over one of them in the fast mode can warn that it changes nothing.

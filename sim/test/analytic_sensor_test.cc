@@ -30,8 +30,16 @@ SimulationConfig NoiseFree() {
   return config;
 }
 
+// The model without the rendered pipeline's corner error (which is the renderer's and OpenCV's,
+// present whatever the noise knobs), so that only the configured noise remains.
+AnalyticSensorModel WithoutRenderedCornerError(AnalyticSensorModel model) {
+  model.corner_inward_bias_px = model.corner_inward_sd_px = 0;
+  model.corner_turn_amplitude_px = model.corner_tangential_sd_px = 0;
+  return model;
+}
+
 TEST(AnalyticSensorTest, WithoutNoiseEveryPoseIsTheTruthAndTheDrawsArePaced) {
-  AnalyticSensorModel model = AnalyticSensorModelOf(NoiseFree());
+  AnalyticSensorModel model = WithoutRenderedCornerError(AnalyticSensorModelOf(NoiseFree()));
   EXPECT_EQ(model.corner_sigma_px, 0);
   // The 16UC1 stream's 1 mm step stays with every knob at zero (the rendered mode rounds too); the
   // model counts it as white noise over the region's pixels. Without it the data are exact.
@@ -47,16 +55,17 @@ TEST(AnalyticSensorTest, WithoutNoiseEveryPoseIsTheTruthAndTheDrawsArePaced) {
   EXPECT_TRUE(testing::CompareTransforms(o.colour_only.X_CM, X_CM, 1e-7, 1e-9));
   EXPECT_TRUE(testing::CompareTransforms(o.depth_plane.X_CM, X_CM, 1e-7, 1e-9));
   EXPECT_TRUE(testing::CompareTransforms(o.colour_range.X_CM, X_CM, 1e-7, 1e-9));
-  // 11 normals (8 corner coordinates, the plane's offset and 2 tilts), whatever the outcome.
+  // 19 normals (8 corner coordinates, the plane's offset and 2 tilts, the rendered corner error's
+  // 8 residuals), whatever the outcome.
   std::normal_distribution<double> gauss;
-  for (int i = 0; i < 11; ++i) gauss(reference);
+  for (int i = 0; i < 19; ++i) gauss(reference);
   EXPECT_EQ(rng(), reference());
 }
 
 TEST(AnalyticSensorTest, TheDepthBiasMovesTheMarkerAlongItsRayAndLeavesItsOrientation) {
   SimulationConfig config = NoiseFree();
   config.noise.depth_scale_bias = -0.0193;  // facts.md
-  AnalyticSensorModel model = AnalyticSensorModelOf(config);
+  AnalyticSensorModel model = WithoutRenderedCornerError(AnalyticSensorModelOf(config));
   model.depth_step_m = 0;  // no white noise at all: the bias alone
   std::mt19937_64 rng(2);
   const Eigen::Isometry3d X_CM = MarkerSeenFromAbove();
@@ -89,7 +98,7 @@ TEST(AnalyticSensorTest, NoiseStatisticsFollowTheModel) {
   // with probability 0.998 (its relative sd is 1 / sqrt(2 n) = 1.6 %, 3 sigma = 4.7 %).
   SimulationConfig config = DefaultSimulationConfig();
   config.noise.color_noise_sigma = 40;  // corners noisy enough to see
-  const AnalyticSensorModel model = AnalyticSensorModelOf(config);
+  const AnalyticSensorModel model = WithoutRenderedCornerError(AnalyticSensorModelOf(config));
   ASSERT_GT(model.corner_sigma_px, 0.01);
   std::mt19937_64 rng(3);
   const Eigen::Isometry3d X_CM = MarkerSeenFromAbove();
@@ -117,6 +126,78 @@ TEST(AnalyticSensorTest, NoiseStatisticsFollowTheModel) {
               0.05 * model.corner_sigma_px);
   const double ring_sigma = model.DepthReadingRms_m(0.37) / std::sqrt(double(ring.points));
   EXPECT_NEAR(std::sqrt(ring_sum2 / (3 * kDraws)), ring_sigma, 0.05 * ring_sigma);
+}
+
+TEST(AnalyticSensorTest, TheRenderedCornerErrorFollowsItsMeasuredTerms) {
+  // With every noise knob at zero the corners carry the rendered pipeline's error alone: over 2000
+  // draws, in each corner's own frame, the inward mean is b and the tangential mean
+  // -a sin(4 theta), each with its residual sd (the mean of 2000 draws is within 3 sd / sqrt(2000)
+  // = 0.07 sd of its expectation, the sample sd within 5 % as above). The marker turned 15 degrees
+  // against the pixel grid, where sin(4 theta) = 0.87.
+  const AnalyticSensorModel model = AnalyticSensorModelOf(NoiseFree());
+  EXPECT_EQ(model.corner_sigma_px, 0);
+  EXPECT_GT(model.corner_inward_bias_px, 0);  // present at zero noise, as in the rendered mode
+  Eigen::Isometry3d X_CM = MarkerSeenFromAbove();
+  X_CM.linear() = Eigen::AngleAxisd(15 * kDeg, Eigen::Vector3d::UnitZ()) * X_CM.linear();
+  std::array<Eigen::Vector2d, 4> true_px;
+  const Eigen::Matrix<double, 3, 4> p_C_corner =
+      X_CM * (Eigen::Matrix<double, 3, 4>() << -0.015, 0.015, 0.015, -0.015, 0.015, 0.015, -0.015,
+              -0.015, 0, 0, 0, 0)
+                 .finished();
+  for (int k = 0; k < 4; ++k) true_px[k] = ProjectToPixel(model.camera, p_C_corner.col(k));
+  constexpr int kDraws = 2000;
+  std::mt19937_64 rng(5);
+  std::array<double, 4> inward{}, tangential{}, inward2{}, tangential2{};
+  for (int i = 0; i < kDraws; ++i) {
+    const AnalyticMarkerObservation o = ObserveMarker(model, X_CM, rng);
+    ASSERT_TRUE(o.colour_only.usable) << o.colour_only.reason;
+    for (int k = 0; k < 4; ++k) {
+      const CornerFrame frame = CornerFrameOf(true_px, k);
+      const Eigen::Vector2d e = o.corners_px[k] - true_px[k];
+      inward[k] += e.dot(frame.inward) / kDraws;
+      tangential[k] += e.dot(frame.tangential) / kDraws;
+      inward2[k] += std::pow(e.dot(frame.inward), 2) / kDraws;
+      tangential2[k] += std::pow(e.dot(frame.tangential), 2) / kDraws;
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    const CornerFrame frame = CornerFrameOf(true_px, k);
+    EXPECT_NEAR(std::abs(frame.grid_turn_rad), 15 * kDeg, 1 * kDeg) << k;  // the perspective's
+    const double expected_tangential =
+        -model.corner_turn_amplitude_px * std::sin(4 * frame.grid_turn_rad);
+    EXPECT_NEAR(inward[k], model.corner_inward_bias_px, 0.07 * model.corner_inward_sd_px) << k;
+    EXPECT_NEAR(tangential[k], expected_tangential, 0.07 * model.corner_tangential_sd_px) << k;
+    EXPECT_NEAR(std::sqrt(inward2[k] - inward[k] * inward[k]), model.corner_inward_sd_px,
+                0.05 * model.corner_inward_sd_px)
+        << k;
+    EXPECT_NEAR(std::sqrt(tangential2[k] - tangential[k] * tangential[k]),
+                model.corner_tangential_sd_px, 0.05 * model.corner_tangential_sd_px)
+        << k;
+  }
+}
+
+TEST(AnalyticSensorTest, TheCornerFrameFollowsTheOutline) {
+  // An upright square (x right, y down, corners clockwise on screen, OpenCV's order): corner 0's
+  // bisector points down-right into the square, its tangential direction down-left, no grid turn;
+  // turned by 10 degrees, every corner reports the same turn.
+  const std::array<Eigen::Vector2d, 4> square = {Eigen::Vector2d(0, 0), Eigen::Vector2d(10, 0),
+                                                 Eigen::Vector2d(10, 10), Eigen::Vector2d(0, 10)};
+  const CornerFrame frame = CornerFrameOf(square, 0);
+  EXPECT_TRUE(testing::CompareMatrices(frame.inward, Eigen::Vector2d(1, 1).normalized(), 1e-12));
+  EXPECT_TRUE(
+      testing::CompareMatrices(frame.tangential, Eigen::Vector2d(-1, 1).normalized(), 1e-12));
+  EXPECT_NEAR(frame.grid_turn_rad, 0, 1e-12);
+  const Eigen::Rotation2Dd turn(10 * kDeg);
+  std::array<Eigen::Vector2d, 4> turned;
+  for (int k = 0; k < 4; ++k) turned[k] = turn * square[k];
+  for (int k = 0; k < 4; ++k) {
+    const CornerFrame f = CornerFrameOf(turned, k);
+    EXPECT_NEAR(f.grid_turn_rad, 10 * kDeg, 1e-12) << k;
+    // The tangential directions run the same way round the outline: each is the inward one turned
+    // +90 degrees.
+    EXPECT_NEAR(f.tangential.dot(f.inward), 0, 1e-12);
+    EXPECT_NEAR(f.inward.x() * f.tangential.y() - f.inward.y() * f.tangential.x(), 1, 1e-12);
+  }
 }
 
 TEST(AnalyticSensorTest, WhatTheCameraCannotSeeIsNotFoundWithTheReason) {
