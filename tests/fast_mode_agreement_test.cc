@@ -3,9 +3,10 @@
 // seeds of the default cell through RunBench in both modes (simulate, calibrate with every method,
 // evaluate, and the quick grasping benchmark), two seeds at a time in two threads as the sweeps
 // run them; then per estimate the means of the ground-truth errors over the seeds must agree:
-//   |mean_rendered - mean_analytic| < 3 sqrt(sd_rendered^2 / N + sd_analytic^2 / N) + floor,
-// floor the rendered mode's own zero-noise error, which the analytic model leaves out by design
-// (docs/fast-mode.md measures it; each allowance below cites its measurement).
+//   |mean_rendered - mean_analytic| < 3 sqrt(sd_rendered^2 / N + sd_analytic^2 / N) + allowance,
+// the allowance the rendered mode's own error that the analytic model still leaves out, stated
+// with its measured size and cause below; zero where the model covers every measured source (the
+// colour-only poses, since the model reproduces the rendered pipeline's measured corner error).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -24,32 +25,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The allowances: the rendered mode's own error with every noise knob at zero, where the analytic
-// mode is exact to 0.002 mm (its only noise then is the 16UC1 stream's 1 mm step, averaged over the
-// board region) and the rendered mode keeps what the stand-in leaves out. Measured with
-// `rigidcal_fast_mode_compare 12 300 noise-free grasping` (docs/fast-mode.md), mm:
-//   camera.X_WC / hand_eye.X_KC rigidcal      0.069  MuJoCo's multisampled depth read off the pixel
-//                                                    centre, the print's 0.05 mm
-//                                                    (docs/benchmarks.md)
-//   rigidcal_colour_range                     0.430  OpenCV's corner bias on rendered edges (0.03
-//   to
-//                                                    0.19 px inwards) read as a colour range error
-//   tsai and OpenCV's AX = XB solvers         7.154  the same corner bias, as a tilt error of every
-//                                                    capture's colour-only pose, over the RCM's
-//                                                    small motions (Tsai; OpenCV's 4.0 to 8.6)
-//   tsai_depth                                1.402  the corner bias's in-plane part and the depth
-//                                                    floor on depth-aligned poses
-//   quick grasping, the paper's chains        0.256  the ring finder on multisampled depth
-//   quick grasping, tsai                      7.336  its X_KC's floor above
-// The allowance is the floor itself: an error source the stand-in omits adds at most its own size
-// to a mean error (the errors are norms: an independent error adds less, a parallel one that much).
+// The allowances: what the analytic model still leaves out, measured as the rendered mode's own
+// error with every noise knob at zero (`rigidcal_fast_mode_compare 12 300 noise-free grasping`,
+// docs/fast-mode.md), mm:
+//   camera.X_WC / hand_eye.X_KC rigidcal  0.069  MuJoCo's multisampled depth read off the pixel
+//                                                centre and the print's 0.05 mm thickness
+//                                                (docs/benchmarks.md): the depth plane's floor
+//   quick grasping, every method          0.256  the ring finder on multisampled depth (the
+//                                                analytic ring has only the white reading noise)
+// An error source the stand-in omits adds at most its own size to a mean error (the errors are
+// norms: an independent error adds less, a parallel one that much).
+// No allowance for the colour-only poses' estimates (rigidcal_colour_range, tsai, tsai_depth,
+// OpenCV's AX = XB solvers): the model draws the rendered pipeline's corner error as measured on
+// rendered frames alone (sim/tools/corner_error.cc, 1260 corners; never fitted to these hand-eye
+// errors), so their means must agree within the Monte-Carlo spread. Before the model had it, the
+// rendered floors they needed were 0.43 mm (colour range), 7.15 mm (Tsai), 4.0 to 8.6 mm
+// (OpenCV's), 1.40 mm (tsai_depth).
 constexpr double FLOOR_CAMERA_RIGIDCAL = 0.069;
 constexpr double FLOOR_HAND_EYE_RIGIDCAL = 0.069;
-constexpr double FLOOR_COLOUR_RANGE = 0.430;
-constexpr double FLOOR_TSAI = 7.154;
-constexpr double FLOOR_TSAI_DEPTH = 1.402;
-constexpr double FLOOR_GRASPING = 0.256;
-constexpr double FLOOR_GRASPING_TSAI = 7.336;
+constexpr double FLOOR_GRASPING_RING_FINDER = 0.256;
+constexpr double NO_ALLOWANCE = 0;
 
 struct Trial {
   std::map<std::string, double> board_points_mm;  ///< "transform method" -> error, usable ones.
@@ -126,7 +121,7 @@ class FastModeAgreementTest : public ::testing::Test {
     analytic_.clear();
   }
 
-  // Checks one estimate's mean error in both modes; `floor_mm` the stated allowance.
+  // Checks one estimate's mean error in both modes; `floor_mm` the stated allowance (0: none).
   static void ExpectAgreement(const std::string& key, double floor_mm, bool grasping = false) {
     std::vector<double> r, a;
     for (int k = 0; k < kSeeds; ++k) {
@@ -186,9 +181,10 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
     ExpectAgreement("hand_eye.X_KC rigidcal", FLOOR_HAND_EYE_RIGIDCAL);
     ExpectAgreement("hand_eye.X_KC rigidcal_procrustes", FLOOR_HAND_EYE_RIGIDCAL);
     // Paired, seed by seed: the paper's camera error is the depth bias times the range in both
-    // modes, so they differ by the floor alone (measured -0.054 +- 0.006 mm at default noise:
+    // modes, so they differ by the floor alone (measured -0.055 +- 0.009 mm at default noise:
     // the print's 0.05 mm and the multisampled depth); 0.1 mm is the floor and 0.03 mm for the
-    // white noise's share, which the analytic model draws independently.
+    // shares of the white depth noise and the corner residuals, which the analytic model draws
+    // independently of the rendered frames.
     for (int k = 0; k < kSeeds; ++k) {
       const std::string key = "camera.X_WC rigidcal";
       if (!rendered_[k].board_points_mm.count(key) || !analytic_[k].board_points_mm.count(key))
@@ -199,30 +195,30 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
     }
   }
   {
-    SCOPED_TRACE("TheColourRangeCameraAgreesUpToTheCornerBias");
-    ExpectAgreement("camera.X_WC rigidcal_colour_range", FLOOR_COLOUR_RANGE);
-    ExpectAgreement("hand_eye.X_KC rigidcal_colour_range", FLOOR_COLOUR_RANGE);
+    SCOPED_TRACE("TheColourRangeCameraAgrees");
+    ExpectAgreement("camera.X_WC rigidcal_colour_range", NO_ALLOWANCE);
+    ExpectAgreement("hand_eye.X_KC rigidcal_colour_range", NO_ALLOWANCE);
   }
   {
-    SCOPED_TRACE("TheAxXbBaselinesAgreeUpToTheCornerBias");
-    ExpectAgreement("hand_eye.X_KC tsai", FLOOR_TSAI);
-    ExpectAgreement("hand_eye.X_KC tsai_depth", FLOOR_TSAI_DEPTH);
+    SCOPED_TRACE("TheAxXbBaselinesAgree");
+    ExpectAgreement("hand_eye.X_KC tsai", NO_ALLOWANCE);
+    ExpectAgreement("hand_eye.X_KC tsai_depth", NO_ALLOWANCE);
   }
   {
-    SCOPED_TRACE("OpenCvsSolversAgreeUpToTheCornerBias");
-    // Each solver's own zero-noise floor (same measurement as above). OpenCV's Andreff is refused
-    // in both modes (its solution does not fit RCM motions) and has no error to compare.
-    const std::map<std::string, double> floors = {
-        {"opencv_tsai", 7.108},       {"opencv_park", 7.102}, {"opencv_horaud", 7.103},
-        {"opencv_daniilidis", 5.361}, {"opencv_shah", 3.996}, {"opencv_li", 8.646}};
-    for (const auto& [method, floor_mm] : floors)
-      ExpectAgreement("hand_eye.X_KC " + method, floor_mm);
+    SCOPED_TRACE("OpenCvsSolversAgree");
+    // OpenCV's Andreff is refused in both modes (its solution does not fit RCM motions) and has no
+    // error to compare.
+    for (const char* method : {"opencv_tsai", "opencv_park", "opencv_horaud", "opencv_daniilidis",
+                               "opencv_shah", "opencv_li"})
+      ExpectAgreement(std::string("hand_eye.X_KC ") + method, NO_ALLOWANCE);
   }
   {
     SCOPED_TRACE("TheQuickGraspingBenchmarkAgrees");
-    ExpectAgreement("rigidcal", FLOOR_GRASPING, /*grasping=*/true);
-    ExpectAgreement("rigidcal_procrustes", FLOOR_GRASPING, /*grasping=*/true);
-    ExpectAgreement("tsai", FLOOR_GRASPING_TSAI, /*grasping=*/true);
+    for (const char* method :
+         {"rigidcal", "rigidcal_procrustes", "rigidcal_colour_range", "tsai", "tsai_depth",
+          "opencv_tsai", "opencv_park", "opencv_horaud", "opencv_daniilidis", "opencv_shah",
+          "opencv_li"})
+      ExpectAgreement(method, FLOOR_GRASPING_RING_FINDER, /*grasping=*/true);
   }
 }
 
