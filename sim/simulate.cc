@@ -211,6 +211,16 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
       "configured noise, nothing rendered (sim/analytic_sensor.h, docs/fast-mode.md)");
   out.dataset.provenance.emplace_back("analytic.corner_sigma_px",
                                       dataset::FormatNumber(out.model.corner_sigma_px));
+  // The rendered pipeline's corner error the model reproduces (sim/analytic_sensor.h), so that a
+  // result says which corner model made it.
+  out.dataset.provenance.emplace_back("analytic.corner_inward_bias_px",
+                                      dataset::FormatNumber(out.model.corner_inward_bias_px));
+  out.dataset.provenance.emplace_back("analytic.corner_inward_sd_px",
+                                      dataset::FormatNumber(out.model.corner_inward_sd_px));
+  out.dataset.provenance.emplace_back("analytic.corner_turn_amplitude_px",
+                                      dataset::FormatNumber(out.model.corner_turn_amplitude_px));
+  out.dataset.provenance.emplace_back("analytic.corner_tangential_sd_px",
+                                      dataset::FormatNumber(out.model.corner_tangential_sd_px));
   std::mt19937_64 rng = MakeRandom(seed, RandomStream::kAnalyticCamera);
   for (size_t j = 0; j < record.captures.size(); ++j) {
     AnalyticCapture capture;

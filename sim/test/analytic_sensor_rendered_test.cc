@@ -77,5 +77,79 @@ TEST_F(AnalyticSensorRenderedTest, CornerNoiseMatchesTheRenderedSpread) {
   EXPECT_NEAR(model.corner_sigma_px, measured_px, 0.25 * measured_px);
 }
 
+TEST_F(AnalyticSensorRenderedTest, RenderedCornerErrorMatchesTheModelsTerms) {
+  // The model's rendered corner error (AnalyticSensorModel::corner_*, measured once by
+  // sim/tools/corner_error.cc on 1260 corners) against a fresh rendering of 4 seeds x the
+  // procedure's 5 ECM poses (80 corners), colour noise off: a guard that the renderer and OpenCV
+  // still make the error the constants describe.
+  SimulationConfig config = DefaultSimulationConfig();
+  config.noise.color_noise_sigma = 0;
+  const AnalyticSensorModel model = AnalyticSensorModelOf(config);
+  std::vector<double> inward, tangential_residual, sin4;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Simulator simulator(config, seed, Context());
+    for (const auto& [arm, q] : config.procedure.park_jp) simulator.arm(arm).move_jp(q);
+    std::vector<Eigen::VectorXd> poses = {config.procedure.ecm_calibration_jp};
+    for (const Eigen::VectorXd& q : config.procedure.ecm_further_jp) poses.push_back(q);
+    for (const Eigen::VectorXd& q : poses) {
+      simulator.arm("ECM").move_jp(q);
+      const rig::RgbdFrame frame = simulator.camera().capture();
+      const cv::Mat rgb(frame.camera.height, frame.camera.width, CV_8UC3,
+                        const_cast<std::uint8_t*>(frame.rgb.data()));
+      const vision::MarkerDetection detection =
+          vision::DetectMarker(rgb, frame.camera, config.cell.board);
+      ASSERT_TRUE(detection.usable) << detection.reason;
+      // The marker frame M is W; its corners through the camera's true pose.
+      const Eigen::Matrix<double, 3, 4> p_CCorner =
+          simulator.true_X_WC().inverse() *
+          vision::MarkerCornersInMarker(config.cell.board.marker_size_m);
+      std::array<Eigen::Vector2d, 4> true_px;
+      for (int k = 0; k < 4; ++k) true_px[k] = ProjectToPixel(frame.camera, p_CCorner.col(k));
+      for (int k = 0; k < 4; ++k) {
+        const CornerFrame corner = CornerFrameOf(true_px, k);
+        const Eigen::Vector2d e = detection.corners_px[k] - true_px[k];
+        const double s4 = std::sin(4 * corner.grid_turn_rad);
+        inward.push_back(e.dot(corner.inward));
+        sin4.push_back(s4);
+        tangential_residual.push_back(e.dot(corner.tangential) +
+                                      model.corner_turn_amplitude_px * s4);
+      }
+    }
+  }
+  const auto mean_sd = [](const std::vector<double>& v) {
+    double m = 0, s2 = 0;
+    for (double x : v) m += x / v.size();
+    for (double x : v) s2 += (x - m) * (x - m) / (v.size() - 1);
+    return std::pair(m, std::sqrt(s2));
+  };
+  const auto [inward_mean, inward_sd] = mean_sd(inward);
+  const auto [tangential_mean, tangential_sd] = mean_sd(tangential_residual);
+  // The amplitude's least-squares correction through the origin, and its standard error.
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < sin4.size(); ++i) {
+    sxy += sin4[i] * tangential_residual[i];
+    sxx += sin4[i] * sin4[i];
+  }
+  const double amplitude_px = model.corner_turn_amplitude_px - sxy / sxx;
+  std::cout << "rendered corner error over " << inward.size() << " corners: inward " << inward_mean
+            << " +- " << inward_sd << " px (model " << model.corner_inward_bias_px << " +- "
+            << model.corner_inward_sd_px << "), tangential amplitude " << amplitude_px
+            << " px (model " << model.corner_turn_amplitude_px << "), residual " << tangential_mean
+            << " +- " << tangential_sd << " px (model sd " << model.corner_tangential_sd_px << ")\n";
+  // Means within 3 standard errors of 80 corners, widened by 1.15 for the residuals' +0.10
+  // correlation within a view (4 corners: variance x 1.3), plus 0.01 px for the procedure's
+  // captures against all the measured views (0.131 against 0.122 px inward): 0.04 px.
+  const double se_inward = model.corner_inward_sd_px / std::sqrt(double(inward.size()));
+  EXPECT_NEAR(inward_mean, model.corner_inward_bias_px, 3 * 1.15 * se_inward + 0.01);
+  const double se_tangential = model.corner_tangential_sd_px / std::sqrt(double(inward.size()));
+  EXPECT_NEAR(tangential_mean, 0, 3 * 1.15 * se_tangential + 0.01);
+  EXPECT_NEAR(amplitude_px, model.corner_turn_amplitude_px,
+              3 * 1.15 * model.corner_tangential_sd_px / std::sqrt(sxx));
+  // Spreads: a sample sd of 80 values is within 24 % of the true one at 3 sigma (1 / sqrt(160) =
+  // 8 % relative sd); the procedure's captures spread 9 % less than all the views inward: 35 %.
+  EXPECT_NEAR(inward_sd, model.corner_inward_sd_px, 0.35 * model.corner_inward_sd_px);
+  EXPECT_NEAR(tangential_sd, model.corner_tangential_sd_px, 0.35 * model.corner_tangential_sd_px);
+}
+
 }  // namespace
 }  // namespace rigidcal::sim
