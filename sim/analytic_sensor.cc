@@ -79,7 +79,8 @@ int FinderPixels(const CameraIntrinsics& camera, double area_m2, double outline_
 
 CornerFrame CornerFrameOf(const std::array<Eigen::Vector2d, 4>& corners_px, int k) {
   const Eigen::Vector2d& corner = corners_px[static_cast<size_t>(k)];
-  const Eigen::Vector2d to_next = (corners_px[static_cast<size_t>((k + 1) % 4)] - corner).normalized();
+  const Eigen::Vector2d to_next =
+      (corners_px[static_cast<size_t>((k + 1) % 4)] - corner).normalized();
   const Eigen::Vector2d to_previous =
       (corners_px[static_cast<size_t>((k + 3) % 4)] - corner).normalized();
   CornerFrame frame;

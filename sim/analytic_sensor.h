@@ -62,10 +62,10 @@ struct AnalyticSensorModel {
   /// The rendered mode's reference; a real camera has its own corner error of this kind. It is a
   /// property of the renderer and OpenCV, not of a noise knob: present at NoiseConfig::Zero() too
   /// (as in the rendered mode). Pixels.
-  double corner_inward_bias_px = 0.122;    ///< b: mean, along the bisector, inwards.
-  double corner_inward_sd_px = 0.079;      ///< The inward residual's sd per corner.
+  double corner_inward_bias_px = 0.122;     ///< b: mean, along the bisector, inwards.
+  double corner_inward_sd_px = 0.079;       ///< The inward residual's sd per corner.
   double corner_turn_amplitude_px = 0.204;  ///< a: the tangential error -a sin(4 theta).
-  double corner_tangential_sd_px = 0.097;  ///< The tangential residual's sd per corner.
+  double corner_tangential_sd_px = 0.097;   ///< The tangential residual's sd per corner.
   /// Relative depth scale error (NoiseConfig::depth_scale_bias).
   double depth_scale_bias = 0;
   /// Stereo RMS_z = Z^2 s / (f B) at 1 m (the coefficient of Z^2), metres^-1.

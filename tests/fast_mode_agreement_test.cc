@@ -214,10 +214,9 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
   }
   {
     SCOPED_TRACE("TheQuickGraspingBenchmarkAgrees");
-    for (const char* method :
-         {"rigidcal", "rigidcal_procrustes", "rigidcal_colour_range", "tsai", "tsai_depth",
-          "opencv_tsai", "opencv_park", "opencv_horaud", "opencv_daniilidis", "opencv_shah",
-          "opencv_li"})
+    for (const char* method : {"rigidcal", "rigidcal_procrustes", "rigidcal_colour_range", "tsai",
+                               "tsai_depth", "opencv_tsai", "opencv_park", "opencv_horaud",
+                               "opencv_daniilidis", "opencv_shah", "opencv_li"})
       ExpectAgreement(method, FLOOR_GRASPING_RING_FINDER, /*grasping=*/true);
   }
 }

@@ -135,7 +135,8 @@ TEST_F(AnalyticSensorRenderedTest, RenderedCornerErrorMatchesTheModelsTerms) {
             << " +- " << inward_sd << " px (model " << model.corner_inward_bias_px << " +- "
             << model.corner_inward_sd_px << "), tangential amplitude " << amplitude_px
             << " px (model " << model.corner_turn_amplitude_px << "), residual " << tangential_mean
-            << " +- " << tangential_sd << " px (model sd " << model.corner_tangential_sd_px << ")\n";
+            << " +- " << tangential_sd << " px (model sd " << model.corner_tangential_sd_px
+            << ")\n";
   // Means within 3 standard errors of 80 corners, widened by 1.15 for the residuals' +0.10
   // correlation within a view (4 corners: variance x 1.3), plus 0.01 px for the procedure's
   // captures against all the measured views (0.131 against 0.122 px inward): 0.04 px.

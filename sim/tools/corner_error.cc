@@ -4,9 +4,11 @@
 // corner projected with the camera's true pose, in pixels, in the corner's own frame:
 //   inward      along the corner's bisector (the sum of the unit vectors along its two edges in the
 //               image), positive towards the marker's inside;
-//   tangential  across the bisector, the bisector turned +90 degrees in the image (x right, y down):
+//   tangential  across the bisector, the bisector turned +90 degrees in the image (x right, y
+//   down):
 //               the same sense around the outline at all four corners, so a common tangential error
-//               is a turn of the marker about its normal (both sim::CornerFrameOf, the model's own);
+//               is a turn of the marker about its normal (both sim::CornerFrameOf, the model's
+//               own);
 //   edge_1/2    the displacement inwards, normal to each of the corner's two edges (towards corner
 //               k+1 and towards k-1): what cornerSubPix fixes across each edge.
 // Beside them, what it might depend on: the marker's apparent side (px), the viewing angle, the
@@ -80,7 +82,7 @@ struct Corner {
   // edge from corner k to k + 1 in the image (x right, y down, positive clockwise on screen), less
   // the nearest multiple of 90 degrees; the same for all four corners of a square seen face-on.
   double grid_turn_deg = 0;
-  double corner_angle_deg = 0;  // the image angle between its two edges
+  double corner_angle_deg = 0;                      // the image angle between its two edges
   Eigen::Vector2d phase = Eigen::Vector2d::Zero();  // the true corner's sub-pixel part, [-0.5, 0.5)
 };
 
@@ -179,9 +181,10 @@ void PrintRow(const char* label, const std::vector<const Corner*>& cs) {
 }
 
 void PrintHeader(const char* what) {
-  std::printf("\n| %s | corners | inward (px) | tangential (px) | edge 1 (px) | edge 2 (px) | x (px) "
-              "| y (px) |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
-              what);
+  std::printf(
+      "\n| %s | corners | inward (px) | tangential (px) | edge 1 (px) | edge 2 (px) | x (px) "
+      "| y (px) |\n| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+      what);
 }
 
 // Rows binned by a quantity, at the given edges.
@@ -290,9 +293,9 @@ void Summarise(const std::vector<Corner>& corners, int procedure_views) {
       t0, t1, Of(res_turn).sd, Of(tangential_of).sd, Correlation(turn, tangential_of));
 
   // The analytic sensor model's terms (sim/analytic_sensor.h, RenderedCornerError): a constant
-  // inward bias b, a common tangential error -a sin(4 theta) of the grid turn theta (a least-squares
-  // fit through the origin: the error must vanish, by symmetry, where an edge lies along the grid
-  // or along its diagonal), and what is left, per corner, with its correlations.
+  // inward bias b, a common tangential error -a sin(4 theta) of the grid turn theta (a
+  // least-squares fit through the origin: the error must vanish, by symmetry, where an edge lies
+  // along the grid or along its diagonal), and what is left, per corner, with its correlations.
   {
     double sxy = 0, sxx = 0;
     for (const Corner& c : corners) {
@@ -392,8 +395,7 @@ void Summarise(const std::vector<Corner>& corners, int procedure_views) {
         sd / 2);
   }
   // inward-tangential correlation per corner.
-  std::printf("  corr(inward, tangential) of one corner %+.3f\n",
-              Correlation(inward, tangential));
+  std::printf("  corr(inward, tangential) of one corner %+.3f\n", Correlation(inward, tangential));
 
   // Between views: the same seed's procedure captures (different ECM poses, the same cell), and
   // the same capture of consecutive seeds (the same nominal pose, another jittered cell), corner by
@@ -497,8 +499,8 @@ int main(int argc, char** argv) {
       out << c.seed << ',' << c.view << ',' << c.corner << ',' << c.error_px.x() << ','
           << c.error_px.y() << ',' << c.inward_px << ',' << c.tangential_px << ',' << c.edge1_px
           << ',' << c.edge2_px << ',' << c.side_px << ',' << c.view_angle_deg << ','
-          << c.edge_angle_deg << ',' << c.grid_turn_deg << ',' << c.corner_angle_deg << ',' << c.phase.x() << ','
-          << c.phase.y() << '\n';
+          << c.edge_angle_deg << ',' << c.grid_turn_deg << ',' << c.corner_angle_deg << ','
+          << c.phase.x() << ',' << c.phase.y() << '\n';
     }
   }
   std::printf("%s noise, %d seeds from %llu, %d extra views per seed: %zu corners\n", noise.c_str(),
