@@ -28,6 +28,32 @@ find_package(mujoco 2.2 REQUIRED)                      # sim: the simulated cell
 find_package(urdfdom REQUIRED)                         # sim: the arm models
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)    # sim: headless rendering through EGL
 
+# The ROS 1 hardware backend (rig/ros/; `rigidcal record --backend ros`, `rigidcal sim-node`):
+# AUTO builds it when Debian's ROS 1 packages are found (scripts/setup.sh installs them), ON
+# requires them, OFF leaves it out. Without it everything else builds and tests the same.
+set(RIGIDCAL_WITH_ROS AUTO CACHE STRING "Build the ROS 1 backend: AUTO (if found), ON or OFF")
+set_property(CACHE RIGIDCAL_WITH_ROS PROPERTY STRINGS AUTO ON OFF)
+set(RIGIDCAL_ROS_ENABLED OFF)
+if(NOT RIGIDCAL_WITH_ROS STREQUAL "OFF")
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    # Debian's ROS 1 is catkin-less: its packages install pkg-config files.
+    pkg_check_modules(ROS1 IMPORTED_TARGET roscpp std_msgs sensor_msgs geometry_msgs)
+  endif()
+  if(ROS1_FOUND)
+    set(RIGIDCAL_ROS_ENABLED ON)
+    message(STATUS "rigidcal: the ROS 1 backend is on (roscpp ${ROS1_roscpp_VERSION})")
+  elseif(RIGIDCAL_WITH_ROS STREQUAL "ON")
+    message(FATAL_ERROR "rigidcal: RIGIDCAL_WITH_ROS=ON but roscpp, std_msgs, sensor_msgs, "
+                        "or geometry_msgs was not found by pkg-config (scripts/setup.sh installs them)")
+  else()
+    message(STATUS "rigidcal: the ROS 1 backend is off: roscpp, std_msgs, sensor_msgs and geometry_msgs "
+                   "were not all found by pkg-config (scripts/setup.sh installs them)")
+  endif()
+else()
+  message(STATUS "rigidcal: the ROS 1 backend is off (RIGIDCAL_WITH_ROS=OFF)")
+endif()
+
 if(RIGIDCAL_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

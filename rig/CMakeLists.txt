@@ -15,3 +15,4 @@ if(RIGIDCAL_BUILD_TESTS)
 endif()
 
 add_subdirectory(replay)
+add_subdirectory(ros)

@@ -1,0 +1,44 @@
+# The ROS 1 hardware backend (rig/ros/README.md).
+#
+# rigidcal::rig_ros_common: its ROS-free part (the recording configuration, motion safety, the
+# still window), built and tested with or without ROS, so that the safety checks are always tested.
+rigidcal_library(rig_ros_common
+  SOURCES record_config.cc safety.cc
+  PUBLIC_DEPENDS rigidcal::rig rigidcal::kinematics rigidcal::calib
+  PRIVATE_DEPENDS rigidcal::dataset)
+
+if(RIGIDCAL_BUILD_TESTS)
+  foreach(name safety record_config)
+    rigidcal_test(rig_ros_${name}_test
+      SOURCES test/${name}_test.cc
+      DEPENDS rigidcal::rig_ros_common rigidcal::dataset rigidcal::calib_testing
+      LABELS unit)
+  endforeach()
+endif()
+
+if(NOT RIGIDCAL_ROS_ENABLED)
+  return()
+endif()
+
+# rigidcal::rig_ros: the backend itself, the only place that includes ROS headers (roscpp and the
+# message headers, found through pkg-config: Debian's ROS 1 is catkin-less). ROS 1's generated
+# messages use std::allocator<void>::rebind, which C++20 removed, so the translation units that
+# include them are C++17; their public headers (ros_rig.h, ros_node.h, sim_node.h) are ROS-free.
+rigidcal_library(rig_ros
+  SOURCES conversions.cc ros_rig.cc ros_node.cc
+  PUBLIC_DEPENDS rigidcal::rig_ros_common rigidcal::rig
+  PRIVATE_DEPENDS PkgConfig::ROS1 rigidcal::kinematics)
+# The simulator as a ROS node (rigidcal sim-node).
+rigidcal_library(rig_ros_sim_node
+  SOURCES sim_node.cc
+  PUBLIC_DEPENDS rigidcal::sim
+  PRIVATE_DEPENDS rigidcal::rig_ros PkgConfig::ROS1 rigidcal::dataset)
+set_target_properties(rigidcal_rig_ros rigidcal_rig_ros_sim_node PROPERTIES CXX_STANDARD 17)
+
+if(RIGIDCAL_BUILD_TESTS)
+  rigidcal_test(rig_ros_conversions_test
+    SOURCES test/conversions_test.cc
+    DEPENDS rigidcal::rig_ros PkgConfig::ROS1
+    LABELS unit)
+  set_target_properties(rig_ros_conversions_test PROPERTIES CXX_STANDARD 17)
+endif()

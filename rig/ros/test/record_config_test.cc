@@ -1,0 +1,93 @@
+// The recording configuration: rig/ros/record.yaml is the compiled defaults written out; every key
+// is read with its unit; bad values are refused naming the file, the line and the key.
+#include "rig/ros/record_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "calib/test/testing.h"
+#include "dataset/dataset.h"
+
+namespace rigidcal::rig::ros_backend {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Write(const std::string& text) {
+  const fs::path file = testing::TestTempPath("record.yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    LoadRecordConfig(Write(text));
+  } catch (const dataset::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
+  const RecordConfig loaded = LoadRecordConfig("rig/ros/record.yaml");
+  const RecordConfig defaults = DefaultRecordConfig();
+  ASSERT_EQ(loaded.arms.size(), defaults.arms.size());
+  for (size_t i = 0; i < loaded.arms.size(); ++i) {
+    EXPECT_EQ(loaded.arms[i].name, defaults.arms[i].name);
+    EXPECT_EQ(loaded.arms[i].prefix, defaults.arms[i].prefix);
+    EXPECT_EQ(loaded.arms[i].measured_cp_type, defaults.arms[i].measured_cp_type);
+    EXPECT_EQ(loaded.arms[i].require_operating_state, defaults.arms[i].require_operating_state);
+  }
+  EXPECT_EQ(loaded.camera.color_topic, defaults.camera.color_topic);
+  EXPECT_EQ(loaded.camera.depth_topic, defaults.camera.depth_topic);
+  EXPECT_EQ(loaded.camera.camera_info_topic, defaults.camera.camera_info_topic);
+  EXPECT_DOUBLE_EQ(loaded.camera.sync_tolerance_s, defaults.camera.sync_tolerance_s);
+  EXPECT_DOUBLE_EQ(loaded.timing.topic_timeout_s, defaults.timing.topic_timeout_s);
+  EXPECT_DOUBLE_EQ(loaded.timing.still_window_s, defaults.timing.still_window_s);
+  EXPECT_NEAR(loaded.timing.still_position_m, defaults.timing.still_position_m, 1e-12);
+  EXPECT_NEAR(loaded.timing.revolute_tolerance_rad, defaults.timing.revolute_tolerance_rad, 1e-12);
+  for (const auto& [arm, envelope] : defaults.envelope) {
+    const ArmEnvelope& other = loaded.envelope.at(arm);
+    EXPECT_TRUE(testing::CompareMatrices(other.joint_lower, envelope.joint_lower, 1e-12)) << arm;
+    EXPECT_TRUE(testing::CompareMatrices(other.joint_upper, envelope.joint_upper, 1e-12)) << arm;
+    EXPECT_TRUE(testing::CompareMatrices(other.p_BTip_min, envelope.p_BTip_min, 1e-12)) << arm;
+    EXPECT_TRUE(testing::CompareMatrices(other.p_BTip_max, envelope.p_BTip_max, 1e-12)) << arm;
+    EXPECT_NEAR(other.max_revolute_speed_rad_s, envelope.max_revolute_speed_rad_s, 1e-12) << arm;
+    EXPECT_NEAR(other.max_tip_speed_m_s, envelope.max_tip_speed_m_s, 1e-12) << arm;
+  }
+  EXPECT_TRUE(testing::CompareMatrices(loaded.ecm_calibration_jp, defaults.ecm_calibration_jp, 1e-12));
+  ASSERT_EQ(loaded.ecm_further_jp.size(), defaults.ecm_further_jp.size());
+  for (size_t j = 0; j < loaded.ecm_further_jp.size(); ++j) {
+    EXPECT_TRUE(testing::CompareMatrices(loaded.ecm_further_jp[j], defaults.ecm_further_jp[j], 1e-12));
+  }
+  EXPECT_TRUE(testing::CompareTransforms(loaded.X_KA, defaults.X_KA, 0, 1e-12));
+  EXPECT_EQ(loaded.board.dot_count(), defaults.board.dot_count());
+  EXPECT_EQ(WhyRecordConfigInvalid(defaults), "");
+}
+
+TEST(RecordConfigTest, UnitsAreConvertedAtTheBoundary) {
+  const RecordConfig config = LoadRecordConfig(Write(
+      "procedure:\n  ecm_calibration_jp: [0.1, 0, 0.02, 0]\n"
+      "timing: {still_position_mm: 0.3, still_rotation_deg: 1}\n"));
+  EXPECT_NEAR(config.ecm_calibration_jp[0], 0.1, 1e-12);
+  EXPECT_NEAR(config.ecm_calibration_jp[2], 0.020, 1e-12);
+  EXPECT_NEAR(config.timing.still_position_m, 3e-4, 1e-12);
+  EXPECT_NEAR(config.timing.still_rotation_rad, std::numbers::pi / 180, 1e-12);
+}
+
+TEST(RecordConfigTest, BadValuesNameTheKey) {
+  EXPECT_NE(ErrorOf("timing: {topic_timeout_s: 5, still_windw_s: 1}\n").find("still_windw_s"), std::string::npos);
+  EXPECT_NE(ErrorOf("arms:\n  PSM3: {prefix: /PSM3}\n").find("unknown arm"), std::string::npos);
+  EXPECT_NE(ErrorOf("arms:\n  ECM: {measured_cp_type: Pose}\n").find("measured_cp_type"), std::string::npos);
+  EXPECT_NE(ErrorOf("procedure:\n  ecm_calibration_jp: [0, 0, 0]\n").find("4 joint values"), std::string::npos);
+  // A capture pose outside the envelope is refused when the file is read, before any motion.
+  EXPECT_NE(ErrorOf("procedure:\n  ecm_further_jp: [[0.5, 0, 0, 0], [0, 0.1, 0, 0]]\n").find("outside the envelope"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("arms:\n  PSM1: {}\n").find("ECM"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rigidcal::rig::ros_backend
