@@ -1,0 +1,733 @@
+#include "rig/ros/ros_rig.h"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/master.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "calib/frames.h"
+#include "kinematics/inverse_kinematics.h"
+#include "rig/ros/conversions.h"
+#include "rig/ros/crtk_operating_state.h"
+
+namespace rigidcal::rig::ros_backend {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;  // this file is C++17 (ROS 1's headers), no <numbers>
+
+std::string Seconds(double s) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << s << " s";
+  return out.str();
+}
+
+void ThrowIfInterrupted(const std::atomic<bool>* interrupt) {
+  if (interrupt && interrupt->load()) throw Interrupted("interrupted (Ctrl-C)");
+}
+
+// Waits under `lock` until pred() holds; false when timeout_s passes first. Throws Interrupted
+// when the interrupt flag is set meanwhile.
+template <class Predicate>
+bool WaitFor(std::unique_lock<std::mutex>& lock, std::condition_variable& cv, double timeout_s,
+             const std::atomic<bool>* interrupt, Predicate pred) {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  while (!pred()) {
+    ThrowIfInterrupted(interrupt);
+    if (SteadyClock::now() >= deadline) return false;
+    cv.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+// Waits until a publisher has a subscriber, so that the first message is not lost.
+void WaitForSubscriber(const ros::Publisher& publisher, double timeout_s,
+                       const std::atomic<bool>* interrupt) {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  while (publisher.getNumSubscribers() == 0) {
+    ThrowIfInterrupted(interrupt);
+    if (SteadyClock::now() >= deadline) {
+      throw TopicTimeout(publisher.getTopic(),
+                         "timeout: nothing subscribes to " + publisher.getTopic() + " after " +
+                             Seconds(timeout_s) + " (is the dVRK console / sim-node running?)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+// The type of `topic` as the master knows it, waiting until the topic is advertised.
+std::string TopicType(const std::string& topic, double timeout_s,
+                      const std::atomic<bool>* interrupt) {
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+  while (true) {
+    ros::master::V_TopicInfo topics;
+    if (ros::master::getTopics(topics)) {
+      for (const ros::master::TopicInfo& info : topics) {
+        if (info.name == topic) return info.datatype;
+      }
+    }
+    ThrowIfInterrupted(interrupt);
+    if (SteadyClock::now() >= deadline) {
+      throw TopicTimeout(topic, "timeout: " + topic + " is not advertised after " +
+                                    Seconds(timeout_s) + " (ROS master " +
+                                    ros::master::getURI() + ")");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+
+std::string JoinTopic(const std::string& prefix, const std::string& name) {
+  return (!prefix.empty() && prefix.back() == '/') ? prefix + name : prefix + "/" + name;
+}
+
+struct CpSample {
+  Eigen::Isometry3d X_BTip;
+  ros::Time stamp;
+};
+
+struct JsSample {
+  Eigen::VectorXd q;
+  ros::Time stamp;
+};
+
+}  // namespace
+
+// --- the arm ------------------------------------------------------------------------------------
+
+class RosArm : public Arm {
+ public:
+  RosArm(const RosArmConfig& arm, const RecordConfig& config, const RosRigOptions& options,
+         ros::NodeHandle& node)
+      : arm_(arm),
+        timing_(config.timing),
+        envelope_(config.envelope.at(arm.name)),
+        model_(NominalModelOf(arm.name)),
+        options_(options),
+        log_(options.log ? *options.log : std::cout) {
+    const auto commanded = options.commanded.find(arm.name);
+    commanded_ = commanded != options.commanded.end() && commanded->second;
+    js_topic_ = JoinTopic(arm.prefix, "measured_js");
+    cp_topic_ = JoinTopic(arm.prefix, "measured_cp");
+    state_topic_ = JoinTopic(arm.prefix, "operating_state");
+    js_sub_ = node.subscribe(js_topic_, 100, &RosArm::OnJointState, this);
+    cp_type_ = arm.measured_cp_type == "auto"
+                   ? TopicType(cp_topic_, timing_.topic_timeout_s, options.interrupt)
+                   : "geometry_msgs/" + arm.measured_cp_type;
+    if (cp_type_ == "geometry_msgs/PoseStamped") {
+      cp_sub_ = node.subscribe(cp_topic_, 100, &RosArm::OnPoseStamped, this);
+    } else if (cp_type_ == "geometry_msgs/TransformStamped") {
+      cp_sub_ = node.subscribe(cp_topic_, 100, &RosArm::OnTransformStamped, this);
+    } else {
+      throw std::runtime_error(cp_topic_ + " is of type " + cp_type_ +
+                               "; expected geometry_msgs/PoseStamped or TransformStamped");
+    }
+    if (arm.require_operating_state) {
+      state_sub_ = node.subscribe(state_topic_, 10, &RosArm::OnOperatingState, this);
+    }
+    if (!options.dry_run) {
+      move_jp_pub_ = node.advertise<sensor_msgs::JointState>(JoinTopic(arm.prefix, "move_jp"), 10);
+      if (arm.move_cp_type == "TransformStamped") {
+        move_cp_pub_ = node.advertise<geometry_msgs::TransformStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
+      } else {
+        move_cp_pub_ = node.advertise<geometry_msgs::PoseStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
+      }
+      hold_pub_ = node.advertise<std_msgs::Empty>(JoinTopic(arm.prefix, "hold"), 1);
+    }
+  }
+
+  const std::string& name() const override { return arm_.name; }
+  int dof() const override { return model_.dof(); }
+
+  JointState measured_js() override {
+    std::unique_lock lock(mutex_);
+    const bool fresh = WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
+                               [&] { return js_ && IsFresh(js_->stamp, timing_.arm_max_age_s); });
+    if (!fresh) throw TopicTimeout(js_topic_, "timeout: " + WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
+    if (js_->q.size() != model_.dof()) {
+      throw std::runtime_error(js_topic_ + " reports " + std::to_string(js_->q.size()) +
+                               " joint positions; " + arm_.name + " has " +
+                               std::to_string(model_.dof()));
+    }
+    return {js_->q, js_->stamp.toSec()};
+  }
+
+  /// The mean of measured_cp over a still window that starts now; throws ArmMovingError when the
+  /// readings spread more than the configured still tolerances.
+  CartesianState measured_cp() override {
+    const ros::Time start = ros::Time::now();
+    const ros::Time end = start + ros::Duration(timing_.still_window_s);
+    std::unique_lock lock(mutex_);
+    auto window_complete = [&] {
+      if (cp_.empty() || cp_.back().stamp < end) return false;
+      int count = 0;
+      for (const CpSample& s : cp_) count += s.stamp > start ? 1 : 0;
+      return count >= timing_.still_min_samples;
+    };
+    if (!WaitFor(lock, cv_, timing_.still_window_s + timing_.topic_timeout_s, options_.interrupt,
+                 window_complete)) {
+      throw TopicTimeout(cp_topic_, "timeout: no " + std::to_string(timing_.still_min_samples) +
+                                        " readings over the " + Seconds(timing_.still_window_s) +
+                                        " still window on " + cp_topic_ + " within " +
+                                        Seconds(timing_.still_window_s + timing_.topic_timeout_s) +
+                                        " (" + WhyNoFreshReading(cp_topic_, cp_.empty() ? nullptr : &cp_.back().stamp, cp_zero_stamps_) + ")");
+    }
+    std::vector<Eigen::Isometry3d> readings;
+    for (const CpSample& s : cp_) {
+      if (s.stamp > start && s.stamp <= end) readings.push_back(s.X_BTip);
+    }
+    if (static_cast<int>(readings.size()) < timing_.still_min_samples) {
+      throw TopicTimeout(cp_topic_, cp_topic_ + ": only " + std::to_string(readings.size()) +
+                                        " readings in the still window");
+    }
+    lock.unlock();
+    const StillWindow window = SummariseStillWindow(readings);
+    if (window.max_position_spread_m > timing_.still_position_m ||
+        window.max_rotation_spread_rad > timing_.still_rotation_rad) {
+      std::ostringstream why;
+      why << std::fixed << std::setprecision(2) << arm_.name << " moved during the "
+          << timing_.still_window_s << " s still window: its tip strayed "
+          << window.max_position_spread_m * 1e3 << " mm and "
+          << window.max_rotation_spread_rad * 180 / kPi << " deg from its mean (at most "
+          << timing_.still_position_m * 1e3 << " mm, "
+          << timing_.still_rotation_rad * 180 / kPi << " deg)";
+      throw ArmMovingError(why.str());
+    }
+    return {window.X_BTip_mean, end.toSec()};
+  }
+
+  void move_jp(const Eigen::VectorXd& goal) override {
+    if (goal.size() != dof()) {
+      throw std::invalid_argument("move_jp(" + arm_.name + "): goal has " +
+                                  std::to_string(goal.size()) + " joints, the arm " +
+                                  std::to_string(dof()));
+    }
+    const Eigen::VectorXd q_start = measured_js().position;
+    // The envelope first: nothing is published for a motion that leaves it.
+    const JointMotionPlan plan =
+        PlanJointMotion(model_, envelope_, q_start, goal, 1.0 / timing_.command_rate_hz);
+    if (!commanded_) {
+      AskPersonToMove(plan);
+      return;
+    }
+    if (options_.dry_run) {
+      log_ << "dry run, not commanded: " << plan.Describe() << std::endl;
+      return;
+    }
+    RequireReady();
+    WaitForSubscriber(move_jp_pub_, timing_.topic_timeout_s, options_.interrupt);
+    log_ << "commanding " << plan.Describe() << std::endl;
+    try {
+      ros::WallRate rate(timing_.command_rate_hz);
+      for (const Eigen::VectorXd& step : plan.steps) {
+        ThrowIfInterrupted(options_.interrupt);
+        move_jp_pub_.publish(JointStateMsg(step, ros::Time::now()));
+        rate.sleep();
+      }
+      WaitArrived(goal);
+    } catch (const Interrupted&) {
+      Hold();
+      throw Interrupted(arm_.name + ": interrupted (Ctrl-C) during " + plan.Describe() +
+                        "; told the arm to hold where it is");
+    }
+  }
+
+  void move_cp(const CartesianGoal& goal) override {
+    const Eigen::VectorXd q_start = measured_js().position;
+    kinematics::IkOptions ik;
+    ik.task = goal.constraint == GoalConstraint::kPose ? kinematics::IkTask::kPose
+              : goal.constraint == GoalConstraint::kPosition ? kinematics::IkTask::kPosition
+                                                             : kinematics::IkTask::kPositionAndApproach;
+    const kinematics::IkResult result = kinematics::SolveIk(model_, goal.X_BTip, q_start, ik);
+    if (!result.converged) {
+      throw UnreachableError(arm_.name, "move_cp goal", result.position_residual_m,
+                             result.orientation_residual_rad, result.why);
+    }
+    // The joint path to the nominal IK solution is what the envelope is checked on; the Cartesian
+    // steps below follow the straight tip path, itself checked against the tip box.
+    const JointMotionPlan plan =
+        PlanJointMotion(model_, envelope_, q_start, result.q, 1.0 / timing_.command_rate_hz);
+    const Eigen::Isometry3d X_start = kinematics::ForwardKinematics(model_, q_start);
+    const Eigen::Isometry3d X_goal = kinematics::ForwardKinematics(model_, result.q);
+    if (!commanded_) {
+      AskPersonToMove(plan);
+      return;
+    }
+    const size_t steps = plan.steps.size();
+    const Eigen::Quaterniond q0(X_start.rotation()), q1(X_goal.rotation());
+    std::vector<Eigen::Isometry3d> poses;
+    for (size_t s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(steps);
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.linear() = q0.slerp(t, q1).toRotationMatrix();
+      X.translation() = (1 - t) * X_start.translation() + t * X_goal.translation();
+      for (int k = 0; k < 3; ++k) {
+        if (X.translation()[k] < envelope_.p_BTip_min[k] || X.translation()[k] > envelope_.p_BTip_max[k]) {
+          throw MotionRefused("refused: " + arm_.name + " move_cp: the straight tip path leaves the envelope's box");
+        }
+      }
+      poses.push_back(X);
+    }
+    if (options_.dry_run) {
+      log_ << "dry run, not commanded: " << arm_.name << " move_cp along " << steps
+           << " steps over " << Seconds(plan.duration_s()) << " (" << plan.Describe() << ")"
+           << std::endl;
+      return;
+    }
+    RequireReady();
+    WaitForSubscriber(move_cp_pub_, timing_.topic_timeout_s, options_.interrupt);
+    log_ << "commanding " << arm_.name << " move_cp in " << steps << " steps" << std::endl;
+    try {
+      ros::WallRate rate(timing_.command_rate_hz);
+      for (const Eigen::Isometry3d& X : poses) {
+        ThrowIfInterrupted(options_.interrupt);
+        if (arm_.move_cp_type == "TransformStamped") {
+          geometry_msgs::TransformStamped msg;
+          msg.header.stamp = ros::Time::now();
+          msg.transform = TransformMsgFromTransform(X);
+          move_cp_pub_.publish(msg);
+        } else {
+          geometry_msgs::PoseStamped msg;
+          msg.header.stamp = ros::Time::now();
+          msg.pose = PoseMsgFromTransform(X);
+          move_cp_pub_.publish(msg);
+        }
+        rate.sleep();
+      }
+      WaitArrived(result.q);
+    } catch (const Interrupted&) {
+      Hold();
+      throw Interrupted(arm_.name + ": interrupted (Ctrl-C) during move_cp; told the arm to hold");
+    }
+  }
+
+  void Hold() {
+    if (options_.dry_run || !commanded_) return;
+    std::optional<Eigen::VectorXd> q;
+    {
+      std::lock_guard lock(mutex_);
+      if (js_ && js_->q.size() == model_.dof()) q = js_->q;
+    }
+    if (q) move_jp_pub_.publish(JointStateMsg(*q, ros::Time::now()));
+    hold_pub_.publish(std_msgs::Empty());
+  }
+
+  std::vector<std::pair<std::string, std::string>> Topics() const {
+    std::vector<std::pair<std::string, std::string>> topics = {
+        {js_topic_, "sensor_msgs/JointState"}, {cp_topic_, cp_type_}};
+    if (arm_.require_operating_state) topics.emplace_back(state_topic_, "crtk_msgs/operating_state");
+    if (!options_.dry_run) {
+      topics.emplace_back(move_jp_pub_.getTopic(), "sensor_msgs/JointState");
+      topics.emplace_back(move_cp_pub_.getTopic(), "geometry_msgs/" + arm_.move_cp_type);
+    }
+    return topics;
+  }
+
+ private:
+  bool IsFresh(const ros::Time& stamp, double max_age_s) const {
+    return !stamp.isZero() && (ros::Time::now() - stamp).toSec() <= max_age_s;
+  }
+
+  std::string WhyNoFreshReading(const std::string& topic, const ros::Time* last, int zero_stamps) const {
+    std::ostringstream why;
+    why << "no fresh reading on " << topic << " within " << Seconds(timing_.topic_timeout_s);
+    if (!last) {
+      why << ": none received";
+    } else {
+      why << ": the last one is " << Seconds((ros::Time::now() - *last).toSec()) << " old (at most "
+          << Seconds(timing_.arm_max_age_s) << ")";
+    }
+    if (zero_stamps > 0) why << "; " << zero_stamps << " readings stamped 0 (CRTK's invalid) were refused";
+    return why.str();
+  }
+
+  void AskPersonToMove(const JointMotionPlan& plan) {
+    if (!options_.ask_person) {
+      throw std::logic_error(arm_.name + ": not commanded and nobody to ask to move it");
+    }
+    std::ostringstream request;
+    request << arm_.name << ": move the arm by hand to about " << plan.Describe().substr(plan.Describe().find(" to ") + 4)
+            << ", keep it there and press Enter";
+    options_.ask_person(request.str());
+  }
+
+  void RequireReady() {
+    if (!arm_.require_operating_state) return;
+    std::unique_lock lock(mutex_);
+    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt, [&] { return state_.has_value(); })) {
+      throw TopicTimeout(state_topic_, "timeout: no message on " + state_topic_ + " within " +
+                                           Seconds(timing_.topic_timeout_s) +
+                                           " (nothing is commanded to an arm whose state is unknown)");
+    }
+    if (state_->state != "ENABLED" || !state_->is_homed) {
+      throw ArmNotReady(arm_.name + " is " + state_->state + (state_->is_homed ? "" : " and not homed") +
+                        " (" + state_topic_ + "): enable and home it in the dVRK console; "
+                        "nothing was commanded");
+    }
+  }
+
+  void WaitArrived(const Eigen::VectorXd& goal) {
+    std::unique_lock lock(mutex_);
+    const ros::Time after = ros::Time::now();
+    auto arrived = [&] {
+      if (!js_ || js_->stamp < after || js_->q.size() != goal.size()) return false;
+      for (int i = 0; i < goal.size(); ++i) {
+        const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+        if (std::abs(js_->q[i] - goal[i]) > (revolute ? timing_.revolute_tolerance_rad : timing_.prismatic_tolerance_m)) return false;
+      }
+      return true;
+    };
+    if (!WaitFor(lock, cv_, timing_.motion_timeout_s, options_.interrupt, arrived)) {
+      std::ostringstream why;
+      why << "timeout: " << arm_.name << " did not arrive at its goal within "
+          << Seconds(timing_.motion_timeout_s) << " (" << js_topic_;
+      if (!js_) {
+        why << " has sent nothing)";
+      } else {
+        why << " last at " << Seconds((ros::Time::now() - js_->stamp).toSec()) << " ago, off the goal by "
+            << (js_->q.size() == goal.size() ? (js_->q - goal).cwiseAbs().maxCoeff() : -1.0) << " rad or m)";
+      }
+      throw TopicTimeout(js_topic_, why.str());
+    }
+  }
+
+  void OnJointState(const sensor_msgs::JointState::ConstPtr& msg) {
+    std::lock_guard lock(mutex_);
+    if (msg->header.stamp.isZero()) {
+      ++js_zero_stamps_;
+      return;
+    }
+    js_ = JsSample{JointPositionsFromMsg(*msg), msg->header.stamp};
+    cv_.notify_all();
+  }
+
+  void AddCp(const Eigen::Isometry3d& X, const ros::Time& stamp) {
+    std::lock_guard lock(mutex_);
+    if (stamp.isZero()) {
+      ++cp_zero_stamps_;
+      return;
+    }
+    cp_.push_back({X, stamp});
+    while (cp_.size() > 2000) cp_.pop_front();
+    cv_.notify_all();
+  }
+
+  void OnPoseStamped(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+    try {
+      AddCp(TransformFromPoseMsg(msg->pose), msg->header.stamp);
+    } catch (const std::invalid_argument&) {
+      std::lock_guard lock(mutex_);
+      ++cp_zero_stamps_;  // an invalid pose is refused like an invalid stamp
+    }
+  }
+
+  void OnTransformStamped(const geometry_msgs::TransformStamped::ConstPtr& msg) {
+    try {
+      AddCp(TransformFromTransformMsg(msg->transform), msg->header.stamp);
+    } catch (const std::invalid_argument&) {
+      std::lock_guard lock(mutex_);
+      ++cp_zero_stamps_;
+    }
+  }
+
+  void OnOperatingState(const crtk_msgs::operating_state::ConstPtr& msg) {
+    std::lock_guard lock(mutex_);
+    state_ = *msg;
+    cv_.notify_all();
+  }
+
+  RosArmConfig arm_;
+  RosTiming timing_;
+  ArmEnvelope envelope_;
+  kinematics::ArmModel model_;
+  const RosRigOptions& options_;
+  std::ostream& log_;
+  bool commanded_ = false;
+  std::string js_topic_, cp_topic_, state_topic_, cp_type_;
+  ros::Subscriber js_sub_, cp_sub_, state_sub_;
+  ros::Publisher move_jp_pub_, move_cp_pub_, hold_pub_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<JsSample> js_;
+  std::deque<CpSample> cp_;
+  std::optional<crtk_msgs::operating_state> state_;
+  int js_zero_stamps_ = 0, cp_zero_stamps_ = 0;
+};
+
+// --- the camera ---------------------------------------------------------------------------------
+
+class RosCamera : public Camera {
+ public:
+  RosCamera(const RecordConfig& config, const RosRigOptions& options, ros::NodeHandle& node)
+      : camera_(config.camera), timing_(config.timing), options_(options) {
+    color_sub_ = node.subscribe(camera_.color_topic, 2, &RosCamera::OnColor, this);
+    depth_sub_ = node.subscribe(camera_.depth_topic, 2, &RosCamera::OnDepth, this);
+    info_sub_ = node.subscribe(camera_.camera_info_topic, 2, &RosCamera::OnInfo, this);
+  }
+
+  CameraIntrinsics intrinsics() const override {
+    std::unique_lock lock(mutex_);
+    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt, [&] { return info_ != nullptr; })) {
+      throw TopicTimeout(camera_.camera_info_topic, "timeout: no message on " + camera_.camera_info_topic +
+                                                        " within " + Seconds(timing_.topic_timeout_s));
+    }
+    return IntrinsicsFromCameraInfo(*info_);
+  }
+
+  RgbdFrame capture() override {
+    const ros::Time request = ros::Time::now();
+    sensor_msgs::ImageConstPtr color, depth;
+    sensor_msgs::CameraInfoConstPtr info;
+    {
+      std::unique_lock lock(mutex_);
+      auto matched = [&] {
+        for (auto c = color_.rbegin(); c != color_.rend(); ++c) {
+          if ((*c)->header.stamp < request) break;
+          for (auto d = depth_.rbegin(); d != depth_.rend(); ++d) {
+            if ((*d)->header.stamp < request) break;
+            if (std::abs(((*c)->header.stamp - (*d)->header.stamp).toSec()) <= camera_.sync_tolerance_s) {
+              color = *c;
+              depth = *d;
+              return info_ != nullptr;
+            }
+          }
+        }
+        return false;
+      };
+      const double timeout_s = timing_.topic_timeout_s;
+      if (!WaitFor(lock, cv_, timeout_s, options_.interrupt, matched)) {
+        std::ostringstream why;
+        why << "timeout: no colour and depth frame stamped within "
+            << camera_.sync_tolerance_s * 1e3 << " ms of each other and newer than the request on "
+            << camera_.color_topic << " and " << camera_.depth_topic << " within " << Seconds(timeout_s)
+            << " (last colour: " << Age(color_) << ", last depth: " << Age(depth_)
+            << (info_ ? "" : "; nothing on " + camera_.camera_info_topic) << ")";
+        const std::string topic = color_.empty() || Stale(color_) ? camera_.color_topic
+                                  : depth_.empty() || Stale(depth_) ? camera_.depth_topic
+                                                                    : camera_.camera_info_topic;
+        throw TopicTimeout(topic, why.str());
+      }
+      info = info_;
+    }
+    if (color->header.stamp.isZero() || (ros::Time::now() - color->header.stamp).toSec() > timing_.camera_max_age_s) {
+      throw TopicTimeout(camera_.color_topic, camera_.color_topic + ": the frame is stale");
+    }
+    RgbdFrame frame;
+    frame.camera = IntrinsicsFromCameraInfo(*info);
+    if (static_cast<int>(color->width) != frame.camera.width || static_cast<int>(color->height) != frame.camera.height ||
+        color->width != depth->width || color->height != depth->height) {
+      throw std::runtime_error("camera: colour " + std::to_string(color->width) + " x " + std::to_string(color->height) +
+                               ", depth " + std::to_string(depth->width) + " x " + std::to_string(depth->height) +
+                               " and " + camera_.camera_info_topic + " " + std::to_string(frame.camera.width) + " x " +
+                               std::to_string(frame.camera.height) +
+                               " differ: the depth must be aligned to colour (" + camera_.depth_topic + ")");
+    }
+    try {
+      frame.rgb = Rgb8FromImageMsg(*color);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(camera_.color_topic + ": " + e.what());
+    }
+    try {
+      frame.depth_mm = DepthMmFromImageMsg(*depth);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(camera_.depth_topic + ": " + e.what());
+    }
+    frame.timestamp_s = color->header.stamp.toSec();
+    return frame;
+  }
+
+ private:
+  static std::string Age(const std::deque<sensor_msgs::ImageConstPtr>& images) {
+    if (images.empty()) return "none received";
+    if (images.back()->header.stamp.isZero()) return "stamped 0 (refused)";
+    return Seconds((ros::Time::now() - images.back()->header.stamp).toSec()) + " old";
+  }
+  bool Stale(const std::deque<sensor_msgs::ImageConstPtr>& images) const {
+    return (ros::Time::now() - images.back()->header.stamp).toSec() > timing_.camera_max_age_s;
+  }
+  void Add(std::deque<sensor_msgs::ImageConstPtr>& images, const sensor_msgs::ImageConstPtr& msg) {
+    std::lock_guard lock(mutex_);
+    if (msg->header.stamp.isZero()) return;  // invalid: refused
+    images.push_back(msg);
+    while (images.size() > 4) images.pop_front();
+    cv_.notify_all();
+  }
+  void OnColor(const sensor_msgs::ImageConstPtr& msg) { Add(color_, msg); }
+  void OnDepth(const sensor_msgs::ImageConstPtr& msg) { Add(depth_, msg); }
+  void OnInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
+    std::lock_guard lock(mutex_);
+    info_ = msg;
+    cv_.notify_all();
+  }
+
+  RosCameraConfig camera_;
+  RosTiming timing_;
+  const RosRigOptions& options_;
+  ros::Subscriber color_sub_, depth_sub_, info_sub_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable cv_;
+  std::deque<sensor_msgs::ImageConstPtr> color_, depth_;
+  sensor_msgs::CameraInfoConstPtr info_;
+};
+
+// --- the rig ------------------------------------------------------------------------------------
+
+struct RosRig::Impl {
+  RosRigOptions options;
+  ros::NodeHandle node;
+  ros::AsyncSpinner spinner{2};
+  std::vector<std::string> names;
+  std::map<std::string, std::unique_ptr<RosArm>, std::less<>> arms;
+  std::unique_ptr<RosCamera> camera;
+};
+
+RosRig::RosRig(const RecordConfig& config, RosRigOptions options) : impl_(std::make_unique<Impl>()) {
+  if (const std::string why = WhyRecordConfigInvalid(config); !why.empty()) {
+    throw std::invalid_argument("RosRig: " + why);
+  }
+  impl_->options = std::move(options);
+  if (!ros::master::check()) {
+    throw TopicTimeout("/rosout", "no ROS master at " + ros::master::getURI() +
+                                      " (set ROS_MASTER_URI; is roscore running?)");
+  }
+  impl_->spinner.start();
+  impl_->camera = std::make_unique<RosCamera>(config, impl_->options, impl_->node);
+  for (const RosArmConfig& arm : config.arms) {
+    impl_->names.push_back(arm.name);
+    impl_->arms[arm.name] = std::make_unique<RosArm>(arm, config, impl_->options, impl_->node);
+  }
+}
+
+RosRig::~RosRig() { impl_->spinner.stop(); }
+
+std::vector<std::string> RosRig::arm_names() const { return impl_->names; }
+
+Arm& RosRig::arm(std::string_view name) {
+  const auto found = impl_->arms.find(name);
+  if (found == impl_->arms.end()) {
+    throw std::invalid_argument("RosRig: no arm '" + std::string(name) + "' in the configuration");
+  }
+  return *found->second;
+}
+
+Camera& RosRig::camera() { return *impl_->camera; }
+
+void RosRig::HoldAll() {
+  for (auto& [name, arm] : impl_->arms) arm->Hold();
+}
+
+std::vector<std::pair<std::string, std::string>> RosRig::TopicsInUse() const {
+  std::vector<std::pair<std::string, std::string>> topics;
+  for (const std::string& name : impl_->names) {
+    for (auto& topic : impl_->arms.at(name)->Topics()) topics.push_back(topic);
+  }
+  return topics;
+}
+
+// --- the operators ------------------------------------------------------------------------------
+
+struct SimHookOperator::Impl {
+  ros::NodeHandle node;
+  ros::Publisher request;
+  ros::Subscriber done;
+  std::string request_topic, done_topic;
+  double timeout_s = 5;
+  const std::atomic<bool>* interrupt = nullptr;
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::deque<std::string> replies;
+  int sequence = 0;
+};
+
+SimHookOperator::SimHookOperator(const RecordConfig& config, const std::atomic<bool>* interrupt)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->request_topic = JoinTopic(config.sim_operator_prefix, "place_tip");
+  impl_->done_topic = JoinTopic(config.sim_operator_prefix, "place_tip_done");
+  impl_->timeout_s = config.timing.topic_timeout_s;
+  impl_->interrupt = interrupt;
+  impl_->request = impl_->node.advertise<std_msgs::String>(impl_->request_topic, 10);
+  Impl* impl = impl_.get();
+  impl_->done = impl_->node.subscribe<std_msgs::String>(
+      impl_->done_topic, 10, [impl](const std_msgs::String::ConstPtr& msg) {
+        std::lock_guard lock(impl->mutex);
+        impl->replies.push_back(msg->data);
+        impl->cv.notify_all();
+      });
+}
+
+SimHookOperator::~SimHookOperator() = default;
+
+void SimHookOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
+  const int sequence = ++impl_->sequence;
+  const std::string id = "#" + std::to_string(sequence);
+  WaitForSubscriber(impl_->request, impl_->timeout_s, impl_->interrupt);
+  // The reply subscription must be connected too, else the answer is lost.
+  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(impl_->timeout_s);
+  while (impl_->done.getNumPublishers() == 0) {
+    ThrowIfInterrupted(impl_->interrupt);
+    if (SteadyClock::now() >= deadline) {
+      throw TopicTimeout(impl_->done_topic, "timeout: nothing publishes " + impl_->done_topic +
+                                                " after " + Seconds(impl_->timeout_s) + " (is rigidcal sim-node running?)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std_msgs::String request;
+  request.data = arm.name() + " " + (target.is_above() ? "above" : std::to_string(target.dot)) + " " + id;
+  impl_->request.publish(request);
+  std::unique_lock lock(impl_->mutex);
+  std::string reply;
+  auto answered = [&] {
+    for (const std::string& r : impl_->replies) {
+      if (r.rfind(id + " ", 0) == 0) {
+        reply = r.substr(id.size() + 1);
+        return true;
+      }
+    }
+    return false;
+  };
+  if (!WaitFor(lock, impl_->cv, impl_->timeout_s, impl_->interrupt, answered)) {
+    throw TopicTimeout(impl_->done_topic, "timeout: no answer on " + impl_->done_topic + " within " +
+                                              Seconds(impl_->timeout_s) + " to the request to place " +
+                                              arm.name() + " on " + target.label());
+  }
+  impl_->replies.clear();
+  if (reply != "ok") {
+    throw std::runtime_error("sim-node could not place " + arm.name() + " on " + target.label() + ": " + reply);
+  }
+}
+
+void InteractiveOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
+  const std::string where = target.is_above()
+                                ? "a point about 3 cm above the board's centre (any point above it)"
+                                : target.label();
+  std::string request = arm.name() + ": place the " +
+                        (arm.name() == kEcm ? std::string("adapter's tip") : std::string("tip")) +
+                        " on " + where + ", hold it still and press Enter";
+  while (true) {
+    ask_person_(request);
+    try {
+      arm.measured_cp();  // the still check; the procedure then records its own still window
+      return;
+    } catch (const ArmMovingError& e) {
+      log_ << e.what() << std::endl;
+      request = arm.name() + ": hold the tip still on " + where + " and press Enter again";
+    }
+  }
+}
+
+}  // namespace rigidcal::rig::ros_backend

@@ -1,0 +1,173 @@
+#include "rig/ros/sim_node.h"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/String.h>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "calib/frames.h"
+#include "dataset/dataset.h"
+#include "rig/ros/conversions.h"
+#include "rig/ros/crtk_operating_state.h"
+
+namespace rigidcal::rig::ros_backend {
+namespace {
+
+struct ArmTopics {
+  ros::Publisher measured_js, measured_cp, operating_state;
+  ros::Subscriber move_jp, move_cp_pose;
+};
+
+}  // namespace
+
+std::string SimTruthYaml(const sim::Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0) {
+  dataset::Truth truth;
+  for (std::string_view arm : kArmNames) {
+    truth.X_WB[std::string(arm)] = simulator.true_X_WB(std::string(arm));
+  }
+  truth.X_WC = simulator.TrueCameraPoseAt(q_ecm_capture0);
+  truth.X_KC = simulator.true_X_KC();
+  return dataset::TruthYamlText(truth);
+}
+
+void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
+                const std::atomic<bool>& stop, std::ostream& log) {
+  if (!ros::master::check()) {
+    throw std::runtime_error("no ROS master at " + ros::master::getURI() +
+                             " (set ROS_MASTER_URI; is roscore running?)");
+  }
+  if (options.cp_type != "PoseStamped" && options.cp_type != "TransformStamped") {
+    throw std::invalid_argument("sim-node: measured_cp type '" + options.cp_type +
+                                "': PoseStamped or TransformStamped");
+  }
+  ros::NodeHandle node;
+  sim::SimulatedOperator hands(simulator);
+  std::map<std::string, ArmTopics> arms;
+  // A command is executed in the simulator at once (its kinematic model has no dynamics): the
+  // stepped, speed-limited commands of the backend make the motion.
+  auto execute = [&](const std::string& arm, auto&& move, const std::string& what) {
+    try {
+      move();
+    } catch (const std::exception& e) {
+      log << "sim-node: " << arm << " " << what << " refused: " << e.what() << std::endl;
+    }
+  };
+  for (std::string_view name_view : kArmNames) {
+    const std::string name(name_view);
+    ArmTopics& topics = arms[name];
+    topics.measured_js = node.advertise<sensor_msgs::JointState>("/" + name + "/measured_js", 10);
+    if (options.cp_type == "PoseStamped") {
+      topics.measured_cp = node.advertise<geometry_msgs::PoseStamped>("/" + name + "/measured_cp", 10);
+    } else {
+      topics.measured_cp = node.advertise<geometry_msgs::TransformStamped>("/" + name + "/measured_cp", 10);
+    }
+    topics.operating_state =
+        node.advertise<crtk_msgs::operating_state>("/" + name + "/operating_state", 1, /*latch=*/true);
+    topics.move_jp = node.subscribe<sensor_msgs::JointState>(
+        "/" + name + "/move_jp", 100, [&, name](const sensor_msgs::JointState::ConstPtr& msg) {
+          execute(name, [&] { simulator.arm(name).move_jp(JointPositionsFromMsg(*msg)); }, "move_jp");
+        });
+    topics.move_cp_pose = node.subscribe<geometry_msgs::PoseStamped>(
+        "/" + name + "/move_cp", 100, [&, name](const geometry_msgs::PoseStamped::ConstPtr& msg) {
+          execute(name, [&] { simulator.arm(name).move_cp({TransformFromPoseMsg(msg->pose), GoalConstraint::kPose}); },
+                  "move_cp");
+        });
+    crtk_msgs::operating_state state;
+    state.header.stamp = ros::Time::now();
+    state.state = "ENABLED";
+    state.is_homed = true;
+    topics.operating_state.publish(state);
+  }
+  // SIMULATION ONLY: the operator's hands. Request "ARM TARGET ID" (TARGET: 1..n or "above"),
+  // answer "ID ok" or "ID error: why" once the tip is there.
+  ros::Publisher place_done =
+      node.advertise<std_msgs::String>(options.operator_prefix + "/place_tip_done", 10);
+  ros::Subscriber place_tip = node.subscribe<std_msgs::String>(
+      options.operator_prefix + "/place_tip", 10, [&](const std_msgs::String::ConstPtr& msg) {
+        std::istringstream words(msg->data);
+        std::string arm, target, id;
+        words >> arm >> target >> id;
+        std_msgs::String reply;
+        try {
+          if (!IsKnownArm(arm) || id.empty()) throw std::invalid_argument("malformed request '" + msg->data + "'");
+          const TouchTarget touch{target == "above" ? 0 : std::stoi(target)};
+          hands.PlaceTip(simulator.arm(arm), touch);
+          reply.data = id + " ok";
+        } catch (const std::exception& e) {
+          reply.data = id + " error: " + e.what();
+          log << "sim-node: place_tip " << msg->data << ": " << e.what() << std::endl;
+        }
+        place_done.publish(reply);
+      });
+  ros::Publisher color = node.advertise<sensor_msgs::Image>("/camera/color/image_raw", 2);
+  ros::Publisher depth = node.advertise<sensor_msgs::Image>("/camera/aligned_depth_to_color/image_raw", 2);
+  ros::Publisher info = node.advertise<sensor_msgs::CameraInfo>("/camera/color/camera_info", 2);
+  const sensor_msgs::CameraInfo camera_info = CameraInfoFromIntrinsics(simulator.intrinsics());
+
+  log << "sim-node: publishing the simulated cell (seed " << simulator.seed() << ") on "
+      << ros::master::getURI() << std::endl;
+  const auto started = std::chrono::steady_clock::now();
+  const auto arm_period = std::chrono::duration<double>(1.0 / options.arm_rate_hz);
+  const auto camera_period = std::chrono::duration<double>(1.0 / options.camera_rate_hz);
+  auto next_arm = started, next_camera = started;
+  while (!stop.load() && ros::ok()) {
+    if (options.stop_after_s > 0 &&
+        std::chrono::steady_clock::now() - started > std::chrono::duration<double>(options.stop_after_s)) {
+      break;
+    }
+    ros::spinOnce();
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_arm) {
+      next_arm += std::chrono::duration_cast<std::chrono::steady_clock::duration>(arm_period);
+      if (next_arm < now) next_arm = now;
+      for (auto& [name, topics] : arms) {
+        rig::Arm& arm = simulator.arm(name);
+        const ros::Time stamp = ros::Time::now();
+        const rig::JointState js = arm.measured_js();
+        topics.measured_js.publish(JointStateMsg(js.position, stamp));
+        // The dVRK reports the nominal kinematics of the same reading.
+        const Eigen::Isometry3d X_BTip = kinematics::ForwardKinematics(simulator.nominal_arm(name), js.position);
+        if (options.cp_type == "PoseStamped") {
+          geometry_msgs::PoseStamped cp;
+          cp.header.stamp = stamp;
+          cp.pose = PoseMsgFromTransform(X_BTip);
+          topics.measured_cp.publish(cp);
+        } else {
+          geometry_msgs::TransformStamped cp;
+          cp.header.stamp = stamp;
+          cp.transform = TransformMsgFromTransform(X_BTip);
+          topics.measured_cp.publish(cp);
+        }
+      }
+    }
+    if (now >= next_camera) {
+      next_camera += std::chrono::duration_cast<std::chrono::steady_clock::duration>(camera_period);
+      if (next_camera < now) next_camera = now;
+      // Stamped when the scene was read: the arms cannot move during the render (one thread).
+      const ros::Time stamp = ros::Time::now();
+      const rig::RgbdFrame frame = simulator.camera().capture();
+      sensor_msgs::Image color_msg = ImageMsgFromRgb8(frame.rgb, frame.camera.width, frame.camera.height);
+      sensor_msgs::Image depth_msg = ImageMsgFromDepthMm(frame.depth_mm, frame.camera.width, frame.camera.height);
+      sensor_msgs::CameraInfo info_msg = camera_info;
+      color_msg.header.stamp = depth_msg.header.stamp = info_msg.header.stamp = stamp;
+      color_msg.header.frame_id = depth_msg.header.frame_id = info_msg.header.frame_id =
+          "camera_color_optical_frame";
+      info.publish(info_msg);
+      depth.publish(depth_msg);
+      color.publish(color_msg);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  log << "sim-node: stopped" << std::endl;
+}
+
+}  // namespace rigidcal::rig::ros_backend

@@ -1,0 +1,47 @@
+#pragma once
+// The simulated cell as a ROS node (`rigidcal sim-node`): publishes what a dVRK and a RealSense
+// publish, on the same topics and with the same message types, and executes move commands in the
+// simulator, so that the ROS backend (rig/ros/ros_rig.h) can be tested end to end and users can
+// try their own ROS tools against the cell.
+//
+//   /<ARM>/measured_js       sensor_msgs/JointState        the simulator's (noisy) joint readings
+//   /<ARM>/measured_cp       geometry_msgs/PoseStamped     their nominal forward kinematics (as the
+//                                                          dVRK >= 2.2; TransformStamped on request)
+//   /<ARM>/operating_state   crtk_msgs/operating_state     ENABLED, homed
+//   /<ARM>/move_jp, move_cp  subscribed, executed (a goal outside the joint limits is refused
+//                            and logged, as the dVRK does)
+//   /camera/color/image_raw, /camera/aligned_depth_to_color/image_raw, /camera/color/camera_info
+//                            rgb8, 16UC1 mm, camera_info; rendered at the camera rate, one stamp
+//   /rigidcal_sim/place_tip, place_tip_done   SIMULATION ONLY: the simulated operator's hands
+//                            (sim::SimulatedOperator) put a tip on a true target on request.
+// Every message is stamped with the ROS time at which its state was read or rendered.
+
+#include <atomic>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+#include "sim/simulator.h"
+
+namespace rigidcal::rig::ros_backend {
+
+struct SimNodeOptions {
+  double arm_rate_hz = 100;    ///< measured_js / measured_cp / operating_state.
+  double camera_rate_hz = 2;   ///< Rendered frames per second (each render takes ~0.1 s on llvmpipe).
+  std::string cp_type = "PoseStamped";  ///< measured_cp as PoseStamped or TransformStamped.
+  std::string operator_prefix = "/rigidcal_sim";
+  /// Stops the node after this many seconds of running (0: until interrupted); for tests.
+  double stop_after_s = 0;
+};
+
+/// The truth of the cell, as dataset::Truth text (truth.yaml): every arm's X_WB, the camera's X_KC
+/// and X_WC at the ECM joints `q_ecm_capture0` (the calibration pose the recording captures
+/// first), so that `rigidcal evaluate --truth` can judge a dataset recorded from the node.
+std::string SimTruthYaml(const sim::Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0);
+
+/// Runs the node until `stop` is set (or stop_after_s). ros::init must have been called. Logs to
+/// `log`. Throws TopicTimeout-like std::runtime_error when there is no master.
+void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
+                const std::atomic<bool>& stop, std::ostream& log);
+
+}  // namespace rigidcal::rig::ros_backend
