@@ -1,3 +1,11 @@
 # The `rigidcal` program: argument parsing and what to print; the work is in scenarios/.
-add_executable(rigidcal main.cc calibrate_command.cc evaluate_command.cc export_command.cc simulate_command.cc synthesize_command.cc bench_command.cc)
+add_executable(rigidcal main.cc calibrate_command.cc evaluate_command.cc export_command.cc simulate_command.cc synthesize_command.cc bench_command.cc
+  record_command.cc sim_node_command.cc)
 target_link_libraries(rigidcal PRIVATE rigidcal::scenarios rigidcal::sim rigidcal::bench rigidcal::dataset CLI11::CLI11 rigidcal_warnings)
+if(RIGIDCAL_ROS_ENABLED)
+  # `record` and `sim-node` (the ROS 1 backend); without it they say the build lacks it.
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  target_compile_definitions(rigidcal PRIVATE RIGIDCAL_WITH_ROS=1)
+  target_link_libraries(rigidcal PRIVATE rigidcal::rig_ros rigidcal::rig_ros_sim_node opencv_imgcodecs
+                        opencv_imgproc)
+endif()

@@ -29,5 +29,7 @@ void AddExportCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);   // the ROS 1 backend; says so when built without it
+void AddSimNodeCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddSynthesizeCommand(app);
   rigidcal::cli::AddExportCommand(app);
   rigidcal::cli::AddBenchCommand(app);
+  rigidcal::cli::AddRecordCommand(app);
+  rigidcal::cli::AddSimNodeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -384,7 +384,10 @@ class RosArm : public Arm {
   void WaitArrived(const Eigen::VectorXd& goal) {
     std::unique_lock lock(mutex_);
     const ros::Time after = ros::Time::now();
+    bool silent = false;  // measured_js stopped: no point waiting out the motion timeout
     auto arrived = [&] {
+      const ros::Time heard = js_ ? std::max(js_->stamp, after) : after;
+      if ((ros::Time::now() - heard).toSec() > timing_.topic_timeout_s) return silent = true;
       if (!js_ || js_->stamp < after || js_->q.size() != goal.size()) return false;
       for (int i = 0; i < goal.size(); ++i) {
         const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
@@ -392,14 +395,19 @@ class RosArm : public Arm {
       }
       return true;
     };
-    if (!WaitFor(lock, cv_, timing_.motion_timeout_s, options_.interrupt, arrived)) {
+    const bool done = WaitFor(lock, cv_, timing_.motion_timeout_s, options_.interrupt, arrived);
+    if (silent) {
+      throw TopicTimeout(js_topic_, "timeout: " + arm_.name + " stopped reporting while moving to its goal: " +
+                                        WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
+    }
+    if (!done) {
       std::ostringstream why;
       why << "timeout: " << arm_.name << " did not arrive at its goal within "
           << Seconds(timing_.motion_timeout_s) << " (" << js_topic_;
       if (!js_) {
         why << " has sent nothing)";
       } else {
-        why << " last at " << Seconds((ros::Time::now() - js_->stamp).toSec()) << " ago, off the goal by "
+        why << " last heard " << Seconds((ros::Time::now() - js_->stamp).toSec()) << " ago, off the goal by "
             << (js_->q.size() == goal.size() ? (js_->q - goal).cwiseAbs().maxCoeff() : -1.0) << " rad or m)";
       }
       throw TopicTimeout(js_topic_, why.str());
@@ -596,15 +604,17 @@ struct RosRig::Impl {
   std::unique_ptr<RosCamera> camera;
 };
 
-RosRig::RosRig(const RecordConfig& config, RosRigOptions options) : impl_(std::make_unique<Impl>()) {
+RosRig::RosRig(const RecordConfig& config, RosRigOptions options) {
   if (const std::string why = WhyRecordConfigInvalid(config); !why.empty()) {
     throw std::invalid_argument("RosRig: " + why);
   }
-  impl_->options = std::move(options);
+  // Before the first NodeHandle, which would retry an absent master forever.
   if (!ros::master::check()) {
     throw TopicTimeout("/rosout", "no ROS master at " + ros::master::getURI() +
                                       " (set ROS_MASTER_URI; is roscore running?)");
   }
+  impl_ = std::make_unique<Impl>();
+  impl_->options = std::move(options);
   impl_->spinner.start();
   impl_->camera = std::make_unique<RosCamera>(config, impl_->options, impl_->node);
   for (const RosArmConfig& arm : config.arms) {

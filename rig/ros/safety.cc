@@ -49,8 +49,14 @@ struct Excess {
 
 Excess ExcessOf(const kinematics::ArmModel& model, const ArmEnvelope& envelope,
                 const Eigen::VectorXd& q) {
+  // The model's limits always apply: measure against the joint box inside them.
+  Eigen::VectorXd lower = envelope.joint_lower, upper = envelope.joint_upper;
+  for (int i = 0; i < model.dof(); ++i) {
+    lower[i] = std::max(lower[i], model.joints[static_cast<size_t>(i)].lower);
+    upper[i] = std::min(upper[i], model.joints[static_cast<size_t>(i)].upper);
+  }
   Excess excess;
-  excess.joint = (envelope.joint_lower - q).cwiseMax(q - envelope.joint_upper).cwiseMax(0.0);
+  excess.joint = (lower - q).cwiseMax(q - upper).cwiseMax(0.0);
   const Eigen::Vector3d p = kinematics::ForwardKinematics(model, q).translation();
   excess.tip = (envelope.p_BTip_min - p).cwiseMax(p - envelope.p_BTip_max).cwiseMax(0.0);
   return excess;
@@ -169,9 +175,9 @@ JointMotionPlan PlanJointMotion(const kinematics::ArmModel& model, const ArmEnve
     const Eigen::VectorXd q = q_start + delta * (static_cast<double>(c) / checks);
     // An arm found outside the envelope (where a person left it) may be brought back in, never
     // taken further out: a point of the path may be outside only by no more than the start was.
+    // (A joint read a hair beyond its limit, as an encoder at the end stop reads, counts alike.)
     if (const std::string why = WhyOutside(model, envelope, q);
-        !why.empty() && (!kinematics::WhyOutOfLimits(model, q).empty() ||
-                         !NoFurtherOut(start_excess, ExcessOf(model, envelope, q)))) {
+        !why.empty() && !NoFurtherOut(start_excess, ExcessOf(model, envelope, q))) {
       throw MotionRefused("refused: " + model.name + " move_jp to " + goal_text +
                           ": on the way, " + why);
     }

@@ -54,10 +54,13 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
   std::map<std::string, ArmTopics> arms;
   // A command is executed in the simulator at once (its kinematic model has no dynamics): the
   // stepped, speed-limited commands of the backend make the motion.
+  int executed = 0, refused = 0;
   auto execute = [&](const std::string& arm, auto&& move, const std::string& what) {
     try {
       move();
+      ++executed;
     } catch (const std::exception& e) {
+      ++refused;
       log << "sim-node: " << arm << " " << what << " refused: " << e.what() << std::endl;
     }
   };
@@ -167,7 +170,8 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  log << "sim-node: stopped" << std::endl;
+  log << "sim-node: stopped after executing " << executed << " move commands (" << refused
+      << " refused)" << std::endl;
 }
 
 }  // namespace rigidcal::rig::ros_backend

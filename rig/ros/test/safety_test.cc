@@ -149,6 +149,11 @@ TEST_F(SafetyTest, TheStartMayBeOutsideButNotTheWayOut) {
   touching << 0.15, -0.1, 0.2, 0.1;
   EXPECT_FALSE(WhyOutside(ecm_, envelope_, touching).empty());
   EXPECT_NO_THROW(PlanJointMotion(ecm_, envelope_, touching, Eigen::VectorXd::Zero(4), 0.02));
+  // An encoder at the end stop reads a hair beyond it (one count of noise): the arm may still
+  // move off it.
+  Eigen::VectorXd at_stop = Eigen::VectorXd::Zero(4);
+  at_stop[2] = -2e-6;
+  EXPECT_NO_THROW(PlanJointMotion(ecm_, envelope_, at_stop, config_.ecm_further_jp[0], 0.02));
 }
 
 TEST_F(SafetyTest, BadSizesAreCallerErrors) {

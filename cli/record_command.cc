@@ -1,0 +1,254 @@
+// `rigidcal record --backend ros`: the touching procedure (rig/touching.h) on a real dVRK through
+// the ROS 1 backend (rig/ros/ros_rig.h), written as a dataset in the documented format
+// (docs/dataset-format.md), so that calibrate, evaluate and export work on it unchanged. The
+// dataset is written atomically at the end: a failure or an interrupt part-way leaves nothing at
+// --out.
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+
+#ifdef RIGIDCAL_WITH_ROS
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "calib/version.h"
+#include "dataset/dataset.h"
+#include "dataset/files.h"
+#include "rig/ros/record_config.h"
+#include "rig/ros/ros_node.h"
+#include "rig/ros/ros_rig.h"
+#include "rig/touching.h"
+#endif
+
+namespace rigidcal::cli {
+
+#ifdef RIGIDCAL_WITH_ROS
+namespace {
+
+namespace rb = rig::ros_backend;
+
+std::atomic<bool> g_interrupt{false};
+
+void OnSigint(int) { g_interrupt.store(true); }
+
+// SIGINT sets the flag that every wait and every motion step polls. Installed without SA_RESTART,
+// so that a person's prompt (a blocking read of stdin) is interrupted too.
+void InstallSigintHandler() {
+  struct sigaction action = {};
+  action.sa_handler = OnSigint;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;
+  sigaction(SIGINT, &action, nullptr);
+}
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
+  const std::vector<int> parameters = {cv::IMWRITE_PNG_COMPRESSION, 3};
+  if (!cv::imwrite(file.string(), image, parameters)) {
+    throw std::runtime_error(file.string() + ": cannot write the image");
+  }
+}
+
+void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
+                const std::filesystem::path& depth_file) {
+  const int W = frame.camera.width, H = frame.camera.height;
+  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // imwrite takes BGR; the PNG holds rgb8
+  WritePng(color_file, bgr);
+  WritePng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
+}
+
+std::string ImageName(const char* kind, int id) {
+  char name[64];
+  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
+  return name;
+}
+
+// What the person is asked, on stdout; their Enter on stdin.
+void AskPerson(const std::string& request) {
+  std::cout << request << std::flush;
+  std::string line;
+  if (!std::getline(std::cin, line)) {
+    if (g_interrupt.load()) throw rb::Interrupted("interrupted (Ctrl-C) while waiting for the person");
+    throw std::runtime_error("stdin closed while waiting for the person to confirm: " + request);
+  }
+}
+
+struct RecordOptions {
+  std::string backend, out, config;
+  bool automatic = false, dry_run = false;
+};
+
+dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions& options,
+                             const rig::TouchingRecord& record, const rb::RosRig& rig,
+                             const std::filesystem::path& image_dir) {
+  dataset::Dataset data;
+  for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
+  data.board = config.board;
+  data.X_KA = config.X_KA;
+  data.camera_file = "camera.yaml";
+  data.camera = record.captures.at(0).frame.camera;
+  data.provenance = {{"generator", "rigidcal record"},
+                     {"version", Version()},
+                     {"source_revision", SourceRevision()},
+                     {"backend", "ros"},
+                     {"mode", options.automatic ? "auto (simulation-only operator hook)" : "interactive"},
+                     {"date_utc", UtcNow()},
+                     {"ros_master_uri", rb::RosMasterUri()},
+                     {"config_file", options.config.empty() ? "(defaults: rig/ros/record.yaml)" : options.config}};
+  for (const auto& [topic, type] : rig.TopicsInUse()) data.provenance.emplace_back("topic." + topic, type);
+  data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
+  data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
+  data.provenance.emplace_back("topic." + config.camera.camera_info_topic, "sensor_msgs/CameraInfo");
+  const rb::RosTiming& t = config.timing;
+  data.provenance.emplace_back("config.timing.still_window_s", dataset::FormatNumber(t.still_window_s));
+  data.provenance.emplace_back("config.timing.still_position_m", dataset::FormatNumber(t.still_position_m));
+  data.provenance.emplace_back("config.timing.arm_max_age_s", dataset::FormatNumber(t.arm_max_age_s));
+  data.provenance.emplace_back("config.camera.sync_tolerance_s", dataset::FormatNumber(config.camera.sync_tolerance_s));
+  for (const rig::RecordedTouch& touch : record.touches) {
+    dataset::Touch row;
+    row.arm = touch.arm;
+    row.dot = touch.target.dot;
+    row.X_BTip = touch.measured_cp.X_BTip;
+    data.touches.push_back(row);
+  }
+  std::filesystem::create_directories(image_dir / "images");
+  for (const rig::RecordedCapture& capture : record.captures) {
+    dataset::Capture row;
+    row.id = capture.id;
+    row.X_BkK = capture.ecm_measured_cp.X_BTip;
+    row.color_file = ImageName("color", capture.id);
+    row.depth_file = ImageName("depth", capture.id);
+    WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
+    data.captures.push_back(row);
+  }
+  return data;
+}
+
+void Record(const RecordOptions& options) {
+  const rb::RecordConfig config =
+      options.config.empty() ? rb::DefaultRecordConfig() : rb::LoadRecordConfig(options.config);
+  if (const std::string why = rb::WhyRecordConfigInvalid(config); !why.empty()) {
+    throw std::invalid_argument("the recording configuration: " + why);
+  }
+  InstallSigintHandler();
+  rb::InitRos("rigidcal_record", /*anonymous=*/true);
+  struct RosShutdown {
+    ~RosShutdown() { rb::ShutdownRos(); }
+  } shutdown_at_exit;
+
+  rb::RosRigOptions rig_options;
+  for (const rb::RosArmConfig& arm : config.arms) {
+    const bool is_ecm = arm.name == "ECM";
+    rig_options.commanded[arm.name] = options.automatic || (is_ecm ? config.command_ecm : config.command_park);
+  }
+  rig_options.dry_run = options.dry_run;
+  rig_options.interrupt = &g_interrupt;
+  rig_options.ask_person = options.automatic ? std::function<void(const std::string&)>() : AskPerson;
+  rig_options.log = &std::cout;
+  std::cout << "connecting to the ROS master at " << rb::RosMasterUri() << std::endl;
+  rb::RosRig rig(config, rig_options);
+  std::unique_ptr<rig::Operator> touch_operator;
+  if (options.automatic) {
+    touch_operator = std::make_unique<rb::SimHookOperator>(config, &g_interrupt);
+  } else {
+    touch_operator = std::make_unique<rb::InteractiveOperator>(AskPerson, std::cout);
+  }
+  rig::TouchingPlan plan;
+  plan.arms.clear();
+  for (const rb::RosArmConfig& arm : config.arms) plan.arms.push_back(arm.name);
+  plan.dot_count = config.board.dot_count();
+  for (const auto& [arm, q] : config.park_jp) {
+    if (std::find(plan.arms.begin(), plan.arms.end(), arm) != plan.arms.end()) plan.park_jp[arm] = q;
+  }
+  plan.ecm_calibration_jp = config.ecm_calibration_jp;
+  plan.ecm_further_jp = config.ecm_further_jp;
+
+  const auto started = std::chrono::steady_clock::now();
+  rig::TouchingRecord record;
+  try {
+    record = rig::RunTouchingProcedure(rig, *touch_operator, plan);
+  } catch (const rb::Interrupted&) {
+    rig.HoldAll();
+    throw;
+  }
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (options.dry_run) {
+    std::cout << "dry run: " << record.touches.size() << " touches and " << record.captures.size()
+              << " captures gone through in " << elapsed_s
+              << " s; no motion was commanded and no dataset written\n";
+    return;
+  }
+  const std::filesystem::path out(options.out);
+  const std::filesystem::path staging =
+      (out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path()) /
+      ("." + out.filename().string() + ".staging-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(staging);
+  try {
+    const dataset::Dataset data = MakeDataset(config, options, record, rig, staging);
+    dataset::WriteDataset(data, out, staging);
+  } catch (...) {
+    std::filesystem::remove_all(staging);
+    throw;
+  }
+  std::filesystem::remove_all(staging);
+  std::cout << "recorded " << record.touches.size() << " touches and " << record.captures.size()
+            << " captures in " << elapsed_s << " s; wrote " << out.string() << "\n";
+}
+
+}  // namespace
+#endif
+
+void AddRecordCommand(CLI::App& app) {
+#ifdef RIGIDCAL_WITH_ROS
+  auto options = std::make_shared<RecordOptions>();
+#else
+  struct RecordOptions {
+    std::string backend, out, config;
+    bool automatic = false, dry_run = false;
+  };
+  auto options = std::make_shared<RecordOptions>();
+#endif
+  CLI::App* command = app.add_subcommand(
+      "record",
+      "Record a calibration dataset on a real dVRK (PSM1, PSM2, ECM and a RealSense) over ROS 1: says\n"
+      "which arm and dot to touch, averages the arm's pose over a still window, then captures at the\n"
+      "calibration pose and the ECM poses for AX = XB. README.md, \"Calibrating a real dVRK\".");
+  command->add_option("--backend", options->backend, "the hardware backend: ros")
+      ->required()
+      ->check(CLI::IsMember({"ros"}));
+  command->add_option("--out", options->out, "output dataset folder (written atomically at the end)")->required();
+  command->add_option("--config", options->config,
+                      "recording configuration (default: rig/ros/record.yaml's values)");
+  command->add_flag("--auto", options->automatic,
+                    "SIMULATION ONLY (rigidcal sim-node): the node's simulated operator places the tips and\n"
+                    "the tool commands the ECM and the parking, inside the envelope");
+  command->add_flag("--dry-run", options->dry_run,
+                    "print every motion the tool would command, command none, write nothing");
+  command->callback([options] {
+#ifdef RIGIDCAL_WITH_ROS
+    Record(*options);
+#else
+    (void)options;
+    throw std::runtime_error(
+        "this rigidcal was built without the ROS 1 backend (RIGIDCAL_WITH_ROS; scripts/setup.sh "
+        "installs ROS and the build then enables it)");
+#endif
+  });
+}
+
+}  // namespace rigidcal::cli
