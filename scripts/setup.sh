@@ -18,6 +18,11 @@ packages=(
   liburdfdom-dev                             # the arm models
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The ROS 1 backend (rig/ros/: rigidcal record --backend ros, rigidcal sim-node) and its test's
+  # roscore (python3-roslaunch has roscore, rosout its logging node; rostopic and the Python
+  # messages it decodes, for debugging against rigidcal sim-node)
+  libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
+  python3-roslaunch rosout python3-rostopic python3-sensor-msgs python3-geometry-msgs
 )
 
 missing=()

@@ -21,3 +21,17 @@ rigidcal_test(cli_images_test
   LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
+
+# The ROS 1 backend end to end (tests/ros_end_to_end.sh): a roscore of its own on loopback, the
+# simulator as a ROS node, `rigidcal record --backend ros --auto`, then calibrate and evaluate
+# against the node's truth, compared with the in-process simulator; the node stopped part-way; and
+# a dry run, which must command nothing.
+if(RIGIDCAL_ROS_ENABLED)
+  foreach(mode calibrates node-stops dry-run)
+    add_test(NAME ros_record_${mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_end_to_end.sh ${mode} $<TARGET_FILE:rigidcal>
+                     ${CMAKE_CURRENT_BINARY_DIR}/ros_${mode})
+    set_tests_properties(ros_record_${mode} PROPERTIES LABELS ros TIMEOUT 400
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
+endif()

@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# The ROS 1 backend end to end (ctest label `ros`, only when the backend is built):
+#   calibrates  a roscore on loopback on a port of its own, `rigidcal sim-node --seed 7`, and
+#               `rigidcal record --backend ros --auto`; the recorded dataset is calibrated and
+#               evaluated against the node's truth, and its errors compared with the in-process
+#               simulator's on the same seed (`rigidcal simulate --seed 7`).
+#   node-stops  the same, with the node killed part-way: record must fail with a timeout that
+#               names the topic, and leave no dataset (nor a staging folder) behind.
+#   dry-run     record --dry-run: every motion printed, none commanded (the node executes no
+#               move command), nothing written.
+# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run RIGIDCAL_BINARY WORK_DIR
+set -euo pipefail
+mode=$1
+rigidcal=$(realpath "$2")
+work=$3
+config=$(dirname "$(realpath "$0")")/ros_record_fast.yaml
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+pids=()
+cleanup() {
+  # Only the processes this script started, by their ids (each leads its own process group).
+  for pid in "${pids[@]}"; do kill -INT -- "-$pid" 2>/dev/null || true; done
+  sleep 1
+  for pid in "${pids[@]}"; do kill -KILL -- "-$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+
+# A port of our own on loopback, so that parallel tests and a user's roscore do not meet.
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
+setsid roscore -p "$port" > roscore.log 2>&1 &
+pids+=($!)
+for _ in $(seq 1 100); do
+  python3 -c "import xmlrpc.client, sys; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
+    2> /dev/null && break
+  sleep 0.2
+done
+python3 -c "import xmlrpc.client; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
+  || { echo "roscore did not start on port $port"; cat roscore.log; exit 1; }
+echo "roscore on $ROS_MASTER_URI"
+
+start_node() {
+  mkdir -p node_truth
+  setsid "$rigidcal" sim-node --seed 7 --truth-out node_truth/truth.yaml > "sim-node-$1.log" 2>&1 &
+  node_pid=$!
+  pids+=($node_pid)
+}
+
+if [ "$mode" = calibrates ]; then
+  t0=$(date +%s.%N)
+  "$rigidcal" simulate --seed 7 --out inproc > /dev/null
+  "$rigidcal" calibrate inproc -o inproc_calibration.yaml > inproc_calibrate.log
+  "$rigidcal" evaluate inproc_calibration.yaml --truth inproc/truth.yaml --json inproc_evaluation.json > /dev/null
+  t1=$(date +%s.%N)
+  start_node 1
+  "$rigidcal" record --backend ros --auto --config "$config" --out recorded | tee record.log
+  t2=$(date +%s.%N)
+  "$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
+  "$rigidcal" evaluate recorded_calibration.yaml --truth node_truth/truth.yaml --json recorded_evaluation.json
+  grep -q "generator: \"rigidcal record\"\|generator: rigidcal record" recorded/dataset.yaml \
+    || { echo "provenance lacks the generator"; exit 1; }
+  python3 -c "print('timings: in-process simulate + calibrate + evaluate %.1f s, ROS record %.1f s' % ($t1 - $t0, $t2 - $t1))"
+  # The comparison, transform by transform (evaluation.json: errors[] with transform, method,
+  # board_points_rms_mm). The two runs share the true cell (seed 7) and the simulated operator's
+  # placements (the node draws them from the same stream in the same order), so:
+  #  - arms (X_WB): they differ only by the joint-reading noise (one encoder count, about 2 um at
+  #    the tip per reading; the ROS touches average a still window of ~50 readings, the in-process
+  #    ones take one): agree within 0.05 mm, 25 times that, and far below the 1 mm they measure;
+  #  - camera and the paper's chain (X_WC, X_KC, methods rigidcal*): the same depth bias (7 mm,
+  #    deterministic) but fresh depth and colour noise: white depth noise averages to under
+  #    0.02 mm over the board's points, colour noise moves the marker's corners by a fraction of a
+  #    pixel (under 0.1 mm at 0.37 m): agree within 0.5 mm. An image taken before the ECM arrived
+  #    (7 degrees away), or colour paired with the wrong depth frame, is off by tens of mm;
+  #  - AX = XB (tsai*): a different noise draw over small motions moves it more (its rotation
+  #    error goes as 1/motion angle): both usable and within 50 % + 1 mm of each other.
+  python3 - <<'EOF'
+import json, sys
+inproc = {(e["transform"], e["method"]): e for e in json.load(open("inproc_evaluation.json"))["errors"]}
+recorded = {(e["transform"], e["method"]): e for e in json.load(open("recorded_evaluation.json"))["errors"]}
+failures, checked = [], 0
+for key, a in sorted(inproc.items()):
+    b = recorded.get(key)
+    if b is None:
+        failures.append(f"{key}: missing from the ROS recording's evaluation")
+        continue
+    if not a["usable"]:
+        continue
+    transform, method = key
+    if not b["usable"]:
+        failures.append(f"{key}: usable in process, not from ROS: {b.get('reason')}")
+        continue
+    x, y = a.get("board_points_rms_mm", a["translation_mm"]), b.get("board_points_rms_mm", b["translation_mm"])
+    if "X_WB" in transform:
+        tolerance = 0.05
+    elif method.startswith("rigidcal"):
+        tolerance = 0.5
+    elif method in ("tsai", "tsai_depth"):
+        tolerance = 0.5 * x + 1.0
+    else:
+        continue  # OpenCV's solvers: compared through tsai, the same AX = XB data
+    checked += 1
+    status = "ok" if abs(x - y) <= tolerance else "DIFFERS"
+    print(f"{transform:14s} {method:24s} in-process {x:7.3f} mm   ROS {y:7.3f} mm   |diff| {abs(x - y):6.3f} <= {tolerance:.3f}  {status}")
+    if status != "ok":
+        failures.append(f"{key}: {x:.3f} mm in process, {y:.3f} mm from ROS")
+print(f"{checked} estimates compared")
+if failures or checked < 8:
+    print("\n".join(failures) or "too few estimates compared")
+    sys.exit(1)
+EOF
+elif [ "$mode" = node-stops ]; then
+  start_node 2
+  set +e
+  "$rigidcal" record --backend ros --auto --config "$config" --out stopped > record.log 2>&1 &
+  record_pid=$!
+  # Stop the node once the recording is under way (PSM2 touching), not before it started.
+  for _ in $(seq 1 300); do grep -q "connecting" record.log && break; sleep 0.1; done
+  sleep 12
+  kill -KILL "$node_pid"
+  wait "$record_pid"
+  code=$?
+  set -e
+  cat record.log
+  [ "$code" -ne 0 ] || { echo "record exited 0 with the node stopped"; exit 1; }
+  grep -q "timeout" record.log || { echo "no timeout message"; exit 1; }
+  grep -Eq "/(PSM1|PSM2|ECM|camera|rigidcal_sim)/[a-z_/]+" record.log || { echo "the message names no topic"; exit 1; }
+  [ ! -e stopped ] || { echo "a dataset was left at --out"; exit 1; }
+  ! ls -a | grep -q "stopped" || { echo "something named after --out was left: $(ls -a)"; exit 1; }
+  echo "record stopped with exit code $code and left nothing"
+elif [ "$mode" = dry-run ]; then
+  start_node 3
+  "$rigidcal" record --backend ros --auto --dry-run --config "$config" --out dry | tee record.log
+  kill -INT "$node_pid"
+  for _ in $(seq 1 50); do grep -q "sim-node: stopped" sim-node-3.log && break; sleep 0.1; done
+  cat sim-node-3.log
+  # 2 parks and 5 ECM poses would have been commanded; the node executed none.
+  [ "$(grep -c "dry run, not commanded" record.log)" -eq 7 ] || { echo "expected 7 printed motions"; exit 1; }
+  grep -q "no motion was commanded" record.log || { echo "no dry-run summary"; exit 1; }
+  grep -q "after executing 0 move commands" sim-node-3.log || { echo "the node executed a move command"; exit 1; }
+  [ ! -e dry ] || { echo "a dry run wrote a dataset"; exit 1; }
+else
+  echo "unknown mode $mode"
+  exit 2
+fi
