@@ -34,4 +34,10 @@ if(RIGIDCAL_ROS_ENABLED)
     set_tests_properties(ros_record_${mode} PROPERTIES LABELS ros TIMEOUT 400
                          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
+  # RosRig in a live graph: a target outside the envelope is refused before anything is published.
+  add_test(NAME ros_rig_refuses_outside_envelope
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_end_to_end.sh refuses $<TARGET_FILE:rigidcal>
+                   ${CMAKE_CURRENT_BINARY_DIR}/ros_refuses $<TARGET_FILE:rig_ros_rig_test>)
+  set_tests_properties(ros_rig_refuses_outside_envelope PROPERTIES LABELS ros TIMEOUT 300
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

@@ -8,7 +8,9 @@
 #               names the topic, and leave no dataset (nor a staging folder) behind.
 #   dry-run     record --dry-run: every motion printed, none commanded (the node executes no
 #               move command), nothing written.
-# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run RIGIDCAL_BINARY WORK_DIR
+#   refuses     rig/ros/test/ros_rig_test.cc (its path is the 4th argument) against the node: a
+#               target outside the envelope is refused before anything is published.
+# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -130,6 +132,9 @@ elif [ "$mode" = node-stops ]; then
   [ ! -e stopped ] || { echo "a dataset was left at --out"; exit 1; }
   ! ls -a | grep -q "stopped" || { echo "something named after --out was left: $(ls -a)"; exit 1; }
   echo "record stopped with exit code $code and left nothing"
+elif [ "$mode" = refuses ]; then
+  start_node 4
+  "$4"
 elif [ "$mode" = dry-run ]; then
   start_node 3
   "$rigidcal" record --backend ros --auto --dry-run --config "$config" --out dry | tee record.log

@@ -41,4 +41,9 @@ if(RIGIDCAL_BUILD_TESTS)
     DEPENDS rigidcal::rig_ros PkgConfig::ROS1
     LABELS unit)
   set_target_properties(rig_ros_conversions_test PROPERTIES CXX_STANDARD 17)
+  # Needs a ROS graph (a roscore and sim-node): not a discovered gtest, but run by
+  # tests/ros_end_to_end.sh (ctest test ros_record_refuses, label ros) once the graph is up.
+  add_executable(rig_ros_rig_test test/ros_rig_test.cc)
+  target_link_libraries(rig_ros_rig_test PRIVATE rigidcal::rig_ros PkgConfig::ROS1 GTest::gtest rigidcal_warnings)
+  set_target_properties(rig_ros_rig_test PROPERTIES CXX_STANDARD 17)
 endif()
