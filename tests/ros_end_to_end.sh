@@ -8,9 +8,12 @@
 #               names the topic, and leave no dataset (nor a staging folder) behind.
 #   dry-run     record --dry-run: every motion printed, none commanded (the node executes no
 #               move command), nothing written.
+#   interrupt   Ctrl-C (SIGINT) to record during its first commanded motion: it stops, tells the
+#               arms to hold (the node executes the holds without refusing any), exits non-zero
+#               and leaves nothing at --out.
 #   refuses     rig/ros/test/ros_rig_test.cc (its path is the 4th argument) against the node: a
 #               target outside the envelope is refused before anything is published.
-# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
+# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|interrupt|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -132,6 +135,27 @@ elif [ "$mode" = node-stops ]; then
   [ ! -e stopped ] || { echo "a dataset was left at --out"; exit 1; }
   ! ls -a | grep -q "stopped" || { echo "something named after --out was left: $(ls -a)"; exit 1; }
   echo "record stopped with exit code $code and left nothing"
+elif [ "$mode" = interrupt ]; then
+  start_node 5
+  set +e
+  "$rigidcal" record --backend ros --auto --out interrupted > record.log 2>&1 &
+  record_pid=$!
+  # The default (slow) speeds: PSM1's parking takes seconds, so the interrupt lands inside it.
+  for _ in $(seq 1 1200); do grep -q "commanding" record.log && break; sleep 0.05; done
+  sleep 0.5
+  kill -INT "$record_pid"
+  wait "$record_pid"
+  code=$?
+  set -e
+  kill -INT "$node_pid"
+  for _ in $(seq 1 50); do grep -q "sim-node: stopped" sim-node-5.log && break; sleep 0.1; done
+  cat record.log sim-node-5.log
+  [ "$code" -ne 0 ] || { echo "record exited 0 after Ctrl-C"; exit 1; }
+  grep -q "interrupted (Ctrl-C) during PSM1 move_jp" record.log || { echo "not interrupted in the motion"; exit 1; }
+  grep -q "hold" record.log || { echo "no hold"; exit 1; }
+  grep -q "(0 refused)" sim-node-5.log || { echo "the node refused a command (a hold outside the limits?)"; exit 1; }
+  [ ! -e interrupted ] || { echo "a dataset was left at --out"; exit 1; }
+  ! ls -a | grep -q "interrupted" || { echo "something named after --out was left: $(ls -a)"; exit 1; }
 elif [ "$mode" = refuses ]; then
   start_node 4
   "$4"

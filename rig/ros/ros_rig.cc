@@ -323,7 +323,9 @@ class RosArm : public Arm {
       std::lock_guard lock(mutex_);
       if (js_ && js_->q.size() == model_.dof()) q = js_->q;
     }
-    if (q) move_jp_pub_.publish(JointStateMsg(*q, ros::Time::now()));
+    // Where the arm is, inside its limits: an encoder at an end stop reads a hair beyond it, and
+    // the controller would refuse a goal there.
+    if (q) move_jp_pub_.publish(JointStateMsg(kinematics::ClampToLimits(model_, *q), ros::Time::now()));
     hold_pub_.publish(std_msgs::Empty());
   }
 
