@@ -141,7 +141,11 @@ elif [ "$mode" = interrupt ]; then
   "$rigidcal" record --backend ros --auto --out interrupted > record.log 2>&1 &
   record_pid=$!
   # The default (slow) speeds: PSM1's parking takes seconds, so the interrupt lands inside it.
-  for _ in $(seq 1 1200); do grep -q "commanding" record.log && break; sleep 0.05; done
+  for _ in $(seq 1 1200); do
+    grep -q "commanding" record.log && break
+    kill -0 "$record_pid" 2> /dev/null || break  # it failed before: reported below
+    sleep 0.05
+  done
   sleep 0.5
   kill -INT "$record_pid"
   wait "$record_pid"

@@ -167,8 +167,9 @@ class RosArm : public Arm {
     return {js_->q, js_->stamp.toSec()};
   }
 
-  /// The mean of measured_cp over a still window that starts now; throws ArmMovingError when the
-  /// readings spread more than the configured still tolerances.
+  /// The mean of measured_cp over a still window that starts now (at least still_window_s and
+  /// still_min_samples readings); throws ArmMovingError when the readings spread more than the
+  /// configured still tolerances.
   CartesianState measured_cp() override {
     const ros::Time start = ros::Time::now();
     const ros::Time end = start + ros::Duration(timing_.still_window_s);
@@ -187,9 +188,15 @@ class RosArm : public Arm {
                                         Seconds(timing_.still_window_s + timing_.topic_timeout_s) +
                                         " (" + WhyNoFreshReading(cp_topic_, cp_.empty() ? nullptr : &cp_.back().stamp, cp_zero_stamps_) + ")");
     }
+    // The window is at least still_window_s and at least still_min_samples readings: when the
+    // publisher stalls (a loaded machine), it lasts until enough readings came.
     std::vector<Eigen::Isometry3d> readings;
+    ros::Time last = start;
     for (const CpSample& s : cp_) {
-      if (s.stamp > start && s.stamp <= end) readings.push_back(s.X_BTip);
+      if (s.stamp > start) {
+        readings.push_back(s.X_BTip);
+        last = s.stamp;
+      }
     }
     if (static_cast<int>(readings.size()) < timing_.still_min_samples) {
       throw TopicTimeout(cp_topic_, cp_topic_ + ": only " + std::to_string(readings.size()) +
@@ -208,7 +215,7 @@ class RosArm : public Arm {
           << timing_.still_rotation_rad * 180 / kPi << " deg)";
       throw ArmMovingError(why.str());
     }
-    return {window.X_BTip_mean, end.toSec()};
+    return {window.X_BTip_mean, last.toSec()};
   }
 
   void move_jp(const Eigen::VectorXd& goal) override {
@@ -363,8 +370,14 @@ class RosArm : public Arm {
       throw std::logic_error(arm_.name + ": not commanded and nobody to ask to move it");
     }
     std::ostringstream request;
-    request << arm_.name << ": move the arm by hand to about " << plan.Describe().substr(plan.Describe().find(" to ") + 4)
-            << ", keep it there and press Enter";
+    request << std::fixed << std::setprecision(1) << arm_.name
+            << ": move the arm by hand to about joints [";
+    for (int i = 0; i < plan.q_goal.size(); ++i) {
+      const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+      request << (i ? ", " : "") << plan.q_goal[i] * (revolute ? 180 / kPi : 1e3) << (revolute ? " deg" : " mm");
+    }
+    request << "] (out of the camera's view for a PSM; a pose turned about a new axis for the ECM), "
+               "keep it there and press Enter ";
     options_.ask_person(request.str());
   }
 
@@ -729,7 +742,7 @@ void InteractiveOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
                                 : target.label();
   std::string request = arm.name() + ": place the " +
                         (arm.name() == kEcm ? std::string("adapter's tip") : std::string("tip")) +
-                        " on " + where + ", hold it still and press Enter";
+                        " on " + where + ", hold it still and press Enter ";
   while (true) {
     ask_person_(request);
     try {
@@ -737,7 +750,7 @@ void InteractiveOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
       return;
     } catch (const ArmMovingError& e) {
       log_ << e.what() << std::endl;
-      request = arm.name() + ": hold the tip still on " + where + " and press Enter again";
+      request = arm.name() + ": hold the tip still on " + where + " and press Enter again ";
     }
   }
 }
