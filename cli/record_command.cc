@@ -21,6 +21,7 @@
 #include "calib/version.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
+#include "kinematics/dvrk_kinematics.h"
 #include "rig/ros/record_config.h"
 #include "rig/ros/ros_node.h"
 #include "rig/ros/ros_rig.h"
@@ -162,6 +163,24 @@ void Record(const RecordOptions& options) {
   rig_options.log = &std::cout;
   std::cout << "connecting to the ROS master at " << rb::RosMasterUri() << std::endl;
   rb::RosRig rig(config, rig_options);
+  // The touches are what measured_cp reports. With a base frame set in the dVRK configuration it
+  // is no longer relative to the RCM and the exported base frame would compose with it: say so.
+  for (const rb::RosArmConfig& arm_config : config.arms) {
+    rig::Arm& arm = rig.arm(arm_config.name);
+    Eigen::Vector3d p_reported;
+    try {
+      p_reported = arm.measured_cp().X_BTip.translation();
+    } catch (const rb::ArmMovingError&) {
+      continue;  // someone is moving it: no check now, the touches check stillness themselves
+    }
+    const Eigen::Vector3d p_nominal =
+        kinematics::ForwardKinematics(rb::NominalModelOf(arm.name()), arm.measured_js().position).translation();
+    if ((p_reported - p_nominal).norm() > 0.01) {
+      std::cout << "warning: " << arm.name() << "'s measured_cp is " << (p_reported - p_nominal).norm() * 1e3
+                << " mm from the nominal kinematics of its measured_js: is a base frame set in the dVRK "
+                   "configuration (clear it before recording), or another instrument fitted?\n";
+    }
+  }
   std::unique_ptr<rig::Operator> touch_operator;
   if (options.automatic) {
     touch_operator = std::make_unique<rb::SimHookOperator>(config, &g_interrupt);

@@ -42,7 +42,8 @@ timing:
 
 envelope:                # motion safety: the tool commands no motion outside this (README, "Calibrating a real dVRK")
   # joint_lower/upper narrow the arm model's limits (kinematics/dvrk_kinematics.h, which always
-  # apply); the tip box is in the arm's base frame B, metres (the tip's nominal forward kinematics);
+  # apply); the tip box is relative to the arm's RCM (B while no base frame is set), metres, on the
+  # nominal forward kinematics of the joints, so a base frame set in the dVRK does not move it;
   # speeds bound every step. Every goal and every point of the path to it is checked before anything
   # is published.
   PSM1:                           # PSMs are commanded only to park after their touches

@@ -5,7 +5,8 @@
 //   - every joint inside the arm model's limits (kinematics/dvrk_kinematics.h, facts.md) and the
 //     configured, narrower joint box;
 //   - the tip (nominal forward kinematics of the interpolated joints) inside a box in the arm's
-//     base frame B, set around the board from the setup joints' nominal placement;
+//     base frame B (at the RCM, as the nominal kinematics give it: a base frame set in the dVRK
+//     configuration does not move it), set around the board from the setup joints' placement;
 //   - speeds: the motion is cut into steps, one per command period, so that no joint moves faster
 //     than its limit (rad/s, m/s) and the tip no faster than the Cartesian limit (m/s).
 // ROS-free (Eigen and the kinematics only), so it is built and tested with or without ROS.
@@ -31,7 +32,7 @@ class MotionRefused : public std::runtime_error {
 /// The envelope of one arm.
 struct ArmEnvelope {
   Eigen::VectorXd joint_lower, joint_upper;  ///< Within the model's limits (intersected with them).
-  Eigen::Vector3d p_BTip_min = Eigen::Vector3d::Constant(-0.3);  ///< The tip's box in B, metres.
+  Eigen::Vector3d p_BTip_min = Eigen::Vector3d::Constant(-0.3);  ///< The tip's box in B (RCM), metres.
   Eigen::Vector3d p_BTip_max = Eigen::Vector3d::Constant(0.3);
   double max_revolute_speed_rad_s = 0.2;
   double max_prismatic_speed_m_s = 0.02;
