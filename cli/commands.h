@@ -32,5 +32,7 @@ void AddBenchCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
+void AddRecordCommand(CLI::App& app);   // the ROS 1 backend; says so when built without it
+void AddSimNodeCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddSweepCommand(app);
   rigidcal::cli::AddMergeCommand(app);
   rigidcal::cli::AddPlotCommand(app);
+  rigidcal::cli::AddRecordCommand(app);
+  rigidcal::cli::AddSimNodeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -37,3 +37,23 @@ rigidcal_test(fast_mode_agreement_test
   SOURCES fast_mode_agreement_test.cc
   DEPENDS rigidcal::bench rigidcal::sim rigidcal::calib_testing
   LABELS accuracy)
+
+# The ROS 1 backend end to end (tests/ros_end_to_end.sh): a roscore of its own on loopback, the
+# simulator as a ROS node, `rigidcal record --backend ros --auto`, then calibrate and evaluate
+# against the node's truth, compared with the in-process simulator; the node stopped part-way; a
+# dry run, which must command nothing; Ctrl-C during a motion, which must hold and write nothing.
+if(RIGIDCAL_ROS_ENABLED)
+  foreach(mode calibrates node-stops dry-run interrupt)
+    add_test(NAME ros_record_${mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_end_to_end.sh ${mode} $<TARGET_FILE:rigidcal>
+                     ${CMAKE_CURRENT_BINARY_DIR}/ros_${mode})
+    set_tests_properties(ros_record_${mode} PROPERTIES LABELS ros TIMEOUT 400
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
+  # RosRig in a live graph: a target outside the envelope is refused before anything is published.
+  add_test(NAME ros_rig_refuses_outside_envelope
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_end_to_end.sh refuses $<TARGET_FILE:rigidcal>
+                   ${CMAKE_CURRENT_BINARY_DIR}/ros_refuses $<TARGET_FILE:rig_ros_rig_test>)
+  set_tests_properties(ros_rig_refuses_outside_envelope PROPERTIES LABELS ros TIMEOUT 300
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
