@@ -74,8 +74,9 @@ TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
 
 
 // The fast mode: one RunBench call renders nothing, writes nothing, and still measures every
-// benchmark; the analytic sensor is exact without noise but for the depth stream's 1 mm step, so
-// the zero-noise camera benchmarks are within a few hundredths of a millimetre of the truth.
+// benchmark; without noise the analytic sensor keeps the depth stream's 1 mm step and the rendered
+// pipeline's corner error (sim/analytic_sensor.h, present at zero noise as in the rendered mode),
+// so the zero-noise camera benchmarks are within about a tenth of a millimetre of the truth.
 TEST(RunBench, TheAnalyticModeRendersNothingAndMeasuresEveryBenchmark) {
   sim::SimulationConfig config = sim::DefaultSimulationConfig();
   config.noise = sim::NoiseConfig::Zero();
@@ -94,11 +95,15 @@ TEST(RunBench, TheAnalyticModeRendersNothingAndMeasuresEveryBenchmark) {
   // What is left is the 1 mm depth step's white share (0.29 mm / sqrt(N) per axis): over the board
   // region's 60 000 pixels nothing, over the ring's ~500 0.013 mm and the sphere's ~170 0.022 mm;
   // the 3-D norm of such an error stays below 4.03 sigma (chi with 3 degrees of freedom, 99.9 %):
-  // 0.06 mm for the ring, 0.1 mm for the sphere.
+  // 0.06 mm for the ring, 0.1 mm for the sphere. And the corner error's share in the paper's
+  // camera pose (the depth alignment keeps the colour pose's in-plane position): at zero noise,
+  // seeds 300..311 (docs/fast-mode.md), the camera is off by 0.047 +- 0.034 mm and the quick
+  // grasping by 0.071 +- 0.049 mm (each seed's mean over its locations), so the grasping bound is
+  // that mean plus 3 sd, 0.22 mm, below the rendered mode's own 0.256 mm floor.
   for (const GraspRow& row : result.grasping.rows) {
     if (row.method != paper) continue;
     ASSERT_TRUE(row.reached) << row.reason;
-    EXPECT_LT(row.error_m, 0.06e-3) << "location " << row.location;
+    EXPECT_LT(row.error_m, 0.22e-3) << "location " << row.location;
   }
   int spiral_measured = 0;
   for (const SpiralRow& row : result.spiral.rows) {
