@@ -12,7 +12,7 @@ namespace rigidcal::cli {
 
 void AddEvaluateCommand(CLI::App& app) {
   struct Options {
-    std::string calibration, truth, json;
+    std::string calibration, truth, json, dataset;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -21,29 +21,55 @@ void AddEvaluateCommand(CLI::App& app) {
                          "rotation error (degrees, geodesic)\n"
                          "and translation error (mm) of every transform and method, and for each "
                          "arm the RMS error at the board\n"
-                         "centre and dots (board_mm). Prints a table, writes the same as JSON.");
+                         "centre and dots (board_mm). Prints a table, writes the same as JSON.\n"
+                         "Without --truth (a dataset recorded on a real robot): every estimate against "
+                         "the selected one of its\n"
+                         "transform, with the same measures: methods that disagree by more than their "
+                         "predicted errors say\n"
+                         "that something in the data is wrong.");
   command
       ->add_option("calibration", options->calibration,
                    "calibration result from `rigidcal calibrate`")
       ->required();
-  command->add_option("--truth", options->truth, "truth.yaml of the dataset")->required();
+  command->add_option("--truth", options->truth, "truth.yaml of the dataset (simulated datasets)");
+  command->add_option("--dataset", options->dataset,
+                      "the calibrated dataset, for its board (default: the truth's folder, else "
+                      "the calibration's meta.dataset when it exists)");
   command->add_option("--json", options->json,
                       "JSON output (default: evaluation.json beside the calibration)");
   command->callback([options] {
     const dataset::CalibrationFile calibration = dataset::ReadCalibrationFile(options->calibration);
-    const dataset::Truth truth = dataset::ReadTruth(options->truth);
-    // truth.yaml lives in its dataset's folder: the board there gives the points of board_mm.
-    // Its provenance may state the touch error of its noise model, for the predicted column.
+    // The dataset gives the board (the points of board_mm) and, in its provenance, the noise model
+    // its generator states (the predicted column).
+    std::filesystem::path dataset_folder = options->dataset;
+    if (dataset_folder.empty() && !options->truth.empty()) {
+      dataset_folder = std::filesystem::path(options->truth).parent_path();
+    }
+    if (dataset_folder.empty()) {
+      for (const auto& [key, value] : calibration.meta) {
+        if (key == "dataset") dataset_folder = value;
+      }
+    }
     Board board;
     std::optional<scenarios::StatedNoiseModel> stated_noise;
-    const std::filesystem::path dataset_folder = std::filesystem::path(options->truth).parent_path();
     if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml")) {
       const dataset::Dataset data = dataset::ReadDataset(dataset_folder);
       board = data.board;
       stated_noise = scenarios::StatedNoiseModelOf(data.provenance);
+    } else if (!options->dataset.empty()) {
+      throw dataset::InputError(dataset_folder / "dataset.yaml", 0, "no dataset here (--dataset)");
+    } else {
+      std::cout << "(no dataset found: board points from the default board of calib/board.h)\n";
     }
-    const std::vector<scenarios::ErrorRow> rows =
-        scenarios::EvaluateCalibration(calibration, truth, board, stated_noise);
+    std::vector<scenarios::ErrorRow> rows;
+    if (options->truth.empty()) {
+      std::cout << "No truth given: each estimate against the selected one of its transform "
+                   "(disagreement, not error).\n";
+      rows = scenarios::CompareWithSelected(calibration, board);
+    } else {
+      rows = scenarios::EvaluateCalibration(calibration, dataset::ReadTruth(options->truth), board,
+                                            stated_noise);
+    }
     std::cout << scenarios::FormatErrorTable(rows);
     const std::filesystem::path json_file =
         options->json.empty()
@@ -53,7 +79,7 @@ void AddEvaluateCommand(CLI::App& app) {
                                 {"version", Version()},
                                 {"source_revision", SourceRevision()},
                                 {"calibration", options->calibration},
-                                {"truth", options->truth}};
+                                {"truth", options->truth.empty() ? std::string("none: estimates compared with the selected ones") : options->truth}};
     for (const auto& [key, value] : calibration.meta)
       meta.emplace_back("calibration." + key, value);
     dataset::WriteFileAtomically(json_file, scenarios::ErrorsJson(rows, meta).dump(2) + "\n");

@@ -1,5 +1,7 @@
 #include "scenarios/evaluate.h"
 
+#include "scenarios/calibrate.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -72,6 +74,45 @@ std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& pr
     }
   }
   return model;
+}
+
+std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibration,
+                                          const Board& board) {
+  // The selected estimates stand in for the truth: EvaluateCalibration's measures, relative to them.
+  dataset::Truth reference;
+  const auto selected = [](const dataset::EstimatesByMethod& estimates) -> std::optional<Eigen::Isometry3d> {
+    const dataset::Estimate* estimate = estimates.Selected();
+    if (!estimate || !estimate->usable || !estimate->X) return std::nullopt;
+    return *estimate->X;
+  };
+  for (const auto& [arm, estimates] : calibration.arms) {
+    if (const auto X_WB = selected(estimates)) reference.X_WB[arm] = *X_WB;
+  }
+  if (calibration.camera) reference.X_WC = selected(*calibration.camera);
+  // The selected hand-eye is the paper's chain through the selected arm and camera methods (its key
+  // is the arm method's, or rigidcal_colour_range's with that camera method: scenarios/calibrate.cc).
+  std::string arm_method = kArmMethodDotOne, camera_method = kCameraMethodDepthPlane;
+  for (const auto& [key, value] : calibration.meta) {
+    if (key == "arm_method") arm_method = value;
+    if (key == "camera_method") camera_method = value;
+  }
+  const std::string hand_eye_method = camera_method == kCameraMethodColourRange ? camera_method : arm_method;
+  if (const dataset::Estimate* X_KC = dataset::Find(calibration.hand_eye, hand_eye_method);
+      X_KC && X_KC->usable && X_KC->X && reference.X_WC) {
+    reference.X_KC = *X_KC->X;
+  }
+  std::vector<ErrorRow> rows;
+  for (ErrorRow& row : EvaluateCalibration(calibration, reference, board)) {
+    const bool is_reference =
+        (row.transform == "camera.X_WC" && calibration.camera && row.method == calibration.camera->method) ||
+        (row.transform == "hand_eye.X_KC" && reference.X_KC && row.method == hand_eye_method);
+    bool is_arm_reference = false;
+    for (const auto& [arm, estimates] : calibration.arms) {
+      if (row.transform == arm + ".X_WB" && row.method == estimates.method) is_arm_reference = true;
+    }
+    if (!is_reference && !is_arm_reference) rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,

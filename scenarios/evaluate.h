@@ -64,6 +64,17 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
                                           const dataset::Truth& truth, const Board& board = Board{},
                                           std::optional<StatedNoiseModel> stated_noise = std::nullopt);
 
+/// Without a truth (a dataset recorded on a real robot): what the calibration says about itself.
+/// Every estimate is compared with the selected one of its transform (the file's `method` of each
+/// arm, of the camera and of the hand-eye), with the same measures as against a truth. It bounds
+/// nothing by itself, but methods that should agree and do not (the paper's chain against
+/// Tsai-Lenz by many millimetres, two arm registrations of the same touches by more than their
+/// predicted errors) say that something in the data is wrong. Rows of the selected estimates
+/// themselves are left out; an arm or camera without a usable selection has no reference and is
+/// left out too.
+std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibration,
+                                          const Board& board = Board{});
+
 /// The touch error model a dataset's provenance states, if it does.
 std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance);
 

@@ -63,6 +63,25 @@ class CliTest : public ::testing::Test {
   fs::path folder_;
 };
 
+// A recorded dataset has no truth: evaluate then compares every estimate with the selected one.
+TEST_F(CliTest, EvaluatesWithoutTruthAgainstTheSelectedEstimates) {
+  ASSERT_EQ(Calibrate().exit_code, 0);
+  const ProgramRun run = RunRigidcal("evaluate " + Output().string() + " --dataset " +
+                                     (folder_ / "data").string() + " --json " +
+                                     (folder_ / "self.json").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("No truth given"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("PSM1.X_WB       rigidcal_procrustes"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("PSM1.X_WB       rigidcal "), std::string::npos) << "the reference itself";
+  EXPECT_NE(run.output.find("hand_eye.X_KC   tsai"), std::string::npos) << run.output;
+  const std::string json = dataset::ReadTextFile(folder_ / "self.json");
+  EXPECT_NE(json.find("none: estimates compared with the selected ones"), std::string::npos);
+  const ProgramRun bad = RunRigidcal("evaluate " + Output().string() + " --dataset " +
+                                     (folder_ / "nowhere").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no dataset here"), std::string::npos) << bad.output;
+}
+
 TEST_F(CliTest, CalibratesAndEvaluates) {
   const ProgramRun run = Calibrate();
   ASSERT_EQ(run.exit_code, 0) << run.output;
