@@ -112,15 +112,15 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
   const int c_source = ColumnIndex("source");
   // First the sources (in table order) and their levels (in the order of their values: the sweep
   // file may list them in any order).
-  std::map<std::string, std::map<double, int>> level_order;
+  std::map<std::string, std::set<double>> level_order;
   for (const Row& row : contents.rows) {
     const std::string& knob = row[c_source];
     if (std::none_of(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; })) {
       sources.push_back(Source{knob, {}});
     }
-    level_order[knob].emplace(std::stod(row[ColumnIndex("level")]), 0);
+    level_order[knob].insert(std::stod(row[ColumnIndex("level")]));
   }
-  std::map<std::string, std::set<std::string>> trials_seen;
+  std::set<std::string> trials_seen;  // trial indices are unique over the sweep
   for (const Row& row : contents.rows) {
     const std::string& knob = row[c_source];
     Source& source = *std::find_if(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; });
@@ -128,7 +128,7 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     const auto& order = level_order[knob];
     Level& level = source.levels[static_cast<int>(std::distance(order.begin(), order.find(value)))];
     level.value = value;
-    if (trials_seen[knob].insert(row[ColumnIndex("trial_index")]).second) ++level.trials;
+    if (trials_seen.insert(row[ColumnIndex("trial_index")]).second) ++level.trials;
     const std::string& method = row[ColumnIndex("method")];
     if (method == "-") {
       ++level.failed;
