@@ -15,8 +15,7 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 
 #include "calib/version.h"
 #include "dataset/dataset.h"
@@ -26,6 +25,7 @@
 #include "rig/ros/ros_node.h"
 #include "rig/ros/ros_rig.h"
 #include "rig/touching.h"
+#include "vision/images.h"
 #endif
 
 namespace rigidcal::cli {
@@ -56,21 +56,13 @@ std::string UtcNow() {
   return text;
 }
 
-void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  const std::vector<int> parameters = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  if (!cv::imwrite(file.string(), image, parameters)) {
-    throw std::runtime_error(file.string() + ": cannot write the image");
-  }
-}
-
+// A frame in the dataset's image conventions (rgb8 as PNG, depth as 16-bit PNG in mm), by vision's
+// writers, the one place that encodes the project's images.
 void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
                 const std::filesystem::path& depth_file) {
   const int W = frame.camera.width, H = frame.camera.height;
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // imwrite takes BGR; the PNG holds rgb8
-  WritePng(color_file, bgr);
-  WritePng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
+  vision::WriteColorPng(color_file, cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data())));
+  vision::WriteDepthPng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
 }
 
 std::string ImageName(const char* kind, int id) {

@@ -3,8 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 #include <sstream>
 
 #include "calib/frames.h"
@@ -14,27 +13,18 @@
 #include "sim/analytic_sensor.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
+#include "vision/images.h"
 
 namespace rigidcal::sim {
 namespace {
 
-void WritePng(const std::filesystem::path& file, const cv::Mat& image) {
-  // Fixed PNG settings, so the bytes depend on the pixels alone.
-  const std::vector<int> parameters = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  if (!cv::imwrite(file.string(), image, parameters)) {
-    throw std::runtime_error(file.string() + ": cannot write the image");
-  }
-}
-
+// A frame in the dataset's image conventions (rgb8 as PNG, depth as 16-bit PNG in mm), by vision's
+// writers, the one place that encodes the project's images.
 void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
                 const std::filesystem::path& depth_file) {
   const int W = frame.camera.width, H = frame.camera.height;
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);  // imwrite takes BGR; the file holds rgb8 as PNG does
-  WritePng(color_file, bgr);
-  cv::Mat depth(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data()));
-  WritePng(depth_file, depth);
+  vision::WriteColorPng(color_file, cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data())));
+  vision::WriteDepthPng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
 }
 
 void WriteText(const std::filesystem::path& file, const std::string& text) {
