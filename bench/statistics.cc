@@ -5,26 +5,34 @@
 
 namespace rigidcal::bench {
 
-ErrorStats StatsOf(const std::vector<double>& errors_m) {
-  ErrorStats stats;
+SampleStats SampleStatsOf(const std::vector<double>& values) {
+  SampleStats stats;
   double sum = 0, max = -std::numeric_limits<double>::infinity();
-  std::vector<double> finite;
-  for (double e : errors_m) {
-    if (!std::isfinite(e)) continue;
-    finite.push_back(e);
-    sum += e;
-    max = std::max(max, e);
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    ++stats.count;
+    sum += v;
+    max = std::max(max, v);
   }
-  stats.count = static_cast<int>(finite.size());
-  if (finite.empty()) return stats;
-  const double mean = sum / static_cast<double>(finite.size());
+  if (stats.count == 0) return stats;
+  stats.mean = sum / stats.count;
   double squares = 0;
-  for (double e : finite) squares += (e - mean) * (e - mean);
-  const double variance =
-      finite.size() > 1 ? squares / static_cast<double>(finite.size() - 1) : 0.0;
-  stats.max_mm = max * 1e3;
-  stats.mean_mm = mean * 1e3;
-  stats.std_mm = std::sqrt(variance) * 1e3;
+  for (double v : values) {
+    if (std::isfinite(v)) squares += (v - stats.mean) * (v - stats.mean);
+  }
+  stats.sd = stats.count > 1 ? std::sqrt(squares / (stats.count - 1)) : 0.0;
+  stats.max = max;
+  return stats;
+}
+
+ErrorStats StatsOf(const std::vector<double>& errors_m) {
+  const SampleStats s = SampleStatsOf(errors_m);
+  ErrorStats stats;
+  stats.count = s.count;
+  if (s.count == 0) return stats;
+  stats.max_mm = s.max * 1e3;
+  stats.mean_mm = s.mean * 1e3;
+  stats.std_mm = s.sd * 1e3;
   return stats;
 }
 

@@ -16,6 +16,16 @@ struct ErrorStats {
   double std_mm = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Count, mean, sample standard deviation (n - 1; 0 for one value) and max of the finite values,
+/// in their own unit (non-finite ones are skipped; NaN when there is none).
+struct SampleStats {
+  int count = 0;
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double sd = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+};
+SampleStats SampleStatsOf(const std::vector<double>& values);
+
 /// The statistics of `errors_m` (metres; non-finite entries are skipped). All NaN, count 0, when
 /// there is none.
 ErrorStats StatsOf(const std::vector<double>& errors_m);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bench/plot.h"
+#include "bench/statistics.h"
 #include "dataset/files.h"
 #include "scenarios/calibrate.h"
 #include "sweep/rows.h"
@@ -16,26 +17,16 @@
 namespace rigidcal::sweep {
 namespace {
 
+// A cell of the report: the trials' values at one level (bench::SampleStatsOf) and how many trials
+// could have given one.
 struct Stat {
-  int n = 0, trials = 0;  ///< Finite values, and rows (trials) that could have one.
+  int n = 0, trials = 0;
   double mean = NAN, sd = NAN;
 };
 
 Stat StatOf(const std::vector<double>& values, int trials) {
-  Stat s;
-  s.trials = trials;
-  double sum = 0;
-  for (double v : values) {
-    if (std::isfinite(v)) ++s.n, sum += v;
-  }
-  if (s.n == 0) return s;
-  s.mean = sum / s.n;
-  double ss = 0;
-  for (double v : values) {
-    if (std::isfinite(v)) ss += (v - s.mean) * (v - s.mean);
-  }
-  s.sd = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0;
-  return s;
+  const bench::SampleStats s = bench::SampleStatsOf(values);
+  return {s.count, trials, s.mean, s.sd};
 }
 
 double ParseOrNan(const std::string& text) {

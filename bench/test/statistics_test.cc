@@ -25,5 +25,15 @@ TEST(StatsOf, SkipsNonFiniteAndIsNanWhenEmpty) {
   EXPECT_TRUE(std::isnan(none.mean_mm));
 }
 
+TEST(SampleStatsOf, UnitFreeCountMeanSampleSdAndMaxOfTheFiniteValues) {
+  const SampleStats s = SampleStatsOf({1, NAN, 2, 3, INFINITY});
+  EXPECT_EQ(s.count, 3);
+  EXPECT_DOUBLE_EQ(s.mean, 2);
+  EXPECT_DOUBLE_EQ(s.sd, 1);  // sqrt(((1-2)^2 + 0 + (3-2)^2) / (3 - 1))
+  EXPECT_DOUBLE_EQ(s.max, 3);
+  EXPECT_EQ(SampleStatsOf({5}).sd, 0);
+  EXPECT_TRUE(std::isnan(SampleStatsOf({}).mean));
+}
+
 }  // namespace
 }  // namespace rigidcal::bench

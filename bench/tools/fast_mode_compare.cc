@@ -34,15 +34,8 @@ struct Stats {
 };
 
 Stats Of(const std::vector<double>& values) {
-  Stats s;
-  s.n = static_cast<int>(values.size());
-  if (s.n == 0) return s;
-  for (double v : values) s.mean += v;
-  s.mean /= s.n;
-  double sum2 = 0;
-  for (double v : values) sum2 += (v - s.mean) * (v - s.mean);
-  s.sd = s.n > 1 ? std::sqrt(sum2 / (s.n - 1)) : 0;
-  return s;
+  const bench::SampleStats s = bench::SampleStatsOf(values);
+  return s.count == 0 ? Stats{} : Stats{s.mean, s.sd, s.count};
 }
 
 }  // namespace
