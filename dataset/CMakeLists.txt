@@ -1,11 +1,11 @@
 # rigidcal::dataset: the file formats (docs/dataset-format.md): datasets, calibration results,
 # ground truth, camera intrinsics. yaml-cpp and plain CSV.
 rigidcal_library(dataset
-  SOURCES files.cc csv.cc yaml_io.cc dataset.cc calibration_file.cc
+  SOURCES files.cc outputs.cc csv.cc yaml_io.cc dataset.cc calibration_file.cc
   PUBLIC_DEPENDS rigidcal::calib yaml-cpp)
 
 if(RIGIDCAL_BUILD_TESTS)
-  foreach(name files csv dataset calibration_file)
+  foreach(name files outputs csv dataset calibration_file)
     rigidcal_test(dataset_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::dataset rigidcal::calib_testing

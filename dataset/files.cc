@@ -1,6 +1,10 @@
 #include "dataset/files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <charconv>
 #include <cmath>
@@ -11,31 +15,36 @@
 #include <system_error>
 
 #include "dataset/dataset.h"
+#include "dataset/outputs.h"
 
 namespace rigidcal::dataset {
 
 void WriteFileAtomically(const std::filesystem::path& file, const std::string& text) {
   const std::filesystem::path parent = file.parent_path().empty() ? "." : file.parent_path();
-  std::error_code error;
-  std::filesystem::create_directories(parent, error);
-  // Built with append: GCC 12 warns falsely (-Wrestrict) on "." + string + ... at -O3.
-  std::string name = ".";
-  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  const std::filesystem::path temporary = parent / name;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(temporary, error);
-      throw std::runtime_error("cannot write " + file.string());
+  if (!std::filesystem::is_directory(parent)) {
+    throw OutputError("cannot write '" + file.string() + "': the folder '" + parent.string() +
+                      "' does not exist");
+  }
+  const std::filesystem::path temporary = MakeTemporaryFile(file);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  size_t written = 0;
+  int error_number = fd < 0 ? errno : 0;
+  while (fd >= 0 && written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error_number = n < 0 ? errno : EIO;
+      break;
     }
+    written += static_cast<size_t>(n);
   }
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    std::filesystem::remove(temporary, error);
-    throw std::runtime_error("cannot write " + file.string() + ": " + error.message());
+  if (fd >= 0 && ::close(fd) != 0 && error_number == 0) error_number = errno;
+  if (error_number != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw OutputError("cannot write '" + file.string() + "': " + std::strerror(error_number));
   }
+  ReplaceFile(temporary, file);
 }
 
 std::string ReadTextFile(const std::filesystem::path& file) {
@@ -45,6 +54,78 @@ std::string ReadTextFile(const std::filesystem::path& file) {
   text << in.rdbuf();
   if (!in && !in.eof()) throw InputError(file, 0, "cannot read the file");
   return text.str();
+}
+
+namespace {
+
+// The length of the valid UTF-8 sequence at text[i] (RFC 3629: no overlong forms, surrogates or
+// code points above U+10FFFF), or 0 when there is none.
+size_t Utf8SequenceAt(const std::string& text, size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  if (c < 0x80) return 1;
+  size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) {
+    length = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    length = 3;
+    if (c == 0xE0) low = 0xA0;
+    if (c == 0xED) high = 0x9F;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    length = 4;
+    if (c == 0xF0) low = 0x90;
+    if (c == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  for (size_t k = 1; k < length; ++k) {
+    const auto next = static_cast<unsigned char>(text[i + k]);
+    if (next < (k == 1 ? low : 0x80) || next > (k == 1 ? high : 0xBF)) return 0;
+  }
+  return length;
+}
+
+bool IsControl(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F; }
+
+std::string HexByte(unsigned char c) {
+  char code[8];
+  std::snprintf(code, sizeof code, "0x%02X", c);
+  return code;
+}
+
+}  // namespace
+
+void CheckTextIsUtf8(const std::filesystem::path& file, const std::string& text) {
+  int line = 1;
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8SequenceAt(text, i);
+    if (length == 0 || IsControl(c)) {
+      throw InputError(file, line,
+                       std::string(length == 0 ? "a byte that is not UTF-8" : "a control character") +
+                           " (" + HexByte(c) + "): the file is corrupted or not UTF-8 text, which " +
+                           "is all rigidcal reads");
+    }
+    if (c == '\n') ++line;
+    i += length;
+  }
+}
+
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8SequenceAt(text, i);
+    if (length == 0 || (c < 0x20 && c != '\n') || c == 0x7F) {
+      out += "\\x" + HexByte(c).substr(2);
+      ++i;
+    } else {
+      out.append(text, i, length);
+      i += length;
+    }
+  }
+  return out;
 }
 
 std::string FormatNumber(double value) {

@@ -1,18 +1,29 @@
 #pragma once
 // Writing result files so that a crash or an error never leaves one half-written: the text goes to
-// a temporary file beside the target, is flushed, and is renamed over it.
+// a temporary file beside the target, is written whole, and is renamed over it. Where a command may
+// write at all is dataset/outputs.h's policy.
 
 #include <filesystem>
 #include <string>
 
 namespace rigidcal::dataset {
 
-/// Writes `text` to `file` atomically (temporary sibling, then rename). Creates missing parent
-/// folders. Throws std::runtime_error naming the file when it cannot be written.
+/// Writes `text` to `file` atomically (a uniquely named temporary sibling, then rename). The parent
+/// folder must exist (dataset/outputs.h creates it when asked). Throws OutputError naming the file
+/// and the system's reason when it cannot be written, or when `file` is not a regular file.
 void WriteFileAtomically(const std::filesystem::path& file, const std::string& text);
 
 /// Reads a whole file; throws InputError when it does not exist or cannot be read.
 std::string ReadTextFile(const std::filesystem::path& file);
+
+/// Throws InputError at the line of the first byte of `text` that is not valid UTF-8, or of a
+/// control character other than tab, line feed and carriage return (a corrupted byte), naming it as
+/// a hexadecimal code. A leading UTF-8 byte-order mark is valid.
+void CheckTextIsUtf8(const std::filesystem::path& file, const std::string& text);
+
+/// `text` for a message: control characters and bytes that are not printable ASCII as \xNN, so
+/// that a message shows what a file holds and a NUL byte does not cut it.
+std::string Printable(const std::string& text);
 
 /// The shortest decimal text that reads back as exactly `value` (std::to_chars), "nan" / "inf" for
 /// the non-finite. Every number the project writes goes through this, so files are byte-identical

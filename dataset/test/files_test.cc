@@ -9,6 +9,7 @@
 
 #include "calib/test/testing.h"
 #include "dataset/dataset.h"
+#include "dataset/outputs.h"
 
 namespace rigidcal::dataset {
 namespace {
@@ -31,6 +32,7 @@ TEST(FilesTest, FormatNumberRoundTripsExactlyAndShortly) {
 TEST(FilesTest, AtomicWriteReplacesAndLeavesNoTemporary) {
   const auto folder = testing::TestTempPath("folder");
   std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder / "sub");
   WriteFileAtomically(folder / "sub" / "a.txt", "one");
   WriteFileAtomically(folder / "sub" / "a.txt", "two");
   EXPECT_EQ(ReadTextFile(folder / "sub" / "a.txt"), "two");
@@ -38,6 +40,26 @@ TEST(FilesTest, AtomicWriteReplacesAndLeavesNoTemporary) {
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder / "sub"))
     ++entries;
   EXPECT_EQ(entries, 1);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(FilesTest, AtomicWriteNeedsItsFolderAndAPlainFile) {
+  const auto folder = testing::TestTempPath("plain");
+  std::filesystem::remove_all(folder);
+  // No silent creation of missing folders (dataset/outputs.h creates them when asked).
+  EXPECT_THROW(WriteFileAtomically(folder / "a.txt", "x"), OutputError);
+  EXPECT_FALSE(std::filesystem::exists(folder));
+  std::filesystem::create_directories(folder / "sub");
+  // A folder in the way: refused with the system's reason, never "Success".
+  try {
+    WriteFileAtomically(folder / "sub", "x");
+    FAIL();
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("it is a folder"), std::string::npos) << e.what();
+  }
+  // A device node is never replaced by a regular file.
+  EXPECT_THROW(WriteFileAtomically("/dev/null", "x"), OutputError);
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
   std::filesystem::remove_all(folder);
 }
 
