@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 namespace rigidcal {
 
@@ -21,9 +22,32 @@ Eigen::Matrix3Xd Board::DotsInBoard() const {
   return p_WD;
 }
 
+int ArucoDictionarySize(const std::string& name) {
+  // OpenCV 4.6's PREDEFINED_DICTIONARY_NAME (aruco/dictionary.hpp) and their sizes.
+  static const std::pair<const char*, int> kDictionaries[] = {
+      {"DICT_4X4_50", 50},          {"DICT_4X4_100", 100},         {"DICT_4X4_250", 250},
+      {"DICT_4X4_1000", 1000},      {"DICT_5X5_50", 50},           {"DICT_5X5_100", 100},
+      {"DICT_5X5_250", 250},        {"DICT_5X5_1000", 1000},       {"DICT_6X6_50", 50},
+      {"DICT_6X6_100", 100},        {"DICT_6X6_250", 250},         {"DICT_6X6_1000", 1000},
+      {"DICT_7X7_50", 50},          {"DICT_7X7_100", 100},         {"DICT_7X7_250", 250},
+      {"DICT_7X7_1000", 1000},      {"DICT_ARUCO_ORIGINAL", 1024}, {"DICT_APRILTAG_16h5", 30},
+      {"DICT_APRILTAG_25h9", 35},   {"DICT_APRILTAG_36h10", 2320}, {"DICT_APRILTAG_36h11", 587}};
+  for (const auto& [known, size] : kDictionaries) {
+    if (name == known) return size;
+  }
+  return 0;
+}
+
 std::string Board::WhyInvalid() const {
   std::ostringstream why;
-  if (dot_count() < 3) {
+  const int dictionary_size = ArucoDictionarySize(aruco_dictionary);
+  if (dictionary_size == 0) {
+    why << "aruco_dictionary '" << aruco_dictionary
+        << "' is not one of OpenCV's predefined dictionaries (e.g. DICT_4X4_50)";
+  } else if (marker_id < 0 || marker_id >= dictionary_size) {
+    why << "marker_id " << marker_id << " is not in " << aruco_dictionary << " (ids 0.."
+        << dictionary_size - 1 << ")";
+  } else if (dot_count() < 3) {
     why << "the board has " << dot_count() << " dots; the method needs at least 3";
   } else if (!(dot_radius_m > 0) || !std::isfinite(dot_radius_m)) {
     why << "dot_radius_m = " << dot_radius_m << " is not a positive length";

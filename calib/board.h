@@ -30,11 +30,16 @@ struct Board {
   /// The point above the board in W, (0, 0, above_height_m).
   Eigen::Vector3d AboveInBoard() const { return {0, 0, above_height_m}; }
 
-  /// Why this board cannot be calibrated with, or empty if it can: fewer than 3 dots, a radius,
+  /// Why this board cannot be calibrated with, or empty if it can: a dictionary that is not one of
+  /// OpenCV's predefined ones or a marker_id outside it, fewer than 3 dots, a radius,
   /// marker size or height that is not positive, or a layout whose centroid is not the centre
   /// (within 1e-5 R, 0.5 um for R = 50 mm, which admits angles written to 6 decimals; the
   /// method assumes a symmetric layout).
   std::string WhyInvalid() const;
 };
+
+/// The number of markers of OpenCV's predefined ArUco dictionary `name` (e.g. 50 for
+/// "DICT_4X4_50", 1024 for "DICT_ARUCO_ORIGINAL"), or 0 when there is no such dictionary.
+int ArucoDictionarySize(const std::string& name);
 
 }  // namespace rigidcal

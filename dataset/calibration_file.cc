@@ -34,6 +34,7 @@ void EmitEstimate(YAML::Emitter& out, const Estimate& estimate, const char* tran
 
 Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
                       const YamlContext& context) {
+  RejectUnknownKeys(node, {"usable", "reason", transform_key, "diagnostics"}, context);
   Estimate estimate;
   const YAML::Node usable = Require(node, "usable", context);
   if (!usable.IsScalar() || (usable.Scalar() != "true" && usable.Scalar() != "false")) {
@@ -46,7 +47,11 @@ Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
   if (estimate.usable && !estimate.X)
     context.Fail(node, std::string("usable but without ") + transform_key);
   if (const YAML::Node diagnostics = node["diagnostics"]) {
+    if (!diagnostics.IsMap()) context.Child("diagnostics").Fail(diagnostics, "expected a map");
     for (const auto& entry : diagnostics) {
+      if (!entry.second.IsScalar()) {
+        context.Child("diagnostics").Child(entry.first.Scalar()).Fail(entry.second, "expected a value");
+      }
       const std::string& text = entry.second.Scalar();
       if (text == "true" || text == "false") {
         estimate.diagnostics.emplace_back(entry.first.Scalar(), text == "true");
@@ -77,12 +82,35 @@ void EmitEstimatesByMethod(YAML::Emitter& out, const EstimatesByMethod& estimate
 
 EstimatesByMethod ReadEstimatesByMethod(const YAML::Node& node, const char* transform_key,
                                         const YamlContext& context) {
+  RejectUnknownKeys(node, {transform_key, "method", "by_method"}, context);
   EstimatesByMethod estimates;
   estimates.method = ReadString(Require(node, "method", context), context.Child("method"));
-  for (const auto& method : Require(node, "by_method", context)) {
+  const YAML::Node by_method = Require(node, "by_method", context);
+  if (!by_method.IsMap() || by_method.size() == 0) {
+    context.Child("by_method").Fail(by_method, "expected a map of the methods' estimates");
+  }
+  for (const auto& method : by_method) {
     estimates.by_method.emplace_back(
         method.first.Scalar(),
         ReadEstimate(method.second, transform_key, context.Child("by_method").Child(method.first.Scalar())));
+  }
+  const Estimate* selected = estimates.Selected();
+  if (selected == nullptr) {
+    context.Child("method").Fail(node["method"], "'" + estimates.method + "' is not one of by_method's methods");
+  }
+  // The selected transform beside by_method is what users and exports read first: it must be the
+  // selected estimate's (a hand edit of one and not the other is refused, not guessed).
+  if (const YAML::Node top = node[transform_key]) {
+    const Eigen::Isometry3d X = ReadTransform(top, context.Child(transform_key));
+    // Both are written to the last digit from one value; 1e-9 (m, and in the rotation's entries)
+    // is far below any calibration's meaning and far above rounding.
+    if (!selected->X || !((X.matrix() - selected->X->matrix()).cwiseAbs().maxCoeff() <= 1e-9)) {
+      context.Child(transform_key)
+          .Fail(top, std::string("differs from by_method.") + estimates.method + "." + transform_key +
+                         ", the selected method's: edit both, or remove this one");
+    }
+  } else if (selected->X) {
+    context.Fail(node, std::string("missing key '") + transform_key + "' (the selected method's)");
   }
   return estimates;
 }
@@ -93,7 +121,7 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kCalibrationFormatName;
-  out << YAML::Key << "version" << YAML::Value << 1;
+  out << YAML::Key << "version" << YAML::Value << kCalibrationFormatVersion;
   out << YAML::Key << "meta" << YAML::Value << YAML::BeginMap;
   for (const auto& [key, value] : calibration.meta) {
     out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
@@ -121,34 +149,45 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
 CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
+  RejectUnknownKeys(root, {"format", "version", "meta", "arms", "camera", "hand_eye"}, context);
   if (ReadString(Require(root, "format", context), context.Child("format")) !=
       kCalibrationFormatName) {
     context.Child("format").Fail(root["format"],
                                  std::string("expected '") + kCalibrationFormatName + "'");
   }
-  CalibrationFile calibration;
-  if (const YAML::Node meta = root["meta"]) {
-    for (const auto& entry : meta)
-      calibration.meta.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+  const int version = ReadInteger(Require(root, "version", context), context.Child("version"));
+  if (version != kCalibrationFormatVersion) {
+    context.Child("version").Fail(root["version"],
+                                  "version " + std::to_string(version) +
+                                      " is not supported (this rigidcal reads version " +
+                                      std::to_string(kCalibrationFormatVersion) + ")");
   }
-  if (const YAML::Node arms = root["arms"]) {
-    for (const auto& entry : arms) {
-      const std::string arm = entry.first.Scalar();
-      const YamlContext arm_context = context.Child("arms").Child(arm);
-      if (!IsKnownArm(arm)) arm_context.Fail(entry.first, "unknown arm '" + arm + "'");
-      calibration.arms.emplace_back(arm, ReadEstimatesByMethod(entry.second, "X_WB", arm_context));
-    }
+  CalibrationFile calibration;
+  const YAML::Node meta = Require(root, "meta", context);
+  if (!meta.IsMap()) context.Child("meta").Fail(meta, "expected a map");
+  for (const auto& entry : meta) {
+    if (!entry.second.IsScalar()) context.Child("meta").Child(entry.first.Scalar()).Fail(entry.second, "expected a text value");
+    calibration.meta.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+  }
+  // A file cut short (a copy interrupted) must not read as a calibration of fewer arms: every
+  // section is required, and the sections come in the order the writer puts them.
+  const YAML::Node arms = Require(root, "arms", context);
+  if (!arms.IsMap() || arms.size() == 0) context.Child("arms").Fail(arms, "expected a map of the arms' results");
+  for (const auto& entry : arms) {
+    const std::string arm = entry.first.Scalar();
+    const YamlContext arm_context = context.Child("arms").Child(arm);
+    if (!IsKnownArm(arm)) arm_context.Fail(entry.first, "unknown arm '" + arm + "'");
+    calibration.arms.emplace_back(arm, ReadEstimatesByMethod(entry.second, "X_WB", arm_context));
   }
   if (const YAML::Node camera = root["camera"]) {
     calibration.camera = ReadEstimatesByMethod(camera, "X_WC", context.Child("camera"));
   }
-  if (const YAML::Node hand_eye = root["hand_eye"]) {
-    for (const auto& method : hand_eye) {
-      calibration.hand_eye.emplace_back(
-          method.first.Scalar(),
-          ReadEstimate(method.second, "X_KC",
-                       context.Child("hand_eye").Child(method.first.Scalar())));
-    }
+  const YAML::Node hand_eye = Require(root, "hand_eye", context);
+  if (!hand_eye.IsMap()) context.Child("hand_eye").Fail(hand_eye, "expected a map of the methods' estimates");
+  for (const auto& method : hand_eye) {
+    calibration.hand_eye.emplace_back(
+        method.first.Scalar(),
+        ReadEstimate(method.second, "X_KC", context.Child("hand_eye").Child(method.first.Scalar())));
   }
   return calibration;
 }

@@ -20,6 +20,7 @@
 namespace rigidcal::dataset {
 
 inline constexpr const char* kCalibrationFormatName = "rigidcal-calibration";
+inline constexpr int kCalibrationFormatVersion = 1;
 
 /// A diagnostic value as written: a flag, a count, a measurement (its unit in its key) or a text.
 using DiagnosticValue = std::variant<bool, int, double, std::string>;
@@ -63,7 +64,9 @@ struct CalibrationFile {
 /// The YAML text of a calibration file.
 std::string CalibrationYamlText(const CalibrationFile& calibration);
 
-/// Reads a calibration file; throws InputError.
+/// Reads a calibration file; throws InputError for anything it does not know (an unknown key or
+/// version), a missing section (a file cut short), a selected transform that differs from its
+/// method's estimate, or a malformed value.
 CalibrationFile ReadCalibrationFile(const std::filesystem::path& file);
 
 }  // namespace rigidcal::dataset

@@ -36,7 +36,11 @@ int CsvTable::Column(const std::string& name) const {
 
 CsvTable ReadCsv(const std::filesystem::path& file,
                  const std::vector<std::string>& expected_header) {
-  const std::string text = ReadTextFile(file);
+  std::string text = ReadTextFile(file);
+  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: it says only that the text is
+  // UTF-8, which it must be anyway.
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  CheckTextIsUtf8(file, text);
   CsvTable table;
   table.file = file;
   std::istringstream stream(text);

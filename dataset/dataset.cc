@@ -1,7 +1,5 @@
 #include "dataset/dataset.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <set>
@@ -30,7 +28,9 @@ std::string InputErrorText(const fs::path& file, int line, const std::string& me
   text << file.string();
   if (line > 0) text << ":" << line;
   text << ": " << message;
-  return text.str();
+  // What a file held, quoted in a message, is shown byte for byte: a NUL does not cut the message,
+  // a control character does not reach the terminal, and the message stays valid UTF-8.
+  return Printable(text.str());
 }
 
 // A pose from 7 CSV columns starting at `first` (x y z qx qy qz qw).
@@ -156,6 +156,16 @@ void ReadCaptures(Dataset* dataset) {
         throw InputError(table.file, row.line,
                          "image '" + *name + "' does not exist in " + dataset->folder.string());
       }
+      // A link inside the folder that leads out of it would make the dataset depend on (and a
+      // copy of it silently lose) a file elsewhere.
+      const fs::path real = fs::weakly_canonical(dataset->folder / path);
+      const fs::path root = fs::weakly_canonical(dataset->folder);
+      const auto [mismatch, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+      if (mismatch != root.end()) {
+        throw InputError(table.file, row.line,
+                         "image '" + *name + "' is a link to " + real.string() +
+                             ", outside the dataset folder: copy the file in instead");
+      }
     }
     if (!capture.depth_file.empty() && capture.color_file.empty()) {
       throw InputError(table.file, row.line, "a depth image without its colour image");
@@ -211,14 +221,6 @@ void EmitProvenance(YAML::Emitter& out, const Provenance& provenance) {
     node[parts.back()] = value;
   }
   out << root;
-}
-
-// ".NAME<tag>PID", a hidden sibling name for a folder being written. Built with append: GCC 12
-// warns falsely (-Wrestrict) on "." + string + ... at -O3.
-std::string HiddenSibling(const fs::path& folder, const char* tag) {
-  std::string name = ".";
-  name.append(folder.filename().string()).append(tag).append(std::to_string(::getpid()));
-  return name;
 }
 
 }  // namespace
@@ -375,6 +377,7 @@ Dataset ReadDataset(const fs::path& folder) {
   }
   const YAML::Node board = Require(root, "board", context);
   if (board.IsScalar()) {
+    dataset.board_file = board.Scalar();
     const fs::path board_file = folder / board.Scalar();
     const YAML::Node board_root = LoadYamlFile(board_file);
     dataset.board = ReadBoard(board_root, {board_file, ""});
@@ -407,63 +410,67 @@ Dataset ReadDataset(const fs::path& folder) {
   return dataset;
 }
 
-void WriteDataset(const Dataset& dataset, const fs::path& folder,
-                  const std::optional<fs::path>& staged_images) {
-  const fs::path parent = folder.parent_path().empty() ? fs::path(".") : folder.parent_path();
-  fs::create_directories(parent);
-  const fs::path temporary = parent / HiddenSibling(folder, ".tmp-");
-  fs::remove_all(temporary);
-  fs::create_directories(temporary);
-  try {
-    YAML::Emitter out;
-    out << YAML::BeginMap;
-    out << YAML::Key << "format" << YAML::Value << kFormatName;
-    out << YAML::Key << "version" << YAML::Value << kFormatVersion;
-    out << YAML::Key << "arms" << YAML::Value << YAML::Flow << dataset.arms;
-    out << YAML::Key << "board" << YAML::Value;
-    EmitBoard(out, dataset.board);
-    out << YAML::Key << "ecm_adapter" << YAML::Value << YAML::BeginMap << YAML::Key << "X_KA"
-        << YAML::Value;
-    EmitTransform(out, dataset.X_KA);
-    out << YAML::EndMap;
-    if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
-    out << YAML::Key << "provenance" << YAML::Value;
-    EmitProvenance(out, dataset.provenance);
-    out << YAML::EndMap;
-    WriteFileAtomically(temporary / "dataset.yaml", std::string(out.c_str()) + "\n");
-
-    std::string touches = CsvLine(kTouchesHeader);
-    for (const Touch& touch : dataset.touches) {
-      touches += touch.arm + "," +
-                 (touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)) + "," +
-                 PoseFields(touch.X_BTip) + "\n";
-    }
-    WriteFileAtomically(temporary / "touches.csv", touches);
-
-    std::string captures = CsvLine(kCapturesHeader);
-    for (const Capture& capture : dataset.captures) {
-      captures += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," +
-                  capture.color_file + "," + capture.depth_file + "," +
-                  (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
-    }
-    WriteFileAtomically(temporary / "captures.csv", captures);
-    if (dataset.camera)
-      WriteFileAtomically(temporary / "camera.yaml", CameraYamlText(*dataset.camera));
-    if (dataset.truth) WriteFileAtomically(temporary / "truth.yaml", TruthYamlText(*dataset.truth));
-    if (staged_images && fs::is_directory(*staged_images / "images")) {
-      fs::rename(*staged_images / "images", temporary / "images");
-    }
-    // Swap in: the old folder (if any) is removed only after the new one is complete.
-    const fs::path old = parent / HiddenSibling(folder, ".old-");
-    fs::remove_all(old);
-    if (fs::exists(folder)) fs::rename(folder, old);
-    fs::rename(temporary, folder);
-    fs::remove_all(old);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(temporary, ignored);
-    throw;
+std::vector<fs::path> DatasetFiles(const Dataset& dataset) {
+  std::vector<fs::path> files = {dataset.folder / "dataset.yaml", dataset.folder / "touches.csv",
+                                 dataset.folder / "captures.csv"};
+  if (!dataset.board_file.empty()) files.push_back(dataset.folder / dataset.board_file);
+  if (!dataset.camera_file.empty()) files.push_back(dataset.folder / dataset.camera_file);
+  if (dataset.truth) files.push_back(dataset.folder / "truth.yaml");
+  for (const Capture& capture : dataset.captures) {
+    if (!capture.color_file.empty()) files.push_back(dataset.folder / capture.color_file);
+    if (!capture.depth_file.empty()) files.push_back(dataset.folder / capture.depth_file);
   }
+  return files;
+}
+
+void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << kFormatName;
+  out << YAML::Key << "version" << YAML::Value << kFormatVersion;
+  out << YAML::Key << "arms" << YAML::Value << YAML::Flow << dataset.arms;
+  out << YAML::Key << "board" << YAML::Value;
+  EmitBoard(out, dataset.board);
+  out << YAML::Key << "ecm_adapter" << YAML::Value << YAML::BeginMap << YAML::Key << "X_KA"
+      << YAML::Value;
+  EmitTransform(out, dataset.X_KA);
+  out << YAML::EndMap;
+  if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
+  out << YAML::Key << "provenance" << YAML::Value;
+  EmitProvenance(out, dataset.provenance);
+  out << YAML::EndMap;
+  WriteFileAtomically(folder / "dataset.yaml", std::string(out.c_str()) + "\n");
+
+  std::string touches = CsvLine(kTouchesHeader);
+  for (const Touch& touch : dataset.touches) {
+    touches += touch.arm + "," +
+               (touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)) + "," +
+               PoseFields(touch.X_BTip) + "\n";
+  }
+  WriteFileAtomically(folder / "touches.csv", touches);
+
+  std::string captures = CsvLine(kCapturesHeader);
+  for (const Capture& capture : dataset.captures) {
+    captures += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," +
+                capture.color_file + "," + capture.depth_file + "," +
+                (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
+  }
+  WriteFileAtomically(folder / "captures.csv", captures);
+  if (dataset.camera) WriteFileAtomically(folder / "camera.yaml", CameraYamlText(*dataset.camera));
+  if (dataset.truth) WriteFileAtomically(folder / "truth.yaml", TruthYamlText(*dataset.truth));
+}
+
+void WriteDataset(const Dataset& dataset, const fs::path& folder,
+                  const std::optional<fs::path>& staged_images, const OutputOptions& options) {
+  if (const std::string why = WhyFolderNotWritable(folder, options); !why.empty()) {
+    throw OutputError(why);
+  }
+  StagedFolder staged(folder, options);
+  if (staged_images && fs::is_directory(*staged_images / "images")) {
+    fs::rename(*staged_images / "images", staged.path() / "images");
+  }
+  WriteDatasetFiles(dataset, staged.path());
+  staged.Commit();
 }
 
 }  // namespace rigidcal::dataset

@@ -18,6 +18,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "dataset/outputs.h"
 
 namespace rigidcal::dataset {
 
@@ -72,7 +73,8 @@ struct Dataset {
   std::vector<std::string> arms;  ///< Of "PSM1", "PSM2", "ECM".
   Board board;
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< ECM adapter tip on the ECM tip.
-  std::string camera_file;                                 ///< Relative; empty when absent.
+  std::string board_file;   ///< The board's own file, relative; empty when dataset.yaml holds it.
+  std::string camera_file;  ///< Relative; empty when absent.
   std::optional<CameraIntrinsics> camera;
   Provenance provenance;
   std::vector<Touch> touches;     ///< In file order.
@@ -89,12 +91,22 @@ struct Dataset {
 /// order.
 Dataset ReadDataset(const std::filesystem::path& folder);
 
-/// Writes a dataset folder atomically: everything goes to a temporary sibling folder, which is then
-/// renamed over `folder` (an existing folder of that name is replaced only when the write
-/// succeeded). Image files named by captures must already be in `staged_images` (a folder whose
-/// `images/` is moved in), or be empty.
+/// Every file a dataset was read from (dataset.yaml, the board file, touches.csv, captures.csv,
+/// camera.yaml, truth.yaml, the images): the inputs a command must never write over.
+std::vector<std::filesystem::path> DatasetFiles(const Dataset& dataset);
+
+/// Writes the dataset's own files (dataset.yaml, touches.csv, captures.csv, camera.yaml,
+/// truth.yaml) into an existing folder, normally a staging folder (dataset/outputs.h) that already
+/// holds the images the captures name.
+void WriteDatasetFiles(const Dataset& dataset, const std::filesystem::path& folder);
+
+/// Writes a dataset folder as one step under the output policy (dataset/outputs.h): everything goes
+/// to a staging sibling that then replaces `folder` (an existing folder is replaced only when it
+/// holds nothing but a rigidcal output's files, or with `options.force`). Image files named by
+/// captures must already be in `staged_images` (a folder whose `images/` is moved in), or be empty.
 void WriteDataset(const Dataset& dataset, const std::filesystem::path& folder,
-                  const std::optional<std::filesystem::path>& staged_images = std::nullopt);
+                  const std::optional<std::filesystem::path>& staged_images = std::nullopt,
+                  const OutputOptions& options = {});
 
 /// Reads camera.yaml (ROS camera_calibration format). Throws InputError.
 CameraIntrinsics ReadCameraYaml(const std::filesystem::path& file);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "calib/transform.h"
@@ -16,13 +17,37 @@ int LineOf(const YAML::Node& node) {
   return mark.is_null() ? 0 : mark.line + 1;
 }
 
+// yaml-cpp keeps every entry of a map with a repeated key and answers lookups with the first; a
+// repeated key is a mistake to show, not a choice to make.
+void RejectDuplicateKeys(const YAML::Node& node, const YamlContext& context) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) RejectDuplicateKeys(node[i], context.Child(std::to_string(i)));
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string();
+    for (const auto& [name, line] : seen) {
+      if (name == key) {
+        context.Fail(entry.first, "the key '" + Printable(key) + "' appears twice (lines " +
+                                      std::to_string(line) + " and " +
+                                      std::to_string(LineOf(entry.first)) + "): keep one");
+      }
+    }
+    seen.emplace_back(key, LineOf(entry.first));
+    RejectDuplicateKeys(entry.second, context.Child(key));
+  }
+}
+
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::filesystem::path& file) {
   const std::string text = ReadTextFile(file);
+  CheckTextIsUtf8(file, text);
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap()) throw InputError(file, 0, "expected a YAML map at the top level");
+    RejectDuplicateKeys(root, {file, ""});
     return root;
   } catch (const YAML::ParserException& e) {
     throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
@@ -79,6 +104,8 @@ Eigen::Isometry3d ReadTransform(const YAML::Node& node, const YamlContext& conte
     context.Fail(
         node,
         "expected a transform (a map with 'matrix' or 'translation_m' and 'quaternion_xyzw')");
+  RejectUnknownKeys(node, {"matrix", "translation_m", "quaternion_xyzw"}, context);
+  std::optional<Eigen::Isometry3d> from_matrix;
   if (const YAML::Node matrix = node["matrix"]) {
     if (!matrix.IsSequence() || matrix.size() != 4)
       context.Fail(matrix, "'matrix' must be 4 rows of 4 numbers");
@@ -91,19 +118,41 @@ Eigen::Isometry3d ReadTransform(const YAML::Node& node, const YamlContext& conte
     }
     const std::string why = WhyNotRigid(M);
     if (!why.empty()) context.Fail(matrix, "not a rigid transform: " + why);
-    return TransformFromMatrix(M);
+    from_matrix = TransformFromMatrix(M);
   }
-  const std::vector<double> p =
-      ReadNumbers(Require(node, "translation_m", context), context.Child("translation_m"));
-  const std::vector<double> q =
-      ReadNumbers(Require(node, "quaternion_xyzw", context), context.Child("quaternion_xyzw"));
-  if (p.size() != 3) context.Fail(node["translation_m"], "translation_m must have 3 values");
-  if (q.size() != 4) context.Fail(node["quaternion_xyzw"], "quaternion_xyzw must have 4 values");
+  const YAML::Node translation = node["translation_m"];
+  const YAML::Node quaternion = node["quaternion_xyzw"];
+  if (from_matrix && !translation && !quaternion) return *from_matrix;
+  if (!translation || !quaternion) {
+    context.Fail(node, from_matrix ? "has 'matrix' and only one of 'translation_m' and "
+                                     "'quaternion_xyzw': give both (they must agree) or neither"
+                                   : "needs 'matrix', or 'translation_m' and 'quaternion_xyzw'");
+  }
+  const std::vector<double> p = ReadNumbers(translation, context.Child("translation_m"));
+  const std::vector<double> q = ReadNumbers(quaternion, context.Child("quaternion_xyzw"));
+  if (p.size() != 3) context.Fail(translation, "translation_m must have 3 values");
+  if (q.size() != 4) context.Fail(quaternion, "quaternion_xyzw must have 4 values");
+  Eigen::Isometry3d from_parts;
   try {
-    return TransformFromXyzw({p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]});
+    from_parts = TransformFromXyzw({p[0], p[1], p[2]}, {q[0], q[1], q[2], q[3]});
   } catch (const std::invalid_argument& e) {
-    context.Fail(node["quaternion_xyzw"], e.what());
+    context.Fail(quaternion, e.what());
   }
+  if (from_matrix) {
+    // The writers give all three forms of one transform, each to the last digit, so they agree to
+    // rounding; a hand edit of one form without the others is a contradiction, not a choice.
+    constexpr double kAgreementM = 1e-9, kAgreementRad = 1e-9;
+    const double distance_m = (from_matrix->translation() - from_parts.translation()).norm();
+    const double angle_rad =
+        Eigen::AngleAxisd(from_matrix->linear().transpose() * from_parts.linear()).angle();
+    if (!(distance_m <= kAgreementM && angle_rad <= kAgreementRad)) {
+      context.Fail(node, "'matrix' and 'translation_m'/'quaternion_xyzw' disagree (by " +
+                             FormatNumber(distance_m) + " m and " + FormatNumber(angle_rad) +
+                             " rad): edit all of them, or keep only one form");
+    }
+    return *from_matrix;
+  }
+  return from_parts;
 }
 
 void RejectUnknownKeys(const YAML::Node& map, const std::vector<std::string>& allowed,

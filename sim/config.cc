@@ -1,5 +1,8 @@
 #include "sim/config.h"
 
+#include "dataset/dataset.h"
+#include "dataset/yaml_io.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -211,11 +214,12 @@ SimulationConfig DefaultSimulationConfig() {
 }
 
 SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
+  // The project's one YAML loader: UTF-8 checked, duplicate keys refused, errors with their line.
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file.string() + ": cannot read: " + e.what());
+    root = dataset::LoadYamlFile(file);
+  } catch (const dataset::InputError& e) {
+    throw ConfigError(e.what());
   }
   const std::string name = file.string();
   SimulationConfig config = DefaultSimulationConfig();
@@ -289,6 +293,13 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       config.camera.fovy_deg >= 180) {
     camera.Fail("camera", "width_px, height_px must be positive and fovy_deg in (0, 180)");
   }
+  // The off-screen framebuffer's limit (GL_MAX_RENDERBUFFER_SIZE is 8192 or more on every
+  // renderer this runs on) and far above any RGB-D camera (a D435's colour is 1920 x 1080).
+  constexpr int kMaxImageSidePx = 8192;
+  if (config.camera.width > kMaxImageSidePx || config.camera.height > kMaxImageSidePx) {
+    camera.Fail("camera", "width_px and height_px must be at most " + std::to_string(kMaxImageSidePx) +
+                              " (the simulated camera renders off-screen)");
+  }
 
   MapReader noise = top.Child("noise");
   {
@@ -318,6 +329,14 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       for (auto& goal : goals) {
         if (goal.size() != 4) procedure.Fail("procedure.ecm_further_jp", "each goal has 4 joints");
         p.ecm_further_jp.push_back(Eigen::Map<Eigen::VectorXd>(goal.data(), 4));
+      }
+      // Each capture holds its images in memory until the dataset is written (about 6 MB at the
+      // D435's 1280 x 720); 100 poses is ten times what a hand-eye protocol uses.
+      constexpr size_t kMaxFurtherPoses = 100;
+      if (p.ecm_further_jp.size() > kMaxFurtherPoses) {
+        procedure.Fail("procedure.ecm_further_jp",
+                       std::to_string(p.ecm_further_jp.size()) + " poses; at most " +
+                           std::to_string(kMaxFurtherPoses) + " (each is a rendered capture)");
       }
     }
     MapReader park = procedure.Child("park_jp");

@@ -1,6 +1,7 @@
 #include "sweep/plot.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -31,11 +32,10 @@ Stat StatOf(const std::vector<double>& values, int trials) {
 
 double ParseOrNan(const std::string& text) {
   if (text.empty()) return NAN;
-  try {
-    return std::stod(text);
-  } catch (const std::exception&) {
-    return NAN;
-  }
+  double value = NAN;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return NAN;
+  return value;
 }
 
 // The table by source, then level, then method.
@@ -89,8 +89,26 @@ std::vector<SweepMetric> ReportMetrics(const std::vector<std::string>& benchmark
   return metrics;
 }
 
+namespace {
+
+// A row's level; a table whose level is not a number is refused (a corrupt or foreign table).
+double LevelOf(const std::filesystem::path& table, const Row& row) {
+  const std::string& text = row[ColumnIndex("level")];
+  const double value = ParseOrNan(text);
+  if (!std::isfinite(value)) {
+    throw dataset::InputError(table, 0, "a row's level '" + text + "' is not a number: the table is corrupt");
+  }
+  return value;
+}
+
+}  // namespace
+
 PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem::path& out_dir) {
   const TableContents contents = ReadTable(table, "");
+  if (contents.rows.empty()) {
+    throw dataset::InputError(table, 0, "the table has no rows: nothing to plot (is the sweep finished?)");
+  }
+  std::filesystem::create_directories(out_dir);
   std::filesystem::path meta_file = table;
   meta_file.replace_extension(".yaml");
   if (table.filename() == "rows.csv") meta_file = table.parent_path() / "sweep.yaml";
@@ -109,13 +127,13 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     if (std::none_of(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; })) {
       sources.push_back(Source{knob, {}});
     }
-    level_order[knob].insert(std::stod(row[ColumnIndex("level")]));
+    level_order[knob].insert(LevelOf(table, row));
   }
   std::set<std::string> trials_seen;  // trial indices are unique over the sweep
   for (const Row& row : contents.rows) {
     const std::string& knob = row[c_source];
     Source& source = *std::find_if(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; });
-    const double value = std::stod(row[ColumnIndex("level")]);
+    const double value = LevelOf(table, row);
     const auto& order = level_order[knob];
     Level& level = source.levels[static_cast<int>(std::distance(order.begin(), order.find(value)))];
     level.value = value;

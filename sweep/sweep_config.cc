@@ -1,7 +1,9 @@
 #include "sweep/sweep_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -25,6 +27,11 @@ void CheckLevel(const sim::NoiseKnob& knob, double level, const YAML::Node& node
                 const dataset::YamlContext& context) {
   if (knob.must_be_positive && !(level > 0)) context.Fail(node, "levels must be > 0");
   if (!knob.may_be_negative && level < 0) context.Fail(node, "levels must be >= 0 (a noise level)");
+  // A subnormal level (below 2.2e-308) means nothing physical and does not survive the tables'
+  // text round trip on every reader.
+  if (level != 0 && std::abs(level) < std::numeric_limits<double>::min()) {
+    context.Fail(node, "level " + node.Scalar() + " is too small to be a level (|level| < 2.2e-308): use 0");
+  }
 }
 
 std::uint64_t Fnv1a64(const std::string& text) {

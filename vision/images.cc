@@ -1,5 +1,7 @@
 #include "vision/images.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
@@ -31,11 +33,37 @@ std::vector<uchar> ReadBytes(const std::filesystem::path& file) {
   return bytes;
 }
 
+// The size a PNG declares in its IHDR chunk (bytes 16..23, big-endian), checked against the
+// camera before anything is decoded: a corrupt or hostile header declaring 15000 x 15000 pixels is
+// refused at once instead of after seconds of decoding and gigabytes of memory.
+void CheckPngHeader(const std::filesystem::path& file, const std::vector<uchar>& bytes,
+                    const CameraIntrinsics& camera) {
+  static const uchar kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  if (bytes.size() < 24 || !std::equal(kSignature, kSignature + 8, bytes.begin()) ||
+      !std::equal(bytes.begin() + 12, bytes.begin() + 16, "IHDR")) {
+    throw ImageError(file, "cannot be decoded: it is not a PNG file (no PNG signature and header)");
+  }
+  const auto be32 = [&bytes](size_t at) {
+    return (std::uint64_t{bytes[at]} << 24) | (std::uint64_t{bytes[at + 1]} << 16) |
+           (std::uint64_t{bytes[at + 2]} << 8) | std::uint64_t{bytes[at + 3]};
+  };
+  const std::uint64_t width = be32(16), height = be32(20);
+  if (width != static_cast<std::uint64_t>(camera.width) ||
+      height != static_cast<std::uint64_t>(camera.height)) {
+    std::ostringstream why;
+    why << "the PNG declares " << width << " x " << height << " pixels but camera.yaml ('"
+        << camera.camera_name << "') says " << camera.width << " x " << camera.height
+        << " (not decoded)";
+    throw ImageError(file, why.str());
+  }
+}
+
 // Decodes the file as stored (IMREAD_UNCHANGED: no silent conversion of grey to colour or of
-// 16-bit to 8-bit, so that the encoding can be checked).
-cv::Mat DecodeAsStored(const std::filesystem::path& file) {
+// 16-bit to 8-bit, so that the encoding can be checked), after its header matched the camera.
+cv::Mat DecodeAsStored(const std::filesystem::path& file, const CameraIntrinsics& camera) {
   const std::vector<uchar> bytes = ReadBytes(file);
   if (bytes.empty()) throw ImageError(file, "the image file is empty");
+  CheckPngHeader(file, bytes, camera);
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
@@ -111,7 +139,7 @@ std::string WhyDepthImageInvalid(const cv::Mat& depth_mm, const CameraIntrinsics
 }
 
 cv::Mat ReadColorPng(const std::filesystem::path& file, const CameraIntrinsics& camera) {
-  const cv::Mat stored = DecodeAsStored(file);
+  const cv::Mat stored = DecodeAsStored(file, camera);
   if (stored.type() != CV_8UC3) {
     throw ImageError(file, "the colour image is " + EncodingName(stored.type()) +
                                ", expected 8-bit 3-channel (rgb8)");
@@ -123,7 +151,7 @@ cv::Mat ReadColorPng(const std::filesystem::path& file, const CameraIntrinsics& 
 }
 
 cv::Mat ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera) {
-  const cv::Mat depth_mm = DecodeAsStored(file);
+  const cv::Mat depth_mm = DecodeAsStored(file, camera);
   const std::string why = WhyDepthImageInvalid(depth_mm, camera);
   if (!why.empty()) throw ImageError(file, why);
   return depth_mm;
