@@ -51,10 +51,11 @@ std::string Mm(const nlohmann::json& value) {
 
 void AddBenchCommand(CLI::App& app) {
   struct Options {
-    std::string out = "results";
+    std::string out = "rigidcal-bench";
     std::string config;
     std::uint64_t seed = 7;
     bool quick = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -65,10 +66,10 @@ void AddBenchCommand(CLI::App& app) {
       "summary.json,\n"
       "CSVs, report.md and PNG figures into the output folder.");
   command->add_option("--out", options->out, "output folder")->capture_default_str();
-  command->add_option("--seed", options->seed, "random seed (the simulated cell and its noise)")
-      ->capture_default_str();
+  AddSeedOption(command, &options->seed, "random seed (the simulated cell and its noise)");
   command->add_option("--config", options->config,
                       "simulation configuration (default: models/cell.yaml's values)");
+  AddOutputFlags(command, &options->writing);
   command->add_flag("--quick", options->quick,
                     "a short run: 3 locations, fewer reaches, coarse dual-arm sphere, 12 spiral "
                     "frames, 1 new ECM pose");
@@ -76,6 +77,7 @@ void AddBenchCommand(CLI::App& app) {
     const sim::SimulationConfig config = options->config.empty()
                                              ? sim::DefaultSimulationConfig()
                                              : sim::LoadSimulationConfig(options->config);
+    dataset::OutputPlan(options->writing).Reads(options->config).WritesFolder(options->out).Check();
     const bench::BenchOptions bench_options =
         bench::DefaultBenchOptions(config, options->seed, options->quick);
     const std::filesystem::path out(options->out);
@@ -97,7 +99,9 @@ void AddBenchCommand(CLI::App& app) {
     }
     std::filesystem::remove_all(work);
     progress.Update("report", 0, 1);
-    const nlohmann::json summary = bench::WriteBenchOutputs(result, out);
+    dataset::StagedFolder staged(out, options->writing);
+    const nlohmann::json summary = bench::WriteBenchOutputs(result, staged.path());
+    staged.Commit();
     progress.Finish();
     std::printf("%-22s %12s %12s %12s %12s\n", "method", "grasp_mean", "dual_r40_mean",
                 "spiral_mean", "moving_mean");

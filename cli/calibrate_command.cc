@@ -56,6 +56,13 @@ void PrintSummary(const dataset::CalibrationFile& file) {
   }
 }
 
+// `dataset_folder` relative to the folder of `calibration_file` (docs/dataset-format.md: meta.dataset).
+std::string DatasetPathFrom(const std::filesystem::path& calibration_file,
+                            const std::filesystem::path& dataset_folder) {
+  const std::filesystem::path from = std::filesystem::absolute(calibration_file).parent_path();
+  return std::filesystem::absolute(dataset_folder).lexically_normal().lexically_relative(from.lexically_normal()).generic_string();
+}
+
 }  // namespace
 
 CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons)
@@ -68,6 +75,7 @@ void AddCalibrateCommand(CLI::App& app) {
     scenarios::CalibrateOptions calibrate;
     std::string report;
     bool quiet = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -97,6 +105,7 @@ void AddCalibrateCommand(CLI::App& app) {
                       "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
                       "drawn on capture 0; default: calibration_report.png beside the output, when there are images)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
     const bool has_images = std::any_of(data.captures.begin(), data.captures.end(),
@@ -104,10 +113,14 @@ void AddCalibrateCommand(CLI::App& app) {
     const std::filesystem::path output(options->output);
     std::filesystem::path report = options->report;
     if (report.empty() && has_images) report = output.parent_path() / "calibration_report.png";
-    // The report is drawn to a temporary name and renamed with the result, so that a failed
+    dataset::OutputPlan plan(options->writing);
+    plan.Reads(dataset::DatasetFiles(data)).WritesFile(output);
+    if (!report.empty()) plan.WritesFile(report);
+    plan.Check();
+    // The report is drawn to a temporary file and renamed with the result, so that a failed
     // calibration (or bad input found after capture 0) leaves neither behind.
     const std::filesystem::path report_temporary =
-        report.empty() ? report : report.parent_path() / ("." + report.filename().string() + ".tmp.png");
+        report.empty() ? report : dataset::MakeTemporaryFile(report, ".png");
     struct RemoveUnlessKept {
       std::filesystem::path file;
       ~RemoveUnlessKept() {
@@ -115,16 +128,17 @@ void AddCalibrateCommand(CLI::App& app) {
         if (!file.empty()) std::filesystem::remove(file, ignored);
       }
     } temporary_guard{report_temporary};
-    if (!report_temporary.empty() && !report_temporary.parent_path().empty()) {
-      std::filesystem::create_directories(report_temporary.parent_path());
-    }
     const scenarios::MarkerPoses poses = has_images ? scenarios::MarkerPosesFromImages(data, report_temporary)
                                                     : scenarios::MarkerPosesFromCaptures(data);
-    const scenarios::CalibrationOutcome outcome = scenarios::Calibrate(data, poses, options->calibrate);
+    scenarios::CalibrationOutcome outcome = scenarios::Calibrate(data, poses, options->calibrate);
     if (!outcome.failures.empty()) throw CalibrationFailed(outcome.failures);
+    // The dataset as seen from the calibration file, so that `evaluate` finds it from anywhere.
+    for (auto& [key, value] : outcome.file.meta) {
+      if (key == "dataset") value = DatasetPathFrom(output, data.folder);
+    }
     dataset::WriteFileAtomically(output, dataset::CalibrationYamlText(outcome.file));
-    if (!report_temporary.empty() && std::filesystem::exists(report_temporary)) {
-      std::filesystem::rename(report_temporary, report);
+    if (!report_temporary.empty() && std::filesystem::file_size(report_temporary) > 0) {
+      dataset::ReplaceFile(report_temporary, report);
     }
     if (!options->quiet) {
       PrintSummary(outcome.file);

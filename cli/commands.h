@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dataset/outputs.h"
+
 namespace rigidcal::cli {
 
 /// Exit code 1: the data were read, but no trustworthy calibration can be made from them.
@@ -21,6 +23,13 @@ class CalibrationFailed : public std::runtime_error {
  private:
   std::vector<std::string> reasons_;
 };
+
+/// The output policy's flags (dataset/outputs.h) on a command that writes: --force, --parents.
+void AddOutputFlags(CLI::App* command, dataset::OutputOptions* options);
+
+/// A seed option that refuses what is not a non-negative integer below 2^64 (CLI11 alone turns
+/// "-1" into 2^64 - 1).
+CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::string& help);
 
 void AddCalibrateCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);

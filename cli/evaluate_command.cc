@@ -13,6 +13,7 @@ namespace rigidcal::cli {
 void AddEvaluateCommand(CLI::App& app) {
   struct Options {
     std::string calibration, truth, json, dataset;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -37,6 +38,7 @@ void AddEvaluateCommand(CLI::App& app) {
                       "the calibration's meta.dataset when it exists)");
   command->add_option("--json", options->json,
                       "JSON output (default: evaluation.json beside the calibration)");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
     const dataset::CalibrationFile calibration = dataset::ReadCalibrationFile(options->calibration);
     // The dataset gives the board (the points of board_mm) and, in its provenance, the noise model
@@ -46,14 +48,26 @@ void AddEvaluateCommand(CLI::App& app) {
       dataset_folder = std::filesystem::path(options->truth).parent_path();
     }
     if (dataset_folder.empty()) {
+      // meta.dataset is relative to the calibration file's folder (docs/dataset-format.md).
       for (const auto& [key, value] : calibration.meta) {
-        if (key == "dataset") dataset_folder = value;
+        if (key == "dataset" && !value.empty()) {
+          dataset_folder = std::filesystem::path(value).is_absolute()
+                               ? std::filesystem::path(value)
+                               : std::filesystem::path(options->calibration).parent_path() / value;
+        }
       }
     }
+    const std::filesystem::path json_file =
+        options->json.empty()
+            ? std::filesystem::path(options->calibration).parent_path() / "evaluation.json"
+            : std::filesystem::path(options->json);
+    dataset::OutputPlan plan(options->writing);
+    plan.Reads(options->calibration).Reads(options->truth).WritesFile(json_file);
     Board board;
     std::optional<scenarios::StatedNoiseModel> stated_noise;
     if (std::filesystem::is_regular_file(dataset_folder / "dataset.yaml")) {
       const dataset::Dataset data = dataset::ReadDataset(dataset_folder);
+      plan.Reads(dataset::DatasetFiles(data));
       board = data.board;
       stated_noise = scenarios::StatedNoiseModelOf(data.provenance);
     } else if (!options->dataset.empty()) {
@@ -61,6 +75,7 @@ void AddEvaluateCommand(CLI::App& app) {
     } else {
       std::cout << "(no dataset found: board points from the default board of calib/board.h)\n";
     }
+    plan.Check();
     std::vector<scenarios::ErrorRow> rows;
     if (options->truth.empty()) {
       std::cout << "No truth given: each estimate against the selected one of its transform "
@@ -71,10 +86,6 @@ void AddEvaluateCommand(CLI::App& app) {
                                             stated_noise);
     }
     std::cout << scenarios::FormatErrorTable(rows);
-    const std::filesystem::path json_file =
-        options->json.empty()
-            ? std::filesystem::path(options->calibration).parent_path() / "evaluation.json"
-            : std::filesystem::path(options->json);
     dataset::Provenance meta = {{"generator", "rigidcal evaluate"},
                                 {"version", Version()},
                                 {"source_revision", SourceRevision()},

@@ -11,6 +11,7 @@ void AddExportCommand(CLI::App& app) {
   struct Options {
     std::string calibration, output, camera, relative_to = "board";
     scenarios::ExportOptions exporting;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -31,13 +32,18 @@ void AddExportCommand(CLI::App& app) {
   command->add_option("--hand-eye-method", options->exporting.hand_eye_method, "whose X_KC easy-handeye exports")
       ->capture_default_str();
   command->add_option("--camera", options->camera, "camera.yaml (ROS camera_calibration) for camera-info");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
+    dataset::OutputPlan plan(options->writing);
+    plan.Reads(options->calibration).Reads(options->camera);
+    if (!options->output.empty()) plan.WritesFile(options->output);
+    plan.Check();
     options->exporting.reference =
         options->relative_to == "ecm" ? scenarios::ExportReference::kEcm : scenarios::ExportReference::kBoard;
     if (!options->camera.empty()) options->exporting.camera = dataset::ReadCameraYaml(options->camera);
-    const dataset::CalibrationFile calibration = options->exporting.format == "camera-info"
-                                                     ? dataset::CalibrationFile{}
-                                                     : dataset::ReadCalibrationFile(options->calibration);
+    // Read and checked for every format, camera-info too: an export of a file that is not a
+    // calibration is a mistake to say, not to carry out.
+    const dataset::CalibrationFile calibration = dataset::ReadCalibrationFile(options->calibration);
     const std::string text = scenarios::ExportCalibration(calibration, options->exporting);
     if (options->output.empty()) {
       std::cout << text;

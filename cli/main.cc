@@ -1,9 +1,11 @@
 // rigidcal: rigid 3-D calibration of the dVRK, and its validation harness. See README.md.
+#include <filesystem>
 #include <iostream>
 
 #include "calib/version.h"
 #include "cli/commands.h"
 #include "dataset/dataset.h"
+#include "dataset/outputs.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -28,6 +30,8 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddSimNodeCommand(app);
   try {
     app.parse(argc, argv);
+    // A result printed to a full disk or a closed pipe is a failed run, not exit 0 with a short file.
+    rigidcal::dataset::FlushStandardOutput();
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const rigidcal::cli::CalibrationFailed& e) {
@@ -36,6 +40,16 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const rigidcal::dataset::InputError& e) {
     std::cerr << "rigidcal: error: " << e.what() << "\n";
+    return 2;
+  } catch (const rigidcal::dataset::OutputError& e) {
+    std::cerr << "rigidcal: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The library's "filesystem error: ..." said in the project's words: what, where.
+    std::cerr << "rigidcal: error: " << e.code().message();
+    if (!e.path1().empty()) std::cerr << ": '" << e.path1().string() << "'";
+    if (!e.path2().empty()) std::cerr << " (and '" << e.path2().string() << "')";
+    std::cerr << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "rigidcal: error: " << e.what() << "\n";

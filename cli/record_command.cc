@@ -84,6 +84,7 @@ void AskPerson(const std::string& request) {
 struct RecordOptions {
   std::string backend, out, config;
   bool automatic = false, dry_run = false;
+  dataset::OutputOptions writing;
 };
 
 dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions& options,
@@ -137,6 +138,10 @@ void Record(const RecordOptions& options) {
       options.config.empty() ? rb::DefaultRecordConfig() : rb::LoadRecordConfig(options.config);
   if (const std::string why = rb::WhyRecordConfigInvalid(config); !why.empty()) {
     throw std::invalid_argument("the recording configuration: " + why);
+  }
+  // Before a person spends half an hour touching dots: the output folder must be writable.
+  if (!options.dry_run) {
+    dataset::OutputPlan(options.writing).Reads(options.config).WritesFolder(options.out).Check();
   }
   InstallSigintHandler();
   rb::InitRos("rigidcal_record", /*anonymous=*/true);
@@ -205,18 +210,9 @@ void Record(const RecordOptions& options) {
     return;
   }
   const std::filesystem::path out(options.out);
-  const std::filesystem::path staging =
-      (out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path()) /
-      ("." + out.filename().string() + ".staging-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(staging);
-  try {
-    const dataset::Dataset data = MakeDataset(config, options, record, rig, staging);
-    dataset::WriteDataset(data, out, staging);
-  } catch (...) {
-    std::filesystem::remove_all(staging);
-    throw;
-  }
-  std::filesystem::remove_all(staging);
+  dataset::StagedFolder staged(out, options.writing);
+  dataset::WriteDatasetFiles(MakeDataset(config, options, record, rig, staged.path()), staged.path());
+  staged.Commit();
   std::cout << "recorded " << record.touches.size() << " touches and " << record.captures.size()
             << " captures in " << elapsed_s << " s; wrote " << out.string() << "\n";
 }
@@ -231,6 +227,7 @@ void AddRecordCommand(CLI::App& app) {
   struct RecordOptions {
     std::string backend, out, config;
     bool automatic = false, dry_run = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<RecordOptions>();
 #endif
@@ -250,6 +247,7 @@ void AddRecordCommand(CLI::App& app) {
                     "the tool commands the ECM and the parking, inside the envelope");
   command->add_flag("--dry-run", options->dry_run,
                     "print every motion the tool would command, command none, write nothing");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
 #ifdef RIGIDCAL_WITH_ROS
     Record(*options);

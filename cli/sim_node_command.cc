@@ -30,6 +30,7 @@ void AddSimNodeCommand(CLI::App& app) {
     std::string config, truth_out, cp_type = "PoseStamped";
     std::uint64_t seed = 1;
     double rate_hz = 100, camera_rate_hz = 2, stop_after_s = 0;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -38,7 +39,7 @@ void AddSimNodeCommand(CLI::App& app) {
       "(move_jp, move_cp executed), the RealSense topics under /camera, and the simulation-only\n"
       "operator hook /rigidcal_sim/place_tip. Needs a ROS master (ROS_MASTER_URI).");
   command->add_option("--config", options->config, "simulation configuration (default: models/cell.yaml's values)");
-  command->add_option("--seed", options->seed, "random seed of the cell")->capture_default_str();
+  AddSeedOption(command, &options->seed, "random seed of the cell");
   command->add_option("--rate", options->rate_hz, "arm topics' rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
   command->add_option("--camera-rate", options->camera_rate_hz, "rendered frames per second")
       ->capture_default_str()
@@ -49,10 +50,14 @@ void AddSimNodeCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"PoseStamped", "TransformStamped"}));
   command->add_option("--stop-after", options->stop_after_s, "stop after this many seconds (0: run until Ctrl-C)");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
 #ifdef RIGIDCAL_WITH_ROS
     const sim::SimulationConfig config =
         options->config.empty() ? sim::DefaultSimulationConfig() : sim::LoadSimulationConfig(options->config);
+    if (!options->truth_out.empty()) {
+      dataset::OutputPlan(options->writing).Reads(options->config).WritesFile(options->truth_out).Check();
+    }
     sim::Simulator simulator(config, options->seed);
     if (!options->truth_out.empty()) {
       dataset::WriteFileAtomically(options->truth_out,

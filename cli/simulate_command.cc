@@ -1,6 +1,5 @@
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "cli/commands.h"
 #include "dataset/dataset.h"
@@ -12,12 +11,19 @@ namespace {
 struct SimulationOptions {
   std::string out, config;
   std::uint64_t seed = 1;
+  dataset::OutputOptions writing;
 };
 
 void AddSimulationOptions(CLI::App* command, SimulationOptions* options) {
   command->add_option("--out", options->out, "output folder")->required();
-  command->add_option("--seed", options->seed, "random seed: the same seed gives the same bytes")->capture_default_str();
+  AddSeedOption(command, &options->seed, "random seed: the same seed gives the same bytes");
   command->add_option("--config", options->config, "simulation configuration (default: models/cell.yaml's values)");
+  AddOutputFlags(command, &options->writing);
+}
+
+// The output folder, checked under the output policy before anything is simulated.
+void CheckOutputs(const SimulationOptions& options) {
+  dataset::OutputPlan(options.writing).Reads(options.config).WritesFolder(options.out).Check();
 }
 
 sim::SimulationConfig LoadConfig(const SimulationOptions& options) {
@@ -35,19 +41,11 @@ void AddSimulateCommand(CLI::App& app) {
   AddSimulationOptions(command, options.get());
   command->callback([options] {
     const sim::SimulationConfig config = LoadConfig(*options);
+    CheckOutputs(*options);
     const std::filesystem::path out(options->out);
-    const std::filesystem::path staging =
-        (out.parent_path().empty() ? std::filesystem::path(".") : out.parent_path()) /
-        ("." + out.filename().string() + ".staging-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(staging);
-    try {
-      const dataset::Dataset data = sim::SimulateDataset(config, options->seed, staging);
-      dataset::WriteDataset(data, out, staging);
-    } catch (...) {
-      std::filesystem::remove_all(staging);
-      throw;
-    }
-    std::filesystem::remove_all(staging);
+    dataset::StagedFolder staged(out, options->writing);
+    dataset::WriteDatasetFiles(sim::SimulateDataset(config, options->seed, staged.path()), staged.path());
+    staged.Commit();
     std::cout << "wrote " << out.string() << "\n";
   });
 }
@@ -60,7 +58,11 @@ void AddRenderCommand(CLI::App& app) {
       "data), camera.yaml (ROS camera_calibration) and truth.yaml (camera.X_WC, camera.X_KC, arms).");
   AddSimulationOptions(command, options.get());
   command->callback([options] {
-    sim::RenderCalibrationView(LoadConfig(*options), options->seed, options->out);
+    const sim::SimulationConfig config = LoadConfig(*options);
+    CheckOutputs(*options);
+    dataset::StagedFolder staged(options->out, options->writing);
+    sim::RenderCalibrationView(config, options->seed, staged.path());
+    staged.Commit();
     std::cout << "wrote " << options->out << "\n";
   });
 }

@@ -64,6 +64,7 @@ void AddSweepCommand(CLI::App& app) {
     std::string config, out = "results/sweep", shard;
     int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     bool no_plot = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -82,8 +83,10 @@ void AddSweepCommand(CLI::App& app) {
                       "SLURM_ARRAY_TASK_COUNT when set, else the whole sweep");
   command->add_option("--threads", options->threads, "trials run at once")->capture_default_str();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures of a whole sweep");
+  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
   command->callback([options] {
     const sweep::SweepConfig config = sweep::LoadSweepConfig(options->config);
+    dataset::OutputPlan(options->writing).Reads(options->config).WritesInto(options->out).Check();
     sweep::SweepOptions run;
     run.out_dir = options->out;
     try {
@@ -115,6 +118,7 @@ void AddMergeCommand(CLI::App& app) {
     std::vector<std::string> inputs;
     std::string out;
     bool no_plot = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -127,8 +131,10 @@ void AddMergeCommand(CLI::App& app) {
   command->add_option("inputs", options->inputs, "part folders or part files")->required();
   command->add_option("--out", options->out, "output folder")->required();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures");
+  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
   command->callback([options] {
     std::vector<std::filesystem::path> inputs(options->inputs.begin(), options->inputs.end());
+    dataset::OutputPlan(options->writing).Reads(inputs).WritesInto(options->out).Check();
     const sweep::MergeSummary summary = sweep::MergeShards(inputs, options->out);
     std::printf("merged %d parts: %d trials, %d rows: %s\n", summary.parts, summary.trials, summary.rows,
                 summary.table.string().c_str());
@@ -143,6 +149,7 @@ void AddMergeCommand(CLI::App& app) {
 void AddPlotCommand(CLI::App& app) {
   struct Options {
     std::string sweep, out;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -153,11 +160,13 @@ void AddPlotCommand(CLI::App& app) {
       "same as tables.");
   command->add_option("sweep", options->sweep, "sweep folder or table")->required();
   command->add_option("--out", options->out, "output folder (default: SWEEP/plots)");
+  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
   command->callback([options] {
     std::filesystem::path table = options->sweep;
     if (std::filesystem::is_directory(table)) table /= "rows.csv";
     const std::filesystem::path out =
         options->out.empty() ? table.parent_path() / "plots" : std::filesystem::path(options->out);
+    dataset::OutputPlan(options->writing).Reads(table).WritesInto(out).Check();
     const sweep::PlotSummary plots = sweep::PlotSweep(table, out);
     std::printf("%zu figures and %s\n", plots.figures.size(), plots.report.string().c_str());
   });

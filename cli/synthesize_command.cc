@@ -11,6 +11,7 @@ void AddSynthesizeCommand(CLI::App& app) {
     std::string out;
     std::uint64_t seed = 1;
     bool exact = false;
+    dataset::OutputOptions writing;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -20,14 +21,17 @@ void AddSynthesizeCommand(CLI::App& app) {
                          "in captures.csv, no rendering (scenarios/synthetic_cell.h). For fast "
                          "tests and examples; the MuJoCo\n"
                          "cell (`rigidcal simulate`) is the real harness.");
-  command->add_option("--out", options->out, "dataset folder to write (replaced atomically)")
+  command->add_option("--out", options->out, "dataset folder to write (new, empty or an earlier output; replaced as one step)")
       ->required();
-  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  AddSeedOption(command, &options->seed, "random seed");
   command->add_flag("--exact", options->exact, "every noise knob at zero");
+  AddOutputFlags(command, &options->writing);
   command->callback([options] {
     scenarios::SyntheticCellConfig config;
     if (options->exact) config.noise = scenarios::SyntheticNoise::None();
-    dataset::WriteDataset(scenarios::MakeSyntheticDataset(config, options->seed), options->out);
+    dataset::OutputPlan(options->writing).WritesFolder(options->out).Check();
+    dataset::WriteDataset(scenarios::MakeSyntheticDataset(config, options->seed), options->out,
+                          std::nullopt, options->writing);
     std::cout << "wrote " << options->out << "\n";
   });
 }

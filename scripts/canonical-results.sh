@@ -21,6 +21,8 @@ mkdir -p results/calibration
   --report results/calibration/calibration_report.png
 "$rigidcal" evaluate results/calibration/calibration.yaml --truth "$work/dataset/truth.yaml" \
   --json results/calibration/evaluation.json | grep -v '^wrote' > results/calibration/evaluation.txt
+# A fresh folder, as for the sweeps: the canonical result is one run of this revision.
+rm -rf results/bench
 "$rigidcal" bench --out results/bench --seed 7
 fi
 if [ $sweeps = yes ]; then

@@ -57,3 +57,12 @@ if(RIGIDCAL_ROS_ENABLED)
   set_tests_properties(ros_rig_refuses_outside_envelope PROPERTIES LABELS ros TIMEOUT 300
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# The output policy and the strict readers (issue 19): a table of careless and hostile inputs, each
+# with its exit code, its message and every file left as it was.
+rigidcal_test(cli_safety_test
+  SOURCES cli_safety_test.cc
+  DEPENDS rigidcal::scenarios rigidcal::dataset rigidcal::calib_testing
+  LABELS cli)
+target_compile_definitions(cli_safety_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
+add_dependencies(cli_safety_test rigidcal)
