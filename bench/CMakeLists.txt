@@ -6,7 +6,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree)
 rigidcal_library(bench
   SOURCES
     statistics.cc methods.cc simulated_cell.cc finders.cc camera_measurements.cc grasping.cc dual_arm.cc spiral.cc
-    bench.cc plot.cc figures.cc report.cc
+    bench.cc plot.cc figures.cc report.cc seeds.cc
   PUBLIC_DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::rig rigidcal::calib rigidcal::dataset
     opencv_core nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS rigidcal::vision opencv_imgproc opencv_imgcodecs

@@ -63,6 +63,9 @@ std::vector<Eigen::VectorXd> DefaultMovingEcmPoses();
 
 struct BenchResult {
   BenchOptions options;
+  /// The seeds whose rows this result holds when it pools several (bench/seeds.h); empty for one
+  /// seed's result (options.seed).
+  std::vector<std::uint64_t> seeds;
   std::string version, source_revision;
   CameraIntrinsics camera;
   dataset::Dataset dataset;  ///< Its truth is the true cell's.

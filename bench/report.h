@@ -9,6 +9,8 @@
 //   report.md           the tables in the published layout, the figures embedded
 //   *.png               figures.h
 //   calibration.yaml    the calibration that was benchmarked
+// With several seeds (WriteSeedsOutputs) the CSVs get a leading seed column, per_seed.csv holds
+// every benchmark's per-seed means, and summary.json's method objects the intervals over seeds.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,13 @@ nlohmann::json SummaryJson(const BenchResult& result, double report_seconds);
 /// report.md's text, with `figures` embedded.
 std::string ReportMarkdown(const BenchResult& result, const nlohmann::json& summary,
                            const std::vector<Figure>& figures);
+
+/// Writes everything of several seeds' results (bench/seeds.h) into `out_dir` (created): the CSVs
+/// pooled with a leading `seed` column, per_seed.csv (every benchmark's mean and max per seed and
+/// method), summary.json of the pooled rows with the seed statistics (AddSeedStatistics),
+/// report.md with their tables, and the figures and calibration.yaml of the first seed.
+nlohmann::json WriteSeedsOutputs(const std::vector<BenchResult>& per_seed,
+                                 const std::filesystem::path& out_dir);
 
 /// Writes everything into `out_dir` (created). Returns summary.json's content.
 nlohmann::json WriteBenchOutputs(const BenchResult& result, const std::filesystem::path& out_dir);
