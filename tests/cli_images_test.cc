@@ -36,7 +36,7 @@ class CliImagesTest : public ::testing::Test {
   void SetUp() override {
     folder_ = testing::TestTempPath("work");
     fs::remove_all(folder_);
-    fs::create_directories(folder_);
+    fs::create_directories(folder_ / "out");
     fs::copy(source_, folder_ / "data", fs::copy_options::recursive);
   }
   void TearDown() override { fs::remove_all(folder_); }

@@ -34,6 +34,7 @@ class CliTest : public ::testing::Test {
   void SetUp() override {
     folder_ = testing::TestTempPath("work");
     fs::remove_all(folder_);
+    fs::create_directories(folder_);
     scenarios::SyntheticCellConfig config;
     dataset::WriteDataset(scenarios::MakeSyntheticDataset(config, 3), folder_ / "data");
   }
