@@ -32,7 +32,7 @@ scenarios::CameraMeasurement CalibrationMeasurement(const sim::AnalyticCapture& 
       {"marker_side_px", o.min_side_px},
       {"viewing_angle_deg", o.viewing_angle_rad * kDeg},
       {"depth_valid_fraction", o.valid_fraction},
-      {"plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
+      {"depth_plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
       {"expected_depth_rms_mm", o.expected_rms_m * kMm},
       {"depth_correction_mm", o.correction_translation_m * kMm}};
   if (pose.usable) {

@@ -1,5 +1,7 @@
 #include "dataset/calibration_file.h"
 
+#include <stdexcept>
+
 #include "calib/frames.h"
 #include "dataset/yaml_io.h"
 
@@ -7,6 +9,15 @@ namespace rigidcal::dataset {
 namespace {
 
 void EmitDiagnostics(YAML::Emitter& out, const Diagnostics& diagnostics) {
+  // Two diagnostics of one name would be a file its own reader refuses (and a lost value).
+  for (size_t i = 0; i < diagnostics.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (diagnostics[i].first == diagnostics[j].first) {
+        throw std::logic_error("CalibrationYamlText: the diagnostic '" + diagnostics[i].first +
+                               "' is given twice");
+      }
+    }
+  }
   out << YAML::BeginMap;
   for (const auto& [key, value] : diagnostics) {
     out << YAML::Key << key << YAML::Value;

@@ -159,8 +159,8 @@ CameraMeasurement MeasureCapture(const vision::RgbdFrame& frame, const dataset::
                              {"marker_side_px", d.min_side_px},
                              {"viewing_angle_deg", d.viewing_angle_rad * kDeg},
                              {"depth_valid_fraction", a.valid_fraction},
-                             {"plane_inliers", a.plane_inliers},
-                             {"plane_rms_mm", a.plane_rms_m * kMm},
+                             {"depth_plane_inliers", a.plane_inliers},
+                             {"depth_plane_rms_mm", a.plane_rms_m * kMm},
                              {"expected_depth_rms_mm", a.expected_rms_m * kMm},
                              {"depth_correction_mm", a.correction_translation_m * kMm},
                              {"depth_correction_deg", a.correction_rotation_rad * kDeg}};

@@ -51,5 +51,17 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   EXPECT_NE(ReadTextFile(file).find("PSM1:\n    X_WB:"), std::string::npos) << ReadTextFile(file);
 }
 
+// A diagnostic given twice is the writer's bug (its reader refuses the file, and one value would be
+// lost): the writer says so instead of writing it.
+TEST(CalibrationFileTest, DiagnosticNamedTwiceIsRefusedByTheWriter) {
+  CalibrationFile calibration;
+  EstimatesByMethod arm;
+  arm.method = "rigidcal";
+  arm.by_method.emplace_back(
+      "rigidcal", Estimate{true, "", Eigen::Isometry3d::Identity(), {{"plane_rms_mm", 0.1}, {"plane_rms_mm", 0.2}}});
+  calibration.arms.emplace_back("PSM1", arm);
+  EXPECT_THROW(CalibrationYamlText(calibration), std::logic_error);
+}
+
 }  // namespace
 }  // namespace rigidcal::dataset
