@@ -15,6 +15,7 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
+#include <numbers>
 #include <opencv2/core.hpp>
 
 #include "calib/version.h"
@@ -92,7 +93,10 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
   dataset::Dataset data;
   for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
   data.board = config.board;
-  data.X_KA = config.X_KA;
+  // The adapter, designed along the shaft (K0), in the tip frame K of the endoscope the dVRK
+  // reports the ECM with: the frame of the captures' ECM poses too.
+  data.X_KA = rb::AdapterInEcmTip(config);
+  data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
   data.camera_file = "camera.yaml";
   data.camera = record.captures.at(0).frame.camera;
   data.provenance = {{"generator", "rigidcal record"},
@@ -112,6 +116,11 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
   data.provenance.emplace_back("config.timing.still_position_m", dataset::FormatNumber(t.still_position_m));
   data.provenance.emplace_back("config.timing.arm_max_age_s", dataset::FormatNumber(t.arm_max_age_s));
   data.provenance.emplace_back("config.camera.sync_tolerance_s", dataset::FormatNumber(config.camera.sync_tolerance_s));
+  data.provenance.emplace_back("config.endoscope", kinematics::EndoscopeTypeName(*config.endoscope));
+  data.provenance.emplace_back("config.adapter.p_K0A_m",
+                               dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
+                                   dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
+                                   dataset::FormatNumber(config.X_K0A.translation().z()));
   for (const rig::RecordedTouch& touch : record.touches) {
     dataset::Touch row;
     row.arm = touch.arm;
@@ -132,9 +141,33 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
   return data;
 }
 
+// The endoscope type from the configuration, or from the person; never assumed: it sets the ECM
+// tip frame of every capture and the adapter.
+kinematics::EndoscopeType ResolveEndoscope(const rb::RecordConfig& config, const RecordOptions& options) {
+  if (config.endoscope) return *config.endoscope;
+  if (options.automatic || !::isatty(STDIN_FILENO)) {
+    throw std::invalid_argument(
+        "the endoscope type is not in the recording configuration and nobody can be asked (" +
+        std::string(options.automatic ? "--auto" : "stdin is not a terminal") +
+        "): add 'endoscope: straight' (or 30_up, 30_down, as the dVRK console is configured) to " +
+        (options.config.empty() ? std::string("a --config file") : options.config));
+  }
+  while (true) {
+    std::cout << "Which endoscope is on the ECM, as the dVRK console is configured? straight, 30_up or 30_down: "
+              << std::flush;
+    std::string line;
+    if (!std::getline(std::cin, line)) throw std::runtime_error("stdin closed while asking for the endoscope type");
+    line.erase(0, line.find_first_not_of(" \t"));
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    if (const auto type = kinematics::EndoscopeTypeFromName(line)) return *type;
+    std::cout << "'" << line << "' is none of them.\n";
+  }
+}
+
 void Record(const RecordOptions& options) {
-  const rb::RecordConfig config =
+  rb::RecordConfig config =
       options.config.empty() ? rb::DefaultRecordConfig() : rb::LoadRecordConfig(options.config);
+  config.endoscope = ResolveEndoscope(config, options);
   if (const std::string why = rb::WhyRecordConfigInvalid(config); !why.empty()) {
     throw std::invalid_argument("the recording configuration: " + why);
   }
@@ -155,22 +188,34 @@ void Record(const RecordOptions& options) {
   rig_options.log = &std::cout;
   std::cout << "connecting to the ROS master at " << rb::RosMasterUri() << std::endl;
   rb::RosRig rig(config, rig_options);
-  // The touches are what measured_cp reports. With a base frame set in the dVRK configuration it
-  // is no longer relative to the RCM and the exported base frame would compose with it: say so.
+  // The touches are what the pose topic reports, relative to the RCM (local/measured_cp, the
+  // default). Read from measured_cp with a base frame set in the dVRK configuration, or with another
+  // endoscope type than the console's, the result would compose with it: say so.
   for (const rb::RosArmConfig& arm_config : config.arms) {
     rig::Arm& arm = rig.arm(arm_config.name);
-    Eigen::Vector3d p_reported;
+    Eigen::Isometry3d X_reported;
     try {
-      p_reported = arm.measured_cp().X_BTip.translation();
+      X_reported = arm.measured_cp().X_BTip;
     } catch (const rb::ArmMovingError&) {
       continue;  // someone is moving it: no check now, the touches check stillness themselves
     }
-    const Eigen::Vector3d p_nominal =
-        kinematics::ForwardKinematics(rb::NominalModelOf(arm.name()), arm.measured_js().position).translation();
-    if ((p_reported - p_nominal).norm() > 0.01) {
-      std::cout << "warning: " << arm.name() << "'s measured_cp is " << (p_reported - p_nominal).norm() * 1e3
-                << " mm from the nominal kinematics of its measured_js: is a base frame set in the dVRK "
-                   "configuration (clear it before recording), or another instrument fitted?\n";
+    const Eigen::Isometry3d X_nominal = kinematics::ForwardKinematics(
+        rb::NominalModelOf(arm.name(), *config.endoscope), arm.measured_js().position);
+    const double offset_m = (X_reported.translation() - X_nominal.translation()).norm();
+    if (offset_m > 0.01) {
+      std::cout << "warning: " << arm.name() << "'s " << arm_config.cp_topic << " is " << offset_m * 1e3
+                << " mm from the nominal kinematics of its measured_js: "
+                << (arm_config.cp_topic == "measured_cp"
+                        ? "is a base frame set in the dVRK configuration (read local/measured_cp, cp_topic)"
+                        : "is another instrument fitted")
+                << "?\n";
+    }
+    // The 30 degree scopes turn the ECM tip by 30 degrees: 10 is far above the joints' noise.
+    const double turn_deg = Eigen::AngleAxisd(X_nominal.linear().transpose() * X_reported.linear()).angle() * 180 / std::numbers::pi;
+    if (arm.name() == "ECM" && turn_deg > 10) {
+      std::cout << "warning: the ECM's tip is turned " << turn_deg << " degrees from the nominal kinematics with the "
+                << kinematics::EndoscopeTypeName(*config.endoscope)
+                << " endoscope: is the dVRK console configured for another endoscope type?\n";
     }
   }
   std::unique_ptr<rig::Operator> touch_operator;

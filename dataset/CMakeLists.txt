@@ -2,7 +2,8 @@
 # ground truth, camera intrinsics. yaml-cpp and plain CSV.
 rigidcal_library(dataset
   SOURCES files.cc csv.cc yaml_io.cc dataset.cc calibration_file.cc
-  PUBLIC_DEPENDS rigidcal::calib yaml-cpp)
+  PUBLIC_DEPENDS rigidcal::calib yaml-cpp
+  PRIVATE_DEPENDS rigidcal::kinematics)
 
 if(RIGIDCAL_BUILD_TESTS)
   foreach(name files csv dataset calibration_file)

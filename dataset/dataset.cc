@@ -11,6 +11,7 @@
 #include "calib/transform.h"
 #include "dataset/csv.h"
 #include "dataset/files.h"
+#include "kinematics/dvrk_kinematics.h"
 #include "dataset/yaml_io.h"
 
 namespace rigidcal::dataset {
@@ -351,7 +352,8 @@ Dataset ReadDataset(const fs::path& folder) {
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
   RejectUnknownKeys(
-      root, {"format", "version", "arms", "board", "ecm_adapter", "camera", "provenance"}, context);
+      root, {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera", "provenance"},
+      context);
   if (ReadString(Require(root, "format", context), context.Child("format")) != kFormatName) {
     context.Child("format").Fail(root["format"], std::string("expected '") + kFormatName + "'");
   }
@@ -388,6 +390,12 @@ Dataset ReadDataset(const fs::path& folder) {
     context.Fail(root,
                  "the ECM is listed but 'ecm_adapter: {X_KA: ...}' is missing (the touching "
                  "adapter's offset)");
+  }
+  if (const YAML::Node endoscope = root["ecm_endoscope"]) {
+    const std::string name = ReadString(endoscope, context.Child("ecm_endoscope"));
+    const std::optional<kinematics::EndoscopeType> type = kinematics::EndoscopeTypeFromName(name);
+    if (!type) context.Child("ecm_endoscope").Fail(endoscope, "'" + name + "' is not straight, 30_up or 30_down");
+    dataset.ecm_endoscope = kinematics::EndoscopeTypeName(*type);
   }
   if (const YAML::Node camera = root["camera"]) {
     dataset.camera_file = ReadString(camera, context.Child("camera"));
@@ -426,6 +434,7 @@ void WriteDataset(const Dataset& dataset, const fs::path& folder,
         << YAML::Value;
     EmitTransform(out, dataset.X_KA);
     out << YAML::EndMap;
+    if (dataset.ecm_endoscope) out << YAML::Key << "ecm_endoscope" << YAML::Value << *dataset.ecm_endoscope;
     if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
     out << YAML::Key << "provenance" << YAML::Value;
     EmitProvenance(out, dataset.provenance);

@@ -72,6 +72,10 @@ struct Dataset {
   std::vector<std::string> arms;  ///< Of "PSM1", "PSM2", "ECM".
   Board board;
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< ECM adapter tip on the ECM tip.
+  /// The endoscope on the ECM when it was recorded (kinematics::EndoscopeTypeName: "straight",
+  /// "30_up", "30_down"): it sets the tip frame K that the captures' ECM poses and X_KA are in.
+  /// Absent when not recorded (the simulated cells are straight).
+  std::optional<std::string> ecm_endoscope;
   std::string camera_file;                                 ///< Relative; empty when absent.
   std::optional<CameraIntrinsics> camera;
   Provenance provenance;

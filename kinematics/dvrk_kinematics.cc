@@ -89,7 +89,35 @@ ArmModel NominalPsm(const std::string& name) {
   return arm;
 }
 
-ArmModel NominalEcm() {
+std::string EndoscopeTypeName(EndoscopeType type) {
+  switch (type) {
+    case EndoscopeType::kUp30: return "30_up";
+    case EndoscopeType::kDown30: return "30_down";
+    case EndoscopeType::kStraight: break;
+  }
+  return "straight";
+}
+
+std::optional<EndoscopeType> EndoscopeTypeFromName(const std::string& name) {
+  auto ends_with = [&name](const std::string& tail) {
+    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  const bool dvrk = name.rfind("SCOPE_", 0) == 0;
+  if (name == "straight" || (dvrk && ends_with("_STRAIGHT"))) return EndoscopeType::kStraight;
+  if (name == "30_up" || (dvrk && ends_with("_UP"))) return EndoscopeType::kUp30;
+  if (name == "30_down" || (dvrk && ends_with("_DOWN"))) return EndoscopeType::kDown30;
+  return std::nullopt;
+}
+
+Eigen::Isometry3d X_K0K(EndoscopeType type) {
+  // set_endoscope_type: UP composes the tip offset with a -30 degree rotation about X, DOWN +30.
+  const double angle_rad = type == EndoscopeType::kUp30 ? -kHalfPi / 3 : type == EndoscopeType::kDown30 ? kHalfPi / 3 : 0.0;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return X;
+}
+
+ArmModel NominalEcm(EndoscopeType endoscope) {
   ArmModel arm;
   arm.name = "ECM";
   arm.joints = {
@@ -101,6 +129,7 @@ ArmModel NominalEcm() {
   Eigen::Matrix3d R;
   R << 0, 1, 0, -1, 0, 0, 0, 0, 1;
   arm.X_LastTip.linear() = R;
+  arm.X_LastTip = arm.X_LastTip * X_K0K(endoscope);
   return arm;
 }
 

@@ -5,6 +5,7 @@
 // `local/measured_cp` (the tip relative to the RCM), and `measured_cp = base_frame * local`.
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,27 @@ std::string WhyOutOfLimits(const ArmModel& arm, const Eigen::VectorXd& q);
 /// LARGE_NEEDLE_DRIVER_400006).
 ArmModel NominalPsm(const std::string& name = "PSM1");
 
-/// The 4 joints of the ECM with the straight endoscope (ECM.json, ecm-straight.json).
-ArmModel NominalEcm();
+/// The endoscope on the ECM: its type sets the ECM's tip frame K (sawIntuitiveResearchKit
+/// mtsIntuitiveResearchKitECM.cpp, set_endoscope_type; ../shared/facts.md, "Stereo endoscopes").
+enum class EndoscopeType {
+  kStraight,  ///< "straight": K is the straight scope's tip frame K0
+  kUp30,      ///< "30_up": K = K0 turned -30 degrees about its x axis
+  kDown30,    ///< "30_down": K = K0 turned +30 degrees about its x axis
+};
+
+/// The names the project's files use: "straight", "30_up", "30_down".
+std::string EndoscopeTypeName(EndoscopeType type);
+
+/// The type of a name (EndoscopeTypeName's, or the dVRK's SCOPE_..._STRAIGHT / _UP / _DOWN), or
+/// nullopt.
+std::optional<EndoscopeType> EndoscopeTypeFromName(const std::string& name);
+
+/// The ECM tip frame K of an endoscope type in the straight scope's tip frame K0 (both at the
+/// scope's end, z along the shaft for K0): a rotation about x, no translation.
+Eigen::Isometry3d X_K0K(EndoscopeType type);
+
+/// The 4 joints of the ECM with the given endoscope (ECM.json, ecm-straight.json; the tip offset
+/// composed with X_K0K for the 30 degree scopes, as the dVRK does).
+ArmModel NominalEcm(EndoscopeType endoscope = EndoscopeType::kStraight);
 
 }  // namespace rigidcal::kinematics

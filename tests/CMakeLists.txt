@@ -7,6 +7,14 @@ rigidcal_test(cli_test
 target_compile_definitions(cli_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_test rigidcal)
 
+# `rigidcal export` on a lab's dVRK files and into the ROS formats, read back by each loader's rules.
+rigidcal_test(cli_export_test
+  SOURCES cli_export_test.cc
+  DEPENDS rigidcal::dataset rigidcal::calib_testing nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(cli_export_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
+add_dependencies(cli_export_test rigidcal)
+
 # The whole method on the simulated cell: simulate, calibrate from rendered pixels and depth, compare
 # with the truth.
 rigidcal_test(end_to_end_test

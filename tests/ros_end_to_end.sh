@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # The ROS 1 backend end to end (ctest label `ros`, only when the backend is built):
 #   calibrates  a roscore on loopback on a port of its own, `rigidcal sim-node --seed 7`, and
-#               `rigidcal record --backend ros --auto`; the recorded dataset is calibrated and
+#               `rigidcal record --backend ros --auto` (reading local/measured_cp: the node's
+#               measured_cp carries a base frame, which would spoil the registration); the recorded
+#               dataset, with its endoscope type, is calibrated and
 #               evaluated against the node's truth, and its errors compared with the in-process
 #               simulator's on the same seed (`rigidcal simulate --seed 7`).
 #   node-stops  the same, with the node killed part-way: record must fail with a timeout that
 #               names the topic, and leave no dataset (nor a staging folder) behind.
 #   dry-run     record --dry-run: every motion printed, none commanded (the node executes no
-#               move command), nothing written.
+#               move command), nothing written; and, first, record without an endoscope type and
+#               nobody to ask (--auto) is refused with exit code 2.
 #   interrupt   Ctrl-C (SIGINT) to record during its first commanded motion: it stops, tells the
 #               arms to hold (the node executes the holds without refusing any), exits non-zero
 #               and leaves nothing at --out.
@@ -67,6 +70,7 @@ if [ "$mode" = calibrates ]; then
   "$rigidcal" evaluate recorded_calibration.yaml --truth node_truth/truth.yaml --json recorded_evaluation.json
   grep -q "generator: \"rigidcal record\"\|generator: rigidcal record" recorded/dataset.yaml \
     || { echo "provenance lacks the generator"; exit 1; }
+  grep -q "^ecm_endoscope: straight" recorded/dataset.yaml || { echo "the endoscope type is not recorded"; exit 1; }
   python3 -c "print('timings: in-process simulate + calibrate + evaluate %.1f s, ROS record %.1f s' % ($t1 - $t0, $t2 - $t1))"
   # The comparison, transform by transform (evaluation.json: errors[] with transform, method,
   # board_points_rms_mm). The two runs share the true cell (seed 7) and the simulated operator's
@@ -138,7 +142,8 @@ elif [ "$mode" = node-stops ]; then
 elif [ "$mode" = interrupt ]; then
   start_node 5
   set +e
-  "$rigidcal" record --backend ros --auto --out interrupted > record.log 2>&1 &
+  echo "endoscope: straight" > straight.yaml  # else the default (slow) speeds of rig/ros/record.yaml
+  "$rigidcal" record --backend ros --auto --config straight.yaml --out interrupted > record.log 2>&1 &
   record_pid=$!
   # The default (slow) speeds: PSM1's parking takes seconds, so the interrupt lands inside it.
   for _ in $(seq 1 1200); do
@@ -164,6 +169,15 @@ elif [ "$mode" = refuses ]; then
   start_node 4
   "$4"
 elif [ "$mode" = dry-run ]; then
+  # Without the endoscope type and nobody to ask (--auto): refused before anything starts.
+  set +e
+  "$rigidcal" record --backend ros --auto --out noscope > noscope.log 2>&1
+  code=$?
+  set -e
+  cat noscope.log
+  [ "$code" -eq 2 ] || { echo "record without an endoscope type exited $code, not 2"; exit 1; }
+  grep -q "endoscope: straight" noscope.log || { echo "the refusal does not say how to set the endoscope"; exit 1; }
+  [ ! -e noscope ] || { echo "a refused recording wrote a dataset"; exit 1; }
   start_node 3
   "$rigidcal" record --backend ros --auto --dry-run --config "$config" --out dry | tee record.log
   kill -INT "$node_pid"

@@ -6,3 +6,4 @@ envelope:
   PSM1: {max_revolute_speed_deg_s: 90, max_prismatic_speed_mm_s: 100, max_tip_speed_mm_s: 200}
   PSM2: {max_revolute_speed_deg_s: 90, max_prismatic_speed_mm_s: 100, max_tip_speed_mm_s: 200}
   ECM: {max_revolute_speed_deg_s: 60, max_prismatic_speed_mm_s: 100, max_tip_speed_mm_s: 200}
+endoscope: straight   # the simulated ECM's (sim/: the straight scope's tip frame)

@@ -103,6 +103,22 @@ TEST_F(DatasetTest, WritingTwiceIsByteIdentical) {
   EXPECT_EQ(ReadTextFile(folder_ / "touches.csv") + ReadTextFile(folder_ / "dataset.yaml"), first);
 }
 
+// The endoscope type (straight, 30_up, 30_down) sets the ECM tip frame the captures are in: kept
+// when written, the dVRK's names read as the project's, anything else refused at its line.
+TEST_F(DatasetTest, EcmEndoscopeIsKeptAndChecked) {
+  EXPECT_FALSE(ReadDataset(folder_).ecm_endoscope) << "absent: not recorded";
+  Dataset with_scope = MakeDataset();
+  with_scope.ecm_endoscope = "30_down";
+  WriteDataset(with_scope, folder_);
+  EXPECT_EQ(ReadDataset(folder_).ecm_endoscope, "30_down");
+  Edit("dataset.yaml", "ecm_endoscope: 30_down", "ecm_endoscope: SCOPE_Classic_HD_UP");
+  EXPECT_EQ(ReadDataset(folder_).ecm_endoscope, "30_up");
+  Edit("dataset.yaml", "ecm_endoscope: SCOPE_Classic_HD_UP", "ecm_endoscope: 45_left");
+  EXPECT_NE(ReadError().find("dataset.yaml:"), std::string::npos);
+  EXPECT_NE(ReadError().find("ecm_endoscope: '45_left' is not straight, 30_up or 30_down"), std::string::npos)
+      << ReadError();
+}
+
 TEST_F(DatasetTest, UnknownArmNamesTheRow) {
   Edit("touches.csv", "\nECM,1,", "\nECN,1,");
   EXPECT_NE(ReadError().find("touches.csv:11: unknown arm 'ECN'"), std::string::npos)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "calib/test/testing.h"
 
 namespace rigidcal::kinematics {
@@ -42,6 +44,27 @@ TEST(DvrkKinematicsTest, EcmTipDistanceIsInsertionPlusOffsets) {
   Eigen::VectorXd q(4);
   q << 0.2, 0.3, 0.1, 0.4;
   EXPECT_NEAR(ForwardKinematics(ecm, q).translation().norm(), 0.1 - 0.3822 + 0.3829, 1e-12);
+}
+
+// set_endoscope_type (sawIntuitiveResearchKit): a 30 degree scope turns the tip frame about its x
+// axis at the same point, -30 degrees for UP, +30 for DOWN.
+TEST(DvrkKinematicsTest, EndoscopeTypeTurnsTheEcmTipAboutItsX) {
+  Eigen::VectorXd q(4);
+  q << 0.2, -0.3, 0.1, 0.4;
+  const Eigen::Isometry3d X_BK0 = ForwardKinematics(NominalEcm(), q);
+  for (const auto& [type, angle_deg] : {std::pair{EndoscopeType::kUp30, -30.0}, std::pair{EndoscopeType::kDown30, 30.0}}) {
+    const Eigen::Isometry3d X_BK = ForwardKinematics(NominalEcm(type), q);
+    EXPECT_TRUE(testing::CompareMatrices(X_BK.translation(), X_BK0.translation(), 1e-15)) << "the same point";
+    const Eigen::Matrix3d R_K0K = X_BK0.linear().transpose() * X_BK.linear();
+    const Eigen::AngleAxisd turn(R_K0K);
+    EXPECT_NEAR(turn.angle() * (turn.axis().x() > 0 ? 1 : -1) * 180 / std::numbers::pi, angle_deg, 1e-12);
+    EXPECT_NEAR(std::abs(turn.axis().x()), 1.0, 1e-12) << "about x";
+    EXPECT_EQ(EndoscopeTypeFromName(EndoscopeTypeName(type)), type);
+  }
+  EXPECT_TRUE(testing::CompareTransforms(ForwardKinematics(NominalEcm(EndoscopeType::kStraight), q), X_BK0, 0, 0));
+  EXPECT_EQ(EndoscopeTypeFromName("SCOPE_Classic_HD_UP"), EndoscopeType::kUp30);
+  EXPECT_EQ(EndoscopeTypeFromName("SCOPE_Si_HD_STRAIGHT"), EndoscopeType::kStraight);
+  EXPECT_EQ(EndoscopeTypeFromName("sideways"), std::nullopt);
 }
 
 TEST(DvrkKinematicsTest, LimitsAndSizesAreChecked) {

@@ -2,21 +2,24 @@
 # absent keys keep these values, which are the compiled defaults (a test keeps them equal); unknown
 # keys are refused. Units are in the key names; joint vectors are radians and metres in the arm's
 # joint order, as on the dVRK's topics. Frames as in calib/frames.h: B is the frame an arm reports
-# measured_cp in (its RCM while no base frame is set in the dVRK configuration).
+# the pose in: its RCM, as local/measured_cp reports it whatever base frame the dVRK console has.
 
 arms:                    # the arms recorded, in touching order; ECM is required (it moves the camera)
   PSM1:
-    prefix: /PSM1                 # topics <prefix>/measured_cp, measured_js, operating_state, move_jp, move_cp, hold
+    prefix: /PSM1                 # topics <prefix>/local/measured_cp, measured_js, operating_state, move_jp, move_cp, hold
+    cp_topic: local/measured_cp   # the pose read: local/measured_cp (relative to the RCM, any base frame; dVRK >= 2.0) or measured_cp (only with no base frame set)
     measured_cp_type: auto        # auto (asked of the ROS master), PoseStamped (dVRK >= 2.2) or TransformStamped (before)
     move_cp_type: PoseStamped     # how move_cp is published: PoseStamped or TransformStamped
     require_operating_state: true # command motion only when <prefix>/operating_state (crtk_msgs) says ENABLED and homed
   PSM2:
     prefix: /PSM2
+    cp_topic: local/measured_cp
     measured_cp_type: auto
     move_cp_type: PoseStamped
     require_operating_state: true
   ECM:
     prefix: /ECM
+    cp_topic: local/measured_cp
     measured_cp_type: auto
     move_cp_type: PoseStamped
     require_operating_state: true
@@ -79,7 +82,14 @@ board:                   # the calibration board (../shared/method.md, "The cell
   above_height_m: 0.03
   dot_angles_deg: [0, 45, 90, 135, 180, 225, 270, 315]
 
-adapter: {p_KA_m: [0, 0, 0.03]}  # the ECM touching adapter's tip A on the ECM tip K, as designed
+adapter: {p_KA_m: [0, 0, 0.03]}  # the ECM touching adapter's tip A, as designed, in the straight scope's tip frame K0 (z along the shaft)
+
+# The endoscope on the ECM: straight, 30_up or 30_down, as the dVRK console is configured (the ECM's
+# endoscope type turns its tip frame K by -30 / +30 degrees about x: mtsIntuitiveResearchKitECM.cpp,
+# set_endoscope_type). Recorded in the dataset and applied to the ECM model and to the adapter
+# (the dataset's X_KA is p_KA_m turned into K). No default: when absent, record asks; with --auto
+# or without a terminal it refuses.
+# endoscope: straight
 
 procedure:
   command_ecm: false              # interactive mode: true commands the ECM to the poses below (inside the envelope), false asks the person

@@ -55,13 +55,17 @@ void ReadArms(const YAML::Node& node, const YamlContext& context, RecordConfig* 
     const YAML::Node settings = entry.second;
     if (!settings.IsMap()) arm_context.Fail(settings, "expected a map");
     dataset::RejectUnknownKeys(settings,
-                               {"prefix", "measured_cp_type", "move_cp_type",
+                               {"prefix", "cp_topic", "measured_cp_type", "move_cp_type",
                                 "require_operating_state"},
                                arm_context);
     RosArmConfig arm;
     arm.name = name;
     arm.prefix = "/" + name;
     ReadStringInto(settings, "prefix", &arm.prefix, arm_context);
+    ReadStringInto(settings, "cp_topic", &arm.cp_topic, arm_context);
+    if (arm.cp_topic != "local/measured_cp" && arm.cp_topic != "measured_cp") {
+      arm_context.Child("cp_topic").Fail(settings["cp_topic"], "expected local/measured_cp or measured_cp");
+    }
     ReadStringInto(settings, "measured_cp_type", &arm.measured_cp_type, arm_context);
     ReadStringInto(settings, "move_cp_type", &arm.move_cp_type, arm_context);
     if (arm.measured_cp_type != "auto" && arm.measured_cp_type != "PoseStamped" &&
@@ -162,8 +166,8 @@ void ReadBoard(const YAML::Node& node, const YamlContext& context, Board* board)
 
 }  // namespace
 
-kinematics::ArmModel NominalModelOf(const std::string& arm) {
-  if (arm == kEcm) return kinematics::NominalEcm();
+kinematics::ArmModel NominalModelOf(const std::string& arm, kinematics::EndoscopeType endoscope) {
+  if (arm == kEcm) return kinematics::NominalEcm(endoscope);
   return kinematics::NominalPsm(arm);
 }
 
@@ -195,7 +199,7 @@ RecordConfig DefaultRecordConfig() {
     }
     config.envelope[arm.name] = envelope;
   }
-  config.X_KA.translation() = Eigen::Vector3d(0, 0, 0.03);
+  config.X_K0A.translation() = Eigen::Vector3d(0, 0, 0.03);
   config.park_jp = {{std::string(kPsm1), Eigen::VectorXd::Zero(6)},
                     {std::string(kPsm2), Eigen::VectorXd::Zero(6)}};
   config.ecm_calibration_jp = Eigen::VectorXd::Zero(4);
@@ -211,7 +215,7 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
   if (root.IsNull()) return config;
   if (!root.IsMap()) context.Fail(root, "expected a map at the top level");
   dataset::RejectUnknownKeys(root,
-                             {"arms", "camera", "timing", "envelope", "board", "adapter",
+                             {"arms", "camera", "timing", "envelope", "board", "adapter", "endoscope",
                               "procedure", "sim_operator_prefix"},
                              context);
   if (const YAML::Node arms = root["arms"]) ReadArms(arms, context.Child("arms"), &config);
@@ -266,9 +270,14 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
     if (!adapter.IsMap()) c.Fail(adapter, "expected a map");
     dataset::RejectUnknownKeys(adapter, {"p_KA_m"}, c);
     if (const YAML::Node p = adapter["p_KA_m"]) {
-      config.X_KA = Eigen::Isometry3d::Identity();
-      config.X_KA.translation() = ReadVector3(p, c.Child("p_KA_m"));
+      config.X_K0A = Eigen::Isometry3d::Identity();
+      config.X_K0A.translation() = ReadVector3(p, c.Child("p_KA_m"));
     }
+  }
+  if (const YAML::Node endoscope = root["endoscope"]) {
+    const std::string name = dataset::ReadString(endoscope, context.Child("endoscope"));
+    config.endoscope = kinematics::EndoscopeTypeFromName(name);
+    if (!config.endoscope) context.Child("endoscope").Fail(endoscope, "'" + name + "': expected straight, 30_up or 30_down");
   }
   if (const YAML::Node procedure = root["procedure"]) {
     const YamlContext c = context.Child("procedure");
@@ -307,6 +316,11 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
     throw dataset::InputError(file, 0, why);
   }
   return config;
+}
+
+Eigen::Isometry3d AdapterInEcmTip(const RecordConfig& config) {
+  if (!config.endoscope) throw std::invalid_argument("AdapterInEcmTip: the endoscope type is not set");
+  return kinematics::X_K0K(*config.endoscope).inverse() * config.X_K0A;
 }
 
 std::string WhyRecordConfigInvalid(const RecordConfig& config) {

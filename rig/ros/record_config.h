@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ namespace rigidcal::rig::ros_backend {
 struct RosArmConfig {
   std::string name;    ///< "PSM1", "PSM2" or "ECM": the dVRK's arm names, used in the dataset.
   std::string prefix;  ///< Topic prefix, e.g. "/PSM1" (a namespace such as "/dvrk/PSM1" works too).
+  /// The pose topic under the prefix: "local/measured_cp" (relative to the arm's RCM whatever base
+  /// frame the console has, every dVRK since 2.0) or "measured_cp" (base frame * local: only
+  /// with no base frame set). facts.md, "Loading results into a dVRK".
+  std::string cp_topic = "local/measured_cp";
   /// measured_cp's message type: "auto" (asked of the ROS master: geometry_msgs/PoseStamped since
   /// dVRK 2.2, TransformStamped before), "PoseStamped" or "TransformStamped".
   std::string measured_cp_type = "auto";
@@ -58,7 +63,12 @@ struct RecordConfig {
   RosTiming timing;
   std::map<std::string, ArmEnvelope> envelope;  ///< Per arm; every arm has one.
   Board board;
-  Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< ECM adapter tip on K, its design.
+  /// The ECM touching adapter's tip A in the straight scope's tip frame K0 (along the shaft), its
+  /// design; the dataset gets X_KA = inverse(X_K0K(endoscope)) * X_K0A.
+  Eigen::Isometry3d X_K0A = Eigen::Isometry3d::Identity();
+  /// The endoscope on the ECM (it sets the tip frame K the dVRK reports); absent: record asks the
+  /// person, or refuses when nobody can answer (--auto, stdin not a terminal).
+  std::optional<kinematics::EndoscopeType> endoscope;
   /// Whether the tool commands the ECM to the capture poses (inside the envelope) or asks the
   /// person to move it (interactive mode only; --auto always commands).
   bool command_ecm = false;
@@ -84,7 +94,13 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file);
 /// empty.
 std::string WhyRecordConfigInvalid(const RecordConfig& config);
 
-/// The nominal kinematic model of a dVRK arm by name (kinematics/dvrk_kinematics.h).
-kinematics::ArmModel NominalModelOf(const std::string& arm);
+/// The nominal kinematic model of a dVRK arm by name (kinematics/dvrk_kinematics.h), the ECM's with
+/// the given endoscope.
+kinematics::ArmModel NominalModelOf(const std::string& arm,
+                                    kinematics::EndoscopeType endoscope = kinematics::EndoscopeType::kStraight);
+
+/// The adapter tip in the tip frame K of the configured endoscope: inverse(X_K0K) * X_K0A.
+/// Throws std::invalid_argument when the endoscope is not set.
+Eigen::Isometry3d AdapterInEcmTip(const RecordConfig& config);
 
 }  // namespace rigidcal::rig::ros_backend

@@ -117,13 +117,13 @@ class RosArm : public Arm {
       : arm_(arm),
         timing_(config.timing),
         envelope_(config.envelope.at(arm.name)),
-        model_(NominalModelOf(arm.name)),
+        model_(NominalModelOf(arm.name, config.endoscope.value_or(kinematics::EndoscopeType::kStraight))),
         options_(options),
         log_(options.log ? *options.log : std::cout) {
     const auto commanded = options.commanded.find(arm.name);
     commanded_ = commanded != options.commanded.end() && commanded->second;
     js_topic_ = JoinTopic(arm.prefix, "measured_js");
-    cp_topic_ = JoinTopic(arm.prefix, "measured_cp");
+    cp_topic_ = JoinTopic(arm.prefix, arm.cp_topic);
     state_topic_ = JoinTopic(arm.prefix, "operating_state");
     js_sub_ = node.subscribe(js_topic_, 100, &RosArm::OnJointState, this);
     cp_type_ = arm.measured_cp_type == "auto"

@@ -5,7 +5,9 @@
 //
 // Arms (`<prefix>/...`, facts.md "dVRK software interfaces"):
 //   measured_js      sensor_msgs/JointState                    subscribed
-//   measured_cp      geometry_msgs/PoseStamped or TransformStamped (asked of the master)
+//   local/measured_cp geometry_msgs/PoseStamped or TransformStamped (asked of the master); the
+//                    topic is the arm's cp_topic, relative to the RCM by default (measured_cp, the
+//                    console's base frame * local, on request)
 //   operating_state  crtk_msgs/operating_state                 subscribed; motion only when
 //                                                              ENABLED and homed
 //   move_jp          sensor_msgs/JointState                    published, in envelope-checked,

@@ -23,7 +23,7 @@ namespace rigidcal::rig::ros_backend {
 namespace {
 
 struct ArmTopics {
-  ros::Publisher measured_js, measured_cp, operating_state;
+  ros::Publisher measured_js, measured_cp, local_measured_cp, operating_state;
   ros::Subscriber move_jp, move_cp_pose;
 };
 
@@ -70,8 +70,11 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
     topics.measured_js = node.advertise<sensor_msgs::JointState>("/" + name + "/measured_js", 10);
     if (options.cp_type == "PoseStamped") {
       topics.measured_cp = node.advertise<geometry_msgs::PoseStamped>("/" + name + "/measured_cp", 10);
+      topics.local_measured_cp = node.advertise<geometry_msgs::PoseStamped>("/" + name + "/local/measured_cp", 10);
     } else {
       topics.measured_cp = node.advertise<geometry_msgs::TransformStamped>("/" + name + "/measured_cp", 10);
+      topics.local_measured_cp =
+          node.advertise<geometry_msgs::TransformStamped>("/" + name + "/local/measured_cp", 10);
     }
     topics.operating_state =
         node.advertise<crtk_msgs::operating_state>("/" + name + "/operating_state", 1, /*latch=*/true);
@@ -137,19 +140,28 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         const ros::Time stamp = ros::Time::now();
         const rig::JointState js = arm.measured_js();
         topics.measured_js.publish(JointStateMsg(js.position, stamp));
-        // The dVRK reports the nominal kinematics of the same reading.
+        // The dVRK reports the nominal kinematics of the same reading: local/measured_cp relative
+        // to the RCM, measured_cp = base frame * local. The base frame is the true X_WB, as a
+        // console whose base frames an earlier registration set: a recording must read local/.
         const Eigen::Isometry3d X_BTip = kinematics::ForwardKinematics(simulator.nominal_arm(name), js.position);
-        if (options.cp_type == "PoseStamped") {
-          geometry_msgs::PoseStamped cp;
-          cp.header.stamp = stamp;
-          cp.pose = PoseMsgFromTransform(X_BTip);
-          topics.measured_cp.publish(cp);
-        } else {
-          geometry_msgs::TransformStamped cp;
-          cp.header.stamp = stamp;
-          cp.transform = TransformMsgFromTransform(X_BTip);
-          topics.measured_cp.publish(cp);
-        }
+        const Eigen::Isometry3d X_WTip = simulator.true_X_WB(name) * X_BTip;
+        const auto publish = [&](ros::Publisher& publisher, const Eigen::Isometry3d& X, const char* frame_id) {
+          if (options.cp_type == "PoseStamped") {
+            geometry_msgs::PoseStamped cp;
+            cp.header.stamp = stamp;
+            cp.header.frame_id = frame_id;
+            cp.pose = PoseMsgFromTransform(X);
+            publisher.publish(cp);
+          } else {
+            geometry_msgs::TransformStamped cp;
+            cp.header.stamp = stamp;
+            cp.header.frame_id = frame_id;
+            cp.transform = TransformMsgFromTransform(X);
+            publisher.publish(cp);
+          }
+        };
+        publish(topics.local_measured_cp, X_BTip, "");
+        publish(topics.measured_cp, X_WTip, "board");
       }
     }
     if (now >= next_camera) {

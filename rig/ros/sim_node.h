@@ -5,8 +5,11 @@
 // try their own ROS tools against the cell.
 //
 //   /<ARM>/measured_js       sensor_msgs/JointState        the simulator's (noisy) joint readings
-//   /<ARM>/measured_cp       geometry_msgs/PoseStamped     their nominal forward kinematics (as the
-//                                                          dVRK >= 2.2; TransformStamped on request)
+//   /<ARM>/local/measured_cp geometry_msgs/PoseStamped     their nominal forward kinematics, relative
+//                                                          to the RCM (as the dVRK >= 2.2;
+//                                                          TransformStamped on request)
+//   /<ARM>/measured_cp       the same type                 the true base in the board frame * local, as
+//                                                          a console with base frames set reports
 //   /<ARM>/operating_state   crtk_msgs/operating_state     ENABLED, homed
 //   /<ARM>/move_jp, move_cp  subscribed, executed (a goal outside the joint limits is refused
 //                            and logged, as the dVRK does)

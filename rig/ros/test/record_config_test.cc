@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <numbers>
 
 #include "calib/test/testing.h"
@@ -38,6 +39,8 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
   for (size_t i = 0; i < loaded.arms.size(); ++i) {
     EXPECT_EQ(loaded.arms[i].name, defaults.arms[i].name);
     EXPECT_EQ(loaded.arms[i].prefix, defaults.arms[i].prefix);
+    EXPECT_EQ(loaded.arms[i].cp_topic, defaults.arms[i].cp_topic);
+    EXPECT_EQ(loaded.arms[i].cp_topic, "local/measured_cp") << "relative to the RCM whatever the console's base frame";
     EXPECT_EQ(loaded.arms[i].measured_cp_type, defaults.arms[i].measured_cp_type);
     EXPECT_EQ(loaded.arms[i].require_operating_state, defaults.arms[i].require_operating_state);
   }
@@ -63,7 +66,9 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
   for (size_t j = 0; j < loaded.ecm_further_jp.size(); ++j) {
     EXPECT_TRUE(testing::CompareMatrices(loaded.ecm_further_jp[j], defaults.ecm_further_jp[j], 1e-12));
   }
-  EXPECT_TRUE(testing::CompareTransforms(loaded.X_KA, defaults.X_KA, 0, 1e-12));
+  EXPECT_TRUE(testing::CompareTransforms(loaded.X_K0A, defaults.X_K0A, 0, 1e-12));
+  EXPECT_EQ(loaded.endoscope, defaults.endoscope);
+  EXPECT_FALSE(defaults.endoscope) << "never assumed: asked for, or refused";
   EXPECT_EQ(loaded.board.dot_count(), defaults.board.dot_count());
   EXPECT_EQ(WhyRecordConfigInvalid(defaults), "");
 }
@@ -76,6 +81,29 @@ TEST(RecordConfigTest, UnitsAreConvertedAtTheBoundary) {
   EXPECT_NEAR(config.ecm_calibration_jp[2], 0.020, 1e-12);
   EXPECT_NEAR(config.timing.still_position_m, 3e-4, 1e-12);
   EXPECT_NEAR(config.timing.still_rotation_rad, std::numbers::pi / 180, 1e-12);
+}
+
+// The endoscope type turns the ECM tip frame K about its x axis (set_endoscope_type): the adapter,
+// designed along the shaft (0, 0, L) in the straight tip frame K0, is at (0, -L sin 30, L cos 30)
+// in the tip frame of a 30 degree up scope (K = K0 Rx(-30 deg)), and the ECM model follows.
+TEST(RecordConfigTest, TheEndoscopeTypeSetsTheTipFrameOfTheAdapter) {
+  EXPECT_THROW(AdapterInEcmTip(DefaultRecordConfig()), std::invalid_argument);
+  const RecordConfig up = LoadRecordConfig(Write("endoscope: 30_up
+adapter: {p_KA_m: [0, 0, 0.04]}
+"));
+  ASSERT_EQ(up.endoscope, kinematics::EndoscopeType::kUp30);
+  EXPECT_TRUE(testing::CompareMatrices(AdapterInEcmTip(up).translation(), Eigen::Vector3d(0, -0.02, 0.04 * std::sqrt(3.0) / 2), 1e-15));
+  const RecordConfig straight = LoadRecordConfig(Write("endoscope: straight
+"));
+  EXPECT_TRUE(testing::CompareTransforms(AdapterInEcmTip(straight), straight.X_K0A, 0, 0));
+  // The model's tip with the same joints: A is where it was, whichever frame it is written in.
+  Eigen::VectorXd q(4);
+  q << 0.1, -0.2, 0.03, 0.3;
+  const Eigen::Vector3d p_B_up = kinematics::ForwardKinematics(NominalModelOf("ECM", *up.endoscope), q) * AdapterInEcmTip(up).translation();
+  const Eigen::Vector3d p_B_straight = kinematics::ForwardKinematics(NominalModelOf("ECM"), q) * up.X_K0A.translation();
+  EXPECT_TRUE(testing::CompareMatrices(p_B_up, p_B_straight, 1e-15));
+  EXPECT_NE(ErrorOf("endoscope: 45_left\n").find("endoscope: '45_left': expected straight, 30_up or 30_down"), std::string::npos);
+  EXPECT_NE(ErrorOf("arms:\n  ECM: {cp_topic: setpoint_cp}\n").find("cp_topic"), std::string::npos);
 }
 
 TEST(RecordConfigTest, BadValuesNameTheKey) {

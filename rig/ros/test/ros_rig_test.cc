@@ -72,8 +72,8 @@ TEST(RosRigTest, AnAbsentTopicTimesOutNamingIt) {
     RosRig rig(config, options);
     FAIL() << "no timeout";
   } catch (const TopicTimeout& e) {
-    EXPECT_EQ(e.topic(), "/NO_SUCH_ARM/measured_cp");
-    EXPECT_NE(std::string(e.what()).find("/NO_SUCH_ARM/measured_cp"), std::string::npos) << e.what();
+    EXPECT_EQ(e.topic(), "/NO_SUCH_ARM/local/measured_cp") << "the default pose topic";
+    EXPECT_NE(std::string(e.what()).find("/NO_SUCH_ARM/local/measured_cp"), std::string::npos) << e.what();
   }
 }
 
