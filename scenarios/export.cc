@@ -10,6 +10,7 @@
 
 #include "calib/transform.h"
 #include "dataset/dataset.h"
+#include "dataset/files.h"
 #include "dataset/yaml_io.h"
 
 namespace rigidcal::scenarios {

@@ -55,6 +55,12 @@ dataset::CalibrationFile TruthCalibration() {
   return file;
 }
 
+ExportOptions FormatOnly(const std::string& format) {
+  ExportOptions options;
+  options.format = format;
+  return options;
+}
+
 void ExpectGolden(const std::string& text, const fs::path& golden) {
   if (std::getenv("RIGIDCAL_UPDATE_GOLDEN") != nullptr) dataset::WriteFileAtomically(golden, text);
   EXPECT_EQ(text, dataset::ReadTextFile(golden)) << "differs from " << golden;
@@ -156,7 +162,7 @@ TEST(ExportTest, EasyHandeyeLoadsAndHasTheCameraOnTheEcmTip) {
   EXPECT_TRUE(::rigidcal::testing::CompareTransforms(EasyHandeyeTransform(yaml["transformation"]), *cell.data.truth->X_KC, 1e-9, 1e-9));
   options.hand_eye_method = "opencv_li";  // refused on RCM motions by OpenCV 4.6
   EXPECT_THROW(ExportCalibration(cell.calibration, options), std::invalid_argument);
-  ExpectGolden(ExportCalibration(TruthCalibration(), ExportOptions{.format = "easy-handeye"}), kData / "easy_handeye.yaml");
+  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye")), kData / "easy_handeye.yaml");
 }
 
 TEST(ExportTest, TheIsiCameraFrameIsAHalfTurnAboutTheOpticalAxis) {
@@ -201,7 +207,7 @@ TEST(ExportTest, EasyHandeye2LoadsIntoItsMessage) {
       {t["x"].as<double>(), t["y"].as<double>(), t["z"].as<double>()},
       {q["x"].as<double>(), q["y"].as<double>(), q["z"].as<double>(), q["w"].as<double>()});
   EXPECT_TRUE(::rigidcal::testing::CompareTransforms(X_KC, *cell.data.truth->X_KC, 1e-9, 1e-9));
-  ExpectGolden(ExportCalibration(TruthCalibration(), ExportOptions{.format = "easy-handeye2"}), kData / "easy_handeye2.calib");
+  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye2")), kData / "easy_handeye2.calib");
 }
 
 // camera_calibration_parsers' readCalibrationYml: image_width, image_height, camera_matrix,

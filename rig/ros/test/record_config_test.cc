@@ -88,13 +88,10 @@ TEST(RecordConfigTest, UnitsAreConvertedAtTheBoundary) {
 // in the tip frame of a 30 degree up scope (K = K0 Rx(-30 deg)), and the ECM model follows.
 TEST(RecordConfigTest, TheEndoscopeTypeSetsTheTipFrameOfTheAdapter) {
   EXPECT_THROW(AdapterInEcmTip(DefaultRecordConfig()), std::invalid_argument);
-  const RecordConfig up = LoadRecordConfig(Write("endoscope: 30_up
-adapter: {p_KA_m: [0, 0, 0.04]}
-"));
+  const RecordConfig up = LoadRecordConfig(Write("endoscope: 30_up\nadapter: {p_KA_m: [0, 0, 0.04]}\n"));
   ASSERT_EQ(up.endoscope, kinematics::EndoscopeType::kUp30);
   EXPECT_TRUE(testing::CompareMatrices(AdapterInEcmTip(up).translation(), Eigen::Vector3d(0, -0.02, 0.04 * std::sqrt(3.0) / 2), 1e-15));
-  const RecordConfig straight = LoadRecordConfig(Write("endoscope: straight
-"));
+  const RecordConfig straight = LoadRecordConfig(Write("endoscope: straight\n"));
   EXPECT_TRUE(testing::CompareTransforms(AdapterInEcmTip(straight), straight.X_K0A, 0, 0));
   // The model's tip with the same joints: A is where it was, whichever frame it is written in.
   Eigen::VectorXd q(4);

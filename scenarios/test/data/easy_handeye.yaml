@@ -10,9 +10,9 @@ parameters:
   freehand_robot_movement: false
 transformation:
   x: 0.025
-  y: 0
+  y: 0.0
   z: 0.01
   qx: 0.02617694830787313
-  qy: 0
-  qz: 0
+  qy: 0.0
+  qz: 0.0
   qw: 0.9996573249755573
