@@ -1,6 +1,6 @@
 #pragma once
-// Writing a calibration into a lab's own dVRK configuration file, by the rules of the dVRK's loaders
-// (sawIntuitiveResearchKit 2.3 `mtsIntuitiveResearchKitConsole.cpp`, 2.4 `system.cpp`,
+// Writing a calibration into a lab's own dVRK configuration file, by the rules of the dVRK's
+// loaders (sawIntuitiveResearchKit 2.3 `mtsIntuitiveResearchKitConsole.cpp`, 2.4 `system.cpp`,
 // `arm_proxy.cpp`, `base_frame.cdg`, `mtsIntuitiveResearchKitSUJFixed.cpp`; ../shared/facts.md,
 // "Loading results into a dVRK"):
 //   - 2.4 system files carry `"$id": "dvrk-system.schema.json"` and `"$version": "1"` and name a
@@ -8,7 +8,8 @@
 //     2.3 console files have neither and use `"base-frame": {"reference-frame", ...}`. A key of the
 //     other version is ignored by the loader without a word, so a file of the other version is
 //     refused here.
-//   - an arm entry is found by its name (a duplicate name makes the console exit) and its base frame
+//   - an arm entry is found by its name (a duplicate name makes the console exit) and its base
+//   frame
 //     is replaced as a whole (2.4 refuses a base_frame that mixes the two forms);
 //   - `suj-fixed.json` needs exactly four entries named ECM, PSM1, PSM2, PSM3 (else the console
 //     exits); an entry without measured_cp only warns. Each measured_cp is the arm's RCM in the

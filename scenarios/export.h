@@ -1,6 +1,7 @@
 #pragma once
 // Exports of a calibration into the formats real users load (`rigidcal export`; docs/exports.md),
-// each by the rules of the loader that reads it (../shared/facts.md, "Loading results into a dVRK"):
+// each by the rules of the loader that reads it (../shared/facts.md, "Loading results into a
+// dVRK"):
 //   dvrk-2.4      fragment: per arm "base_frame": {"reference_frame", "transform": 4x4}, to paste
 //   dvrk-2.3      the same with the older keys "base-frame": {"reference-frame", "transform"}
 //                 (with a lab's own system / console file: scenarios/dvrk_config.h patches it)
@@ -37,7 +38,8 @@ enum class ExportReference {
 /// The axes a camera frame is given in.
 enum class CameraConvention {
   kOpenCv,  ///< C: x right, y down, z forward (the optical frame; calib/frames.h)
-  kIsi,     ///< I: the dVRK's (Intuitive Surgical's) camera frame, x left, y up, z away from the viewer
+  kIsi,     ///< I: the dVRK's (Intuitive Surgical's) camera frame, x left, y up, z away from the
+            ///< viewer
 };
 
 /// The ISI camera frame I in the OpenCV optical frame C: the rotation diag(-1, -1, 1) (a half turn
@@ -53,10 +55,10 @@ struct RosCameraCalibration {
   std::string camera_name = "camera";
   int width = 0, height = 0;  ///< Pixels.
   std::string distortion_model = "plumb_bob";
-  std::vector<double> D;             ///< As many as the model has (plumb_bob: 5).
-  std::array<double, 9> K{};         ///< 3 x 3 row-major, pixels.
-  std::array<double, 9> R{};         ///< 3 x 3 row-major rectification rotation.
-  std::array<double, 12> P{};        ///< 3 x 4 row-major projection, pixels (P[3] = Tx).
+  std::vector<double> D;       ///< As many as the model has (plumb_bob: 5).
+  std::array<double, 9> K{};   ///< 3 x 3 row-major, pixels.
+  std::array<double, 9> R{};   ///< 3 x 3 row-major rectification rotation.
+  std::array<double, 12> P{};  ///< 3 x 4 row-major projection, pixels (P[3] = Tx).
 };
 
 /// The calibration of a camera known only by its intrinsics: R = I, P = [K | 0].
@@ -90,12 +92,14 @@ struct ExportOptions {
 /// arm order: X_WB, X_BkB, or X_RB with R the capture-0 camera in `convention`'s axes. Throws
 /// std::invalid_argument for an arm without a usable estimate, no ECM for kEcm, no usable camera
 /// registration for kCamera.
-std::vector<DvrkArmFrame> ExportBaseFrames(const dataset::CalibrationFile& calibration, ExportReference reference,
+std::vector<DvrkArmFrame> ExportBaseFrames(const dataset::CalibrationFile& calibration,
+                                           ExportReference reference,
                                            CameraConvention convention = CameraConvention::kIsi);
 
 /// The text of the export. Throws std::invalid_argument naming what is missing: an unknown format,
 /// an arm or method without a usable estimate, no ECM for --relative-to ecm, no camera for
 /// camera-info.
-std::string ExportCalibration(const dataset::CalibrationFile& calibration, const ExportOptions& options);
+std::string ExportCalibration(const dataset::CalibrationFile& calibration,
+                              const ExportOptions& options);
 
 }  // namespace rigidcal::scenarios

@@ -78,7 +78,9 @@ class Parser {
     SkipSpaceAndComments();
     while (true) {
       if (Peek() == '}') break;
-      if (Peek() != '"') Fail(pos_, "expected a quoted key or '}' in the object opened on line " + std::to_string(v.line));
+      if (Peek() != '"')
+        Fail(pos_,
+             "expected a quoted key or '}' in the object opened on line " + std::to_string(v.line));
       Member member;
       member.key_begin = pos_;
       member.key = ParseString().text;
@@ -94,7 +96,8 @@ class Parser {
         SkipSpaceAndComments();
         continue;  // a trailing comma before '}' is accepted, as jsoncpp does
       }
-      if (Peek() != '}') Fail(pos_, "expected ',' or '}' in the object opened on line " + std::to_string(v.line));
+      if (Peek() != '}')
+        Fail(pos_, "expected ',' or '}' in the object opened on line " + std::to_string(v.line));
     }
     ++pos_;  // }
     v.end = pos_;
@@ -117,7 +120,8 @@ class Parser {
         SkipSpaceAndComments();
         continue;
       }
-      if (Peek() != ']') Fail(pos_, "expected ',' or ']' in the array opened on line " + std::to_string(v.line));
+      if (Peek() != ']')
+        Fail(pos_, "expected ',' or ']' in the array opened on line " + std::to_string(v.line));
     }
     ++pos_;  // ]
     v.end = pos_;
@@ -141,22 +145,40 @@ class Parser {
       if (AtEnd()) Fail(v.begin, "unterminated string");
       const char e = text_[pos_++];
       switch (e) {
-        case '"': v.text.push_back('"'); break;
-        case '\\': v.text.push_back('\\'); break;
-        case '/': v.text.push_back('/'); break;
-        case 'b': v.text.push_back('\b'); break;
-        case 'f': v.text.push_back('\f'); break;
-        case 'n': v.text.push_back('\n'); break;
-        case 'r': v.text.push_back('\r'); break;
-        case 't': v.text.push_back('\t'); break;
+        case '"':
+          v.text.push_back('"');
+          break;
+        case '\\':
+          v.text.push_back('\\');
+          break;
+        case '/':
+          v.text.push_back('/');
+          break;
+        case 'b':
+          v.text.push_back('\b');
+          break;
+        case 'f':
+          v.text.push_back('\f');
+          break;
+        case 'n':
+          v.text.push_back('\n');
+          break;
+        case 'r':
+          v.text.push_back('\r');
+          break;
+        case 't':
+          v.text.push_back('\t');
+          break;
         case 'u': {
           if (pos_ + 4 > text_.size() ||
               !std::all_of(text_.begin() + static_cast<std::ptrdiff_t>(pos_),
-                           text_.begin() + static_cast<std::ptrdiff_t>(pos_ + 4),
-                           [](char h) { return std::isxdigit(static_cast<unsigned char>(h)) != 0; })) {
+                           text_.begin() + static_cast<std::ptrdiff_t>(pos_ + 4), [](char h) {
+                             return std::isxdigit(static_cast<unsigned char>(h)) != 0;
+                           })) {
             Fail(pos_, "a \\u escape needs 4 hex digits");
           }
-          const unsigned code = static_cast<unsigned>(std::stoul(text_.substr(pos_, 4), nullptr, 16));
+          const unsigned code =
+              static_cast<unsigned>(std::stoul(text_.substr(pos_, 4), nullptr, 16));
           pos_ += 4;
           // Configuration names are ASCII; anything else is kept as UTF-8 of the code unit.
           if (code < 0x80) {
@@ -171,7 +193,8 @@ class Parser {
           }
           break;
         }
-        default: Fail(pos_ - 1, std::string("unknown escape '\\") + e + "' in a string");
+        default:
+          Fail(pos_ - 1, std::string("unknown escape '\\") + e + "' in a string");
       }
     }
     v.end = pos_;
@@ -213,7 +236,8 @@ class Parser {
 }  // namespace
 
 ParseError::ParseError(const std::filesystem::path& file, int line, const std::string& message)
-    : std::runtime_error(file.string() + ":" + std::to_string(line) + ": " + message), line_(line) {}
+    : std::runtime_error(file.string() + ":" + std::to_string(line) + ": " + message),
+      line_(line) {}
 
 const Value* Value::Find(const std::string& key) const {
   for (const Member& member : members) {
@@ -236,7 +260,8 @@ Value Parse(const std::string& text, const std::filesystem::path& file) {
 
 int LineOf(const std::string& text, std::size_t offset) {
   const std::size_t end = std::min(offset, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+  return 1 + static_cast<int>(
+                 std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
 }
 
 std::string IndentOf(const std::string& text, std::size_t offset) {
@@ -270,11 +295,21 @@ std::string Quote(const std::string& value) {
   std::string out = "\"";
   for (const char c : value) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char escaped[8];

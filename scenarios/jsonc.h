@@ -33,8 +33,8 @@ enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
 struct Value {
   Kind kind = Kind::kNull;
   std::size_t begin = 0, end = 0;
-  int line = 0;           ///< 1-based line of `begin`, for messages.
-  std::string text;       ///< A string's decoded contents, a number's or a literal's source text.
+  int line = 0;      ///< 1-based line of `begin`, for messages.
+  std::string text;  ///< A string's decoded contents, a number's or a literal's source text.
   bool boolean = false;
   std::vector<Value> items;     ///< Array elements.
   std::vector<Member> members;  ///< Object members, in file order (duplicates kept).

@@ -1,5 +1,5 @@
-// `rigidcal export` end to end: the real binary on the example dataset's calibration and a lab's own
-// dVRK configuration files; every export read back by its upstream loader's rules
+// `rigidcal export` end to end: the real binary on the example dataset's calibration and a lab's
+// own dVRK configuration files; every export read back by its upstream loader's rules
 // (scenarios/test/dvrk_loader_rules.h), every refusal with exit code 2, a message that says the way
 // out, and nothing written.
 #include <gtest/gtest.h>
@@ -27,7 +27,8 @@ struct ProgramRun {
 
 ProgramRun RunRigidcal(const std::string& arguments) {
   const fs::path log = testing::TestTempPath("rigidcal_export.log");
-  const std::string command = std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command =
+      std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
@@ -47,7 +48,9 @@ class CliExportTest : public ::testing::Test {
   }
   static std::string Calibration() { return (*folder_ / "calibration.yaml").string(); }
   static fs::path Out(const std::string& name) { return *folder_ / name; }
-  ProgramRun Export(const std::string& arguments) { return RunRigidcal("export " + Calibration() + " " + arguments); }
+  ProgramRun Export(const std::string& arguments) {
+    return RunRigidcal("export " + Calibration() + " " + arguments);
+  }
 
   static fs::path* folder_;
 };
@@ -55,7 +58,8 @@ fs::path* CliExportTest::folder_ = nullptr;
 
 TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
   const fs::path out = Out("fixed-cart/system.json");
-  const ProgramRun run = Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string() + " -o " + out.string());
+  const ProgramRun run = Export("--format dvrk-2.4 --system " +
+                                (kData / "system-2.4-lab.json").string() + " -o " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("SUJ: SUJ_Fixed arm added"), std::string::npos) << run.output;
   std::map<std::string, LoadedArm> arms;
@@ -63,14 +67,16 @@ TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
   EXPECT_EQ(arms["SUJ"].arm_file, "suj-fixed.json");
   EXPECT_EQ(arms["PSM2"].base_frame->interface, "PSM2");
   std::map<std::string, Eigen::Isometry3d> measured_cp;
-  ASSERT_TRUE(scenarios::testing::LoadsAsSujFixed(dataset::ReadTextFile(out.parent_path() / "suj-fixed.json"), &measured_cp));
+  ASSERT_TRUE(scenarios::testing::LoadsAsSujFixed(
+      dataset::ReadTextFile(out.parent_path() / "suj-fixed.json"), &measured_cp));
   EXPECT_EQ(measured_cp.size(), 3u);
   // The example dataset's truth: PSM1's RCM is 0.25 m to the board's -x (truth.yaml); the
   // calibration gets it to its touch noise (0.5 mm sigma): within 5 mm.
   EXPECT_NEAR(measured_cp.at("PSM1").translation().x(), -0.25, 0.005);
   // Elsewhere, the SUJ entry names the file relative to the system file's folder.
-  const ProgramRun elsewhere = Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string() + " -o " +
-                                      out.string() + " --suj-fixed-out " + Out("fixed-cart/suj/my-suj.json").string());
+  const ProgramRun elsewhere =
+      Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string() + " -o " +
+             out.string() + " --suj-fixed-out " + Out("fixed-cart/suj/my-suj.json").string());
   ASSERT_EQ(elsewhere.exit_code, 0) << elsewhere.output;
   arms.clear();
   ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(out), true, &arms));
@@ -78,47 +84,62 @@ TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
 }
 
 TEST_F(CliExportTest, PatchesA23ConsoleFileAndTheOtherRoutes) {
-  const ProgramRun console = Export("--format dvrk-2.3 --console " + (kData / "console-2.3-lab.json").string() + " -o " +
-                                    Out("c23/console.json").string());
+  const ProgramRun console =
+      Export("--format dvrk-2.3 --console " + (kData / "console-2.3-lab.json").string() + " -o " +
+             Out("c23/console.json").string());
   ASSERT_EQ(console.exit_code, 0) << console.output;
   std::map<std::string, LoadedArm> arms;
-  ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("c23/console.json")), false, &arms));
+  ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("c23/console.json")), false,
+                                              &arms));
   EXPECT_EQ(arms["SUJ"].type, "SUJ_Fixed");
   EXPECT_TRUE(fs::exists(Out("c23/suj-fixed.json")));
 
   const ProgramRun camera = Export("--format dvrk-2.4 --setup fixed-camera --system " +
-                                   (kData / "system-2.4-lab.json").string() + " -o " + Out("camera/system.json").string());
+                                   (kData / "system-2.4-lab.json").string() + " -o " +
+                                   Out("camera/system.json").string());
   ASSERT_EQ(camera.exit_code, 0) << camera.output;
   arms.clear();
-  ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("camera/system.json")), true, &arms));
+  ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("camera/system.json")),
+                                              true, &arms));
   EXPECT_EQ(arms["PSM1"].base_frame->reference_frame, "camera");
   EXPECT_FALSE(arms["ECM"].base_frame);
   EXPECT_FALSE(fs::exists(Out("camera/suj-fixed.json")));
 
-  const ProgramRun suj = Export("--format dvrk-2.4 --replace-suj --system " + (kData / "system-2.4-suj-classic.json").string() +
-                                " -o " + Out("suj/system.json").string());
+  const ProgramRun suj = Export("--format dvrk-2.4 --replace-suj --system " +
+                                (kData / "system-2.4-suj-classic.json").string() + " -o " +
+                                Out("suj/system.json").string());
   ASSERT_EQ(suj.exit_code, 0) << suj.output;
   arms.clear();
-  ASSERT_TRUE(scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("suj/system.json")), true, &arms));
+  ASSERT_TRUE(
+      scenarios::testing::LoadsAsDvrk(dataset::ReadTextFile(Out("suj/system.json")), true, &arms));
   EXPECT_EQ(arms["SUJ"].type, "SUJ_Fixed");
 }
 
 TEST_F(CliExportTest, RefusesAFileOfTheOtherVersionAndWritesNothing) {
   const fs::path out = Out("refused/system.json");
-  const ProgramRun as24 = Export("--format dvrk-2.4 --system " + (kData / "console-2.3-lab.json").string() + " -o " + out.string());
+  const ProgramRun as24 = Export("--format dvrk-2.4 --system " +
+                                 (kData / "console-2.3-lab.json").string() + " -o " + out.string());
   EXPECT_EQ(as24.exit_code, 2) << as24.output;
-  EXPECT_NE(as24.output.find("console-2.3-lab.json:3: no \"$id\""), std::string::npos) << as24.output;
+  EXPECT_NE(as24.output.find("console-2.3-lab.json:3: no \"$id\""), std::string::npos)
+      << as24.output;
   EXPECT_NE(as24.output.find("--format dvrk-2.3 --console"), std::string::npos) << as24.output;
-  const ProgramRun as23 = Export("--format dvrk-2.3 --console " + (kData / "system-2.4-lab.json").string() + " -o " + out.string());
+  const ProgramRun as23 = Export("--format dvrk-2.3 --console " +
+                                 (kData / "system-2.4-lab.json").string() + " -o " + out.string());
   EXPECT_EQ(as23.exit_code, 2) << as23.output;
   EXPECT_NE(as23.output.find("--format dvrk-2.4 --system"), std::string::npos) << as23.output;
-  const ProgramRun mixed = Export("--format dvrk-2.3 --system " + (kData / "system-2.4-lab.json").string() + " -o " + out.string());
+  const ProgramRun mixed = Export("--format dvrk-2.3 --system " +
+                                  (kData / "system-2.4-lab.json").string() + " -o " + out.string());
   EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
-  EXPECT_NE(mixed.output.find("--system (a dVRK 2.4 system file) goes with --format dvrk-2.4"), std::string::npos) << mixed.output;
-  const ProgramRun no_output = Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string());
+  EXPECT_NE(mixed.output.find("--system (a dVRK 2.4 system file) goes with --format dvrk-2.4"),
+            std::string::npos)
+      << mixed.output;
+  const ProgramRun no_output =
+      Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string());
   EXPECT_EQ(no_output.exit_code, 2) << no_output.output;
   EXPECT_NE(no_output.output.find("needs -o"), std::string::npos) << no_output.output;
-  const ProgramRun classic = Export("--format dvrk-2.4 --system " + (kData / "system-2.4-suj-classic.json").string() + " -o " + out.string());
+  const ProgramRun classic =
+      Export("--format dvrk-2.4 --system " + (kData / "system-2.4-suj-classic.json").string() +
+             " -o " + out.string());
   EXPECT_EQ(classic.exit_code, 2) << classic.output;
   EXPECT_NE(classic.output.find("--replace-suj"), std::string::npos) << classic.output;
   EXPECT_FALSE(fs::exists(out.parent_path())) << "nothing written on a refusal";
@@ -127,21 +148,28 @@ TEST_F(CliExportTest, RefusesAFileOfTheOtherVersionAndWritesNothing) {
 TEST_F(CliExportTest, WritesTheRosFormatsTheirLoadersRead) {
   ASSERT_EQ(Export("--format easy-handeye -o " + Out("eh.yaml").string()).exit_code, 0);
   const YAML::Node eh = YAML::LoadFile(Out("eh.yaml").string());
-  EXPECT_FALSE(eh["parameters"]["calibration_method"]) << "easy_handeye's loader raises TypeError on it";
-  EXPECT_EQ(eh["parameters"]["tracking_base_frame"].as<std::string>(), "camera_color_optical_frame");
-  const ProgramRun isi = Export("--format easy-handeye2 --camera-frame isi --name lab_ecm_camera -o " + Out("eh2.calib").string());
+  EXPECT_FALSE(eh["parameters"]["calibration_method"])
+      << "easy_handeye's loader raises TypeError on it";
+  EXPECT_EQ(eh["parameters"]["tracking_base_frame"].as<std::string>(),
+            "camera_color_optical_frame");
+  const ProgramRun isi =
+      Export("--format easy-handeye2 --camera-frame isi --name lab_ecm_camera -o " +
+             Out("eh2.calib").string());
   ASSERT_EQ(isi.exit_code, 0) << isi.output;
   const YAML::Node eh2 = YAML::LoadFile(Out("eh2.calib").string());
   EXPECT_EQ(eh2["parameters"]["name"].as<std::string>(), "lab_ecm_camera");
   EXPECT_EQ(eh2["parameters"]["tracking_base_frame"].as<std::string>(), "camera_isi");
   EXPECT_TRUE(eh2["transform"]["rotation"]["w"]);
-  const ProgramRun info = Export("--format camera-info --camera " + (kData / "right_camera.yaml").string() + " -o " +
-                                 Out("right.yaml").string());
+  const ProgramRun info =
+      Export("--format camera-info --camera " + (kData / "right_camera.yaml").string() + " -o " +
+             Out("right.yaml").string());
   ASSERT_EQ(info.exit_code, 0) << info.output;
   const YAML::Node right = YAML::LoadFile(Out("right.yaml").string());
-  EXPECT_EQ(right["projection_matrix"]["data"][3].as<double>(), -4.35375) << "the stereo baseline survives";
+  EXPECT_EQ(right["projection_matrix"]["data"][3].as<double>(), -4.35375)
+      << "the stereo baseline survives";
   EXPECT_FALSE(right["K"]);
-  const ProgramRun bad = Export("--format camera-info --camera " + (kData / "system-2.4-lab.json").string());
+  const ProgramRun bad =
+      Export("--format camera-info --camera " + (kData / "system-2.4-lab.json").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   const ProgramRun four = Export("--format suj-fixed");
   ASSERT_EQ(four.exit_code, 0) << four.output;

@@ -26,7 +26,9 @@ const fs::path kData = "scenarios/test/data";
 // the golden files are exact bytes.
 std::vector<DvrkArmFrame> TrueFrames() {
   const dataset::Truth truth = dataset::ReadTruth("examples/synthetic/truth.yaml");
-  return {{"PSM1", truth.X_WB.at("PSM1")}, {"PSM2", truth.X_WB.at("PSM2")}, {"ECM", truth.X_WB.at("ECM")}};
+  return {{"PSM1", truth.X_WB.at("PSM1")},
+          {"PSM2", truth.X_WB.at("PSM2")},
+          {"ECM", truth.X_WB.at("ECM")}};
 }
 
 // Compares with a golden file; RIGIDCAL_UPDATE_GOLDEN=1 rewrites it (then read the diff).
@@ -73,11 +75,13 @@ TEST(DvrkConfigTest, FixedCartPatchesA24SystemFileThatLoads) {
     EXPECT_EQ(arms[name].base_frame->interface, name);
   }
   ASSERT_TRUE(arms["MTML"].base_frame);
-  EXPECT_EQ(arms["MTML"].base_frame->reference_frame, "HRSV") << "an arm not calibrated is left alone";
+  EXPECT_EQ(arms["MTML"].base_frame->reference_frame, "HRSV")
+      << "an arm not calibrated is left alone";
   std::map<std::string, Eigen::Isometry3d> measured_cp;
   ASSERT_TRUE(testing::LoadsAsSujFixed(result.suj_fixed_text, &measured_cp));
   EXPECT_EQ(measured_cp.size(), 3u) << "PSM3 is named without measured_cp (the loader only warns)";
-  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("PSM2"), TrueFrames()[1].X, 1e-15, 1e-15));
+  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("PSM2"), TrueFrames()[1].X,
+                                                     1e-15, 1e-15));
 }
 
 TEST(DvrkConfigTest, FixedCart23WritesTheOlderKeysAndLoads) {
@@ -90,7 +94,8 @@ TEST(DvrkConfigTest, FixedCart23WritesTheOlderKeysAndLoads) {
   std::map<std::string, LoadedArm> arms;
   ASSERT_TRUE(testing::LoadsAsDvrk(result.text, /*v24=*/false, &arms));
   EXPECT_EQ(arms["SUJ"].arm_file, "suj-fixed.json");
-  EXPECT_EQ(arms["PSM1"].base_frame->component, "SUJ") << "the fixed base-frame replaced as a whole";
+  EXPECT_EQ(arms["PSM1"].base_frame->component, "SUJ")
+      << "the fixed base-frame replaced as a whole";
   EXPECT_FALSE(arms["PSM1"].base_frame->transform);
 }
 
@@ -108,7 +113,8 @@ TEST(DvrkConfigTest, FixedTransformsReplaceOrAddEachArmsBaseFrame) {
   for (const DvrkArmFrame& frame : TrueFrames()) {
     ASSERT_TRUE(arms[frame.arm].base_frame && arms[frame.arm].base_frame->transform) << frame.arm;
     EXPECT_EQ(arms[frame.arm].base_frame->reference_frame, "board");
-    EXPECT_TRUE(::rigidcal::testing::CompareTransforms(*arms[frame.arm].base_frame->transform, frame.X, 1e-15, 1e-15));
+    EXPECT_TRUE(::rigidcal::testing::CompareTransforms(*arms[frame.arm].base_frame->transform,
+                                                       frame.X, 1e-15, 1e-15));
   }
 }
 
@@ -120,8 +126,10 @@ TEST(DvrkConfigTest, SujFixedPutsThePsmsInTheEcmTipFrameOfTheTruth) {
   SyntheticCellConfig config;
   config.noise = SyntheticNoise::None();
   const dataset::Dataset data = MakeSyntheticDataset(config, 1);
-  const dataset::CalibrationFile calibration = Calibrate(data, MarkerPosesFromCaptures(data), {}).file;
-  const DvrkPatchResult result = Patch(kData / "system-2.4-lab.json", {}, ExportBaseFrames(calibration, ExportReference::kBoard));
+  const dataset::CalibrationFile calibration =
+      Calibrate(data, MarkerPosesFromCaptures(data), {}).file;
+  const DvrkPatchResult result = Patch(kData / "system-2.4-lab.json", {},
+                                       ExportBaseFrames(calibration, ExportReference::kBoard));
   std::map<std::string, Eigen::Isometry3d> cart;
   ASSERT_TRUE(testing::LoadsAsSujFixed(result.suj_fixed_text, &cart));
   const Eigen::Isometry3d X_BkK = data.captures.at(0).X_BkK;  // ECM local/measured_cp
@@ -133,7 +141,8 @@ TEST(DvrkConfigTest, SujFixedPutsThePsmsInTheEcmTipFrameOfTheTruth) {
     for (const dataset::Touch& touch : data.TouchesOf(arm)) {
       if (touch.dot == 0) continue;
       const Eigen::Vector3d p_K = (psm_base_frame * touch.X_BTip).translation();  // PSM measured_cp
-      const Eigen::Vector3d expected = X_WK_true.inverse() * Eigen::Vector3d(dots_W.col(touch.dot - 1));
+      const Eigen::Vector3d expected =
+          X_WK_true.inverse() * Eigen::Vector3d(dots_W.col(touch.dot - 1));
       // Exact data: the registrations recover the truth to about 1e-9 (style.md); four composed
       // transforms at 0.5 m lever arms stay within 1e-8 m.
       EXPECT_LT((p_K - expected).norm(), 1e-8) << arm << " dot " << touch.dot;
@@ -147,8 +156,10 @@ TEST(DvrkConfigTest, FixedCameraPutsThePsmsInTheIsiCameraFrame) {
   SyntheticCellConfig config;
   config.noise = SyntheticNoise::None();
   const dataset::Dataset data = MakeSyntheticDataset(config, 1);
-  const dataset::CalibrationFile calibration = Calibrate(data, MarkerPosesFromCaptures(data), {}).file;
-  std::vector<DvrkArmFrame> frames = ExportBaseFrames(calibration, ExportReference::kCamera, CameraConvention::kIsi);
+  const dataset::CalibrationFile calibration =
+      Calibrate(data, MarkerPosesFromCaptures(data), {}).file;
+  std::vector<DvrkArmFrame> frames =
+      ExportBaseFrames(calibration, ExportReference::kCamera, CameraConvention::kIsi);
   std::erase_if(frames, [](const DvrkArmFrame& f) { return f.arm == "ECM"; });
   DvrkPatchOptions options;
   options.setup = DvrkSetup::kFixedTransforms;
@@ -164,7 +175,8 @@ TEST(DvrkConfigTest, FixedCameraPutsThePsmsInTheIsiCameraFrame) {
     if (touch.dot == 0) continue;
     const Eigen::Vector3d p_I = (X_IB1 * touch.X_BTip).translation();
     const Eigen::Vector3d p_C = X_CW_true * Eigen::Vector3d(dots_W.col(touch.dot - 1));
-    EXPECT_LT((p_I - Eigen::Vector3d(-p_C.x(), -p_C.y(), p_C.z())).norm(), 1e-8) << "dot " << touch.dot;
+    EXPECT_LT((p_I - Eigen::Vector3d(-p_C.x(), -p_C.y(), p_C.z())).norm(), 1e-8)
+        << "dot " << touch.dot;
   }
 }
 
@@ -193,7 +205,8 @@ TEST(DvrkConfigTest, RefusesWhatTheConsoleWouldNotLoad) {
   const fs::path folder = ::rigidcal::testing::TestTempPath("dvrk_config");
   fs::create_directories(folder);
   const std::string lab = dataset::ReadTextFile(kData / "system-2.4-lab.json");
-  auto error_for = [&](const std::string& text, const DvrkPatchOptions& options = {}) -> std::string {
+  auto error_for = [&](const std::string& text,
+                       const DvrkPatchOptions& options = {}) -> std::string {
     const fs::path file = folder / "edited.json";
     dataset::WriteFileAtomically(file, text);
     try {
@@ -208,19 +221,31 @@ TEST(DvrkConfigTest, RefusesWhatTheConsoleWouldNotLoad) {
     EXPECT_NE(at, std::string::npos) << from;
     return std::string(lab).replace(at, from.size(), to);
   };
-  EXPECT_NE(error_for(replaced("    \"$version\": \"1\",\n", "")).find("no \"$version\""), std::string::npos);
-  EXPECT_NE(error_for(replaced("\"$version\": \"1\"", "\"$version\": \"2\"")).find("reads only \"1\""), std::string::npos);
-  EXPECT_NE(error_for(replaced("\"dvrk-system.schema.json\"", "\"dvrk-arm.schema.json\"")).find("not a dVRK 2.4 system file"),
+  EXPECT_NE(error_for(replaced("    \"$version\": \"1\",\n", "")).find("no \"$version\""),
+            std::string::npos);
+  EXPECT_NE(
+      error_for(replaced("\"$version\": \"1\"", "\"$version\": \"2\"")).find("reads only \"1\""),
+      std::string::npos);
+  EXPECT_NE(error_for(replaced("\"dvrk-system.schema.json\"", "\"dvrk-arm.schema.json\""))
+                .find("not a dVRK 2.4 system file"),
             std::string::npos);
   const std::string duplicate = error_for(replaced("\"name\": \"PSM2\"", "\"name\": \"PSM1\""));
-  EXPECT_NE(duplicate.find("edited.json:46: a second arm named \"PSM1\" (the first is on line 31)"), std::string::npos) << duplicate;
+  EXPECT_NE(duplicate.find("edited.json:46: a second arm named \"PSM1\" (the first is on line 31)"),
+            std::string::npos)
+      << duplicate;
   const std::string missing = error_for(replaced("\"name\": \"PSM2\"", "\"name\": \"PSM3\""));
   EXPECT_NE(missing.find("no arm named \"PSM2\""), std::string::npos) << missing;
-  const std::string old_key = error_for(replaced("\"base_frame\": {\n                \"reference_frame\": \"Cart\"",
-                                                 "\"base-frame\": {\n                \"reference-frame\": \"Cart\""));
-  EXPECT_NE(old_key.find(":37: arm \"PSM1\" has \"base-frame\", which dVRK 2.4 ignores"), std::string::npos) << old_key;
-  EXPECT_NE(error_for("{\"$id\": \"dvrk-system.schema.json\", \"$version\": \"1\"}").find("no \"arms\""), std::string::npos);
-  EXPECT_NE(error_for(replaced("\"IO\": \"IO1\" // no base", "\"IO\": \"IO1\",, // no base")).find("edited.json:50:"),
+  const std::string old_key =
+      error_for(replaced("\"base_frame\": {\n                \"reference_frame\": \"Cart\"",
+                         "\"base-frame\": {\n                \"reference-frame\": \"Cart\""));
+  EXPECT_NE(old_key.find(":37: arm \"PSM1\" has \"base-frame\", which dVRK 2.4 ignores"),
+            std::string::npos)
+      << old_key;
+  EXPECT_NE(
+      error_for("{\"$id\": \"dvrk-system.schema.json\", \"$version\": \"1\"}").find("no \"arms\""),
+      std::string::npos);
+  EXPECT_NE(error_for(replaced("\"IO\": \"IO1\" // no base", "\"IO\": \"IO1\",, // no base"))
+                .find("edited.json:50:"),
             std::string::npos)
       << "a syntax error names its line";
   // The SUJ_Fixed route needs the ECM (the PSMs are placed relative to its tip).
@@ -231,7 +256,9 @@ TEST(DvrkConfigTest, RefusesWhatTheConsoleWouldNotLoad) {
 TEST(DvrkConfigTest, AnSujClassicIsReplacedOnlyWhenAskedFor) {
   const fs::path input = kData / "system-2.4-suj-classic.json";
   const std::string refused = ErrorOf(input, {});
-  EXPECT_NE(refused.find("system-2.4-suj-classic.json:6: arm \"SUJ\" is SUJ_Classic"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("system-2.4-suj-classic.json:6: arm \"SUJ\" is SUJ_Classic"),
+            std::string::npos)
+      << refused;
   EXPECT_NE(refused.find("--replace-suj"), std::string::npos) << refused;
   DvrkPatchOptions options;
   options.replace_suj = true;
@@ -241,7 +268,8 @@ TEST(DvrkConfigTest, AnSujClassicIsReplacedOnlyWhenAskedFor) {
   EXPECT_EQ(arms["SUJ"].type, "SUJ_Fixed");
   EXPECT_EQ(arms["PSM3"].base_frame->component, "SUJ") << "PSM3 keeps its SUJ base frame";
   bool noted = false;
-  for (const std::string& note : result.notes) noted = noted || note.find("PSM3: in the file but not calibrated") == 0;
+  for (const std::string& note : result.notes)
+    noted = noted || note.find("PSM3: in the file but not calibrated") == 0;
   EXPECT_TRUE(noted);
 }
 
@@ -254,7 +282,8 @@ TEST(DvrkConfigTest, SujFixedHasExactlyTheFourArms) {
   const jsonc::Value root = jsonc::Parse(text, "suj-fixed.json");
   ASSERT_EQ(root.Find("arms")->items.size(), 4u);
   const char* order[] = {"ECM", "PSM1", "PSM2", "PSM3"};
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(root.Find("arms")->items[static_cast<size_t>(i)].Find("name")->text, order[i]);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(root.Find("arms")->items[static_cast<size_t>(i)].Find("name")->text, order[i]);
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ dataset::Estimate Usable(const Eigen::Isometry3d& X) {
   return estimate;
 }
 
-// A calibration whose every estimate is the example dataset's truth (examples/synthetic/truth.yaml):
-// fixed numbers, so that the golden files are exact bytes.
+// A calibration whose every estimate is the example dataset's truth
+// (examples/synthetic/truth.yaml): fixed numbers, so that the golden files are exact bytes.
 dataset::CalibrationFile TruthCalibration() {
   const dataset::Truth truth = dataset::ReadTruth("examples/synthetic/truth.yaml");
   dataset::CalibrationFile file;
@@ -69,7 +69,8 @@ void ExpectGolden(const std::string& text, const fs::path& golden) {
 Eigen::Isometry3d MatrixFromJson(const nlohmann::json& rows) {
   Eigen::Matrix4d M;
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) M(r, c) = rows[static_cast<size_t>(r)][static_cast<size_t>(c)].get<double>();
+    for (int c = 0; c < 4; ++c)
+      M(r, c) = rows[static_cast<size_t>(r)][static_cast<size_t>(c)].get<double>();
   return TransformFromMatrix(M);
 }
 
@@ -81,7 +82,8 @@ std::set<std::string> KeysOf(const YAML::Node& map) {
 
 ::testing::AssertionResult KeysWithin(const YAML::Node& map, const std::set<std::string>& allowed) {
   for (const std::string& key : KeysOf(map)) {
-    if (!allowed.count(key)) return ::testing::AssertionFailure() << "key '" << key << "' is not one the loader knows";
+    if (!allowed.count(key))
+      return ::testing::AssertionFailure() << "key '" << key << "' is not one the loader knows";
   }
   return ::testing::AssertionSuccess();
 }
@@ -89,7 +91,8 @@ std::set<std::string> KeysOf(const YAML::Node& map) {
 TEST(ExportTest, DvrkFragmentsCarryEachBaseFrameInBothKeyStyles) {
   const ExactCell cell = MakeExactCell();
   for (const auto& [format, frame_key, reference_key] :
-       {std::tuple{"dvrk-2.4", "base_frame", "reference_frame"}, std::tuple{"dvrk-2.3", "base-frame", "reference-frame"}}) {
+       {std::tuple{"dvrk-2.4", "base_frame", "reference_frame"},
+        std::tuple{"dvrk-2.3", "base-frame", "reference-frame"}}) {
     ExportOptions options;
     options.format = format;
     options.reference_frame_name = "world";
@@ -97,8 +100,9 @@ TEST(ExportTest, DvrkFragmentsCarryEachBaseFrameInBothKeyStyles) {
     ASSERT_EQ(json["arms"].size(), 3u);
     EXPECT_EQ(json["arms"][0]["name"], "PSM1");
     EXPECT_EQ(json["arms"][0][frame_key][reference_key], "world");
-    EXPECT_TRUE(::rigidcal::testing::CompareTransforms(MatrixFromJson(json["arms"][0][frame_key]["transform"]),
-                                           cell.data.truth->X_WB.at("PSM1"), 1e-9, 1e-9));
+    EXPECT_TRUE(::rigidcal::testing::CompareTransforms(
+        MatrixFromJson(json["arms"][0][frame_key]["transform"]), cell.data.truth->X_WB.at("PSM1"),
+        1e-9, 1e-9));
   }
 }
 
@@ -117,19 +121,23 @@ TEST(ExportTest, SujFixedFragmentHasTheFourArmsTheConsoleRequires) {
   ASSERT_TRUE(testing::LoadsAsSujFixed(ExportCalibration(calibration, options), &measured_cp));
   const Eigen::Isometry3d X_WBk = calibration.arms[2].second.Selected()->X.value();
   const Eigen::Isometry3d X_WB1 = calibration.arms[0].second.Selected()->X.value();
-  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("ECM"), Eigen::Isometry3d::Identity(), 1e-15, 1e-15));
-  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("PSM1"), X_WBk.inverse() * X_WB1, 1e-12, 1e-12));
+  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("ECM"),
+                                                     Eigen::Isometry3d::Identity(), 1e-15, 1e-15));
+  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(measured_cp.at("PSM1"),
+                                                     X_WBk.inverse() * X_WB1, 1e-12, 1e-12));
 }
 
 // easy_handeye's from_dict: HandeyeCalibrationParameters(**parameters) takes exactly these
 // arguments (namespace required); any other key raises TypeError.
 const std::set<std::string> kEasyHandeyeParameters = {
-    "namespace",           "move_group_namespace", "move_group", "eye_on_hand", "robot_base_frame", "robot_effector_frame",
+    "namespace",           "move_group_namespace",  "move_group",
+    "eye_on_hand",         "robot_base_frame",      "robot_effector_frame",
     "tracking_base_frame", "tracking_marker_frame", "freehand_robot_movement"};
 
 Eigen::Isometry3d EasyHandeyeTransform(const YAML::Node& t) {
-  return TransformFromXyzw({t["x"].as<double>(), t["y"].as<double>(), t["z"].as<double>()},
-                           {t["qx"].as<double>(), t["qy"].as<double>(), t["qz"].as<double>(), t["qw"].as<double>()});
+  return TransformFromXyzw(
+      {t["x"].as<double>(), t["y"].as<double>(), t["z"].as<double>()},
+      {t["qx"].as<double>(), t["qy"].as<double>(), t["qz"].as<double>(), t["qw"].as<double>()});
 }
 
 // PyYAML's float resolver (YAML 1.1, yaml/resolver.py): what easy_handeye's yaml.safe_load reads as
@@ -138,7 +146,8 @@ Eigen::Isometry3d EasyHandeyeTransform(const YAML::Node& t) {
   static const std::regex kFloat(R"(^[-+]?([0-9][0-9_]*)?\.[0-9_]*([eE][-+][0-9]+)?$)");
   for (const auto& entry : map) {
     const std::string text = entry.second.Scalar();
-    if (!std::regex_match(text, kFloat)) return ::testing::AssertionFailure() << entry.first.Scalar() << ": " << text;
+    if (!std::regex_match(text, kFloat))
+      return ::testing::AssertionFailure() << entry.first.Scalar() << ": " << text;
   }
   return ::testing::AssertionSuccess();
 }
@@ -155,14 +164,17 @@ TEST(ExportTest, EasyHandeyeLoadsAndHasTheCameraOnTheEcmTip) {
   EXPECT_TRUE(KeysWithin(yaml["parameters"], kEasyHandeyeParameters));
   EXPECT_TRUE(yaml["parameters"]["namespace"]) << "the one required argument";
   EXPECT_TRUE(yaml["parameters"]["eye_on_hand"].as<bool>());
-  EXPECT_EQ(KeysOf(yaml["transformation"]), (std::set<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw"}));
+  EXPECT_EQ(KeysOf(yaml["transformation"]),
+            (std::set<std::string>{"x", "y", "z", "qx", "qy", "qz", "qw"}));
   EXPECT_TRUE(AllPyYamlFloats(yaml["transformation"]));
   // Eye on hand: the transformation is the tracking base frame (the camera) in the effector frame
   // (the ECM tip): X_KC of the truth, so that p_K = X_KC p_C.
-  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(EasyHandeyeTransform(yaml["transformation"]), *cell.data.truth->X_KC, 1e-9, 1e-9));
+  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(EasyHandeyeTransform(yaml["transformation"]),
+                                                     *cell.data.truth->X_KC, 1e-9, 1e-9));
   options.hand_eye_method = "opencv_li";  // refused on RCM motions by OpenCV 4.6
   EXPECT_THROW(ExportCalibration(cell.calibration, options), std::invalid_argument);
-  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye")), kData / "easy_handeye.yaml");
+  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye")),
+               kData / "easy_handeye.yaml");
 }
 
 TEST(ExportTest, TheIsiCameraFrameIsAHalfTurnAboutTheOpticalAxis) {
@@ -179,7 +191,8 @@ TEST(ExportTest, TheIsiCameraFrameIsAHalfTurnAboutTheOpticalAxis) {
   const Eigen::Vector3d p_C(0.01, 0.01, 0.1);
   const Eigen::Vector3d p_I = X_KI.inverse() * (X_KC * p_C);
   EXPECT_TRUE(::rigidcal::testing::CompareMatrices(p_I, Eigen::Vector3d(-0.01, -0.01, 0.1), 1e-12));
-  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(X_CI() * X_CI(), Eigen::Isometry3d::Identity(), 1e-15, 1e-15));
+  EXPECT_TRUE(::rigidcal::testing::CompareTransforms(X_CI() * X_CI(), Eigen::Isometry3d::Identity(),
+                                                     1e-15, 1e-15));
 }
 
 // easy_handeye2's load_calibration: set_message_fields on easy_handeye2_msgs/HandeyeCalibration,
@@ -192,9 +205,10 @@ TEST(ExportTest, EasyHandeye2LoadsIntoItsMessage) {
   const std::string text = ExportCalibration(cell.calibration, options);
   const YAML::Node yaml = YAML::Load(text);
   EXPECT_EQ(KeysOf(yaml), (std::set<std::string>{"parameters", "transform"}));
-  EXPECT_TRUE(KeysWithin(yaml["parameters"], {"name", "calibration_type", "robot_base_frame", "robot_effector_frame",
-                                              "tracking_base_frame", "tracking_marker_frame", "freehand_robot_movement",
-                                              "move_group_namespace", "move_group"}));
+  EXPECT_TRUE(KeysWithin(yaml["parameters"],
+                         {"name", "calibration_type", "robot_base_frame", "robot_effector_frame",
+                          "tracking_base_frame", "tracking_marker_frame", "freehand_robot_movement",
+                          "move_group_namespace", "move_group"}));
   EXPECT_EQ(yaml["parameters"]["name"].as<std::string>(), "dvrk_ecm_camera");
   EXPECT_EQ(yaml["parameters"]["calibration_type"].as<std::string>(), "eye_in_hand");
   EXPECT_EQ(KeysOf(yaml["transform"]), (std::set<std::string>{"translation", "rotation"}));
@@ -207,22 +221,26 @@ TEST(ExportTest, EasyHandeye2LoadsIntoItsMessage) {
       {t["x"].as<double>(), t["y"].as<double>(), t["z"].as<double>()},
       {q["x"].as<double>(), q["y"].as<double>(), q["z"].as<double>(), q["w"].as<double>()});
   EXPECT_TRUE(::rigidcal::testing::CompareTransforms(X_KC, *cell.data.truth->X_KC, 1e-9, 1e-9));
-  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye2")), kData / "easy_handeye2.calib");
+  ExpectGolden(ExportCalibration(TruthCalibration(), FormatOnly("easy-handeye2")),
+               kData / "easy_handeye2.calib");
 }
 
 // camera_calibration_parsers' readCalibrationYml: image_width, image_height, camera_matrix,
 // rectification_matrix, projection_matrix (each {rows, cols, data} of its size) and
 // distortion_coefficients are read without a default; camera_name and distortion_model have one.
-::testing::AssertionResult LoadsAsCameraCalibration(const std::string& text, RosCameraCalibration* out) {
+::testing::AssertionResult LoadsAsCameraCalibration(const std::string& text,
+                                                    RosCameraCalibration* out) {
   const YAML::Node yaml = YAML::Load(text);
-  for (const char* key : {"image_width", "image_height", "camera_matrix", "rectification_matrix", "projection_matrix",
-                          "distortion_coefficients", "camera_name", "distortion_model"}) {
+  for (const char* key :
+       {"image_width", "image_height", "camera_matrix", "rectification_matrix", "projection_matrix",
+        "distortion_coefficients", "camera_name", "distortion_model"}) {
     if (!yaml[key]) return ::testing::AssertionFailure() << "no " << key;
   }
   for (const char* flat : {"K", "D", "R", "P", "width", "height"}) {
     if (yaml[flat]) return ::testing::AssertionFailure() << "the message's flat key " << flat;
   }
-  auto matrix = [&](const char* key, int rows, int cols, double* data) -> ::testing::AssertionResult {
+  auto matrix = [&](const char* key, int rows, int cols,
+                    double* data) -> ::testing::AssertionResult {
     const YAML::Node m = yaml[key];
     if (m["rows"].as<int>() != rows || (cols > 0 && m["cols"].as<int>() != cols)) {
       return ::testing::AssertionFailure() << key << " is not " << rows << " x " << cols;
@@ -275,19 +293,24 @@ TEST(ExportTest, CameraInfoReadsTheMessageLayoutAndTheDatasetsIntrinsics) {
   options.camera = ReadRosCameraCalibration("examples/synthetic/camera.yaml");
   ASSERT_TRUE(LoadsAsCameraCalibration(ExportCalibration({}, options), &loaded));
   EXPECT_EQ(loaded.P, (std::array<double, 12>{920, 0, 639.5, 0, 0, 920, 359.5, 0, 0, 0, 1, 0}));
-  EXPECT_EQ(RosCameraCalibrationOf(dataset::ReadCameraYaml("examples/synthetic/camera.yaml")).P, loaded.P);
+  EXPECT_EQ(RosCameraCalibrationOf(dataset::ReadCameraYaml("examples/synthetic/camera.yaml")).P,
+            loaded.P);
 }
 
 TEST(ExportTest, CameraInfoInputErrorsNameTheFileAndLine) {
   const fs::path folder = ::rigidcal::testing::TestTempPath("camera_info");
   fs::create_directories(folder);
   const fs::path file = folder / "bad.yaml";
-  dataset::WriteFileAtomically(file, "image_width: 1280\nimage_height: 720\ncamera_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 2]\n");
+  dataset::WriteFileAtomically(file,
+                               "image_width: 1280\nimage_height: 720\ncamera_matrix:\n  rows: 3\n  "
+                               "cols: 3\n  data: [1, 2]\n");
   try {
     ReadRosCameraCalibration(file);
     ADD_FAILURE() << "accepted";
   } catch (const dataset::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml:6: camera_matrix.data: 2 numbers for 3 x 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:6: camera_matrix.data: 2 numbers for 3 x 3"),
+              std::string::npos)
+        << e.what();
   }
   dataset::WriteFileAtomically(file, "fx: 920\n");
   EXPECT_THROW(ReadRosCameraCalibration(file), dataset::InputError);

@@ -54,7 +54,9 @@ TEST(JsoncTest, RefusesWhatJsoncppRefusesWithTheLine) {
       ADD_FAILURE() << "accepted: " << c.text;
     } catch (const ParseError& e) {
       EXPECT_EQ(e.line(), c.line) << c.text;
-      EXPECT_NE(std::string(e.what()).find("lab.json:" + std::to_string(c.line) + ": "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("lab.json:" + std::to_string(c.line) + ": "),
+                std::string::npos)
+          << e.what();
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
   }
