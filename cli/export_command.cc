@@ -168,7 +168,7 @@ void AddExportCommand(CLI::App& app) {
   command->add_option(
       "--camera", options->camera,
       "camera-info: camera.yaml (camera_calibration YAML) or a CameraInfo message as YAML");
-  command->callback([options] {
+  command->callback([options, command] {
     scenarios::ExportOptions& exporting = options->exporting;
     const bool patching = !options->system.empty() || !options->console.empty();
     if (!options->system.empty() && exporting.format != "dvrk-2.4") {
@@ -183,6 +183,18 @@ void AddExportCommand(CLI::App& app) {
     }
     if (!options->system.empty() && !options->console.empty()) {
       throw std::invalid_argument("--system and --console: one file, of one version");
+    }
+    if (!patching) {
+      for (const char* option : {"--setup", "--suj-fixed-out", "--replace-suj"}) {
+        if (command->count(option) > 0) {
+          throw std::invalid_argument(std::string(option) +
+                                      " goes with --system (dvrk-2.4) or --console (dvrk-2.3)");
+        }
+      }
+    } else if (options->setup != "fixed-base" && command->count("--relative-to") > 0) {
+      throw std::invalid_argument(
+          "--relative-to goes with --setup fixed-base (fixed-cart places the arms in "
+          "the board frame, fixed-camera in the camera's)");
     }
     exporting.reference = ReferenceOf(options->relative_to);
     exporting.camera_convention = ConventionOf(

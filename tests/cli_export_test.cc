@@ -142,6 +142,15 @@ TEST_F(CliExportTest, RefusesAFileOfTheOtherVersionAndWritesNothing) {
              " -o " + out.string());
   EXPECT_EQ(classic.exit_code, 2) << classic.output;
   EXPECT_NE(classic.output.find("--replace-suj"), std::string::npos) << classic.output;
+  const ProgramRun setup_alone =
+      Export("--format dvrk-2.4 --setup fixed-camera -o " + out.string());
+  EXPECT_EQ(setup_alone.exit_code, 2) << setup_alone.output;
+  EXPECT_NE(setup_alone.output.find("--setup goes with --system"), std::string::npos)
+      << setup_alone.output;
+  const ProgramRun relative =
+      Export("--format dvrk-2.4 --relative-to ecm --system " +
+             (kData / "system-2.4-lab.json").string() + " -o " + out.string());
+  EXPECT_EQ(relative.exit_code, 2) << relative.output;
   EXPECT_FALSE(fs::exists(out.parent_path())) << "nothing written on a refusal";
 }
 
