@@ -33,28 +33,26 @@ ProgramRun RunRigidcal(const std::string& arguments) {
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
 
+// Each test calibrates the example dataset into a folder of its own (ctest runs the tests of one
+// suite as separate processes, in parallel).
 class CliExportTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    folder_ = new fs::path(testing::TestTempPath("cli_export"));
-    fs::remove_all(*folder_);
-    fs::create_directories(*folder_);
+  void SetUp() override {
+    folder_ = testing::TestTempPath("cli_export");
+    fs::remove_all(folder_);
+    fs::create_directories(folder_);
     const ProgramRun run = RunRigidcal("calibrate examples/synthetic -o " + Calibration());
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
-  static void TearDownTestSuite() {
-    fs::remove_all(*folder_);
-    delete folder_;
-  }
-  static std::string Calibration() { return (*folder_ / "calibration.yaml").string(); }
-  static fs::path Out(const std::string& name) { return *folder_ / name; }
+  void TearDown() override { fs::remove_all(folder_); }
+  std::string Calibration() const { return (folder_ / "calibration.yaml").string(); }
+  fs::path Out(const std::string& name) const { return folder_ / name; }
   ProgramRun Export(const std::string& arguments) {
     return RunRigidcal("export " + Calibration() + " " + arguments);
   }
 
-  static fs::path* folder_;
+  fs::path folder_;
 };
-fs::path* CliExportTest::folder_ = nullptr;
 
 TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
   const fs::path out = Out("fixed-cart/system.json");
