@@ -104,6 +104,17 @@ MergeSummary MergeShards(const std::vector<std::filesystem::path>& inputs,
   summary.parts = first->shard.count;
   summary.trials = static_cast<int>(trials.size());
   summary.rows = static_cast<int>(rows.size());
+  // Like `rigidcal sweep`: a folder that holds another sweep is never overwritten.
+  if (std::filesystem::exists(summary.meta)) {
+    const TableMeta existing = ReadMeta(summary.meta);
+    if (existing.config_id != merged.config_id) {
+      throw dataset::InputError(summary.meta, 0,
+                                "holds a sweep of another configuration (config id " + existing.config_id +
+                                    ", the parts are " + merged.config_id +
+                                    "): nothing was merged; use another --out");
+    }
+  }
+  std::filesystem::create_directories(out_dir);
   dataset::WriteFileAtomically(summary.table, TableText(InTrialOrder(std::move(rows))));
   dataset::WriteFileAtomically(summary.meta, MetaYaml(merged));
   return summary;
