@@ -1,5 +1,6 @@
 #include "kinematics/dvrk_kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -70,6 +71,30 @@ std::string WhyOutOfLimits(const ArmModel& arm, const Eigen::VectorXd& q) {
     }
   }
   return {};
+}
+
+double MaxTipDistance_m(const ArmModel& arm) {
+  double bound_m = arm.X_LastTip.translation().norm();
+  // The run of rows translating along one z axis: the range of the sum of their d values.
+  double run_lower_m = 0, run_upper_m = 0;
+  auto close_run = [&] { bound_m += std::max(std::abs(run_lower_m), std::abs(run_upper_m)); };
+  for (size_t i = 0; i < arm.joints.size(); ++i) {
+    const DhJoint& joint = arm.joints[i];
+    if (i > 0 && (joint.alpha_rad != 0 || joint.a_m != 0)) {
+      close_run();
+      run_lower_m = run_upper_m = 0;
+    }
+    bound_m += std::abs(joint.a_m);
+    if (joint.type == JointType::kPrismatic) {
+      run_lower_m += joint.lower + joint.offset;
+      run_upper_m += joint.upper + joint.offset;
+    } else {
+      run_lower_m += joint.d_m;
+      run_upper_m += joint.d_m;
+    }
+  }
+  close_run();
+  return bound_m;
 }
 
 ArmModel NominalPsm(const std::string& name) {

@@ -50,6 +50,17 @@ std::vector<Eigen::Isometry3d> LinkFrames(const ArmModel& arm, const Eigen::Vect
 /// Empty when q is within the arm's joint limits, else which joint is out and by how much.
 std::string WhyOutOfLimits(const ArmModel& arm, const Eigen::VectorXd& q);
 
+/// The largest distance of the tip from the base origin (the RCM) that the arm can reach within its
+/// joint limits, in metres: an upper bound from the DH table by the triangle inequality. Each row
+/// contributes |a|; consecutive rows that keep the same z axis (alpha = 0 and a = 0 from the second
+/// on) translate along one line, so their d values add first and the run contributes
+/// max |sum of d| over the joint limits; the tip offset adds its length. For the dVRK arms it is
+/// reached: a PSM with the Large Needle Driver 0.240 - 0.4318 + 0.4162 + 0.0091 = 0.2335 m (full
+/// insertion, wrist straight), the ECM with the straight endoscope 0.255 - 0.3822 + 0.3829 =
+/// 0.2557 m (facts.md's DH table). A reading farther from the base than this is not a reading of
+/// this arm relative to its RCM.
+double MaxTipDistance_m(const ArmModel& arm);
+
 /// The 6 kinematic joints of a PSM with the Large Needle Driver (PSM.json,
 /// LARGE_NEEDLE_DRIVER_400006).
 ArmModel NominalPsm(const std::string& name = "PSM1");

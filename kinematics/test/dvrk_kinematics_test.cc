@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "calib/test/testing.h"
 
 namespace rigidcal::kinematics {
@@ -51,6 +54,32 @@ TEST(DvrkKinematicsTest, LimitsAndSizesAreChecked) {
   q[1] = 1.2;
   EXPECT_NE(WhyOutOfLimits(ecm, q).find("pitch"), std::string::npos);
   EXPECT_THROW(ForwardKinematics(ecm, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+}
+
+// The reach bound is an upper bound over the whole joint box (seeded samples, the corners of the
+// box included by drawing each joint at a limit half of the time) and is attained: at full
+// insertion with the wrist straight for both arms (the figures of facts.md's DH table).
+TEST(DvrkKinematicsTest, MaxTipDistanceBoundsEveryReachableTipAndIsAttained) {
+  std::mt19937 rng(19);
+  for (const ArmModel& arm : {NominalPsm(), NominalEcm()}) {
+    const double bound_m = MaxTipDistance_m(arm);
+    double largest_m = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+      Eigen::VectorXd q(arm.dof());
+      for (int i = 0; i < arm.dof(); ++i) {
+        const DhJoint& joint = arm.joints[static_cast<size_t>(i)];
+        const double u = std::uniform_real_distribution<double>(0, 1)(rng);
+        q[i] = u < 0.25 ? joint.lower : u < 0.5 ? joint.upper : joint.lower + (u - 0.5) * 2 * (joint.upper - joint.lower);
+      }
+      largest_m = std::max(largest_m, ForwardKinematics(arm, q).translation().norm());
+    }
+    EXPECT_LE(largest_m, bound_m + 1e-12) << arm.name;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(arm.dof());
+    q[2] = arm.joints[2].upper;
+    EXPECT_NEAR(ForwardKinematics(arm, q).translation().norm(), bound_m, 1e-12) << arm.name;
+  }
+  EXPECT_NEAR(MaxTipDistance_m(NominalPsm()), 0.240 - 0.4318 + 0.4162 + 0.0091, 1e-15);
+  EXPECT_NEAR(MaxTipDistance_m(NominalEcm()), 0.255 - 0.3822 + 0.3829, 1e-15);
 }
 
 }  // namespace
