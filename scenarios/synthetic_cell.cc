@@ -39,8 +39,11 @@ class Noise {
   std::normal_distribution<double> normal_;
 };
 
-// The cell's true geometry (a modelling choice, not the MuJoCo cell's): the ECM's RCM 0.42 m above
-// the board centre, its shaft pointing down; the PSMs' RCMs 0.25 m to either side, 0.3 m up.
+// The cell's true geometry (a modelling choice, not the MuJoCo cell's, but one a dVRK can have: every
+// touch within its arm's reach, kinematics::MaxTipDistance_m, which the plausibility gates check):
+// the ECM's RCM 0.23 m above the board centre, its shaft pointing down, the camera 0.15 m behind the
+// tip (0.32 m from the board at the calibration pose, beyond the D435's minimum range); the PSMs'
+// RCMs 0.12 m to either side, 0.11-0.12 m up (the farthest dot 0.22 m away, inside their 0.2335 m).
 struct Cell {
   std::map<std::string, Eigen::Isometry3d> X_WB;
   Eigen::Isometry3d X_KC;
@@ -49,16 +52,16 @@ struct Cell {
 
 Cell MakeCell() {
   Cell cell;
-  cell.X_WB["PSM1"] = MakeTransform(RotZ(0.3) * RotX(0.4), {-0.25, 0.02, 0.30});
-  cell.X_WB["PSM2"] = MakeTransform(RotZ(-2.8) * RotX(0.35), {0.25, -0.03, 0.31});
-  cell.X_WB["ECM"] = MakeTransform(RotZ(0.1), {0.01, -0.02, 0.42});
+  cell.X_WB["PSM1"] = MakeTransform(RotZ(0.3) * RotX(0.4), {-0.12, 0.02, 0.11});
+  cell.X_WB["PSM2"] = MakeTransform(RotZ(-2.8) * RotX(0.35), {0.12, -0.03, 0.12});
+  cell.X_WB["ECM"] = MakeTransform(RotZ(0.1), {0.01, -0.02, 0.23});
   cell.q_ecm_calibration = Eigen::Vector4d(0.0, 0.0, 0.06, 0.0);
   // The camera looks along the endoscope: optical z along the shaft (the ECM base's -z at q = 0),
-  // 25 mm off the shaft on its mount and tilted 3 degrees.
+  // 25 mm off the shaft and 0.15 m behind the tip on its mount, tilted 3 degrees.
   const kinematics::ArmModel ecm = kinematics::NominalEcm();
   const Eigen::Isometry3d X_BkK0 = kinematics::ForwardKinematics(ecm, Eigen::VectorXd::Zero(4));
   const Eigen::Matrix3d R_BkC = RotX(std::numbers::pi) * RotX(3 * std::numbers::pi / 180);
-  cell.X_KC = MakeTransform(X_BkK0.linear().transpose() * R_BkC, {0.025, 0.0, 0.01});
+  cell.X_KC = MakeTransform(X_BkK0.linear().transpose() * R_BkC, {0.025, 0.0, -0.15});
   return cell;
 }
 

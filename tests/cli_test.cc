@@ -139,7 +139,8 @@ TEST_F(CliTest, CollinearTouchesCannotCalibrate) {
 }
 
 TEST_F(CliTest, CoincidentTouchesCannotCalibrate) {
-  for (int dot = 1; dot <= 8; ++dot) MoveTouch("ECM", dot, "0.1", "0.2", "-0.3");
+  // One point within the ECM's reach (a point out of it is refused before: cli_plausibility_test).
+  for (int dot = 1; dot <= 8; ++dot) MoveTouch("ECM", dot, "0.1", "0.1", "-0.15");
   const ProgramRun run = Calibrate();
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("ECM (rigidcal): the 8 dot touches coincide"), std::string::npos)

@@ -21,7 +21,7 @@ camera: camera.yaml
 provenance:
   generator: rigidcal synthesize (analytic stand-in, no rendering)
   version: 0.1.0
-  source_revision: 13fbad925840
+  source_revision: 3db88799ef62-dirty
   seed: 7
   noise:
     touch_sigma_m: 5e-04
