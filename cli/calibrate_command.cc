@@ -58,8 +58,8 @@ void PrintSummary(const dataset::CalibrationFile& file) {
 
 }  // namespace
 
-CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons)
-    : std::runtime_error("the calibration could not be made"), reasons_(reasons) {}
+CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons, const std::string& headline)
+    : std::runtime_error(headline), reasons_(reasons), headline_(headline) {}
 
 void AddCalibrateCommand(CLI::App& app) {
   struct Options {
@@ -67,6 +67,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string output = "calibration.yaml";
     scenarios::CalibrateOptions calibrate;
     std::string report;
+    std::string plausibility;
     bool quiet = false;
   };
   auto options = std::make_shared<Options>();
@@ -96,8 +97,14 @@ void AddCalibrateCommand(CLI::App& app) {
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
                       "drawn on capture 0; default: calibration_report.png beside the output, when there are images)");
+  command->add_option("--plausibility", options->plausibility,
+                      "the plausibility gates' bounds (YAML, docs/plausibility.md; default: models/plausibility.yaml's\n"
+                      "values, compiled in)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   command->callback([options] {
+    if (!options->plausibility.empty()) {
+      options->calibrate.plausibility = scenarios::ReadPlausibilityBounds(options->plausibility);
+    }
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
     const bool has_images = std::any_of(data.captures.begin(), data.captures.end(),
                                         [](const dataset::Capture& capture) { return !capture.color_file.empty(); });

@@ -2,7 +2,8 @@
 // The subcommands of the `rigidcal` program. Each Add*Command registers one CLI11 subcommand whose
 // callback does the work; errors leave as exceptions that main() turns into exit codes:
 //   0  success
-//   1  the calibration could not be made (CalibrationFailed: degenerate data; it says why)
+//   1  the calibration could not be made or cannot be trusted (CalibrationFailed: degenerate or
+//      implausible data, estimates that disagree; it says why)
 //   2  bad usage or bad input (CLI11 errors, dataset::InputError naming file and line)
 
 #include <CLI/CLI.hpp>
@@ -12,14 +13,18 @@
 
 namespace rigidcal::cli {
 
-/// Exit code 1: the data were read, but no trustworthy calibration can be made from them.
+/// Exit code 1: the data were read, but no trustworthy calibration can be made from them (or, for
+/// evaluate, the calibration's estimates disagree). main() prints the headline, then each reason.
 class CalibrationFailed : public std::runtime_error {
  public:
-  explicit CalibrationFailed(const std::vector<std::string>& reasons);
+  explicit CalibrationFailed(const std::vector<std::string>& reasons,
+                             const std::string& headline = "the calibration could not be made, nothing was written");
   const std::vector<std::string>& reasons() const { return reasons_; }
+  const std::string& headline() const { return headline_; }
 
  private:
   std::vector<std::string> reasons_;
+  std::string headline_;
 };
 
 void AddCalibrateCommand(CLI::App& app);

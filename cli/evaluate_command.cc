@@ -12,7 +12,7 @@ namespace rigidcal::cli {
 
 void AddEvaluateCommand(CLI::App& app) {
   struct Options {
-    std::string calibration, truth, json, dataset;
+    std::string calibration, truth, json, dataset, plausibility;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -24,9 +24,9 @@ void AddEvaluateCommand(CLI::App& app) {
                          "centre and dots (board_mm). Prints a table, writes the same as JSON.\n"
                          "Without --truth (a dataset recorded on a real robot): every estimate against "
                          "the selected one of its\n"
-                         "transform, with the same measures: methods that disagree by more than their "
-                         "predicted errors say\n"
-                         "that something in the data is wrong.");
+                         "transform, with the same measures; estimates that disagree beyond their "
+                         "predicted errors\n"
+                         "(docs/plausibility.md) are listed and the exit code is 1, with nothing written.");
   command
       ->add_option("calibration", options->calibration,
                    "calibration result from `rigidcal calibrate`")
@@ -37,7 +37,12 @@ void AddEvaluateCommand(CLI::App& app) {
                       "the calibration's meta.dataset when it exists)");
   command->add_option("--json", options->json,
                       "JSON output (default: evaluation.json beside the calibration)");
+  command->add_option("--plausibility", options->plausibility,
+                      "the bounds of the disagreements without a truth (YAML, docs/plausibility.md)");
   command->callback([options] {
+    const scenarios::PlausibilityBounds bounds = options->plausibility.empty()
+                                                     ? scenarios::PlausibilityBounds{}
+                                                     : scenarios::ReadPlausibilityBounds(options->plausibility);
     const dataset::CalibrationFile calibration = dataset::ReadCalibrationFile(options->calibration);
     // The dataset gives the board (the points of board_mm) and, in its provenance, the noise model
     // its generator states (the predicted column).
@@ -71,6 +76,15 @@ void AddEvaluateCommand(CLI::App& app) {
                                             stated_noise);
     }
     std::cout << scenarios::FormatErrorTable(rows);
+    // Without a truth, estimates that disagree beyond their bounds make the verdict (exit 1), and
+    // as for calibrate's, nothing is written.
+    if (options->truth.empty()) {
+      const std::vector<std::string> flags = scenarios::FlagDisagreements(calibration, rows, bounds);
+      if (!flags.empty()) {
+        throw CalibrationFailed(flags, "the estimates disagree beyond their predicted errors: the data need a "
+                                       "look (docs/plausibility.md); nothing was written");
+      }
+    }
     const std::filesystem::path json_file =
         options->json.empty()
             ? std::filesystem::path(options->calibration).parent_path() / "evaluation.json"

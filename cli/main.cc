@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const rigidcal::cli::CalibrationFailed& e) {
-    std::cerr << "rigidcal: the calibration could not be made, nothing was written:\n";
+    std::cerr << "rigidcal: " << e.headline() << ":\n";
     for (const std::string& reason : e.reasons()) std::cerr << "  - " << reason << "\n";
     return 1;
   } catch (const rigidcal::dataset::InputError& e) {

@@ -1,14 +1,16 @@
 # rigidcal::scenarios: the jobs the command line runs, composed from the layers below.
 rigidcal_library(scenarios
-  SOURCES calibrate.cc evaluate.cc export.cc synthetic_cell.cc
+  SOURCES calibrate.cc evaluate.cc export.cc plausibility.cc synthetic_cell.cc
   PUBLIC_DEPENDS rigidcal::dataset nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics rigidcal::vision)
 
 if(RIGIDCAL_BUILD_TESTS)
-  foreach(name calibrate evaluate export synthetic_cell)
+  foreach(name calibrate evaluate export plausibility synthetic_cell)
     rigidcal_test(scenarios_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::scenarios rigidcal::calib_testing
       LABELS unit)
   endforeach()
+  # It reads the documented defaults file, models/plausibility.yaml.
+  target_compile_definitions(scenarios_plausibility_test PRIVATE RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -13,6 +14,7 @@
 #include "calib/hand_eye.h"
 #include "calib/opencv/opencv_hand_eye.h"
 #include "calib/version.h"
+#include "scenarios/evaluate.h"
 #include "vision/camera_pipeline.h"
 #include "vision/images.h"
 #include "vision/report_image.h"
@@ -97,6 +99,41 @@ void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes,
 }
 
 Estimate NotRun(const std::string& reason) { return Estimate{false, reason, std::nullopt, {}}; }
+
+// A row of a CSV file for messages: "touches.csv:5", or the file alone for a dataset made in memory.
+std::string Row(const char* file, int line) {
+  return line > 0 ? std::string(file) + ":" + std::to_string(line) : std::string(file);
+}
+
+// The plausibility gates on one hand-eye estimate: X_KC within the camera offset bound, and for an
+// AX = XB solution (`residuals`) its residuals finite and within theirs. An estimate that fails is
+// made unusable with the reason, its X dropped.
+// Returns whether it refused the estimate.
+bool GateHandEye(const PlausibilityBounds& bounds, const HandEyeSummary* residuals, Estimate* estimate) {
+  if (!estimate->usable || !estimate->X) return false;
+  std::string why = residuals ? WhyHandEyeResidualsImplausible(residuals->rotation_residual_rad,
+                                                               residuals->translation_residual_m, bounds)
+                              : std::string();
+  if (why.empty()) why = WhyCameraOffsetImplausible(*estimate->X, bounds);
+  if (why.empty()) return false;
+  estimate->usable = false;
+  estimate->reason = why;
+  estimate->X.reset();
+  return true;
+}
+
+Estimate GatedAxXb(const HandEyeEstimate& solution, const PlausibilityBounds& bounds) {
+  Estimate estimate = ToEstimate(solution);
+  GateHandEye(bounds, &solution.summary, &estimate);
+  return estimate;
+}
+
+// Marks a board-frame estimate unusable for a gate's `reason`, which replaces any other (a reading
+// out of reach or a wrong adapter offset is why the estimator failed too, if it did).
+void MakeUnusable(const std::string& reason, BoardFrameEstimate* estimate) {
+  estimate->summary.usable = false;
+  estimate->summary.reason = reason;
+}
 
 // The captures' ECM poses with the given marker poses; why they cannot be used for AX = XB (a
 // capture without a marker pose, or no motion at all), or empty.
@@ -228,6 +265,34 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
                {"arm_method", options.arm_method},    {"camera_method", options.camera_method}};
   for (const auto& [key, value] : dataset.provenance)
     file.meta.emplace_back("dataset_provenance." + key, value);
+  const PlausibilityBounds& bounds = options.plausibility;
+  for (auto& entry : PlausibilityMeta(bounds)) file.meta.push_back(std::move(entry));
+
+  // Every reading within its arm's reach (docs/plausibility.md): each one out of it is a failure;
+  // the first of an arm's touches, or of the captures, is the reason of what is built on them.
+  std::map<std::string, std::string> touches_out_of_reach;
+  for (const dataset::Touch& touch : dataset.touches) {
+    const std::string where = Row("touches.csv", touch.line) + " (" + touch.arm + ", " +
+                              (touch.dot == 0 ? std::string("above") : "dot " + std::to_string(touch.dot)) + ")";
+    const std::string why = WhyOutOfReach(touch.arm, touch.X_BTip, where, bounds);
+    if (why.empty()) continue;
+    outcome.failures.push_back(why);
+    touches_out_of_reach.emplace(touch.arm, why);
+  }
+  std::string captures_out_of_reach, capture_0_out_of_reach;
+  for (size_t j = 0; j < dataset.captures.size(); ++j) {
+    const dataset::Capture& capture = dataset.captures[j];
+    const std::string why = WhyOutOfReach(std::string(kEcm), capture.X_BkK,
+                                          Row("captures.csv", capture.line) + " (capture " + std::to_string(capture.id) + ")",
+                                          bounds);
+    if (why.empty()) continue;
+    outcome.failures.push_back(why);
+    if (captures_out_of_reach.empty()) captures_out_of_reach = why;
+    if (j == 0) capture_0_out_of_reach = why;
+  }
+  const std::optional<StatedNoiseModel> stated_noise = StatedNoiseModelOf(dataset.provenance);
+  const double layout_fle_m = LayoutTouchError_m(
+      stated_noise ? std::optional<double>(stated_noise->touch_fle_m) : std::nullopt, bounds);
 
   // Step 1 for every arm, both methods. X_BW from the touches; the file keeps X_WB.
   std::map<std::string, std::map<std::string, BoardFrameEstimate>> arm_estimates;
@@ -236,6 +301,29 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     auto& estimates = arm_estimates[arm];
     estimates[kArmMethodDotOne] = EstimateBoardFrameByDotOne(points, dataset.board);
     estimates[kArmMethodProcrustes] = EstimateBoardFrameByProcrustes(points, dataset.board);
+    // The gates on the arm's data: its readings' reach, the ECM's adapter offset (failures of their
+    // own), then the touches' fit to the board's layout (the all-dots residual: the touches' property).
+    std::string gate_failure;  // a gate's reason already listed in the failures
+    if (const auto out = touches_out_of_reach.find(arm); out != touches_out_of_reach.end()) {
+      gate_failure = "a reading is out of the arm's reach: " + out->second;
+    } else if (arm == kEcm) {
+      const std::string why = WhyAdapterImplausible(dataset.X_KA, bounds);
+      if (!why.empty()) {
+        gate_failure = "dataset.yaml ecm_adapter.X_KA: " + why;
+        outcome.failures.push_back(gate_failure);
+      }
+    }
+    if (!gate_failure.empty()) {
+      for (auto& [method, estimate] : estimates) MakeUnusable(gate_failure, &estimate);
+    } else if (const BoardFrameSummary& all_dots = estimates[kArmMethodProcrustes].summary; all_dots.usable) {
+      const std::string why = WhyLayoutImplausible(all_dots.layout_rms_m, all_dots.layout_max_m,
+                                                   dataset.board.dot_count(), layout_fle_m, bounds);
+      if (!why.empty()) {
+        for (auto& [method, estimate] : estimates) {
+          if (estimate.summary.usable) MakeUnusable(why, &estimate);
+        }
+      }
+    }
     dataset::EstimatesByMethod result;
     result.method = options.arm_method;
     for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
@@ -245,7 +333,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       result.by_method.emplace_back(method, std::move(estimate));
     }
     const BoardFrameSummary& selected = estimates[options.arm_method].summary;
-    if (!selected.usable)
+    if (!selected.usable && gate_failure.empty())
       outcome.failures.push_back(arm + " (" + options.arm_method + "): " + selected.reason);
     file.arms.emplace_back(arm, std::move(result));
   }
@@ -278,6 +366,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   // Step 3: the paper's hand-eye, through each arm method's ECM registration and the paper's
   // camera registration; then through the colour-range camera registration, when measured.
   const bool has_ecm = arm_estimates.count(std::string(kEcm)) > 0;
+  std::set<std::string> refused_chains;  // "arm method/camera method" of the chains the gate refused
   auto paper_hand_eye = [&](const std::string& arm_method, const std::string& camera_method) {
     const auto camera = cameras.find(camera_method);
     if (!has_ecm) return NotRun("the dataset has no ECM touches");
@@ -286,12 +375,14 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     const BoardFrameEstimate& ecm = arm_estimates[std::string(kEcm)][arm_method];
     if (!ecm.summary.usable) return NotRun("ECM registration unusable: " + ecm.summary.reason);
+    if (!capture_0_out_of_reach.empty()) return NotRun("the calibration capture's ECM reading: " + capture_0_out_of_reach);
     Estimate estimate;
     estimate.usable = true;
     estimate.X = HandEyeFromBoard(ecm.X_FW, dataset.captures[0].X_BkK, camera->second.X_FW);
     estimate.diagnostics = {{"captures_used", 1},
                             {"arm_method", arm_method},
                             {"camera_method", camera_method}};
+    if (GateHandEye(bounds, nullptr, &estimate)) refused_chains.insert(arm_method + "/" + camera_method);
     return estimate;
   };
   file.hand_eye.emplace_back(kArmMethodDotOne, paper_hand_eye(kArmMethodDotOne, kCameraMethodDepthPlane));
@@ -300,7 +391,9 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   // The AX = XB baselines, on every capture's colour-only marker pose.
   HandEyeMotions motions;
   std::string why_no_motions = CollectMotions(dataset, marker_poses.X_CM_per_capture, &motions);
-  if (why_no_motions.empty()) {
+  if (why_no_motions.empty() && !captures_out_of_reach.empty()) {
+    why_no_motions = "not run: an ECM reading is out of reach: " + captures_out_of_reach;
+  } else if (why_no_motions.empty()) {
     const std::string degenerate = WhyMotionsDegenerate(motions);
     if (!degenerate.empty()) {
       why_no_motions = degenerate;
@@ -313,9 +406,9 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       file.hand_eye.emplace_back(HandEyeMethods()[k], NotRun(why_no_motions));
     }
   } else {
-    file.hand_eye.emplace_back("tsai", ToEstimate(SolveHandEyeTsaiLenz(motions)));
+    file.hand_eye.emplace_back("tsai", GatedAxXb(SolveHandEyeTsaiLenz(motions), bounds));
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
-      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), ToEstimate(SolveHandEyeOpenCv(motions, method)));
+      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), GatedAxXb(SolveHandEyeOpenCv(motions, method), bounds));
     }
   }
   if (marker_poses.calibration.size() > 1) {
@@ -325,8 +418,21 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   // baseline's input), when the captures have depth.
   if (!marker_poses.X_CM_depth_per_capture.empty()) {
     HandEyeMotions depth_motions;
-    const std::string why = CollectMotions(dataset, marker_poses.X_CM_depth_per_capture, &depth_motions);
-    file.hand_eye.emplace_back(kTsaiDepth, why.empty() ? ToEstimate(SolveHandEyeTsaiLenz(depth_motions)) : NotRun(why));
+    std::string why = CollectMotions(dataset, marker_poses.X_CM_depth_per_capture, &depth_motions);
+    if (why.empty() && !captures_out_of_reach.empty()) why = "not run: an ECM reading is out of reach: " + captures_out_of_reach;
+    file.hand_eye.emplace_back(kTsaiDepth, why.empty() ? GatedAxXb(SolveHandEyeTsaiLenz(depth_motions), bounds) : NotRun(why));
+  }
+  // The selected hand-eye (the paper's chain through the selected arm and camera methods) refused
+  // by its gate is a failure; its other causes (the ECM, the camera, capture 0) are listed already.
+  const std::string selected_hand_eye =
+      options.camera_method == kCameraMethodColourRange ? options.camera_method : options.arm_method;
+  // (The colour-range chain goes through the paper's ECM registration whatever the arm method.)
+  const std::string selected_chain = options.camera_method == kCameraMethodColourRange
+                                         ? std::string(kArmMethodDotOne) + "/" + kCameraMethodColourRange
+                                         : options.arm_method + "/" + kCameraMethodDepthPlane;
+  if (refused_chains.count(selected_chain) > 0) {
+    outcome.failures.push_back("hand-eye (" + selected_hand_eye + "): " +
+                               dataset::Find(file.hand_eye, selected_hand_eye)->reason);
   }
   return outcome;
 }

@@ -10,6 +10,7 @@
 
 #include "dataset/calibration_file.h"
 #include "dataset/dataset.h"
+#include "scenarios/plausibility.h"
 
 namespace rigidcal::scenarios {
 
@@ -68,16 +69,30 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
 struct CalibrateOptions {
   std::string arm_method = kArmMethodDotOne;           ///< Whose estimate becomes each arm's X_WB.
   std::string camera_method = kCameraMethodDepthPlane;  ///< Whose estimate becomes the camera's X_WC.
+  PlausibilityBounds plausibility;  ///< The gates' bounds (scenarios/plausibility.h).
 };
 
 struct CalibrationOutcome {
   dataset::CalibrationFile file;
   /// What makes the calibration unusable (the selected arm method on some arm, the camera, a
-  /// degenerate AX = XB data set); empty when the result may be used and written.
+  /// degenerate AX = XB data set, a plausibility gate); empty when the result may be used and
+  /// written. Every reason is listed, each naming what it is about.
   std::vector<std::string> failures;
 };
 
-/// Runs every method on the dataset. Throws std::invalid_argument for an unknown arm method.
+/// Runs every method on the dataset, then the plausibility gates (docs/plausibility.md) with
+/// options.plausibility's bounds:
+///   - every touch and every capture's ECM reading within its arm's reach: a failure per reading
+///     out of it (touches.csv or captures.csv line, the arm, the value), and the estimates built on
+///     it unusable (the arm's registrations; the hand-eye estimates using that capture);
+///   - the adapter offset X_KA within its bound: a failure, and the ECM's registrations unusable;
+///   - each arm's touches fitting the board's layout (the all-dots residual against the touch
+///     error, stated in the provenance or assumed): both registrations of the arm unusable;
+///   - every hand-eye estimate's X_KC within the camera offset bound, and every AX = XB estimate's
+///     residuals finite and within their bounds: the estimate unusable.
+/// The selected estimates' unusability is a failure (an arm's, the camera's, the selected hand-eye
+/// chain's); the other methods' stays in the file with its reason.
+/// Throws std::invalid_argument for an unknown arm method.
 CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses& marker_poses,
                              const CalibrateOptions& options);
 

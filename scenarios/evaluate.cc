@@ -2,12 +2,15 @@
 
 #include "scenarios/calibrate.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numbers>
 
 #include "calib/error_theory.h"
+#include "calib/frames.h"
 #include "calib/metrics.h"
 
 namespace rigidcal::scenarios {
@@ -76,6 +79,106 @@ std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& pr
   return model;
 }
 
+std::string SelectedHandEyeMethod(const dataset::CalibrationFile& calibration) {
+  std::string arm_method = kArmMethodDotOne, camera_method = kCameraMethodDepthPlane;
+  for (const auto& [key, value] : calibration.meta) {
+    if (key == "arm_method") arm_method = value;
+    if (key == "camera_method") camera_method = value;
+  }
+  return camera_method == kCameraMethodColourRange ? camera_method : arm_method;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A diagnostic as a number: as computed (double or int), or as read back from a file (text); NaN
+// when it is neither.
+double NumberOf(const dataset::DiagnosticValue& value) {
+  if (const double* number = std::get_if<double>(&value)) return *number;
+  if (const int* count = std::get_if<int>(&value)) return *count;
+  if (const std::string* text = std::get_if<std::string>(&value)) {
+    double number = kNaN;
+    const auto result = std::from_chars(text->data(), text->data() + text->size(), number);
+    if (result.ec == std::errc() && result.ptr == text->data() + text->size()) return number;
+  }
+  return kNaN;
+}
+
+// The larger of an arm estimate's predicted errors at the board centre and at dot 1, in metres; NaN
+// when the file lacks either or one is not a finite number.
+double PredictedTreOf(const dataset::Estimate* estimate) {
+  if (estimate == nullptr) return kNaN;
+  double centre_mm = kNaN, dot_1_mm = kNaN;
+  for (const auto& [key, value] : estimate->diagnostics) {
+    if (key == "predicted_tre_centre_mm") centre_mm = NumberOf(value);
+    if (key == "predicted_tre_dot_1_mm") dot_1_mm = NumberOf(value);
+  }
+  if (!std::isfinite(centre_mm) || !std::isfinite(dot_1_mm)) return kNaN;
+  return std::max(centre_mm, dot_1_mm) * 1e-3;
+}
+
+std::string Mm(double value_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g mm", value_m * 1e3);
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calibration,
+                                           const std::vector<ErrorRow>& rows,
+                                           const PlausibilityBounds& bounds) {
+  constexpr double kFloor_m = 1e-5;  // round-off of the file's numbers, far below any noise
+  // The bound of two registrations of one arm's touches against each other, and where it comes from.
+  char factor[32];
+  std::snprintf(factor, sizeof factor, "%g", bounds.disagreement_factor);
+  auto arm_bound = [&](const std::string& arm, const std::string& method, double* bound_m) -> std::string {
+    const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm);
+    const double selected_m = estimates ? PredictedTreOf(estimates->Selected()) : kNaN;
+    const double other_m = estimates ? PredictedTreOf(dataset::Find(estimates->by_method, method)) : kNaN;
+    if (std::isfinite(selected_m) && std::isfinite(other_m)) {
+      *bound_m = std::max(bounds.disagreement_factor * std::hypot(selected_m, other_m), kFloor_m);
+      return std::string(factor) + " times the predicted errors in quadrature (" + Mm(selected_m) + " and " +
+             Mm(other_m) + ", " + arm + "'s predicted_tre_* diagnostics; plausibility.disagreement_factor)";
+    }
+    *bound_m = bounds.disagreement_factor * bounds.touch_error_m;
+    return "no predicted errors in the file: " + std::string(factor) +
+           " times plausibility.touch_error_m";
+  };
+  std::vector<std::string> flags;
+  const std::string selected_hand_eye = SelectedHandEyeMethod(calibration);
+  for (const ErrorRow& row : rows) {
+    if (!row.usable || !std::isfinite(row.board_points_rms_mm)) continue;
+    double bound_m = 0;
+    std::string basis, selected;
+    if (row.transform == "camera.X_WC") {
+      bound_m = bounds.max_camera_disagreement_m;
+      basis = "plausibility.max_camera_disagreement_m: no predicted error for both camera registrations";
+      selected = calibration.camera ? calibration.camera->method : "";
+    } else if (row.transform == "hand_eye.X_KC") {
+      selected = selected_hand_eye;
+      const bool chains = (row.method == kArmMethodDotOne || row.method == kArmMethodProcrustes) &&
+                          (selected == kArmMethodDotOne || selected == kArmMethodProcrustes);
+      if (chains) {
+        basis = arm_bound(std::string(kEcm), row.method, &bound_m) + " (the chains differ by the ECM's registration)";
+      } else {
+        bound_m = bounds.max_hand_eye_disagreement_m;
+        basis = "plausibility.max_hand_eye_disagreement_m: no predicted error for " + row.method;
+      }
+    } else {
+      const std::string arm = row.transform.substr(0, row.transform.find('.'));
+      if (const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm)) selected = estimates->method;
+      basis = arm_bound(arm, row.method, &bound_m);
+    }
+    const double disagreement_m = row.board_points_rms_mm * 1e-3;
+    if (disagreement_m <= bound_m) continue;
+    flags.push_back(row.transform + " " + row.method + " disagrees with the selected " + selected + " by " +
+                    Mm(disagreement_m) + " at the board points, beyond " + Mm(bound_m) + " (" + basis + ")");
+  }
+  return flags;
+}
+
 std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibration,
                                           const Board& board) {
   // The selected estimates stand in for the truth: EvaluateCalibration's measures, relative to them.
@@ -91,12 +194,7 @@ std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibr
   if (calibration.camera) reference.X_WC = selected(*calibration.camera);
   // The selected hand-eye is the paper's chain through the selected arm and camera methods (its key
   // is the arm method's, or rigidcal_colour_range's with that camera method: scenarios/calibrate.cc).
-  std::string arm_method = kArmMethodDotOne, camera_method = kCameraMethodDepthPlane;
-  for (const auto& [key, value] : calibration.meta) {
-    if (key == "arm_method") arm_method = value;
-    if (key == "camera_method") camera_method = value;
-  }
-  const std::string hand_eye_method = camera_method == kCameraMethodColourRange ? camera_method : arm_method;
+  const std::string hand_eye_method = SelectedHandEyeMethod(calibration);
   if (const dataset::Estimate* X_KC = dataset::Find(calibration.hand_eye, hand_eye_method);
       X_KC && X_KC->usable && X_KC->X && reference.X_WC) {
     reference.X_KC = *X_KC->X;

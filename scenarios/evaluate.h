@@ -10,6 +10,7 @@
 
 #include "dataset/calibration_file.h"
 #include "dataset/dataset.h"
+#include "scenarios/plausibility.h"
 
 namespace rigidcal::scenarios {
 
@@ -74,6 +75,25 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
 /// left out too.
 std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibration,
                                           const Board& board = Board{});
+
+/// The key of the selected hand-eye estimate: the paper's chain through the file's arm and camera
+/// methods (meta arm_method, camera_method): the arm method's key, or rigidcal_colour_range's.
+std::string SelectedHandEyeMethod(const dataset::CalibrationFile& calibration);
+
+/// The disagreements of CompareWithSelected's rows (`rows`, of `calibration`) beyond their bounds,
+/// each in words with its value, its bound and where the bound comes from; empty when none is.
+/// The measure is board_points_rms_mm. Bounds (docs/plausibility.md):
+///   - an arm's other registration, and the paper's chain through the other arm method:
+///     bounds.disagreement_factor times the predicted errors of both in quadrature (the arm's
+///     predicted_tre_centre_mm and predicted_tre_dot_1_mm diagnostics, the larger of the two; the
+///     ECM's for the chains), at least 0.01 mm; without predictions in the file, the factor times
+///     bounds.touch_error_m;
+///   - the other camera registration: bounds.max_camera_disagreement_m;
+///   - every other hand-eye estimate (AX = XB, the colour-range chain): no theory predicts their
+///     error, bounds.max_hand_eye_disagreement_m.
+std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calibration,
+                                           const std::vector<ErrorRow>& rows,
+                                           const PlausibilityBounds& bounds = {});
 
 /// The touch error model a dataset's provenance states, if it does.
 std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance);

@@ -38,6 +38,23 @@ rigidcal_test(fast_mode_agreement_test
   DEPENDS rigidcal::bench rigidcal::sim rigidcal::calib_testing
   LABELS accuracy)
 
+# The plausibility gates as a user meets them: a table of mutated datasets, the exit code, the
+# message and every file left as it was (docs/plausibility.md).
+rigidcal_test(cli_plausibility_test
+  SOURCES cli_plausibility_test.cc
+  DEPENDS rigidcal::scenarios rigidcal::dataset rigidcal::calib_testing
+  LABELS cli)
+target_compile_definitions(cli_plausibility_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
+add_dependencies(cli_plausibility_test rigidcal)
+
+# The plausibility gates accept every level of every fast-mode noise sweep (a gate that fires on a
+# plausible cell is a wrong bound), and print how close each quantity came to its bound.
+rigidcal_test(plausibility_sweeps_test
+  SOURCES plausibility_sweeps_test.cc
+  DEPENDS rigidcal::sweep rigidcal::bench rigidcal::sim rigidcal::scenarios rigidcal::calib_testing
+  LABELS accuracy)
+target_compile_definitions(plausibility_sweeps_test PRIVATE RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The ROS 1 backend end to end (tests/ros_end_to_end.sh): a roscore of its own on loopback, the
 # simulator as a ROS node, `rigidcal record --backend ros --auto`, then calibrate and evaluate
 # against the node's truth, compared with the in-process simulator; the node stopped part-way; a
