@@ -130,9 +130,9 @@ std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calib
                                            const std::vector<ErrorRow>& rows,
                                            const PlausibilityBounds& bounds) {
   constexpr double kFloor_m = 1e-5;  // round-off of the file's numbers, far below any noise
-  // The bound of two registrations of one arm's touches against each other, and where it comes from.
   char factor[32];
   std::snprintf(factor, sizeof factor, "%g", bounds.disagreement_factor);
+  // The bound of two registrations of one arm's touches against each other, and where it comes from.
   auto arm_bound = [&](const std::string& arm, const std::string& method, double* bound_m) -> std::string {
     const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm);
     const double selected_m = estimates ? PredictedTreOf(estimates->Selected()) : kNaN;
@@ -154,7 +154,7 @@ std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calib
     std::string basis, selected;
     if (row.transform == "camera.X_WC") {
       bound_m = bounds.max_camera_disagreement_m;
-      basis = "plausibility.max_camera_disagreement_m: no predicted error for both camera registrations";
+      basis = "plausibility.max_camera_disagreement_m: no predicted error for either camera registration";
       selected = calibration.camera ? calibration.camera->method : "";
     } else if (row.transform == "hand_eye.X_KC") {
       selected = selected_hand_eye;
