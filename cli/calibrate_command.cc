@@ -65,8 +65,8 @@ std::string DatasetPathFrom(const std::filesystem::path& calibration_file,
 
 }  // namespace
 
-CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons)
-    : std::runtime_error("the calibration could not be made"), reasons_(reasons) {}
+CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons, const std::string& headline)
+    : std::runtime_error(headline), reasons_(reasons), headline_(headline) {}
 
 void AddCalibrateCommand(CLI::App& app) {
   struct Options {
@@ -74,6 +74,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string output = "calibration.yaml";
     scenarios::CalibrateOptions calibrate;
     std::string report;
+    std::string plausibility;
     bool quiet = false;
     dataset::OutputOptions writing;
   };
@@ -104,9 +105,15 @@ void AddCalibrateCommand(CLI::App& app) {
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
                       "drawn on capture 0; default: calibration_report.png beside the output, when there are images)");
+  command->add_option("--plausibility", options->plausibility,
+                      "the plausibility gates' bounds (YAML, docs/plausibility.md; default: models/plausibility.yaml's\n"
+                      "values, compiled in)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   AddOutputFlags(command, &options->writing);
   command->callback([options] {
+    if (!options->plausibility.empty()) {
+      options->calibrate.plausibility = scenarios::ReadPlausibilityBounds(options->plausibility);
+    }
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
     const bool has_images = std::any_of(data.captures.begin(), data.captures.end(),
                                         [](const dataset::Capture& capture) { return !capture.color_file.empty(); });
@@ -114,7 +121,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::filesystem::path report = options->report;
     if (report.empty() && has_images) report = output.parent_path() / "calibration_report.png";
     dataset::OutputPlan plan(options->writing);
-    plan.Reads(dataset::DatasetFiles(data)).WritesFile(output);
+    plan.Reads(dataset::DatasetFiles(data)).Reads(options->plausibility).WritesFile(output);
     if (!report.empty()) plan.WritesFile(report);
     plan.Check();
     // The report is drawn to a temporary file and renamed with the result, so that a failed
