@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "calib/error_theory.h"
 #include "calib/frames.h"
@@ -64,16 +65,28 @@ double PredictedBoardPointsRms(const Board& board, const std::string& method, do
 
 std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance) {
   std::optional<StatedNoiseModel> model;
+  // A stated noise figure is a finite, non-negative length; anything else is refused by name (a
+  // hand edit or a corrupted file), not read as a prediction.
+  const auto length = [](const std::string& key, const std::string& value) {
+    double metres = 0;
+    const auto result = std::from_chars(value.data(), value.data() + value.size(), metres);
+    if (result.ec != std::errc() || result.ptr != value.data() + value.size() || !std::isfinite(metres) ||
+        metres < 0) {
+      throw std::invalid_argument("dataset.yaml provenance." + key + ": '" + value +
+                                  "' is not a length in metres (a finite number >= 0)");
+    }
+    return metres;
+  };
   for (const auto& [key, value] : provenance) {
     if (key == kTouchFleKey) {
       if (!model) model = StatedNoiseModel{};
-      model->touch_fle_m = std::stod(value);
+      model->touch_fle_m = length(key, value);
     } else if (key == kTouchSystematicKey) {
       if (!model) model = StatedNoiseModel{};
-      model->touch_systematic_m = std::stod(value);
+      model->touch_systematic_m = length(key, value);
     } else if (key == kCameraDepthPlaneKey) {
       if (!model) model = StatedNoiseModel{};
-      model->camera_depth_plane_m = std::stod(value);
+      model->camera_depth_plane_m = length(key, value);
     }
   }
   return model;

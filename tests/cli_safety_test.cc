@@ -192,6 +192,9 @@ const Case kCases[] = {
     {"DuplicateKeyWithBothLines",
      [](const Work& w) { w.Edit("data/dataset.yaml", "\nversion: 1\n", "\nversion: 1\nversion: 1\n"); },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "appears twice (lines 2 and 3)"},
+    {"StatedNoiseThatIsNotANumber",
+     [](const Work& w) { w.Edit("data/dataset.yaml", "touch_fle_m: [^\n]*", "touch_fle_m: abc"); },
+     "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "provenance.predicted.touch_fle_m: 'abc' is not a length"},
     {"NegativeSeed", nullptr, "{rigidcal} synthesize --out {work}/s --seed -1", 2, "non-negative integer"},
     {"ImageLinkLeadingOutOfTheDataset",
      [](const Work& w) {
