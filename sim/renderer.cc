@@ -53,17 +53,27 @@ Renderer::Renderer(const mjModel& model, std::shared_ptr<EglContext> context, in
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjr_defaultContext(&gl_);
+  mjr_defaultContext(&depth_gl_);
   mjv_makeScene(&model_, &scene_, 2000);
+  if (model.vis.quality.offsamples > 0) {
+    depth_model_.reset(mj_copyModel(nullptr, &model));
+    if (!depth_model_) throw MujocoError("could not copy the model for the depth pass");
+    depth_model_->vis.quality.offsamples = 0;
+  }
   {
     // One at a time in the process: mjr_makeContext loads the OpenGL function pointers into
     // MuJoCo's globals, and simulators in several threads create their contexts at once.
     static std::mutex make_context_mutex;
     const std::lock_guard<std::mutex> lock(make_context_mutex);
     mjr_makeContext(&model_, &gl_, mjFONTSCALE_100);
+    if (depth_model_) mjr_makeContext(depth_model_.get(), &depth_gl_, mjFONTSCALE_100);
   }
-  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
-  if (gl_.currentBuffer != mjFB_OFFSCREEN) {
-    throw MujocoError("MuJoCo could not make its offscreen framebuffer current");
+  for (mjrContext* gl : {&gl_, &depth_gl_}) {
+    if (gl == &depth_gl_ && !depth_model_) continue;
+    mjr_setBuffer(mjFB_OFFSCREEN, gl);
+    if (gl->currentBuffer != mjFB_OFFSCREEN) {
+      throw MujocoError("MuJoCo could not make its offscreen framebuffer current");
+    }
   }
   raw_rgb_.resize(static_cast<size_t>(width) * height * 3);
   raw_depth_.resize(static_cast<size_t>(width) * height);
@@ -76,6 +86,7 @@ Renderer::~Renderer() {
     // Nothing to free them in; the context's own destruction releases them.
   }
   mjr_freeContext(&gl_);
+  if (depth_model_) mjr_freeContext(&depth_gl_);
   mjv_freeScene(&scene_);
 }
 
@@ -89,8 +100,21 @@ void Renderer::RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* 
   camera.fixedcamid = camera_id;
   mjv_updateScene(&model_, &data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width_, height_};
+  if (!depth_model_) {
+    mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+    mjr_render(viewport, &scene_, &gl_);
+    mjr_readPixels(rgb, depth, viewport, &gl_);
+    return;
+  }
+  // The colour pass (multisampled, resolved on reading), then the depth pass of the same scene
+  // (single-sampled: the depth at the pixel centres). Each context's own framebuffer is bound
+  // before it renders and reads.
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
   mjr_render(viewport, &scene_, &gl_);
-  mjr_readPixels(rgb, depth, viewport, &gl_);
+  mjr_readPixels(rgb, nullptr, viewport, &gl_);
+  mjr_setBuffer(mjFB_OFFSCREEN, &depth_gl_);
+  mjr_render(viewport, &scene_, &depth_gl_);
+  mjr_readPixels(nullptr, depth, viewport, &depth_gl_);
 }
 
 RenderedFrame Renderer::Render(mjData& data, int camera_id) {

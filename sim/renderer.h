@@ -6,6 +6,15 @@
 // centre. MuJoCo's rasteriser samples pixel (i, j) at its centre, so a ray through the principal
 // axis lands at cx = (W - 1)/2, cy = (H - 1)/2 in OpenCV's pixel coordinates (origin at the
 // top-left pixel's centre); the projection test checks this against rendered images.
+//
+// Colour and depth come from two passes over the same scene. The colour is multisampled (the
+// model's visual/quality offsamples): its resolve averages the samples, an area integral over the
+// pixel as a sensor's is. A multisampled depth buffer cannot be averaged that way: read back, it
+// is one sample's depth, and Mesa's llvmpipe keeps sample 0, which lies at (-1/8, -3/8) px from
+// the pixel centre (docs/benchmarks.md, "The zero-noise floor": 0.15 mm on the ring at 0.37 m).
+// So the depth is rendered a second time into a single-sampled framebuffer (a second mjrContext,
+// made from a copy of the model with offsamples = 0, in the same EGL context), whose rasteriser
+// samples depth at the pixel centre, where the intrinsics say the pixel's ray is.
 
 #include <mujoco/mujoco.h>
 
@@ -56,8 +65,9 @@ class Renderer {
   /// converts it as the header says.
   RenderedFrame Render(mjData& data, int camera_id);
 
-  /// What a bare MuJoCo loop does: update the scene, render, read the pixels (bottom-up, raw depth
-  /// buffer) into the given buffers of width x height (x 3 for rgb). For the benchmark.
+  /// What Render does before converting: update the scene, render the colour pass and read its
+  /// pixels, render the depth pass and read its raw depth buffer (both bottom-up) into the given
+  /// buffers of width x height (x 3 for rgb). For the benchmark.
   void RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* depth);
 
   int width() const { return width_; }
@@ -69,7 +79,11 @@ class Renderer {
   int width_, height_;
   mjvScene scene_;
   mjvOption option_;
-  mjrContext gl_;
+  mjrContext gl_;  ///< The colour pass: the model's multisampling.
+  /// The depth pass: a copy of the model with offsamples = 0 and its context; null where the model
+  /// itself is single-sampled (then gl_ gives both).
+  std::unique_ptr<mjModel, void (*)(mjModel*)> depth_model_{nullptr, mj_deleteModel};
+  mjrContext depth_gl_;
   std::vector<std::uint8_t> raw_rgb_;
   std::vector<float> raw_depth_;
 };

@@ -52,36 +52,33 @@ TEST_F(CalibrationView, BoardDepthMatchesTheAnalyticDepthFromTheTrueCameraPose) 
     for (int u = 0; u < camera.width; u += 2) {
       const Eigen::Vector3d ray_W =
           X_WC.linear() * BackProjectPixel(camera, Eigen::Vector2d(u, v), 1.0);
-      // Where the ray meets W's plane z = 0 (the print) and the bare board's top z = -print.
+      // Where the ray meets W's plane z = 0: the board's top and the marker's, flush (sim/mjcf.h).
       const double t0 = -X_WC.translation().z() / ray_W.z();
       const Eigen::Vector3d p_W = X_WC.translation() + t0 * ray_W;
       const double half = cell.board_size_m / 2 - 0.002;  // 2 mm in from the edges
       if (std::abs(p_W.x()) > half || std::abs(p_W.y()) > half) continue;
       const double marker_half = cell.board.marker_size_m / 2;
-      bool on_print =
-          std::abs(p_W.x()) < marker_half - 5e-4 && std::abs(p_W.y()) < marker_half - 5e-4;
-      bool near_print =
-          std::abs(p_W.x()) < marker_half + 5e-4 && std::abs(p_W.y()) < marker_half + 5e-4;
+      const bool on_marker = std::abs(p_W.x()) < marker_half && std::abs(p_W.y()) < marker_half;
+      bool near_dot = false;  // the dots are printed on top, kPrintThickness_m above
       for (int i = 0; i < p_WD.cols(); ++i) {
         const double r = (p_W.head<2>() - p_WD.col(i).head<2>()).norm();
-        near_print = near_print || r < cell.dot_diameter_m / 2 + 5e-4;
+        near_dot = near_dot || r < cell.dot_diameter_m / 2 + 5e-4;
       }
-      if (near_print && !on_print)
-        continue;  // the print's edges: which surface is a matter of 50 um
-      const double z_plane = on_print ? 0.0 : -kPrintThickness_m;
-      const double t = (z_plane - X_WC.translation().z()) / ray_W.z();
-      // BackProjectPixel at depth 1 gives a ray with C-z = 1, so t is the depth along C's z.
+      if (near_dot) continue;
+      // BackProjectPixel at depth 1 gives a ray with C-z = 1, so t0 is the depth along C's z.
       const double rendered = frame_->depth_m[static_cast<size_t>(v) * camera.width + u];
       ASSERT_GT(rendered, 0) << "board pixel (" << u << ", " << v << ") has no depth: occluded?";
-      worst_m = std::max(worst_m, std::abs(rendered - t));
-      ++(on_print ? marker_pixels : board_pixels);
+      worst_m = std::max(worst_m, std::abs(rendered - t0));
+      ++(on_marker ? marker_pixels : board_pixels);
     }
   }
   EXPECT_GT(board_pixels, 20000) << "the whole board is in view";
   EXPECT_GT(marker_pixels, 500);
-  // The bound is 0.2 mm; the 24-bit depth buffer resolves z^2 / near * 2^-24 = 1 um at 0.4
-  // m, and about 12 um is measured (pixels beside the print's edges, resolved from 4 samples).
-  EXPECT_LT(worst_m, 0.2e-3);
+  // The depth pass is single-sampled (sim/renderer.h), so every pixel's depth is the plane's at
+  // the pixel centre's ray, to the 24-bit depth buffer's step, z^2 / near * 2^-24 = 1 um at 0.4 m:
+  // 1.2 um measured, bound 5 um (4 steps). The multisampled depth read before was one sample's,
+  // (-1/8, -3/8) px off the centre: 12 um worst then.
+  EXPECT_LT(worst_m, 5e-6);
   RecordProperty("worst_depth_error_um", std::to_string(worst_m * 1e6));
 }
 
