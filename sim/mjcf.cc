@@ -168,25 +168,36 @@ std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
     << "  <worldbody>\n"
     << "    <light directional=\"true\" pos=\"0 0 2\" dir=\"0 0 -1\" diffuse=\"0.5 0.5 0.5\" "
        "specular=\"0 0 0\" castshadow=\"false\"/>\n";
-  // The table, the board, and what is printed on the board.
+  // The table, the board, and what is printed on the board (sim/mjcf.h: the board's top, the
+  // marker's and W's x-y plane are one plane; the board is four boxes around the marker's square).
   const double board_thickness = 0.01, half = cell.board_size_m / 2;
+  const double m = board.marker_size_m / 2;
   x << "    <geom name=\"table\" type=\"box\" size=\"0.6 0.6 0.01\" pos=\""
-    << MjcfNumbers({0, 0, -kPrintThickness_m - board_thickness - 0.01})
-    << "\" rgba=\"0.35 0.3 0.25 1\"/>\n"
-    << "    <geom name=\"board\" type=\"box\" size=\""
-    << MjcfNumbers({half, half, board_thickness / 2}) << "\" pos=\""
-    << MjcfNumbers({0, 0, -kPrintThickness_m - board_thickness / 2})
-    << "\" rgba=\"0.96 0.96 0.94 1\"/>\n";
+    << MjcfNumbers({0, 0, -board_thickness - 0.01}) << "\" rgba=\"0.35 0.3 0.25 1\"/>\n";
+  struct Piece {
+    const char* name;
+    double x0, x1, y0, y1;
+  };
+  for (const Piece& piece : {Piece{"board_top", -half, half, m, half},
+                             Piece{"board_bottom", -half, half, -half, -m},
+                             Piece{"board_left", -half, -m, -m, m},
+                             Piece{"board_right", m, half, -m, m}}) {
+    x << "    <geom name=\"" << piece.name << "\" type=\"box\" size=\""
+      << MjcfNumbers({(piece.x1 - piece.x0) / 2, (piece.y1 - piece.y0) / 2, board_thickness / 2})
+      << "\" pos=\""
+      << MjcfNumbers({(piece.x0 + piece.x1) / 2, (piece.y0 + piece.y1) / 2, -board_thickness / 2})
+      << "\" rgba=\"0.96 0.96 0.94 1\"/>\n";
+  }
   // OpenCV's marker frame M: x to the marker image's right, y up in it, z out of the board. W's x
   // points at dot 1 and the marker's x does too, so M's axes are W's.
   x << "    <geom name=\"marker\" type=\"box\" material=\"marker\" size=\""
-    << MjcfNumbers({board.marker_size_m / 2, board.marker_size_m / 2, kPrintThickness_m / 2})
-    << "\" pos=\"" << MjcfNumbers({0, 0, -kPrintThickness_m / 2}) << "\"/>\n";
+    << MjcfNumbers({m, m, board_thickness / 2}) << "\" pos=\""
+    << MjcfNumbers({0, 0, -board_thickness / 2}) << "\"/>\n";
   const Eigen::Matrix3Xd p_WD = board.DotsInBoard();
   for (int i = 0; i < board.dot_count(); ++i) {
     x << "    <geom name=\"dot" << i + 1 << "\" type=\"cylinder\" size=\""
       << MjcfNumbers({cell.dot_diameter_m / 2, kPrintThickness_m / 2}) << "\" pos=\""
-      << MjcfNumbers({p_WD(0, i), p_WD(1, i), -kPrintThickness_m / 2})
+      << MjcfNumbers({p_WD(0, i), p_WD(1, i), kPrintThickness_m / 2})
       << "\" rgba=\"0.05 0.05 0.05 1\"/>\n";
   }
   // The ring: a mocap body (moved by the simulator) made of capsules around its centre line; hidden

@@ -23,8 +23,14 @@ namespace rigidcal::sim {
 inline constexpr const char* kCameraName = "d435";
 inline constexpr const char* kRingBody = "ring";
 inline constexpr const char* kMarkerTextureFile = "aruco_marker.png";
-/// The board's top is this far below W's x-y plane, where the printed marker and dots are (their
-/// print is that thick), so that the renderer never has to decide between coplanar faces.
+/// The board's top, the marker's and the ring's resting surface are W's x-y plane: the board is
+/// four boxes around the marker's square, which fills the hole flush, so that no two faces overlap
+/// in depth anywhere the camera looks (no coplanar faces for the renderer to decide between, and
+/// no step between the print and the board for a plane fitted around the marker or the ring: with
+/// the board's top 50 um below the marker, as before, that fit came out 0.04 to 0.05 mm low,
+/// docs/benchmarks.md "The zero-noise floor"). Only the dots are printed on top, this thick; the
+/// camera never measures them (it generates the dots from the marker), and they cover 0.2 % of the
+/// board region the depth plane is fitted to.
 inline constexpr double kPrintThickness_m = 5e-5;
 /// Near and far clipping planes (metres); the depth buffer's linearisation depends on them.
 inline constexpr double kNearClip_m = 0.01;
