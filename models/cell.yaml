@@ -54,7 +54,11 @@ noise:
   depth_subpixel: 0.08            # s in RMS_z = Z^2 s / (f B) (Intel's tuning guide: 0.03 to 0.1)
   depth_focal_px: 640             # f of the depth imager at 1280 x 720
   depth_baseline_m: 0.05          # B
-  depth_scale_bias: -0.0193       # relative scale error: an out-of-box unit read 980.7 mm at 1000 mm
+  depth_scale_bias: -0.002        # relative scale error of a tared unit: Intel's tare calibration
+                                  # (librealsense rs2_run_tare_calibration) to a known distance
+                                  # leaves a few tenths of a percent (facts.md); the sign of the
+                                  # one measured untared unit (980.7 mm at 1000 mm, -1.93 %, a
+                                  # worst case: models/untared_d435.yaml)
   depth_quantisation_mm: 1        # depth rounded to this step (the 16UC1 stream is in mm anyway)
   disparity_search_px: 126        # Z_min = f B / 126 = 0.254 m; nearer pixels are 0 (0 = no minimum)
   grazing_margin_deg: 5           # invalid where the incidence angle exceeds 90 - 5 deg (modelling choice)

@@ -70,7 +70,9 @@ struct NoiseConfig {
   double depth_subpixel = 0.08;       ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
   double depth_focal_px = 640;        ///< f of the depth imager at 1280 x 720.
   double depth_baseline_m = 0.05;     ///< B.
-  double depth_scale_bias = -0.0193;  ///< Relative depth scale error (980.7 mm for 1000 mm).
+  /// Relative depth scale error: a tared unit (facts.md: a few tenths of a percent after Intel's
+  /// tare calibration; models/untared_d435.yaml has the out-of-box -1.93 %).
+  double depth_scale_bias = -0.002;
   double depth_quantisation_mm = 1;   ///< Depth rounded to this step (the 16UC1 format is mm).
   double disparity_search_px = 126;   ///< Z_min = f B / this; 0 = no minimum range.
   double grazing_margin_deg = 5;      ///< Invalid where the incidence angle exceeds 90 - this.

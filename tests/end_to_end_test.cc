@@ -89,8 +89,12 @@ TEST(EndToEndTest, NoiseFreeCellCalibratesToTheRenderersFloor) {
   EXPECT_TRUE(testing::CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC, 0.1 * kDeg, 0.3e-3));
 }
 
-TEST(EndToEndTest, WithDefaultNoiseThePapersChainBeatsTsaiAndTheDepthBiasShowsAsPredicted) {
-  const sim::SimulationConfig config = sim::DefaultSimulationConfig();
+TEST(EndToEndTest, WithAnUntaredCameraThePapersChainBeatsTsaiAndTheDepthBiasShowsAsPredicted) {
+  // The default noise with the untared D435's bias (models/untared_d435.yaml, -1.93 %): the
+  // default's tared -0.2 % moves the camera by 0.7 mm, within the other errors' few mm, where the
+  // bias's share could not be told apart.
+  sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  config.noise.depth_scale_bias = -0.0193;
   const SimulatedRun run = SimulateAndCalibrate(config, 7);
   ASSERT_TRUE(run.failures.empty()) << run.failures.front();
   const dataset::Truth& truth = *run.data.truth;
@@ -101,7 +105,7 @@ TEST(EndToEndTest, WithDefaultNoiseThePapersChainBeatsTsaiAndTheDepthBiasShowsAs
   // Rotation: the depth plane fixes the camera's tilt far better than AX = XB over the small
   // motions an RCM allows (Tsai-Lenz's error grows as 1 / motion angle, facts.md).
   EXPECT_LT(paper.rotation_rad, tsai.rotation_rad);
-  // Translation with the D435's depth scale bias (facts.md: -1.93 %, out of the box): the paper's
+  // Translation with the D435's depth scale bias (facts.md: -1.93 %, untared): the paper's
   // alignment puts the marker centre on the biased depth plane, so the camera moves along its ray
   // by bias x range (7.1 mm at 0.37 m). The error must be that, within the other errors' few mm.
   const double range_m = (truth.X_WC->inverse().translation()).norm();
