@@ -32,6 +32,9 @@ std::string WhyFrameInvalid(const rig::RgbdFrame& frame) {
   if (pixels == 0) return "the frame has no pixels";
   if (frame.rgb.size() != 3 * pixels) return "the colour image does not match the intrinsics";
   if (frame.depth_mm.size() != pixels) return "the depth image does not match the intrinsics";
+  if (!frame.depth_m.empty() && frame.depth_m.size() != pixels) {
+    return "the metric depth image does not match the intrinsics";
+  }
   return {};
 }
 
@@ -40,22 +43,23 @@ cv::Mat ColourOf(const rig::RgbdFrame& frame) {
                  const_cast<std::uint8_t*>(frame.rgb.data()));
 }
 
-cv::Mat DepthOf(const rig::RgbdFrame& frame) {
-  return cv::Mat(frame.camera.height, frame.camera.width, CV_16UC1,
-                 const_cast<std::uint16_t*>(frame.depth_mm.data()));
+/// The depth of pixel index i in metres (0 = no data): the frame's metric depth where it has one
+/// (rig::RgbdFrame::depth_m, not rounded to the stream's millimetres), else its 16UC1 millimetres.
+double DepthAt_m(const rig::RgbdFrame& frame, size_t i) {
+  return frame.depth_m.empty() ? 1e-3 * frame.depth_mm[i] : static_cast<double>(frame.depth_m[i]);
 }
 
 /// The back-projected points of the pixels of `mask` with valid depth, and their pixels.
 Eigen::Matrix3Xd PointsOf(const rig::RgbdFrame& frame, const cv::Mat& mask,
                           std::vector<cv::Point>* pixels = nullptr) {
   std::vector<Eigen::Vector3d> points;
-  const cv::Mat depth = DepthOf(frame);
   for (int v = 0; v < mask.rows; ++v) {
     const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
-    const std::uint16_t* d = depth.ptr<std::uint16_t>(v);
     for (int u = 0; u < mask.cols; ++u) {
-      if (m[u] == 0 || d[u] == 0) continue;
-      points.push_back(BackProjectPixel(frame.camera, Eigen::Vector2d(u, v), d[u] * 1e-3));
+      if (m[u] == 0) continue;
+      const double z_m = DepthAt_m(frame, static_cast<size_t>(v) * mask.cols + u);
+      if (z_m <= 0) continue;
+      points.push_back(BackProjectPixel(frame.camera, Eigen::Vector2d(u, v), z_m));
       if (pixels) pixels->emplace_back(u, v);
     }
   }

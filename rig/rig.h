@@ -84,6 +84,11 @@ struct RgbdFrame {
   CameraIntrinsics camera;              ///< Of the colour image; depth is aligned to it.
   std::vector<std::uint8_t> rgb;        ///< height x width x 3, top row first.
   std::vector<std::uint16_t> depth_mm;  ///< height x width, top row first; 0 = no data.
+  /// The same depth in metres before the 16UC1 stream's millimetre rounding, where the source has
+  /// it (the simulator: rounded only by its depth_quantisation_mm knob, none at 0); empty where it
+  /// has not (a real camera's stream, a replayed dataset, whose files are the 16UC1 images).
+  /// Consumers of in-memory frames (bench/finders.h) prefer it when present.
+  std::vector<float> depth_m;
   double timestamp_s = 0;
 };
 

@@ -120,6 +120,11 @@ double AnalyticSensorModel::DepthReadingRms_m(double z_m) const {
   return std::sqrt(stereo * stereo + depth_step_m * depth_step_m / 12.0);
 }
 
+double AnalyticSensorModel::FinderDepthReadingRms_m(double z_m) const {
+  const double stereo = depth_stereo_rms_per_m2 * z_m * z_m;
+  return std::sqrt(stereo * stereo + finder_depth_step_m * finder_depth_step_m / 12.0);
+}
+
 AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config) {
   const NoiseConfig& noise = config.noise;
   AnalyticSensorModel model;
@@ -140,9 +145,11 @@ AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config) {
                           kContrastLevels;
   model.depth_scale_bias = noise.depth_scale_bias;
   model.depth_stereo_rms_per_m2 = DepthNoiseRms(noise, 1.0);
-  // The 16UC1 stream rounds to 1 mm whatever the quantisation knob (sim/rgbd_noise.h
-  // DepthToMillimetres); a coarser knob rounds first.
+  // The dataset's 16UC1 images round to 1 mm whatever the quantisation knob (sim/rgbd_noise.h
+  // DepthToMillimetres); a coarser knob rounds first. The benchmark's in-memory frames keep the
+  // depth as the knob rounded it (rig::RgbdFrame::depth_m), which is what the finders read.
   model.depth_step_m = std::max(1e-3, noise.depth_quantisation_mm * 1e-3);
+  model.finder_depth_step_m = std::max(0.0, noise.depth_quantisation_mm * 1e-3);
   model.min_range_m = MinimumRange(noise);
   const vision::AlignmentOptions alignment;
   model.region_radius_m = config.cell.board.dot_radius_m + alignment.region_margin_m;
@@ -327,7 +334,7 @@ AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::V
   }
   // The biased depth scales the board under the ring about the camera; the fit keeps the ring's
   // centre half a tube above that plane.
-  const double sigma = model.DepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
+  const double sigma = model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
   point.p_C = (1 + model.depth_scale_bias) * (p_C_true - tube * n) + tube * n +
               sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;
@@ -363,7 +370,7 @@ AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen:
   }
   // The near surface as the biased depth sees it, the centre one radius behind it along the ray.
   const Eigen::Vector3d ray = p_C_true.normalized();
-  const double sigma = model.DepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
+  const double sigma = model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
   point.p_C = (1 + model.depth_scale_bias) * (p_C_true - r * ray) + r * ray +
               sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;

@@ -70,8 +70,12 @@ struct AnalyticSensorModel {
   double depth_scale_bias = 0;
   /// Stereo RMS_z = Z^2 s / (f B) at 1 m (the coefficient of Z^2), metres^-1.
   double depth_stereo_rms_per_m2 = 0;
-  /// The depth stream's step: the 16UC1 image's 1 mm, or the configured quantisation if coarser.
+  /// The depth stream's step where the camera registration reads it, the dataset's 16UC1 images:
+  /// their 1 mm, or the configured quantisation if coarser.
   double depth_step_m = 1e-3;
+  /// The step where the finders read it, the benchmark's in-memory frames (rig::RgbdFrame::depth_m):
+  /// the configured quantisation alone (0: none).
+  double finder_depth_step_m = 1e-3;
   /// Z_min = f B / disparity search (0 = none), metres.
   double min_range_m = 0;
   /// The board region of the depth alignment: within this radius of the marker centre
@@ -88,6 +92,8 @@ struct AnalyticSensorModel {
   /// The RMS of one depth reading at depth z_m: stereo noise and the step's uniform rounding
   /// (q / sqrt(12)), independent, in quadrature.
   double DepthReadingRms_m(double z_m) const;
+  /// The same with the finders' step (finder_depth_step_m).
+  double FinderDepthReadingRms_m(double z_m) const;
 };
 
 /// The model of a configuration:

@@ -117,6 +117,7 @@ class Simulator::SimCamera : public rig::Camera {
     out.camera = camera;
     out.rgb = std::move(frame.rgb);
     out.depth_mm = DepthToMillimetres(frame.depth_m);
+    out.depth_m = std::move(frame.depth_m);  // rounded by the quantisation knob alone
     out.timestamp_s = sim_.time_s_;
     sim_.time_s_ += kCaptureDuration_s;
     return out;
