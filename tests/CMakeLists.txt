@@ -14,6 +14,13 @@ rigidcal_test(end_to_end_test
   DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::dataset rigidcal::calib_testing
   LABELS accuracy)
 
+# The harness's floor: with every noise knob at zero the paper's chain is exact to 0.05 mm in every
+# camera benchmark (the full rendered bench of seed 7, about 30 s).
+rigidcal_test(noise_free_floor_test
+  SOURCES noise_free_floor_test.cc
+  DEPENDS rigidcal::bench rigidcal::sim rigidcal::calib_testing
+  LABELS accuracy)
+
 # The program on rendered images that are missing, broken or show no usable board.
 rigidcal_test(cli_images_test
   SOURCES cli_images_test.cc

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "calib/test/testing.h"
 #include "vision/test/synthetic_rgbd.h"
@@ -150,6 +154,98 @@ TEST(MarkerCornersTest, OpenCvOrderAndCentre) {
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.col(0), Eigen::Vector3d(-0.02, 0.02, 0), 0));
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.col(2), Eigen::Vector3d(0.02, -0.02, 0), 0));
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.rowwise().mean(), Eigen::Vector3d::Zero(), 0));
+}
+
+// Where the rendered cell's corner error comes from (docs/fast-mode.md: on MuJoCo's frames every
+// corner cornerSubPix refines lies 0.122 px inside the true one on average, and along the outline
+// by -0.204 sin(4 theta) px, theta the marker's turn against the pixel grid). Here the marker is
+// drawn by an exact pixel-area integral (16 x 16 samples per pixel, no texture filtering, no
+// multisampling pattern, no gamma: what an ideal sensor without lens blur records), at the
+// rendered sides (60 to 95 px), turns and sub-pixel phases. The detector finds the same errors
+// (measured: inward 0.108 px, amplitude 0.212 px; with 2 x 2 samples, as 4x multisampling, 0.130
+// and 0.222 px): they are cornerSubPix's own on any pixel-integrating camera (its gradient
+// condition on a corner rounded by the pixel's box, and its square window, which cuts the two
+// edges unequally when the marker is turned), not the renderer's. The bound, 0.03 px on both, is
+// the two measurements' difference (0.014 and 0.008 px) plus 3 standard errors of the means here
+// (0.044 px sd over 240 corners: 0.009 px), rounded up; a renderer artefact of the size of the
+// error itself would fail it.
+TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamera) {
+  CameraIntrinsics camera;
+  camera.camera_name = "ideal";
+  camera.width = 640;
+  camera.height = 480;
+  camera.fx = camera.fy = 920;
+  camera.cx = 319.5;
+  camera.cy = 239.5;
+  camera.distortion = {0, 0, 0, 0, 0};
+  Board board;
+  cv::Mat bits;  // 6 x 6 cells, the black border included; row 0 is the marker's top (+y in M)
+  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.aruco_dictionary)),
+                        board.marker_id, 6, bits, 1);
+  constexpr int kSamples = 16;
+  constexpr double kWhite = 245, kBlack = 11;  // the rendered frames' levels
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  double inward_sum = 0, sin_tangential = 0, sin_sin = 0;
+  int corners = 0;
+  for (int view = 0; view < 60; ++view) {
+    const double theta = (-45 + 90 * uniform(rng)) * kDeg, side_px = 60 + 35 * uniform(rng);
+    const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
+    const Eigen::Rotation2Dd turn(theta);
+    // Marker coordinates (x right, y up, in cells from its centre) of an image point.
+    auto cell_of = [&](const Eigen::Vector2d& p_px) {
+      const Eigen::Vector2d m = turn.inverse() * (p_px - centre) / (side_px / 6);
+      return Eigen::Vector2d(m.x(), -m.y());
+    };
+    cv::Mat grey(camera.height, camera.width, CV_8UC1, cv::Scalar(kWhite));
+    const int reach = static_cast<int>(side_px * 0.75) + 2;
+    for (int v = static_cast<int>(centre.y()) - reach; v <= centre.y() + reach; ++v) {
+      for (int u = static_cast<int>(centre.x()) - reach; u <= centre.x() + reach; ++u) {
+        double sum = 0;
+        for (int a = 0; a < kSamples; ++a) {
+          for (int b = 0; b < kSamples; ++b) {
+            // Pixel (u, v) covers [u - 1/2, u + 1/2] x [v - 1/2, v + 1/2] (OpenCV's centres).
+            const Eigen::Vector2d m = cell_of(Eigen::Vector2d(u - 0.5 + (a + 0.5) / kSamples,
+                                                              v - 0.5 + (b + 0.5) / kSamples));
+            const int column = static_cast<int>(std::floor(m.x() + 3)),
+                      row = static_cast<int>(std::floor(3 - m.y()));
+            const bool black = column >= 0 && column < 6 && row >= 0 && row < 6 &&
+                               bits.at<std::uint8_t>(row, column) == 0;
+            sum += black ? kBlack : kWhite;
+          }
+        }
+        grey.at<std::uint8_t>(v, u) = cv::saturate_cast<std::uint8_t>(sum / (kSamples * kSamples));
+      }
+    }
+    cv::Mat rgb;
+    cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
+    const MarkerDetection detection = DetectMarker(rgb, camera, board);
+    ASSERT_TRUE(detection.found) << detection.reason;
+    // The true corners in OpenCV's order: (-h, h), (h, h), (h, -h), (-h, -h) in M.
+    std::array<Eigen::Vector2d, 4> truth;
+    const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(1.0);
+    for (int k = 0; k < 4; ++k) {
+      truth[k] = centre + turn * (side_px * Eigen::Vector2d(p_MCorner(0, k), -p_MCorner(1, k)));
+    }
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d error = detection.corners_px[k] - truth[k];
+      const Eigen::Vector2d inward = (centre - truth[k]).normalized();
+      const Eigen::Vector2d tangential(-inward.y(), inward.x());  // +90 deg, x right, y down
+      const Eigen::Vector2d edge = truth[(k + 1) % 4] - truth[k];
+      double grid_turn = std::atan2(edge.y(), edge.x());
+      while (grid_turn > std::numbers::pi / 4) grid_turn -= std::numbers::pi / 2;
+      while (grid_turn <= -std::numbers::pi / 4) grid_turn += std::numbers::pi / 2;
+      inward_sum += error.dot(inward);
+      sin_tangential += -std::sin(4 * grid_turn) * error.dot(tangential);
+      sin_sin += std::sin(4 * grid_turn) * std::sin(4 * grid_turn);
+      ++corners;
+    }
+  }
+  const double inward_px = inward_sum / corners, amplitude_px = sin_tangential / sin_sin;
+  std::printf("ideal camera, %d corners: inward %.3f px, tangential amplitude %.3f px\n", corners,
+              inward_px, amplitude_px);
+  EXPECT_NEAR(inward_px, 0.122, 0.03);
+  EXPECT_NEAR(amplitude_px, 0.204, 0.03);
 }
 
 }  // namespace
