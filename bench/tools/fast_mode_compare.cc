@@ -3,7 +3,9 @@
 // sd over the seeds) in each mode and their paired difference; the quick grasping benchmark's mean
 // error per method; and the mean seconds per stage of RunBench in each mode.
 //
-//   rigidcal_fast_mode_compare [SEEDS [FIRST_SEED [noise-free|default [grasping]]]]
+//   rigidcal_fast_mode_compare [SEEDS [FIRST_SEED [noise-free|noise-free-1mm|default [grasping]]]]
+// noise-free-1mm: every knob at zero but the depth stream's 1 mm step (depth_quantisation_mm 1,
+// the default's): the floor that the default cell's comparison carries.
 //   rigidcal_fast_mode_compare profile [TRIALS]   where an analytic trial's time goes, by step
 #include <unistd.h>
 
@@ -96,10 +98,12 @@ int main(int argc, char** argv) {
     return Profile(argc > 2 ? std::atoi(argv[2]) : 5);
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 6;
   const std::uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 100;
-  const bool noise_free = argc > 3 && std::string(argv[3]) == "noise-free";
+  const std::string noise = argc > 3 ? argv[3] : "default";
+  const bool noise_free = noise == "noise-free" || noise == "noise-free-1mm";
   const bool grasping = argc > 4 && std::string(argv[4]) == "grasping";
   sim::SimulationConfig config = sim::DefaultSimulationConfig();
   if (noise_free) config.noise = sim::NoiseConfig::Zero();
+  if (noise == "noise-free-1mm") config.noise.depth_quantisation_mm = 1;
   std::map<std::string, std::vector<double>> errors[2];
   std::map<std::string, std::vector<double>> difference;
   std::map<std::string, std::vector<double>> seconds[2];

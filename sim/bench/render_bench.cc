@@ -1,7 +1,10 @@
 // Render throughput of the simulated D435 (../shared/facts.md: about 15-20 frames per second at
 // 1280 x 720 on 2 cores with llvmpipe), next to a bare MuJoCo loop of the same scene in the same
 // run:
-//   bare:    mjv_updateScene + mjr_render + mjr_readPixels
+//   one pass: mjv_updateScene + mjr_render + mjr_readPixels of the multisampled context, colour
+//            and depth together (what the renderer did before its single-sampled depth pass)
+//   bare:    Renderer::RenderRaw: the scene updated once, the colour pass and the depth pass each
+//            rendered and read (sim/renderer.h)
 //   ours:    the same, plus row flip, depth linearisation, the D435 noise model and the conversion
 //   to
 //            uint16 millimetres (Simulator's camera().capture())
@@ -45,17 +48,43 @@ int main(int argc, char** argv) {
   DataPtr data = MakeData(model);
   mju_copy(data->qpos, simulator.data().qpos, model.nq);
   mj_forward(&model, data.get());
+  // One multisampled pass for colour and depth, MuJoCo's plain loop.
+  mjvScene scene;
+  mjvOption option;
+  mjrContext gl;
+  mjv_defaultScene(&scene);
+  mjv_defaultOption(&option);
+  mjr_defaultContext(&gl);
+  context->MakeCurrent();
+  mjv_makeScene(&model, &scene, 2000);
+  mjr_makeContext(&model, &gl, mjFONTSCALE_100);
+  mjvCamera camera;
+  mjv_defaultCamera(&camera);
+  camera.type = mjCAMERA_FIXED;
+  camera.fixedcamid = camera_id;
   Renderer bare(model, context, config.camera.width, config.camera.height);
   std::vector<std::uint8_t> rgb(static_cast<size_t>(config.camera.width) * config.camera.height *
                                 3);
   std::vector<float> depth(static_cast<size_t>(config.camera.width) * config.camera.height);
+  const double one_pass_fps = FramesPerSecond(frames, [&] {
+    context->MakeCurrent();
+    mjr_setBuffer(mjFB_OFFSCREEN, &gl);
+    mjv_updateScene(&model, data.get(), &option, nullptr, &camera, mjCAT_ALL, &scene);
+    const mjrRect viewport = {0, 0, config.camera.width, config.camera.height};
+    mjr_render(viewport, &scene, &gl);
+    mjr_readPixels(rgb.data(), depth.data(), viewport, &gl);
+  });
+  mjr_freeContext(&gl);
+  mjv_freeScene(&scene);
   const double bare_fps =
       FramesPerSecond(frames, [&] { bare.RenderRaw(*data, camera_id, rgb.data(), depth.data()); });
   const double ours_fps = FramesPerSecond(frames, [&] { (void)simulator.camera().capture(); });
   std::cout << "renderer: " << context->description() << "\n"
             << "resolution: " << config.camera.width << " x " << config.camera.height << ", "
             << frames << " frames each\n"
-            << "bare MuJoCo (update + render + read): " << bare_fps << " fps, " << 1e3 / bare_fps
+            << "one multisampled pass (update + render + read): " << one_pass_fps << " fps, "
+            << 1e3 / one_pass_fps << " ms/frame\n"
+            << "bare renderer (update + colour pass + depth pass): " << bare_fps << " fps, " << 1e3 / bare_fps
             << " ms/frame\n"
             << "rigidcal capture (+ flip, linearise, noise, uint16 mm): " << ours_fps << " fps, "
             << 1e3 / ours_fps << " ms/frame\n";
