@@ -62,9 +62,10 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   for (const bench::SpiralRow& row : result.spiral.rows) {
     if (row.method == "rigidcal" && row.measured) spiral.push_back(row.kinematic_vs_camera_m);
   }
-  // Every reach and frame of the full bench (9 x 10, 9 x 3 x 3, 80): none lost to the floor.
-  EXPECT_EQ(grasping.size(), 90u);
-  EXPECT_EQ(moving.size(), 81u);
+  // Every reach and frame of the full bench, none lost: both PSMs reach each of 9 x 10 and of
+  // 9 x 3 x 3 ring placements; 80 spiral frames.
+  EXPECT_EQ(grasping.size(), 180u);
+  EXPECT_EQ(moving.size(), 162u);
   EXPECT_EQ(spiral.size(), 80u);
   EXPECT_LT(MeanMm(grasping), kFloor_mm);
   EXPECT_LT(MeanMm(moving), kFloor_mm);
