@@ -26,13 +26,17 @@ namespace {
 namespace fs = std::filesystem;
 
 // The allowances: what the analytic model still leaves out, measured as the rendered mode's own
-// error with every noise knob at zero (`rigidcal_fast_mode_compare 12 300 noise-free grasping`,
-// docs/fast-mode.md), mm:
-//   camera.X_WC / hand_eye.X_KC rigidcal  0.069  MuJoCo's multisampled depth read off the pixel
-//                                                centre and the print's 0.05 mm thickness
-//                                                (docs/benchmarks.md): the depth plane's floor
-//   quick grasping, every method          0.256  the ring finder on multisampled depth (the
-//                                                analytic ring has only the white reading noise)
+// error with every noise knob at zero but the default's 1 mm depth step
+// (`rigidcal_fast_mode_compare 12 300 noise-free-1mm grasping`, docs/fast-mode.md), mm:
+//   camera.X_WC / hand_eye.X_KC rigidcal  0.008  the colour pose's in-plane turn that the depth
+//                                                alignment keeps (the model draws the corner
+//                                                error's share afresh per seed)
+//   quick grasping, every method          0.097  the ring finder on the 1 mm depth steps: a
+//                                                partial step's bias over the few mm of depth
+//                                                across the ring (the model has the step as
+//                                                white noise only)
+// Before issue 12 they were 0.069 and 0.256 mm: the multisampled depth read off the pixel centre
+// and the print's 0.05 mm step (docs/benchmarks.md, "The zero-noise floor"), since removed.
 // An error source the stand-in omits adds at most its own size to a mean error (the errors are
 // norms: an independent error adds less, a parallel one that much).
 // No allowance for the colour-only poses' estimates (rigidcal_colour_range, tsai, tsai_depth,
@@ -41,9 +45,9 @@ namespace fs = std::filesystem;
 // errors), so their means must agree within the Monte-Carlo spread. Before the model had it, the
 // rendered floors they needed were 0.43 mm (colour range), 7.15 mm (Tsai), 4.0 to 8.6 mm
 // (OpenCV's), 1.40 mm (tsai_depth).
-constexpr double FLOOR_CAMERA_RIGIDCAL = 0.069;
-constexpr double FLOOR_HAND_EYE_RIGIDCAL = 0.069;
-constexpr double FLOOR_GRASPING_RING_FINDER = 0.256;
+constexpr double FLOOR_CAMERA_RIGIDCAL = 0.008;
+constexpr double FLOOR_HAND_EYE_RIGIDCAL = 0.008;
+constexpr double FLOOR_GRASPING_RING_FINDER = 0.097;
 constexpr double NO_ALLOWANCE = 0;
 
 struct Trial {
@@ -181,10 +185,9 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
     ExpectAgreement("hand_eye.X_KC rigidcal", FLOOR_HAND_EYE_RIGIDCAL);
     ExpectAgreement("hand_eye.X_KC rigidcal_procrustes", FLOOR_HAND_EYE_RIGIDCAL);
     // Paired, seed by seed: the paper's camera error is the depth bias times the range in both
-    // modes, so they differ by the floor alone (measured -0.055 +- 0.009 mm at default noise:
-    // the print's 0.05 mm and the multisampled depth); 0.1 mm is the floor and 0.03 mm for the
-    // shares of the white depth noise and the corner residuals, which the analytic model draws
-    // independently of the rendered frames.
+    // modes, so they differ by the floor alone (measured -0.001 +- 0.010 mm at default noise);
+    // the bound is the floor and 0.03 mm (3 sd) for the shares of the white depth noise and the
+    // corner residuals, which the analytic model draws independently of the rendered frames.
     for (int k = 0; k < kSeeds; ++k) {
       const std::string key = "camera.X_WC rigidcal";
       if (!rendered_[k].board_points_mm.count(key) || !analytic_[k].board_points_mm.count(key))

@@ -11,16 +11,14 @@ namespace {
 double MaxOf(const std::vector<double>& errors_m) { return StatsOf(errors_m).max_mm * 1e-3; }
 
 // With every noise knob at zero the calibration of the arms is exact, and what is left of every
-// benchmark's error is the camera's measurement floor, which the simulator sets, not the method:
-//  - MuJoCo's multisampled depth (offsamples 4) reads back one sample's depth, about (-1/8, -3/8)
-//    px off the pixel centre: 0.17 mm at the ring's 0.37 m; without multisampling the ring finder
-//    on exact depth is within 0.01 mm (docs/benchmarks.md);
-//  - the 16UC1 depth stream's 1 mm steps, which no noise knob removes (0.05 to 0.1 mm on the ring);
-//  - the board's white top 0.05 mm below W (the print's thickness, sim/mjcf.h).
-// The camera registration inherits the same floor (0.1 mm in X_WC). The arm-only benchmark
-// (dual-arm) is exact. The bounds are the floors measured over the full zero-noise bench (seed 7:
-// ring finder 0.41 mm, grasping 0.35 mm, moving ECM 0.43 mm; marker finder 0.76 mm, spiral
-// 0.81 mm; this quick run's subset stays below them) with a margin of about 1.2.
+// benchmark's error is the camera's measurement floor. Since issue 12 (a single-sampled depth
+// pass, the board flush with the marker, the finders reading the depth unrounded when the
+// quantisation knob is 0) the full zero-noise bench of seed 7 gives ring finder 0.015 mm, grasping
+// 0.011 mm, moving ECM 0.015 mm, marker finder 0.026 mm, spiral 0.024 mm at most
+// (docs/benchmarks.md, "The zero-noise floor"; tests/noise_free_floor_test.cc holds its means to
+// 0.05 mm). The bounds here are the floors before issue 12 (ring finder 0.41 mm, grasping
+// 0.35 mm, moving ECM 0.43 mm; marker finder 0.76 mm, spiral 0.81 mm) with a margin of about 1.2:
+// this quick run's subset must stay below what the old renderer reached, whatever the causes.
 constexpr double kRingFloor_m = 0.5e-3;
 constexpr double kMarkerFloor_m = 1.0e-3;  // a 6 mm sphere, partly hidden by the jaws
 
