@@ -604,7 +604,9 @@ std::string PooledCsv(const std::vector<BenchResult>& per_seed,
 // numbers behind the intervals.
 std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
   std::string text = "seed,benchmark,method,radius_mm,mean_mm,max_mm,count\n";
-  const auto number = [](const json& v) { return v.is_number() ? Fixed(v.get<double>(), 4) : std::string(); };
+  const auto number = [](const json& v) {  // empty where nothing was measured, as the other CSVs
+    return v.is_number() && std::isfinite(v.get<double>()) ? Fixed(v.get<double>(), 4) : std::string();
+  };
   for (const BenchResult& result : per_seed) {
     const json summary = SummaryJson(result, 0);
     const std::string seed = std::to_string(result.options.seed);

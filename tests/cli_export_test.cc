@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "calib/test/testing.h"
+#include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "scenarios/test/dvrk_loader_rules.h"
 
@@ -46,7 +47,11 @@ class CliExportTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(folder_); }
   std::string Calibration() const { return (folder_ / "calibration.yaml").string(); }
-  fs::path Out(const std::string& name) const { return folder_ / name; }
+  // A path in this test's folder; its folder is made (rigidcal creates no parents unasked).
+  fs::path Out(const std::string& name) const {
+    fs::create_directories((folder_ / name).parent_path());
+    return folder_ / name;
+  }
   ProgramRun Export(const std::string& arguments) {
     return RunRigidcal("export " + Calibration() + " " + arguments);
   }
@@ -68,9 +73,10 @@ TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
   ASSERT_TRUE(scenarios::testing::LoadsAsSujFixed(
       dataset::ReadTextFile(out.parent_path() / "suj-fixed.json"), &measured_cp));
   EXPECT_EQ(measured_cp.size(), 3u);
-  // The example dataset's truth: PSM1's RCM is 0.25 m to the board's -x (truth.yaml); the
-  // calibration gets it to its touch noise (0.5 mm sigma): within 5 mm.
-  EXPECT_NEAR(measured_cp.at("PSM1").translation().x(), -0.25, 0.005);
+  // PSM1's RCM in the cart (board) frame is the example dataset's true one (truth.yaml), to the
+  // calibration's touch noise (0.5 mm sigma over a 0.2 m lever): within 5 mm.
+  const dataset::Truth truth = dataset::ReadTruth("examples/synthetic/truth.yaml");
+  EXPECT_LT((measured_cp.at("PSM1").translation() - truth.X_WB.at("PSM1").translation()).norm(), 0.005);
   // Elsewhere, the SUJ entry names the file relative to the system file's folder.
   const ProgramRun elsewhere =
       Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string() + " -o " +
@@ -149,7 +155,7 @@ TEST_F(CliExportTest, RefusesAFileOfTheOtherVersionAndWritesNothing) {
       Export("--format dvrk-2.4 --relative-to ecm --system " +
              (kData / "system-2.4-lab.json").string() + " -o " + out.string());
   EXPECT_EQ(relative.exit_code, 2) << relative.output;
-  EXPECT_FALSE(fs::exists(out.parent_path())) << "nothing written on a refusal";
+  EXPECT_TRUE(fs::is_empty(out.parent_path())) << "nothing written on a refusal";
 }
 
 TEST_F(CliExportTest, WritesTheRosFormatsTheirLoadersRead) {

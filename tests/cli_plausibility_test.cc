@@ -103,6 +103,7 @@ void RunCase(const Case& c, const std::optional<EvaluateExpectation>& evaluate =
   SCOPED_TRACE(c.name);
   const fs::path folder = testing::TestTempPath(std::string("plausibility_") + c.name);
   fs::remove_all(folder);
+  fs::create_directories(folder);
   const Work work(folder);
   dataset::WriteDataset(scenarios::MakeSyntheticDataset(scenarios::SyntheticCellConfig{}, 3), work.Data());
   const std::string extra = c.mutate(work);

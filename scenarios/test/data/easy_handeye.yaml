@@ -11,7 +11,7 @@ parameters:
 transformation:
   x: 0.025
   y: 0.0
-  z: 0.01
+  z: -0.15
   qx: 0.02617694830787313
   qy: 0.0
   qz: 0.0
