@@ -2,6 +2,8 @@
 # Regenerates the canonical results committed under results/ (README.md shows them):
 #   results/calibration/  simulate (seed 7, models/cell.yaml) -> calibrate -> evaluate
 #   results/bench/        rigidcal bench --seed 7 (the four benchmarks; docs/benchmarks.md)
+#   results/bench-seeds/  rigidcal bench --seeds 20 (every figure over 20 cells, with intervals and
+#                         paired differences); its per-trial CSVs (40 MB) are not kept
 #   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
@@ -24,6 +26,13 @@ mkdir -p results/calibration
 # A fresh folder, as for the sweeps: the canonical result is one run of this revision.
 rm -rf results/bench
 "$rigidcal" bench --out results/bench --seed 7
+"$rigidcal" bench --out "$work/bench-seeds" --seeds 20 --threads 2
+rm -rf results/bench-seeds
+mkdir results/bench-seeds
+for f in summary.json report.md per_seed.csv calibration_errors.csv calibration.yaml; do
+  cp "$work/bench-seeds/$f" results/bench-seeds/
+done
+cp "$work/bench-seeds/"*.png results/bench-seeds/
 fi
 if [ $sweeps = yes ]; then
   for config in examples/sweeps/*.yaml; do
