@@ -56,9 +56,10 @@ RingDetection ImageMeasurements::MeasureRing(BenchCell& cell) {
   return FindRing(last_, cell.ring());
 }
 
-MarkerDetection ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
+TipMarkerMeasurement ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
   last_ = cell.rig().camera().capture();
-  return FindTipMarker(last_, cell.tip_marker_radius_m());
+  return {FindTipMarker(last_, cell.tip_marker_radius_m()),
+          FindTipMarkerAtCentroid(last_, cell.tip_marker_radius_m())};
 }
 
 rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
@@ -87,7 +88,7 @@ RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
   return detection;
 }
 
-MarkerDetection AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
+TipMarkerMeasurement AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
   const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
   const sim::AnalyticPoint point =
       sim::ObserveSphereCentre(model_, X_CW * cell.TrueTipInW("PSM1"), rng_);
@@ -97,7 +98,9 @@ MarkerDetection AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
   detection.p_C = point.p_C;
   detection.pixel = point.pixel;
   detection.points = point.points;
-  return detection;
+  MarkerDetection centroid;
+  centroid.reason = "not modelled by the fast mode (the analytic sensor models the sphere fit only)";
+  return {detection, centroid};
 }
 
 scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analytic) {

@@ -30,25 +30,31 @@ enum class SensorMode { kRendered, kAnalytic };
 /// "rendered" or "analytic".
 std::string SensorModeName(SensorMode mode);
 
+/// PSM1's tip marker in one frame, by both finders.
+struct TipMarkerMeasurement {
+  MarkerDetection sphere_fit;  ///< FindTipMarker: the benchmarks' finder.
+  MarkerDetection centroid;    ///< FindTipMarkerAtCentroid: the paper's observable.
+};
+
 /// The camera's measurements of a benchmark, one call per capture.
 class CameraMeasurements {
  public:
   virtual ~CameraMeasurements();
   /// The ring where it lies now (bench/finders.h FindRing's result).
   virtual RingDetection MeasureRing(BenchCell& cell) = 0;
-  /// PSM1's tip sphere where it is now (FindTipMarker's result).
-  virtual MarkerDetection MeasureTipMarker(BenchCell& cell) = 0;
+  /// PSM1's tip sphere where it is now, by both finders on the same frame.
+  virtual TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) = 0;
   /// The frame of the last measurement when it came from an image (for the spiral's reprojection
   /// figure), moved out; an empty frame otherwise.
   virtual rig::RgbdFrame TakeLastFrame() { return {}; }
 };
 
 /// Today's measurements: a frame captured through cell.rig().camera(), and FindRing or
-/// FindTipMarker on it.
+/// FindTipMarker and FindTipMarkerAtCentroid on it.
 class ImageMeasurements : public CameraMeasurements {
  public:
   RingDetection MeasureRing(BenchCell& cell) override;
-  MarkerDetection MeasureTipMarker(BenchCell& cell) override;
+  TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
   rig::RgbdFrame TakeLastFrame() override;
 
  private:
@@ -56,12 +62,14 @@ class ImageMeasurements : public CameraMeasurements {
 };
 
 /// The fast mode's: the cell's truth (TrueCameraInW, TrueRingCentreInW, TrueTipInW("PSM1")) through
-/// the analytic sensor model, with its own generator. Captures nothing.
+/// the analytic sensor model, with its own generator. Captures nothing. It models the sphere fit
+/// only: the centroid finder's measurement is not found, with that reason (its noise is one
+/// pixel's depth reading and the sphere's image, which the model leaves out).
 class AnalyticMeasurements : public CameraMeasurements {
  public:
   AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng);
   RingDetection MeasureRing(BenchCell& cell) override;
-  MarkerDetection MeasureTipMarker(BenchCell& cell) override;
+  TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
   const sim::AnalyticSensorModel& model() const { return model_; }
 
  private:

@@ -28,6 +28,11 @@ class BenchCell {
   /// Places the ring at location 1..ring_location_count() (0 takes it away). A person's hands.
   virtual void PlaceRing(int location) = 0;
   virtual RingGeometry ring() const = 0;
+  /// Where ring location 1..ring_location_count() is on the board as designed (its centre, in W):
+  /// what a lab knows without a tracker, having put the ring on a printed location. In simulation
+  /// the ring is placed exactly there; on a real cell a person's placement error separates it
+  /// from the truth.
+  virtual Eigen::Vector3d RingLocationInW(int location) const = 0;
   /// Truth: the centre of the ring where it lies now, in W.
   virtual Eigen::Vector3d TrueRingCentreInW() const = 0;
   /// Truth: where an arm's tip (E1, E2; K for the ECM) really is, in W. For PSM1 this is also the

@@ -305,28 +305,57 @@ RingDetection FindRing(const rig::RgbdFrame& frame, const RingGeometry& ring) {
   return detection;
 }
 
+namespace {
+
+/// The largest connected component of the marker's colour: its mask (CV_8UC1), its pixel
+/// centroid and its area; area 0 when the frame has none.
+struct MarkerPixels {
+  cv::Mat mask;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  int area = 0;
+};
+
+MarkerPixels LargestMarkerComponent(const rig::RgbdFrame& frame) {
+  const cv::Mat mask = SegmentColour(ColourOf(frame), MarkerColour());
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  MarkerPixels out;
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area > out.area) best = label, out.area = area;
+  }
+  if (best == 0) return out;
+  out.mask = labels == best;
+  out.centroid = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  return out;
+}
+
+constexpr int kMinMarkerPixels = 12;
+
+/// Why a valid frame holds no marker to measure (empty when it does).
+std::string WhyNoMarker(const MarkerPixels& marker) {
+  if (marker.area < kMinMarkerPixels) {
+    return "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
+  }
+  return {};
+}
+
+}  // namespace
+
 MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
   MarkerDetection detection;
   if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
     detection.reason = why;
     return detection;
   }
-  cv::Mat mask = SegmentColour(ColourOf(frame), MarkerColour());
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0, best_area = 0;
-  for (int label = 1; label < count; ++label) {
-    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
-    if (area > best_area) best = label, best_area = area;
-  }
-  constexpr int kMinPixels = 12;
-  if (best == 0 || best_area < kMinPixels) {
-    detection.reason = "the marker is not in view (" + std::to_string(best_area) + " marker pixels)";
+  const MarkerPixels marker = LargestMarkerComponent(frame);
+  if (const std::string why = WhyNoMarker(marker); !why.empty()) {
+    detection.reason = why;
     return detection;
   }
-  mask = labels == best;
-  const Eigen::Matrix3Xd points = PointsOf(frame, mask);
-  if (points.cols() < kMinPixels) {
+  const Eigen::Matrix3Xd points = PointsOf(frame, marker.mask);
+  if (points.cols() < kMinMarkerPixels) {
     detection.reason = "the marker's pixels have no depth";
     return detection;
   }
@@ -334,8 +363,37 @@ MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
   // The depth holds the near surface; start one radius behind it along the ray.
   const Eigen::Vector3d initial = centroid + radius_m * centroid.normalized();
   detection.p_C = FitSphereCentre(points, radius_m, initial, &detection.fit_rms_m);
-  detection.pixel = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  detection.pixel = marker.centroid;
   detection.points = static_cast<int>(points.cols());
+  detection.found = true;
+  return detection;
+}
+
+MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radius_m) {
+  MarkerDetection detection;
+  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
+    detection.reason = why;
+    return detection;
+  }
+  const MarkerPixels marker = LargestMarkerComponent(frame);
+  if (const std::string why = WhyNoMarker(marker); !why.empty()) {
+    detection.reason = why;
+    return detection;
+  }
+  // The centroid of a convex blob lies inside it; the nearest pixel is the marker's.
+  const int u = static_cast<int>(std::lround(marker.centroid.x()));
+  const int v = static_cast<int>(std::lround(marker.centroid.y()));
+  const double z_m = DepthAt_m(frame, static_cast<size_t>(v) * frame.camera.width + u);
+  if (!(z_m > 0)) {
+    detection.reason = "the marker's centroid pixel has no depth";
+    return detection;
+  }
+  // The centroid itself (sub-pixel) is back-projected: near the sphere's nearest point its surface
+  // is flat to second order, so the nearest pixel's depth holds there too.
+  const Eigen::Vector3d p_C_surface = BackProjectPixel(frame.camera, marker.centroid, z_m);
+  detection.p_C = p_C_surface + radius_m * p_C_surface.normalized();
+  detection.pixel = marker.centroid;
+  detection.points = 1;
   detection.found = true;
   return detection;
 }

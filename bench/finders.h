@@ -67,6 +67,17 @@ struct MarkerDetection {
 /// Finds the coloured sphere of radius `radius_m` in one frame.
 MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m);
 
+/// The paper's observable of the same marker (../shared/method.md, benchmark 3: "finds the marker
+/// in the colour image, back-projects it with the depth value"): the centroid of the marker's
+/// pixels (the segmentation FindTipMarker uses), back-projected with the depth of the pixel nearest
+/// to it, and the centre one radius further along that ray. The depth holds the near surface; the
+/// radius step puts the point at the centre (without it the observable sits `radius_m` in front of
+/// the tip by construction). One pixel's depth, no averaging: its noise is a single reading's,
+/// where the sphere fit averages every marker pixel. On exact images its error is the sphere's
+/// perspective (the centroid of its image is not the projection of its centre), under 0.01 mm at
+/// the cell's range.
+MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radius_m);
+
 /// Least-squares centre of a sphere of known radius through `points` (3 x N, N >= 3), robust (Huber,
 /// 0.5 mm), started from `initial`. Exact points give the centre to about 1e-9 m.
 Eigen::Vector3d FitSphereCentre(const Eigen::Matrix3Xd& points, double radius_m,

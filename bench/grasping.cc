@@ -26,6 +26,7 @@ std::vector<GraspRow> ReachObservedRing(BenchCell& cell, const std::vector<Metho
       row.method = method.name;
       row.arm = arm;
       row.p_W_ring_true = observation.p_W_ring_true;
+      row.p_W_ring_known = observation.p_W_ring_known;
       if (!method.usable) {
         row.reason = "method unusable: " + method.reason;
       } else if (!observation.ring.found) {
@@ -39,6 +40,9 @@ std::vector<GraspRow> ReachObservedRing(BenchCell& cell, const std::vector<Metho
           MoveTipTo(cell.rig().arm(arm), method, row.p_W_goal);
           row.p_W_tip_true = cell.TrueTipInW(arm);
           row.error_m = (row.p_W_tip_true - row.p_W_ring_true).norm();
+          row.p_W_tip_reported =
+              method.X_WB.at(arm) * cell.rig().arm(arm).measured_cp().X_BTip.translation();
+          row.known_location_error_m = (row.p_W_tip_reported - row.p_W_ring_known).norm();
           row.reached = true;
         } catch (const rig::UnreachableError& e) {
           row.reason = std::string("unreachable: ") + e.what();
@@ -82,6 +86,7 @@ GraspingResult RunGrasping(BenchCell& cell, CameraMeasurements& measurements,
         observation.location = location;
         observation.reach = reach;
         observation.p_W_ring_true = cell.TrueRingCentreInW();
+        observation.p_W_ring_known = cell.RingLocationInW(location);
         observation.X_BkK = rig.arm(kEcm).measured_cp().X_BTip;
         observation.X_WC_true = cell.TrueCameraInW();
         observation.ring = measurements.MeasureRing(cell);

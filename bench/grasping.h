@@ -30,6 +30,8 @@ struct RingObservation {
   RingDetection ring;
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< The ECM's measured_cp then.
   Eigen::Vector3d p_W_ring_true = Eigen::Vector3d::Zero();
+  /// Where the ring was put: its location on the board as designed (BenchCell::RingLocationInW).
+  Eigen::Vector3d p_W_ring_known = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< The camera's true pose then.
   /// The finder's own error, method-independent: |X_WC_true * p_C - p_W_ring_true| (NaN when not
   /// found).
@@ -46,6 +48,15 @@ struct GraspRow {
   Eigen::Vector3d p_W_tip_true = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W_ring_true = Eigen::Vector3d::Zero();
   double error_m = std::numeric_limits<double>::quiet_NaN();  ///< |tip_true - ring_true|.
+  /// The same reach scored as a lab can without a tracker: the tip as the arm reports it, mapped
+  /// into W through the method's own X_WB, against the ring's known location,
+  ///   |X_WBi * measured_cp(arm) - p_W_ring_known|.
+  /// The same X_WBi maps the goal in and the tip out, so this sees the camera chain's error (the
+  /// goal's) and the arm's servo residual, but neither the arm's registration error nor its
+  /// kinematic error: a lower bound that a lab can measure, beside the truth's full error.
+  Eigen::Vector3d p_W_tip_reported = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_ring_known = Eigen::Vector3d::Zero();
+  double known_location_error_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Commands each of `arms` to the observed ring centre through each method's chain and measures

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -43,7 +44,15 @@ json StatsJson(const std::vector<double>& errors_m) {
 
 std::string RadiusKey(double radius_m) { return "r" + std::to_string(std::lround(radius_m * kMm)); }
 
-json GraspingJson(const BenchResult& result, const GraspingResult& grasping, bool per_pose) {
+/// Which score of a reach a grasping section holds.
+enum class GraspScore { kTruth, kKnownLocation };
+
+double ScoreOf(const GraspRow& row, GraspScore score) {
+  return score == GraspScore::kTruth ? row.error_m : row.known_location_error_m;
+}
+
+json GraspingJson(const BenchResult& result, const GraspingResult& grasping, bool per_pose,
+                  GraspScore score = GraspScore::kTruth) {
   json out = json::object();
   for (const Method& method : result.methods) {
     std::vector<double> all;
@@ -56,10 +65,11 @@ json GraspingJson(const BenchResult& result, const GraspingResult& grasping, boo
         ++not_measured;
         continue;
       }
-      all.push_back(row.error_m);
-      by_arm[row.arm].push_back(row.error_m);
-      by_location[row.location].push_back(row.error_m);
-      by_pose[row.ecm_pose].push_back(row.error_m);
+      const double error_m = ScoreOf(row, score);
+      all.push_back(error_m);
+      by_arm[row.arm].push_back(error_m);
+      by_location[row.location].push_back(error_m);
+      by_pose[row.ecm_pose].push_back(error_m);
     }
     json entry = StatsJson(all);
     entry["usable"] = method.usable;
@@ -101,12 +111,12 @@ json DualArmJson(const BenchResult& result) {
   return out;
 }
 
-json SpiralJson(const BenchResult& result) {
+json SpiralJson(const BenchResult& result, const std::vector<SpiralRow>& rows) {
   json out = json::object();
   for (const Method& method : result.methods) {
     std::vector<double> kc, kt, ct;
     int not_measured = 0;
-    for (const SpiralRow& row : result.spiral.rows) {
+    for (const SpiralRow& row : rows) {
       if (row.method != method.name) continue;
       if (!row.measured) ++not_measured;
       kc.push_back(row.kinematic_vs_camera_m);
@@ -125,8 +135,8 @@ json SpiralJson(const BenchResult& result) {
 }
 
 json FindersJson(const BenchResult& result) {
-  std::vector<double> ring, marker;
-  int ring_missed = 0, marker_missed = 0;
+  std::vector<double> ring, marker, centroid;
+  int ring_missed = 0, marker_missed = 0, centroid_missed = 0;
   for (const auto* grasping : {&result.grasping, &result.moving_ecm}) {
     for (const RingObservation& o : grasping->observations) {
       ring.push_back(o.finder_error_m());
@@ -137,12 +147,18 @@ json FindersJson(const BenchResult& result) {
     if (!f.reached) continue;
     marker.push_back(f.finder_error_m());
     marker_missed += f.marker.found ? 0 : 1;
+    centroid.push_back(f.marker_at_centroid.found
+                           ? (f.X_WC_true * f.marker_at_centroid.p_C - f.p_W_true).norm()
+                           : std::numeric_limits<double>::quiet_NaN());
+    centroid_missed += f.marker_at_centroid.found ? 0 : 1;
   }
   json out;
   out["ring"] = StatsJson(ring);
   out["ring"]["not_found"] = ring_missed;
   out["marker"] = StatsJson(marker);
   out["marker"]["not_found"] = marker_missed;
+  out["marker_centroid"] = StatsJson(centroid);
+  out["marker_centroid"]["not_found"] = centroid_missed;
   return out;
 }
 
@@ -208,7 +224,7 @@ std::string GraspingCsv(const GraspingResult& grasping) {
   std::string text = dataset::CsvLine(
       {"ecm_pose", "location", "reach", "method", "arm", "reached", "error_mm", "goal_x_mm",
        "goal_y_mm", "goal_z_mm", "tip_x_mm", "tip_y_mm", "tip_z_mm", "ring_x_mm", "ring_y_mm",
-       "ring_z_mm", "reason"});
+       "ring_z_mm", "known_location_error_mm", "reason"});
   for (const GraspRow& r : grasping.rows) {
     const bool goal = r.reached || r.reason.rfind("unreachable", 0) == 0;
     text += dataset::CsvLine(
@@ -217,7 +233,7 @@ std::string GraspingCsv(const GraspingResult& grasping) {
          goal ? Mm(r.p_W_goal.y()) : "", goal ? Mm(r.p_W_goal.z()) : "",
          r.reached ? Mm(r.p_W_tip_true.x()) : "", r.reached ? Mm(r.p_W_tip_true.y()) : "",
          r.reached ? Mm(r.p_W_tip_true.z()) : "", Mm(r.p_W_ring_true.x()),
-         Mm(r.p_W_ring_true.y()), Mm(r.p_W_ring_true.z()),
+         Mm(r.p_W_ring_true.y()), Mm(r.p_W_ring_true.z()), Mm(r.known_location_error_m),
          r.reached ? "" : CsvText(r.reason)});
   }
   return text;
@@ -272,12 +288,12 @@ std::string DualArmCsv(const BenchResult& result) {
   return text;
 }
 
-std::string SpiralCsv(const BenchResult& result) {
+std::string SpiralRowsCsv(const std::vector<SpiralRow>& rows) {
   std::string text = dataset::CsvLine(
       {"method", "frame", "measured", "kin_x_mm", "kin_y_mm", "kin_z_mm", "cam_x_mm", "cam_y_mm",
        "cam_z_mm", "true_x_mm", "true_y_mm", "true_z_mm", "kinematic_vs_camera_mm",
        "kinematic_vs_true_mm", "camera_vs_true_mm", "reason"});
-  for (const SpiralRow& r : result.spiral.rows) {
+  for (const SpiralRow& r : rows) {
     const bool kin = std::isfinite(r.kinematic_vs_true_m);
     text += dataset::CsvLine(
         {r.method, std::to_string(r.frame), r.measured ? "1" : "0",
@@ -289,6 +305,11 @@ std::string SpiralCsv(const BenchResult& result) {
          r.measured ? "" : r.reason.substr(0, r.reason.find(':'))});
   }
   return text;
+}
+
+std::string SpiralCsv(const BenchResult& result) { return SpiralRowsCsv(result.spiral.rows); }
+std::string SpiralCentroidCsv(const BenchResult& result) {
+  return SpiralRowsCsv(result.spiral.centroid_rows);
 }
 
 std::string CalibrationCsv(const BenchResult& result) {
@@ -365,8 +386,12 @@ void SeedSection(std::ostringstream& md, const BenchResult& result, const json& 
     md << "\n### 2. Dual-arm, " << radius << "\n\n";
     SeedTable(md, result, summary.at("dual_arm"), radius);
   }
+  md << "\n### 1b. Grasping against the ring's known location (reported tip)\n\n";
+  SeedTable(md, result, summary.at("grasping_known_location"), "");
   md << "\n### 3. Spiral (kinematic vs camera)\n\n";
   SeedTable(md, result, summary.at("spiral"), "");
+  md << "\n### 3b. Spiral, the paper's centroid finder (kinematic vs camera)\n\n";
+  SeedTable(md, result, summary.at("spiral_centroid"), "");
   md << "\n### 4. Moving endoscope\n\n";
   SeedTable(md, result, summary.at("moving_ecm"), "");
   md << "\n";
@@ -399,13 +424,26 @@ void GraspingTable(std::ostringstream& md, const BenchResult& result, const json
   }
 }
 
+void SpiralTable(std::ostringstream& md, const BenchResult& result, const json& section) {
+  for (const Method& method : result.methods) {
+    const json& e = section.at(method.name);
+    md << "| " << method.name << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm") << " | "
+       << Cell(e, "std_mm") << " | " << Cell(e.at("kinematic_vs_true"), "mean_mm") << " | "
+       << Cell(e.at("camera_vs_true"), "mean_mm") << " | " << Cell(e.at("camera_vs_true"), "max_mm")
+       << " | " << e.at("count").get<int>() << " | " << UnusableNote(e) << " |\n";
+  }
+}
+
 }  // namespace
 
 json SummaryJson(const BenchResult& result, double report_seconds) {
   json summary;
   summary["grasping"] = GraspingJson(result, result.grasping, false);
+  summary["grasping_known_location"] =
+      GraspingJson(result, result.grasping, false, GraspScore::kKnownLocation);
   summary["dual_arm"] = DualArmJson(result);
-  summary["spiral"] = SpiralJson(result);
+  summary["spiral"] = SpiralJson(result, result.spiral.rows);
+  summary["spiral_centroid"] = SpiralJson(result, result.spiral.centroid_rows);
   summary["moving_ecm"] = GraspingJson(result, result.moving_ecm, true);
   summary["calibration"] =
       scenarios::ErrorsJson(result.calibration_errors, {})["errors"];
@@ -477,6 +515,12 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
      << " reaches (fresh capture and reading noise each), both PSMs per reach. Error: true tool "
         "tip to true ring centre.\n\n";
   GraspingTable(md, result, summary.at("grasping"));
+  md << "\nThe same reaches scored as a lab can without a tracker: the tip as the arm reports it, "
+        "mapped into W through the method's own X_WB, against the ring's known location on the "
+        "board. The same X_WB maps the goal in and the tip out, so this sees the camera chain's "
+        "error but neither the arm's registration nor its kinematic error: a lower bound on the "
+        "table above (docs/benchmarks.md).\n\n";
+  GraspingTable(md, result, summary.at("grasping_known_location"));
 
   md << "\n## 2. Dual-arm manipulation\n\nDeviation of p_E1 - p_E2 (true tips) from its mean, per "
         "circle radius (planes every "
@@ -509,13 +553,15 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
      << "| method | kin. vs camera max [mm] | mean | std | kin. vs truth mean | camera vs truth "
         "mean | camera vs truth max | frames | note |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
-  for (const Method& method : result.methods) {
-    const json& e = summary.at("spiral").at(method.name);
-    md << "| " << method.name << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm") << " | "
-       << Cell(e, "std_mm") << " | " << Cell(e.at("kinematic_vs_true"), "mean_mm") << " | "
-       << Cell(e.at("camera_vs_true"), "mean_mm") << " | " << Cell(e.at("camera_vs_true"), "max_mm")
-       << " | " << e.at("count").get<int>() << " | " << UnusableNote(e) << " |\n";
-  }
+  SpiralTable(md, result, summary.at("spiral"));
+  md << "\nThe same frames with the paper's finder: the colour centroid of the marker's pixels, "
+        "back-projected with the depth of that one pixel, one radius further along the ray "
+        "(FindTipMarkerAtCentroid; the sphere fit above uses every marker pixel). Not measured in "
+        "the fast mode.\n\n"
+     << "| method | kin. vs camera max [mm] | mean | std | kin. vs truth mean | camera vs truth "
+        "mean | camera vs truth max | frames | note |\n"
+     << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  SpiralTable(md, result, summary.at("spiral_centroid"));
 
   md << "\n## 4. Moving endoscope\n\nThe grasping benchmark with the ECM at "
      << result.options.moving_ecm.ecm_jp.size()
@@ -547,7 +593,7 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
   md << "\n## The camera's finders against the truth (method-independent)\n\n"
      << "| finder | max [mm] | mean [mm] | std [mm] | measured | not found |\n"
      << "| --- | ---: | ---: | ---: | ---: | ---: |\n";
-  for (const char* name : {"ring", "marker"}) {
+  for (const char* name : {"ring", "marker", "marker_centroid"}) {
     const json& f = finders.at(name);
     md << "| " << name << " | " << Cell(f, "max_mm") << " | " << Cell(f, "mean_mm") << " | "
        << Cell(f, "std_mm") << " | " << f.at("count").get<int>() << " | "
@@ -610,7 +656,8 @@ std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
   for (const BenchResult& result : per_seed) {
     const json summary = SummaryJson(result, 0);
     const std::string seed = std::to_string(result.options.seed);
-    for (const char* section : {"grasping", "moving_ecm", "spiral"}) {
+    for (const char* section :
+         {"grasping", "grasping_known_location", "moving_ecm", "spiral", "spiral_centroid"}) {
       for (const auto& [method, e] : summary.at(section).items()) {
         text += seed + "," + section + "," + method + ",," + number(e.at("mean_mm")) + "," +
                 number(e.at("max_mm")) + "," + std::to_string(e.at("count").get<int>()) + "\n";
@@ -641,6 +688,7 @@ json WriteSeedsOutputs(const std::vector<BenchResult>& per_seed, const std::file
   dataset::WriteFileAtomically(out_dir / "ring_observations.csv", PooledCsv(per_seed, ObservationsCsv));
   dataset::WriteFileAtomically(out_dir / "dual_arm.csv", PooledCsv(per_seed, DualArmCsv));
   dataset::WriteFileAtomically(out_dir / "spiral.csv", PooledCsv(per_seed, SpiralCsv));
+  dataset::WriteFileAtomically(out_dir / "spiral_centroid.csv", PooledCsv(per_seed, SpiralCentroidCsv));
   dataset::WriteFileAtomically(out_dir / "calibration_errors.csv", PooledCsv(per_seed, CalibrationCsv));
   dataset::WriteFileAtomically(out_dir / "per_seed.csv", PerSeedCsv(per_seed));
   dataset::WriteFileAtomically(out_dir / "calibration.yaml",
@@ -663,6 +711,7 @@ json WriteBenchOutputs(const BenchResult& result, const std::filesystem::path& o
   dataset::WriteFileAtomically(out_dir / "ring_observations.csv", ObservationsCsv(result));
   dataset::WriteFileAtomically(out_dir / "dual_arm.csv", DualArmCsv(result));
   dataset::WriteFileAtomically(out_dir / "spiral.csv", SpiralCsv(result));
+  dataset::WriteFileAtomically(out_dir / "spiral_centroid.csv", SpiralCentroidCsv(result));
   dataset::WriteFileAtomically(out_dir / "calibration_errors.csv", CalibrationCsv(result));
   dataset::WriteFileAtomically(out_dir / "calibration.yaml",
                                dataset::CalibrationYamlText(result.calibration));

@@ -1,11 +1,11 @@
 #pragma once
 // The benchmark's outputs in a folder (each file written atomically):
 //   summary.json        per benchmark and method max_mm, mean_mm, std_mm (dual-arm per radius, keys
-//                       r10 r20 r30 r40) under grasping, dual_arm, spiral, moving_ecm; the
-//                       calibration's ground-truth errors under calibration; configuration, seed,
+//                       r10 r20 r30 r40) under grasping, grasping_known_location, dual_arm,
+//                       spiral, spiral_centroid, moving_ecm; the calibration's ground-truth errors under calibration; configuration, seed,
 //                       source revision and meta.timings_s under meta
 //   *.csv               one row per measurement (grasping, moving_ecm, ring_observations,
-//                       dual_arm, spiral, calibration_errors)
+//                       dual_arm, spiral, spiral_centroid, calibration_errors)
 //   report.md           the tables in the published layout, the figures embedded
 //   *.png               figures.h
 //   calibration.yaml    the calibration that was benchmarked

@@ -72,6 +72,7 @@ BenchResult PoolSeeds(const std::vector<BenchResult>& per_seed) {
   pooled.moving_ecm = {};
   pooled.dual_arm.clear();
   pooled.spiral.rows.clear();
+  pooled.spiral.centroid_rows.clear();
   pooled.calibration_errors.clear();
   pooled.calibration_failures.clear();
   pooled.timings_s.clear();
@@ -86,6 +87,7 @@ BenchResult PoolSeeds(const std::vector<BenchResult>& per_seed) {
     Append(&pooled.moving_ecm.observations, result.moving_ecm.observations);
     Append(&pooled.dual_arm, result.dual_arm);
     Append(&pooled.spiral.rows, result.spiral.rows);
+    Append(&pooled.spiral.centroid_rows, result.spiral.centroid_rows);
     Append(&pooled.calibration_errors, result.calibration_errors);
     for (const std::string& failure : result.calibration_failures) {
       pooled.calibration_failures.push_back("seed " + std::to_string(result.options.seed) + ": " + failure);
@@ -126,7 +128,8 @@ BenchResult PoolSeeds(const std::vector<BenchResult>& per_seed) {
 void AddSeedStatistics(const std::vector<BenchResult>& per_seed, json* summary) {
   std::vector<json> summaries;
   for (const BenchResult& result : per_seed) summaries.push_back(SummaryJson(result, 0));
-  for (const char* section : {"grasping", "moving_ecm", "spiral", "dual_arm"}) {
+  for (const char* section : {"grasping", "grasping_known_location", "moving_ecm", "spiral",
+                              "spiral_centroid", "dual_arm"}) {
     if (!summary->contains(section)) continue;
     for (auto& [method, entry] : (*summary)[section].items()) {
       const json::json_pointer at = json::json_pointer("/" + std::string(section)) / method;

@@ -1,6 +1,8 @@
 #include "bench/simulated_cell.h"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 namespace rigidcal::bench {
 
@@ -47,13 +49,21 @@ RingGeometry SimulatedCell::ring() const {
   return {cell.ring_outer_diameter_m, cell.ring_tube_diameter_m};
 }
 
-Eigen::Vector3d SimulatedCell::TrueRingCentreInW() const {
-  // Simulator::PlaceRing puts the ring's centre (the mocap body's origin, on the tube's centre
-  // line plane) at the location, half a tube above the board.
+Eigen::Vector3d SimulatedCell::RingLocationInW(int location) const {
   const sim::CellConfig& cell = simulator_.config().cell;
-  if (location_ == 0) return Eigen::Vector3d(0, 0, -0.5);
-  const Eigen::Vector2d& xy = cell.ring_locations.at(static_cast<size_t>(location_ - 1));
+  if (location < 1 || location > ring_location_count()) {
+    throw std::invalid_argument("RingLocationInW: location " + std::to_string(location) + " is not 1..." +
+                                std::to_string(ring_location_count()));
+  }
+  const Eigen::Vector2d& xy = cell.ring_locations[static_cast<size_t>(location - 1)];
+  // The ring's centre (on the tube's centre-line plane) lies half a tube above the board.
   return Eigen::Vector3d(xy.x(), xy.y(), cell.ring_tube_diameter_m / 2);
+}
+
+Eigen::Vector3d SimulatedCell::TrueRingCentreInW() const {
+  // Simulator::PlaceRing puts the ring's centre (the mocap body's origin) exactly at the location.
+  if (location_ == 0) return Eigen::Vector3d(0, 0, -0.5);
+  return RingLocationInW(location_);
 }
 
 Eigen::Vector3d SimulatedCell::TrueTipInW(const std::string& arm) const {

@@ -18,6 +18,7 @@ class SimulatedCell : public BenchCell {
   int ring_location_count() const override;
   void PlaceRing(int location) override;
   RingGeometry ring() const override;
+  Eigen::Vector3d RingLocationInW(int location) const override;
   Eigen::Vector3d TrueRingCentreInW() const override;
   Eigen::Vector3d TrueTipInW(const std::string& arm) const override;
   Eigen::Isometry3d TrueCameraInW() const override;

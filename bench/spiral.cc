@@ -25,7 +25,9 @@ double SpiralFrame::finder_error_m() const {
   return (X_WC_true * marker.p_C - p_W_true).norm();
 }
 
-SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame) {
+SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame, SpiralFinder finder) {
+  const MarkerDetection& marker =
+      finder == SpiralFinder::kSphereFit ? frame.marker : frame.marker_at_centroid;
   SpiralRow row;
   row.method = method.name;
   row.frame = frame.index;
@@ -40,11 +42,11 @@ SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame) {
   }
   row.p_W_kinematic = method.X_WB.at(std::string(kPsm1)) * frame.X_B1E1.translation();
   row.kinematic_vs_true_m = (row.p_W_kinematic - row.p_W_true).norm();
-  if (!frame.marker.found) {
-    row.reason = "marker not found: " + frame.marker.reason;
+  if (!marker.found) {
+    row.reason = "marker not found: " + marker.reason;
     return row;
   }
-  row.p_W_camera = method.CameraPointInW(frame.X_BkK, frame.marker.p_C);
+  row.p_W_camera = method.CameraPointInW(frame.X_BkK, marker.p_C);
   row.kinematic_vs_camera_m = (row.p_W_kinematic - row.p_W_camera).norm();
   row.camera_vs_true_m = (row.p_W_camera - row.p_W_true).norm();
   row.measured = true;
@@ -96,7 +98,9 @@ SpiralResult RunSpiral(BenchCell& cell, CameraMeasurements& measurements,
       frame.X_BkK = rig.arm(kEcm).measured_cp().X_BTip;
       frame.p_W_true = cell.TrueTipInW(psm1);
       frame.X_WC_true = cell.TrueCameraInW();
-      frame.marker = measurements.MeasureTipMarker(cell);
+      TipMarkerMeasurement marker = measurements.MeasureTipMarker(cell);
+      frame.marker = std::move(marker.sphere_fit);
+      frame.marker_at_centroid = std::move(marker.centroid);
       if (i == total / 2) {
         result.overlay_frame = measurements.TakeLastFrame();
         if (!result.overlay_frame.rgb.empty()) {  // images only
@@ -105,18 +109,25 @@ SpiralResult RunSpiral(BenchCell& cell, CameraMeasurements& measurements,
         }
       }
     }
-    for (const Method& method : methods) result.rows.push_back(SpiralErrors(method, frame));
+    for (const Method& method : methods) {
+      result.rows.push_back(SpiralErrors(method, frame, SpiralFinder::kSphereFit));
+      result.centroid_rows.push_back(SpiralErrors(method, frame, SpiralFinder::kCentroid));
+    }
     result.frames.push_back(std::move(frame));
     if (progress) progress("spiral", i + 1, total);
   }
   // Rows grouped method by method.
-  std::vector<SpiralRow> sorted;
-  for (const Method& method : methods) {
-    for (const SpiralRow& row : result.rows) {
-      if (row.method == method.name) sorted.push_back(row);
+  const auto by_method = [&methods](const std::vector<SpiralRow>& rows) {
+    std::vector<SpiralRow> sorted;
+    for (const Method& method : methods) {
+      for (const SpiralRow& row : rows) {
+        if (row.method == method.name) sorted.push_back(row);
+      }
     }
-  }
-  result.rows = std::move(sorted);
+    return sorted;
+  };
+  result.rows = by_method(result.rows);
+  result.centroid_rows = by_method(result.centroid_rows);
   return result;
 }
 

@@ -40,7 +40,8 @@ struct SpiralFrame {
   std::string reason;
   Eigen::Isometry3d X_B1E1 = Eigen::Isometry3d::Identity();  ///< PSM1's measured_cp.
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();   ///< The ECM's measured_cp.
-  MarkerDetection marker;
+  MarkerDetection marker;              ///< FindTipMarker (the sphere fit): the benchmark's finder.
+  MarkerDetection marker_at_centroid;  ///< FindTipMarkerAtCentroid: the paper's observable.
   Eigen::Vector3d p_W_true = Eigen::Vector3d::Zero();  ///< The marker's true centre.
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< The camera's true pose.
   /// The finder's own error: |X_WC_true * p_C - p_W_true| (NaN when not found).
@@ -59,12 +60,17 @@ struct SpiralRow {
   double camera_vs_true_m = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// The errors of one frame for one method (the chains above).
-SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame);
+/// Which of a frame's marker measurements a row uses.
+enum class SpiralFinder { kSphereFit, kCentroid };
+
+/// The errors of one frame for one method (the chains above), on `finder`'s measurement.
+SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame,
+                       SpiralFinder finder = SpiralFinder::kSphereFit);
 
 struct SpiralResult {
   std::vector<SpiralFrame> frames;
-  std::vector<SpiralRow> rows;  ///< Method by method, frame by frame.
+  std::vector<SpiralRow> rows;  ///< Method by method, frame by frame (the sphere fit).
+  std::vector<SpiralRow> centroid_rows;  ///< The same on the paper's centroid observable.
   /// The colour image of the middle frame (rgb8), for the reprojection figure.
   rig::RgbdFrame overlay_frame;
   int overlay_index = -1;

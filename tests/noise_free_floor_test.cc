@@ -72,6 +72,28 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   EXPECT_LT(MeanMm(spiral), kFloor_mm);
   std::printf("noise-free floor: grasping %.4f mm, moving ECM %.4f mm, spiral %.4f mm\n",
               MeanMm(grasping), MeanMm(moving), MeanMm(spiral));
+
+  // The paper's observables (issue 12, item 5). The known-location score goes through the same
+  // exact chain, so the same floor holds.
+  std::vector<double> known, centroid;
+  for (const bench::GraspRow& row : result.grasping.rows) {
+    if (row.method == "rigidcal" && row.reached) known.push_back(row.known_location_error_m);
+  }
+  for (const bench::SpiralRow& row : result.spiral.centroid_rows) {
+    if (row.method == "rigidcal" && row.measured) centroid.push_back(row.kinematic_vs_camera_m);
+  }
+  EXPECT_EQ(known.size(), 180u);
+  EXPECT_EQ(centroid.size(), 80u);
+  EXPECT_LT(MeanMm(known), kFloor_mm);
+  // The centroid finder is not exact on exact images, and the row exists to show it: PSM1's jaws
+  // and shaft (coming from W's -y) hide part of the sphere, and the centroid of what is left moves
+  // away from them (measured: 1.16 mm mean, all of it along +y; docs/benchmarks.md). What holds
+  // on any image is the geometry: the visible part's centroid lies on the sphere's disc, so the
+  // point is off by less than one radius (3 mm) in every frame.
+  EXPECT_LT(bench::StatsOf(centroid).max_mm, 3.0);
+  std::printf("noise-free floor: grasping vs known location %.4f mm, spiral (centroid) %.4f mm "
+              "mean, %.4f max\n",
+              MeanMm(known), MeanMm(centroid), bench::StatsOf(centroid).max_mm);
 }
 
 }  // namespace

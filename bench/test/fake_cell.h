@@ -65,6 +65,7 @@ class FakeCell : public BenchCell {
   int ring_location_count() const override { return 1; }
   void PlaceRing(int) override {}
   RingGeometry ring() const override { return {}; }
+  Eigen::Vector3d RingLocationInW(int) const override { return ring_centre_W; }
   Eigen::Vector3d TrueRingCentreInW() const override { return ring_centre_W; }
   Eigen::Vector3d TrueTipInW(const std::string& arm) const override {
     return X_WB_true.at(arm) * const_cast<FakeRig&>(rig_).arm(arm).measured_cp().X_BTip.translation();

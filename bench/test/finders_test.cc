@@ -58,6 +58,7 @@ struct Scene {
   Eigen::Vector3d sphere_centre_W = Eigen::Vector3d(-0.01, 0.015, 0.03);
   double R = 0.006, r = 0.0015, sphere_radius = 0.003;
   bool ring = true;
+  bool metric_depth = false;  ///< Also fill rig::RgbdFrame::depth_m (unrounded), as the simulator does.
 
   Scene() {
     camera.width = 640, camera.height = 480;
@@ -88,6 +89,7 @@ struct Scene {
     frame.camera = camera;
     frame.rgb.assign(static_cast<size_t>(camera.width * camera.height * 3), 0);
     frame.depth_mm.assign(static_cast<size_t>(camera.width * camera.height), 0);
+    if (metric_depth) frame.depth_m.assign(frame.depth_mm.size(), 0.0f);
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
         const Eigen::Vector3d ray_C((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1);
@@ -102,6 +104,7 @@ struct Scene {
         const Eigen::Vector3d p_C = X_WC.inverse() * (X_WC.translation() + s * ray_W);
         const size_t i = static_cast<size_t>(v * camera.width + u);
         frame.depth_mm[i] = static_cast<std::uint16_t>(std::lround(p_C.z() * 1e3));
+        if (metric_depth) frame.depth_m[i] = static_cast<float>(p_C.z());
         const std::array<std::uint8_t, 3> colour =
             what == 0 ? std::array<std::uint8_t, 3>{240, 240, 235}
                       : (ring ? std::array<std::uint8_t, 3>{242, 89, 25}
@@ -136,6 +139,31 @@ TEST(FindTipMarker, FindsTheSphereCentreBehindItsVisibleSurface) {
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), kQuantisationFloor_m);
 }
 
+// The paper's observable on exact depth: what is left is the digitised disc's centroid (a fraction
+// of a pixel: one pixel is 0.43 mm at 0.3 m with fx 700) and the sphere's perspective (the centroid
+// of its image is not the projection of its centre; micrometres at this size and range).
+TEST(FindTipMarkerAtCentroid, OnExactDepthFindsTheCentreToAFractionOfAPixel) {
+  Scene scene;
+  scene.ring = false;
+  scene.sphere_radius = 0.005;
+  scene.metric_depth = true;
+  const MarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.sphere_radius);
+  ASSERT_TRUE(found.found) << found.reason;
+  EXPECT_EQ(found.points, 1);
+  EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.05e-3);
+}
+
+// On the 16UC1 stream the one pixel's depth is rounded to the millimetre: the error along the ray
+// is up to half of it, plus the floor above.
+TEST(FindTipMarkerAtCentroid, OnMillimetreDepthIsOffByAtMostHalfAQuantum) {
+  Scene scene;
+  scene.ring = false;
+  scene.sphere_radius = 0.005;
+  const MarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.sphere_radius);
+  ASSERT_TRUE(found.found) << found.reason;
+  EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.5e-3 + 0.05e-3);
+}
+
 TEST(Finders, SayWhyWhenNothingIsInView) {
   Scene scene;
   scene.ring_centre_W = Eigen::Vector3d(0, 0, -1);  // under the board
@@ -144,6 +172,10 @@ TEST(Finders, SayWhyWhenNothingIsInView) {
   EXPECT_NE(ring.reason.find("no ring in view"), std::string::npos);
   const MarkerDetection marker = FindTipMarker(scene.Render(), 0.003);
   EXPECT_FALSE(marker.found);
+  const MarkerDetection centroid = FindTipMarkerAtCentroid(scene.Render(), 0.003);
+  EXPECT_FALSE(centroid.found);
+  EXPECT_NE(centroid.reason.find("not in view"), std::string::npos);
+  EXPECT_FALSE(FindTipMarkerAtCentroid(rig::RgbdFrame{}, 0.003).found);
   EXPECT_FALSE(FindRing(rig::RgbdFrame{}, RingGeometry{}).found);
 }
 

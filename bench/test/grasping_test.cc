@@ -17,6 +17,7 @@ RingObservation Seen(const testing::FakeCell& cell, const Method& truth, const E
   o.ring.found = true;
   o.X_BkK = X_BkK;
   o.p_W_ring_true = cell.ring_centre_W;
+  o.p_W_ring_known = cell.ring_centre_W;
   o.ring.p_C = truth.CameraPoseInW(X_BkK).inverse() * cell.ring_centre_W;
   return o;
 }
@@ -58,6 +59,9 @@ TEST(ReachObservedRing, AMisCalibratedArmGetsItsExactlyComputedError) {
   EXPECT_GT(expected, 0.5e-3);  // a test that could fail: the two errors do not cancel here
   EXPECT_NEAR(rows[0].error_m, expected, 1e-12);
   EXPECT_NEAR(rows[1].error_m, 0, 1e-15);
+  // Scored against the known location through the method's own X_WB1, the arm's registration
+  // error is invisible: the wrong X_WB1 maps the goal in and the reported tip back out.
+  EXPECT_NEAR(rows[0].known_location_error_m, 0, 1e-12);
 }
 
 TEST(ReachObservedRing, AWrongHandEyeMovesBothArmsByTheSameCameraError) {
@@ -75,6 +79,9 @@ TEST(ReachObservedRing, AWrongHandEyeMovesBothArmsByTheSameCameraError) {
   // p_W = X_WBk X_KC' p_C = p + X_WBk (X_KC' - X_KC) p_C: a 2 mm shift turned by R_WBk.
   EXPECT_NEAR(rows[0].error_m, 0.002, 1e-12);
   EXPECT_NEAR(rows[1].error_m, 0.002, 1e-12);
+  // The camera chain's error is what the known-location score sees, in full.
+  EXPECT_NEAR(rows[0].known_location_error_m, 0.002, 1e-12);
+  EXPECT_NEAR(rows[1].known_location_error_m, 0.002, 1e-12);
 }
 
 TEST(ReachObservedRing, UnusableMethodsUnfoundRingsAndUnreachableGoalsAreRowsWithReasons) {

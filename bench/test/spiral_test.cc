@@ -75,5 +75,20 @@ TEST(SpiralErrors, AMissedMarkerKeepsTheKinematicError) {
   EXPECT_NE(row.reason.find("not in view"), std::string::npos);
 }
 
+TEST(SpiralErrors, TheCentroidRowsUseTheCentroidFindersMeasurement) {
+  const Method truth = testing::MethodWith("truth", testing::ExampleBases());
+  SpiralFrame frame = ExactFrame(truth, Eigen::Vector3d(0.01, 0.02, 0.03));
+  // The centroid finder 1 mm off along C's z; the sphere fit exact.
+  frame.marker_at_centroid = frame.marker;
+  frame.marker_at_centroid.p_C.z() += 0.001;
+  EXPECT_NEAR(SpiralErrors(truth, frame, SpiralFinder::kSphereFit).camera_vs_true_m, 0, 1e-15);
+  const SpiralRow row = SpiralErrors(truth, frame, SpiralFinder::kCentroid);
+  EXPECT_TRUE(row.measured);
+  EXPECT_NEAR(row.camera_vs_true_m, 0.001, 1e-12);
+  frame.marker_at_centroid.found = false;
+  frame.marker_at_centroid.reason = "not modelled by the fast mode";
+  EXPECT_FALSE(SpiralErrors(truth, frame, SpiralFinder::kCentroid).measured);
+}
+
 }  // namespace
 }  // namespace rigidcal::bench
