@@ -29,6 +29,7 @@ BenchResult ExampleResult() {
     row.location = 1;
     row.reached = true;
     row.error_m = 0.001 * (i + 1);
+    row.known_location_error_m = 0.0002 * (i + 1);
     result.grasping.rows.push_back(row);
     result.moving_ecm.rows.push_back(row);
   }
@@ -51,6 +52,9 @@ BenchResult ExampleResult() {
   spiral.kinematic_vs_true_m = 0.0004;
   spiral.camera_vs_true_m = 0.0003;
   result.spiral.rows.push_back(spiral);
+  spiral.camera_vs_true_m = 0.0012;
+  spiral.kinematic_vs_camera_m = 0.0011;
+  result.spiral.centroid_rows.push_back(spiral);
   result.timings_s = {{"simulate", 1.0}, {"grasping", 2.0}};
   return result;
 }
@@ -68,6 +72,11 @@ TEST(SummaryJson, HasEveryBenchmarkMethodAndRadius) {
   EXPECT_NEAR(s["dual_arm"]["rigidcal"]["r30"]["mean_mm"].get<double>(), 0.3, 1e-12);
   EXPECT_NEAR(s["spiral"]["rigidcal"]["mean_mm"].get<double>(), 0.5, 1e-12);
   EXPECT_NEAR(s["spiral"]["rigidcal"]["camera_vs_true"]["mean_mm"].get<double>(), 0.3, 1e-12);
+  // The paper's observables, each from its own rows.
+  EXPECT_NEAR(s["grasping_known_location"]["rigidcal"]["mean_mm"].get<double>(), 0.3, 1e-12);
+  EXPECT_EQ(s["grasping_known_location"]["tsai"]["count"].get<int>(), 0);
+  EXPECT_NEAR(s["spiral_centroid"]["rigidcal"]["mean_mm"].get<double>(), 1.1, 1e-12);
+  EXPECT_NEAR(s["spiral_centroid"]["rigidcal"]["camera_vs_true"]["mean_mm"].get<double>(), 1.2, 1e-12);
   EXPECT_TRUE(s.contains("moving_ecm"));
   EXPECT_TRUE(s.contains("calibration"));
   EXPECT_EQ(s["meta"]["seed"].get<int>(), 7);
@@ -81,7 +90,7 @@ TEST(WriteBenchOutputs, WritesTheTablesCsvsAndFigures) {
   const std::filesystem::path out = rigidcal::testing::TestTempPath("bench");
   std::filesystem::remove_all(out);
   WriteBenchOutputs(ExampleResult(), out);
-  for (const char* file : {"summary.json", "report.md", "grasping.csv", "dual_arm.csv", "spiral.csv",
+  for (const char* file : {"summary.json", "report.md", "grasping.csv", "dual_arm.csv", "spiral.csv", "spiral_centroid.csv",
                            "moving_ecm.csv", "calibration_errors.csv", "grasping_per_location.png",
                            "dual_arm_r10.png", "dual_arm_r40.png", "spiral_3d.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
