@@ -106,6 +106,17 @@ scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analy
     poses.X_CM_per_capture.push_back(PoseOf(capture.marker.colour_only));
     poses.X_CM_depth_per_capture.push_back(PoseOf(capture.marker.depth_plane));
   }
+  // The ChArUco session: the model's corners, and the pose the dataset's row holds from them.
+  for (size_t j = 0; j < analytic.charuco.size(); ++j) {
+    scenarios::CharucoObservation observation;
+    observation.ids = analytic.charuco[j].ids;
+    observation.corners_px = analytic.charuco[j].corners_px;
+    observation.X_CT = analytic.dataset.charuco_captures.at(j).X_CT;
+    if (!observation.X_CT) {
+      observation.reason = "ChArUco capture " + std::to_string(j) + ": too few corners in view";
+    }
+    poses.charuco.push_back(observation);
+  }
   if (analytic.captures.empty()) {
     poses.calibration.push_back({scenarios::kCameraMethodDepthPlane,
                                  std::nullopt,

@@ -1,6 +1,7 @@
 #include "bench/methods.h"
 
 #include <stdexcept>
+#include <variant>
 
 #include "calib/frames.h"
 
@@ -54,6 +55,20 @@ std::string ArmMethodFor(const std::string& hand_eye_method) {
   return "rigidcal";
 }
 
+std::string SetupOf(const std::string& hand_eye_method, const dataset::Estimate& estimate) {
+  int captures = 0;
+  for (const auto& [key, value] : estimate.diagnostics) {
+    if (key == "setup" && std::holds_alternative<std::string>(value)) return std::get<std::string>(value);
+    if (key == "captures_used" && std::holds_alternative<int>(value)) captures = std::get<int>(value);
+  }
+  if (hand_eye_method == "rigidcal" || hand_eye_method == "rigidcal_procrustes" ||
+      hand_eye_method == "rigidcal_colour_range") {
+    return "chain: touches + capture 0";
+  }
+  return "paper: " + (captures > 0 ? std::to_string(captures) : std::string("the")) +
+         " captures of the board's marker";
+}
+
 std::vector<Method> MethodsOf(const dataset::CalibrationFile& calibration) {
   std::vector<Method> methods;
   for (const auto& [hand_eye_name, hand_eye] : calibration.hand_eye) {
@@ -61,6 +76,7 @@ std::vector<Method> MethodsOf(const dataset::CalibrationFile& calibration) {
     method.name = hand_eye_name;
     method.hand_eye_method = hand_eye_name;
     method.arm_method = ArmMethodFor(hand_eye_name);
+    method.setup = SetupOf(hand_eye_name, hand_eye);
     method.usable = true;
     for (std::string_view arm_view : kArmNames) {
       const std::string arm(arm_view);

@@ -27,6 +27,9 @@ struct Method {
   std::string name;             ///< The row's name: the hand-eye method's key.
   std::string arm_method;       ///< Whose X_WB every arm uses.
   std::string hand_eye_method;  ///< Whose X_KC the camera uses.
+  /// The data its X_KC came from, for the tables (SetupOf): the paper's chain, the paper's AX = XB
+  /// protocol, or the practitioner's ChArUco session.
+  std::string setup;
   bool usable = false;
   std::string reason;  ///< Why not usable (the first unusable part); empty when usable.
   std::map<std::string, Eigen::Isometry3d> X_WB;  ///< "PSM1", "PSM2", "ECM"; when usable.
@@ -52,6 +55,12 @@ rig::CartesianGoal ReachGoal(const Method& method, const std::string& arm,
 /// out), the position alone (the wrist then reaches out towards the target). Throws
 /// rig::UnreachableError (the last attempt's) when neither can be reached.
 void MoveTipTo(rig::Arm& arm, const Method& method, const Eigen::Vector3d& p_W);
+
+/// The setup a hand-eye estimate used, in words: its diagnostics' "setup" where it has one (the
+/// ChArUco methods: "ChArUco: N captures of the 8 x 6 target"), "chain: touches + capture 0" for the
+/// paper's chain (rigidcal, rigidcal_procrustes, rigidcal_colour_range), else "paper: N captures of
+/// the board's marker" (the AX = XB methods on captures.csv, N their captures_used).
+std::string SetupOf(const std::string& hand_eye_method, const dataset::Estimate& estimate);
 
 /// The arm method a hand-eye method is paired with (itself for the paper's two, else rigidcal).
 std::string ArmMethodFor(const std::string& hand_eye_method);

@@ -322,6 +322,12 @@ std::string SeedsText(const BenchResult& result) {
          "calibration.yaml are seed " + std::to_string(result.seeds.front()) + "'s)";
 }
 
+// A table's method cell: the row's name and the setup its X_KC came from (bench/methods.h SetupOf),
+// so that every table says which data each row used.
+std::string MethodLabel(const Method& method) {
+  return method.setup.empty() ? method.name : method.name + " (" + method.setup + ")";
+}
+
 std::string IntervalText(const json& interval) {
   if (!interval.is_array()) return "-";
   return "[" + Fixed(interval[0].get<double>()) + ", " + Fixed(interval[1].get<double>()) + "]";
@@ -338,7 +344,7 @@ void SeedTable(std::ostringstream& md, const BenchResult& result, const json& se
     std::vector<double> values;
     for (const json& v : e.at("per_seed_mean_mm")) values.push_back(v.is_number() ? v.get<double>() : NAN);
     const MeanInterval over = MeanInterval95(values);
-    md << "| " << method.name << " | " << Fixed(over.mean) << " | " << IntervalText(e.at("mean_ci95_mm"))
+    md << "| " << MethodLabel(method) << " | " << Fixed(over.mean) << " | " << IntervalText(e.at("mean_ci95_mm"))
        << " | ";
     if (e.contains("paired_diff_vs_rigidcal_mm")) {
       const json& d = e["paired_diff_vs_rigidcal_mm"];
@@ -393,7 +399,7 @@ void GraspingTable(std::ostringstream& md, const BenchResult& result, const json
     std::string note = UnusableNote(e);
     if (note.empty() && e.at("not_measured").get<int>() > 0)
       note = std::to_string(e.at("not_measured").get<int>()) + " reaches not measured (see CSV)";
-    md << "| " << method.name << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm")
+    md << "| " << MethodLabel(method) << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm")
        << " | " << Cell(e, "std_mm") << " | " << arm_mean("PSM1") << " | " << arm_mean("PSM2")
        << " | " << e.at("count").get<int>() << " | " << note << " |\n";
   }
@@ -427,7 +433,12 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
   md << "Methods: `rigidcal` (the paper: touches + RGB-D, its own ECM registration), "
         "`rigidcal_procrustes` (all dots registered at once), and the AX = XB hand-eye solvers "
         "(`tsai`, OpenCV's, `tsai_depth`) combined with the `rigidcal` touch registration of the "
-        "arms.\n\n";
+        "arms. Each row names its setup in brackets: `chain` (the paper's method: the touches and "
+        "the RGB-D capture 0), `paper` (AX = XB on the paper's protocol: the captures.csv poses "
+        "of the board's 30 mm marker) or `ChArUco` (the practitioner's AX = XB baseline: N ECM "
+        "poses of the ChArUco target chosen by rig/charuco_poses.h's rule; `tsai_charuco`, "
+        "`opencv_park_charuco`, and `refined_charuco`, the reprojection refinement after outlier "
+        "rejection).\n\n";
 
   if (!result.seeds.empty()) SeedSection(md, result, summary);
   md << "## Calibration: ground-truth error of every estimate\n\n"
@@ -491,7 +502,7 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
   md << " ---: | --- |\n";
   for (const Method& method : result.methods) {
     const json& e = summary.at("dual_arm").at(method.name);
-    md << "| " << method.name << " |";
+    md << "| " << MethodLabel(method) << " |";
     int unreached = 0;
     for (double r : result.options.dual_arm.radii_m) {
       const json& s = e.at(RadiusKey(r));
@@ -511,7 +522,7 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
      << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (const Method& method : result.methods) {
     const json& e = summary.at("spiral").at(method.name);
-    md << "| " << method.name << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm") << " | "
+    md << "| " << MethodLabel(method) << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm") << " | "
        << Cell(e, "std_mm") << " | " << Cell(e.at("kinematic_vs_true"), "mean_mm") << " | "
        << Cell(e.at("camera_vs_true"), "mean_mm") << " | " << Cell(e.at("camera_vs_true"), "max_mm")
        << " | " << e.at("count").get<int>() << " | " << UnusableNote(e) << " |\n";
@@ -531,7 +542,7 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
   md << "\n";
   for (const Method& method : result.methods) {
     const json& e = summary.at("moving_ecm").at(method.name);
-    md << "| " << method.name << " |";
+    md << "| " << MethodLabel(method) << " |";
     for (size_t p = 0; p < result.options.moving_ecm.ecm_jp.size(); ++p) {
       const std::string key = std::to_string(p + 1);
       md << " "

@@ -24,6 +24,10 @@ const std::vector<std::string> kCapturesHeader = {
     "ecm_qz",   "ecm_qw",    "color",     "depth",     "marker_x", "marker_y",
     "marker_z", "marker_qx", "marker_qy", "marker_qz", "marker_qw"};
 
+const std::vector<std::string> kCharucoCapturesHeader = {
+    "id",     "ecm_x",    "ecm_y",    "ecm_z",     "ecm_qx",    "ecm_qy",    "ecm_qz",   "ecm_qw",
+    "color",  "target_x", "target_y", "target_z",  "target_qx", "target_qy", "target_qz", "target_qw"};
+
 std::string InputErrorText(const fs::path& file, int line, const std::string& message) {
   std::ostringstream text;
   text << file.string();
@@ -131,6 +135,34 @@ void ReadTouches(Dataset* dataset) {
   }
 }
 
+// An image named in a CSV row: a relative path inside the dataset folder, to a file that exists
+// there and is not a link out of it.
+void CheckImageInFolder(const Dataset& ds, const CsvTable& table, const CsvRow& row,
+                        const std::string& image) {
+  const std::string* name = &image;
+  const Dataset* dataset = &ds;
+  if (name->empty()) return;
+  const fs::path path(*name);
+  if (path.is_absolute() || name->find("..") != std::string::npos) {
+    throw InputError(table.file, row.line,
+                     "image '" + *name + "' must be a path inside the dataset folder");
+  }
+  if (!fs::is_regular_file(dataset->folder / path)) {
+    throw InputError(table.file, row.line,
+                     "image '" + *name + "' does not exist in " + dataset->folder.string());
+  }
+  // A link inside the folder that leads out of it would make the dataset depend on (and a
+  // copy of it silently lose) a file elsewhere.
+  const fs::path real = fs::weakly_canonical(dataset->folder / path);
+  const fs::path root = fs::weakly_canonical(dataset->folder);
+  const auto [mismatch, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+  if (mismatch != root.end()) {
+    throw InputError(table.file, row.line,
+                     "image '" + *name + "' is a link to " + real.string() +
+                         ", outside the dataset folder: copy the file in instead");
+  }
+}
+
 void ReadCaptures(Dataset* dataset) {
   const CsvTable table = ReadCsv(dataset->folder / "captures.csv", kCapturesHeader);
   for (const CsvRow& row : table.rows) {
@@ -147,26 +179,7 @@ void ReadCaptures(Dataset* dataset) {
     capture.color_file = row.fields[8];
     capture.depth_file = row.fields[9];
     for (const std::string* name : {&capture.color_file, &capture.depth_file}) {
-      if (name->empty()) continue;
-      const fs::path path(*name);
-      if (path.is_absolute() || name->find("..") != std::string::npos) {
-        throw InputError(table.file, row.line,
-                         "image '" + *name + "' must be a path inside the dataset folder");
-      }
-      if (!fs::is_regular_file(dataset->folder / path)) {
-        throw InputError(table.file, row.line,
-                         "image '" + *name + "' does not exist in " + dataset->folder.string());
-      }
-      // A link inside the folder that leads out of it would make the dataset depend on (and a
-      // copy of it silently lose) a file elsewhere.
-      const fs::path real = fs::weakly_canonical(dataset->folder / path);
-      const fs::path root = fs::weakly_canonical(dataset->folder);
-      const auto [mismatch, unused] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
-      if (mismatch != root.end()) {
-        throw InputError(table.file, row.line,
-                         "image '" + *name + "' is a link to " + real.string() +
-                             ", outside the dataset folder: copy the file in instead");
-      }
+      CheckImageInFolder(*dataset, table, row, *name);
     }
     if (!capture.depth_file.empty() && capture.color_file.empty()) {
       throw InputError(table.file, row.line, "a depth image without its colour image");
@@ -184,6 +197,54 @@ void ReadCaptures(Dataset* dataset) {
     }
     dataset->captures.push_back(capture);
   }
+}
+
+void ReadCharucoCaptures(Dataset* dataset) {
+  const CsvTable table = ReadCsv(dataset->folder / "charuco_captures.csv", kCharucoCapturesHeader);
+  for (const CsvRow& row : table.rows) {
+    CharucoCapture capture;
+    capture.line = row.line;
+    const double id = ParseNumber(table, row, 0);
+    if (id != static_cast<double>(dataset->charuco_captures.size())) {
+      throw InputError(table.file, row.line,
+                       "capture id " + row.fields[0] + " out of order: expected " +
+                           std::to_string(dataset->charuco_captures.size()) + " (ids count from 0)");
+    }
+    capture.id = static_cast<int>(id);
+    capture.X_BkK = ParsePose(table, row, 1);
+    capture.color_file = row.fields[8];
+    CheckImageInFolder(*dataset, table, row, capture.color_file);
+    int present = 0;
+    for (int k = 9; k < 16; ++k) present += row.fields[static_cast<size_t>(k)].empty() ? 0 : 1;
+    if (present == 7) {
+      capture.X_CT = ParsePose(table, row, 9);
+    } else if (present != 0) {
+      throw InputError(table.file, row.line,
+                       "the target pose needs all 7 columns target_x..target_qw, or none");
+    }
+    if (!capture.X_CT && capture.color_file.empty()) {
+      throw InputError(table.file, row.line, "the capture has neither an image nor a target pose");
+    }
+    dataset->charuco_captures.push_back(capture);
+  }
+}
+
+CharucoTarget ReadCharucoTarget(const YAML::Node& node, const YamlContext& context) {
+  RejectUnknownKeys(node,
+                    {"aruco_dictionary", "squares_x", "squares_y", "square_length_m",
+                     "marker_length_m"},
+                    context);
+  CharucoTarget target;
+  target.aruco_dictionary =
+      ReadString(Require(node, "aruco_dictionary", context), context.Child("aruco_dictionary"));
+  target.squares_x = ReadInteger(Require(node, "squares_x", context), context.Child("squares_x"));
+  target.squares_y = ReadInteger(Require(node, "squares_y", context), context.Child("squares_y"));
+  target.square_length_m =
+      ReadNumber(Require(node, "square_length_m", context), context.Child("square_length_m"));
+  target.marker_length_m =
+      ReadNumber(Require(node, "marker_length_m", context), context.Child("marker_length_m"));
+  if (const std::string why = target.WhyInvalid(); !why.empty()) context.Fail(node, why);
+  return target;
 }
 
 std::string PoseFields(const Eigen::Isometry3d& X) {
@@ -354,7 +415,7 @@ Dataset ReadDataset(const fs::path& folder) {
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
   RejectUnknownKeys(
-      root, {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera", "provenance"},
+      root, {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera", "charuco_target", "provenance"},
       context);
   if (ReadString(Require(root, "format", context), context.Child("format")) != kFormatName) {
     context.Child("format").Fail(root["format"], std::string("expected '") + kFormatName + "'");
@@ -408,6 +469,19 @@ Dataset ReadDataset(const fs::path& folder) {
     Flatten(provenance, "", &dataset.provenance);
   ReadTouches(&dataset);
   ReadCaptures(&dataset);
+  if (const YAML::Node target = root["charuco_target"]) {
+    dataset.charuco_target = ReadCharucoTarget(target, context.Child("charuco_target"));
+    ReadCharucoCaptures(&dataset);
+    for (const CharucoCapture& capture : dataset.charuco_captures) {
+      if (!capture.color_file.empty() && !dataset.camera) {
+        throw InputError(folder / "charuco_captures.csv", capture.line,
+                         "images need intrinsics: dataset.yaml has no 'camera: camera.yaml'");
+      }
+    }
+  } else if (fs::exists(folder / "charuco_captures.csv")) {
+    throw InputError(folder / "charuco_captures.csv", 0,
+                     "ChArUco captures without their target: dataset.yaml has no 'charuco_target'");
+  }
   for (const Capture& capture : dataset.captures) {
     if (!capture.color_file.empty() && !dataset.camera) {
       throw InputError(folder / "captures.csv", capture.line,
@@ -428,6 +502,10 @@ std::vector<fs::path> DatasetFiles(const Dataset& dataset) {
     if (!capture.color_file.empty()) files.push_back(dataset.folder / capture.color_file);
     if (!capture.depth_file.empty()) files.push_back(dataset.folder / capture.depth_file);
   }
+  if (dataset.charuco_target) files.push_back(dataset.folder / "charuco_captures.csv");
+  for (const CharucoCapture& capture : dataset.charuco_captures) {
+    if (!capture.color_file.empty()) files.push_back(dataset.folder / capture.color_file);
+  }
   return files;
 }
 
@@ -445,6 +523,16 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
   out << YAML::EndMap;
   if (dataset.ecm_endoscope) out << YAML::Key << "ecm_endoscope" << YAML::Value << *dataset.ecm_endoscope;
   if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
+  if (dataset.charuco_target) {
+    const CharucoTarget& target = *dataset.charuco_target;
+    out << YAML::Key << "charuco_target" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "aruco_dictionary" << YAML::Value << target.aruco_dictionary;
+    out << YAML::Key << "squares_x" << YAML::Value << target.squares_x;
+    out << YAML::Key << "squares_y" << YAML::Value << target.squares_y;
+    out << YAML::Key << "square_length_m" << YAML::Value << YamlNumber(target.square_length_m);
+    out << YAML::Key << "marker_length_m" << YAML::Value << YamlNumber(target.marker_length_m);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "provenance" << YAML::Value;
   EmitProvenance(out, dataset.provenance);
   out << YAML::EndMap;
@@ -465,6 +553,15 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
                 (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
   }
   WriteFileAtomically(folder / "captures.csv", captures);
+  if (dataset.charuco_target) {
+    std::string charuco = CsvLine(kCharucoCapturesHeader);
+    for (const CharucoCapture& capture : dataset.charuco_captures) {
+      charuco += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," +
+                 capture.color_file + "," +
+                 (capture.X_CT ? PoseFields(*capture.X_CT) : std::string(",,,,,,")) + "\n";
+    }
+    WriteFileAtomically(folder / "charuco_captures.csv", charuco);
+  }
   if (dataset.camera) WriteFileAtomically(folder / "camera.yaml", CameraYamlText(*dataset.camera));
   if (dataset.truth) WriteFileAtomically(folder / "truth.yaml", TruthYamlText(*dataset.truth));
 }

@@ -18,6 +18,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "calib/charuco_target.h"
 #include "dataset/outputs.h"
 
 namespace rigidcal::dataset {
@@ -56,6 +57,16 @@ struct Capture {
   int line = 0;
 };
 
+/// One capture of the ChArUco session (the practitioner's AX = XB baseline, issue 12): the ECM's
+/// reading and the colour image of the target (charuco_captures.csv, docs/dataset-format.md).
+struct CharucoCapture {
+  int id = 0;
+  Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< ECM measured_cp at the capture.
+  std::string color_file;  ///< Relative to the dataset folder; empty when absent.
+  std::optional<Eigen::Isometry3d> X_CT;  ///< An externally measured target pose, when given.
+  int line = 0;
+};
+
 /// Ground truth, present only in simulated datasets.
 struct Truth {
   std::map<std::string, Eigen::Isometry3d> X_WB;  ///< Each arm's base in W.
@@ -83,6 +94,10 @@ struct Dataset {
   Provenance provenance;
   std::vector<Touch> touches;     ///< In file order.
   std::vector<Capture> captures;  ///< Row 0 is the calibration pose.
+  /// The ChArUco target and its session, when the dataset has one (dataset.yaml's charuco_target
+  /// and charuco_captures.csv); independent of `captures` (the paper's protocol).
+  std::optional<CharucoTarget> charuco_target;
+  std::vector<CharucoCapture> charuco_captures;
   std::optional<Truth> truth;
 
   /// The touches of one arm, sorted by dot (1..n, then above); empty if the arm has none.

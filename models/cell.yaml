@@ -33,6 +33,20 @@ cell:
   # (0.254 m at 1280 x 720, facts.md), and sees the whole board past the endoscope.
   camera_mount: {p_KC_m: [0.1, 0, -0.12], rpy_KC_deg: [0, -10, 0]}
   adapter: {p_KA_m: [0, 0, 0.03]}   # the touching adapter's tip A on K, as designed
+  # The practitioner's AX = XB baseline (issue 12): a ChArUco target (OpenCV 4.6
+  # cv::aruco::CharucoBoard; frame T at the chessboard's outer corner, z into the print,
+  # calib/charuco_target.h),
+  # sized to the D435's view at the calibration pose (about 510 x 290 mm at 0.37 m): 200 x 150 mm,
+  # 35 corners, each square 62 px wide in the image. It lies on the board, a 3 mm plate centred on
+  # W, only while its session runs (procedure.charuco_captures), hidden under the table otherwise.
+  charuco:
+    aruco_dictionary: DICT_5X5_100  # 24 markers; another dictionary than the board's
+    squares_x: 8
+    squares_y: 6
+    square_length_m: 0.025
+    marker_length_m: 0.0185         # 74 % of the square: 13 % of white round each marker
+    p_WT_m: [-0.1, 0.075, 0.003]    # T's origin in W (the chessboard centred on W, on the plate's top)
+    yaw_deg: 0                      # T's x turned about W's z from W's x (T's z points into the board)
 
 camera:
   # Colour resolution (depth is aligned to it) and vertical field of view: fy = (H/2)/tan(fovy/2)
@@ -70,6 +84,10 @@ procedure:
   # further poses rotate about non-parallel axes within the joint limits (AX = XB).
   ecm_calibration_jp: [0, 0, 0, 0]
   ecm_further_jp: [[0.12, 0, 0, 0.2], [0, 0.12, 0, -0.2], [-0.1, -0.08, 0.02, 0.3], [0.08, -0.12, 0, -0.3]]
+  # The ChArUco session (the practitioner's AX = XB baseline, charuco_captures.csv): this many ECM
+  # poses chosen by rig/charuco_poses.h's rule (rotations spread over the ECM's envelope, roll
+  # included, the target whole in view), after the paper's captures. 0: no session. 3 to 100.
+  charuco_captures: 15
   park_jp:                        # PSM joints after touching, out of the camera's view
     PSM1: [0, 0, 0, 0, 0, 0]
     PSM2: [0, 0, 0, 0, 0, 0]

@@ -12,10 +12,12 @@
 #include "calib/error_theory.h"
 #include "calib/frames.h"
 #include "calib/hand_eye.h"
+#include "calib/hand_eye_refinement.h"
 #include "calib/opencv/opencv_hand_eye.h"
 #include "calib/version.h"
 #include "scenarios/evaluate.h"
 #include "vision/camera_pipeline.h"
+#include "vision/charuco_detection.h"
 #include "vision/images.h"
 #include "vision/report_image.h"
 
@@ -163,6 +165,12 @@ const std::vector<std::string>& HandEyeMethods() {
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
   MarkerPoses poses;
   for (const dataset::Capture& capture : dataset.captures) poses.X_CM_per_capture.push_back(capture.X_CM);
+  for (const dataset::CharucoCapture& capture : dataset.charuco_captures) {
+    CharucoObservation observation;
+    observation.X_CT = capture.X_CT;
+    if (!capture.X_CT) observation.reason = "ChArUco capture " + std::to_string(capture.id) + " has no target pose";
+    poses.charuco.push_back(observation);
+  }
   CameraMeasurement given{kCameraMethodDepthPlane, std::nullopt, "captures.csv marker columns", {}, ""};
   if (dataset.captures.empty()) {
     given.reason = "captures.csv has no capture";
@@ -211,7 +219,32 @@ CameraMeasurement MeasureCapture(const vision::RgbdFrame& frame, const dataset::
 
 }  // namespace
 
+// The paper's captures (captures.csv) measured on their images.
+MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image);
+
 MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image) {
+  MarkerPoses poses = PaperMarkerPosesFromImages(dataset, report_image);
+  for (size_t j = 0; j < dataset.charuco_captures.size(); ++j) {
+    const dataset::CharucoCapture& capture = dataset.charuco_captures[j];
+    if (capture.color_file.empty()) continue;
+    const cv::Mat color = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
+    const vision::CharucoDetection detection =
+        vision::DetectCharuco(color, *dataset.camera, *dataset.charuco_target);
+    CharucoObservation& observation = poses.charuco[j];
+    observation.ids = detection.ids;
+    observation.corners_px = detection.corners_px;
+    observation.X_CT.reset();
+    observation.reason.clear();
+    if (detection.usable) {
+      observation.X_CT = detection.X_CT;
+    } else {
+      observation.reason = "ChArUco capture " + std::to_string(capture.id) + " (" + capture.color_file + "): " + detection.reason;
+    }
+  }
+  return poses;
+}
+
+MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image) {
   MarkerPoses poses = MarkerPosesFromCaptures(dataset);
   bool any_depth = false;
   for (size_t j = 0; j < dataset.captures.size(); ++j) {
@@ -251,6 +284,121 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::fi
   if (!any_depth) poses.X_CM_depth_per_capture.clear();
   return poses;
 }
+
+namespace {
+
+// The practitioner's AX = XB baseline (issue 12) on the ChArUco session: tsai_charuco and
+// opencv_park_charuco on every capture with a target pose; refined_charuco after outlier rejection
+// on Tsai-Lenz's AX = XB residuals, over the kept captures' corners, started from Tsai-Lenz on them.
+void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses,
+                       const PlausibilityBounds& bounds, dataset::CalibrationFile* file) {
+  HandEyeMotions motions;
+  std::vector<CornerCapture> corners;  // one per motion, in the same order
+  std::vector<int> ids;                // each motion's capture id
+  int unusable = 0;
+  std::string first_unusable;
+  const Eigen::Matrix3Xd p_TQ = dataset.charuco_target->CornersInTarget();
+  for (size_t j = 0; j < dataset.charuco_captures.size(); ++j) {
+    const dataset::CharucoCapture& capture = dataset.charuco_captures[j];
+    const CharucoObservation* observation = j < poses.charuco.size() ? &poses.charuco[j] : nullptr;
+    if (!observation || !observation->X_CT) {
+      ++unusable;
+      if (first_unusable.empty()) {
+        first_unusable = observation ? observation->reason
+                                     : "ChArUco capture " + std::to_string(capture.id) + " not measured";
+      }
+      continue;
+    }
+    motions.X_BkK.push_back(capture.X_BkK);
+    motions.X_CM.push_back(*observation->X_CT);
+    CornerCapture corner;
+    corner.X_BkK = capture.X_BkK;
+    corner.p_TQ.resize(3, static_cast<Eigen::Index>(observation->ids.size()));
+    for (size_t k = 0; k < observation->ids.size(); ++k) {
+      corner.p_TQ.col(static_cast<Eigen::Index>(k)) = p_TQ.col(observation->ids[k]);
+    }
+    corner.uv = observation->corners_px;
+    corners.push_back(corner);
+    ids.push_back(capture.id);
+  }
+  const auto with_session = [&](Estimate estimate) {
+    estimate.diagnostics.emplace_back("setup", "ChArUco: " + std::to_string(dataset.charuco_captures.size()) +
+                                                   " captures of the " +
+                                                   std::to_string(dataset.charuco_target->squares_x) + " x " +
+                                                   std::to_string(dataset.charuco_target->squares_y) + " target");
+    estimate.diagnostics.emplace_back("captures_unusable", unusable);
+    if (!first_unusable.empty()) estimate.diagnostics.emplace_back("first_unusable", first_unusable);
+    return estimate;
+  };
+  std::string why;
+  if (motions.X_BkK.size() < 3) {
+    why = "not run: " + std::to_string(motions.X_BkK.size()) + " of " +
+          std::to_string(dataset.charuco_captures.size()) +
+          " ChArUco captures have a target pose (AX = XB needs 3)" +
+          (first_unusable.empty() ? "" : "; " + first_unusable);
+  } else {
+    why = WhyMotionsDegenerate(motions);
+  }
+  if (!why.empty()) {
+    for (const char* key : {kTsaiCharuco, kOpenCvParkCharuco, kRefinedCharuco}) {
+      file->hand_eye.emplace_back(key, with_session(NotRun(why)));
+    }
+    return;
+  }
+  const HandEyeEstimate tsai = SolveHandEyeTsaiLenz(motions);
+  file->hand_eye.emplace_back(kTsaiCharuco, with_session(GatedAxXb(tsai, bounds)));
+  file->hand_eye.emplace_back(kOpenCvParkCharuco,
+                              with_session(GatedAxXb(SolveHandEyeOpenCv(motions, OpenCvHandEyeMethod::kPark), bounds)));
+
+  const auto refined = [&]() -> Estimate {
+    if (!tsai.summary.usable) return NotRun("its start, Tsai-Lenz, is unusable: " + tsai.summary.reason);
+    const OutlierRejection rejection = RejectHandEyeOutliers(motions, tsai.X_KC);
+    HandEyeMotions kept;
+    std::vector<CornerCapture> kept_corners;
+    for (int k : rejection.inliers) {
+      const auto u = static_cast<size_t>(k);
+      kept.X_BkK.push_back(motions.X_BkK[u]);
+      kept.X_CM.push_back(motions.X_CM[u]);
+      kept_corners.push_back(corners[u]);
+      if (corners[u].uv.cols() == 0) {
+        return NotRun("needs the corners: ChArUco capture " + std::to_string(ids[u]) +
+                      " has a target pose but no image");
+      }
+    }
+    std::string rejected;
+    for (int k : rejection.rejected) rejected += (rejected.empty() ? "" : ", ") + std::to_string(ids[static_cast<size_t>(k)]);
+    if (const std::string degenerate = WhyMotionsDegenerate(kept); !degenerate.empty()) {
+      return NotRun("after rejecting captures [" + rejected + "]: " + degenerate);
+    }
+    const HandEyeEstimate start = SolveHandEyeTsaiLenz(kept);
+    if (!start.summary.usable) return NotRun("Tsai-Lenz on the kept captures: " + start.summary.reason);
+    const RefinedHandEye result = RefineHandEyeOnCorners(
+        *dataset.camera, kept_corners, start.X_KC, MeanTargetInBase(kept.X_BkK, kept.X_CM, start.X_KC));
+    Estimate estimate;
+    estimate.usable = result.summary.usable;
+    estimate.reason = result.summary.reason;
+    if (estimate.usable) estimate.X = result.X_KC;
+    HandEyeSummary residuals;
+    ComputeHandEyeResiduals(kept, result.X_KC, &residuals);
+    const RefinementSummary& r = result.summary;
+    estimate.diagnostics = {{"captures_used", r.captures_used},
+                            {"captures_rejected", static_cast<int>(rejection.rejected.size())},
+                            {"rejected_captures", "[" + rejected + "]"},
+                            {"corners_used", r.corners_used},
+                            {"iterations", r.iterations},
+                            {"reprojection_rms_start_px", r.initial_rms_px},
+                            {"reprojection_rms_px", r.final_rms_px},
+                            {"predicted_rotation_sd_deg", r.predicted_rotation_sd_rad * kDeg},
+                            {"predicted_translation_sd_mm", r.predicted_translation_sd_m * kMm},
+                            {"rotation_residual_deg", residuals.rotation_residual_rad * kDeg},
+                            {"translation_residual_mm", residuals.translation_residual_m * kMm}};
+    GateHandEye(bounds, &residuals, &estimate);
+    return estimate;
+  };
+  file->hand_eye.emplace_back(kRefinedCharuco, with_session(refined()));
+}
+
+}  // namespace
 
 CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses& marker_poses,
                              const CalibrateOptions& options) {
@@ -422,6 +570,8 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     if (why.empty() && !captures_out_of_reach.empty()) why = "not run: an ECM reading is out of reach: " + captures_out_of_reach;
     file.hand_eye.emplace_back(kTsaiDepth, why.empty() ? GatedAxXb(SolveHandEyeTsaiLenz(depth_motions), bounds) : NotRun(why));
   }
+  // The practitioner's AX = XB baseline, on the ChArUco session when the dataset has one.
+  if (dataset.charuco_target) AddCharucoHandEye(dataset, marker_poses, bounds, &file);
   // The selected hand-eye (the paper's chain through the selected arm and camera methods) refused
   // by its gate is a failure; its other causes (the ECM, the camera, capture 0) are listed already.
   const std::string selected_hand_eye =

@@ -21,6 +21,14 @@ inline constexpr const char* kArmMethodProcrustes = "rigidcal_procrustes";
 /// The extra comparison row: the project's Tsai-Lenz on depth-aligned marker poses.
 inline constexpr const char* kTsaiDepth = "tsai_depth";
 
+/// The practitioner's AX = XB baseline (issue 12): the ChArUco session's captures
+/// (charuco_captures.csv), each target pose X_CT from its corners. Tsai-Lenz and OpenCV's Park on
+/// all of them; the refinement after outlier rejection on Tsai-Lenz's AX = XB residuals
+/// (calib/hand_eye_refinement.h), over every kept capture's corner reprojection error.
+inline constexpr const char* kTsaiCharuco = "tsai_charuco";
+inline constexpr const char* kOpenCvParkCharuco = "opencv_park_charuco";
+inline constexpr const char* kRefinedCharuco = "refined_charuco";
+
 /// Hand-eye methods, in table order: the paper's chain through each arm method, the project's
 /// Tsai-Lenz, then OpenCV 4.6's solvers (and, with images, rigidcal_colour_range and tsai_depth
 /// after them).
@@ -45,6 +53,14 @@ struct CameraMeasurement {
   std::string reason;                       ///< Why X_CM is absent.
 };
 
+/// One ChArUco capture as the camera measured it.
+struct CharucoObservation {
+  std::vector<int> ids;         ///< Corner ids seen (calib/charuco_target.h), ascending.
+  Eigen::Matrix2Xd corners_px;  ///< Where (column k: corner ids[k]); empty without an image.
+  std::optional<Eigen::Isometry3d> X_CT;  ///< The target's pose from them; absent when unusable.
+  std::string reason;                     ///< Why X_CT is absent.
+};
+
 /// The camera's measurements of the marker.
 struct MarkerPoses {
   /// Capture 0, one entry per camera method available (the first is the paper's).
@@ -53,6 +69,9 @@ struct MarkerPoses {
   std::vector<std::optional<Eigen::Isometry3d>> X_CM_per_capture;
   /// The same, aligned on depth: the extra row `tsai_depth`. Empty when the captures have no depth.
   std::vector<std::optional<Eigen::Isometry3d>> X_CM_depth_per_capture;
+  /// The ChArUco session, one per charuco_captures.csv row: from the images (corners and pose) or
+  /// the file's target columns (pose only). Empty without a session.
+  std::vector<CharucoObservation> charuco;
 };
 
 /// The marker poses given in captures.csv.

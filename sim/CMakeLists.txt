@@ -32,7 +32,7 @@ if(RIGIDCAL_BUILD_TESTS)
       LABELS unit)
   endforeach()
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator simulate analytic_sensor_rendered)
+  foreach(name egl_context mjcf renderer simulator simulate analytic_sensor_rendered charuco_session)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco

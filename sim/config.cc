@@ -203,6 +203,9 @@ SimulationConfig DefaultSimulationConfig() {
   cell.X_KC.linear() = RotationFromRpy(Eigen::Vector3d(0, -10, 0) * kDeg);
   cell.X_KC.translation() = Eigen::Vector3d(0.10, 0.0, -0.12);
   cell.X_KA.translation() = Eigen::Vector3d(0.0, 0.0, 0.03);
+  // Face up, x along W's x: T's y and z turned down (calib/charuco_target.h).
+  cell.X_WT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  cell.X_WT.translation() = Eigen::Vector3d(-0.1, 0.075, 0.003);
 
   ProcedureConfig& procedure = config.procedure;
   procedure.ecm_calibration_jp = Joints({0, 0, 0, 0});
@@ -281,6 +284,21 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     adapter.ReadVector3("p_KA_m", p_KA);
     adapter.RefuseUnknown();
     c.X_KA.translation() = p_KA;
+    MapReader charuco = cell.Child("charuco");
+    charuco.Read("aruco_dictionary", c.charuco.aruco_dictionary);
+    charuco.Read("squares_x", c.charuco.squares_x);
+    charuco.Read("squares_y", c.charuco.squares_y);
+    charuco.Read("square_length_m", c.charuco.square_length_m);
+    charuco.Read("marker_length_m", c.charuco.marker_length_m);
+    Eigen::Vector3d p_WT = c.X_WT.translation();
+    double yaw_WT_deg = std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kDeg;
+    charuco.ReadVector3("p_WT_m", p_WT);
+    charuco.Read("yaw_deg", yaw_WT_deg);
+    charuco.RefuseUnknown();
+    if (const std::string why = c.charuco.WhyInvalid(); !why.empty()) charuco.Fail("cell.charuco", why);
+    c.X_WT.linear() = Eigen::AngleAxisd(yaw_WT_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                      Eigen::Vector3d(1, -1, -1).asDiagonal();
+    c.X_WT.translation() = p_WT;
     cell.RefuseUnknown();
   }
 
@@ -339,6 +357,14 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
                            std::to_string(kMaxFurtherPoses) + " (each is a rendered capture)");
       }
     }
+    procedure.Read("charuco_captures", p.charuco_captures);
+    // Each capture is a rendered frame held until the dataset is written (see ecm_further_jp).
+    if (p.charuco_captures < 0 || p.charuco_captures == 1 || p.charuco_captures == 2 ||
+        p.charuco_captures > 100) {
+      procedure.Fail("procedure.charuco_captures",
+                     std::to_string(p.charuco_captures) +
+                         ": 0 (no ChArUco session) or 3 to 100 poses (AX = XB needs 3)");
+    }
     MapReader park = procedure.Child("park_jp");
     for (const std::string& arm : park.Keys()) {
       if (arm != kPsm1 && arm != kPsm2) park.Fail("procedure.park_jp." + arm, "only PSMs park");
@@ -382,7 +408,15 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   }
   y << "  camera_mount: {p_KC_m: " << List(c.X_KC.translation())
     << ", rpy_KC_deg: " << List(RpyFromRotation(c.X_KC.linear()) / kDeg) << "}\n"
-    << "  adapter: {p_KA_m: " << List(c.X_KA.translation()) << "}\n";
+    << "  adapter: {p_KA_m: " << List(c.X_KA.translation()) << "}\n"
+    << "  charuco:\n"
+    << "    aruco_dictionary: " << c.charuco.aruco_dictionary << "\n"
+    << "    squares_x: " << c.charuco.squares_x << "\n"
+    << "    squares_y: " << c.charuco.squares_y << "\n"
+    << "    square_length_m: " << Number(c.charuco.square_length_m) << "\n"
+    << "    marker_length_m: " << Number(c.charuco.marker_length_m) << "\n"
+    << "    p_WT_m: " << List(c.X_WT.translation()) << "\n"
+    << "    yaw_deg: " << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kDeg) << "\n";
   y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
     << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
   const NoiseConfig& n = config.noise;
@@ -396,7 +430,7 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   for (size_t i = 0; i < p.ecm_further_jp.size(); ++i) {
     y << (i ? ", " : "") << List(p.ecm_further_jp[i]);
   }
-  y << "]\n  park_jp:\n";
+  y << "]\n  charuco_captures: " << p.charuco_captures << "\n  park_jp:\n";
   for (const auto& [arm, q] : p.park_jp) y << "    " << arm << ": " << List(q) << "\n";
   return y.str();
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calib/board.h"
+#include "calib/charuco_target.h"
 
 namespace rigidcal::sim {
 
@@ -48,6 +49,14 @@ struct CellConfig {
   /// The touching adapter's tip A on the ECM tip K, as designed (on the endoscope's axis).
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();
   double psm1_marker_diameter_m = 0.006;  ///< The coloured sphere on PSM1's tip (spiral test).
+  /// The ChArUco target of the practitioner's AX = XB baseline (issue 12): 8 x 6 squares of 25 mm
+  /// (200 x 150 mm), sized to the D435's view at the calibration pose (about 510 x 290 mm at
+  /// 0.37 m), so that it stays whole in view while the ECM turns the camera.
+  CharucoTarget charuco;
+  /// Where the target lies while its session runs: T in W (calib/charuco_target.h: T's z into the
+  /// print, so R_WT = Rz(yaw) diag(1, -1, -1) for a target lying face up). A 3 mm plate on the
+  /// board, centred on it; hidden under the table otherwise.
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
 };
 
 struct CameraConfig {
@@ -87,6 +96,8 @@ struct ProcedureConfig {
   Eigen::VectorXd ecm_calibration_jp;              ///< ECM joints at capture 0.
   std::vector<Eigen::VectorXd> ecm_further_jp;     ///< ECM joints at captures 1..m (AX = XB).
   std::map<std::string, Eigen::VectorXd> park_jp;  ///< PSM joints out of the view after touching.
+  /// ECM poses of the ChArUco session (rig/charuco_poses.h's rule; 0: no session).
+  int charuco_captures = 15;
 };
 
 struct SimulationConfig {

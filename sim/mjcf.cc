@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sim/mujoco_support.h"
+#include "vision/charuco_detection.h"
 
 namespace rigidcal::sim {
 namespace {
@@ -141,6 +142,27 @@ std::vector<std::uint8_t> MarkerTexturePng(const Board& board) {
   return png;
 }
 
+std::vector<std::uint8_t> CharucoTexturePng(const CharucoTarget& target) {
+  const cv::Mat rgb = vision::CharucoTargetImage(target, kCharucoTexturePxPerSquare,
+                                                 kCharucoTexturePxPerSquare / 2);
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", bgr, png);
+  return png;
+}
+
+Eigen::Isometry3d CharucoBodyPose(const CharucoTarget& target, const Eigen::Isometry3d& X_WT) {
+  // The box's +z face shows the print with its right along +x and its up along +y; T (the
+  // chessboard's top-left corner of the print, y down it, z into it) is turned by pi about x from
+  // the body, and the body's centre lies half the plate's thickness behind the print.
+  Eigen::Isometry3d X_TBody = Eigen::Isometry3d::Identity();
+  X_TBody.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  X_TBody.translation() = Eigen::Vector3d(target.size_m().x() / 2, target.size_m().y() / 2,
+                                          kCharucoThickness_m / 2);
+  return X_WT * X_TBody;
+}
+
 std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
                      const CellTruthGeometry& truth) {
   const Board& board = cell.board;
@@ -163,6 +185,9 @@ std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
     << "  <asset>\n"
     << "    <texture name=\"marker\" type=\"2d\" file=\"" << kMarkerTextureFile << "\"/>\n"
     << "    <material name=\"marker\" texture=\"marker\" texrepeat=\"1 1\" specular=\"0\" "
+       "shininess=\"0\" reflectance=\"0\"/>\n"
+    << "    <texture name=\"charuco\" type=\"2d\" file=\"" << kCharucoTextureFile << "\"/>\n"
+    << "    <material name=\"charuco\" texture=\"charuco\" texrepeat=\"1 1\" specular=\"0\" "
        "shininess=\"0\" reflectance=\"0\"/>\n"
     << "  </asset>\n"
     << "  <worldbody>\n"
@@ -215,6 +240,14 @@ std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
       << "\" rgba=\"0.95 0.35 0.1 1\"/>\n";
   }
   x << "    </body>\n";
+  // The ChArUco target: its printed face (the box's +z face, the print's right along +x and its up
+  // along +y, as the board's marker) spans the chessboard and its margin; hidden until placed.
+  const double margin = cell.charuco.square_length_m / 2;
+  x << "    <body name=\"" << kCharucoBody << "\" mocap=\"true\" pos=\"0 0 -0.6\">\n"
+    << "      <geom name=\"charuco\" type=\"box\" material=\"charuco\" size=\""
+    << MjcfNumbers({cell.charuco.size_m().x() / 2 + margin, cell.charuco.size_m().y() / 2 + margin,
+                    kCharucoThickness_m / 2})
+    << "\"/>\n    </body>\n";
   for (const auto& [name, arm] : truth.arms) {
     WriteArm(x, name, arm, truth.X_WB.at(name), cell, truth, camera);
   }

@@ -23,6 +23,15 @@ namespace rigidcal::sim {
 inline constexpr const char* kCameraName = "d435";
 inline constexpr const char* kRingBody = "ring";
 inline constexpr const char* kMarkerTextureFile = "aruco_marker.png";
+/// The ChArUco target (issue 12): a mocap body, a plate kCharucoThickness_m thick whose top face
+/// carries kCharucoTextureFile (CharucoTexturePng), the chessboard with a white margin of half a
+/// square all round. Hidden under the table until the simulator places it.
+inline constexpr const char* kCharucoBody = "charuco_target";
+inline constexpr const char* kCharucoTextureFile = "charuco_target.png";
+inline constexpr double kCharucoThickness_m = 0.003;
+/// Texture pixels per chessboard square: 8 per millimetre for 25 mm squares, 3 times finer than
+/// the D435 samples the target at 0.37 m (0.4 mm per pixel), so the print is never the limit.
+inline constexpr int kCharucoTexturePxPerSquare = 200;
 /// The board's top, the marker's and the ring's resting surface are W's x-y plane: the board is
 /// four boxes around the marker's square, which fills the hole flush, so that no two faces overlap
 /// in depth anywhere the camera looks (no coplanar faces for the renderer to decide between, and
@@ -51,6 +60,15 @@ std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
 /// The ArUco marker of `board` as a PNG image (cv::aruco::drawMarker), 100 pixels per marker cell.
 /// Throws std::invalid_argument for an unknown dictionary name.
 std::vector<std::uint8_t> MarkerTexturePng(const Board& board);
+
+/// The ChArUco target's print as a PNG (OpenCV 4.6 CharucoBoard::draw through
+/// vision::CharucoTargetImage), kCharucoTexturePxPerSquare a square and half a square of white
+/// margin. Throws std::invalid_argument for an invalid target or unknown dictionary.
+std::vector<std::uint8_t> CharucoTexturePng(const CharucoTarget& target);
+
+/// Where the plate's body (its centre, kCharucoThickness_m / 2 under the printed face) is in W when
+/// its frame T is at X_WT.
+Eigen::Isometry3d CharucoBodyPose(const CharucoTarget& target, const Eigen::Isometry3d& X_WT);
 
 /// OpenCV's predefined dictionary number of a name such as "DICT_4X4_50"; throws
 /// std::invalid_argument for an unknown name.

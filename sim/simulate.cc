@@ -9,10 +9,12 @@
 #include "calib/frames.h"
 #include "calib/version.h"
 #include "dataset/files.h"
+#include "rig/charuco_poses.h"
 #include "rig/touching.h"
 #include "sim/analytic_sensor.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
+#include "vision/charuco_detection.h"
 #include "vision/images.h"
 
 namespace rigidcal::sim {
@@ -164,7 +166,55 @@ class AnalyticCaptureRig : public rig::Rig, rig::Camera {
   std::vector<Eigen::Isometry3d> X_WC_;
 };
 
+// The ChArUco session on any rig: the target laid on the board, the ECM to each pose, one frame
+// each, the ECM's reading after it arrived; the target taken away after.
+struct CharucoFrame {
+  Eigen::Isometry3d X_BkK;
+  rig::RgbdFrame frame;
+};
+std::vector<CharucoFrame> RunCharucoSession(Simulator& simulator, rig::Rig& rig) {
+  std::vector<CharucoFrame> frames;
+  if (simulator.config().procedure.charuco_captures == 0) return frames;
+  const std::vector<Eigen::VectorXd> poses = CharucoSessionPoses(simulator);
+  for (const auto& [arm, q] : simulator.config().procedure.park_jp) rig.arm(arm).move_jp(q);
+  simulator.PlaceCharucoTarget(true);
+  for (const Eigen::VectorXd& q : poses) {
+    rig::Arm& ecm = rig.arm(kEcm);
+    ecm.move_jp(q);
+    CharucoFrame frame;
+    frame.frame = rig.camera().capture();
+    frame.X_BkK = ecm.measured_cp().X_BTip;
+    frames.push_back(std::move(frame));
+  }
+  simulator.PlaceCharucoTarget(false);
+  return frames;
+}
+
+void AddCharucoTarget(const SimulationConfig& config, dataset::Dataset* dataset) {
+  if (config.procedure.charuco_captures == 0) return;
+  dataset->charuco_target = config.cell.charuco;
+}
+
 }  // namespace
+
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
+  const SimulationConfig& config = simulator.config();
+  const std::string ecm(kEcm);
+  // What the lab knows: the ECM's nominal kinematics and designed placement, the mount's design and
+  // where it laid the target.
+  const Eigen::Isometry3d X_BkT = DesignedBasePose(config.cell.arms.at(ecm)).inverse() * config.cell.X_WT;
+  rig::CharucoPoseRule rule;
+  rule.count = config.procedure.charuco_captures;
+  const rig::CharucoPosePlan plan =
+      rig::PlanCharucoPoses(simulator.nominal_arm(ecm), config.procedure.ecm_calibration_jp,
+                            config.cell.X_KC, X_BkT, config.cell.charuco, simulator.intrinsics(), rule);
+  if (!plan.reason.empty()) {
+    throw ConfigError("procedure.charuco_captures: " + std::to_string(rule.count) +
+                      " ChArUco poses cannot be chosen: " + plan.reason +
+                      " (fewer captures, a larger view or a smaller cell.charuco target)");
+  }
+  return plan.q;
+}
 
 std::filesystem::path DefaultConfigPath() { return ModelsDirectory() / "cell.yaml"; }
 
@@ -182,6 +232,19 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
     row.color_file = ImageName("color", capture.id);
     row.depth_file = ImageName("depth", capture.id);
     WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
+  }
+  AddCharucoTarget(config, &dataset);
+  std::vector<CharucoFrame> session = RunCharucoSession(simulator, simulator);
+  for (size_t j = 0; j < session.size(); ++j) {
+    dataset::CharucoCapture row;
+    row.id = static_cast<int>(j);
+    row.X_BkK = session[j].X_BkK;
+    row.color_file = ImageName("charuco", row.id);
+    const rig::RgbdFrame& frame = session[j].frame;
+    vision::WriteColorPng(image_dir / row.color_file,
+                          cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
+                                  const_cast<std::uint8_t*>(frame.rgb.data())));
+    dataset.charuco_captures.push_back(row);
   }
   AddTruth(simulator, &dataset);
   return dataset;
@@ -223,6 +286,46 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
       out.dataset.captures[j].X_CM = capture.marker.depth_plane.X_CM;
     }
     out.captures.push_back(capture);
+  }
+  // The ChArUco session: the target's corners projected from the camera's true pose, with the
+  // model's corner noise (the colour noise's, corner_sigma_px per coordinate), drawn from their own
+  // stream (kAnalyticCamera, index 7) so that the paper's captures draw the same as without it.
+  // The rendered ChArUco corners' own error (cornerSubPix on the rendered saddle points) is not
+  // modelled; docs/fast-mode.md.
+  AddCharucoTarget(config, &out.dataset);
+  AnalyticCaptureRig session_rig(simulator);
+  const std::vector<CharucoFrame> session = RunCharucoSession(simulator, session_rig);
+  std::mt19937_64 charuco_rng = MakeRandom(seed, RandomStream::kAnalyticCamera, 7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const CharucoTarget& target = config.cell.charuco;
+  const Eigen::Matrix3Xd p_TQ = target.CornersInTarget();
+  for (size_t j = 0; j < session.size(); ++j) {
+    AnalyticCharucoCapture capture;
+    capture.X_WC_true = session_rig.X_WC_at_capture().at(j);
+    const Eigen::Isometry3d X_CT = capture.X_WC_true.inverse() * simulator.true_X_WT();
+    std::vector<Eigen::Vector2d> seen;
+    for (Eigen::Index q = 0; q < p_TQ.cols(); ++q) {
+      const Eigen::Vector3d p_CQ = X_CT * Eigen::Vector3d(p_TQ.col(q));
+      const Eigen::Vector2d noise(gauss(charuco_rng), gauss(charuco_rng));
+      const Eigen::Vector2d uv = ProjectToPixel(out.model.camera, p_CQ) + out.model.corner_sigma_px * noise;
+      if (p_CQ.z() <= 0 || uv.x() < 0 || uv.y() < 0 || uv.x() > out.model.camera.width - 1 ||
+          uv.y() > out.model.camera.height - 1) {
+        continue;
+      }
+      capture.ids.push_back(static_cast<int>(q));
+      seen.push_back(uv);
+    }
+    capture.corners_px.resize(2, static_cast<Eigen::Index>(seen.size()));
+    for (size_t k = 0; k < seen.size(); ++k) capture.corners_px.col(static_cast<Eigen::Index>(k)) = seen[k];
+    dataset::CharucoCapture row;
+    row.id = static_cast<int>(j);
+    row.X_BkK = session[j].X_BkK;
+    vision::CharucoDetection detection;
+    vision::EstimateCharucoPoseFromCorners(capture.ids, capture.corners_px, out.model.camera, target,
+                                           {}, &detection);
+    if (detection.usable) row.X_CT = detection.X_CT;
+    out.dataset.charuco_captures.push_back(row);
+    out.charuco.push_back(std::move(capture));
   }
   AddTruth(simulator, &out.dataset);
   return out;

@@ -17,6 +17,10 @@
 #include "sim/config.h"
 
 namespace rigidcal::sim {
+class Simulator;
+}
+
+namespace rigidcal::sim {
 
 /// The default configuration file, models/cell.yaml (every knob documented there, with its unit).
 std::filesystem::path DefaultConfigPath();
@@ -30,6 +34,9 @@ std::filesystem::path DefaultConfigPath();
 /// truth from the simulator's own API (arms' X_WB, X_WC at capture 0, X_KC). The same config and
 /// seed give the same bytes. Throws rig::UnreachableError (arm, target, residual) when the
 /// configured cell cannot be touched, EglError without OpenGL, ConfigError, MujocoError.
+/// With procedure.charuco_captures > 0 the ChArUco session follows (issue 12): the target laid on
+/// the board, the ECM through CharucoSessionPoses, a colour frame at each
+/// (image_dir/images/charuco_NNN.png, charuco_captures.csv), then the target taken away.
 dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
                                  const std::filesystem::path& image_dir);
 
@@ -41,6 +48,14 @@ struct AnalyticCapture {
   AnalyticMarkerObservation marker;
 };
 
+/// One capture of the fast mode's ChArUco session: where the camera truly was and the target's
+/// corners as the analytic model saw them (all of them: the pose rule keeps the target in view).
+struct AnalyticCharucoCapture {
+  Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();
+  std::vector<int> ids;         ///< Corner ids (calib/charuco_target.h), ascending.
+  Eigen::Matrix2Xd corners_px;  ///< The true corners projected, plus Gaussian noise.
+};
+
 /// The fast mode's dataset: no images; each capture's marker measurements instead.
 struct AnalyticDataset {
   /// As SimulateDataset's, without image files: the same touches, ECM readings, truth and
@@ -49,8 +64,16 @@ struct AnalyticDataset {
   /// captures.csv marker columns) holds the depth-plane pose, the paper's measurement, when usable.
   dataset::Dataset dataset;
   std::vector<AnalyticCapture> captures;  ///< In capture order.
+  /// The ChArUco session's captures, in order (charuco_captures.csv's target columns hold each one's
+  /// pose from these corners).
+  std::vector<AnalyticCharucoCapture> charuco;
   AnalyticSensorModel model;              ///< The model that measured them.
 };
+
+/// The ECM poses of the configured cell's ChArUco session (rig/charuco_poses.h's rule, planned on
+/// the nominal ECM, the designed base placement and camera mount, and the configured X_WT).
+/// Throws ConfigError naming procedure.charuco_captures when the rule cannot find that many.
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator);
 
 /// The fast mode of SimulateDataset (issue 6): the same simulator and touching procedure, but the
 /// captures render nothing; the marker measurements come from the analytic sensor model

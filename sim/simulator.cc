@@ -171,7 +171,8 @@ Simulator::Simulator(const SimulationConfig& config, std::uint64_t seed,
   geometry.X_KA = X_KA_true_;
 
   mjcf_ = CellMjcf(config_.cell, config_.camera, geometry);
-  model_ = LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)}});
+  model_ = LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)},
+                                    {kCharucoTextureFile, CharucoTexturePng(config_.cell.charuco)}});
   data_ = MakeData(*model_);
   for (const auto& [arm, urdf] : geometry.arms) {
     for (const UrdfJoint& joint : urdf.joints) {
@@ -185,6 +186,7 @@ Simulator::Simulator(const SimulationConfig& config, std::uint64_t seed,
   camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA, kCameraName);
   const int ring_body = mj_name2id(model_.get(), mjOBJ_BODY, kRingBody);
   ring_mocap_ = model_->body_mocapid[ring_body];
+  charuco_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kCharucoBody)];
   camera_ = std::make_unique<SimCamera>(*this);
   // Start with the PSMs parked and the ECM at the calibration pose, when the plan says so.
   for (const auto& [arm, q] : config_.procedure.park_jp) SetTrueJoints(arm, q);
@@ -283,6 +285,18 @@ void Simulator::PlaceRing(int location) {
     const Eigen::Vector2d& xy = locations[static_cast<size_t>(location - 1)];
     pos[0] = xy.x(), pos[1] = xy.y(), pos[2] = config_.cell.ring_tube_diameter_m / 2;
   }
+  Forward();
+}
+
+void Simulator::PlaceCharucoTarget(bool visible) {
+  mjtNum* pos = data_->mocap_pos + 3 * charuco_mocap_;
+  mjtNum* quat = data_->mocap_quat + 4 * charuco_mocap_;
+  Eigen::Isometry3d X_WBody = Eigen::Isometry3d::Identity();
+  X_WBody.translation() = Eigen::Vector3d(0, 0, -0.6);
+  if (visible) X_WBody = CharucoBodyPose(config_.cell.charuco, config_.cell.X_WT);
+  const Eigen::Quaterniond q(X_WBody.linear());
+  for (int i = 0; i < 3; ++i) pos[i] = X_WBody.translation()[i];
+  quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();  // MuJoCo: w first
   Forward();
 }
 

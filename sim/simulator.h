@@ -91,6 +91,11 @@ class Simulator : public rig::Rig {
   void SeedReadingNoise(std::uint32_t run);
   /// Puts the ring at location 1..9 of the cell (0 hides it under the table).
   void PlaceRing(int location);
+  /// Lays the ChArUco target on the board at the configured X_WT (true), or hides it under the
+  /// table (false; the default).
+  void PlaceCharucoTarget(bool visible);
+  /// Where the ChArUco target's frame T truly is in W while placed (the configured X_WT).
+  Eigen::Isometry3d true_X_WT() const { return config_.cell.X_WT; }
   /// The D435's frame without noise (exact colour and linear depth, metres).
   RenderedFrame RenderExact();
   CameraIntrinsics intrinsics() const;
@@ -120,7 +125,7 @@ class Simulator : public rig::Rig {
   DataPtr data_;
   std::map<std::string, std::vector<int>> qpos_address_;
   std::map<std::string, int> tip_site_;
-  int camera_id_ = -1, ring_mocap_ = -1;
+  int camera_id_ = -1, ring_mocap_ = -1, charuco_mocap_ = -1;
   std::map<std::string, std::unique_ptr<SimArm>> arms_;
   std::unique_ptr<SimCamera> camera_;
   std::shared_ptr<EglContext> context_;

@@ -52,6 +52,22 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   }
   EXPECT_TRUE(camera_checked) << "no camera.X_WC row for rigidcal";
 
+  // The practitioner's baseline (issue 12, item 3): the reprojection refinement on the ChArUco
+  // session is exact on exact data (calib/test/hand_eye_refinement_test.cc), so with the arms
+  // exact it must come out within the same floor on rendered corners: 0.05 mm / 0.01 deg on X_KC,
+  // what the paper's X_WC must meet (the camera 0.37 m from the target, as X_WC's range).
+  bool refined_checked = false;
+  for (const scenarios::ErrorRow& row : result.calibration_errors) {
+    if (row.transform != "hand_eye.X_KC" || row.method != "refined_charuco") continue;
+    ASSERT_TRUE(row.usable) << row.reason;
+    EXPECT_LT(row.translation_mm, kFloor_mm);
+    EXPECT_LT(row.rotation_deg, kFloor_deg);
+    std::printf("noise-free floor: refined_charuco X_KC %.4f mm, %.5f deg\n", row.translation_mm,
+                row.rotation_deg);
+    refined_checked = true;
+  }
+  EXPECT_TRUE(refined_checked) << "no hand_eye.X_KC row for refined_charuco";
+
   std::vector<double> grasping, moving, spiral;
   for (const bench::GraspRow& row : result.grasping.rows) {
     if (row.method == "rigidcal" && row.reached) grasping.push_back(row.error_m);
