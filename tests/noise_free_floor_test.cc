@@ -56,6 +56,11 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   // session is exact on exact data (calib/test/hand_eye_refinement_test.cc), so with the arms
   // exact it must come out within the same floor on rendered corners: 0.05 mm / 0.01 deg on X_KC,
   // what the paper's X_WC must meet (the camera 0.37 m from the target, as X_WC's range).
+  // Measured, seed 7: 0.033 mm and 0.0048 degrees (15 captures, about 500 rendered corners; the
+  // single views' poses err by up to 0.10 mm and 0.064 degrees, sim/test/charuco_session_test.cc,
+  // and the refinement over all of them averages that down). Before the second cornerSubPix on
+  // OpenCV 4.6's ChArUco corners (vision/charuco_detection.cc) their common +0.5 px offset alone
+  // moved each view by 0.3 mm.
   bool refined_checked = false;
   for (const scenarios::ErrorRow& row : result.calibration_errors) {
     if (row.transform != "hand_eye.X_KC" || row.method != "refined_charuco") continue;
