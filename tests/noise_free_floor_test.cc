@@ -52,6 +52,27 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   }
   EXPECT_TRUE(camera_checked) << "no camera.X_WC row for rigidcal";
 
+  // The practitioner's baseline (issue 12, item 3): the reprojection refinement on the ChArUco
+  // session is exact on exact data (calib/test/hand_eye_refinement_test.cc), so with the arms
+  // exact it must come out within the same floor on rendered corners: 0.05 mm / 0.01 deg on X_KC,
+  // what the paper's X_WC must meet (the camera 0.37 m from the target, as X_WC's range).
+  // Measured, seed 7: 0.033 mm and 0.0048 degrees (15 captures, about 500 rendered corners; the
+  // single views' poses err by up to 0.10 mm and 0.064 degrees, sim/test/charuco_session_test.cc,
+  // and the refinement over all of them averages that down). Before the second cornerSubPix on
+  // OpenCV 4.6's ChArUco corners (vision/charuco_detection.cc) their common +0.5 px offset alone
+  // moved each view by 0.3 mm.
+  bool refined_checked = false;
+  for (const scenarios::ErrorRow& row : result.calibration_errors) {
+    if (row.transform != "hand_eye.X_KC" || row.method != "refined_charuco") continue;
+    ASSERT_TRUE(row.usable) << row.reason;
+    EXPECT_LT(row.translation_mm, kFloor_mm);
+    EXPECT_LT(row.rotation_deg, kFloor_deg);
+    std::printf("noise-free floor: refined_charuco X_KC %.4f mm, %.5f deg\n", row.translation_mm,
+                row.rotation_deg);
+    refined_checked = true;
+  }
+  EXPECT_TRUE(refined_checked) << "no hand_eye.X_KC row for refined_charuco";
+
   std::vector<double> grasping, moving, spiral;
   for (const bench::GraspRow& row : result.grasping.rows) {
     if (row.method == "rigidcal" && row.reached) grasping.push_back(row.error_m);
