@@ -12,6 +12,12 @@ rigidcal_library(sim
     Eigen3::Eigen
   PRIVATE_DEPENDS rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
     opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
+# The whole-image pixel passes (sim/pixel_pass.h): vectorisable sqrt, round and selects, and no
+# contraction into FMA, so that their AVX2 and baseline versions give the same bytes.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(renderer.cc rgbd_noise.cc PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+endif()
 target_compile_definitions(rigidcal_sim PRIVATE
   RIGIDCAL_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
@@ -25,7 +31,7 @@ target_link_libraries(rigidcal_render_bench PRIVATE rigidcal::sim rigidcal_warni
 if(RIGIDCAL_BUILD_TESTS)
   add_library(rigidcal_sim_testing STATIC test/mujoco_fixture.cc)
   target_link_libraries(rigidcal_sim_testing PUBLIC rigidcal::sim GTest::gtest PRIVATE rigidcal_warnings)
-  foreach(name mujoco_support config urdf_arm arm_error rgbd_noise analytic_sensor)
+  foreach(name mujoco_support config urdf_arm arm_error rgbd_noise counter_random analytic_sensor)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing

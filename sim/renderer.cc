@@ -6,8 +6,33 @@
 #include <sstream>
 
 #include "sim/mujoco_support.h"
+#include "sim/pixel_pass.h"
 
 namespace rigidcal::sim {
+namespace {
+
+/// Rows [first, end) of the converted frame from the raw bottom-up buffers: the colour row copied,
+/// the depth linearised, z = near / (1 - d (1 - near / far)) in double as LinearDepth computes it,
+/// 0 where d = 1 (the far plane: nothing there). Branch-free: it vectorises.
+RIGIDCAL_PIXEL_PASS void ConvertRows(const std::uint8_t* raw_rgb, const float* raw_depth, int width,
+                                     int height, int first, int end, double near_m, double far_m,
+                                     std::uint8_t* rgb, float* depth_m) {
+  const size_t W = static_cast<size_t>(width), row_rgb = 3 * W;
+  const double near_over_far = 1.0 - near_m / far_m;
+  for (int row = first; row < end; ++row) {
+    // mjr_readPixels fills rows bottom-up; OpenCV's images are top-down.
+    const size_t from = static_cast<size_t>(height - 1 - row), to = static_cast<size_t>(row);
+    std::copy_n(raw_rgb + from * row_rgb, row_rgb, rgb + to * row_rgb);
+    const float* d = raw_depth + from * W;
+    float* z = depth_m + to * W;
+    for (size_t col = 0; col < W; ++col) {
+      const float linear = static_cast<float>(near_m / (1.0 - d[col] * near_over_far));
+      z[col] = d[col] >= 1.0f ? 0.0f : linear;
+    }
+  }
+}
+
+}  // namespace
 
 Eigen::Isometry3d X_GC() {
   return Eigen::Isometry3d(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
@@ -127,18 +152,8 @@ RenderedFrame Renderer::Render(mjData& data, int camera_id) {
   frame.height = height_;
   frame.rgb.resize(raw_rgb_.size());
   frame.depth_m.resize(raw_depth_.size());
-  const size_t row_rgb = static_cast<size_t>(width_) * 3;
-  for (int row = 0; row < height_; ++row) {
-    // mjr_readPixels fills rows bottom-up; OpenCV's images are top-down.
-    const size_t from = static_cast<size_t>(height_ - 1 - row), to = static_cast<size_t>(row);
-    std::copy_n(raw_rgb_.data() + from * row_rgb, row_rgb, frame.rgb.data() + to * row_rgb);
-    const float* d = raw_depth_.data() + from * static_cast<size_t>(width_);
-    float* z = frame.depth_m.data() + to * static_cast<size_t>(width_);
-    for (int col = 0; col < width_; ++col) {
-      // d = 1 is the far plane: nothing there.
-      z[col] = d[col] >= 1.0f ? 0.0f : static_cast<float>(LinearDepth(d[col], near_m, far_m));
-    }
-  }
+  ConvertRows(raw_rgb_.data(), raw_depth_.data(), width_, height_, 0, height_, near_m, far_m,
+              frame.rgb.data(), frame.depth_m.data());
   return frame;
 }
 

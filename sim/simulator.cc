@@ -1,6 +1,7 @@
 #include "sim/simulator.h"
 
 #include <cmath>
+#include <future>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -109,10 +110,27 @@ class Simulator::SimCamera : public rig::Camera {
   explicit SimCamera(Simulator& simulator) : sim_(simulator) {}
   CameraIntrinsics intrinsics() const override { return sim_.intrinsics(); }
   rig::RgbdFrame capture() override {
-    RenderedFrame frame = sim_.RenderExact();
+    // One key per capture from each stream (rgbd_noise.h): the noise of capture n of a run is the
+    // same whatever the threads that draw it. The draws depend on the keys alone, so a second
+    // thread makes them while this one renders (llvmpipe leaves a core idle for part of a frame).
+    const NoiseConfig& noise = sim_.config_.noise;
+    const std::uint64_t depth_key = sim_.depth_rng_(), colour_key = sim_.color_rng_();
+    const int width = sim_.config_.camera.width, height = sim_.config_.camera.height;
+    std::future<void> drawn = std::async(std::launch::async, [&] {
+      DrawFrameNoise(noise, width, height, depth_key, colour_key, draws_);
+    });
+    RenderedFrame frame;
+    try {
+      frame = sim_.RenderExact();
+    } catch (...) {
+      drawn.wait();
+      throw;
+    }
+    drawn.get();
     const CameraIntrinsics camera = sim_.intrinsics();
-    ApplyDepthNoise(sim_.config_.noise, camera, frame, sim_.depth_rng_);
-    ApplyColorNoise(sim_.config_.noise, frame, sim_.color_rng_);
+    const int threads = PixelPassThreads();
+    ApplyDepthNoise(noise, camera, frame, draws_, threads);
+    ApplyColorNoise(noise, frame, draws_, threads);
     rig::RgbdFrame out;
     out.camera = camera;
     out.rgb = std::move(frame.rgb);
@@ -125,6 +143,7 @@ class Simulator::SimCamera : public rig::Camera {
 
  private:
   Simulator& sim_;
+  FrameDraws draws_;  ///< The last capture's, its buffers reused.
 };
 
 // --- the simulator ------------------------------------------------------------------------------

@@ -6,11 +6,12 @@
 //   bare:    Renderer::RenderRaw: the scene updated once, the colour pass and the depth pass each
 //            rendered and read (sim/renderer.h)
 //   ours:    the same, plus row flip, depth linearisation, the D435 noise model and the conversion
-//   to
-//            uint16 millimetres (Simulator's camera().capture())
+//            to uint16 millimetres (Simulator's camera().capture()), and then each of its steps
+//            timed alone
 //   rigidcal_render_bench [FRAMES] [WIDTH HEIGHT]
 // Prints one line per loop; not a test.
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <iostream>
 #include <vector>
@@ -18,16 +19,24 @@
 #include "sim/config.h"
 #include "sim/mjcf.h"
 #include "sim/renderer.h"
+#include "sim/rgbd_noise.h"
 #include "sim/simulator.h"
 
 namespace {
+
+// The process's CPU time over all its threads (llvmpipe rasterises in threads of its own).
+double ProcessCpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double last_cpu_ms_per_frame = 0;  // of the last FramesPerSecond loop
 
 template <typename F>
 double FramesPerSecond(int frames, F&& render) {
   render();  // warm up: textures uploaded, caches filled
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ProcessCpuSeconds();
   for (int i = 0; i < frames; ++i) render();
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  last_cpu_ms_per_frame = (ProcessCpuSeconds() - cpu_start) * 1e3 / frames;
   return frames / elapsed.count();
 }
 
@@ -78,15 +87,47 @@ int main(int argc, char** argv) {
   mjv_freeScene(&scene);
   const double bare_fps =
       FramesPerSecond(frames, [&] { bare.RenderRaw(*data, camera_id, rgb.data(), depth.data()); });
+  const double bare_cpu_ms = last_cpu_ms_per_frame;
   const double ours_fps = FramesPerSecond(frames, [&] { (void)simulator.camera().capture(); });
+  const double ours_cpu_ms = last_cpu_ms_per_frame;
+  // Where a capture's time goes: its steps, each timed alone in this thread (the capture makes the
+  // draws in a second thread during the render).
+  const rigidcal::CameraIntrinsics intrinsics = simulator.intrinsics();
+  const int threads = PixelPassThreads();
+  FrameDraws draws;
+  double stage_ms[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i <= frames; ++i) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    DrawFrameNoise(config.noise, config.camera.width, config.camera.height,
+                   static_cast<std::uint64_t>(2 * i), static_cast<std::uint64_t>(2 * i + 1), draws);
+    const auto t1 = Clock::now();
+    RenderedFrame frame = simulator.RenderExact();
+    const auto t2 = Clock::now();
+    ApplyDepthNoise(config.noise, intrinsics, frame, draws, threads);
+    const auto t3 = Clock::now();
+    ApplyColorNoise(config.noise, frame, draws, threads);
+    const auto t4 = Clock::now();
+    const std::vector<std::uint16_t> depth_mm = DepthToMillimetres(frame.depth_m);
+    const auto t5 = Clock::now();
+    if (i == 0) continue;  // the warm-up
+    const Clock::time_point t[] = {t0, t1, t2, t3, t4, t5};
+    for (int k = 0; k < 5; ++k) {
+      stage_ms[k] += std::chrono::duration<double, std::milli>(t[k + 1] - t[k]).count() / frames;
+    }
+  }
   std::cout << "renderer: " << context->description() << "\n"
             << "resolution: " << config.camera.width << " x " << config.camera.height << ", "
             << frames << " frames each\n"
             << "one multisampled pass (update + render + read): " << one_pass_fps << " fps, "
             << 1e3 / one_pass_fps << " ms/frame\n"
             << "bare renderer (update + colour pass + depth pass): " << bare_fps << " fps, " << 1e3 / bare_fps
-            << " ms/frame\n"
+            << " ms/frame (CPU " << bare_cpu_ms << " ms/frame)\n"
             << "rigidcal capture (+ flip, linearise, noise, uint16 mm): " << ours_fps << " fps, "
-            << 1e3 / ours_fps << " ms/frame\n";
+            << 1e3 / ours_fps << " ms/frame (CPU " << ours_cpu_ms << " ms/frame)\n"
+            << "its steps alone, ms/frame: the draws " << stage_ms[0]
+            << " (in a second thread, during the render), render + flip + linearise "
+            << stage_ms[1] << ", depth model " << stage_ms[2] << ", colour noise " << stage_ms[3]
+            << ", uint16 mm " << stage_ms[4] << " (" << threads << " threads)\n";
   return 0;
 }

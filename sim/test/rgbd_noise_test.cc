@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/counter_random.h"
+
 namespace rigidcal::sim {
 namespace {
 
@@ -136,6 +138,154 @@ TEST(RgbdNoiseTest, ColourNoiseHasTheConfiguredSpreadAndNoBias) {
   const double mean = sum / n, std_dev = std::sqrt(sum_sq / n - mean * mean);
   EXPECT_NEAR(mean, 128.0, 0.01);
   EXPECT_NEAR(std_dev / std::sqrt(4.0 + 1.0 / 12.0), 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace rigidcal::sim
+
+namespace rigidcal::sim {
+namespace {
+
+// A frame with what the masks look at: a tilted plane, a step, a hole and grazing pixels.
+RenderedFrame Scene(int width, int height) {
+  RenderedFrame frame;
+  frame.width = width, frame.height = height;
+  frame.depth_m.resize(static_cast<size_t>(width) * height);
+  frame.rgb.resize(static_cast<size_t>(width) * height * 3);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const size_t i = static_cast<size_t>(v) * width + u;
+      float z = 0.37f + 0.0004f * u + 0.0002f * v;
+      if (u > width / 2) z += 0.05f;                      // a depth step
+      if ((u - 10) * (u - 10) + (v - 10) * (v - 10) < 9) z = 0;  // a hole
+      if (u > width - 6) z = 0.3f + 0.02f * u;             // a nearly edge-on strip
+      frame.depth_m[i] = z;
+      for (int k = 0; k < 3; ++k) frame.rgb[3 * i + k] = static_cast<std::uint8_t>((u * 7 + v * 3 + k * 50) % 256);
+    }
+  }
+  return frame;
+}
+
+TEST(RgbdNoiseTest, TheSameKeyGivesTheSameBytesWhateverTheThreadsAndThePath) {
+  const NoiseConfig noise;  // every knob on, as the simulator's default
+  const CameraIntrinsics camera = Camera(160, 90);
+  const RenderedFrame scene = Scene(160, 90);
+  RenderedFrame one = scene;
+  ApplyDepthNoise(noise, camera, one, 77, 1);
+  ApplyColorNoise(noise, one, 78, 1);
+  for (int threads : {2, 3, 7}) {
+    RenderedFrame many = scene;
+    ApplyDepthNoise(noise, camera, many, 77, threads);
+    ApplyColorNoise(noise, many, 78, threads);
+    EXPECT_EQ(many.depth_m, one.depth_m) << threads << " threads";
+    EXPECT_EQ(many.rgb, one.rgb) << threads << " threads";
+  }
+  // The draws made beforehand (the capture's path) give the same bytes as the keys.
+  FrameDraws draws;
+  DrawFrameNoise(noise, 160, 90, 77, 78, draws);
+  RenderedFrame drawn = scene;
+  ApplyDepthNoise(noise, camera, drawn, draws, 2);
+  ApplyColorNoise(noise, drawn, draws, 2);
+  EXPECT_EQ(drawn.depth_m, one.depth_m);
+  EXPECT_EQ(drawn.rgb, one.rgb);
+  // The generator's stream: pixel i's deviate is NormalDeviate(key, i) (rgbd_noise.h), so a valid
+  // pixel of the plane is its depth, scaled, plus RMS_z times that deviate, on the 1 mm grid.
+  const size_t i = 40 * 160 + 30;
+  const double z = scene.depth_m[i];
+  const double expected = z * (1 + noise.depth_scale_bias) + DepthNoiseRms(noise, z) * NormalDeviate(77, i);
+  EXPECT_NEAR(one.depth_m[i], 1e-3 * std::round(expected * 1e3), 1e-7);
+  // Another key, other noise.
+  RenderedFrame other = scene;
+  ApplyDepthNoise(noise, camera, other, 79, 1);
+  EXPECT_NE(other.depth_m, one.depth_m);
+}
+
+TEST(RgbdNoiseTest, TheMasksAreThoseOfThePixelByPixelModel) {
+  // The masks of the vectorised pass against the model written out pixel by pixel in double
+  // (the pass's edge test is exact; its grazing test in float may differ only where the incidence
+  // is within float rounding of the limit, which this scene does not have).
+  NoiseConfig noise = NoiseConfig::Zero();
+  noise.disparity_search_px = 126;
+  noise.depth_edge_jump_mm = 10;
+  noise.grazing_margin_deg = 5;
+  const CameraIntrinsics camera = Camera(160, 90);
+  RenderedFrame frame = Scene(160, 90);
+  const RenderedFrame exact = frame;
+  ApplyDepthNoise(noise, camera, frame, 1, 2);
+  const int W = 160, H = 90;
+  auto at = [&](int u, int v) { return exact.depth_m[static_cast<size_t>(v) * W + u]; };
+  int invalidated = 0;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const float z0 = at(u, v);
+      bool invalid = z0 > 0 && z0 < MinimumRange(noise);
+      if (z0 > 0 && u > 0 && v > 0 && u + 1 < W && v + 1 < H) {
+        bool all_valid = true;
+        for (float zn : {at(u - 1, v), at(u + 1, v), at(u, v - 1), at(u, v + 1)}) {
+          if (zn <= 0 || std::abs(zn - z0) > 0.010) invalid = true;
+          all_valid = all_valid && zn > 0;
+        }
+        if (all_valid) {
+          auto point = [&](int uu, int vv) {
+            const double zz = at(uu, vv);
+            return Eigen::Vector3d((uu - camera.cx) / camera.fx * zz, (vv - camera.cy) / camera.fy * zz, zz);
+          };
+          const Eigen::Vector3d n = (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
+          const Eigen::Vector3d ray = point(u, v);
+          if (std::abs(n.dot(ray)) < std::sin(5 * std::numbers::pi / 180) * n.norm() * ray.norm()) invalid = true;
+        }
+      }
+      const float expected = z0 <= 0 ? z0 : (invalid ? 0.0f : z0);
+      ASSERT_EQ(frame.depth_m[static_cast<size_t>(v) * W + u], expected) << "pixel " << u << ", " << v;
+      invalidated += invalid ? 1 : 0;
+    }
+  }
+  EXPECT_GT(invalidated, 100) << "the scene exercises the masks";
+}
+
+TEST(RgbdNoiseTest, DepthNoiseIsIndependentBetweenNeighbouringPixels) {
+  // A flat frame at 0.6 m (RMS 1.1 mm, no quantisation): the noise of horizontal and vertical
+  // neighbours is uncorrelated, and of two keys too, within 5 standard errors (1/sqrt(N)).
+  NoiseConfig noise = NoiseConfig::Zero();
+  noise.depth_subpixel = 0.08;
+  const int W = 640, H = 360;
+  RenderedFrame frame = Flat(W, H, 0.6f), second = Flat(W, H, 0.6f);
+  ApplyDepthNoise(noise, Camera(W, H), frame, 11, 1);
+  ApplyDepthNoise(noise, Camera(W, H), second, 12, 1);
+  const double sigma = DepthNoiseRms(noise, 0.6);
+  auto e = [&](const RenderedFrame& f, int u, int v) {
+    return (f.depth_m[static_cast<size_t>(v) * W + u] - 0.6) / sigma;
+  };
+  double right = 0, down = 0, keys = 0, n = 0;
+  for (int v = 0; v + 1 < H; ++v) {
+    for (int u = 0; u + 1 < W; ++u) {
+      right += e(frame, u, v) * e(frame, u + 1, v);
+      down += e(frame, u, v) * e(frame, u, v + 1);
+      keys += e(frame, u, v) * e(second, u, v);
+      n += 1;
+    }
+  }
+  EXPECT_NEAR(right / n, 0.0, 5 / std::sqrt(n));
+  EXPECT_NEAR(down / n, 0.0, 5 / std::sqrt(n));
+  EXPECT_NEAR(keys / n, 0.0, 5 / std::sqrt(n));
+}
+
+TEST(RgbdNoiseTest, MillimetresRoundHalvesAwayFromZeroAndDropTheUnrepresentable) {
+  const std::vector<float> depth_m = {0.0f, 0.0625f, 0.3924f, 65.535f, 65.6f, 70.0f, -0.1f};
+  const std::vector<std::uint16_t> mm = DepthToMillimetres(depth_m);
+  EXPECT_EQ(mm, (std::vector<std::uint16_t>{0, 63, 392, 65535, 0, 0, 0}));
+}
+
+TEST(RgbdNoiseTest, DrawsOfAnotherSizeAreRefused) {
+  const NoiseConfig noise;
+  FrameDraws draws;
+  DrawFrameNoise(noise, 20, 10, 1, 2, draws);
+  RenderedFrame frame = Flat(20, 11, 0.4f);
+  EXPECT_THROW(ApplyDepthNoise(noise, Camera(20, 11), frame, draws), std::invalid_argument);
+  EXPECT_THROW(ApplyColorNoise(noise, frame, draws), std::invalid_argument);
+  EXPECT_THROW(DrawFrameNoise(noise, -1, 10, 1, 2, draws), std::invalid_argument);
+  frame.depth_m.pop_back();
+  EXPECT_THROW(ApplyDepthNoise(noise, Camera(20, 11), frame, 1), std::invalid_argument);
 }
 
 }  // namespace
