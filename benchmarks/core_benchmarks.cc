@@ -1,6 +1,7 @@
 // Speed of each stage, each next to its limit in the same run (docs/performance.md):
 //   the calibration core: plane fit, board frames, Tsai-Lenz, OpenCV's solvers;
-//   depth image to points, against a plain copy of the same bytes;
+//   depth image to points (a double matrix, and an organised float32 cloud), against a plain copy
+//   of the same bytes;
 //   ArUco detection and the whole camera pipeline on one 1280 x 720 RGB-D pair;
 //   one rendered capture, against the bare MuJoCo render-and-read loop of the same scene;
 //   one full trial (simulate + calibrate), on the rendered cell and on the analytic stand-in;
@@ -104,6 +105,21 @@ void BM_DepthToPoints1280x720(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(BoardFrame().depth_mm.total() * 2));
 }
 BENCHMARK(BM_DepthToPoints1280x720)->Unit(benchmark::kMillisecond);
+
+// The same points as an organised float32 cloud (vision/depth_points.h: z per pixel, rays per row
+// and column), into buffers kept from one image to the next as a consumer keeps them.
+void BM_DepthToOrganisedPoints1280x720(benchmark::State& state) {
+  const CameraIntrinsics camera = vision::testing::D435ColourCamera();
+  const cv::Mat& depth = BoardFrame().depth_mm;
+  vision::OrganisedPoints points;
+  for (auto _ : state) {
+    vision::DepthToOrganisedPoints(depth, camera, points);
+    benchmark::DoNotOptimize(points.z_m.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(depth.total() * 2));
+}
+BENCHMARK(BM_DepthToOrganisedPoints1280x720)->Unit(benchmark::kMillisecond);
 
 // The limit for depth-to-points: a plain copy of the same 1.8 MB.
 void BM_MemcpyDepthBytes(benchmark::State& state) {

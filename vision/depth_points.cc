@@ -50,4 +50,33 @@ Eigen::Matrix3Xd DepthToPoints(const cv::Mat& depth_mm, const CameraIntrinsics& 
   return p_CQ;
 }
 
+void DepthToOrganisedPoints(const cv::Mat& depth_mm, const CameraIntrinsics& camera,
+                            OrganisedPoints& points) {
+  if (const std::string why = WhyDepthImageInvalid(depth_mm, camera); !why.empty()) {
+    throw std::invalid_argument("DepthToOrganisedPoints: " + why);
+  }
+  for (double k : camera.distortion) {
+    if (k != 0) {
+      throw std::invalid_argument(
+          "DepthToOrganisedPoints: the camera has distortion; its rays are not per row and column "
+          "(DepthToPoints removes it)");
+    }
+  }
+  const size_t W = static_cast<size_t>(depth_mm.cols), H = static_cast<size_t>(depth_mm.rows);
+  points.width = depth_mm.cols;
+  points.height = depth_mm.rows;
+  points.ray_x.resize(W);
+  points.ray_y.resize(H);
+  for (size_t u = 0; u < W; ++u) points.ray_x[u] = static_cast<float>((u - camera.cx) / camera.fx);
+  for (size_t v = 0; v < H; ++v) points.ray_y[v] = static_cast<float>((v - camera.cy) / camera.fy);
+  points.z_m.resize(W * H);
+  for (size_t v = 0; v < H; ++v) {
+    const uint16_t* __restrict depth_row = depth_mm.ptr<uint16_t>(static_cast<int>(v));
+    float* __restrict z = points.z_m.data() + v * W;
+    // A whole-row loop that vectorises: an exact integer to float, then the correctly rounded
+    // division (0 stays 0).
+    for (size_t u = 0; u < W; ++u) z[u] = static_cast<float>(depth_row[u]) / 1000.0f;
+  }
+}
+
 }  // namespace rigidcal::vision

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "calib/camera_model.h"
 
@@ -35,5 +36,32 @@ struct DepthNoiseModel {
 /// std::invalid_argument for a depth image or mask of the wrong type or size.
 Eigen::Matrix3Xd DepthToPoints(const cv::Mat& depth_mm, const CameraIntrinsics& camera,
                                const cv::Mat& mask = cv::Mat());
+
+/// The depth image as an organised point cloud in float32, one point per pixel and no copy of
+/// coordinates that the rays already hold: pixel (u, v) is the point
+///   p_CQ = z_m(u, v) (ray_x[u], ray_y[v], 1)   (metres, in C; z_m = 0 where no data),
+/// ray_x[u] = (u - cx) / fx, ray_y[v] = (v - cy) / fy: the pinhole back-projection of
+/// DepthToPoints, for a colour camera without distortion (the simulator's). A consumer that can
+/// take points in this form (a median depth, distances to a plane: n . p = z (n . ray)) pays
+/// for the depth's conversion alone, 2 bytes read and 4 written per pixel (docs/performance.md).
+struct OrganisedPoints {
+  int width = 0, height = 0;
+  std::vector<float> z_m;    ///< height x width, row-major; 0 = no data.
+  std::vector<float> ray_x;  ///< width.
+  std::vector<float> ray_y;  ///< height.
+
+  /// The point of pixel (u, v), metres in C (zero where no data). Precondition: u, v inside.
+  Eigen::Vector3f Point(int u, int v) const {
+    const float z = z_m[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u)];
+    return {ray_x[static_cast<size_t>(u)] * z, ray_y[static_cast<size_t>(v)] * z, z};
+  }
+};
+
+/// Fills `points` from `depth_mm` (CV_16UC1, aligned to `camera`, mm, 0 = no data), reusing its
+/// buffers: z_m = depth_mm / 1000 rounded to the nearest float. Throws std::invalid_argument for
+/// a depth image of the wrong type or size, or a camera with distortion (DepthToPoints removes
+/// it); `points` is then left as it was.
+void DepthToOrganisedPoints(const cv::Mat& depth_mm, const CameraIntrinsics& camera,
+                            OrganisedPoints& points);
 
 }  // namespace rigidcal::vision

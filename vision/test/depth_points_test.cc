@@ -61,5 +61,46 @@ TEST(DepthToPointsTest, RefusesWrongImages) {
   EXPECT_EQ(DepthToPoints(depth_mm, camera).cols(), 0);
 }
 
+TEST(DepthToPointsTest, OrganisedPointsAreTheSamePointsInFloat) {
+  // Every pixel of the synthetic board image: the organised float32 cloud's point of each valid
+  // pixel is DepthToPoints's (double) to float's resolution (6e-8 relative, 3e-8 m at 0.5 m; the
+  // bound adds the rays' own float rounding), and its invalid pixels are zero.
+  const CameraIntrinsics camera = testing::D435ColourCamera();
+  const RgbdFrame frame = testing::RenderBoard(Board{}, camera,
+                                               testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
+  const Eigen::Matrix3Xd p_CQ = DepthToPoints(frame.depth_mm, camera);
+  OrganisedPoints points;
+  DepthToOrganisedPoints(frame.depth_mm, camera, points);
+  ASSERT_EQ(points.width, camera.width);
+  ASSERT_EQ(points.height, camera.height);
+  Eigen::Index column = 0;
+  for (int v = 0; v < camera.height; ++v) {
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector3f p = points.Point(u, v);
+      if (frame.depth_mm.at<uint16_t>(v, u) == 0) {
+        ASSERT_EQ(p, Eigen::Vector3f::Zero());
+        continue;
+      }
+      ASSERT_LT((p.cast<double>() - p_CQ.col(column++)).norm(), 2e-7) << u << ", " << v;
+    }
+  }
+  EXPECT_EQ(column, p_CQ.cols());
+  EXPECT_GT(column, 100000) << "the board fills part of the image";
+}
+
+TEST(DepthToPointsTest, OrganisedPointsRefuseDistortionAndWrongImages) {
+  CameraIntrinsics camera = testing::D435ColourCamera();
+  OrganisedPoints points;
+  points.width = 7;
+  EXPECT_THROW(DepthToOrganisedPoints(cv::Mat(camera.height, camera.width, CV_8UC1), camera, points),
+               std::invalid_argument);
+  EXPECT_THROW(DepthToOrganisedPoints(cv::Mat(480, 640, CV_16UC1), camera, points),
+               std::invalid_argument);
+  camera.distortion = {0.05, -0.1, 0.001, -0.0005, 0.02};
+  const cv::Mat depth_mm = cv::Mat::zeros(camera.height, camera.width, CV_16UC1);
+  EXPECT_THROW(DepthToOrganisedPoints(depth_mm, camera, points), std::invalid_argument);
+  EXPECT_EQ(points.width, 7) << "left as it was";
+}
+
 }  // namespace
 }  // namespace rigidcal::vision
