@@ -8,6 +8,29 @@
 
 namespace rigidcal::vision {
 
+namespace {
+
+// As sim/pixel_pass.h (which vision cannot include): with GCC on x86-64 the loop is compiled for
+// AVX2 beside the baseline, the same IEEE operations in each, so the same bytes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__has_attribute)
+#if __has_attribute(target_clones)
+#define RIGIDCAL_VISION_PIXEL_PASS __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef RIGIDCAL_VISION_PIXEL_PASS
+#define RIGIDCAL_VISION_PIXEL_PASS
+#endif
+
+/// z[u] = depth_mm[u] * 0.001f: an exact integer to float, times the float nearest to 1/1000
+/// (within a unit of float's last place of depth / 1000: 3e-8 m at 0.5 m); 0 stays 0. A loop that
+/// vectorises.
+RIGIDCAL_VISION_PIXEL_PASS void MillimetresToMetres(const uint16_t* __restrict depth_mm,
+                                                   float* __restrict z_m, size_t n) {
+  for (size_t u = 0; u < n; ++u) z_m[u] = static_cast<float>(depth_mm[u]) * 0.001f;
+}
+
+}  // namespace
+
 double DepthNoiseModel::ReadingRms_m(double z_m) const {
   const double stereo = StereoRms_m(z_m);
   return std::sqrt(stereo * stereo + quantisation_m * quantisation_m / 12.0);
@@ -73,9 +96,7 @@ void DepthToOrganisedPoints(const cv::Mat& depth_mm, const CameraIntrinsics& cam
   for (size_t v = 0; v < H; ++v) {
     const uint16_t* __restrict depth_row = depth_mm.ptr<uint16_t>(static_cast<int>(v));
     float* __restrict z = points.z_m.data() + v * W;
-    // A whole-row loop that vectorises: an exact integer to float, then the correctly rounded
-    // division (0 stays 0).
-    for (size_t u = 0; u < W; ++u) z[u] = static_cast<float>(depth_row[u]) / 1000.0f;
+    MillimetresToMetres(depth_row, z, W);
   }
 }
 

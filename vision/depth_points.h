@@ -58,7 +58,8 @@ struct OrganisedPoints {
 };
 
 /// Fills `points` from `depth_mm` (CV_16UC1, aligned to `camera`, mm, 0 = no data), reusing its
-/// buffers: z_m = depth_mm / 1000 rounded to the nearest float. Throws std::invalid_argument for
+/// buffers: z_m = depth_mm times the float nearest to 1/1000 (within a unit of float's last place
+/// of depth_mm / 1000). Throws std::invalid_argument for
 /// a depth image of the wrong type or size, or a camera with distortion (DepthToPoints removes
 /// it); `points` is then left as it was.
 void DepthToOrganisedPoints(const cv::Mat& depth_mm, const CameraIntrinsics& camera,
