@@ -62,7 +62,7 @@ class SweepProgress {
 void AddSweepCommand(CLI::App& app) {
   struct Options {
     std::string config, out = "results/sweep", shard;
-    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int threads = sweep::DefaultThreads();
     bool no_plot = false;
     dataset::OutputOptions writing;
   };
@@ -75,13 +75,20 @@ void AddSweepCommand(CLI::App& app) {
       "method in\n"
       "OUT/rows.csv (OUT/part-III-of-NNN.csv for a shard). Killed, it resumes where it stopped "
       "when run again\n"
-      "with the same arguments. A whole sweep also draws its figures into OUT/plots/.");
-  command->add_option("--config", options->config, "sweep file (examples in sweeps/)")->required();
+      "with the same arguments. A whole sweep also draws its figures into OUT/plots/.\n"
+      "Sweep files: examples/sweeps/; on a Slurm cluster: examples/sweeps/slurm_submit.sh "
+      "(sweep/README.md).");
+  command->add_option("--config", options->config, "sweep file (examples/sweeps/ has one per noise knob)")->required();
   command->add_option("--out", options->out, "output folder")->capture_default_str();
   command->add_option("--shard", options->shard,
-                      "run part i of N (0 <= i < N); default from SLURM_ARRAY_TASK_ID and "
-                      "SLURM_ARRAY_TASK_COUNT when set, else the whole sweep");
-  command->add_option("--threads", options->threads, "trials run at once")->capture_default_str();
+                      "run part i of N (0 <= i < N), or `auto`: SLURM_ARRAY_TASK_ID - "
+                      "SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT (a whole array at once);\n"
+                      "default the whole sweep, refused inside a Slurm array task (give the part: "
+                      "examples/sweeps/slurm_array.sh)");
+  command->add_option("--threads", options->threads,
+                      "trials run at once (default: the CPUs this process may use, at most "
+                      "SLURM_CPUS_PER_TASK)")
+      ->capture_default_str();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures of a whole sweep");
   command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
   command->callback([options] {
@@ -90,7 +97,7 @@ void AddSweepCommand(CLI::App& app) {
     sweep::SweepOptions run;
     run.out_dir = options->out;
     try {
-      run.shard = options->shard.empty() ? sweep::ShardFromEnvironment() : sweep::ParseShard(options->shard);
+      run.shard = sweep::ChooseShard(options->shard);
     } catch (const std::invalid_argument& e) {
       throw CLI::ValidationError("--shard", e.what());
     }
@@ -127,7 +134,8 @@ void AddMergeCommand(CLI::App& app) {
       "OUT/rows.csv\n"
       "and OUT/sweep.yaml, the same bytes as the sweep run whole; refuses parts of different "
       "configurations,\n"
-      "missing, repeated or unfinished parts. Draws the figures into OUT/plots/.");
+      "missing, repeated or unfinished parts, and a folder holding another sweep. Draws the "
+      "figures into OUT/plots/.");
   command->add_option("inputs", options->inputs, "part folders or part files")->required();
   command->add_option("--out", options->out, "output folder")->required();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures");

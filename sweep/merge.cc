@@ -33,6 +33,16 @@ std::vector<std::filesystem::path> PartTables(const std::vector<std::filesystem:
   return tables;
 }
 
+// How to run part `index` of `count` again (it resumes what it finished), by hand and as a Slurm
+// array task.
+std::string RerunHint(const std::filesystem::path& dir, int index, int count) {
+  const std::string folder = dir.empty() ? "." : dir.string();
+  const std::string part = std::to_string(index), parts = std::to_string(count);
+  return "run part " + part + " again (it resumes): rigidcal sweep --config SWEEP.yaml --out " + folder +
+         " --shard " + part + "/" + parts + ", or on Slurm: sbatch --array=" + part +
+         " examples/sweeps/slurm_array.sh SWEEP.yaml " + folder + " " + parts + " (sweep/README.md)";
+}
+
 }  // namespace
 
 MergeSummary MergeShards(const std::vector<std::filesystem::path>& inputs,
@@ -71,8 +81,8 @@ MergeSummary MergeShards(const std::vector<std::filesystem::path>& inputs,
     if (static_cast<int>(contents.finished_trials.size()) != meta.trials_in_shard) {
       throw dataset::InputError(table, 0,
                                 "unfinished: " + std::to_string(contents.finished_trials.size()) + " of its " +
-                                    std::to_string(meta.trials_in_shard) +
-                                    " trials (run the same `rigidcal sweep --shard` again to finish it)");
+                                    std::to_string(meta.trials_in_shard) + " trials; " +
+                                    RerunHint(table.parent_path(), meta.shard.index, meta.shard.count));
     }
     for (int trial : contents.finished_trials) {
       if (!trials.insert(trial).second) {
@@ -88,11 +98,16 @@ MergeSummary MergeShards(const std::vector<std::filesystem::path>& inputs,
   }
   if (!first) throw dataset::InputError(out_dir, 0, "nothing to merge");
   std::string missing;
+  int first_missing = -1;
   for (int i = 0; i < first->shard.count; ++i) {
-    if (!part_of_index.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    if (part_of_index.count(i)) continue;
+    missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    if (first_missing < 0) first_missing = i;
   }
   if (!missing.empty()) {
-    throw dataset::InputError(first_meta, 0, "parts missing of " + std::to_string(first->shard.count) + ": " + missing);
+    throw dataset::InputError(first_meta, 0,
+                              "parts missing of " + std::to_string(first->shard.count) + ": " + missing + "; " +
+                                  RerunHint(first_meta.parent_path(), first_missing, first->shard.count));
   }
 
   TableMeta merged = *first;
@@ -104,16 +119,8 @@ MergeSummary MergeShards(const std::vector<std::filesystem::path>& inputs,
   summary.parts = first->shard.count;
   summary.trials = static_cast<int>(trials.size());
   summary.rows = static_cast<int>(rows.size());
-  // Like `rigidcal sweep`: a folder that holds another sweep is never overwritten.
-  if (std::filesystem::exists(summary.meta)) {
-    const TableMeta existing = ReadMeta(summary.meta);
-    if (existing.config_id != merged.config_id) {
-      throw dataset::InputError(summary.meta, 0,
-                                "holds a sweep of another configuration (config id " + existing.config_id +
-                                    ", the parts are " + merged.config_id +
-                                    "): nothing was merged; use another --out");
-    }
-  }
+  // Like `rigidcal sweep`: a folder that holds another sweep (merged or in parts) is never overwritten.
+  CheckOutputFolder(out_dir, merged.config_id, std::nullopt);
   std::filesystem::create_directories(out_dir);
   dataset::WriteFileAtomically(summary.table, TableText(InTrialOrder(std::move(rows))));
   dataset::WriteFileAtomically(summary.meta, MetaYaml(merged));

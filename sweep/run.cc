@@ -1,17 +1,21 @@
 #include "sweep/run.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <charconv>
+#include <cstdlib>
 #include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <exception>
 #include <map>
 #include <mutex>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -215,6 +219,50 @@ std::string TableText(const std::vector<Row>& rows) {
   return text;
 }
 
+int DefaultThreads() {
+  int cpus = static_cast<int>(std::thread::hardware_concurrency());
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) cpus = CPU_COUNT(&set);
+  if (const char* per_task = std::getenv("SLURM_CPUS_PER_TASK")) {
+    int slurm = 0;
+    const char* end = per_task + std::strlen(per_task);
+    const auto parsed = std::from_chars(per_task, end, slurm);
+    if (parsed.ec == std::errc() && parsed.ptr == end && slurm > 0) cpus = cpus > 0 ? std::min(cpus, slurm) : slurm;
+  }
+  return std::max(1, cpus);
+}
+
+void CheckOutputFolder(const std::filesystem::path& out_dir, const std::string& config_id,
+                       const std::optional<Shard>& shard) {
+  if (!std::filesystem::is_directory(out_dir)) return;
+  static const std::regex record_name(R"(sweep\.yaml|part-\d+-of-\d+\.yaml)");
+  std::vector<std::filesystem::path> records;
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir)) {
+    if (std::regex_match(entry.path().filename().string(), record_name)) records.push_back(entry.path());
+  }
+  std::sort(records.begin(), records.end());
+  for (const std::filesystem::path& record : records) {
+    const TableMeta existing = ReadMeta(record);
+    if (existing.config_id != config_id) {
+      throw dataset::InputError(record, 0,
+                                "this folder holds a sweep of another configuration (config id " +
+                                    existing.config_id + ", this one is " + config_id +
+                                    "): nothing was changed; use another --out or remove the folder");
+    }
+    if (shard && existing.shard.count > 1 && existing.shard.count != shard->count) {
+      throw dataset::InputError(
+          record, 0,
+          "this folder holds part " + std::to_string(existing.shard.index) + " of this sweep split into " +
+              std::to_string(existing.shard.count) + " parts, and this run is part " +
+              std::to_string(shard->index) + " of " + std::to_string(shard->count) +
+              ": nothing was changed; give --shard i/" + std::to_string(existing.shard.count) +
+              " (a Slurm array task: examples/sweeps/slurm_array.sh SWEEP.yaml DIR " +
+              std::to_string(existing.shard.count) + ") or use another --out");
+    }
+  }
+}
+
 SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   const auto elapsed_s = [&] {
@@ -226,15 +274,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   const std::string id = ConfigId(config);
   std::filesystem::create_directories(options.out_dir);
 
-  if (std::filesystem::exists(summary.meta)) {
-    const TableMeta existing = ReadMeta(summary.meta);
-    if (existing.config_id != id) {
-      throw dataset::InputError(summary.meta, 0,
-                                "holds a sweep of another configuration (config id " + existing.config_id +
-                                    ", this one is " + id +
-                                    "): nothing was changed; use another --out or remove the folder");
-    }
-  }
+  CheckOutputFolder(options.out_dir, id, options.shard);
   std::set<int> finished;
   std::vector<Row> kept;
   if (std::filesystem::exists(summary.table)) {

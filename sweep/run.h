@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ using ProgressFn = std::function<void(const Progress&)>;
 /// Runs one trial into rows (RunTrial by default; a test may count or stop calls).
 using TrialRunner = std::function<std::vector<Row>(const SweepConfig&, const Trial&,
                                                    const std::filesystem::path& work_dir)>;
+
+/// The trials a sweep runs at once by default: the CPUs this process may run on (sched_getaffinity:
+/// what taskset, a cgroup's cpuset or Slurm's task affinity leaves it), at most SLURM_CPUS_PER_TASK
+/// when that is set to a positive integer (a Slurm job without task affinity still sees every core
+/// of the node), and at least 1.
+int DefaultThreads();
 
 struct SweepOptions {
   std::filesystem::path out_dir;
@@ -72,8 +79,17 @@ std::string MetaYaml(const TableMeta& meta);
 /// Throws dataset::InputError naming the file and key for a record that does not read.
 TableMeta ReadMeta(const std::filesystem::path& file);
 
+/// Refuses (dataset::InputError naming the record, nothing touched) an output folder whose records
+/// (sweep.yaml, part-III-of-NNN.yaml) belong to another configuration than `config_id`; and, when
+/// `shard` is given (a sweep, not a merge), a folder holding parts of this sweep split into another
+/// number of parts than shard.count (a whole run into a parts folder: a resubmitted array index
+/// that ran as part 0 of 1).
+void CheckOutputFolder(const std::filesystem::path& out_dir, const std::string& config_id,
+                       const std::optional<Shard>& shard);
+
 /// Runs (or resumes) the shard. Throws dataset::InputError when out_dir holds a table of another
-/// configuration (its config id differs: nothing is touched), and whatever a trial throws that is
+/// configuration (its config id differs: nothing is touched) or parts of another split
+/// (CheckOutputFolder), and whatever a trial throws that is
 /// not a property of its cell (the rows finished before it stay on disk).
 SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options);
 

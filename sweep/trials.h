@@ -44,9 +44,21 @@ struct Shard {
 /// Parses "i/N" (0 <= i < N). Throws std::invalid_argument saying what is wrong.
 Shard ParseShard(const std::string& text);
 
-/// The shard a Slurm array task is: SLURM_ARRAY_TASK_ID minus SLURM_ARRAY_TASK_MIN (0 when unset)
-/// of SLURM_ARRAY_TASK_COUNT, when both ID and COUNT are set; else {0, 1}. Throws
-/// std::invalid_argument for values that do not make a shard.
+/// The shard a Slurm array task is (`--shard auto`): SLURM_ARRAY_TASK_ID minus
+/// SLURM_ARRAY_TASK_MIN (0 when unset) of SLURM_ARRAY_TASK_COUNT. Right only for the whole array
+/// submitted at once: a resubmitted index (`sbatch --array=2`) is an array of one, part 0 of 1 here,
+/// so examples/sweeps/slurm_array.sh passes the part explicitly. Throws std::invalid_argument when
+/// the variables are not set (not an array task), do not make a shard, or the array has a step
+/// (SLURM_ARRAY_TASK_STEP other than 1).
 Shard ShardFromEnvironment();
+
+/// Whether this process is a task of a Slurm array (SLURM_ARRAY_TASK_ID is set).
+bool InSlurmArrayTask();
+
+/// The shard `rigidcal sweep --shard OPTION` runs: "i/N" (ParseShard), "auto" (ShardFromEnvironment)
+/// or "" (the whole sweep). A sweep never guesses its part: "" inside a Slurm array task throws
+/// std::invalid_argument (every task would run the whole sweep, or the guess would be wrong for a
+/// resubmitted index), saying to pass --shard i/N, --shard auto or --shard 0/1.
+Shard ChooseShard(const std::string& option);
 
 }  // namespace rigidcal::sweep

@@ -11,7 +11,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "calib/test/testing.h"
 #include "dataset/files.h"
@@ -32,6 +34,21 @@ ProgramRun RunRigidcal(const std::string& arguments, const std::string& environm
   const fs::path log = testing::TestTempPath("rigidcal.log");
   const std::string command = environment + " " + std::string(RIGIDCAL_BINARY) + " " + arguments +
                               " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
+}
+
+// examples/sweeps/slurm_array.sh as a Slurm task runs it: bash, the array variables
+// (`assignments`), RIGIDCAL (`rigidcal`, an assignment or empty), and the variables named in `unset`
+// removed from the environment.
+ProgramRun RunSlurmScript(const std::string& arguments, const std::string& assignments,
+                          const std::string& rigidcal = "RIGIDCAL=" + std::string(RIGIDCAL_BINARY),
+                          const std::vector<std::string>& unset = {}) {
+  const fs::path log = testing::TestTempPath("slurm_array.log");
+  std::string command = "env";
+  for (const std::string& name : unset) command += " -u " + name;
+  command += " " + rigidcal + " " + assignments + " bash " RIGIDCAL_SOURCE_DIR "/examples/sweeps/slurm_array.sh " +
+             arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
@@ -74,17 +91,18 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
   EXPECT_TRUE(fs::exists(whole / "plots" / "report.md"));
   EXPECT_TRUE(fs::exists(whole / "plots" / "touch_placement_mm.png"));
 
-  // Part 0 by --shard; parts 1 and 2 by the example Slurm script, as an array --array=1-3 runs it
-  // (the part from SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT).
+  // Part 0 by --shard; parts 1 and 2 by the example Slurm script with the variables Slurm sets: part
+  // 1 as a task of the array 0-2, part 2 as one index resubmitted alone (sbatch --array=2: an array
+  // of one, SLURM_ARRAY_TASK_MIN=2), which must run part 2 of 3, not the whole sweep.
   ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard 0/3").exit_code, 0);
-  for (int id : {2, 3}) {
-    const std::string command =
-        "RIGIDCAL=" + std::string(RIGIDCAL_BINARY) + " SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
-        " SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 SLURM_CPUS_PER_TASK=1 bash " +
-        RIGIDCAL_SOURCE_DIR "/examples/sweeps/slurm_array.sh " + config.string() + " " + parts.string() +
-        " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  for (const char* variables : {"SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=0",
+                                "SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=1 SLURM_ARRAY_TASK_MIN=2"}) {
+    const ProgramRun task = RunSlurmScript(config.string() + " " + parts.string() + " 3",
+                                           std::string(variables) + " SLURM_CPUS_PER_TASK=1");
+    ASSERT_EQ(task.exit_code, 0) << variables << "\n" << task.output;
+    EXPECT_NE(task.output.find("1 threads"), std::string::npos) << task.output;  // SLURM_CPUS_PER_TASK
   }
+  EXPECT_FALSE(fs::exists(parts / "rows.csv"));
   const ProgramRun merge = RunRigidcal("merge " + parts.string() + " --out " + merged.string());
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   EXPECT_EQ(Read(whole / "rows.csv"), Read(merged / "rows.csv"));
@@ -145,13 +163,86 @@ TEST(SweepCliTest, BadArgumentsAreRefused) {
   ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string() + " --shard 3/3");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("part 3 is not in 0..2"), std::string::npos) << run.output;
-  run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string(),
+  run = RunRigidcal("sweep --shard auto --config " + config.string() + " --out " + out.string(),
                     "SLURM_ARRAY_TASK_ID=x SLURM_ARRAY_TASK_COUNT=2");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("SLURM_ARRAY_TASK_ID=x"), std::string::npos) << run.output;
+  // Inside an array task a sweep does not guess its part; outside one, auto has nothing to read.
+  run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string(),
+                    "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("does not guess its part"), std::string::npos) << run.output;
+  run = RunRigidcal("sweep --shard auto --config " + config.string() + " --out " + out.string(),
+                    "env -u SLURM_ARRAY_TASK_ID");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.output.find("not a Slurm array task"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out));
   run = RunRigidcal("plot " + (out / "nothing.csv").string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(out / "rows.csv"));
+  // The help points to where the sweep files and the cluster scripts are.
+  run = RunRigidcal("sweep --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.output.find("examples/sweeps/"), std::string::npos) << run.output;
+}
+
+TEST(SweepCliTest, ThreadsDefaultToTheCpusTheProcessMayUse) {
+  const fs::path config = WriteSweepFile("sweep.yaml", 1);
+  const fs::path out = FreshPath("pinned");
+  const ProgramRun run =
+      RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + out.string(),
+                  "env -u SLURM_CPUS_PER_TASK taskset -c 0");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find(", 1 threads,"), std::string::npos) << run.output;
+}
+
+// The example Slurm script's refusals: each exits 2 with its reason before running anything.
+TEST(SweepCliTest, TheSlurmScriptRefusesWhatWouldGoWrongOnTheCluster) {
+  const fs::path config = WriteSweepFile("sweep.yaml", 1);
+  const fs::path parts = FreshPath("slurm-parts");
+  const std::string args = config.string() + " " + parts.string();
+  const std::string task = "SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0";
+  const auto refuses = [&](const ProgramRun& run, const std::string& expected) {
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find(expected), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(parts));
+  };
+  refuses(RunSlurmScript(args, task), "usage");  // N missing: no array size guessed
+  refuses(RunSlurmScript(args + " two", task), "not a number of parts");
+  refuses(RunSlurmScript(args + " 2", "", "RIGIDCAL=" + std::string(RIGIDCAL_BINARY), {"SLURM_ARRAY_TASK_ID"}),
+          "not an array task");
+  refuses(RunSlurmScript(args + " 1", task), "array index 1 is not a part of 0..0");
+  // The old default: a path relative to wherever the job starts.
+  refuses(RunSlurmScript(args + " 2", task, "RIGIDCAL=build/cli/rigidcal"), "relative path");
+  refuses(RunSlurmScript(args + " 2", task, "RIGIDCAL=/nonexistent/rigidcal"), "not found");
+  // Neither RIGIDCAL nor rigidcal on PATH (as with sbatch --export=NONE).
+  refuses(RunSlurmScript(args + " 2", task, "PATH=/usr/bin:/bin", {"RIGIDCAL"}), "not found");
+  // On PATH, it is found.
+  const ProgramRun on_path = RunSlurmScript(
+      args + " 2", task, "PATH=" + fs::path(RIGIDCAL_BINARY).parent_path().string() + ":/usr/bin:/bin",
+      {"RIGIDCAL"});
+  EXPECT_EQ(on_path.exit_code, 0) << on_path.output;
+  EXPECT_TRUE(fs::exists(parts / "part-001-of-002.csv"));
+  // A whole run into the parts folder (the old trap of a resubmitted index) is refused.
+  const ProgramRun whole = RunRigidcal("sweep --config " + config.string() + " --out " + parts.string());
+  EXPECT_EQ(whole.exit_code, 2) << whole.output;
+  EXPECT_NE(whole.output.find("split into 2 parts"), std::string::npos) << whole.output;
+  EXPECT_FALSE(fs::exists(parts / "rows.csv"));
+}
+
+TEST(SweepCliTest, MergeRefusesAFolderOfAnotherSweep) {
+  const fs::path config = WriteSweepFile("sweep.yaml", 1), other_config = WriteSweepFile("other.yaml", 1, 12);
+  const fs::path parts = FreshPath("merge-parts"), taken = FreshPath("merge-taken");
+  for (const char* shard : {"0/2", "1/2"}) {
+    ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard " + shard).exit_code, 0);
+  }
+  ASSERT_EQ(RunRigidcal("sweep --no-plot --config " + other_config.string() + " --out " + taken.string()).exit_code, 0);
+  const std::string before = Read(taken / "rows.csv");
+  const ProgramRun run = RunRigidcal("merge " + parts.string() + " --out " + taken.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("holds a sweep of another configuration"), std::string::npos) << run.output;
+  EXPECT_EQ(Read(taken / "rows.csv"), before);
+  EXPECT_FALSE(fs::exists(taken / "plots"));
 }
 
 }  // namespace
