@@ -4,7 +4,10 @@
 // tests/sweep_cli_test.cc.
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
 #include <atomic>
+#include <map>
 #include <fstream>
 #include <set>
 
@@ -164,19 +167,96 @@ TEST(TrialsTest, ShardsPartitionTheTrials) {
   EXPECT_THROW(ParseShard("a/2"), std::invalid_argument);
 }
 
-TEST(TrialsTest, SlurmArrayVariablesGiveTheShard) {
-  setenv("SLURM_ARRAY_TASK_ID", "4", 1);
-  setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
-  setenv("SLURM_ARRAY_TASK_MIN", "1", 1);  // --array=1-4
-  Shard shard = ShardFromEnvironment();
-  EXPECT_EQ(shard.index, 3);
-  EXPECT_EQ(shard.count, 4);
-  unsetenv("SLURM_ARRAY_TASK_MIN");  // --array=0-3 sets MIN=0; without it 0 is assumed
-  EXPECT_THROW(ShardFromEnvironment(), std::invalid_argument);  // 4 of 0..3
-  unsetenv("SLURM_ARRAY_TASK_ID");
-  unsetenv("SLURM_ARRAY_TASK_COUNT");
-  shard = ShardFromEnvironment();
-  EXPECT_EQ(shard.count, 1);
+// Sets Slurm's array variables for one test and removes them after it (unset: nullptr).
+class SlurmVariables {
+ public:
+  SlurmVariables(const char* id, const char* count, const char* min, const char* step = nullptr) {
+    Set("SLURM_ARRAY_TASK_ID", id);
+    Set("SLURM_ARRAY_TASK_COUNT", count);
+    Set("SLURM_ARRAY_TASK_MIN", min);
+    Set("SLURM_ARRAY_TASK_STEP", step);
+  }
+  ~SlurmVariables() {
+    for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN",
+                             "SLURM_ARRAY_TASK_STEP"}) {
+      unsetenv(name);
+    }
+  }
+
+ private:
+  static void Set(const char* name, const char* value) {
+    if (value) {
+      setenv(name, value, 1);
+    } else {
+      unsetenv(name);
+    }
+  }
+};
+
+// Expects `call` to throw std::invalid_argument whose message holds `expected`.
+template <typename Call>
+void ExpectInvalid(Call call, const std::string& expected) {
+  try {
+    call();
+    ADD_FAILURE() << "did not throw; expected: " << expected;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
+TEST(TrialsTest, SlurmArrayVariablesGiveTheShardOnlyWhenAsked) {
+  {
+    const SlurmVariables array("4", "4", "1");  // --array=1-4, task 4
+    const Shard shard = ShardFromEnvironment();
+    EXPECT_EQ(shard.index, 3);
+    EXPECT_EQ(shard.count, 4);
+    EXPECT_EQ(ChooseShard("auto").index, 3);
+    EXPECT_EQ(ChooseShard("1/2").index, 1);  // an explicit part wins
+    // Without --shard, no guess: every task would otherwise run the whole sweep, or the wrong part.
+    ExpectInvalid([] { ChooseShard(""); }, "does not guess its part");
+  }
+  {
+    const SlurmVariables array("4", "4", nullptr);  // --array=0-3 sets MIN=0; without it 0 is assumed
+    ExpectInvalid([] { ShardFromEnvironment(); }, "part 4 is not in 0..3");
+  }
+  {
+    const SlurmVariables stepped("2", "2", "0", "2");  // --array=0-3:2
+    ExpectInvalid([] { ShardFromEnvironment(); }, "a step");
+  }
+  {
+    const SlurmVariables none(nullptr, nullptr, nullptr);
+    ExpectInvalid([] { ChooseShard("auto"); }, "not a Slurm array task");
+    EXPECT_EQ(ChooseShard("").count, 1);
+  }
+}
+
+TEST(RunSweepTest, ThreadsDefaultToTheCpusThisProcessMayUse) {
+  unsetenv("SLURM_CPUS_PER_TASK");
+  const int all = DefaultThreads();
+  EXPECT_GE(all, 1);
+  // Pinned to one CPU (as taskset or a cgroup's cpuset would): one thread. sched_getaffinity(0)
+  // reads the calling thread's mask, so pinning this thread is the real thing.
+  cpu_set_t before, one;
+  ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+  CPU_ZERO(&one);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &before)) {
+      CPU_SET(cpu, &one);
+      break;
+    }
+  }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  EXPECT_EQ(DefaultThreads(), 1);
+  ASSERT_EQ(sched_setaffinity(0, sizeof before, &before), 0);
+  // SLURM_CPUS_PER_TASK caps it (a job without task affinity sees the whole node); a value that is
+  // not a positive integer is ignored.
+  setenv("SLURM_CPUS_PER_TASK", "1", 1);
+  EXPECT_EQ(DefaultThreads(), 1);
+  setenv("SLURM_CPUS_PER_TASK", "1000000", 1);
+  EXPECT_EQ(DefaultThreads(), all);
+  setenv("SLURM_CPUS_PER_TASK", "two", 1);
+  EXPECT_EQ(DefaultThreads(), all);
+  unsetenv("SLURM_CPUS_PER_TASK");
 }
 
 SweepOptions Options(const fs::path& out, Shard shard = {}, int threads = 2) {
@@ -256,6 +336,63 @@ TEST(RunSweepTest, RefusesAFolderOfAnotherSweep) {
   EXPECT_EQ(Read(out / "rows.csv"), before);
 }
 
+TEST(RunSweepTest, RefusesAFolderOfAnotherSplitOrHoldingAnotherSweepsPart) {
+  const SweepConfig config = SmallConfig();
+  const fs::path parts = TestTempPath("split");
+  RunSweep(config, Options(parts, {1, 4}));
+  const std::string before = Read(parts / "part-001-of-004.csv");
+  const auto refuses = [&](const SweepConfig& c, Shard shard, const std::string& expected) {
+    try {
+      RunSweep(c, Options(parts, shard));
+      ADD_FAILURE() << "ran part " << shard.index << " of " << shard.count;
+    } catch (const dataset::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(Read(parts / "part-001-of-004.csv"), before);
+    EXPECT_FALSE(fs::exists(TablePath(parts, shard)));
+  };
+  // A resubmitted array index that ran as the whole sweep, and a part of another split.
+  refuses(config, {}, "split into 4 parts, and this run is part 0 of 1");
+  refuses(config, {0, 3}, "give --shard i/4");
+  // Another sweep's part in the folder, whichever part this one is.
+  SweepConfig other = config;
+  other.seed = 9;
+  refuses(other, {2, 4}, "another configuration");
+  // The same split goes on.
+  RunSweep(config, Options(parts, {2, 4}));
+  EXPECT_TRUE(fs::exists(parts / "part-002-of-004.csv"));
+}
+
+TEST(MergeTest, RefusesAFolderOfAnotherSweep) {
+  const SweepConfig config = SmallConfig();
+  SweepConfig other = config;
+  other.seed = 5;
+  const fs::path parts = TestTempPath("merge-parts"), whole = TestTempPath("merge-other"),
+                 other_parts = TestTempPath("merge-other-parts");
+  for (int i = 0; i < 2; ++i) RunSweep(config, Options(parts, {i, 2}));
+  RunSweep(other, Options(whole));
+  RunSweep(other, Options(other_parts, {0, 3}));
+  for (const fs::path& out : {whole, other_parts}) {
+    std::map<fs::path, std::string> files;
+    for (const auto& entry : fs::recursive_directory_iterator(out)) {
+      if (entry.is_regular_file()) files[entry.path()] = Read(entry.path());
+    }
+    try {
+      MergeShards({parts}, out);
+      ADD_FAILURE() << "merged into " << out;
+    } catch (const dataset::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("holds a sweep of another configuration"), std::string::npos)
+          << e.what();
+    }
+    for (const auto& [file, text] : files) EXPECT_EQ(Read(file), text) << file;
+    if (out == other_parts) {
+      EXPECT_FALSE(fs::exists(out / "rows.csv"));
+    }
+  }
+  // Into the parts folder itself (same sweep): merged.
+  EXPECT_EQ(MergeShards({parts}, parts).parts, 2);
+}
+
 TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
   const SweepConfig config = SmallConfig();
   SweepConfig other = config;
@@ -274,6 +411,7 @@ TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
   };
   refuses({a / "part-000-of-002.csv", b / "part-001-of-002.csv"}, "another sweep");
   refuses({a / "part-000-of-002.csv"}, "parts missing of 2: 1");
+  refuses({a / "part-000-of-002.csv"}, "--shard 1/2, or on Slurm: sbatch --array=1");
   refuses({a / "part-000-of-002.csv", a / "part-000-of-002.csv"}, "given twice");
   // An unfinished part: drop its last trial's rows.
   const fs::path c = TestTempPath("c");
@@ -285,8 +423,36 @@ TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
   text.erase(text.rfind('\n', text.size() - 2) + 1);
   dataset::WriteFileAtomically(c / "part-001-of-002.csv", text);
   refuses({c}, "unfinished");
+  refuses({c}, "run part 1 again (it resumes)");
   fs::remove(c / "part-000-of-002.yaml");
   refuses({c}, "no record");
+}
+
+// A reason is free text (an exception's message may quote a file): whatever it holds, the table
+// reads back with it in the dialect's form (commas as semicolons, control characters as spaces,
+// bytes that are not UTF-8 as \xNN), one row per method.
+TEST(RowsTest, AHostileReasonReadsBack) {
+  const SweepConfig config = SmallConfig();
+  const Trial trial = EnumerateTrials(config)[1];
+  for (const std::string& reason : {std::string("a, b\nc\r\nd"), std::string("tab\tNUL\0x", 9),
+                                   std::string("\x1b[31m red, \x7f"), std::string("Latin-1 \xe9t\xe9 \xc3"),
+                                   std::string("# \"quoted\": 'x' [y] {z}"), std::string(5000, ',')}) {
+    bench::BenchResult result;
+    bench::Method method;
+    method.name = method.hand_eye_method = method.arm_method = "rigidcal";
+    method.usable = false;
+    method.reason = reason;
+    result.methods.push_back(method);
+    const std::vector<Row> rows = TrialRows(config, trial, result);
+    const fs::path file = TestTempPath("hostile.csv");
+    dataset::WriteFileAtomically(file, TableText(rows));
+    const TableContents read = ReadTable(file, ConfigId(config));
+    ASSERT_EQ(read.rows.size(), 1u) << dataset::Printable(reason);
+    const std::string& written = read.rows[0][ColumnIndex("reason")];
+    EXPECT_EQ(written.find_first_of(",\n\r"), std::string::npos);
+    EXPECT_EQ(dataset::YamlSafeText(written), written) << "not UTF-8: " << dataset::Printable(written);
+    EXPECT_EQ(read.rows[0], rows[0]);
+  }
 }
 
 TEST(PlotTest, WritesAFigurePerSourceAndAReport) {
