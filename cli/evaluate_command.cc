@@ -103,8 +103,10 @@ void AddEvaluateCommand(CLI::App& app) {
     dataset::Provenance meta = {{"generator", "rigidcal evaluate"},
                                 {"version", Version()},
                                 {"source_revision", SourceRevision()},
-                                {"calibration", options->calibration},
-                                {"truth", options->truth.empty() ? std::string("none: estimates compared with the selected ones") : options->truth}};
+                                // Command-line paths are whatever bytes they are; JSON holds UTF-8 only.
+                                {"calibration", dataset::YamlSafeText(options->calibration)},
+                                {"truth", options->truth.empty() ? std::string("none: estimates compared with the selected ones")
+                                                                 : dataset::YamlSafeText(options->truth)}};
     for (const auto& [key, value] : calibration.meta)
       meta.emplace_back("calibration." + key, value);
     dataset::WriteFileAtomically(json_file, scenarios::ErrorsJson(rows, meta).dump(2) + "\n");

@@ -6,7 +6,7 @@ rigidcal_library(dataset
   PRIVATE_DEPENDS rigidcal::kinematics)
 
 if(RIGIDCAL_BUILD_TESTS)
-  foreach(name files outputs csv dataset calibration_file)
+  foreach(name files outputs csv dataset calibration_file round_trip)
     rigidcal_test(dataset_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::dataset rigidcal::calib_testing

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "calib/frames.h"
+#include "dataset/files.h"
 #include "dataset/yaml_io.h"
 
 namespace rigidcal::dataset {
@@ -20,12 +21,12 @@ void EmitDiagnostics(YAML::Emitter& out, const Diagnostics& diagnostics) {
   }
   out << YAML::BeginMap;
   for (const auto& [key, value] : diagnostics) {
-    out << YAML::Key << key << YAML::Value;
+    out << YAML::Key << YamlSafeText(key) << YAML::Value;
     if (const bool* flag = std::get_if<bool>(&value)) out << *flag;
     if (const int* count = std::get_if<int>(&value)) out << *count;
     if (const double* number = std::get_if<double>(&value)) out << YamlNumber(*number);
     if (const std::string* text = std::get_if<std::string>(&value))
-      out << YAML::DoubleQuoted << *text;
+      out << YAML::DoubleQuoted << YamlSafeText(*text);
   }
   out << YAML::EndMap;
 }
@@ -33,7 +34,7 @@ void EmitDiagnostics(YAML::Emitter& out, const Diagnostics& diagnostics) {
 void EmitEstimate(YAML::Emitter& out, const Estimate& estimate, const char* transform_key) {
   out << YAML::BeginMap;
   out << YAML::Key << "usable" << YAML::Value << estimate.usable;
-  out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << estimate.reason;
+  out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << YamlSafeText(estimate.reason);
   if (estimate.X) {
     out << YAML::Key << transform_key << YAML::Value;
     EmitTransform(out, *estimate.X);
@@ -64,7 +65,8 @@ Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
         context.Child("diagnostics").Child(entry.first.Scalar()).Fail(entry.second, "expected a value");
       }
       const std::string& text = entry.second.Scalar();
-      if (text == "true" || text == "false") {
+      // A text is written double-quoted (tag "!"), so a text "true" stays a text; a plain true is a flag.
+      if (entry.second.Tag() != "!" && (text == "true" || text == "false")) {
         estimate.diagnostics.emplace_back(entry.first.Scalar(), text == "true");
       } else {
         estimate.diagnostics.emplace_back(entry.first.Scalar(), text);
@@ -135,7 +137,8 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
   out << YAML::Key << "version" << YAML::Value << kCalibrationFormatVersion;
   out << YAML::Key << "meta" << YAML::Value << YAML::BeginMap;
   for (const auto& [key, value] : calibration.meta) {
-    out << YAML::Key << key << YAML::Value << YAML::DoubleQuoted << value;
+    // The meta copies command-line paths and the dataset's provenance, whatever bytes they hold.
+    out << YAML::Key << YamlSafeText(key) << YAML::Value << YAML::DoubleQuoted << YamlSafeText(value);
   }
   out << YAML::EndMap;
   out << YAML::Key << "arms" << YAML::Value << YAML::BeginMap;

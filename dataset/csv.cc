@@ -1,8 +1,10 @@
 #include "dataset/csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "dataset/dataset.h"
 #include "dataset/files.h"
@@ -99,6 +101,23 @@ double ParseNumber(const CsvTable& table, const CsvRow& row, int column) {
   return *value;
 }
 
-std::string CsvLine(const std::vector<std::string>& fields) { return Join(fields) + "\n"; }
+std::string CsvLine(const std::vector<std::string>& fields) {
+  for (const std::string& field : fields) {
+    const bool control = std::any_of(field.begin(), field.end(), [](char c) {
+      const auto byte = static_cast<unsigned char>(c);
+      return (byte < 0x20 && byte != '\t') || byte == 0x7F;
+    });
+    if (control || field.find(',') != std::string::npos || YamlSafeText(field) != field) {
+      throw std::invalid_argument("CsvLine: the CSV dialect (no quoting, UTF-8 text) cannot hold the field '" +
+                                  Printable(field.substr(0, 200)) +
+                                  "' (a comma, a line end, a control character or a byte that is not UTF-8)");
+    }
+  }
+  const std::string line = Join(fields);
+  if (line.find_first_not_of(" \t") == std::string::npos && !fields.empty() && fields.size() < 2) {
+    throw std::invalid_argument("CsvLine: the CSV dialect cannot hold a row of one blank field (read as a blank line)");
+  }
+  return line + "\n";
+}
 
 }  // namespace rigidcal::dataset

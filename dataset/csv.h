@@ -36,7 +36,10 @@ double ParseNumber(const CsvTable& table, const CsvRow& row, int column);
 /// Like ParseNumber, but an empty field is std::nullopt.
 std::optional<double> ParseOptionalNumber(const CsvTable& table, const CsvRow& row, int column);
 
-/// One CSV line (fields joined by commas, '\n' at the end).
+/// One CSV line (fields joined by commas, '\n' at the end). Throws std::invalid_argument for a field
+/// the dialect cannot hold, so that no writer writes a row that reads back differently or not at
+/// all: a comma, a line end, a control character other than tab, a byte that is not UTF-8 (the
+/// reader refuses the last two with the line), or a row of one blank field (read as a blank line).
 std::string CsvLine(const std::vector<std::string>& fields);
 
 }  // namespace rigidcal::dataset

@@ -186,13 +186,15 @@ void ReadCaptures(Dataset* dataset) {
   }
 }
 
-std::string PoseFields(const Eigen::Isometry3d& X) {
-  const Eigen::Vector3d p = X.translation();
-  const Eigen::Vector4d q = XyzwFromTransform(X);
-  std::string text;
-  for (double v : {p.x(), p.y(), p.z(), q[0], q[1], q[2], q[3]})
-    text += (text.empty() ? "" : ",") + FormatNumber(v);
-  return text;
+// Appends a pose's 7 fields (x, y, z, qx, qy, qz, qw), or 7 empty fields when it is absent.
+void AppendPoseFields(std::vector<std::string>& fields, const std::optional<Eigen::Isometry3d>& X) {
+  if (!X) {
+    fields.insert(fields.end(), 7, "");
+    return;
+  }
+  const Eigen::Vector3d p = X->translation();
+  const Eigen::Vector4d q = XyzwFromTransform(*X);
+  for (double v : {p.x(), p.y(), p.z(), q[0], q[1], q[2], q[3]}) fields.push_back(FormatNumber(v));
 }
 
 void EmitBoard(YAML::Emitter& out, const Board& board) {
@@ -219,7 +221,7 @@ void EmitProvenance(YAML::Emitter& out, const Provenance& provenance) {
       if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       node.reset(node[parts[i]]);  // re-point; `node = ...` would overwrite the parent's content
     }
-    node[parts.back()] = value;
+    node[parts.back()] = YamlSafeText(value);
   }
   out << root;
 }
@@ -289,7 +291,7 @@ std::string CameraYamlText(const CameraIntrinsics& camera) {
   out << YAML::BeginMap;
   out << YAML::Key << "image_width" << YAML::Value << camera.width;
   out << YAML::Key << "image_height" << YAML::Value << camera.height;
-  out << YAML::Key << "camera_name" << YAML::Value << camera.camera_name;
+  out << YAML::Key << "camera_name" << YAML::Value << YamlSafeText(camera.camera_name);
   matrix("camera_matrix", 3, 3, {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1});
   out << YAML::Key << "distortion_model" << YAML::Value << "plumb_bob";
   matrix("distortion_coefficients", 1, 5,
@@ -452,17 +454,22 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
 
   std::string touches = CsvLine(kTouchesHeader);
   for (const Touch& touch : dataset.touches) {
-    touches += touch.arm + "," +
-               (touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)) + "," +
-               PoseFields(touch.X_BTip) + "\n";
+    // Through CsvLine, which refuses a field the dialect cannot hold (an arm or file name with a
+    // comma or a line end) before anything is written.
+    std::vector<std::string> fields = {touch.arm, touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)};
+    AppendPoseFields(fields, touch.X_BTip);
+    touches += CsvLine(fields);
   }
   WriteFileAtomically(folder / "touches.csv", touches);
 
   std::string captures = CsvLine(kCapturesHeader);
   for (const Capture& capture : dataset.captures) {
-    captures += std::to_string(capture.id) + "," + PoseFields(capture.X_BkK) + "," +
-                capture.color_file + "," + capture.depth_file + "," +
-                (capture.X_CM ? PoseFields(*capture.X_CM) : std::string(",,,,,,")) + "\n";
+    std::vector<std::string> fields = {std::to_string(capture.id)};
+    AppendPoseFields(fields, capture.X_BkK);
+    fields.push_back(capture.color_file);
+    fields.push_back(capture.depth_file);
+    AppendPoseFields(fields, capture.X_CM);
+    captures += CsvLine(fields);
   }
   WriteFileAtomically(folder / "captures.csv", captures);
   if (dataset.camera) WriteFileAtomically(folder / "camera.yaml", CameraYamlText(*dataset.camera));

@@ -112,6 +112,23 @@ void CheckTextIsUtf8(const std::filesystem::path& file, const std::string& text)
   }
 }
 
+std::string YamlSafeText(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8SequenceAt(text, i);
+    if (length == 0 || c == 0x7F) {
+      out += "\\x" + HexByte(c).substr(2);
+      ++i;
+    } else {
+      out.append(text, i, length);
+      i += length;
+    }
+  }
+  return out;
+}
+
 std::string Printable(const std::string& text) {
   std::string out;
   for (size_t i = 0; i < text.size();) {

@@ -25,6 +25,13 @@ void CheckTextIsUtf8(const std::filesystem::path& file, const std::string& text)
 /// that a message shows what a file holds and a NUL byte does not cut it.
 std::string Printable(const std::string& text);
 
+/// `text` as a YAML writer may copy it: unchanged, except for the bytes YAML cannot hold (those
+/// that are not UTF-8, and DEL, which yaml-cpp writes raw inside quotes), each written as the four
+/// characters \xNN. Every other character (control characters, line ends, quotes, '#', ':')
+/// yaml-cpp escapes in a double-quoted scalar and its reader gives back as it was. A JSON writer
+/// (nlohmann::json throws on bytes that are not UTF-8) copies text through it too.
+std::string YamlSafeText(const std::string& text);
+
 /// The shortest decimal text that reads back as exactly `value` (std::to_chars), "nan" / "inf" for
 /// the non-finite. Every number the project writes goes through this, so files are byte-identical
 /// for identical values and lose nothing on a round trip.

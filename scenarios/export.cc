@@ -150,7 +150,7 @@ std::string EasyHandeye2Yaml(const dataset::CalibrationFile& calibration,
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << options.calibration_name;
+  out << YAML::Key << "name" << YAML::Value << dataset::YamlSafeText(options.calibration_name);
   out << YAML::Key << "calibration_type" << YAML::Value << "eye_in_hand";
   out << YAML::Key << "robot_base_frame" << YAML::Value << options.robot_base_frame;
   out << YAML::Key << "robot_effector_frame" << YAML::Value << options.robot_effector_frame;
@@ -194,7 +194,7 @@ std::string CameraInfoYaml(const ExportOptions& options) {
   out << YAML::BeginMap;
   out << YAML::Key << "image_width" << YAML::Value << c.width;
   out << YAML::Key << "image_height" << YAML::Value << c.height;
-  out << YAML::Key << "camera_name" << YAML::Value << c.camera_name;
+  out << YAML::Key << "camera_name" << YAML::Value << dataset::YamlSafeText(c.camera_name);
   matrix("camera_matrix", 3, 3, std::vector<double>(c.K.begin(), c.K.end()));
   out << YAML::Key << "distortion_model" << YAML::Value << c.distortion_model;
   matrix("distortion_coefficients", 1, static_cast<int>(c.D.size()), c.D);

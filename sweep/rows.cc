@@ -49,12 +49,16 @@ std::vector<std::string> MakeColumns() {
 
 std::string Number(double value) { return std::isfinite(value) ? dataset::FormatNumber(value) : ""; }
 
-// The dialect has no quoting: a reason's commas and line ends would break the row.
+// The dialect has no quoting (dataset::CsvLine refuses what it cannot hold): a reason's commas
+// become semicolons, its line ends and other control characters spaces, and bytes that are not
+// UTF-8 their \xNN text.
 std::string Sanitised(std::string text) {
   std::replace(text.begin(), text.end(), ',', ';');
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  std::replace(text.begin(), text.end(), '\r', ' ');
-  return text;
+  for (char& c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 && byte != '\t') c = ' ';
+  }
+  return dataset::YamlSafeText(text);
 }
 
 class RowBuilder {

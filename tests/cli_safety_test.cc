@@ -315,5 +315,27 @@ TEST(CliSafetyAcceptedTest, DatasetFoundFromTheCalibrationFile) {
   EXPECT_EQ(run.output.find("no dataset found"), std::string::npos) << run.output;
 }
 
+// Command-line paths are copied into every result's meta, whatever bytes they hold: a dataset in a
+// folder whose name has a DEL and a byte that is not UTF-8 (a Latin-1 name) calibrates into a
+// calibration.yaml that evaluate reads back, and evaluate's JSON is written (issue 14: the DEL was
+// written raw, and its own reader refused the file; the byte made the JSON writer throw).
+TEST(CliSafetyAcceptedTest, HostilePathsInTheMetaReadBack) {
+  Work work;
+  const std::string name = "data \x7f caf\xe9 #: \"q\"";
+  fs::rename(work.Data(), work.folder() / name);
+  const std::string quoted = "'" + (work.folder() / name).string() + "'";
+  ProgramRun run = work.Run("{rigidcal} calibrate " + quoted + " -q -o {work}/cal.yaml");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  run = work.Run("{rigidcal} evaluate {work}/cal.yaml --truth " + quoted.substr(0, quoted.size() - 1) +
+                 "/truth.yaml' --json {work}/e.json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string json = work.Read("e.json");
+  EXPECT_NE(json.find("caf\\\\xE9"), std::string::npos) << "the byte as its \\xNN text";
+  // Written from the calibration folder, the dataset's path is in the meta too (relative to it).
+  run = work.Run("cd {work} && {rigidcal} calibrate " + quoted + " -q -o " + quoted.substr(0, quoted.size() - 1) +
+                 "/cal.yaml' && {rigidcal} evaluate " + quoted.substr(0, quoted.size() - 1) + "/cal.yaml'");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
 }  // namespace
 }  // namespace rigidcal
