@@ -13,6 +13,15 @@ endif()
 option(RIGIDCAL_BUILD_TESTS "Build the test suite (default: when rigidcal is the top-level project)"
        ${PROJECT_IS_TOP_LEVEL})
 option(RIGIDCAL_WERROR "Treat compiler warnings as errors" OFF)
+# A sanitized build (.ci/run builds one into build-asan and runs the unit, cli and sim tests in it):
+# -DRIGIDCAL_SANITIZE=address,undefined instruments every target of the project (not the system's
+# libraries) and makes the first error fatal, so that a test in which one fires fails.
+set(RIGIDCAL_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined; empty: none")
+if(RIGIDCAL_SANITIZE)
+  add_compile_options(-fsanitize=${RIGIDCAL_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RIGIDCAL_SANITIZE})
+  message(STATUS "rigidcal: sanitizers ${RIGIDCAL_SANITIZE}")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(RigidcalTargets)

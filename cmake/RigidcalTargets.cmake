@@ -47,6 +47,12 @@ function(rigidcal_test name)
     message(FATAL_ERROR "rigidcal_test(${name}): give exactly one label, not '${ARG_LABELS}'")
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  # rigidcal_tests_LABEL builds every test executable of a label (and what they run), so that a
+  # build can be limited to the tests it will run (the sanitized build of .ci/run).
+  if(NOT TARGET rigidcal_tests_${ARG_LABELS})
+    add_custom_target(rigidcal_tests_${ARG_LABELS})
+  endif()
+  add_dependencies(rigidcal_tests_${ARG_LABELS} ${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main rigidcal_warnings)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
