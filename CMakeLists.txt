@@ -22,6 +22,14 @@ if(RIGIDCAL_SANITIZE)
   add_link_options(-fsanitize=${RIGIDCAL_SANITIZE})
   message(STATUS "rigidcal: sanitizers ${RIGIDCAL_SANITIZE}")
 endif()
+# libFuzzer targets (fuzz/, clang only): every target gets libFuzzer's coverage instrumentation.
+option(RIGIDCAL_FUZZ "Build the libFuzzer targets of fuzz/ (clang; with RIGIDCAL_SANITIZE)" OFF)
+if(RIGIDCAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "rigidcal: RIGIDCAL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++; scripts/setup.sh installs it)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(RigidcalTargets)
@@ -80,6 +88,9 @@ add_subdirectory(scenarios)    # composes the layers into the jobs the command l
 add_subdirectory(bench)        # the benchmarks on the simulated cell, every method vs the truth
 add_subdirectory(sweep)        # noise sweeps: seeded trials, shards, resume, merge, plots
 add_subdirectory(cli)          # the `rigidcal` program
+if(RIGIDCAL_FUZZ)
+  add_subdirectory(fuzz)       # libFuzzer targets for the readers of outside input
+endif()
 
 if(RIGIDCAL_BUILD_TESTS)
   add_subdirectory(benchmarks) # speed measurements (Google Benchmark); built with the tests

@@ -1,0 +1,20 @@
+image_width: 1280
+image_height: 720
+camera_name: d435_color
+camera_matrix:
+  rows: 3
+  cols: 3
+  data: [920, 0, 639.5, 0, 920, 359.5, 0, 0, 1]
+distortion_model: plumb_bob
+distortion_coefficients:
+  rows: 1
+  cols: 5
+  data: [0, 0, 0, 0, 0]
+rectification_matrix:
+  rows: 3
+  cols: 3
+  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]
+projection_matrix:
+  rows: 3
+  cols: 4
+  data: [920, 0, 639.5, 0, 0, 920, 359.5, 0, 0, 0, 1, 0]
