@@ -40,6 +40,11 @@ function(rigidcal_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Under the sanitizers a test runs several times slower (the camera pipeline's pose test took
+  # over 300 s under ASan on a loaded 2-core machine): its limit grows with it.
+  if(RIGIDCAL_SANITIZE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
+  endif()
   # One label per test executable: gtest_discover_tests flattens a list of labels into separate
   # property arguments (CMake 3.25), so a second label would be read as a property name.
   list(LENGTH ARG_LABELS label_count)
