@@ -40,6 +40,11 @@ function(rigidcal_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Under the sanitizers a test runs several times slower (the camera pipeline's pose test took
+  # over 300 s under ASan on a loaded 2-core machine): its limit grows with it.
+  if(RIGIDCAL_SANITIZE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 4")
+  endif()
   # One label per test executable: gtest_discover_tests flattens a list of labels into separate
   # property arguments (CMake 3.25), so a second label would be read as a property name.
   list(LENGTH ARG_LABELS label_count)
@@ -47,6 +52,12 @@ function(rigidcal_test name)
     message(FATAL_ERROR "rigidcal_test(${name}): give exactly one label, not '${ARG_LABELS}'")
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  # rigidcal_tests_LABEL builds every test executable of a label (and what they run), so that a
+  # build can be limited to the tests it will run (the sanitized build of .ci/run).
+  if(NOT TARGET rigidcal_tests_${ARG_LABELS})
+    add_custom_target(rigidcal_tests_${ARG_LABELS})
+  endif()
+  add_dependencies(rigidcal_tests_${ARG_LABELS} ${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main rigidcal_warnings)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
