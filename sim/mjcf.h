@@ -1,13 +1,14 @@
 #pragma once
 // The MuJoCo world (MJCF), generated from the project's own models, never kept by hand: the board
-// with its ArUco marker (a texture made with OpenCV), dots, the ring and the table, the arms from
+// with its ArUco marker (a texture made with OpenCV), dots, the ring, the ChArUco target and the
+// table, the arms from
 // their URDF (urdf_arm.h) at their base placements, the D435 on its mount on the endoscope, the
 // touching adapter, and the coloured marker on PSM1's tip. MuJoCo's world frame is the board frame
 // W.
 //
 // Names in the model: joints "<ARM>/<joint>_joint", sites "<ARM>/tip" (the tip frame E or K),
-// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap body
-// "ring".
+// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap bodies
+// "ring" and "charuco_target" (the ChArUco target of the practitioner's AX = XB baseline).
 
 #include <Eigen/Geometry>
 #include <cstdint>

@@ -42,8 +42,18 @@ TEST_F(MjcfTest, TheGeneratedCellCompilesWithItsNamedParts) {
   geometry.X_KA = config.cell.X_KA;
   const std::string xml = CellMjcf(config.cell, config.camera, geometry);
   const ModelPtr model =
-      LoadModelFromXml(xml, {{kMarkerTextureFile, MarkerTexturePng(config.cell.board)}});
+      LoadModelFromXml(xml, {{kMarkerTextureFile, MarkerTexturePng(config.cell.board)},
+                             {kCharucoTextureFile, CharucoTexturePng(config.cell.charuco)}});
   EXPECT_EQ(model->nq, 6 + 6 + 4);
+  // The ChArUco target (issue 12): a mocap body, the print on a plate that spans the chessboard and
+  // half a square of margin all round (200 + 25 by 150 + 25 mm).
+  const int charuco = mj_name2id(model.get(), mjOBJ_BODY, kCharucoBody);
+  ASSERT_GE(charuco, 0);
+  EXPECT_GE(model->body_mocapid[charuco], 0);
+  const int plate = mj_name2id(model.get(), mjOBJ_GEOM, "charuco");
+  ASSERT_GE(plate, 0);
+  EXPECT_NEAR(model->geom_size[3 * plate], 0.1125, 1e-12);
+  EXPECT_NEAR(model->geom_size[3 * plate + 1], 0.0875, 1e-12);
   EXPECT_GE(mj_name2id(model.get(), mjOBJ_CAMERA, kCameraName), 0);
   EXPECT_GE(mj_name2id(model.get(), mjOBJ_SITE, "ECM/adapter_tip"), 0);
   EXPECT_GE(mj_name2id(model.get(), mjOBJ_GEOM, "PSM1/marker"), 0);
