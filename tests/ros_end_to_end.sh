@@ -59,7 +59,10 @@ start_node() {
 
 if [ "$mode" = calibrates ]; then
   t0=$(date +%s.%N)
-  "$rigidcal" simulate --seed 7 --out inproc > /dev/null
+  # record does not record the ChArUco session (the practitioner's AX = XB baseline, README): the
+  # in-process dataset leaves it out too, so that both have the same estimates to compare.
+  printf 'procedure:\n  charuco_captures: 0\n' > no_charuco.yaml
+  "$rigidcal" simulate --seed 7 --config no_charuco.yaml --out inproc > /dev/null
   "$rigidcal" calibrate inproc -o inproc_calibration.yaml > inproc_calibrate.log
   "$rigidcal" evaluate inproc_calibration.yaml --truth inproc/truth.yaml --json inproc_evaluation.json > /dev/null
   t1=$(date +%s.%N)
