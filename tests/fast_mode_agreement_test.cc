@@ -57,8 +57,13 @@ struct Trial {
 };
 
 Trial RunTrial(std::uint64_t seed, bench::SensorMode mode, const fs::path& work_dir) {
-  bench::BenchOptions options =
-      bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed, /*quick=*/true);
+  sim::SimulationConfig config = sim::DefaultSimulationConfig();
+  // The paper's protocol only: the ChArUco session's fast-mode model (projected corners plus the
+  // colour noise's scatter, no fitted rendered-corner error) has not been measured against the
+  // rendered session yet (docs/fast-mode.md), and its 15 rendered captures a seed would double
+  // this test's time.
+  config.procedure.charuco_captures = 0;
+  bench::BenchOptions options = bench::DefaultBenchOptions(config, seed, /*quick=*/true);
   options.sensor = mode;
   options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
   Trial trial;
