@@ -27,8 +27,9 @@ mkdir -p results/calibration
 rm -rf results/bench
 "$rigidcal" bench --out results/bench --seed 7
 "$rigidcal" bench --out "$work/bench-seeds" --seeds 20 --threads 2
-rm -rf results/bench-seeds
-mkdir results/bench-seeds
+# Everything but the folder's own README.md is regenerated.
+find results/bench-seeds -mindepth 1 ! -name README.md -delete 2>/dev/null || true
+mkdir -p results/bench-seeds
 for f in summary.json report.md per_seed.csv calibration_errors.csv calibration.yaml; do
   cp "$work/bench-seeds/$f" results/bench-seeds/
 done

@@ -3,8 +3,8 @@
 # cell's images through the vision pipeline.
 generator: rigidcal sweep
 version: 0.1.0
-source_revision: a086d6ee13f5
-config_id: "7511562be30a02bf"
+source_revision: 17c49832fc70
+config_id: "6916528916ea0a0a"
 shard: {index: 0, count: 1}
 trials_in_shard: 500
 total_trials: 500
@@ -39,6 +39,14 @@ config: |
         PSM2: {rcm_m: [0, 0.1, 0.09], vertical: false, yaw_deg: 0}
       camera_mount: {p_KC_m: [0.1, 0, -0.12], rpy_KC_deg: [0, -10, 0]}
       adapter: {p_KA_m: [0, 0, 0.03]}
+      charuco:
+        aruco_dictionary: DICT_5X5_100
+        squares_x: 8
+        squares_y: 6
+        square_length_m: 0.025
+        marker_length_m: 0.0185
+        p_WT_m: [-0.1, 0.075, 0.003]
+        yaw_deg: 0
     camera: {width_px: 1280, height_px: 720, fovy_deg: 42.76}
     noise:
       kinematic_error_mean_mm: 1.02
@@ -51,7 +59,7 @@ config: |
       depth_subpixel: 0.08
       depth_focal_px: 640
       depth_baseline_m: 0.05
-      depth_scale_bias: -0.0193
+      depth_scale_bias: -0.002
       depth_quantisation_mm: 1
       disparity_search_px: 126
       grazing_margin_deg: 5
@@ -60,6 +68,7 @@ config: |
     procedure:
       ecm_calibration_jp: [0, 0, 0, 0]
       ecm_further_jp: [[0.12, 0, 0, 0.2], [0, 0.12, 0, -0.2], [-0.1, -0.08, 0.02, 0.3], [0.08, -0.12, 0, -0.3]]
+      charuco_captures: 15
       park_jp:
         PSM1: [0, 0, 0, 0, 0, 0]
         PSM2: [0, 0, 0, 0, 0, 0]
