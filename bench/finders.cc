@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -333,27 +334,28 @@ MarkerPixels LargestMarkerComponent(const rig::RgbdFrame& frame) {
 
 constexpr int kMinMarkerPixels = 12;
 
-/// Why a valid frame holds no marker to measure (empty when it does).
-std::string WhyNoMarker(const MarkerPixels& marker) {
-  if (marker.area < kMinMarkerPixels) {
-    return "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
+/// The marker's pixels in `frame` (the largest component of its colour), or nothing with the reason
+/// in `detection`: an invalid frame, or too few pixels of the marker's colour.
+std::optional<MarkerPixels> MarkerPixelsOf(const rig::RgbdFrame& frame, MarkerDetection* detection) {
+  if (std::string why = WhyFrameInvalid(frame); !why.empty()) {
+    detection->reason = std::move(why);
+    return std::nullopt;
   }
-  return {};
+  MarkerPixels marker = LargestMarkerComponent(frame);
+  if (marker.area < kMinMarkerPixels) {
+    detection->reason = "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
+    return std::nullopt;
+  }
+  return marker;
 }
 
 }  // namespace
 
 MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
   MarkerDetection detection;
-  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
-    detection.reason = why;
-    return detection;
-  }
-  const MarkerPixels marker = LargestMarkerComponent(frame);
-  if (const std::string why = WhyNoMarker(marker); !why.empty()) {
-    detection.reason = why;
-    return detection;
-  }
+  const std::optional<MarkerPixels> found = MarkerPixelsOf(frame, &detection);
+  if (!found) return detection;
+  const MarkerPixels& marker = *found;
   const Eigen::Matrix3Xd points = PointsOf(frame, marker.mask);
   if (points.cols() < kMinMarkerPixels) {
     detection.reason = "the marker's pixels have no depth";
@@ -371,16 +373,12 @@ MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
 
 MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radius_m) {
   MarkerDetection detection;
-  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
-    detection.reason = why;
-    return detection;
-  }
-  const MarkerPixels marker = LargestMarkerComponent(frame);
-  if (const std::string why = WhyNoMarker(marker); !why.empty()) {
-    detection.reason = why;
-    return detection;
-  }
-  // The centroid of a convex blob lies inside it; the nearest pixel is the marker's.
+  const std::optional<MarkerPixels> found = MarkerPixelsOf(frame, &detection);
+  if (!found) return detection;
+  const MarkerPixels& marker = *found;
+  // The depth of the pixel nearest to the centroid, as the paper reads it. (A blob hidden in part
+  // need not contain its centroid; that pixel's depth is then another surface's, and the error
+  // against the truth shows it.)
   const int u = static_cast<int>(std::lround(marker.centroid.x()));
   const int v = static_cast<int>(std::lround(marker.centroid.y()));
   const double z_m = DepthAt_m(frame, static_cast<size_t>(v) * frame.camera.width + u);
