@@ -77,22 +77,30 @@ if(RIGIDCAL_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# Layers, lowest first. Each folder holds one library target (rigidcal::<folder>) and its test/.
+# Layers, lowest first (cmake/Layers.cmake says which each may use; the configuration fails on a
+# link against it, the test layers_include_check on an include). Each folder holds its layer's
+# library targets (rigidcal::<folder>, rigidcal::<folder>_<part>) and their test/.
+include(Layers)
 add_subdirectory(calib)        # calibration mathematics; Eigen only
-add_subdirectory(vision)       # image pipeline: ArUco, depth alignment (OpenCV, PCL)
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
-add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; Eigen only
-add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
-add_subdirectory(scenarios)    # composes the layers into the jobs the command line runs
-add_subdirectory(bench)        # the benchmarks on the simulated cell, every method vs the truth
+add_subdirectory(vision)       # image pipeline: ArUco, depth alignment, object finders (OpenCV, PCL)
+add_subdirectory(report)       # statistics, charts and tables of results
+add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; its backends
+add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
+add_subdirectory(scenarios)    # the only layer that composes: every job the command line runs
+add_subdirectory(bench)        # the paper's benchmarks on the simulated cell, every method vs the truth
 add_subdirectory(sweep)        # noise sweeps: seeded trials, shards, resume, merge, plots
 add_subdirectory(cli)          # the `rigidcal` program
+add_subdirectory(speed)        # speed measurements (not the paper's benchmarks)
 if(RIGIDCAL_FUZZ)
   add_subdirectory(fuzz)       # libFuzzer targets for the readers of outside input
 endif()
+rigidcal_check_layer_links()
 
 if(RIGIDCAL_BUILD_TESTS)
-  add_subdirectory(benchmarks) # speed measurements (Google Benchmark); built with the tests
   add_subdirectory(tests)      # end-to-end tests of the `rigidcal` program
+  add_test(NAME layers_include_check
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayerIncludes.cmake)
+  set_tests_properties(layers_include_check PROPERTIES LABELS unit)
 endif()

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fuzzing step of CI (issue 14, item 3): the libFuzzer targets of fuzz/ built with clang under
+# The fuzzing step of CI: the libFuzzer targets of fuzz/ built with clang under
 # AddressSanitizer and UndefinedBehaviorSanitizer (build-fuzz), each run on its regression corpus
 # (tests/fuzz/NAME/: always, every file once) and then for a bounded time from the example
 # dataset's seeds (FUZZ_SECONDS, default 30). A crash, a sanitizer report, an input that takes

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer step of CI (issue 14): a second tree, build-asan, with AddressSanitizer (and its
+# The sanitizer step of CI: a second tree, build-asan, with AddressSanitizer (and its
 # LeakSanitizer) and UndefinedBehaviorSanitizer (-DRIGIDCAL_SANITIZE=address,undefined, -O1), and
 # the unit, cli and sim tests run in it. Only those labels' executables are built (the targets
 # rigidcal_tests_LABEL; the accuracy tests and the speed benchmarks are not run here). The first

@@ -1,16 +1,14 @@
 # rigidcal::bench, the benchmarks of ../shared/method.md ("Benchmarks") on the simulated cell, for
 # every calibration method, against ground truth; and their tables, CSVs and figures
-# (docs/benchmarks.md). PCL (k-d tree clustering, RANSAC) stays inside finders.cc.
-find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus search kdtree)
+# (docs/benchmarks.md). The finders of its objects are vision's (vision/object_finders.h).
 
 rigidcal_library(bench
   SOURCES
-    statistics.cc methods.cc simulated_cell.cc finders.cc camera_measurements.cc grasping.cc dual_arm.cc spiral.cc
-    bench.cc plot.cc figures.cc report.cc seeds.cc
-  PUBLIC_DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::rig rigidcal::calib rigidcal::dataset
+    methods.cc simulated_cell.cc camera_measurements.cc grasping.cc dual_arm.cc spiral.cc
+    bench.cc figures.cc report.cc seeds.cc
+  PUBLIC_DEPENDS rigidcal::report rigidcal::scenarios rigidcal::sim rigidcal::rig rigidcal::vision rigidcal::calib rigidcal::dataset
     opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS rigidcal::vision opencv_imgproc opencv_imgcodecs
-    pcl_common pcl_sample_consensus pcl_search pcl_kdtree)
+  PRIVATE_DEPENDS rigidcal::vision opencv_imgproc opencv_imgcodecs)
 
 if(RIGIDCAL_BUILD_TESTS)
   add_subdirectory(test)

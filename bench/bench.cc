@@ -8,7 +8,7 @@
 #include "calib/frames.h"
 #include "calib/version.h"
 #include "scenarios/calibrate.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "sim/simulator.h"
 
 namespace rigidcal::bench {
@@ -76,13 +76,13 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   Stopwatch clock;
 
   if (progress) progress("simulate", 0, 1);
-  std::optional<sim::AnalyticDataset> analytic;
+  std::optional<scenarios::AnalyticDataset> analytic;
   if (options.sensor == SensorMode::kAnalytic) {
-    analytic = sim::SimulateDatasetAnalytic(options.config, options.seed);
+    analytic = scenarios::SimulateDatasetAnalytic(options.config, options.seed);
     result.dataset = analytic->dataset;
   } else {
     std::filesystem::create_directories(work_dir);
-    result.dataset = sim::SimulateDataset(options.config, options.seed, work_dir);
+    result.dataset = scenarios::SimulateDataset(options.config, options.seed, work_dir);
     result.dataset.folder = work_dir;
   }
   result.timings_s.emplace_back("simulate", clock.Lap());

@@ -2,7 +2,7 @@
 // `rigidcal bench`: the published validation replayed in the simulated cell, for every calibration
 // method, against ground truth (../shared/method.md, Benchmarks; docs/benchmarks.md).
 //
-//   simulate a dataset (sim::SimulateDataset, config and seed)
+//   simulate a dataset (scenarios::SimulateDataset, config and seed)
 //   -> calibrate it with every method (scenarios::Calibrate on the images' marker poses)
 //   -> a fresh simulator of the same config and seed (the same true cell: arms, bases, adapter;
 //      fresh reading noise, Simulator::SeedReadingNoise(1)) runs, through the rig interface,

@@ -3,19 +3,18 @@
 #include <numbers>
 #include <utility>
 
-#include "sim/simulate.h"
+#include "calib/units.h"
+#include "scenarios/record_dataset.h"
+#include "scenarios/simulate.h"
 
 namespace rigidcal::bench {
 namespace {
-
-constexpr double kMm = 1e3;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::optional<Eigen::Isometry3d> PoseOf(const sim::AnalyticMarkerPose& pose) {
   return pose.usable ? std::optional(pose.X_CM) : std::nullopt;
 }
 
-scenarios::CameraMeasurement CalibrationMeasurement(const sim::AnalyticCapture& capture,
+scenarios::CameraMeasurement CalibrationMeasurement(const scenarios::AnalyticCapture& capture,
                                                     const std::string& method) {
   const sim::AnalyticMarkerObservation& o = capture.marker;
   const bool depth_plane = method == scenarios::kCameraMethodDepthPlane;
@@ -30,11 +29,11 @@ scenarios::CameraMeasurement CalibrationMeasurement(const sim::AnalyticCapture& 
       {"marker_found", o.marker_found},
       {"corner_reprojection_rms_px", o.reprojection_rms_px},
       {"marker_side_px", o.min_side_px},
-      {"viewing_angle_deg", o.viewing_angle_rad * kDeg},
+      {"viewing_angle_deg", o.viewing_angle_rad * kDegPerRad},
       {"depth_valid_fraction", o.valid_fraction},
       {"depth_plane_inliers", static_cast<int>(o.region_pixels * o.valid_fraction)},
-      {"expected_depth_rms_mm", o.expected_rms_m * kMm},
-      {"depth_correction_mm", o.correction_translation_m * kMm}};
+      {"expected_depth_rms_mm", o.expected_rms_m * kMmPerM},
+      {"depth_correction_mm", o.correction_translation_m * kMmPerM}};
   if (pose.usable) {
     measurement.X_CM = pose.X_CM;
   } else {
@@ -51,15 +50,16 @@ std::string SensorModeName(SensorMode mode) {
 
 CameraMeasurements::~CameraMeasurements() = default;
 
-RingDetection ImageMeasurements::MeasureRing(BenchCell& cell) {
+vision::RingDetection ImageMeasurements::MeasureRing(BenchCell& cell) {
   last_ = cell.rig().camera().capture();
-  return FindRing(last_, cell.ring());
+  return vision::FindRing(scenarios::ImagesOf(last_), last_.camera, cell.ring());
 }
 
 TipMarkerMeasurement ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
   last_ = cell.rig().camera().capture();
-  return {FindTipMarker(last_, cell.tip_marker_radius_m()),
-          FindTipMarkerAtCentroid(last_, cell.tip_marker_radius_m())};
+  const vision::RgbdImages images = scenarios::ImagesOf(last_);
+  return {vision::FindTipMarker(images, last_.camera, cell.tip_marker_radius_m()),
+          vision::FindTipMarkerAtCentroid(images, last_.camera, cell.tip_marker_radius_m())};
 }
 
 rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
@@ -67,7 +67,7 @@ rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
 AnalyticMeasurements::AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng)
     : model_(std::move(model)), rng_(std::move(rng)) {}
 
-RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
+vision::RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
   const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
   const Eigen::Vector3d p_W = cell.TrueRingCentreInW();
   const Eigen::Vector3d p_C = X_CW * p_W;
@@ -75,7 +75,7 @@ RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
   if (n_C.dot(p_C) > 0) n_C = -n_C;
   // Drawn whatever the outcome, so that every capture takes the same share of the stream.
   const sim::AnalyticPoint point = sim::ObserveRingCentre(model_, p_C, n_C, rng_);
-  RingDetection detection;
+  vision::RingDetection detection;
   if (p_W.z() < 0) {
     detection.reason = "no ring in view (it is under the table)";
     return detection;
@@ -92,20 +92,20 @@ TipMarkerMeasurement AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
   const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
   const sim::AnalyticPoint point =
       sim::ObserveSphereCentre(model_, X_CW * cell.TrueTipInW("PSM1"), rng_);
-  MarkerDetection detection;
+  vision::TipMarkerDetection detection;
   detection.found = point.found;
   detection.reason = point.reason;
   detection.p_C = point.p_C;
   detection.pixel = point.pixel;
   detection.points = point.points;
-  MarkerDetection centroid;
+  vision::TipMarkerDetection centroid;
   centroid.reason = "not modelled by the fast mode (the analytic sensor models the sphere fit only)";
   return {detection, centroid};
 }
 
-scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analytic) {
+scenarios::MarkerPoses MarkerPosesFromAnalytic(const scenarios::AnalyticDataset& analytic) {
   scenarios::MarkerPoses poses;
-  for (const sim::AnalyticCapture& capture : analytic.captures) {
+  for (const scenarios::AnalyticCapture& capture : analytic.captures) {
     poses.X_CM_per_capture.push_back(PoseOf(capture.marker.colour_only));
     poses.X_CM_depth_per_capture.push_back(PoseOf(capture.marker.depth_plane));
   }
@@ -138,13 +138,13 @@ SimulatedMeasurements SimulateMeasurements(const sim::SimulationConfig& config, 
                                            SensorMode mode, const std::filesystem::path& work_dir) {
   SimulatedMeasurements out;
   if (mode == SensorMode::kAnalytic) {
-    const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
+    const scenarios::AnalyticDataset analytic = scenarios::SimulateDatasetAnalytic(config, seed);
     out.dataset = analytic.dataset;
     out.marker_poses = MarkerPosesFromAnalytic(analytic);
     return out;
   }
   std::filesystem::create_directories(work_dir);
-  out.dataset = sim::SimulateDataset(config, seed, work_dir);
+  out.dataset = scenarios::SimulateDataset(config, seed, work_dir);
   out.dataset.folder = work_dir;
   out.marker_poses = scenarios::MarkerPosesFromImages(out.dataset);
   return out;

@@ -1,5 +1,5 @@
 #pragma once
-// Where the benchmarks' and the calibration's camera measurements come from (issue 6):
+// Where the benchmarks' and the calibration's camera measurements come from:
 //   kRendered  the D435 rendered by MuJoCo, its noise applied to the pixels, and the vision
 //              pipeline and the finders on the images (the validation harness proper);
 //   kAnalytic  the fast mode: the analytic sensor model (sim/analytic_sensor.h), a stand-in for
@@ -15,13 +15,13 @@
 #include <string>
 
 #include "bench/cell.h"
-#include "bench/finders.h"
+#include "vision/object_finders.h"
 #include "dataset/dataset.h"
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
 #include "sim/analytic_sensor.h"
 #include "sim/config.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 namespace rigidcal::bench {
 
@@ -32,16 +32,16 @@ std::string SensorModeName(SensorMode mode);
 
 /// PSM1's tip marker in one frame, by both finders.
 struct TipMarkerMeasurement {
-  MarkerDetection sphere_fit;  ///< FindTipMarker: the benchmarks' finder.
-  MarkerDetection centroid;    ///< FindTipMarkerAtCentroid: the paper's observable.
+  vision::TipMarkerDetection sphere_fit;  ///< FindTipMarker: the benchmarks' finder.
+  vision::TipMarkerDetection centroid;    ///< FindTipMarkerAtCentroid: the paper's observable.
 };
 
 /// The camera's measurements of a benchmark, one call per capture.
 class CameraMeasurements {
  public:
   virtual ~CameraMeasurements();
-  /// The ring where it lies now (bench/finders.h FindRing's result).
-  virtual RingDetection MeasureRing(BenchCell& cell) = 0;
+  /// The ring where it lies now (vision/object_finders.h FindRing's result).
+  virtual vision::RingDetection MeasureRing(BenchCell& cell) = 0;
   /// PSM1's tip sphere where it is now, by both finders on the same frame.
   virtual TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) = 0;
   /// The frame of the last measurement when it came from an image (for the spiral's reprojection
@@ -53,7 +53,7 @@ class CameraMeasurements {
 /// FindTipMarker and FindTipMarkerAtCentroid on it.
 class ImageMeasurements : public CameraMeasurements {
  public:
-  RingDetection MeasureRing(BenchCell& cell) override;
+  vision::RingDetection MeasureRing(BenchCell& cell) override;
   TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
   rig::RgbdFrame TakeLastFrame() override;
 
@@ -68,7 +68,7 @@ class ImageMeasurements : public CameraMeasurements {
 class AnalyticMeasurements : public CameraMeasurements {
  public:
   AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng);
-  RingDetection MeasureRing(BenchCell& cell) override;
+  vision::RingDetection MeasureRing(BenchCell& cell) override;
   TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
   const sim::AnalyticSensorModel& model() const { return model_; }
 
@@ -79,8 +79,8 @@ class AnalyticMeasurements : public CameraMeasurements {
 
 /// The calibration's inputs, by either mode.
 struct SimulatedMeasurements {
-  /// Rendered: sim::SimulateDataset's (images in work_dir/images, dataset.folder = work_dir).
-  /// Analytic: sim::SimulateDatasetAnalytic's (no files; provenance says "analytic sensor model
+  /// Rendered: scenarios::SimulateDataset's (images in work_dir/images, dataset.folder = work_dir).
+  /// Analytic: scenarios::SimulateDatasetAnalytic's (no files; provenance says "analytic sensor model
   /// (fast mode)"). The same touches, ECM readings, truth and predicted.* keys for the same seed.
   dataset::Dataset dataset;
   /// Rendered: scenarios::MarkerPosesFromImages. Analytic: the model's observations in the same
@@ -97,6 +97,6 @@ SimulatedMeasurements SimulateMeasurements(const sim::SimulationConfig& config, 
 
 /// The analytic observations of a fast-mode dataset as scenarios::MarkerPoses (the layout above),
 /// with the pipeline's diagnostics where the model has them.
-scenarios::MarkerPoses MarkerPosesFromAnalytic(const sim::AnalyticDataset& analytic);
+scenarios::MarkerPoses MarkerPosesFromAnalytic(const scenarios::AnalyticDataset& analytic);
 
 }  // namespace rigidcal::bench

@@ -8,16 +8,9 @@
 #include <string>
 
 #include "rig/rig.h"
+#include "vision/object_finders.h"
 
 namespace rigidcal::bench {
-
-/// The ring of benchmark 1 as the finder knows it (the object's design; metres).
-struct RingGeometry {
-  double outer_diameter_m = 0.015;
-  double tube_diameter_m = 0.003;
-  /// Radius of the tube's centre line about the ring's axis.
-  double centre_line_radius_m() const { return outer_diameter_m / 2 - tube_diameter_m / 2; }
-};
 
 class BenchCell {
  public:
@@ -27,7 +20,7 @@ class BenchCell {
   virtual int ring_location_count() const = 0;
   /// Places the ring at location 1..ring_location_count() (0 takes it away). A person's hands.
   virtual void PlaceRing(int location) = 0;
-  virtual RingGeometry ring() const = 0;
+  virtual vision::RingGeometry ring() const = 0;
   /// Where ring location 1..ring_location_count() is on the board as designed (its centre, in W):
   /// what a lab knows without a tracker, having put the ring on a printed location. In simulation
   /// the ring is placed exactly there; on a real cell a person's placement error separates it

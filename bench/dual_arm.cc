@@ -6,19 +6,19 @@
 #include <utility>
 
 #include "calib/frames.h"
+#include "calib/units.h"
 
 namespace rigidcal::bench {
 
 std::vector<DualArmWaypoint> DualArmWaypoints(const DualArmOptions& options) {
   std::vector<DualArmWaypoint> waypoints;
-  constexpr double kRad = std::numbers::pi / 180;
   const int planes = static_cast<int>(std::ceil(180.0 / options.plane_step_deg - 1e-9));
   const int steps = static_cast<int>(std::ceil(360.0 / options.circle_step_deg - 1e-9));
   const Eigen::Vector3d c(0, 0, options.centre_height_m);
   for (double r : options.radii_m) {
     for (int i = 0; i < planes; ++i) {
       const double phi = i * options.plane_step_deg;
-      const Eigen::Vector3d e_phi(std::cos(phi * kRad), std::sin(phi * kRad), 0);
+      const Eigen::Vector3d e_phi(std::cos(phi * kRadPerDeg), std::sin(phi * kRadPerDeg), 0);
       for (int j = 0; j < steps; ++j) {
         const double theta = j * options.circle_step_deg;
         DualArmWaypoint w;
@@ -26,11 +26,11 @@ std::vector<DualArmWaypoint> DualArmWaypoints(const DualArmOptions& options) {
         w.plane_deg = phi;
         w.circle_deg = theta;
         const Eigen::Vector3d direction =
-            std::cos(theta * kRad) * e_phi + std::sin(theta * kRad) * Eigen::Vector3d::UnitZ();
+            std::cos(theta * kRadPerDeg) * e_phi + std::sin(theta * kRadPerDeg) * Eigen::Vector3d::UnitZ();
         w.p_W = c + r * direction;
         w.sin_latitude = direction.z();
         w.longitude_rad = std::hypot(direction.x(), direction.y()) < 1e-12
-                              ? phi * kRad
+                              ? phi * kRadPerDeg
                               : std::atan2(direction.y(), direction.x());
         waypoints.push_back(w);
       }

@@ -7,15 +7,13 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
-#include "bench/plot.h"
-#include "bench/statistics.h"
+#include "calib/units.h"
+#include "report/chart.h"
+#include "report/statistics.h"
 #include "calib/frames.h"
 
 namespace rigidcal::bench {
 namespace {
-
-constexpr double kMm = 1e3;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string Format(const char* format, double value) {
   char text[64];
@@ -47,13 +45,13 @@ cv::Mat PerLocationChart(const BenchResult& result, const GraspingResult& graspi
     }
   }
   std::sort(locations.begin(), locations.end());
-  std::vector<plot::Series> series;
+  std::vector<report::chart::Series> series;
   const std::vector<const Method*> usable = UsableMethods(result);
   const double width = 0.7;
   for (size_t m = 0; m < usable.size(); ++m) {
-    plot::Series s;
+    report::chart::Series s;
     s.label = usable[m]->name;
-    s.colour = plot::SeriesColour(MethodIndex(result, usable[m]->name));
+    s.colour = report::chart::SeriesColour(MethodIndex(result, usable[m]->name));
     s.line = false;
     s.markers = true;
     for (int location : locations) {
@@ -62,10 +60,10 @@ cv::Mat PerLocationChart(const BenchResult& result, const GraspingResult& graspi
         if (row.method == usable[m]->name && row.location == location && row.reached)
           errors.push_back(row.error_m);
       }
-      const ErrorStats stats = StatsOf(errors);
+      const report::ErrorStats stats = report::StatsOf(errors);
       double low = NAN, high = NAN;
       if (!errors.empty()) {
-        low = *std::min_element(errors.begin(), errors.end()) * kMm;
+        low = *std::min_element(errors.begin(), errors.end()) * kMmPerM;
         high = stats.max_mm;
       }
       s.x.push_back(location - width / 2 +
@@ -76,14 +74,14 @@ cv::Mat PerLocationChart(const BenchResult& result, const GraspingResult& graspi
     }
     series.push_back(std::move(s));
   }
-  plot::Axes axes;
+  report::chart::Axes axes;
   axes.title = title;
   axes.x_label = "ring location (1..9: rows of the 3 x 3 grid, +y first; see docs/benchmarks.md)";
   axes.y_label = "tool-tip error to the ring centre [mm]  (dot: mean, bar: min..max)";
   axes.x_min = locations.empty() ? 0 : locations.front() - 0.5;
   axes.x_max = locations.empty() ? 1 : locations.back() + 0.5;
   for (int location : locations) axes.x_ticks.emplace_back(location, std::to_string(location));
-  return plot::Chart(axes, series);
+  return report::chart::Chart(axes, series);
 }
 
 // --- dual-arm: Lambert cylindrical equal-area maps ------------------------------------------------
@@ -101,14 +99,14 @@ cv::Mat LambertPanel(const BenchResult& result, const std::string& method, doubl
     if (row.method != method || row.waypoint.radius_m != radius_m) continue;
     const long plane = std::lround(row.waypoint.plane_deg / options.plane_step_deg);
     const long circle = std::lround(row.waypoint.circle_deg / options.circle_step_deg);
-    value[{plane, circle}] = row.reached ? row.deviation_m * kMm : NAN;
+    value[{plane, circle}] = row.reached ? row.deviation_m * kMmPerM : NAN;
   }
   const long planes = std::lround(std::ceil(180.0 / options.plane_step_deg - 1e-9));
   const long steps = std::lround(std::ceil(360.0 / options.circle_step_deg - 1e-9));
   cv::Mat area = panel(cv::Rect(left, top, map.width, map.height));
   for (int v = 0; v < map.height; ++v) {
     const double sin_latitude = 1.0 - (v + 0.5) / map.height * 2.0;
-    const double latitude_deg = std::asin(sin_latitude) * kDeg;
+    const double latitude_deg = std::asin(sin_latitude) * kDegPerRad;
     for (int u = 0; u < map.width; ++u) {
       const double longitude = -180.0 + (u + 0.5);
       // A plane at phi covers longitudes phi (theta = latitude) and phi + 180 (theta = 180 - lat).
@@ -124,7 +122,7 @@ cv::Mat LambertPanel(const BenchResult& result, const std::string& method, doubl
       const auto found = value.find({plane, circle});
       const double mm = found == value.end() ? NAN : found->second;
       area.at<cv::Vec3b>(v, u) = [&] {
-        const cv::Scalar c = plot::Viridis(scale_max_mm > 0 ? mm / scale_max_mm : 0);
+        const cv::Scalar c = report::chart::Viridis(scale_max_mm > 0 ? mm / scale_max_mm : 0);
         return cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
                          static_cast<std::uint8_t>(c[2]));
       }();
@@ -135,22 +133,22 @@ cv::Mat LambertPanel(const BenchResult& result, const std::string& method, doubl
   for (int longitude = -180; longitude <= 180; longitude += 90) {
     const int x = left + longitude + 180;
     cv::line(panel, {x, top + map.height}, {x, top + map.height + 4}, cv::Scalar(0, 0, 0));
-    plot::CentredText(panel, std::to_string(longitude), x, top + map.height + 18, 0.4);
+    report::chart::CentredText(panel, std::to_string(longitude), x, top + map.height + 18, 0.4);
   }
   for (double s : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     const int y = top + static_cast<int>(std::lround((1.0 - s) / 2.0 * map.height));
     cv::line(panel, {left - 4, y}, {left, y}, cv::Scalar(0, 0, 0));
-    plot::Text(panel, plot::TickLabel(s, 0.5), {left - 40, y + 4}, 0.4);
+    report::chart::Text(panel, report::chart::TickLabel(s, 0.5), {left - 40, y + 4}, 0.4);
   }
-  plot::CentredText(panel, "longitude [deg]", left + map.width / 2, top + map.height + 38, 0.42);
-  plot::VerticalText(panel, "sin(latitude)", {12, top + map.height / 2}, 0.42);
+  report::chart::CentredText(panel, "longitude [deg]", left + map.width / 2, top + map.height + 38, 0.42);
+  report::chart::VerticalText(panel, "sin(latitude)", {12, top + map.height / 2}, 0.42);
   std::vector<double> deviations;
   for (const DualArmRow& row : result.dual_arm) {
     if (row.method == method && row.waypoint.radius_m == radius_m && row.reached)
       deviations.push_back(row.deviation_m);
   }
-  const ErrorStats stats = StatsOf(deviations);
-  plot::CentredText(panel,
+  const report::ErrorStats stats = report::StatsOf(deviations);
+  report::chart::CentredText(panel,
                     method + "  (mean " + Format("%.3f", stats.mean_mm) + ", max " +
                         Format("%.3f", stats.max_mm) + " mm)",
                     left + map.width / 2, 24, 0.48);
@@ -161,19 +159,19 @@ cv::Mat ColourBar(double max_mm, int width) {
   cv::Mat bar(70, width, CV_8UC3, cv::Scalar(255, 255, 255));
   const int left = 60, right = width - 60;
   for (int x = left; x < right; ++x) {
-    const cv::Scalar c = plot::Viridis(static_cast<double>(x - left) / (right - left));
+    const cv::Scalar c = report::chart::Viridis(static_cast<double>(x - left) / (right - left));
     cv::line(bar, {x, 10}, {x, 30}, c);
   }
   cv::rectangle(bar, cv::Rect(left, 10, right - left, 20), cv::Scalar(0, 0, 0));
-  const std::vector<double> ticks = plot::NiceTicks(0, max_mm, 6);
+  const std::vector<double> ticks = report::chart::NiceTicks(0, max_mm, 6);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
   for (double t : ticks) {
     if (t > max_mm) continue;
     const int x = left + static_cast<int>(std::lround(t / max_mm * (right - left)));
     cv::line(bar, {x, 30}, {x, 35}, cv::Scalar(0, 0, 0));
-    plot::CentredText(bar, plot::TickLabel(t, step), x, 50, 0.42);
+    report::chart::CentredText(bar, report::chart::TickLabel(t, step), x, 50, 0.42);
   }
-  plot::CentredText(bar, "deviation of p_E1 - p_E2 from its mean [mm]  (grey: not reached)",
+  report::chart::CentredText(bar, "deviation of p_E1 - p_E2 from its mean [mm]  (grey: not reached)",
                     width / 2, 66, 0.45);
   return bar;
 }
@@ -198,9 +196,9 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
   std::vector<double> errors;
   for (const SpiralRow& row : result.spiral.rows) {
     if (row.method != method.name || !row.measured) continue;
-    kinematic.push_back(row.p_W_kinematic * kMm);
-    camera.push_back(row.p_W_camera * kMm);
-    truth.push_back(row.p_W_true * kMm);
+    kinematic.push_back(row.p_W_kinematic * kMmPerM);
+    camera.push_back(row.p_W_camera * kMmPerM);
+    truth.push_back(row.p_W_true * kMmPerM);
     errors.push_back(row.kinematic_vs_camera_m);
   }
   const View view;
@@ -240,19 +238,19 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
     Eigen::Vector3d end = low;
     end[axis] = high[axis];
     cv::line(panel, to_pixel(low), to_pixel(end), axis_colour, 1, cv::LINE_AA);
-    const std::vector<double> ticks = plot::NiceTicks(low[axis], high[axis], 4);
+    const std::vector<double> ticks = report::chart::NiceTicks(low[axis], high[axis], 4);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
     for (double t : ticks) {
       Eigen::Vector3d p = low;
       p[axis] = t;
       const cv::Point q = to_pixel(p);
       cv::circle(panel, q, 2, axis_colour, cv::FILLED);
-      plot::Text(panel, plot::TickLabel(t, step), q + cv::Point(axis == 2 ? -34 : -10, axis == 2 ? 4 : 16),
+      report::chart::Text(panel, report::chart::TickLabel(t, step), q + cv::Point(axis == 2 ? -34 : -10, axis == 2 ? 4 : 16),
                  0.35, axis_colour);
     }
     Eigen::Vector3d label = low;
     label[axis] = high[axis] + 0.12 * (high[axis] - low[axis]);
-    plot::Text(panel, names[axis], to_pixel(label) + cv::Point(-20, 0), 0.42, axis_colour);
+    report::chart::Text(panel, names[axis], to_pixel(label) + cv::Point(-20, 0), 0.42, axis_colour);
   }
   const auto polyline = [&](const std::vector<Eigen::Vector3d>& points, const cv::Scalar& colour,
                             int thickness) {
@@ -265,9 +263,9 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
   polyline(kinematic, kinematic_colour, 2);
   polyline(camera, camera_colour, 1);
   for (const Eigen::Vector3d& p : camera) cv::circle(panel, to_pixel(p), 2, camera_colour, cv::FILLED);
-  const ErrorStats stats = StatsOf(errors);
-  plot::CentredText(panel, method.name, size.width / 2, 22, 0.6);
-  plot::CentredText(panel,
+  const report::ErrorStats stats = report::StatsOf(errors);
+  report::chart::CentredText(panel, method.name, size.width / 2, 22, 0.6);
+  report::chart::CentredText(panel,
                     "|kinematic - camera|: mean " + Format("%.3f", stats.mean_mm) + ", max " +
                         Format("%.3f", stats.max_mm) + " mm",
                     size.width / 2, 42, 0.42);
@@ -277,7 +275,7 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
                                                        {"camera (X_WBk X_BkK X_KC p_C)", camera_colour},
                                                        {"truth", truth_colour}}) {
     cv::line(panel, {20, y}, {44, y}, colour, 2, cv::LINE_AA);
-    plot::Text(panel, label, {50, y + 4}, 0.4);
+    report::chart::Text(panel, label, {50, y + 4}, 0.4);
     y += 14;
   }
   return panel;
@@ -339,7 +337,7 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
     std::vector<cv::Point> points;
     for (const Eigen::Vector2d& p : pixels) points.push_back(to_view(p));
     if (points.size() > 1) {
-      cv::polylines(view, points, false, plot::SeriesColour(MethodIndex(result, name)), 1, cv::LINE_AA);
+      cv::polylines(view, points, false, report::chart::SeriesColour(MethodIndex(result, name)), 1, cv::LINE_AA);
     }
   }
   // Legend beside the image.
@@ -348,31 +346,31 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
   view.copyTo(out(cv::Rect(0, 0, view.cols, view.rows)));
   int y = 24;
   const int x = view.cols + 14;
-  plot::Text(out, "tool positions reprojected", {x, y}, 0.5);
+  report::chart::Text(out, "tool positions reprojected", {x, y}, 0.5);
   y += 18;
-  plot::Text(out, "(frame " + std::to_string(spiral.overlay_index) + ", x" + Format("%.1f", zoom) + " zoom)", {x, y}, 0.42);
+  report::chart::Text(out, "(frame " + std::to_string(spiral.overlay_index) + ", x" + Format("%.1f", zoom) + " zoom)", {x, y}, 0.42);
   y += 18;
-  plot::Text(out, "lines: PSM1's kinematics through each", {x, y}, 0.42);
+  report::chart::Text(out, "lines: PSM1's kinematics through each", {x, y}, 0.42);
   y += 16;
-  plot::Text(out, "method's X_WB1, into the image by its X_WC", {x, y}, 0.42);
+  report::chart::Text(out, "method's X_WB1, into the image by its X_WC", {x, y}, 0.42);
   y += 24;
   for (const auto& [name, pixels] : tracks) {
-    cv::line(out, {x, y}, {x + 26, y}, plot::SeriesColour(MethodIndex(result, name)), 2, cv::LINE_AA);
-    plot::Text(out, name, {x + 32, y + 5}, 0.45);
+    cv::line(out, {x, y}, {x + 26, y}, report::chart::SeriesColour(MethodIndex(result, name)), 2, cv::LINE_AA);
+    report::chart::Text(out, name, {x + 32, y + 5}, 0.45);
     y += 20;
   }
   cv::circle(out, {x + 13, y}, 5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  plot::Text(out, "true marker centre", {x + 32, y + 5}, 0.4);
+  report::chart::Text(out, "true marker centre", {x + 32, y + 5}, 0.4);
   y += 20;
   cv::line(out, {x + 9, y - 4}, {x + 17, y + 4}, cv::Scalar(40, 40, 40), 2);
   cv::line(out, {x + 9, y + 4}, {x + 17, y - 4}, cv::Scalar(40, 40, 40), 2);
-  plot::Text(out, "marker centre found by the camera", {x + 32, y + 5}, 0.4);
+  report::chart::Text(out, "marker centre found by the camera", {x + 32, y + 5}, 0.4);
   return out;
 }
 
 std::string RadiusKey(double radius_m) {
   char text[16];
-  std::snprintf(text, sizeof text, "r%02ld", std::lround(radius_m * kMm));
+  std::snprintf(text, sizeof text, "r%02ld", std::lround(radius_m * kMmPerM));
   return text;
 }
 
@@ -380,18 +378,18 @@ std::string RadiusKey(double radius_m) {
 
 std::pair<double, double> LambertCylindrical(double x, double y, double z) {
   const double norm = std::sqrt(x * x + y * y + z * z);
-  return {std::atan2(y, x) * kDeg, z / norm};
+  return {std::atan2(y, x) * kDegPerRad, z / norm};
 }
 
 std::vector<Figure> WriteFigures(const BenchResult& result, const std::filesystem::path& out_dir) {
   std::vector<Figure> figures;
-  plot::WritePng(out_dir / "grasping_per_location.png",
+  report::chart::WritePng(out_dir / "grasping_per_location.png",
                  PerLocationChart(result, result.grasping,
                                   "Benchmark 1, grasping: error per ring location and method"));
   figures.push_back({"grasping_per_location.png",
                      "Benchmark 1: tool-tip error to the true ring centre per location (both PSMs, "
                      "every reach), per method."});
-  plot::WritePng(out_dir / "moving_ecm_per_location.png",
+  report::chart::WritePng(out_dir / "moving_ecm_per_location.png",
                  PerLocationChart(result, result.moving_ecm,
                                   "Benchmark 4, moving endoscope: error per ring location and method"));
   figures.push_back({"moving_ecm_per_location.png",
@@ -401,34 +399,34 @@ std::vector<Figure> WriteFigures(const BenchResult& result, const std::filesyste
   for (double radius : result.options.dual_arm.radii_m) {
     double scale = 0;
     for (const DualArmRow& row : result.dual_arm) {
-      if (row.waypoint.radius_m == radius && row.reached) scale = std::max(scale, row.deviation_m * kMm);
+      if (row.waypoint.radius_m == radius && row.reached) scale = std::max(scale, row.deviation_m * kMmPerM);
     }
     std::vector<cv::Mat> panels;
     for (const Method* method : usable) panels.push_back(LambertPanel(result, method->name, radius, scale));
-    cv::Mat tiled = plot::Tile(panels, 3);
+    cv::Mat tiled = report::chart::Tile(panels, 3);
     cv::Mat bar = ColourBar(scale > 0 ? scale : 1, tiled.cols);
     cv::Mat figure;
     cv::vconcat(tiled, bar, figure);
     const std::string key = RadiusKey(radius);
-    figure = plot::WithTitle(figure, "Benchmark 2, dual-arm: r = " + Format("%.0f", radius * kMm) +
+    figure = report::chart::WithTitle(figure, "Benchmark 2, dual-arm: r = " + Format("%.0f", radius * kMmPerM) +
                                          " mm sphere, Lambert cylindrical equal-area map");
-    plot::WritePng(out_dir / ("dual_arm_" + key + ".png"), figure);
+    report::chart::WritePng(out_dir / ("dual_arm_" + key + ".png"), figure);
     figures.push_back({"dual_arm_" + key + ".png",
-                       "Benchmark 2, r = " + Format("%.0f", radius * kMm) +
+                       "Benchmark 2, r = " + Format("%.0f", radius * kMmPerM) +
                            " mm: deviation of p_E1 - p_E2 from its mean over the sphere, per "
                            "method (one colour scale for all)."});
   }
   std::vector<cv::Mat> spiral_panels;
   for (const Method* method : usable) spiral_panels.push_back(SpiralPanel(result, *method));
-  plot::WritePng(out_dir / "spiral_3d.png",
-                 plot::WithTitle(plot::Tile(spiral_panels, 3),
+  report::chart::WritePng(out_dir / "spiral_3d.png",
+                 report::chart::WithTitle(report::chart::Tile(spiral_panels, 3),
                                  "Benchmark 3, spiral: kinematic and camera trajectories in W"));
   figures.push_back({"spiral_3d.png",
                      "Benchmark 3: PSM1's trajectory from its kinematics (blue) and from the camera "
                      "(red), both mapped into W by each method, and the truth (black)."});
   const cv::Mat reprojection = ReprojectionFigure(result);
   if (!reprojection.empty()) {
-    plot::WritePng(out_dir / "spiral_reprojection.png", reprojection);
+    report::chart::WritePng(out_dir / "spiral_reprojection.png", reprojection);
     figures.push_back({"spiral_reprojection.png",
                        "Benchmark 3: the spiral's tool positions (kinematics) reprojected onto a "
                        "colour frame with each method's calibration."});

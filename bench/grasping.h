@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "bench/cell.h"
-#include "bench/finders.h"
+#include "vision/object_finders.h"
 #include "bench/methods.h"
 
 namespace rigidcal::bench {
@@ -27,7 +27,7 @@ struct RingObservation {
   int ecm_pose = 0;  ///< Index into GraspingOptions::ecm_jp.
   int location = 0;  ///< 1..9.
   int reach = 0;     ///< 0..reaches-1.
-  RingDetection ring;
+  vision::RingDetection ring;
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< The ECM's measured_cp then.
   Eigen::Vector3d p_W_ring_true = Eigen::Vector3d::Zero();
   /// Where the ring was put: its location on the board as designed (BenchCell::RingLocationInW).

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "calib/frames.h"
+#include "rig/reach.h"
 
 namespace rigidcal::bench {
 
@@ -25,15 +26,8 @@ Eigen::Vector3d Method::WorldPointInBase(const std::string& arm,
 
 rig::CartesianGoal ReachGoal(const Method& method, const std::string& arm,
                              const Eigen::Vector3d& p_W) {
-  const Eigen::Isometry3d& X_WB = method.X_WB.at(arm);
-  const Eigen::Vector3d p_B = X_WB.inverse() * p_W;
-  const Eigen::Vector3d shaft_B = p_B.normalized();  // from the RCM, the base origin
-  const Eigen::Vector3d down_B = X_WB.linear().transpose() * -Eigen::Vector3d::UnitZ();
   rig::CartesianGoal goal;
-  goal.X_BTip.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), (shaft_B + down_B).normalized())
-          .toRotationMatrix();
-  goal.X_BTip.translation() = p_B;
+  goal.X_BTip = rig::ReachPoseInBase(method.X_WB.at(arm), p_W);
   goal.constraint = rig::GoalConstraint::kPositionAndApproach;
   return goal;
 }

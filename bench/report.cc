@@ -10,7 +10,8 @@
 #include <sstream>
 
 #include "bench/seeds.h"
-#include "bench/statistics.h"
+#include "calib/units.h"
+#include "report/statistics.h"
 #include "dataset/calibration_file.h"
 #include "dataset/csv.h"
 #include "dataset/files.h"
@@ -19,14 +20,12 @@
 namespace rigidcal::bench {
 namespace {
 
-constexpr double kMm = 1e3;
-
 using nlohmann::json;
 
 std::string Mm(double metres) {
   if (!std::isfinite(metres)) return "";
   char text[32];
-  std::snprintf(text, sizeof text, "%.4f", metres * kMm);
+  std::snprintf(text, sizeof text, "%.4f", metres * kMmPerM);
   return text;
 }
 
@@ -38,11 +37,11 @@ std::string Fixed(double value, int decimals = 3) {
 }
 
 json StatsJson(const std::vector<double>& errors_m) {
-  const ErrorStats s = StatsOf(errors_m);
+  const report::ErrorStats s = report::StatsOf(errors_m);
   return {{"max_mm", s.max_mm}, {"mean_mm", s.mean_mm}, {"std_mm", s.std_mm}, {"count", s.count}};
 }
 
-std::string RadiusKey(double radius_m) { return "r" + std::to_string(std::lround(radius_m * kMm)); }
+std::string RadiusKey(double radius_m) { return "r" + std::to_string(std::lround(radius_m * kMmPerM)); }
 
 /// Which score of a reach a grasping section holds.
 enum class GraspScore { kTruth, kKnownLocation };
@@ -183,12 +182,12 @@ json MetaJson(const BenchResult& result, double report_seconds) {
                          {"reaches_per_location", o.moving_ecm.reaches_per_location},
                          {"ecm_jp", poses}};
   std::vector<double> radii_mm;
-  for (double r : o.dual_arm.radii_m) radii_mm.push_back(r * kMm);
+  for (double r : o.dual_arm.radii_m) radii_mm.push_back(r * kMmPerM);
   bench["dual_arm"] = {{"radii_mm", radii_mm},
-                       {"centre_height_mm", o.dual_arm.centre_height_m * kMm},
+                       {"centre_height_mm", o.dual_arm.centre_height_m * kMmPerM},
                        {"plane_step_deg", o.dual_arm.plane_step_deg},
                        {"circle_step_deg", o.dual_arm.circle_step_deg}};
-  bench["spiral"] = {{"frames", o.spiral.frames}, {"k_mm", o.spiral.k_m * kMm},
+  bench["spiral"] = {{"frames", o.spiral.frames}, {"k_mm", o.spiral.k_m * kMmPerM},
                      {"w_rad", o.spiral.w_rad}, {"t_start", o.spiral.t_start},
                      {"t_end", o.spiral.t_end}};
   meta["bench"] = bench;
@@ -278,8 +277,8 @@ std::string DualArmCsv(const BenchResult& result) {
                    : "method unusable";
     }
     // Micrometres are enough here (the file is the largest of the outputs).
-    const auto um = [](double m) { return std::isfinite(m) ? Fixed(m * kMm, 3) : std::string(); };
-    text += dataset::CsvLine({r.method, Fixed(r.waypoint.radius_m * kMm, 0),
+    const auto um = [](double m) { return std::isfinite(m) ? Fixed(m * kMmPerM, 3) : std::string(); };
+    text += dataset::CsvLine({r.method, Fixed(r.waypoint.radius_m * kMmPerM, 0),
                               Fixed(r.waypoint.plane_deg, 0), Fixed(r.waypoint.circle_deg, 0),
                               angle, latitude, r.reached ? "1" : "0", r.reached ? um(d.x()) : "",
                               r.reached ? um(d.y()) : "", r.reached ? um(d.z()) : "",
@@ -364,7 +363,7 @@ void SeedTable(std::ostringstream& md, const BenchResult& result, const json& se
     const json& e = radius.empty() ? section.at(method.name) : section.at(method.name).at(radius);
     std::vector<double> values;
     for (const json& v : e.at("per_seed_mean_mm")) values.push_back(v.is_number() ? v.get<double>() : NAN);
-    const MeanInterval over = MeanInterval95(values);
+    const report::MeanInterval over = report::MeanInterval95(values);
     md << "| " << MethodLabel(method) << " | " << Fixed(over.mean) << " | " << IntervalText(e.at("mean_ci95_mm"))
        << " | ";
     if (e.contains("paired_diff_vs_rigidcal_mm")) {
@@ -509,9 +508,9 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
         predicted.push_back(r->predicted_board_points_rms_mm);
       }
       const int unusable = static_cast<int>(rows[key].size() - rotation.size());
-      md << "| " << key.first << " | " << key.second << " | " << Fixed(SampleStatsOf(rotation).mean, 4)
-         << " | " << Fixed(SampleStatsOf(translation).mean, 3) << " | "
-         << Fixed(SampleStatsOf(board).mean) << " | " << Fixed(SampleStatsOf(predicted).mean) << " | "
+      md << "| " << key.first << " | " << key.second << " | " << Fixed(report::SampleStatsOf(rotation).mean, 4)
+         << " | " << Fixed(report::SampleStatsOf(translation).mean, 3) << " | "
+         << Fixed(report::SampleStatsOf(board).mean) << " | " << Fixed(report::SampleStatsOf(predicted).mean) << " | "
          << (unusable ? "unusable on " + std::to_string(unusable) + " seeds" : "") << " |\n";
     }
     md << "\n(Means over the seeds where the estimate was usable; every seed's row is in "
@@ -537,9 +536,9 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
         "circle radius (planes every "
      << result.options.dual_arm.plane_step_deg << " deg about z, waypoints every "
      << result.options.dual_arm.circle_step_deg << " deg, centre "
-     << result.options.dual_arm.centre_height_m * kMm << " mm above the board).\n\n| method |";
+     << result.options.dual_arm.centre_height_m * kMmPerM << " mm above the board).\n\n| method |";
   for (double r : result.options.dual_arm.radii_m) {
-    md << " r=" << std::lround(r * kMm) << " max | mean | std |";
+    md << " r=" << std::lround(r * kMmPerM) << " max | mean | std |";
   }
   md << " unreached | note |\n| --- |";
   for (size_t i = 0; i < result.options.dual_arm.radii_m.size(); ++i) md << " ---: | ---: | ---: |";
@@ -677,7 +676,7 @@ std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
     for (const auto& [method, e] : summary.at("dual_arm").items()) {
       for (double r : result.options.dual_arm.radii_m) {
         const json& stats = e.at(RadiusKey(r));
-        text += seed + ",dual_arm," + method + "," + std::to_string(std::lround(r * kMm)) + "," +
+        text += seed + ",dual_arm," + method + "," + std::to_string(std::lround(r * kMmPerM)) + "," +
                 number(stats.at("mean_mm")) + "," + number(stats.at("max_mm")) + "," +
                 std::to_string(stats.at("count").get<int>()) + "\n";
       }

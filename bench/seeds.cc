@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "bench/report.h"
-#include "bench/statistics.h"
+#include "report/statistics.h"
 
 namespace rigidcal::bench {
 namespace {
@@ -38,7 +38,7 @@ json Finite(const std::vector<double>& values) {
   return out;
 }
 
-json Interval(const MeanInterval& interval) {
+json Interval(const report::MeanInterval& interval) {
   if (!std::isfinite(interval.low)) return json(nullptr);
   return json::array({interval.low, interval.high});
 }
@@ -49,12 +49,12 @@ void AddTo(json* entry, const std::vector<json>& summaries, const json::json_poi
   const std::vector<double> values = PerSeed(summaries, path / "mean_mm");
   (*entry)["seeds"] = static_cast<int>(summaries.size());
   (*entry)["per_seed_mean_mm"] = Finite(values);
-  (*entry)["mean_ci95_mm"] = Interval(MeanInterval95(values));
+  (*entry)["mean_ci95_mm"] = Interval(report::MeanInterval95(values));
   if (is_reference) return;
   const std::vector<double> reference = PerSeed(summaries, reference_path / "mean_mm");
   std::vector<double> differences;
   for (size_t i = 0; i < values.size(); ++i) differences.push_back(values[i] - reference[i]);
-  const MeanInterval difference = MeanInterval95(differences);
+  const report::MeanInterval difference = report::MeanInterval95(differences);
   (*entry)["paired_diff_vs_rigidcal_mm"] = {
       {"mean", std::isfinite(difference.mean) ? json(difference.mean) : json(nullptr)},
       {"ci95", Interval(difference)},

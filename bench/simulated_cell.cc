@@ -44,7 +44,7 @@ void SimulatedCell::PlaceRing(int location) {
   location_ = location;
 }
 
-RingGeometry SimulatedCell::ring() const {
+vision::RingGeometry SimulatedCell::ring() const {
   const sim::CellConfig& cell = simulator_.config().cell;
   return {cell.ring_outer_diameter_m, cell.ring_tube_diameter_m};
 }

@@ -17,7 +17,7 @@ class SimulatedCell : public BenchCell {
   rig::Rig& rig() override;
   int ring_location_count() const override;
   void PlaceRing(int location) override;
-  RingGeometry ring() const override;
+  vision::RingGeometry ring() const override;
   Eigen::Vector3d RingLocationInW(int location) const override;
   Eigen::Vector3d TrueRingCentreInW() const override;
   Eigen::Vector3d TrueTipInW(const std::string& arm) const override;

@@ -26,7 +26,7 @@ double SpiralFrame::finder_error_m() const {
 }
 
 SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame, SpiralFinder finder) {
-  const MarkerDetection& marker =
+  const vision::TipMarkerDetection& marker =
       finder == SpiralFinder::kSphereFit ? frame.marker : frame.marker_at_centroid;
   SpiralRow row;
   row.method = method.name;

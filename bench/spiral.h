@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "bench/cell.h"
-#include "bench/finders.h"
+#include "vision/object_finders.h"
 #include "bench/methods.h"
 
 namespace rigidcal::bench {
@@ -40,8 +40,8 @@ struct SpiralFrame {
   std::string reason;
   Eigen::Isometry3d X_B1E1 = Eigen::Isometry3d::Identity();  ///< PSM1's measured_cp.
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();   ///< The ECM's measured_cp.
-  MarkerDetection marker;              ///< FindTipMarker (the sphere fit): the benchmark's finder.
-  MarkerDetection marker_at_centroid;  ///< FindTipMarkerAtCentroid: the paper's observable.
+  vision::TipMarkerDetection marker;              ///< FindTipMarker (the sphere fit): the benchmark's finder.
+  vision::TipMarkerDetection marker_at_centroid;  ///< FindTipMarkerAtCentroid: the paper's observable.
   Eigen::Vector3d p_W_true = Eigen::Vector3d::Zero();  ///< The marker's true centre.
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< The camera's true pose.
   /// The finder's own error: |X_WC_true * p_C - p_W_true| (NaN when not found).

@@ -1,5 +1,5 @@
 #pragma once
-// The ChArUco target of the practitioner's AX = XB baseline (issue 12, item 3): a chessboard of
+// The ChArUco target of the practitioner's AX = XB baseline: a chessboard of
 // squares_x x squares_y squares with an ArUco marker in every white square, as OpenCV 4.6's
 // cv::aruco::CharucoBoard lays it out. Its frame T is OpenCV 4.6's board frame as its detector
 // reports it (vision/test/charuco_detection_test.cc checks it on a drawn target): origin at the

@@ -1,5 +1,5 @@
 #pragma once
-// The practitioner's AX = XB baseline beyond the linear solvers (issue 12, item 3): outlier
+// The practitioner's AX = XB baseline beyond the linear solvers: outlier
 // rejection on the AX = XB residuals, then a nonlinear refinement of X_KC and of the target's pose
 // X_BkT in the ECM base over every capture's reprojection error of the target's corners,
 // initialised by Tsai-Lenz. This is what a lab runs after a ChArUco hand-eye session (OpenCV's

@@ -6,6 +6,6 @@ if(RIGIDCAL_ROS_ENABLED)
   # `record` and `sim-node` (the ROS 1 backend); without it they say the build lacks it.
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
   target_compile_definitions(rigidcal PRIVATE RIGIDCAL_WITH_ROS=1)
-  target_link_libraries(rigidcal PRIVATE rigidcal::rig_ros rigidcal::rig_ros_sim_node opencv_imgcodecs
+  target_link_libraries(rigidcal PRIVATE rigidcal::rig_ros rigidcal::scenarios_ros_sim_node opencv_imgcodecs
                         opencv_imgproc)
 endif()

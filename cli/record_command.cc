@@ -16,7 +16,6 @@
 #include <csignal>
 #include <ctime>
 #include <numbers>
-#include <opencv2/core.hpp>
 
 #include "calib/version.h"
 #include "dataset/dataset.h"
@@ -26,7 +25,7 @@
 #include "rig/ros/ros_node.h"
 #include "rig/ros/ros_rig.h"
 #include "rig/touching.h"
-#include "vision/images.h"
+#include "scenarios/record_dataset.h"
 #endif
 
 namespace rigidcal::cli {
@@ -57,21 +56,6 @@ std::string UtcNow() {
   return text;
 }
 
-// A frame in the dataset's image conventions (rgb8 as PNG, depth as 16-bit PNG in mm), by vision's
-// writers, the one place that encodes the project's images.
-void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
-                const std::filesystem::path& depth_file) {
-  const int W = frame.camera.width, H = frame.camera.height;
-  vision::WriteColorPng(color_file, cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data())));
-  vision::WriteDepthPng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
-}
-
-std::string ImageName(const char* kind, int id) {
-  char name[64];
-  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
-  return name;
-}
-
 // What the person is asked, on stdout; their Enter on stdin.
 void AskPerson(const std::string& request) {
   std::cout << request << std::flush;
@@ -91,14 +75,13 @@ struct RecordOptions {
 dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions& options,
                              const rig::TouchingRecord& record, const rb::RosRig& rig,
                              const std::filesystem::path& image_dir) {
-  dataset::Dataset data;
+  scenarios::DatasetHeader data;
   for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
   data.board = config.board;
   // The adapter, designed along the shaft (K0), in the tip frame K of the endoscope the dVRK
   // reports the ECM with: the frame of the captures' ECM poses too.
   data.X_KA = rb::AdapterInEcmTip(config);
   data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
-  data.camera_file = "camera.yaml";
   data.camera = record.captures.at(0).frame.camera;
   data.provenance = {{"generator", "rigidcal record"},
                      {"version", Version()},
@@ -122,24 +105,7 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
                                dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
                                    dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
                                    dataset::FormatNumber(config.X_K0A.translation().z()));
-  for (const rig::RecordedTouch& touch : record.touches) {
-    dataset::Touch row;
-    row.arm = touch.arm;
-    row.dot = touch.target.dot;
-    row.X_BTip = touch.measured_cp.X_BTip;
-    data.touches.push_back(row);
-  }
-  std::filesystem::create_directories(image_dir / "images");
-  for (const rig::RecordedCapture& capture : record.captures) {
-    dataset::Capture row;
-    row.id = capture.id;
-    row.X_BkK = capture.ecm_measured_cp.X_BTip;
-    row.color_file = ImageName("color", capture.id);
-    row.depth_file = ImageName("depth", capture.id);
-    WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
-    data.captures.push_back(row);
-  }
-  return data;
+  return scenarios::DatasetOfRecord(record, data, image_dir);
 }
 
 // The endoscope type from the configuration, or from the person; never assumed: it sets the ECM

@@ -1,4 +1,4 @@
-// `rigidcal sim-node`: the simulated cell as a ROS node (rig/ros/sim_node.h), publishing what a
+// `rigidcal sim-node`: the simulated cell as a ROS node (scenarios/ros/sim_node.h), publishing what a
 // dVRK and a RealSense publish and executing move commands in the simulator.
 #include <iostream>
 
@@ -9,9 +9,11 @@
 #include <atomic>
 #include <csignal>
 
+#include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "rig/ros/ros_node.h"
-#include "rig/ros/sim_node.h"
+#include "scenarios/ros/sim_node.h"
+#include "scenarios/simulate.h"
 #include "sim/config.h"
 #include "sim/simulator.h"
 #endif
@@ -61,19 +63,19 @@ void AddSimNodeCommand(CLI::App& app) {
     sim::Simulator simulator(config, options->seed);
     if (!options->truth_out.empty()) {
       dataset::WriteFileAtomically(options->truth_out,
-                                   rig::ros_backend::SimTruthYaml(simulator, config.procedure.ecm_calibration_jp));
+                                   dataset::TruthYamlText(scenarios::TruthOf(simulator, config.procedure.ecm_calibration_jp)));
       std::cout << "wrote the truth to " << options->truth_out << std::endl;
     }
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
     rig::ros_backend::InitRos("rigidcal_sim_node", /*anonymous=*/false);
-    rig::ros_backend::SimNodeOptions node_options;
+    scenarios::SimNodeOptions node_options;
     node_options.arm_rate_hz = options->rate_hz;
     node_options.camera_rate_hz = options->camera_rate_hz;
     node_options.cp_type = options->cp_type;
     node_options.stop_after_s = options->stop_after_s;
     try {
-      rig::ros_backend::RunSimNode(simulator, node_options, g_stop, std::cout);
+      scenarios::RunSimNode(simulator, node_options, g_stop, std::cout);
     } catch (...) {
       rig::ros_backend::ShutdownRos();
       throw;

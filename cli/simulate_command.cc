@@ -3,7 +3,7 @@
 
 #include "cli/commands.h"
 #include "dataset/dataset.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 namespace rigidcal::cli {
 namespace {
@@ -44,7 +44,7 @@ void AddSimulateCommand(CLI::App& app) {
     CheckOutputs(*options);
     const std::filesystem::path out(options->out);
     dataset::StagedFolder staged(out, options->writing);
-    dataset::WriteDatasetFiles(sim::SimulateDataset(config, options->seed, staged.path()), staged.path());
+    dataset::WriteDatasetFiles(scenarios::SimulateDataset(config, options->seed, staged.path()), staged.path());
     staged.Commit();
     std::cout << "wrote " << out.string() << "\n";
   });
@@ -61,7 +61,7 @@ void AddRenderCommand(CLI::App& app) {
     const sim::SimulationConfig config = LoadConfig(*options);
     CheckOutputs(*options);
     dataset::StagedFolder staged(options->out, options->writing);
-    sim::RenderCalibrationView(config, options->seed, staged.path());
+    scenarios::RenderCalibrationView(config, options->seed, staged.path());
     staged.Commit();
     std::cout << "wrote " << options->out << "\n";
   });

@@ -31,6 +31,7 @@ function(rigidcal_library name)
   target_link_libraries(rigidcal_${name} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS}
                         rigidcal_warnings)
   set_target_properties(rigidcal_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_property(GLOBAL APPEND PROPERTY RIGIDCAL_LIBRARY_TARGETS rigidcal_${name})
 endfunction()
 
 # rigidcal_test(NAME SOURCES ... DEPENDS ... LABELS L): a GoogleTest executable registered with

@@ -57,7 +57,7 @@ struct Capture {
   int line = 0;
 };
 
-/// One capture of the ChArUco session (the practitioner's AX = XB baseline, issue 12): the ECM's
+/// One capture of the ChArUco session (the practitioner's AX = XB baseline): the ECM's
 /// reading and the colour image of the target (charuco_captures.csv, docs/dataset-format.md).
 struct CharucoCapture {
   int id = 0;

@@ -1,4 +1,4 @@
-# libFuzzer targets for the parsers of outside input (issue 14, item 3), built with clang when
+# libFuzzer targets for the parsers of outside input, built with clang when
 # -DRIGIDCAL_FUZZ=ON (with -DRIGIDCAL_SANITIZE=address,undefined: .ci/fuzz.sh). One executable per
 # file a user hands rigidcal: fuzz_<file> reads the fuzzer's bytes as that file of the example
 # dataset (dataset_file_fuzzer.cc). Seeds: examples/synthetic/; regression corpus: tests/fuzz/.

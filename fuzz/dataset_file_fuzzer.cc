@@ -1,4 +1,4 @@
-// libFuzzer target for the readers of outside input in dataset/ (issue 14, item 3): the fuzzer's
+// libFuzzer target for the readers of outside input in dataset/: the fuzzer's
 // bytes become one file of a dataset folder (RIGIDCAL_FUZZ_FILE: dataset.yaml, touches.csv,
 // captures.csv, camera.yaml, truth.yaml) or a calibration.yaml, beside the example dataset's other
 // files, and the reader runs on it. Refusing the input is the reader's job (any exception: the

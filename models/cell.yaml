@@ -33,7 +33,7 @@ cell:
   # (0.254 m at 1280 x 720, facts.md), and sees the whole board past the endoscope.
   camera_mount: {p_KC_m: [0.1, 0, -0.12], rpy_KC_deg: [0, -10, 0]}
   adapter: {p_KA_m: [0, 0, 0.03]}   # the touching adapter's tip A on K, as designed
-  # The practitioner's AX = XB baseline (issue 12): a ChArUco target (OpenCV 4.6
+  # The practitioner's AX = XB baseline: a ChArUco target (OpenCV 4.6
   # cv::aruco::CharucoBoard; frame T at the chessboard's outer corner, z into the print,
   # calib/charuco_target.h),
   # sized to the D435's view at the calibration pose (about 510 x 290 mm at 0.37 m): 200 x 150 mm,

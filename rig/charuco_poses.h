@@ -1,6 +1,6 @@
 #pragma once
-// The rule that chooses the ECM poses of the ChArUco session (the practitioner's AX = XB baseline,
-// issue 12). It is the same on the simulator and on a real dVRK (rigidcal record), computed from
+// The rule that chooses the ECM poses of the ChArUco session (the practitioner's AX = XB
+// baseline). It is the same on the simulator and on a real dVRK (rigidcal record), computed from
 // what a lab knows before the session: the ECM's nominal kinematics, the camera mount as designed,
 // roughly where the target lies, the intrinsics and the motion-safety envelope.
 //

@@ -87,7 +87,7 @@ struct RgbdFrame {
   /// The same depth in metres before the 16UC1 stream's millimetre rounding, where the source has
   /// it (the simulator: rounded only by its depth_quantisation_mm knob, none at 0); empty where it
   /// has not (a real camera's stream, a replayed dataset, whose files are the 16UC1 images).
-  /// Consumers of in-memory frames (bench/finders.h) prefer it when present.
+  /// Consumers of in-memory frames (vision/object_finders.h) prefer it when present.
   std::vector<float> depth_m;
   double timestamp_s = 0;
 };

@@ -14,6 +14,7 @@
 #include "calib/hand_eye.h"
 #include "calib/hand_eye_refinement.h"
 #include "calib/opencv/opencv_hand_eye.h"
+#include "calib/units.h"
 #include "calib/version.h"
 #include "scenarios/evaluate.h"
 #include "vision/camera_pipeline.h"
@@ -26,9 +27,6 @@ namespace {
 
 using dataset::Diagnostics;
 using dataset::Estimate;
-
-constexpr double kMm = 1e3;
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // The points an arm recorded, in its base frame. The ECM touches with its adapter: p = X_BkK p_KA.
 BoardPoints ArmPoints(const dataset::Dataset& dataset, const std::string& arm) {
@@ -49,20 +47,22 @@ BoardPoints ArmPoints(const dataset::Dataset& dataset, const std::string& arm) {
 
 Diagnostics BoardFrameDiagnostics(const BoardFrameSummary& s) {
   return {{"dots_used", s.dots_used},
-          {"plane_rms_mm", s.plane_rms_m * kMm},
-          {"singular_value_1_mm", s.singular_values_m[0] * kMm},
-          {"singular_value_2_mm", s.singular_values_m[1] * kMm},
-          {"singular_value_3_mm", s.singular_values_m[2] * kMm},
-          {"layout_rms_mm", s.layout_rms_m * kMm},
-          {"layout_max_mm", s.layout_max_m * kMm},
-          {"above_distance_mm", s.above_distance_m * kMm}};
+          {"plane_rms_mm", s.plane_rms_m * kMmPerM},
+          {"singular_value_1_mm", s.singular_values_m[0] * kMmPerM},
+          {"singular_value_2_mm", s.singular_values_m[1] * kMmPerM},
+          {"singular_value_3_mm", s.singular_values_m[2] * kMmPerM},
+          {"layout_rms_mm", s.layout_rms_m * kMmPerM},
+          {"layout_max_mm", s.layout_max_m * kMmPerM},
+          {"above_distance_mm", s.above_distance_m * kMmPerM}};
 }
 
-Estimate ToEstimate(const BoardFrameEstimate& estimate, bool invert) {
+// The file's estimate of a board-frame fit: X_FW inverted, so that it holds the frame in W (an arm's
+// X_WB, the camera's X_WC).
+Estimate ToEstimate(const BoardFrameEstimate& estimate) {
   Estimate out;
   out.usable = estimate.summary.usable;
   out.reason = estimate.summary.reason;
-  if (out.usable) out.X = invert ? estimate.X_FW.inverse() : estimate.X_FW;
+  if (out.usable) out.X = estimate.X_FW.inverse();
   out.diagnostics = BoardFrameDiagnostics(estimate.summary);
   return out;
 }
@@ -76,28 +76,32 @@ Estimate ToEstimate(const HandEyeEstimate& estimate) {
   out.diagnostics = {{"captures_used", s.captures_used},
                      {"pairs_used", s.pairs_used},
                      {"rotation_condition", s.rotation_condition},
-                     {"rotation_residual_deg", s.rotation_residual_rad * kDeg},
-                     {"translation_residual_mm", s.translation_residual_m * kMm}};
+                     {"rotation_residual_deg", s.rotation_residual_rad * kDegPerRad},
+                     {"translation_residual_mm", s.translation_residual_m * kMmPerM}};
   return out;
 }
 
 // Adds the error the data themselves predict: the localisation error estimated from the
 // all-dots fit's residual (<FRE^2> = (1 - 2/N) <FLE^2>, Fitzpatrick et al.), and the target
 // registration error that FLE implies at the board centre and at a dot (facts.md).
-void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes, bool dot_one,
+// Which fit's target registration error is predicted: the all-dots Procrustes fit's, or the
+// paper's dot-1 construction's (calib/error_theory.h).
+enum class TreOf { kProcrustes, kDotOne };
+
+void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes, TreOf fit,
                         Estimate* estimate) {
   if (!procrustes.usable) return;
   const int n = board.dot_count();
   const double fle_m = procrustes.layout_rms_m / std::sqrt(1.0 - 2.0 / n);
   const Eigen::Vector3d dot_1 = board.DotsInBoard().col(0);
   auto predict = [&](const Eigen::Vector3d& target) {
-    return dot_one ? PredictedTreRmsDotOne(board, fle_m, target)
+    return fit == TreOf::kDotOne ? PredictedTreRmsDotOne(board, fle_m, target)
                    : PredictedTreRms(board.DotsInBoard(), fle_m, target);
   };
-  estimate->diagnostics.emplace_back("fle_estimate_mm", fle_m * kMm);
+  estimate->diagnostics.emplace_back("fle_estimate_mm", fle_m * kMmPerM);
   estimate->diagnostics.emplace_back("predicted_tre_centre_mm",
-                                     predict(Eigen::Vector3d::Zero()) * kMm);
-  estimate->diagnostics.emplace_back("predicted_tre_dot_1_mm", predict(dot_1) * kMm);
+                                     predict(Eigen::Vector3d::Zero()) * kMmPerM);
+  estimate->diagnostics.emplace_back("predicted_tre_dot_1_mm", predict(dot_1) * kMmPerM);
 }
 
 Estimate NotRun(const std::string& reason) { return Estimate{false, reason, std::nullopt, {}}; }
@@ -185,7 +189,7 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
 namespace {
 
 // The marker pose of one capture by one camera method, with the pipeline's diagnostics.
-CameraMeasurement MeasureCapture(const vision::RgbdFrame& frame, const dataset::Dataset& dataset,
+CameraMeasurement MeasureCapture(const vision::RgbdImages& frame, const dataset::Dataset& dataset,
                                  const dataset::Capture& capture, const std::string& method,
                                  vision::CameraEstimate* estimate) {
   vision::CameraPipelineOptions options;
@@ -202,13 +206,13 @@ CameraMeasurement MeasureCapture(const vision::RgbdFrame& frame, const dataset::
   measurement.diagnostics = {{"marker_found", d.found},
                              {"corner_reprojection_rms_px", d.reprojection_rms_px},
                              {"marker_side_px", d.min_side_px},
-                             {"viewing_angle_deg", d.viewing_angle_rad * kDeg},
+                             {"viewing_angle_deg", d.viewing_angle_rad * kDegPerRad},
                              {"depth_valid_fraction", a.valid_fraction},
                              {"depth_plane_inliers", a.plane_inliers},
-                             {"depth_plane_rms_mm", a.plane_rms_m * kMm},
-                             {"expected_depth_rms_mm", a.expected_rms_m * kMm},
-                             {"depth_correction_mm", a.correction_translation_m * kMm},
-                             {"depth_correction_deg", a.correction_rotation_rad * kDeg}};
+                             {"depth_plane_rms_mm", a.plane_rms_m * kMmPerM},
+                             {"expected_depth_rms_mm", a.expected_rms_m * kMmPerM},
+                             {"depth_correction_mm", a.correction_translation_m * kMmPerM},
+                             {"depth_correction_deg", a.correction_rotation_rad * kDegPerRad}};
   if (estimate->usable) {
     measurement.X_CM = estimate->marker.X_CM;
   } else {
@@ -251,10 +255,10 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const st
     const dataset::Capture& capture = dataset.captures[j];
     poses.X_CM_depth_per_capture.push_back(capture.X_CM);
     if (capture.color_file.empty()) continue;
-    const vision::RgbdFrame frame =
+    const vision::RgbdImages frame =
         capture.depth_file.empty()
-            ? vision::RgbdFrame{vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera), {}}
-            : vision::ReadRgbdFrame(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
+            ? vision::RgbdImages{vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera), {}}
+            : vision::ReadRgbdImages(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
                                     *dataset.camera);
     if (capture.depth_file.empty()) {
       const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
@@ -287,7 +291,7 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const st
 
 namespace {
 
-// The practitioner's AX = XB baseline (issue 12) on the ChArUco session: tsai_charuco and
+// The practitioner's AX = XB baseline on the ChArUco session: tsai_charuco and
 // opencv_park_charuco on every capture with a target pose; refined_charuco after outlier rejection
 // on Tsai-Lenz's AX = XB residuals, over the kept captures' corners, started from Tsai-Lenz on them.
 void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses,
@@ -388,10 +392,10 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
                             {"iterations", r.iterations},
                             {"reprojection_rms_start_px", r.initial_rms_px},
                             {"reprojection_rms_px", r.final_rms_px},
-                            {"predicted_rotation_sd_deg", r.predicted_rotation_sd_rad * kDeg},
-                            {"predicted_translation_sd_mm", r.predicted_translation_sd_m * kMm},
-                            {"rotation_residual_deg", residuals.rotation_residual_rad * kDeg},
-                            {"translation_residual_mm", residuals.translation_residual_m * kMm}};
+                            {"predicted_rotation_sd_deg", r.predicted_rotation_sd_rad * kDegPerRad},
+                            {"predicted_translation_sd_mm", r.predicted_translation_sd_m * kMmPerM},
+                            {"rotation_residual_deg", residuals.rotation_residual_rad * kDegPerRad},
+                            {"translation_residual_mm", residuals.translation_residual_m * kMmPerM}};
     GateHandEye(bounds, &residuals, &estimate);
     return estimate;
   };
@@ -475,9 +479,10 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     dataset::EstimatesByMethod result;
     result.method = options.arm_method;
     for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
-      Estimate estimate = ToEstimate(estimates[method], /*invert=*/true);
+      Estimate estimate = ToEstimate(estimates[method]);
       AddPredictedErrors(dataset.board, estimates[kArmMethodProcrustes].summary,
-                         std::string_view(method) == kArmMethodDotOne, &estimate);
+                         std::string_view(method) == kArmMethodDotOne ? TreOf::kDotOne : TreOf::kProcrustes,
+                         &estimate);
       result.by_method.emplace_back(method, std::move(estimate));
     }
     const BoardFrameSummary& selected = estimates[options.arm_method].summary;
@@ -495,7 +500,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       Estimate estimate;
       if (measurement.X_CM) {
         cameras[measurement.method] = EstimateBoardFrameInCamera(*measurement.X_CM, dataset.board);
-        estimate = ToEstimate(cameras[measurement.method], /*invert=*/true);
+        estimate = ToEstimate(cameras[measurement.method]);
       } else {
         estimate = NotRun(measurement.reason);
       }

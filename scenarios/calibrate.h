@@ -21,7 +21,7 @@ inline constexpr const char* kArmMethodProcrustes = "rigidcal_procrustes";
 /// The extra comparison row: the project's Tsai-Lenz on depth-aligned marker poses.
 inline constexpr const char* kTsaiDepth = "tsai_depth";
 
-/// The practitioner's AX = XB baseline (issue 12): the ChArUco session's captures
+/// The practitioner's AX = XB baseline: the ChArUco session's captures
 /// (charuco_captures.csv), each target pose X_CT from its corners. Tsai-Lenz and OpenCV's Park on
 /// all of them; the refinement after outlier rejection on Tsai-Lenz's AX = XB residuals
 /// (calib/hand_eye_refinement.h), over every kept capture's corner reprojection error.

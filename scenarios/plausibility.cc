@@ -7,13 +7,12 @@
 #include <vector>
 
 #include "calib/frames.h"
+#include "calib/units.h"
 #include "dataset/yaml_io.h"
 #include "kinematics/dvrk_kinematics.h"
 
 namespace rigidcal::scenarios {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // A number for a message: 4 significant digits, so that 1e300 and 0.0123 both read.
 std::string Number(double value) {
@@ -44,7 +43,7 @@ const std::vector<Key>& Keys() {
       {"layout_rms_factor", [](PlausibilityBounds& b) -> double& { return b.layout_rms_factor; }, 1},
       {"layout_max_factor", [](PlausibilityBounds& b) -> double& { return b.layout_max_factor; }, 1},
       {"max_hand_eye_rotation_residual_deg",
-       [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_rotation_residual_rad; }, kDeg},
+       [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_rotation_residual_rad; }, kDegPerRad},
       {"max_hand_eye_translation_residual_m",
        [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_translation_residual_m; }, 1},
       {"disagreement_factor", [](PlausibilityBounds& b) -> double& { return b.disagreement_factor; }, 1},
@@ -133,9 +132,9 @@ std::string WhyHandEyeResidualsImplausible(double rotation_residual_rad,
       translation_residual_m <= bounds.max_hand_eye_translation_residual_m) {
     return {};
   }
-  return "the solution does not fit the motions: RMS residual " + Number(rotation_residual_rad * kDeg) +
+  return "the solution does not fit the motions: RMS residual " + Number(rotation_residual_rad * kDegPerRad) +
          " degrees and " + Number(translation_residual_m * 1e3) + " mm, against at most " +
-         Number(bounds.max_hand_eye_rotation_residual_rad * kDeg) + " degrees and " +
+         Number(bounds.max_hand_eye_rotation_residual_rad * kDegPerRad) + " degrees and " +
          Number(bounds.max_hand_eye_translation_residual_m * 1e3) +
          " mm (plausibility.max_hand_eye_*_residual): an ECM reading or a marker pose of the captures is wrong";
 }

@@ -2,8 +2,8 @@
 // An analytic stand-in for the simulated cell: datasets made by plain geometry and Gaussian noise,
 // with no rendering and no MuJoCo. It is named as a stand-in wherever it appears (the dataset's
 // provenance says "analytic stand-in"); the MuJoCo cell in sim/ is the real harness. It serves the
-// example dataset shipped in examples/, fast tests of the calibration job, and (issue 6) sweeps
-// that need thousands of trials.
+// example dataset shipped in examples/ (`rigidcal synthesize`) and fast tests of the calibration
+// job and the command line.
 //
 // The noise model (modelling choices, with facts.md figures where they exist):
 //   touches      isotropic Gaussian on every recorded tip point, sigma per axis (facts.md: the

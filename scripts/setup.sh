@@ -21,6 +21,7 @@ packages=(
   # CI's fuzzing step (.ci/fuzz.sh): clang with libFuzzer and its sanitizer runtimes; ccache keeps
   # CI's second and third trees (build-asan, build-fuzz) from compiling everything from nothing
   clang libclang-rt-14-dev ccache
+  clang-format-14 clang-tidy-14              # CI's format check (scripts/check-format.sh), .clang-tidy
   # The ROS 1 backend (rig/ros/: rigidcal record --backend ros, rigidcal sim-node) and its test's
   # roscore (python3-roslaunch has roscore, rosout its logging node; rostopic and the Python
   # messages it decodes, for debugging against rigidcal sim-node)

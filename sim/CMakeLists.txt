@@ -1,16 +1,16 @@
 # rigidcal::sim, the simulated dVRK cell: MuJoCo 2.2.2 rendering through EGL, the arms from URDF
-# (urdfdom), the noise models, and a backend of rig/'s interface. Depends on calib, kinematics, rig
-# and dataset, and privately on vision (the fast mode's analytic sensor model solves the marker pose
-# as the pipeline does); nothing below it depends on it.
+# (urdfdom), the noise models, and a backend of rig/'s interface. Depends on calib, kinematics and
+# rig, and privately on dataset (its YAML reader) and vision (the analytic sensor model solves the
+# marker pose as the pipeline does); nothing below it depends on it.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 
 rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
-    rgbd_noise.cc simulator.cc simulate.cc analytic_sensor.cc
-  PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig rigidcal::dataset mujoco::mujoco
+    rgbd_noise.cc simulator.cc analytic_sensor.cc
+  PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig mujoco::mujoco
     Eigen3::Eigen
-  PRIVATE_DEPENDS rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
+  PRIVATE_DEPENDS rigidcal::dataset rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
     opencv_core opencv_imgproc opencv_imgcodecs opencv_aruco)
 # The whole-image pixel passes (sim/pixel_pass.h): vectorisable sqrt, round and selects, and no
 # contraction into FMA, so that their AVX2 and baseline versions give the same bytes.
@@ -25,9 +25,6 @@ target_compile_definitions(rigidcal_sim PRIVATE
 add_executable(rigidcal_write_models tools/write_models.cc)
 target_link_libraries(rigidcal_write_models PRIVATE rigidcal::sim rigidcal_warnings)
 
-add_executable(rigidcal_render_bench bench/render_bench.cc)
-target_link_libraries(rigidcal_render_bench PRIVATE rigidcal::sim rigidcal_warnings)
-
 if(RIGIDCAL_BUILD_TESTS)
   add_library(rigidcal_sim_testing STATIC test/mujoco_fixture.cc)
   target_link_libraries(rigidcal_sim_testing PUBLIC rigidcal::sim GTest::gtest PRIVATE rigidcal_warnings)
@@ -38,7 +35,7 @@ if(RIGIDCAL_BUILD_TESTS)
       LABELS unit)
   endforeach()
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator simulate analytic_sensor_rendered charuco_session)
+  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco
@@ -47,9 +44,6 @@ if(RIGIDCAL_BUILD_TESTS)
   endforeach()
 endif()
 
-add_executable(rigidcal_render_view tools/render_view.cc)
-target_link_libraries(rigidcal_render_view PRIVATE rigidcal::sim opencv_imgcodecs opencv_imgproc
-                      rigidcal_warnings)
 
 # docs/fast-mode.md's measurement of the rendered pipeline's ArUco corner error (the analytic sensor
 # model's corner terms).

@@ -7,6 +7,7 @@
 
 #include "sim/mjcf.h"
 #include "sim/rgbd_noise.h"
+#include "sim/renderer.h"
 #include "vision/aruco_detection.h"
 #include "vision/depth_alignment.h"
 
@@ -128,17 +129,9 @@ double AnalyticSensorModel::FinderDepthReadingRms_m(double z_m) const {
 AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config) {
   const NoiseConfig& noise = config.noise;
   AnalyticSensorModel model;
-  // The rendered camera's intrinsics (sim/renderer.cc MujocoCameraIntrinsics): square pixels from
-  // fovy, the principal point at the image centre, no distortion.
-  CameraIntrinsics& camera = model.camera;
-  camera.camera_name = kCameraName;
-  camera.width = config.camera.width;
-  camera.height = config.camera.height;
-  camera.fx = camera.fy =
-      0.5 * camera.height / std::tan(0.5 * config.camera.fovy_deg * std::numbers::pi / 180.0);
-  camera.cx = 0.5 * (camera.width - 1);
-  camera.cy = 0.5 * (camera.height - 1);
-  camera.distortion = {0, 0, 0, 0, 0};
+  // The rendered camera's intrinsics.
+  model.camera = PinholeIntrinsicsFromFovy(kCameraName, config.camera.width, config.camera.height,
+                                           config.camera.fovy_deg);
   model.board = config.cell.board;
   model.corner_sigma_px = kEfficiency * kGreyWeight * noise.color_noise_sigma *
                           std::sqrt(2 * std::sqrt(std::numbers::pi) * kBlurPx / kEdgePx) /

@@ -1,5 +1,5 @@
 #pragma once
-// The analytic sensor model of the fast mode (issue 6): a STAND-IN for rendering the D435 and
+// The analytic sensor model of the fast mode: a STAND-IN for rendering the D435 and
 // running the vision pipeline on its images. Camera measurements are drawn from the true geometry
 // (the marker, the ring, PSM1's tip sphere, seen from the camera's true pose), projected with the
 // camera's intrinsics, plus the configured noise carried through to what the pipeline measures:
@@ -164,7 +164,7 @@ struct AnalyticPoint {
   int points = 0;  ///< The pixels the finder would fit (estimated from the projected area).
 };
 
-/// The ring finder (bench/finders.h FindRing): the ring's centre p_C_true lies half a tube above
+/// The ring finder (vision/object_finders.h FindRing): the ring's centre p_C_true lies half a tube above
 /// the board, whose normal towards the camera is n_C. The biased depth scales the board and the
 /// ring's surface about the camera; the fit keeps the known half-tube offset from the plane.
 /// Draws a fixed number of values from `rng`.

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "kinematics/inverse_kinematics.h"
+#include "rig/reach.h"
 
 namespace rigidcal::sim {
 
@@ -31,18 +32,6 @@ ArmModel PerturbedArm(const ArmModel& nominal, const DhDeltas& deltas) {
   return arm;
 }
 
-Eigen::Isometry3d ReachGoal(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WTarget) {
-  const Eigen::Vector3d p_BTarget = X_WB.inverse() * p_WTarget;
-  const Eigen::Vector3d shaft_B = p_BTarget.normalized();  // from the RCM (base origin)
-  const Eigen::Vector3d down_B = X_WB.linear().transpose() * -Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d approach_B = (shaft_B + down_B).normalized();
-  Eigen::Isometry3d X_BGoal = Eigen::Isometry3d::Identity();
-  X_BGoal.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), approach_B).toRotationMatrix();
-  X_BGoal.translation() = p_BTarget;
-  return X_BGoal;
-}
-
 std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal,
                                               const Eigen::Isometry3d& X_WB, int count,
                                               std::mt19937_64& rng) {
@@ -63,7 +52,7 @@ std::vector<Eigen::VectorXd> WorkspaceSamples(const ArmModel& nominal,
       }
       const Eigen::Vector3d p_W(0.18 * unit(rng) - 0.09, 0.18 * unit(rng) - 0.09, 0.06 * unit(rng));
       const kinematics::IkResult result =
-          kinematics::SolveIk(nominal, ReachGoal(X_WB, p_W), seed, options);
+          kinematics::SolveIk(nominal, rig::ReachPoseInBase(X_WB, p_W), seed, options);
       if (result.converged) samples.push_back(result.q);
     }
   } else {

@@ -20,12 +20,6 @@ using DhDeltas = std::vector<Eigen::Vector4d>;
 /// `nominal` with its DH rows changed by `deltas` (one per joint).
 kinematics::ArmModel PerturbedArm(const kinematics::ArmModel& nominal, const DhDeltas& deltas);
 
-/// The tip goal for reaching `p_WTarget` with an arm based at X_WB, in the arm's base frame: the
-/// position, and an approach axis (the tip's z) half-way between the instrument's direction from
-/// the RCM and W's -z, so the wrist bends by half the instrument's tilt (well inside its limits).
-/// For use with kinematics::IkTask::kPositionAndApproach (PSMs) or kPosition (ECM).
-Eigen::Isometry3d ReachGoal(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WTarget);
-
 /// Joint values spread over an arm's workspace at the board: for a PSM, the nominal IK solutions
 /// that reach `count` points uniform in the box |x|, |y| <= 0.09 m, 0 <= z <= 0.06 m of W; for the
 /// ECM, joints uniform in yaw, pitch within +-0.2 rad, insertion 0..0.2 m, roll within +-0.5 rad.

@@ -1,7 +1,9 @@
 #include "sim/config.h"
 
+#include "calib/units.h"
 #include "dataset/dataset.h"
 #include "dataset/yaml_io.h"
+#include "sim/urdf_arm.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,8 +17,6 @@
 
 namespace rigidcal::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy_rad) {
   return (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
@@ -200,7 +200,7 @@ SimulationConfig DefaultSimulationConfig() {
   cell.arms[std::string(kPsm1)] = {Eigen::Vector3d(0.0, -0.10, 0.09), false, 0.0};
   cell.arms[std::string(kPsm2)] = {Eigen::Vector3d(0.0, 0.10, 0.09), false, 0.0};
   cell.arms[std::string(kEcm)] = {Eigen::Vector3d(0.0, 0.0, 0.25), true, 0.0};
-  cell.X_KC.linear() = RotationFromRpy(Eigen::Vector3d(0, -10, 0) * kDeg);
+  cell.X_KC.linear() = RotationFromRpy(Eigen::Vector3d(0, -10, 0) * kRadPerDeg);
   cell.X_KC.translation() = Eigen::Vector3d(0.10, 0.0, -0.12);
   cell.X_KA.translation() = Eigen::Vector3d(0.0, 0.0, 0.03);
   // Face up, x along W's x: T's y and z turned down (calib/charuco_target.h).
@@ -241,7 +241,7 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       std::vector<double> angles_deg;
       board.Read("dot_angles_deg", angles_deg);
       c.board.dot_angles_rad.clear();
-      for (double a : angles_deg) c.board.dot_angles_rad.push_back(a * kDeg);
+      for (double a : angles_deg) c.board.dot_angles_rad.push_back(a * kRadPerDeg);
     }
     board.RefuseUnknown();
     if (const std::string why = c.board.WhyInvalid(); !why.empty()) board.Fail("cell.board", why);
@@ -266,18 +266,18 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       ArmPlacement& p = c.arms[arm];
       placement.ReadVector3("rcm_m", p.p_WB);
       placement.Read("vertical", p.vertical);
-      double yaw_deg = p.yaw_rad / kDeg;
+      double yaw_deg = p.yaw_rad / kRadPerDeg;
       placement.Read("yaw_deg", yaw_deg);
-      p.yaw_rad = yaw_deg * kDeg;
+      p.yaw_rad = yaw_deg * kRadPerDeg;
       placement.RefuseUnknown();
     }
     arms.RefuseUnknown();
     MapReader mount = cell.Child("camera_mount");
-    Eigen::Vector3d p_KC = c.X_KC.translation(), rpy_deg = RpyFromRotation(c.X_KC.linear()) / kDeg;
+    Eigen::Vector3d p_KC = c.X_KC.translation(), rpy_deg = RpyFromRotation(c.X_KC.linear()) / kRadPerDeg;
     mount.ReadVector3("p_KC_m", p_KC);
     mount.ReadVector3("rpy_KC_deg", rpy_deg);
     mount.RefuseUnknown();
-    c.X_KC.linear() = RotationFromRpy(rpy_deg * kDeg);
+    c.X_KC.linear() = RotationFromRpy(rpy_deg * kRadPerDeg);
     c.X_KC.translation() = p_KC;
     MapReader adapter = cell.Child("adapter");
     Eigen::Vector3d p_KA = c.X_KA.translation();
@@ -291,12 +291,12 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     charuco.Read("square_length_m", c.charuco.square_length_m);
     charuco.Read("marker_length_m", c.charuco.marker_length_m);
     Eigen::Vector3d p_WT = c.X_WT.translation();
-    double yaw_WT_deg = std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kDeg;
+    double yaw_WT_deg = std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kRadPerDeg;
     charuco.ReadVector3("p_WT_m", p_WT);
     charuco.Read("yaw_deg", yaw_WT_deg);
     charuco.RefuseUnknown();
     if (const std::string why = c.charuco.WhyInvalid(); !why.empty()) charuco.Fail("cell.charuco", why);
-    c.X_WT.linear() = Eigen::AngleAxisd(yaw_WT_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+    c.X_WT.linear() = Eigen::AngleAxisd(yaw_WT_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                       Eigen::Vector3d(1, -1, -1).asDiagonal();
     c.X_WT.translation() = p_WT;
     cell.RefuseUnknown();
@@ -388,7 +388,7 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
     << "    above_height_m: " << Number(c.board.above_height_m) << "\n"
     << "    dot_angles_deg: [";
   for (size_t i = 0; i < c.board.dot_angles_rad.size(); ++i) {
-    y << (i ? ", " : "") << Number(c.board.dot_angles_rad[i] / kDeg);
+    y << (i ? ", " : "") << Number(c.board.dot_angles_rad[i] / kRadPerDeg);
   }
   y << "]\n  board_size_m: " << Number(c.board_size_m) << "\n"
     << "  dot_diameter_m: " << Number(c.dot_diameter_m) << "\n"
@@ -404,10 +404,10 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   for (const auto& [arm, p] : c.arms) {
     y << "    " << arm << ": {rcm_m: " << List(p.p_WB)
       << ", vertical: " << (p.vertical ? "true" : "false")
-      << ", yaw_deg: " << Number(p.yaw_rad / kDeg) << "}\n";
+      << ", yaw_deg: " << Number(p.yaw_rad / kRadPerDeg) << "}\n";
   }
   y << "  camera_mount: {p_KC_m: " << List(c.X_KC.translation())
-    << ", rpy_KC_deg: " << List(RpyFromRotation(c.X_KC.linear()) / kDeg) << "}\n"
+    << ", rpy_KC_deg: " << List(RpyFromRotation(c.X_KC.linear()) / kRadPerDeg) << "}\n"
     << "  adapter: {p_KA_m: " << List(c.X_KA.translation()) << "}\n"
     << "  charuco:\n"
     << "    aruco_dictionary: " << c.charuco.aruco_dictionary << "\n"
@@ -416,7 +416,7 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
     << "    square_length_m: " << Number(c.charuco.square_length_m) << "\n"
     << "    marker_length_m: " << Number(c.charuco.marker_length_m) << "\n"
     << "    p_WT_m: " << List(c.X_WT.translation()) << "\n"
-    << "    yaw_deg: " << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kDeg) << "\n";
+    << "    yaw_deg: " << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kRadPerDeg) << "\n";
   y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
     << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
   const NoiseConfig& n = config.noise;
@@ -434,5 +434,7 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   for (const auto& [arm, q] : p.park_jp) y << "    " << arm << ": " << List(q) << "\n";
   return y.str();
 }
+
+std::filesystem::path DefaultConfigPath() { return ModelsDirectory() / "cell.yaml"; }
 
 }  // namespace rigidcal::sim

@@ -49,7 +49,7 @@ struct CellConfig {
   /// The touching adapter's tip A on the ECM tip K, as designed (on the endoscope's axis).
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();
   double psm1_marker_diameter_m = 0.006;  ///< The coloured sphere on PSM1's tip (spiral test).
-  /// The ChArUco target of the practitioner's AX = XB baseline (issue 12): 8 x 6 squares of 25 mm
+  /// The ChArUco target of the practitioner's AX = XB baseline: 8 x 6 squares of 25 mm
   /// (200 x 150 mm), sized to the D435's view at the calibration pose (about 510 x 290 mm at
   /// 0.37 m), so that it stays whole in view while the ECM turns the camera.
   CharucoTarget charuco;
@@ -123,6 +123,9 @@ const NoiseKnob* FindNoiseKnob(std::string_view name);
 
 /// The defaults (facts.md's figures; the layout of models/cell.yaml).
 SimulationConfig DefaultSimulationConfig();
+
+/// The default configuration file, models/cell.yaml (every knob documented there, with its unit).
+std::filesystem::path DefaultConfigPath();
 
 /// Reads a configuration file: every key optional (defaults where absent), unknown keys rejected.
 /// Throws ConfigError naming the file and the key.

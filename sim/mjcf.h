@@ -24,7 +24,7 @@ namespace rigidcal::sim {
 inline constexpr const char* kCameraName = "d435";
 inline constexpr const char* kRingBody = "ring";
 inline constexpr const char* kMarkerTextureFile = "aruco_marker.png";
-/// The ChArUco target (issue 12): a mocap body, a plate kCharucoThickness_m thick whose top face
+/// The ChArUco target: a mocap body, a plate kCharucoThickness_m thick whose top face
 /// carries kCharucoTextureFile (CharucoTexturePng), the chessboard with a white margin of half a
 /// square all round. Hidden under the table until the simulator places it.
 inline constexpr const char* kCharucoBody = "charuco_target";

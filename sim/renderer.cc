@@ -47,9 +47,15 @@ CameraIntrinsics MujocoCameraIntrinsics(const mjModel& model, int camera_id, int
   if (camera_id < 0 || camera_id >= model.ncam) {
     throw std::invalid_argument("MujocoCameraIntrinsics: no camera " + std::to_string(camera_id));
   }
-  const double fovy_rad = model.cam_fovy[camera_id] * std::numbers::pi / 180.0;
+  return PinholeIntrinsicsFromFovy(mj_id2name(&model, mjOBJ_CAMERA, camera_id), width, height,
+                                   model.cam_fovy[camera_id]);
+}
+
+CameraIntrinsics PinholeIntrinsicsFromFovy(const std::string& camera_name, int width, int height,
+                                           double fovy_deg) {
+  const double fovy_rad = fovy_deg * std::numbers::pi / 180.0;
   CameraIntrinsics camera;
-  camera.camera_name = mj_id2name(&model, mjOBJ_CAMERA, camera_id);
+  camera.camera_name = camera_name;
   camera.width = width;
   camera.height = height;
   camera.fx = camera.fy = 0.5 * height / std::tan(0.5 * fovy_rad);

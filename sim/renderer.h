@@ -19,6 +19,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <string>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -35,6 +36,12 @@ Eigen::Isometry3d X_GC();
 /// Linear depth (metres along the optical axis) of a depth-buffer value d in [0, 1] for clipping
 /// planes near_m, far_m: z = near / (1 - d (1 - near / far)).
 double LinearDepth(double d, double near_m, double far_m);
+
+/// The intrinsics of MuJoCo's pinhole camera with vertical field of view `fovy_deg` rendered at
+/// width x height: square pixels (fx = fy = height / (2 tan(fovy / 2))), the principal point at the
+/// image centre, no distortion.
+CameraIntrinsics PinholeIntrinsicsFromFovy(const std::string& camera_name, int width, int height,
+                                           double fovy_deg);
 
 /// The intrinsics of camera `camera_id` rendered at width x height: fx = fy = (H/2)/tan(fovy/2),
 /// cx = (W-1)/2, cy = (H-1)/2, no distortion.

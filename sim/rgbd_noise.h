@@ -14,9 +14,7 @@
 // (c mod 4) of CounterBits(key, c / 4). The functions taking a std::mt19937_64 draw the frame's key
 // from it (one draw per frame), which is how the simulator seeds each capture from its stream.
 //
-// Since issue 18 (docs/performance.md) this replaces a sequential std::normal_distribution per valid
-// pixel and a std::mt19937_64 draw per four colour channels: the same seed gives other (equally
-// distributed) noise than before, so every rendered dataset and result changed once then.
+// Counter-based draws make the passes branch-free and vectorisable (docs/performance.md).
 
 #include <cstdint>
 #include <random>

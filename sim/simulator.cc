@@ -8,6 +8,7 @@
 
 #include "calib/frames.h"
 #include "kinematics/inverse_kinematics.h"
+#include "rig/reach.h"
 #include "sim/mjcf.h"
 #include "sim/rgbd_noise.h"
 #include "sim/urdf_arm.h"
@@ -374,7 +375,7 @@ void SimulatedOperator::PlaceTip(rig::Arm& arm, const rig::TouchTarget& target) 
   // From a retracted arm, start inserted half-way, so the solver does not begin at the RCM.
   if (seed[2] < 0.05) seed[2] = 0.1;
   const kinematics::IkResult result =
-      kinematics::SolveIk(true_model, ReachGoal(X_WB, p_WTarget), seed, options);
+      kinematics::SolveIk(true_model, rig::ReachPoseInBase(X_WB, p_WTarget), seed, options);
   if (!result.converged) {
     throw rig::UnreachableError(name, target.label() + " at " + Millimetres(p_WTarget) + " in W",
                                 result.position_residual_m, result.orientation_residual_rad,

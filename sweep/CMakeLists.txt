@@ -2,7 +2,7 @@
 # tables, merging and plotting (`rigidcal sweep | merge | plot`).
 rigidcal_library(sweep
   SOURCES sweep_config.cc trials.cc rows.cc run.cc merge.cc plot.cc
-  PUBLIC_DEPENDS rigidcal::bench rigidcal::sim rigidcal::dataset
+  PUBLIC_DEPENDS rigidcal::report rigidcal::bench rigidcal::sim rigidcal::dataset
   PRIVATE_DEPENDS rigidcal::scenarios rigidcal::rig rigidcal::calib)
 
 if(RIGIDCAL_BUILD_TESTS)

@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "bench/plot.h"
-#include "bench/statistics.h"
+#include "report/chart.h"
+#include "report/statistics.h"
 #include "dataset/files.h"
 #include "scenarios/calibrate.h"
 #include "sweep/rows.h"
@@ -18,7 +18,7 @@
 namespace rigidcal::sweep {
 namespace {
 
-// A cell of the report: the trials' values at one level (bench::SampleStatsOf) and how many trials
+// A cell of the report: the trials' values at one level (report::SampleStatsOf) and how many trials
 // could have given one.
 struct Stat {
   int n = 0, trials = 0;
@@ -26,7 +26,7 @@ struct Stat {
 };
 
 Stat StatOf(const std::vector<double>& values, int trials) {
-  const bench::SampleStats s = bench::SampleStatsOf(values);
+  const report::SampleStats s = report::SampleStatsOf(values);
   return {s.count, trials, s.mean, s.sd};
 }
 
@@ -188,11 +188,11 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     for (const SweepMetric& metric : metrics) {
       const std::vector<std::string>& metric_methods = metric.methods.empty() ? methods : metric.methods;
       const int column = ColumnIndex(metric.column);
-      bench::plot::Axes axes;
+      report::chart::Axes axes;
       axes.title = metric.title;
       axes.x_label = source.knob;
       axes.y_label = "mm";
-      std::vector<bench::plot::Series> series;
+      std::vector<report::chart::Series> series;
       md << "**" << metric.title << "**\n\n| method |";
       for (const auto& [index, level] : source.levels) md << " " << dataset::FormatNumber(level.value) << " |";
       md << "\n|---|";
@@ -200,9 +200,9 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
       md << "\n";
       int colour = 0;
       for (const std::string& method : metric_methods) {
-        bench::plot::Series s;
+        report::chart::Series s;
         s.label = method;
-        s.colour = bench::plot::SeriesColour(colour++);
+        s.colour = report::chart::SeriesColour(colour++);
         s.markers = true;
         bool any = false;
         md << "| " << method << " |";
@@ -227,9 +227,9 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
       // arm registration and Procrustes (Fitzpatrick-West), the paper's camera, the paper's chains.
       for (size_t m = 0; m < metric_methods.size() && !metric.predicted_column.empty(); ++m) {
         const std::string& method = metric_methods[m];
-        bench::plot::Series theory;
+        report::chart::Series theory;
         theory.label = "theory (" + method + ")";
-        theory.colour = bench::plot::SeriesColour(static_cast<int>(m));
+        theory.colour = report::chart::SeriesColour(static_cast<int>(m));
         theory.dashed = true;
         std::string cells;
         bool any = false;
@@ -252,13 +252,13 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
         series.push_back(std::move(theory));
       }
       md << "\n";
-      panels.push_back(bench::plot::Chart(axes, series, {1100, 560}));
+      panels.push_back(report::chart::Chart(axes, series, {1100, 560}));
     }
-    const cv::Mat figure = bench::plot::WithTitle(
-        bench::plot::Tile(panels, 2),
+    const cv::Mat figure = report::chart::WithTitle(
+        report::chart::Tile(panels, 2),
         "noise sweep: " + source.knob + " (mean +- 1 sd over the trials; dashed: the error theory's prediction)");
     const std::filesystem::path file = out_dir / (FileSafe(source.knob) + ".png");
-    bench::plot::WritePng(file, figure);
+    report::chart::WritePng(file, figure);
     summary.figures.push_back(file);
     md << "![" << source.knob << "](" << file.filename().string() << ")\n";
   }

@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "bench/statistics.h"
+#include "report/statistics.h"
 #include "dataset/files.h"
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
@@ -66,7 +66,7 @@ class RowBuilder {
   RowBuilder() : row_(RowColumns().size()) {}
   void Set(const std::string& column, std::string value) { row_.at(ColumnIndex(column)) = std::move(value); }
   void Set(const std::string& column, double value) { Set(column, Number(value)); }
-  void SetStats(const std::string& benchmark, const bench::ErrorStats& stats, int not_measured) {
+  void SetStats(const std::string& benchmark, const report::ErrorStats& stats, int not_measured) {
     Set(benchmark + ".mean_mm", stats.mean_mm);
     Set(benchmark + ".std_mm", stats.std_mm);
     Set(benchmark + ".max_mm", stats.max_mm);
@@ -119,7 +119,7 @@ void SetBenchmark(RowBuilder& row, const std::string& benchmark, bool ran, const
       ++not_measured;
     }
   }
-  row.SetStats(benchmark, bench::StatsOf(errors_m), not_measured);
+  row.SetStats(benchmark, report::StatsOf(errors_m), not_measured);
 }
 
 bool Runs(const SweepConfig& config, const std::string& benchmark) {
@@ -188,7 +188,7 @@ std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
       for (const bench::SpiralRow& r : result.spiral.rows) {
         if (r.method == method.name && r.measured) kinematic_vs_camera.push_back(r.kinematic_vs_camera_m);
       }
-      row.Set("spiral.kinematic_vs_camera_mean_mm", bench::StatsOf(kinematic_vs_camera).mean_mm);
+      row.Set("spiral.kinematic_vs_camera_mean_mm", report::StatsOf(kinematic_vs_camera).mean_mm);
     }
     rows.push_back(row.Take());
   }

@@ -93,8 +93,8 @@ void CheckOutputFolder(const std::filesystem::path& out_dir, const std::string& 
 /// not a property of its cell (the rows finished before it stay on disk).
 SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options);
 
-/// The finished trials' rows of a table, in file order, and the byte length of the part that holds
-/// them: rows of a trial that the kill cut short, and a torn last line, are not counted. Throws
+/// The finished trials' rows of a table, in file order: rows of a trial that the kill cut short,
+/// and a torn last line, are not counted. Throws
 /// dataset::InputError for a header that is not RowColumns() or rows of another configuration.
 struct TableContents {
   std::vector<Row> rows;

@@ -32,7 +32,7 @@ rigidcal_test(noise_free_floor_test
 # The program on rendered images that are missing, broken or show no usable board.
 rigidcal_test(cli_images_test
   SOURCES cli_images_test.cc
-  DEPENDS rigidcal::sim rigidcal::vision rigidcal::dataset rigidcal::calib_testing
+  DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::vision rigidcal::dataset rigidcal::calib_testing
   LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
@@ -90,7 +90,7 @@ if(RIGIDCAL_ROS_ENABLED)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
-# The output policy and the strict readers (issue 19): a table of careless and hostile inputs, each
+# The output policy and the strict readers: a table of careless and hostile inputs, each
 # with its exit code, its message and every file left as it was.
 rigidcal_test(cli_safety_test
   SOURCES cli_safety_test.cc

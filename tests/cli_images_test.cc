@@ -1,5 +1,5 @@
 // `rigidcal calibrate` on a rendered dataset whose images are bad: every case exits non-zero with its
-// message and writes neither the result nor the report image (issue 4, "Bad image input").
+// message and writes neither the result nor the report image ("Bad image input").
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include "calib/test/testing.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "vision/images.h"
 
 namespace rigidcal {
@@ -28,7 +28,7 @@ class CliImagesTest : public ::testing::Test {
     const fs::path staging = testing::TestTempPath("cli_images_staging_" + pid);
     fs::remove_all(source_);
     fs::remove_all(staging);
-    dataset::WriteDataset(sim::SimulateDataset(sim::DefaultSimulationConfig(), 3, staging), source_, staging);
+    dataset::WriteDataset(scenarios::SimulateDataset(sim::DefaultSimulationConfig(), 3, staging), source_, staging);
     fs::remove_all(staging);
   }
   static void TearDownTestSuite() { fs::remove_all(source_); }

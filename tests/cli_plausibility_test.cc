@@ -2,7 +2,7 @@
 // row mutates a correct dataset (the analytic stand-in's, the files a user would edit), runs
 // calibrate (and, for the rows that say so, evaluate without a truth), and checks the exit code,
 // a fragment of the message and that every file is as it was and no result was written. The first
-// rows are the cases of issue 19 that exited 0 with nonsense.
+// rows are inputs that once exited 0 with a nonsense calibration.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -141,12 +141,12 @@ void RunCase(const Case& c, const std::optional<EvaluateExpectation>& evaluate =
 
 const std::string kNothingWritten = "the calibration could not be made, nothing was written";
 
-// The cases of issue 19, and each gate's boundary, through calibrate.
+// The inputs that once passed, and each gate's boundary, through calibrate.
 TEST(CliPlausibilityTest, CalibrateGates) {
   const std::vector<Case> cases = {
       // The control row: the correct dataset passes every gate.
       {"unchanged", [](const Work&) { return std::string(); }, 0, {"wrote"}},
-      // An ECM reading 1 km off at the calibration capture (issue 19: X_KC = -1000 m, "usable").
+      // An ECM reading 1 km off at the calibration capture (X_KC = -1000 m, "usable").
       {"ecm_capture_1km", [](const Work& w) { w.SetCaptureX(0, "1000"); return std::string(); }, 1,
        {kNothingWritten, "captures.csv:2 (capture 0): ECM's tip at (1000,", "beyond the arm's reach of 0.3057 m"}},
       {"ecm_capture_1e300", [](const Work& w) { w.SetCaptureX(0, "1e300"); return std::string(); }, 1,
@@ -157,7 +157,7 @@ TEST(CliPlausibilityTest, CalibrateGates) {
       // Two readings out of reach: both listed.
       {"two_readings", [](const Work& w) { w.SetCaptureX(2, "-3"); w.ShiftTouchX("PSM2", 4, 5.0); return std::string(); },
        1, {"captures.csv:4 (capture 2): ECM's tip at (-3,", "touches.csv:14 (PSM2, dot 4): PSM2's tip at ("}},
-      // The adapter offset 1.03 m (issue 19: ECM.X_WB 977 mm wrong, "usable").
+      // The adapter offset 1.03 m (ECM.X_WB 977 mm wrong, "usable").
       {"adapter_1_03_m", [](const Work& w) { w.SetAdapterZ("1.03"); return std::string(); }, 1,
        {"dataset.yaml ecm_adapter.X_KA: the ECM adapter tip is 1.03 m from the ECM tip", "max_adapter_offset_m 0.1 m"}},
       // The same with the adapter bound widened: the stand-in's ECM touches all have one orientation,

@@ -1,5 +1,5 @@
 // The output policy and the strict readers, tried as a careless user and a hostile input would
-// (issue 19's list): each case is an input, the command, the exit code and a fragment of the
+// try them: each case is an input, the command, the exit code and a fragment of the
 // message it must give, and every file of the work folder must be as it was afterwards. The cases
 // that are accepted because they are right say so and check what they wrote.
 #include <gtest/gtest.h>
@@ -317,7 +317,7 @@ TEST(CliSafetyAcceptedTest, DatasetFoundFromTheCalibrationFile) {
 
 // Command-line paths are copied into every result's meta, whatever bytes they hold: a dataset in a
 // folder whose name has a DEL and a byte that is not UTF-8 (a Latin-1 name) calibrates into a
-// calibration.yaml that evaluate reads back, and evaluate's JSON is written (issue 14: the DEL was
+// calibration.yaml that evaluate reads back, and evaluate's JSON is written (the DEL was
 // written raw, and its own reader refused the file; the byte made the JSON writer throw).
 TEST(CliSafetyAcceptedTest, HostilePathsInTheMetaReadBack) {
   Work work;

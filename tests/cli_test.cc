@@ -1,4 +1,4 @@
-// The `rigidcal` program end to end: every bad input of issue 2 gets its message, its exit code
+// The `rigidcal` program end to end: every bad input gets its message, its exit code
 // (1: the calibration cannot be made; 2: bad usage or input) and no result file.
 #include <gtest/gtest.h>
 

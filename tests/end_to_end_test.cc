@@ -1,5 +1,5 @@
 // Simulate -> calibrate (ArUco on rendered pixels, alignment on rendered depth) -> compare with the
-// simulator's ground truth: the "done when" of the end-to-end calibration (issue 4).
+// simulator's ground truth: the "done when" of the end-to-end calibration.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -9,17 +9,17 @@
 
 #include "calib/metrics.h"
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "dataset/dataset.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
 #include "sim/config.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 namespace rigidcal {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct SimulatedRun {
   dataset::Dataset data;
@@ -35,7 +35,7 @@ SimulatedRun SimulateAndCalibrate(const sim::SimulationConfig& config, std::uint
   const fs::path folder = testing::TestTempPath("dataset_" + unique);
   fs::remove_all(staging);
   fs::remove_all(folder);
-  dataset::WriteDataset(sim::SimulateDataset(config, seed, staging), folder, staging);
+  dataset::WriteDataset(scenarios::SimulateDataset(config, seed, staging), folder, staging);
   SimulatedRun run;
   run.data = dataset::ReadDataset(folder);
   const scenarios::CalibrationOutcome outcome =
@@ -64,11 +64,11 @@ TEST(EndToEndTest, NoiseFreeCellCalibratesToTheRenderersFloor) {
   const SimulatedRun run = SimulateAndCalibrate(config, 7);
   ASSERT_TRUE(run.failures.empty()) << run.failures.front();
   const dataset::Truth& truth = *run.data.truth;
-  // Arms: touches are exact, so the registration is exact up to round-off (issue 4: 0.05 mm, 0.01 deg).
+  // Arms: touches are exact, so the registration is exact up to round-off (0.05 mm, 0.01 deg).
   for (const auto& [arm, estimates] : run.calibration.arms) {
     for (const auto& [method, estimate] : estimates.by_method) {
       ASSERT_TRUE(estimate.usable) << arm << " " << method << ": " << estimate.reason;
-      EXPECT_TRUE(testing::CompareTransforms(*estimate.X, truth.X_WB.at(arm), 0.01 * kDeg, 0.05e-3))
+      EXPECT_TRUE(testing::CompareTransforms(*estimate.X, truth.X_WB.at(arm), 0.01 * kRadPerDeg, 0.05e-3))
           << arm << " " << method;
     }
   }
@@ -85,8 +85,8 @@ TEST(EndToEndTest, NoiseFreeCellCalibratesToTheRenderersFloor) {
     const Eigen::Vector3d p_C = truth.X_WC->inverse() * p_W;
     EXPECT_LT((X_WC * p_C - p_W).norm(), 0.3e-3) << "target " << p_W.transpose();
   }
-  // The camera on the ECM (issue 4: 0.3 mm and 0.1 degrees).
-  EXPECT_TRUE(testing::CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC, 0.1 * kDeg, 0.3e-3));
+  // The camera on the ECM (0.3 mm and 0.1 degrees).
+  EXPECT_TRUE(testing::CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC, 0.1 * kRadPerDeg, 0.3e-3));
 }
 
 TEST(EndToEndTest, WithAnUntaredCameraThePapersChainBeatsTsaiAndTheDepthBiasShowsAsPredicted) {

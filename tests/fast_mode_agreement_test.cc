@@ -1,4 +1,4 @@
-// The fast mode against the rendered mode (issue 6: "a test shows, on the same seeds, that its
+// The fast mode against the rendered mode ("a test shows, on the same seeds, that its
 // error statistics agree with the rendered mode's within their Monte-Carlo spread"). The same
 // seeds of the default cell through RunBench in both modes (simulate, calibrate with every method,
 // evaluate, and the quick grasping benchmark), two seeds at a time in two threads as the sweeps
@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 //                                                partial step's bias over the few mm of depth
 //                                                across the ring (the model has the step as
 //                                                white noise only)
-// Before issue 12 they were 0.069 and 0.256 mm: the multisampled depth read off the pixel centre
+// An older renderer gave 0.069 and 0.256 mm: the multisampled depth read off the pixel centre
 // and the print's 0.05 mm step (docs/benchmarks.md, "The zero-noise floor"), since removed.
 // An error source the stand-in omits adds at most its own size to a mean error (the errors are
 // norms: an independent error adds less, a parallel one that much).

@@ -1,4 +1,4 @@
-// The harness's floor (issue 12, item 1): with every noise knob at zero (models/noise_free.yaml)
+// The harness's floor: with every noise knob at zero (models/noise_free.yaml)
 // the arms are exact, the rendered camera is the only thing left between the paper's chain and the
 // truth, and a method that is exact on exact data must come out exact to the harness's floor:
 // under 0.05 mm mean in every camera benchmark and X_WC within 0.05 mm / 0.01 deg. The full
@@ -10,7 +10,7 @@
 // spiral 0.019 mm, X_WC 0.046 mm / 0.0059 deg (the rotation, 0.0059 deg at the 0.37 m range, is
 // 0.038 mm of it: the colour pose's in-plane turn, which the depth alignment keeps; the ArUco
 // corners' error there is cornerSubPix's own on any pixel-integrating camera,
-// vision/test/aruco_detection_test.cc). Before issue 12 the same run gave 0.233, 0.221, 0.330 mm
+// vision/test/aruco_detection_test.cc). An older renderer gave 0.233, 0.221, 0.330 mm
 // and 0.107 mm / 0.0115 deg: the multisampled depth read (-1/8, -3/8) px off the pixel centre
 // (now a single-sampled depth pass, sim/renderer.h), the board's top 50 um below the marker (now
 // flush, sim/mjcf.h) and the 16UC1 stream's 1 mm steps, which no knob removed (the finders now
@@ -21,7 +21,7 @@
 #include <filesystem>
 
 #include "bench/bench.h"
-#include "bench/statistics.h"
+#include "report/statistics.h"
 #include "calib/test/testing.h"
 #include "sim/config.h"
 
@@ -31,7 +31,7 @@ namespace {
 constexpr double kFloor_mm = 0.05;
 constexpr double kFloor_deg = 0.01;
 
-double MeanMm(const std::vector<double>& errors_m) { return bench::StatsOf(errors_m).mean_mm; }
+double MeanMm(const std::vector<double>& errors_m) { return report::StatsOf(errors_m).mean_mm; }
 
 TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBenchmark) {
   sim::SimulationConfig config = sim::DefaultSimulationConfig();
@@ -52,7 +52,7 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   }
   EXPECT_TRUE(camera_checked) << "no camera.X_WC row for rigidcal";
 
-  // The practitioner's baseline (issue 12, item 3): the reprojection refinement on the ChArUco
+  // The practitioner's baseline: the reprojection refinement on the ChArUco
   // session is exact on exact data (calib/test/hand_eye_refinement_test.cc), so with the arms
   // exact it must come out within the same floor on rendered corners: 0.05 mm / 0.01 deg on X_KC,
   // what the paper's X_WC must meet (the camera 0.37 m from the target, as X_WC's range).
@@ -94,7 +94,7 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   std::printf("noise-free floor: grasping %.4f mm, moving ECM %.4f mm, spiral %.4f mm\n",
               MeanMm(grasping), MeanMm(moving), MeanMm(spiral));
 
-  // The paper's observables (issue 12, item 5). The known-location score goes through the same
+  // The paper's observables. The known-location score goes through the same
   // exact chain, so the same floor holds.
   std::vector<double> known, centroid;
   for (const bench::GraspRow& row : result.grasping.rows) {
@@ -111,10 +111,10 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   // away from them (measured: 1.16 mm mean, all of it along +y; docs/benchmarks.md). What holds
   // on any image is the geometry: the visible part's centroid lies on the sphere's disc, so the
   // point is off by less than one radius (3 mm) in every frame.
-  EXPECT_LT(bench::StatsOf(centroid).max_mm, 3.0);
+  EXPECT_LT(report::StatsOf(centroid).max_mm, 3.0);
   std::printf("noise-free floor: grasping vs known location %.4f mm, spiral (centroid) %.4f mm "
               "mean, %.4f max\n",
-              MeanMm(known), MeanMm(centroid), bench::StatsOf(centroid).max_mm);
+              MeanMm(known), MeanMm(centroid), report::StatsOf(centroid).max_mm);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "sweep/sweep_config.h"
 #include "sweep/trials.h"
 
@@ -69,14 +69,14 @@ void CheckSweeps(int trials_per_level) {
       const sim::SimulationConfig cell = sweep::TrialCell(config, trial.source, trial.level);
       // A cell whose true arm cannot touch a dot (a base jittered out of reach) makes no dataset:
       // the sweep records such a trial as failed, and it has nothing to gate.
-      std::optional<sim::AnalyticDataset> simulated;
+      std::optional<scenarios::AnalyticDataset> simulated;
       try {
-        simulated = sim::SimulateDatasetAnalytic(cell, trial.seed);
+        simulated = scenarios::SimulateDatasetAnalytic(cell, trial.seed);
       } catch (const rig::UnreachableError&) {
         ++unreachable;
         continue;
       }
-      const sim::AnalyticDataset& analytic = *simulated;
+      const scenarios::AnalyticDataset& analytic = *simulated;
       const dataset::Dataset& data = analytic.dataset;
       const scenarios::CalibrationOutcome outcome =
           scenarios::Calibrate(data, bench::MarkerPosesFromAnalytic(analytic), {});

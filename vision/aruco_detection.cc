@@ -8,13 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "calib/units.h"
 #include "vision/cv_conversions.h"
 #include "vision/images.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string IdList(const std::vector<int>& ids) {
   std::ostringstream list;

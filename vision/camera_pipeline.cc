@@ -5,11 +5,10 @@
 #include <stdexcept>
 
 #include "calib/camera_registration.h"
+#include "calib/units.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace
 
@@ -21,14 +20,14 @@ std::string MarkerPoseSourceName(MarkerPoseSource source) {
   return "unknown";
 }
 
-std::string WhyFrameInvalid(const RgbdFrame& frame, const CameraIntrinsics& camera,
-                            bool needs_depth) {
+std::string WhyFrameInvalid(const RgbdImages& frame, const CameraIntrinsics& camera,
+                            MarkerPoseSource source) {
   if (std::string why = WhyColorImageInvalid(frame.color_rgb8, camera); !why.empty()) return why;
-  if (needs_depth) return WhyDepthImageInvalid(frame.depth_mm, camera);
+  if (source == MarkerPoseSource::kDepthAligned) return WhyDepthImageInvalid(frame.depth_mm, camera);
   return "";
 }
 
-MarkerPoseEstimate EstimateMarkerPose(const RgbdFrame& frame, const CameraIntrinsics& camera,
+MarkerPoseEstimate EstimateMarkerPose(const RgbdImages& frame, const CameraIntrinsics& camera,
                                       const Board& board, MarkerPoseSource source,
                                       const CameraPipelineOptions& options) {
   if (const std::string why = camera.WhyInvalid(); !why.empty()) {
@@ -39,8 +38,7 @@ MarkerPoseEstimate EstimateMarkerPose(const RgbdFrame& frame, const CameraIntrin
   }
   MarkerPoseEstimate estimate;
   estimate.source = source;
-  const bool needs_depth = source == MarkerPoseSource::kDepthAligned;
-  if (const std::string why = WhyFrameInvalid(frame, camera, needs_depth); !why.empty()) {
+  if (const std::string why = WhyFrameInvalid(frame, camera, source); !why.empty()) {
     estimate.reason = why;
     return estimate;
   }
@@ -64,7 +62,7 @@ MarkerPoseEstimate EstimateMarkerPose(const RgbdFrame& frame, const CameraIntrin
   return estimate;
 }
 
-CameraEstimate EstimateCameraFromRgbd(const RgbdFrame& frame, const CameraIntrinsics& camera,
+CameraEstimate EstimateCameraFromRgbd(const RgbdImages& frame, const CameraIntrinsics& camera,
                                       const Board& board, const CameraPipelineOptions& options,
                                       MarkerPoseSource source) {
   CameraEstimate estimate;

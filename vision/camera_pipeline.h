@@ -52,23 +52,23 @@ struct CameraEstimate {
   BoardFrameEstimate board_frame;  ///< Steps 2.3 and 2.4 (board_frame.X_FW is X_CW).
 };
 
-/// Why `frame` is not a capture of `camera` (WhyColorImageInvalid, and WhyDepthImageInvalid when
-/// `needs_depth`), or empty.
-std::string WhyFrameInvalid(const RgbdFrame& frame, const CameraIntrinsics& camera,
-                            bool needs_depth);
+/// Why `frame` is not a capture of `camera` that `source` can use (WhyColorImageInvalid, and
+/// WhyDepthImageInvalid for kDepthAligned, which reads the depth), or empty.
+std::string WhyFrameInvalid(const RgbdImages& frame, const CameraIntrinsics& camera,
+                            MarkerPoseSource source);
 
 /// The marker pose of one capture from `source`. For kColourOnly the depth image is not used and
 /// may be empty. A frame that does not match the camera (type, size) and every degenerate input of
 /// DetectMarker and AlignMarkerOnDepth come back with usable = false and the reason; throws
 /// std::invalid_argument only for invalid intrinsics or board.
-MarkerPoseEstimate EstimateMarkerPose(const RgbdFrame& frame, const CameraIntrinsics& camera,
+MarkerPoseEstimate EstimateMarkerPose(const RgbdImages& frame, const CameraIntrinsics& camera,
                                       const Board& board, MarkerPoseSource source,
                                       const CameraPipelineOptions& options = {});
 
 /// Step 2 from one capture: X_CW through the marker pose of `source` (the method's is
 /// kDepthAligned; kColourOnly is the comparison row). Usable only when every stage is. Errors as
 /// EstimateMarkerPose.
-CameraEstimate EstimateCameraFromRgbd(const RgbdFrame& frame, const CameraIntrinsics& camera,
+CameraEstimate EstimateCameraFromRgbd(const RgbdImages& frame, const CameraIntrinsics& camera,
                                       const Board& board, const CameraPipelineOptions& options = {},
                                       MarkerPoseSource source = MarkerPoseSource::kDepthAligned);
 

@@ -1,9 +1,5 @@
 #include "vision/depth_alignment.h"
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/sample_consensus/ransac.h>
-#include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,47 +11,26 @@
 
 #include "calib/plane_fit.h"
 #include "vision/images.h"
+#include "vision/ransac_plane.h"
 
 namespace rigidcal::vision {
 namespace {
-
-// The only place PCL's point type appears: at most `max_points` of the columns, evenly strided.
-pcl::PointCloud<pcl::PointXYZ>::Ptr StridedCloud(const Eigen::Matrix3Xd& p_CQ, int max_points) {
-  const Eigen::Index stride =
-      std::max<Eigen::Index>(1, (p_CQ.cols() + max_points - 1) / std::max(1, max_points));
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->reserve(static_cast<size_t>(p_CQ.cols() / stride + 1));
-  for (Eigen::Index i = 0; i < p_CQ.cols(); i += stride) {
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p_CQ(0, i)), static_cast<float>(p_CQ(1, i)),
-                                   static_cast<float>(p_CQ(2, i))));
-  }
-  cloud->width = static_cast<uint32_t>(cloud->size());
-  cloud->height = 1;
-  return cloud;
-}
 
 struct Plane {
   Eigen::Vector3d point, normal;  // normal unit
 };
 
-// RANSAC's plane (PCL's SampleConsensusModelPlane: a x + b y + c z + d = 0 with |(a, b, c)| = 1).
-bool RansacPlane(const Eigen::Matrix3Xd& p_CQ, double threshold_m, const AlignmentOptions& options,
-                 Plane& plane) {
-  const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = StridedCloud(p_CQ, options.ransac_max_points);
-  const pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
-      new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
-  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold_m);
-  ransac.setMaxIterations(options.ransac_max_iterations);
-  ransac.setProbability(options.ransac_probability);
-  if (!ransac.computeModel()) return false;
-  Eigen::VectorXf coefficients;
-  ransac.getModelCoefficients(coefficients);
-  if (coefficients.size() != 4) return false;
-  const Eigen::Vector3d normal = coefficients.head<3>().cast<double>();
-  const double norm = normal.norm();
-  if (!(norm > 0)) return false;
-  plane.normal = normal / norm;
-  plane.point = -plane.normal * (static_cast<double>(coefficients[3]) / norm);
+bool RansacPlaneOf(const Eigen::Matrix3Xd& p_CQ, double threshold_m, const AlignmentOptions& options,
+                   Plane& plane) {
+  RansacPlaneOptions ransac;
+  ransac.threshold_m = threshold_m;
+  ransac.max_iterations = options.ransac_max_iterations;
+  ransac.probability = options.ransac_probability;
+  ransac.max_points = std::max(1, options.ransac_max_points);
+  const RansacPlane found = FindPlaneRansac(p_CQ, ransac);
+  if (!found.found) return false;
+  plane.point = found.point;
+  plane.normal = found.normal;
   return true;
 }
 
@@ -165,7 +140,7 @@ DepthAlignment AlignMarkerOnDepth(const cv::Mat& depth_mm, const CameraIntrinsic
   alignment.inlier_threshold_m = options.ransac_threshold_sigmas * alignment.expected_rms_m;
 
   Plane plane;
-  if (!RansacPlane(p_CQ, alignment.inlier_threshold_m, options, plane)) {
+  if (!RansacPlaneOf(p_CQ, alignment.inlier_threshold_m, options, plane)) {
     alignment.reason = "the depth in the board region has no plane (RANSAC found no model)";
     return alignment;
   }

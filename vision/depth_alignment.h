@@ -35,8 +35,8 @@ enum class MarkerCentre {
 };
 
 struct AlignmentOptions {
-  DepthNoiseModel noise;
-  MarkerCentre centre = MarkerCentre::kOnDepthPlane;  ///< The sensor's expected depth noise; thresholds scale with it.
+  DepthNoiseModel noise;  ///< The sensor's expected depth noise; thresholds scale with it.
+  MarkerCentre centre = MarkerCentre::kOnDepthPlane;  ///< Where the aligned marker centre goes.
   /// The region reaches this far beyond the dot circle. The board extends at least to the dots'
   /// outer edge; 5 mm is a dot's radius on the printed board. Pixels off the board are RANSAC's
   /// outliers anyway.

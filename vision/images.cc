@@ -157,7 +157,7 @@ cv::Mat ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& 
   return depth_mm;
 }
 
-RgbdFrame ReadRgbdFrame(const std::filesystem::path& color_png,
+RgbdImages ReadRgbdImages(const std::filesystem::path& color_png,
                         const std::filesystem::path& depth_png, const CameraIntrinsics& camera) {
   return {ReadColorPng(color_png, camera), ReadDepthPng(depth_png, camera)};
 }

@@ -15,9 +15,12 @@ namespace rigidcal::vision {
 
 /// One capture of the RGB-D camera. Both images have the colour camera's size; pixel (u, v) of the
 /// depth image is pixel (u, v) of the colour image (depth aligned to colour).
-struct RgbdFrame {
+struct RgbdImages {
   cv::Mat color_rgb8;  ///< CV_8UC3, channels in R, G, B order.
   cv::Mat depth_mm;    ///< CV_16UC1, depth along the optical axis in millimetres, 0 = no data.
+  /// CV_32FC1, the same depth in metres before the stream's millimetre rounding, where the source
+  /// has it (the simulator's in-memory frames); empty otherwise. The object finders prefer it.
+  cv::Mat depth_m;
 };
 
 /// A colour or depth image file that is missing, unreadable, undecodable, of the wrong encoding or
@@ -58,7 +61,7 @@ cv::Mat ReadColorPng(const std::filesystem::path& file, const CameraIntrinsics& 
 cv::Mat ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera);
 
 /// Both images of a capture; see ReadColorPng and ReadDepthPng.
-RgbdFrame ReadRgbdFrame(const std::filesystem::path& color_png,
+RgbdImages ReadRgbdImages(const std::filesystem::path& color_png,
                         const std::filesystem::path& depth_png, const CameraIntrinsics& camera);
 
 /// Writes `color_rgb8` (CV_8UC3, RGB order) as a PNG, whatever the file's extension. Throws

@@ -3,7 +3,7 @@
 add_library(rigidcal_bench_testing INTERFACE)
 target_include_directories(rigidcal_bench_testing INTERFACE ${PROJECT_SOURCE_DIR})
 
-foreach(name statistics methods grasping dual_arm spiral finders plot figures report seeds)
+foreach(name methods grasping dual_arm spiral figures report seeds)
   rigidcal_test(bench_${name}_test
     SOURCES ${name}_test.cc
     DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc

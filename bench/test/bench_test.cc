@@ -2,21 +2,21 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/statistics.h"
+#include "report/statistics.h"
 #include "calib/test/testing.h"
 
 namespace rigidcal::bench {
 namespace {
 
-double MaxOf(const std::vector<double>& errors_m) { return StatsOf(errors_m).max_mm * 1e-3; }
+double MaxOf(const std::vector<double>& errors_m) { return report::StatsOf(errors_m).max_mm * 1e-3; }
 
 // With every noise knob at zero the calibration of the arms is exact, and what is left of every
-// benchmark's error is the camera's measurement floor. Since issue 12 (a single-sampled depth
+// benchmark's error is the camera's measurement floor. With a single-sampled depth
 // pass, the board flush with the marker, the finders reading the depth unrounded when the
-// quantisation knob is 0) the full zero-noise bench of seed 7 gives ring finder 0.015 mm, grasping
+// quantisation knob is 0, the full zero-noise bench of seed 7 gives ring finder 0.015 mm, grasping
 // 0.011 mm, moving ECM 0.015 mm, marker finder 0.026 mm, spiral 0.024 mm at most
 // (docs/benchmarks.md, "The zero-noise floor"; tests/noise_free_floor_test.cc holds its means to
-// 0.05 mm). The bounds here are the floors before issue 12 (ring finder 0.41 mm, grasping
+// 0.05 mm). The bounds here are an older renderer's floors (ring finder 0.41 mm, grasping
 // 0.35 mm, moving ECM 0.43 mm; marker finder 0.76 mm, spiral 0.81 mm) with a margin of about 1.2:
 // this quick run's subset must stay below what the old renderer reached, whatever the causes.
 constexpr double kRingFloor_m = 0.5e-3;

@@ -64,7 +64,7 @@ class FakeCell : public BenchCell {
   FakeRig& fake_rig() { return rig_; }
   int ring_location_count() const override { return 1; }
   void PlaceRing(int) override {}
-  RingGeometry ring() const override { return {}; }
+  vision::RingGeometry ring() const override { return {}; }
   Eigen::Vector3d RingLocationInW(int) const override { return ring_centre_W; }
   Eigen::Vector3d TrueRingCentreInW() const override { return ring_centre_W; }
   Eigen::Vector3d TrueTipInW(const std::string& arm) const override {

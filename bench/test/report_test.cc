@@ -11,7 +11,7 @@ namespace rigidcal::bench {
 namespace {
 
 // A small result built by hand: two methods (one unusable), two grasps, a dual-arm sweep, spiral
-// rows. The summary must carry what issue 5 names, with the numbers of the rows.
+// rows. The summary must carry every benchmark's statistics, with the numbers of the rows.
 BenchResult ExampleResult() {
   BenchResult result;
   result.options = DefaultBenchOptions(sim::DefaultSimulationConfig(), 7, true);

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/report.h"
-#include "bench/statistics.h"
+#include "report/statistics.h"
 #include "bench/test/fake_cell.h"
 #include "calib/test/testing.h"
 #include "dataset/files.h"
@@ -60,7 +60,7 @@ TEST(AddSeedStatistics, IntervalsOverSeedsAndPairedDifferences) {
   EXPECT_EQ(rigidcal["seeds"].get<int>(), 3);
   EXPECT_NEAR(rigidcal["per_seed_mean_mm"][1].get<double>(), 3.0, 1e-12);
   // mean 3, sd 1.5, t(0.975, 2) = 4.3027: 3 +- 4.3027 * 1.5 / sqrt(3).
-  const double half = StudentT975(2) * 1.5 / std::sqrt(3.0);
+  const double half = report::StudentT975(2) * 1.5 / std::sqrt(3.0);
   EXPECT_NEAR(rigidcal["mean_ci95_mm"][0].get<double>(), 3 - half, 1e-9);
   EXPECT_NEAR(rigidcal["mean_ci95_mm"][1].get<double>(), 3 + half, 1e-9);
   EXPECT_FALSE(rigidcal.contains("paired_diff_vs_rigidcal_mm"));

@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "bench/bench.h"
-#include "bench/statistics.h"
+#include "report/statistics.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
 #include "sim/config.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "sim/simulator.h"
 
 namespace {
@@ -36,7 +36,7 @@ struct Stats {
 };
 
 Stats Of(const std::vector<double>& values) {
-  const bench::SampleStats s = bench::SampleStatsOf(values);
+  const report::SampleStats s = report::SampleStatsOf(values);
   return s.count == 0 ? Stats{} : Stats{s.mean, s.sd, s.count};
 }
 
@@ -60,7 +60,7 @@ int Profile(int trials) {
     simulator.reset();
     seconds["1b Simulator destruction"].push_back(Seconds(start));
     start = std::chrono::steady_clock::now();
-    const sim::AnalyticDataset analytic = sim::SimulateDatasetAnalytic(config, seed);
+    const scenarios::AnalyticDataset analytic = scenarios::SimulateDatasetAnalytic(config, seed);
     seconds["2 SimulateDatasetAnalytic (construction + touching + analytic captures)"].push_back(
         Seconds(start));
     start = std::chrono::steady_clock::now();

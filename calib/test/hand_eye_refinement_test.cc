@@ -9,11 +9,10 @@
 #include "calib/metrics.h"
 #include "calib/test/testing.h"
 #include "calib/transform.h"
+#include "calib/units.h"
 
 namespace rigidcal {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 CameraIntrinsics D435Colour() {
   CameraIntrinsics camera;
@@ -55,7 +54,7 @@ Session MakeSession(std::mt19937& rng, int m, double sigma_px) {
   const CharucoTarget target;
   const CameraIntrinsics camera = D435Colour();
   Session s;
-  s.X_KC = MakeTransform(Eigen::AngleAxisd(-10 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+  s.X_KC = MakeTransform(Eigen::AngleAxisd(-10 * kRadPerDeg, Eigen::Vector3d::UnitY()).toRotationMatrix(),
                          {0.1, 0.0, -0.12});
   s.X_BkT = MakeTransform(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
                           {-0.1, -0.07, -0.25});
@@ -68,9 +67,9 @@ Session MakeSession(std::mt19937& rng, int m, double sigma_px) {
   while (static_cast<int>(s.captures.size()) < m) {
     const Eigen::Vector3d tilt_axis = Eigen::Vector3d(unit(rng), unit(rng), 0).normalized();
     const Eigen::Vector3d from =
-        Eigen::AngleAxisd(25 * kDeg * std::abs(unit(rng)), tilt_axis) * normal;
+        Eigen::AngleAxisd(25 * kRadPerDeg * std::abs(unit(rng)), tilt_axis) * normal;
     const Eigen::Isometry3d X_BkC =
-        LookAt(p_BkCentre, from, 0.35 + 0.05 * unit(rng), 60 * kDeg * unit(rng));
+        LookAt(p_BkCentre, from, 0.35 + 0.05 * unit(rng), 60 * kRadPerDeg * unit(rng));
     const Eigen::Isometry3d X_CT = X_BkC.inverse() * s.X_BkT;
     CornerCapture capture;
     capture.X_BkK = X_BkC * s.X_KC.inverse();
@@ -97,7 +96,7 @@ TEST(HandEyeRefinementTest, ExactCornersRecoverTheTruthFromTsaiLenz) {
     // A start off the truth as a noisy Tsai-Lenz would be: 5 mm and 1 degree.
     Eigen::Isometry3d X_KC0 = s.X_KC;
     X_KC0.translation() += Eigen::Vector3d(0.003, -0.004, 0.0);
-    X_KC0.linear() = X_KC0.linear() * Eigen::AngleAxisd(kDeg, Eigen::Vector3d(1, 1, 0).normalized());
+    X_KC0.linear() = X_KC0.linear() * Eigen::AngleAxisd(kRadPerDeg, Eigen::Vector3d(1, 1, 0).normalized());
     const Eigen::Isometry3d X_BkT0 = MeanTargetInBase(s.motions.X_BkK, s.motions.X_CM, X_KC0);
     const RefinedHandEye refined = RefineHandEyeOnCorners(D435Colour(), s.captures, X_KC0, X_BkT0);
     ASSERT_TRUE(refined.summary.usable) << refined.summary.reason;

@@ -6,18 +6,17 @@
 
 #include "calib/test/testing.h"
 #include "calib/transform.h"
+#include "calib/units.h"
 
 namespace rigidcal {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(TsaiLenzTest, ExactMotionsRecoverTheCameraPose) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
     const Eigen::Isometry3d X_BkM = testing::RandomTransform(rng, 0.3);
-    const HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 5, X_KC, X_BkM, 30 * kDeg);
+    const HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 5, X_KC, X_BkM, 30 * kRadPerDeg);
     const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
     ASSERT_TRUE(estimate.summary.usable) << estimate.summary.reason;
     EXPECT_TRUE(testing::CompareTransforms(estimate.X_KC, X_KC, 1e-9, 1e-9));
@@ -32,7 +31,7 @@ TEST(TsaiLenzTest, SmallRcmMotionsStillRecoverExactly) {
   std::mt19937 rng(8);
   const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
   const Eigen::Isometry3d X_BkM = testing::RandomTransform(rng, 0.3);
-  const HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 4, X_KC, X_BkM, 5 * kDeg);
+  const HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 4, X_KC, X_BkM, 5 * kRadPerDeg);
   const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
   ASSERT_TRUE(estimate.summary.usable) << estimate.summary.reason;
   EXPECT_TRUE(testing::CompareTransforms(estimate.X_KC, X_KC, 1e-9, 1e-9));
@@ -41,7 +40,7 @@ TEST(TsaiLenzTest, SmallRcmMotionsStillRecoverExactly) {
 TEST(TsaiLenzTest, FewerThanTwoMotionsIsUnusable) {
   std::mt19937 rng(9);
   const HandEyeMotions motions = testing::MakeHandEyeMotions(
-      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kDeg);
+      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
   EXPECT_FALSE(estimate.summary.usable);
   EXPECT_NE(estimate.summary.reason.find("at least 3 captures"), std::string::npos);
@@ -79,7 +78,7 @@ TEST(TsaiLenzTest, NoRotationIsUnusable) {
 TEST(TsaiLenzTest, NonFinitePosesThrow) {
   std::mt19937 rng(12);
   HandEyeMotions motions = testing::MakeHandEyeMotions(
-      rng, 4, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kDeg);
+      rng, 4, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   motions.X_CM[2].translation().x() = NAN;
   EXPECT_THROW(SolveHandEyeTsaiLenz(motions), std::invalid_argument);
   motions.X_CM.pop_back();
@@ -111,7 +110,7 @@ TEST(TsaiLenzTest, NoisyMarkerPosesGiveErrorsThatShrinkWithLargerMotions) {
     }
     return sum / trials;
   };
-  EXPECT_GT(mean_error(5 * kDeg), 2.0 * mean_error(30 * kDeg));
+  EXPECT_GT(mean_error(5 * kRadPerDeg), 2.0 * mean_error(30 * kRadPerDeg));
 }
 
 }  // namespace

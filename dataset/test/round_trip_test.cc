@@ -1,5 +1,5 @@
 // Every result format through its own reader with hostile text in each place a writer copies text
-// (issue 14, item 2): a dataset's provenance, its camera's name and its image file names; a
+//: a dataset's provenance, its camera's name and its image file names; a
 // calibration's meta (which holds command-line paths, whatever bytes they are), its reasons and its
 // text diagnostics. Each writer must write a file its reader reads back to the same text, or write
 // the text in a documented escaped form (bytes YAML cannot hold: not UTF-8, DEL), or refuse before

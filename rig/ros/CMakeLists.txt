@@ -23,17 +23,12 @@ endif()
 # rigidcal::rig_ros: the backend itself, the only place that includes ROS headers (roscpp and the
 # message headers, found through pkg-config: Debian's ROS 1 is catkin-less). ROS 1's generated
 # messages use std::allocator<void>::rebind, which C++20 removed, so the translation units that
-# include them are C++17; their public headers (ros_rig.h, ros_node.h, sim_node.h) are ROS-free.
+# include them are C++17; their public headers (ros_rig.h, ros_node.h) are ROS-free.
 rigidcal_library(rig_ros
   SOURCES conversions.cc ros_rig.cc ros_node.cc
   PUBLIC_DEPENDS rigidcal::rig_ros_common rigidcal::rig
   PRIVATE_DEPENDS PkgConfig::ROS1 rigidcal::kinematics)
-# The simulator as a ROS node (rigidcal sim-node).
-rigidcal_library(rig_ros_sim_node
-  SOURCES sim_node.cc
-  PUBLIC_DEPENDS rigidcal::sim
-  PRIVATE_DEPENDS rigidcal::rig_ros PkgConfig::ROS1 rigidcal::dataset)
-set_target_properties(rigidcal_rig_ros rigidcal_rig_ros_sim_node PROPERTIES CXX_STANDARD 17)
+set_target_properties(rigidcal_rig_ros PROPERTIES CXX_STANDARD 17)
 
 if(RIGIDCAL_BUILD_TESTS)
   rigidcal_test(rig_ros_conversions_test

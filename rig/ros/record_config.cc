@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "calib/frames.h"
+#include "calib/units.h"
 #include "dataset/dataset.h"
 #include "dataset/yaml_io.h"
 
@@ -12,8 +13,6 @@ namespace rigidcal::rig::ros_backend {
 namespace {
 
 using dataset::YamlContext;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 Eigen::VectorXd ToVector(const std::vector<double>& values) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(values.size()));
@@ -123,9 +122,9 @@ void ReadEnvelope(const YAML::Node& node, const YamlContext& context, RecordConf
     if (const YAML::Node v = settings["tip_box_max_m"]) {
       envelope.p_BTip_max = ReadVector3(v, arm_context.Child("tip_box_max_m"));
     }
-    double value = envelope.max_revolute_speed_rad_s / kDeg;
+    double value = envelope.max_revolute_speed_rad_s / kRadPerDeg;
     ReadNumberInto(settings, "max_revolute_speed_deg_s", &value, arm_context);
-    envelope.max_revolute_speed_rad_s = value * kDeg;
+    envelope.max_revolute_speed_rad_s = value * kRadPerDeg;
     value = envelope.max_prismatic_speed_m_s * 1e3;
     ReadNumberInto(settings, "max_prismatic_speed_mm_s", &value, arm_context);
     envelope.max_prismatic_speed_m_s = value * 1e-3;
@@ -158,7 +157,7 @@ void ReadBoard(const YAML::Node& node, const YamlContext& context, Board* board)
   if (const YAML::Node v = node["dot_angles_deg"]) {
     board->dot_angles_rad.clear();
     for (double angle_deg : dataset::ReadNumbers(v, context.Child("dot_angles_deg"))) {
-      board->dot_angles_rad.push_back(angle_deg * kDeg);
+      board->dot_angles_rad.push_back(angle_deg * kRadPerDeg);
     }
   }
   if (const std::string why = board->WhyInvalid(); !why.empty()) context.Fail(node, why);
@@ -186,14 +185,14 @@ RecordConfig DefaultRecordConfig() {
       envelope.joint_upper = ToVector({0.35, 0.35, 0.05, 0.5});
       envelope.p_BTip_min = Eigen::Vector3d(-0.05, -0.05, -0.06);
       envelope.p_BTip_max = Eigen::Vector3d(0.05, 0.05, 0.06);
-      envelope.max_revolute_speed_rad_s = 10 * kDeg;
+      envelope.max_revolute_speed_rad_s = 10 * kRadPerDeg;
       envelope.max_prismatic_speed_m_s = 0.01;
       envelope.max_tip_speed_m_s = 0.02;
     } else {
       // The PSMs are commanded only to park (retracted towards the RCM).
       envelope.p_BTip_min = Eigen::Vector3d(-0.25, -0.25, -0.25);
       envelope.p_BTip_max = Eigen::Vector3d(0.25, 0.25, 0.25);
-      envelope.max_revolute_speed_rad_s = 20 * kDeg;
+      envelope.max_revolute_speed_rad_s = 20 * kRadPerDeg;
       envelope.max_prismatic_speed_m_s = 0.02;
       envelope.max_tip_speed_m_s = 0.05;
     }
@@ -243,9 +242,9 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
     ReadNumberInto(timing, "arm_max_age_s", &t.arm_max_age_s, c);
     ReadNumberInto(timing, "camera_max_age_s", &t.camera_max_age_s, c);
     ReadNumberInto(timing, "motion_timeout_s", &t.motion_timeout_s, c);
-    double value = t.revolute_tolerance_rad / kDeg;
+    double value = t.revolute_tolerance_rad / kRadPerDeg;
     ReadNumberInto(timing, "revolute_tolerance_deg", &value, c);
-    t.revolute_tolerance_rad = value * kDeg;
+    t.revolute_tolerance_rad = value * kRadPerDeg;
     value = t.prismatic_tolerance_m * 1e3;
     ReadNumberInto(timing, "prismatic_tolerance_mm", &value, c);
     t.prismatic_tolerance_m = value * 1e-3;
@@ -257,9 +256,9 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
     value = t.still_position_m * 1e3;
     ReadNumberInto(timing, "still_position_mm", &value, c);
     t.still_position_m = value * 1e-3;
-    value = t.still_rotation_rad / kDeg;
+    value = t.still_rotation_rad / kRadPerDeg;
     ReadNumberInto(timing, "still_rotation_deg", &value, c);
-    t.still_rotation_rad = value * kDeg;
+    t.still_rotation_rad = value * kRadPerDeg;
   }
   if (const YAML::Node envelope = root["envelope"]) {
     ReadEnvelope(envelope, context.Child("envelope"), &config);

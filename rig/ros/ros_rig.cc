@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "calib/frames.h"
+#include "calib/units.h"
 #include "kinematics/inverse_kinematics.h"
 #include "rig/ros/conversions.h"
 #include "rig/ros/crtk_operating_state.h"
@@ -30,7 +31,6 @@ namespace rigidcal::rig::ros_backend {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-constexpr double kPi = 3.14159265358979323846;  // this file is C++17 (ROS 1's headers), no <numbers>
 
 std::string Seconds(double s) {
   std::ostringstream out;
@@ -210,9 +210,9 @@ class RosArm : public Arm {
       why << std::fixed << std::setprecision(2) << arm_.name << " moved during the "
           << timing_.still_window_s << " s still window: its tip strayed "
           << window.max_position_spread_m * 1e3 << " mm and "
-          << window.max_rotation_spread_rad * 180 / kPi << " deg from its mean (at most "
+          << window.max_rotation_spread_rad * kDegPerRad << " deg from its mean (at most "
           << timing_.still_position_m * 1e3 << " mm, "
-          << timing_.still_rotation_rad * 180 / kPi << " deg)";
+          << timing_.still_rotation_rad * kDegPerRad << " deg)";
       throw ArmMovingError(why.str());
     }
     return {window.X_BTip_mean, last.toSec()};
@@ -374,7 +374,7 @@ class RosArm : public Arm {
             << ": move the arm by hand to about joints [";
     for (int i = 0; i < plan.q_goal.size(); ++i) {
       const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-      request << (i ? ", " : "") << plan.q_goal[i] * (revolute ? 180 / kPi : 1e3) << (revolute ? " deg" : " mm");
+      request << (i ? ", " : "") << plan.q_goal[i] * (revolute ? kDegPerRad : kMmPerM) << (revolute ? " deg" : " mm");
     }
     request << "] (out of the camera's view for a PSM; a pose turned about a new axis for the ECM), "
                "keep it there and press Enter ";

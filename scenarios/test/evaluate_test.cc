@@ -61,7 +61,7 @@ dataset::Estimate* Mutable(dataset::Named<dataset::Estimate>& named, const std::
   return nullptr;
 }
 
-// Each kind of disagreement with its bound: Tsai-Lenz 1 m off the chain (issue 19's case) against
+// Each kind of disagreement with its bound: Tsai-Lenz 1 m off the chain against
 // the fixed hand-eye bound, PSM1's all-dots registration turned by 2 degrees about its base's z
 // against 3 times the predicted errors, a second camera registration 3 cm off against the fixed
 // camera bound. All survive the calibration file's round trip (diagnostics read back as text).

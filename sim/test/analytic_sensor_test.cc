@@ -7,17 +7,16 @@
 #include <numbers>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 
 namespace rigidcal::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180;
 
 // The camera 0.37 m above the board, looking down at it, tilted 10 degrees about its x axis.
 Eigen::Isometry3d MarkerSeenFromAbove(double range_m = 0.37) {
   Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
   // C looks along +z; the marker faces the camera: M's z towards -C z.
-  X_CM.linear() = (Eigen::AngleAxisd(10 * kDeg, Eigen::Vector3d::UnitX()) *
+  X_CM.linear() = (Eigen::AngleAxisd(10 * kRadPerDeg, Eigen::Vector3d::UnitX()) *
                    Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
   X_CM.translation() = Eigen::Vector3d(0.01, -0.02, range_m);
@@ -138,7 +137,7 @@ TEST(AnalyticSensorTest, TheRenderedCornerErrorFollowsItsMeasuredTerms) {
   EXPECT_EQ(model.corner_sigma_px, 0);
   EXPECT_GT(model.corner_inward_bias_px, 0);  // present at zero noise, as in the rendered mode
   Eigen::Isometry3d X_CM = MarkerSeenFromAbove();
-  X_CM.linear() = Eigen::AngleAxisd(15 * kDeg, Eigen::Vector3d::UnitZ()) * X_CM.linear();
+  X_CM.linear() = Eigen::AngleAxisd(15 * kRadPerDeg, Eigen::Vector3d::UnitZ()) * X_CM.linear();
   std::array<Eigen::Vector2d, 4> true_px;
   const Eigen::Matrix<double, 3, 4> p_C_corner =
       X_CM * (Eigen::Matrix<double, 3, 4>() << -0.015, 0.015, 0.015, -0.015, 0.015, 0.015, -0.015,
@@ -162,7 +161,7 @@ TEST(AnalyticSensorTest, TheRenderedCornerErrorFollowsItsMeasuredTerms) {
   }
   for (int k = 0; k < 4; ++k) {
     const CornerFrame frame = CornerFrameOf(true_px, k);
-    EXPECT_NEAR(std::abs(frame.grid_turn_rad), 15 * kDeg, 1 * kDeg) << k;  // the perspective's
+    EXPECT_NEAR(std::abs(frame.grid_turn_rad), 15 * kRadPerDeg, 1 * kRadPerDeg) << k;  // the perspective's
     const double expected_tangential =
         -model.corner_turn_amplitude_px * std::sin(4 * frame.grid_turn_rad);
     EXPECT_NEAR(inward[k], model.corner_inward_bias_px, 0.07 * model.corner_inward_sd_px) << k;
@@ -187,12 +186,12 @@ TEST(AnalyticSensorTest, TheCornerFrameFollowsTheOutline) {
   EXPECT_TRUE(
       testing::CompareMatrices(frame.tangential, Eigen::Vector2d(-1, 1).normalized(), 1e-12));
   EXPECT_NEAR(frame.grid_turn_rad, 0, 1e-12);
-  const Eigen::Rotation2Dd turn(10 * kDeg);
+  const Eigen::Rotation2Dd turn(10 * kRadPerDeg);
   std::array<Eigen::Vector2d, 4> turned;
   for (int k = 0; k < 4; ++k) turned[k] = turn * square[k];
   for (int k = 0; k < 4; ++k) {
     const CornerFrame f = CornerFrameOf(turned, k);
-    EXPECT_NEAR(f.grid_turn_rad, 10 * kDeg, 1e-12) << k;
+    EXPECT_NEAR(f.grid_turn_rad, 10 * kRadPerDeg, 1e-12) << k;
     // The tangential directions run the same way round the outline: each is the inward one turned
     // +90 degrees.
     EXPECT_NEAR(f.tangential.dot(f.inward), 0, 1e-12);

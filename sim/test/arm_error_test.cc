@@ -4,6 +4,7 @@
 
 #include "calib/frames.h"
 #include "calib/test/testing.h"
+#include "rig/reach.h"
 #include "sim/config.h"
 
 namespace rigidcal::sim {
@@ -45,7 +46,7 @@ TEST(ArmErrorTest, DefaultPerturbationGivesTheConfiguredMeanTipErrorOnFreshSampl
 TEST(ArmErrorTest, ReachGoalAimsTheTipBetweenTheShaftAndDown) {
   const SimulationConfig config = DefaultSimulationConfig();
   const Eigen::Isometry3d X_WB = DesignedBasePose(config.cell.arms.at("PSM1"));
-  const Eigen::Isometry3d X_BGoal = ReachGoal(X_WB, Eigen::Vector3d(0.05, 0, 0));
+  const Eigen::Isometry3d X_BGoal = rig::ReachPoseInBase(X_WB, Eigen::Vector3d(0.05, 0, 0));
   EXPECT_LT((X_WB * X_BGoal.translation() - Eigen::Vector3d(0.05, 0, 0)).norm(), 1e-12);
   const Eigen::Vector3d approach_W = X_WB.linear() * X_BGoal.linear().col(2);
   const Eigen::Vector3d shaft_W = (Eigen::Vector3d(0.05, 0, 0) - X_WB.translation()).normalized();

@@ -4,7 +4,6 @@
 
 #include <fstream>
 
-#include "sim/simulate.h"
 
 namespace rigidcal::sim {
 namespace {

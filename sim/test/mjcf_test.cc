@@ -45,7 +45,7 @@ TEST_F(MjcfTest, TheGeneratedCellCompilesWithItsNamedParts) {
       LoadModelFromXml(xml, {{kMarkerTextureFile, MarkerTexturePng(config.cell.board)},
                              {kCharucoTextureFile, CharucoTexturePng(config.cell.charuco)}});
   EXPECT_EQ(model->nq, 6 + 6 + 4);
-  // The ChArUco target (issue 12): a mocap body, the print on a plate that spans the chessboard and
+  // The ChArUco target: a mocap body, the print on a plate that spans the chessboard and
   // half a square of margin all round (200 + 25 by 150 + 25 mm).
   const int charuco = mj_name2id(model.get(), mjOBJ_BODY, kCharucoBody);
   ASSERT_GE(charuco, 0);

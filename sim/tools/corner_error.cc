@@ -38,6 +38,7 @@
 
 #include "calib/camera_model.h"
 #include "calib/frames.h"
+#include "calib/units.h"
 #include "rig/touching.h"
 #include "sim/analytic_sensor.h"
 #include "sim/config.h"
@@ -47,8 +48,6 @@
 namespace {
 
 using namespace rigidcal;
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // The simulator's rig, with every capture's true camera pose noted beside the rendered frame.
 class NotingRig : public rig::Rig, rig::Camera {
@@ -151,11 +150,11 @@ std::vector<Corner> Measure(const rig::RgbdFrame& frame, const Eigen::Isometry3d
     c.edge1_px = c.error_px.dot(n1);
     c.edge2_px = c.error_px.dot(n2);
     c.side_px = 0.5 * ((next - t).norm() + (prev - t).norm());
-    c.view_angle_deg = view_angle * kDeg;
-    double a = std::fmod(std::abs(std::atan2(u1.y(), u1.x())) * kDeg, 90.0);
+    c.view_angle_deg = view_angle * kDegPerRad;
+    double a = std::fmod(std::abs(std::atan2(u1.y(), u1.x())) * kDegPerRad, 90.0);
     c.edge_angle_deg = std::min(a, 90.0 - a);
-    c.grid_turn_deg = corner_frame.grid_turn_rad * kDeg;
-    c.corner_angle_deg = std::acos(std::clamp(u1.dot(u2), -1.0, 1.0)) * kDeg;
+    c.grid_turn_deg = corner_frame.grid_turn_rad * kDegPerRad;
+    c.corner_angle_deg = std::acos(std::clamp(u1.dot(u2), -1.0, 1.0)) * kDegPerRad;
     c.phase = t - t.array().round().matrix();
     out.push_back(c);
   }
@@ -299,7 +298,7 @@ void Summarise(const std::vector<Corner>& corners, int procedure_views) {
   {
     double sxy = 0, sxx = 0;
     for (const Corner& c : corners) {
-      const double s4 = std::sin(4 * c.grid_turn_deg / kDeg);
+      const double s4 = std::sin(4 * c.grid_turn_deg / kDegPerRad);
       sxy += s4 * c.tangential_px;
       sxx += s4 * s4;
     }
@@ -310,7 +309,7 @@ void Summarise(const std::vector<Corner>& corners, int procedure_views) {
     std::vector<double> r_in, r_tan;
     for (const Corner& c : corners) {
       const double ri = c.inward_px - b;
-      const double rt = c.tangential_px + a * std::sin(4 * c.grid_turn_deg / kDeg);
+      const double rt = c.tangential_px + a * std::sin(4 * c.grid_turn_deg / kDegPerRad);
       residual[{c.seed, c.view}][c.corner] = {ri, rt};
       ++count[{c.seed, c.view}];
       r_in.push_back(ri);

@@ -9,12 +9,11 @@
 #include <random>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "vision/test/synthetic_rgbd.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
@@ -24,8 +23,8 @@ class ArucoDetectionTest : public ::testing::Test {
  protected:
   MarkerDetection DetectAt(double distance_m, double tilt_rad,
                            const testing::SyntheticBoardOptions& options = {}) {
-    X_CW_ = testing::CameraLookingAtBoard(distance_m, tilt_rad, 20 * kDeg, 5 * kDeg);
-    const RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW_, options);
+    X_CW_ = testing::CameraLookingAtBoard(distance_m, tilt_rad, 20 * kRadPerDeg, 5 * kRadPerDeg);
+    const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW_, options);
     return DetectMarker(frame.color_rgb8, camera_, board_);
   }
   Board board_;
@@ -36,7 +35,7 @@ class ArucoDetectionTest : public ::testing::Test {
 // The corners come back in OpenCV's order, each within 0.3 px of the true corner's projection: the
 // sub-pixel refinement on an anti-aliased edge is good to about 0.1 px; 0.3 px is 3 sigma.
 TEST_F(ArucoDetectionTest, CornersAreTheMarkersInOpenCvOrder) {
-  const MarkerDetection detection = DetectAt(0.35, 20 * kDeg);
+  const MarkerDetection detection = DetectAt(0.35, 20 * kRadPerDeg);
   ASSERT_TRUE(detection.usable) << detection.reason;
   EXPECT_TRUE(detection.found);
   EXPECT_EQ(detection.ids_seen, std::vector<int>{0});
@@ -47,22 +46,22 @@ TEST_F(ArucoDetectionTest, CornersAreTheMarkersInOpenCvOrder) {
   }
   // A 30 mm marker at 0.35 m, fx 920: about 79 px a side, foreshortened by the 20 degree tilt.
   EXPECT_NEAR(detection.min_side_px, 920 * 0.03 / 0.35, 8);
-  EXPECT_NEAR(detection.viewing_angle_rad, 20 * kDeg, 1 * kDeg);
+  EXPECT_NEAR(detection.viewing_angle_rad, 20 * kRadPerDeg, 1 * kRadPerDeg);
   EXPECT_LT(detection.reprojection_rms_px, 0.3);
 }
 
 // The colour-only pose is the truth to within what four corners allow: the range from the apparent
 // size (0.1 px of 79 px is 0.13 %, 0.45 mm at 0.35 m; 3 sigma 1.5 mm), the tilt to about a degree.
 TEST_F(ArucoDetectionTest, ColourPoseIsNearTheTruth) {
-  const MarkerDetection detection = DetectAt(0.35, 30 * kDeg);
+  const MarkerDetection detection = DetectAt(0.35, 30 * kRadPerDeg);
   ASSERT_TRUE(detection.usable) << detection.reason;
-  EXPECT_TRUE(rigidcal::testing::CompareTransforms(detection.X_CM, X_CW_, 1.0 * kDeg, 1.5e-3));
+  EXPECT_TRUE(rigidcal::testing::CompareTransforms(detection.X_CM, X_CW_, 1.0 * kRadPerDeg, 1.5e-3));
 }
 
 TEST_F(ArucoDetectionTest, NoMarkerIsNotFound) {
   testing::SyntheticBoardOptions options;
   options.draw_marker = false;
-  const MarkerDetection detection = DetectAt(0.35, 20 * kDeg, options);
+  const MarkerDetection detection = DetectAt(0.35, 20 * kRadPerDeg, options);
   EXPECT_FALSE(detection.found);
   EXPECT_FALSE(detection.usable);
   EXPECT_TRUE(Contains(detection.reason, "marker not found")) << detection.reason;
@@ -76,7 +75,7 @@ TEST_F(ArucoDetectionTest, NoMarkerIsNotFound) {
 TEST_F(ArucoDetectionTest, WrongIdSaysWhichIdsWereSeen) {
   testing::SyntheticBoardOptions options;
   options.drawn_marker_id = 1;
-  const MarkerDetection detection = DetectAt(0.35, 20 * kDeg, options);
+  const MarkerDetection detection = DetectAt(0.35, 20 * kRadPerDeg, options);
   EXPECT_FALSE(detection.found);
   EXPECT_EQ(detection.ids_seen, std::vector<int>{1});
   EXPECT_TRUE(Contains(detection.reason, "ids [1]")) << detection.reason;
@@ -86,7 +85,7 @@ TEST_F(ArucoDetectionTest, WrongIdSaysWhichIdsWereSeen) {
 TEST_F(ArucoDetectionTest, WrongDictionarySaysWhichDictionaryHasMarkers) {
   testing::SyntheticBoardOptions options;
   options.drawn_dictionary = "DICT_6X6_250";
-  const MarkerDetection detection = DetectAt(0.35, 20 * kDeg, options);
+  const MarkerDetection detection = DetectAt(0.35, 20 * kRadPerDeg, options);
   EXPECT_FALSE(detection.found);
   EXPECT_TRUE(Contains(detection.reason, "no marker of DICT_4X4_50")) << detection.reason;
   EXPECT_TRUE(Contains(detection.reason, "DICT_6X6_250 ids [0]")) << detection.reason;
@@ -96,7 +95,7 @@ TEST_F(ArucoDetectionTest, WrongDictionarySaysWhichDictionaryHasMarkers) {
 // At 1 m the 30 mm marker spans 920 x 0.03 / 1 = 27.6 px, under the 30 px limit; it is still
 // detected (its cells are 4.6 px), so the reason is its size, with the measured side.
 TEST_F(ArucoDetectionTest, SmallMarkerIsTooSmall) {
-  const MarkerDetection detection = DetectAt(1.0, 10 * kDeg);
+  const MarkerDetection detection = DetectAt(1.0, 10 * kRadPerDeg);
   EXPECT_TRUE(detection.found);
   EXPECT_FALSE(detection.usable);
   EXPECT_LT(detection.min_side_px, 30);
@@ -106,15 +105,15 @@ TEST_F(ArucoDetectionTest, SmallMarkerIsTooSmall) {
 // At 68 degrees (over the 60 degree limit) and 0.3 m the marker's short side is still about
 // 92 x cos(68) = 35 px, so it is detected and refused for the angle.
 TEST_F(ArucoDetectionTest, ObliqueMarkerIsTooOblique) {
-  const MarkerDetection detection = DetectAt(0.30, 68 * kDeg);
+  const MarkerDetection detection = DetectAt(0.30, 68 * kRadPerDeg);
   EXPECT_TRUE(detection.found) << detection.reason;
   EXPECT_FALSE(detection.usable);
-  EXPECT_NEAR(detection.viewing_angle_rad, 68 * kDeg, 2 * kDeg);
+  EXPECT_NEAR(detection.viewing_angle_rad, 68 * kRadPerDeg, 2 * kRadPerDeg);
   EXPECT_TRUE(Contains(detection.reason, "too obliquely")) << detection.reason;
 }
 
 TEST_F(ArucoDetectionTest, DuplicateMarkerIsAmbiguous) {
-  const RgbdFrame frame = testing::RenderBoard(
+  const RgbdImages frame = testing::RenderBoard(
       board_, camera_, testing::CameraLookingAtBoard(0.35, 0, 0, 0));
   // The marker (79 px) with 20 px of white board around it, pasted a second time onto the
   // background at the left.
@@ -189,7 +188,7 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
   double inward_sum = 0, sin_tangential = 0, sin_sin = 0;
   int corners = 0;
   for (int view = 0; view < 60; ++view) {
-    const double theta = (-45 + 90 * uniform(rng)) * kDeg, side_px = 60 + 35 * uniform(rng);
+    const double theta = (-45 + 90 * uniform(rng)) * kRadPerDeg, side_px = 60 + 35 * uniform(rng);
     const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
     const Eigen::Rotation2Dd turn(theta);
     // Marker coordinates (x right, y up, in cells from its centre) of an image point.

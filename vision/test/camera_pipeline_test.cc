@@ -8,12 +8,11 @@
 #include <random>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "vision/test/synthetic_rgbd.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
@@ -84,8 +83,8 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
   PoseErrors worst_colour, worst_depth;
   for (const Viewpoint& view : kViewpoints) {
     const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kDeg, view.azimuth_deg * kDeg, view.roll_deg * kDeg);
-    const RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW);
+        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
+    const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW);
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_);
     ASSERT_TRUE(estimate.usable) << estimate.reason;
     const PoseErrors colour = Errors(estimate.marker.detection.X_CM, X_CW, board_);
@@ -93,9 +92,9 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
     std::printf("%5.2f %5.0f %5.0f %5.0f |              %8.3f %8.3f %8.3f %8.3f |                "
                 "%8.3f %8.3f %8.3f %8.3f\n",
                 view.distance_m, view.tilt_deg, view.azimuth_deg, view.roll_deg,
-                colour.max_point_m * 1e3, colour.tilt_rad / kDeg, colour.range_m * 1e3,
-                colour.in_plane_rad / kDeg, depth.max_point_m * 1e3, depth.tilt_rad / kDeg,
-                depth.range_m * 1e3, depth.in_plane_rad / kDeg);
+                colour.max_point_m * 1e3, colour.tilt_rad / kRadPerDeg, colour.range_m * 1e3,
+                colour.in_plane_rad / kRadPerDeg, depth.max_point_m * 1e3, depth.tilt_rad / kRadPerDeg,
+                depth.range_m * 1e3, depth.in_plane_rad / kRadPerDeg);
     EXPECT_LT(depth.max_point_m, 0.5e-3) << view.distance_m << " " << view.tilt_deg;
     // The depth plane is fitted to 40000 to 90000 points quantised to 1 mm. Were the rounding
     // errors independent its tilt would be good to 0.29 mm / (sqrt(40000) x 25 mm) = 0.003 degrees
@@ -103,7 +102,7 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
     // depth, and the region spans only some tens of its 1 mm periods, so a partial period leaves a
     // bias of up to about (q / 2) / periods, a few hundredths of a mm across the region:
     // 0.05 degrees (0.04 mm over 50 mm) and 0.05 mm.
-    EXPECT_LT(depth.tilt_rad, 0.05 * kDeg);
+    EXPECT_LT(depth.tilt_rad, 0.05 * kRadPerDeg);
     EXPECT_LT(std::abs(depth.range_m), 0.05e-3);
     // X_CW by Step 1's construction is the aligned marker pose (M = W on this board).
     EXPECT_TRUE(rigidcal::testing::CompareTransforms(estimate.X_CW, estimate.marker.X_CM, 1e-9, 1e-9));
@@ -116,13 +115,13 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
     }
   }
   std::printf("worst colour-only: %.3f mm, tilt %.3f deg, range %.3f mm, in-plane %.3f deg\n",
-              worst_colour.max_point_m * 1e3, worst_colour.tilt_rad / kDeg,
-              worst_colour.range_m * 1e3, worst_colour.in_plane_rad / kDeg);
+              worst_colour.max_point_m * 1e3, worst_colour.tilt_rad / kRadPerDeg,
+              worst_colour.range_m * 1e3, worst_colour.in_plane_rad / kRadPerDeg);
   std::printf("worst depth-aligned: %.3f mm, tilt %.3f deg, range %.3f mm, in-plane %.3f deg\n",
-              worst_depth.max_point_m * 1e3, worst_depth.tilt_rad / kDeg,
-              worst_depth.range_m * 1e3, worst_depth.in_plane_rad / kDeg);
+              worst_depth.max_point_m * 1e3, worst_depth.tilt_rad / kRadPerDeg,
+              worst_depth.range_m * 1e3, worst_depth.in_plane_rad / kRadPerDeg);
   // The in-plane rotation is the colour pose's (the alignment keeps its x axis): the same error.
-  EXPECT_NEAR(worst_depth.in_plane_rad, worst_colour.in_plane_rad, 0.01 * kDeg);
+  EXPECT_NEAR(worst_depth.in_plane_rad, worst_colour.in_plane_rad, 0.01 * kRadPerDeg);
 }
 
 // The alternative corner refinement (see CornerRefinement): with the depth replacing the range,
@@ -134,8 +133,8 @@ TEST_F(CameraPipelineTest, ContourRefinementAlsoRecoversTheCameraPose) {
   for (size_t i = 1; i < kViewpoints.size(); i += 3) {
     const Viewpoint& view = kViewpoints[i];
     const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kDeg, view.azimuth_deg * kDeg, view.roll_deg * kDeg);
-    const RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW);
+        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
+    const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW);
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_, options);
     ASSERT_TRUE(estimate.usable) << estimate.reason;
     EXPECT_LT(Errors(estimate.X_CW, X_CW, board_).max_point_m, 0.5e-3) << i;
@@ -150,15 +149,15 @@ TEST_F(CameraPipelineTest, ContourRefinementAlsoRecoversTheCameraPose) {
 TEST_F(CameraPipelineTest, D435DepthNoiseChangesTheEstimateByMicrometres) {
   for (const Viewpoint& view : {Viewpoint{0.35, 25, 40, 10}, Viewpoint{0.42, 40, 220, -20}}) {
     const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kDeg, view.azimuth_deg * kDeg, view.roll_deg * kDeg);
+        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
     testing::SyntheticBoardOptions options;
-    const RgbdFrame clean = testing::RenderBoard(board_, camera_, X_CW, options);
+    const RgbdImages clean = testing::RenderBoard(board_, camera_, X_CW, options);
     const CameraEstimate reference = EstimateCameraFromRgbd(clean, camera_, board_);
     ASSERT_TRUE(reference.usable) << reference.reason;
     options.depth_noise = true;
     for (unsigned seed = 1; seed <= 4; ++seed) {
       options.seed = seed;
-      RgbdFrame noisy = clean;
+      RgbdImages noisy = clean;
       noisy.depth_mm = testing::RenderBoard(board_, camera_, X_CW, options).depth_mm;
       const CameraEstimate estimate = EstimateCameraFromRgbd(noisy, camera_, board_);
       ASSERT_TRUE(estimate.usable) << estimate.reason;
@@ -179,8 +178,8 @@ TEST_F(CameraPipelineTest, DistortionInTheIntrinsicsIsUsed) {
   CameraIntrinsics camera = camera_;
   camera.distortion = {0.08, -0.15, 0.0005, -0.0003, 0.05};
   const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-      0.35, 30 * kDeg, 60 * kDeg, 0, Eigen::Vector3d(0.03, -0.02, 0));  // off the image centre
-  const RgbdFrame frame = testing::RenderBoard(board_, camera, X_CW);
+      0.35, 30 * kRadPerDeg, 60 * kRadPerDeg, 0, Eigen::Vector3d(0.03, -0.02, 0));  // off the image centre
+  const RgbdImages frame = testing::RenderBoard(board_, camera, X_CW);
   const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera, board_);
   ASSERT_TRUE(estimate.usable) << estimate.reason;
   EXPECT_LT(Errors(estimate.X_CW, X_CW, board_).max_point_m, 0.5e-3);
@@ -191,10 +190,10 @@ TEST_F(CameraPipelineTest, DistortionInTheIntrinsicsIsUsed) {
 // range (MarkerCentre::kColourRange) leaves only the colour range error (up to 1.6 mm in the
 // viewpoints above) while the plane's normal is unaffected by a scale about the camera centre.
 TEST_F(CameraPipelineTest, DepthScaleBiasMovesTheMethodsCentreButNotTheColourRange) {
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 25 * kDeg, 40 * kDeg, 0);
+  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 40 * kRadPerDeg, 0);
   testing::SyntheticBoardOptions options;
   options.depth_scale = 1.02;
-  const RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW, options);
+  const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW, options);
   CameraPipelineOptions pipeline;
   const CameraEstimate on_plane = EstimateCameraFromRgbd(frame, camera_, board_, pipeline);
   pipeline.alignment.centre = MarkerCentre::kColourRange;
@@ -209,14 +208,14 @@ TEST_F(CameraPipelineTest, DepthScaleBiasMovesTheMethodsCentreButNotTheColourRan
               colour_errors.range_m * 1e3, colour_errors.max_point_m * 1e3);
   EXPECT_NEAR(plane_errors.range_m, 0.02 * 0.35, 0.5e-3);
   EXPECT_LT(std::abs(colour_errors.range_m), 1.5e-3);
-  EXPECT_LT(colour_errors.tilt_rad, 0.05 * kDeg);  // the quantisation bias of the tilt test above
+  EXPECT_LT(colour_errors.tilt_rad, 0.05 * kRadPerDeg);  // the quantisation bias of the tilt test above
 }
 
 // For the AX = XB baselines: the colour-only pose needs no depth and is the detector's; the
 // depth-aligned row is the alignment's.
 TEST_F(CameraPipelineTest, MarkerPoseForHandEyeBaselines) {
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 20 * kDeg, 0, 0);
-  RgbdFrame frame = testing::RenderBoard(board_, camera_, X_CW);
+  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 0, 0);
+  RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW);
   const MarkerPoseEstimate aligned =
       EstimateMarkerPose(frame, camera_, board_, MarkerPoseSource::kDepthAligned);
   ASSERT_TRUE(aligned.usable) << aligned.reason;
@@ -239,14 +238,14 @@ TEST_F(CameraPipelineTest, MarkerPoseForHandEyeBaselines) {
 
 // Every bad input is a result with a reason, never an exception and never a silent estimate.
 TEST_F(CameraPipelineTest, BadInputsAreUnusableWithTheReason) {
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 20 * kDeg, 30 * kDeg, 0);
-  const RgbdFrame good = testing::RenderBoard(board_, camera_, X_CW);
-  auto reason_for = [&](const RgbdFrame& frame, const Board& board) {
+  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 30 * kRadPerDeg, 0);
+  const RgbdImages good = testing::RenderBoard(board_, camera_, X_CW);
+  auto reason_for = [&](const RgbdImages& frame, const Board& board) {
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board);
     EXPECT_FALSE(estimate.usable);
     return estimate.reason;
   };
-  RgbdFrame frame = good;
+  RgbdImages frame = good;
   frame.color_rgb8 = cv::Mat(camera_.height, camera_.width, CV_8UC3, cv::Scalar(90, 90, 90));
   EXPECT_TRUE(Contains(reason_for(frame, board_), "marker not found"));
   Board other_id = board_;
@@ -278,16 +277,16 @@ TEST_F(CameraPipelineTest, BadInputsAreUnusableWithTheReason) {
   good.depth_mm.convertTo(frame.depth_mm, CV_32F);
   EXPECT_TRUE(Contains(reason_for(frame, board_), "32-bit float"));
   // Too small and too oblique come through from the detector.
-  const RgbdFrame far = testing::RenderBoard(board_, camera_,
-                                             testing::CameraLookingAtBoard(1.0, 10 * kDeg, 0, 0));
+  const RgbdImages far = testing::RenderBoard(board_, camera_,
+                                             testing::CameraLookingAtBoard(1.0, 10 * kRadPerDeg, 0, 0));
   EXPECT_TRUE(Contains(reason_for(far, board_), "too small"));
-  const RgbdFrame oblique = testing::RenderBoard(
-      board_, camera_, testing::CameraLookingAtBoard(0.3, 68 * kDeg, 20 * kDeg, 5 * kDeg));
+  const RgbdImages oblique = testing::RenderBoard(
+      board_, camera_, testing::CameraLookingAtBoard(0.3, 68 * kRadPerDeg, 20 * kRadPerDeg, 5 * kRadPerDeg));
   EXPECT_TRUE(Contains(reason_for(oblique, board_), "too obliquely"));
 }
 
 TEST_F(CameraPipelineTest, InvalidBoardOrIntrinsicsThrow) {
-  const RgbdFrame frame = testing::RenderBoard(board_, camera_,
+  const RgbdImages frame = testing::RenderBoard(board_, camera_,
                                                testing::CameraLookingAtBoard(0.35, 0, 0, 0));
   Board bad = board_;
   bad.dot_radius_m = 0;
@@ -298,15 +297,15 @@ TEST_F(CameraPipelineTest, InvalidBoardOrIntrinsicsThrow) {
 }
 
 TEST_F(CameraPipelineTest, DescriptionHasEveryDiagnostic) {
-  const RgbdFrame frame = testing::RenderBoard(
-      board_, camera_, testing::CameraLookingAtBoard(0.35, 20 * kDeg, 0, 0));
+  const RgbdImages frame = testing::RenderBoard(
+      board_, camera_, testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 0, 0));
   const std::string text = DescribeEstimate(EstimateCameraFromRgbd(frame, camera_, board_));
   for (const char* fragment : {"usable", "marker: found", "ids seen [0]", "reprojection RMS",
                                "valid fraction", "inliers", "RMS", "depth correction", " mm",
                                " deg", "X_CW"}) {
     EXPECT_TRUE(Contains(text, fragment)) << fragment << " not in\n" << text;
   }
-  RgbdFrame blank = frame;
+  RgbdImages blank = frame;
   blank.color_rgb8.setTo(cv::Scalar(100, 100, 100));
   const std::string failed = DescribeEstimate(EstimateCameraFromRgbd(blank, camera_, board_));
   EXPECT_TRUE(Contains(failed, "NOT usable: marker not found")) << failed;

@@ -7,12 +7,11 @@
 #include <random>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "vision/test/synthetic_rgbd.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
@@ -54,8 +53,8 @@ TEST(AlignPoseOnPlaneTest, CentreOnRayAndPlaneNormalAsZAndXProjected) {
 class DepthAlignmentTest : public ::testing::Test {
  protected:
   // A frontal board at exactly 350 mm: no quantisation error, the plane is z = 0.35 exactly.
-  void SetUp() override { X_CW_ = testing::CameraLookingAtBoard(0.35, 0, 0, 10 * kDeg); }
-  RgbdFrame Render(const testing::SyntheticBoardOptions& options = {}) const {
+  void SetUp() override { X_CW_ = testing::CameraLookingAtBoard(0.35, 0, 0, 10 * kRadPerDeg); }
+  RgbdImages Render(const testing::SyntheticBoardOptions& options = {}) const {
     testing::SyntheticBoardOptions fast = options;
     fast.supersampling = 1;  // the colour image is not used here
     return testing::RenderBoard(board_, camera_, X_CW_, fast);
@@ -68,14 +67,14 @@ class DepthAlignmentTest : public ::testing::Test {
 // Exact depth of an exact plane: the aligned pose undoes a tilt of 3 degrees and a range error of
 // 4 mm of the colour pose to round-off (the plane is fitted to 80000 exact points; 1e-9).
 TEST_F(DepthAlignmentTest, ExactPlaneRemovesTiltAndRangeErrors) {
-  const Eigen::Isometry3d X_CM_colour = Perturbed(X_CW_, 3 * kDeg, 4e-3, 0);
+  const Eigen::Isometry3d X_CM_colour = Perturbed(X_CW_, 3 * kRadPerDeg, 4e-3, 0);
   const DepthAlignment alignment = AlignMarkerOnDepth(Render().depth_mm, camera_, board_, X_CM_colour);
   ASSERT_TRUE(alignment.usable) << alignment.reason;
   // The centre moves along the colour ray, which misses the true centre by 4 mm x tan(0) = 0 here
   // (the range error is along the true ray); the tilt is removed about the marker's x axis, so x
   // projected onto the plane is the true x.
   EXPECT_TRUE(rigidcal::testing::CompareTransforms(alignment.X_CM, X_CW_, 1e-9, 1e-9));
-  EXPECT_NEAR(alignment.correction_rotation_rad, 3 * kDeg, 1e-9);
+  EXPECT_NEAR(alignment.correction_rotation_rad, 3 * kRadPerDeg, 1e-9);
   EXPECT_NEAR(alignment.correction_translation_m, 4e-3, 1e-9);
   EXPECT_NEAR(alignment.valid_fraction, 1.0, 1e-12);
   EXPECT_EQ(alignment.plane_inliers, alignment.valid_points);
@@ -88,7 +87,7 @@ TEST_F(DepthAlignmentTest, ExactPlaneRemovesTiltAndRangeErrors) {
 }
 
 TEST_F(DepthAlignmentTest, ColourRangeOptionKeepsTheColourCentre) {
-  const Eigen::Isometry3d X_CM_colour = Perturbed(X_CW_, 3 * kDeg, 4e-3, 0);
+  const Eigen::Isometry3d X_CM_colour = Perturbed(X_CW_, 3 * kRadPerDeg, 4e-3, 0);
   AlignmentOptions options;
   options.centre = MarkerCentre::kColourRange;
   const DepthAlignment alignment =

@@ -66,7 +66,7 @@ TEST(DepthToPointsTest, OrganisedPointsAreTheSamePointsInFloat) {
   // pixel is DepthToPoints's (double) to float's resolution (6e-8 relative, 3e-8 m at 0.5 m; the
   // bound adds the rays' own float rounding), and its invalid pixels are zero.
   const CameraIntrinsics camera = testing::D435ColourCamera();
-  const RgbdFrame frame = testing::RenderBoard(Board{}, camera,
+  const RgbdImages frame = testing::RenderBoard(Board{}, camera,
                                                testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
   const Eigen::Matrix3Xd p_CQ = DepthToPoints(frame.depth_mm, camera);
   OrganisedPoints points;

@@ -82,7 +82,7 @@ TEST_F(ImagesTest, BgrAndRgbAreOneSwap) {
 TEST_F(ImagesTest, ReadsAFrame) {
   WriteColorPng(folder_ / "c.png", ColourImage());
   WriteDepthPng(folder_ / "d.png", DepthImage());
-  const RgbdFrame frame = ReadRgbdFrame(folder_ / "c.png", folder_ / "d.png", camera_);
+  const RgbdImages frame = ReadRgbdImages(folder_ / "c.png", folder_ / "d.png", camera_);
   EXPECT_EQ(frame.color_rgb8.size(), cv::Size(1280, 720));
   EXPECT_EQ(frame.depth_mm.at<uint16_t>(0, 0), 350);
 }
@@ -92,7 +92,7 @@ TEST_F(ImagesTest, MissingFileIsNamed) {
   ExpectImageError([&] { ReadColorPng(file, camera_); }, file, "does not exist");
   ExpectImageError([&] { ReadDepthPng(file, camera_); }, file, "does not exist");
   WriteColorPng(folder_ / "c.png", ColourImage());
-  ExpectImageError([&] { ReadRgbdFrame(folder_ / "c.png", file, camera_); }, file, "does not exist");
+  ExpectImageError([&] { ReadRgbdImages(folder_ / "c.png", file, camera_); }, file, "does not exist");
 }
 
 TEST_F(ImagesTest, UnreadableFileIsNamed) {

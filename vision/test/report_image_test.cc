@@ -7,13 +7,12 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "calib/units.h"
 #include "vision/images.h"
 #include "vision/test/synthetic_rgbd.h"
 
 namespace rigidcal::vision {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 cv::Vec3b At(const cv::Mat& image, const Eigen::Vector2d& pixel) {
   return image.at<cv::Vec3b>(int(std::lround(pixel.y())), int(std::lround(pixel.x())));
@@ -22,7 +21,7 @@ cv::Vec3b At(const cv::Mat& image, const Eigen::Vector2d& pixel) {
 class ReportImageTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    X_CW_ = testing::CameraLookingAtBoard(0.35, 25 * kDeg, 30 * kDeg, 0);
+    X_CW_ = testing::CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 30 * kRadPerDeg, 0);
     frame_ = testing::RenderBoard(board_, camera_, X_CW_);
     estimate_ = EstimateCameraFromRgbd(frame_, camera_, board_);
     ASSERT_TRUE(estimate_.usable) << estimate_.reason;
@@ -30,7 +29,7 @@ class ReportImageTest : public ::testing::Test {
   Board board_;
   CameraIntrinsics camera_ = testing::D435ColourCamera();
   Eigen::Isometry3d X_CW_;
-  RgbdFrame frame_;
+  RgbdImages frame_;
   CameraEstimate estimate_;
 };
 
@@ -69,7 +68,7 @@ TEST_F(ReportImageTest, DrawsTheDotsMarkerAndAxesWhereTheyProject) {
 }
 
 TEST_F(ReportImageTest, UnusableEstimateIsDrawnAsText) {
-  RgbdFrame blank = frame_;
+  RgbdImages blank = frame_;
   blank.color_rgb8.setTo(cv::Scalar(100, 100, 100));
   const CameraEstimate failed = EstimateCameraFromRgbd(blank, camera_, board_);
   ASSERT_FALSE(failed.usable);

@@ -102,7 +102,7 @@ Eigen::Isometry3d CameraLookingAtBoard(double distance_m, double tilt_rad, doubl
   return X_WC.inverse();
 }
 
-RgbdFrame RenderBoard(const Board& board, const CameraIntrinsics& camera,
+RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
                       const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options) {
   const cv::Mat texture = MakeBoardTexture(board, options);
   const int n = texture.cols;
@@ -135,7 +135,7 @@ RgbdFrame RenderBoard(const Board& board, const CameraIntrinsics& camera,
   cv::Mat fine;
   cv::remap(texture, fine, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
             cv::Scalar(background[0], background[1], background[2]));
-  RgbdFrame frame;
+  RgbdImages frame;
   if (s == 1) {
     frame.color_rgb8 = fine;
   } else {

@@ -60,7 +60,7 @@ Eigen::Isometry3d CameraLookingAtBoard(double distance_m, double tilt_rad, doubl
                                        const Eigen::Vector3d& p_WTarget = Eigen::Vector3d::Zero());
 
 /// Renders the RGB-D pair the camera `camera` at X_CW sees (see the file comment).
-RgbdFrame RenderBoard(const Board& board, const CameraIntrinsics& camera,
+RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
                       const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options = {});
 
 }  // namespace rigidcal::vision::testing

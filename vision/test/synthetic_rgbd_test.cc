@@ -5,29 +5,28 @@
 #include <numbers>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 
 namespace rigidcal::vision::testing {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 TEST(SyntheticRgbdTest, CameraLooksAtTheTargetFromTheDistance) {
-  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 25 * kDeg, 30 * kDeg, 10 * kDeg);
+  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 30 * kRadPerDeg, 10 * kRadPerDeg);
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(X_CW * Eigen::Vector3d::Zero(),
                                                  Eigen::Vector3d(0, 0, 0.35), 1e-12));
   // The camera is above the board (W z towards the camera) and its axis is tilted by 25 degrees.
   const Eigen::Isometry3d X_WC = X_CW.inverse();
   EXPECT_GT(X_WC.translation().z(), 0);
-  EXPECT_NEAR(std::acos(-X_WC.linear().col(2).z()), 25 * kDeg, 1e-12);
+  EXPECT_NEAR(std::acos(-X_WC.linear().col(2).z()), 25 * kRadPerDeg, 1e-12);
 }
 
 TEST(SyntheticRgbdTest, DepthIsTheAnalyticPlaneRoundedToAMillimetre) {
   const Board board;
   const CameraIntrinsics camera = D435ColourCamera();
-  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 30 * kDeg, 0, 0);
+  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 30 * kRadPerDeg, 0, 0);
   SyntheticBoardOptions options;
   options.supersampling = 1;
-  const RgbdFrame frame = RenderBoard(board, camera, X_CW, options);
+  const RgbdImages frame = RenderBoard(board, camera, X_CW, options);
   // Plane z_W = 0 in C: n_C . p_C = n_C . p_CW; on the ray p = z (x_n, y_n, 1).
   const Eigen::Vector3d n_C = X_CW.linear().col(2), p_CW = X_CW.translation();
   int checked = 0;
@@ -50,9 +49,9 @@ TEST(SyntheticRgbdTest, DepthIsTheAnalyticPlaneRoundedToAMillimetre) {
 TEST(SyntheticRgbdTest, DotsMarkerAndBackgroundAreWhereTheGeometrySays) {
   const Board board;
   const CameraIntrinsics camera = D435ColourCamera();
-  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 20 * kDeg, 45 * kDeg, 0);
+  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 45 * kRadPerDeg, 0);
   SyntheticBoardOptions options;
-  const RgbdFrame frame = RenderBoard(board, camera, X_CW, options);
+  const RgbdImages frame = RenderBoard(board, camera, X_CW, options);
   auto colour_at = [&](const Eigen::Vector3d& p_WQ) {
     const Eigen::Vector2d pixel = ProjectToPixel(camera, X_CW * p_WQ);
     EXPECT_TRUE(pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() <= camera.width - 1 &&

@@ -8,11 +8,10 @@
 #include "calib/metrics.h"
 #include "calib/test/testing.h"
 #include "calib/transform.h"
+#include "calib/units.h"
 
 namespace rigidcal {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Exact captures with arbitrary poses of the ECM tip (large rotations, up to 180 degrees between
 // captures): harder than an RCM allows, and where OpenCV 4.6's known faults show.
@@ -62,7 +61,7 @@ TEST(OpenCvHandEyeRcmTest, RcmMotionsAreSolvedByFiveMethodsAndRefusedByAndreffAn
   for (int trial = 0; trial < trials; ++trial) {
     const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
     const HandEyeMotions motions =
-        testing::MakeHandEyeMotions(rng, 5, X_KC, testing::RandomTransform(rng, 0.3), 30 * kDeg);
+        testing::MakeHandEyeMotions(rng, 5, X_KC, testing::RandomTransform(rng, 0.3), 30 * kRadPerDeg);
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
       const HandEyeEstimate estimate = SolveHandEyeOpenCv(motions, method);
       if (!estimate.summary.usable) {
@@ -104,7 +103,7 @@ TEST(OpenCvHandEyeLargeMotionTest, OpenCvTsaiIsRefusedWhereTheProjectsTsaiIsRigh
 TEST(OpenCvHandEyeDegenerateTest, DegenerateMotionsAreRefusedBeforeOpenCvRuns) {
   std::mt19937 rng(17);
   const HandEyeMotions two = testing::MakeHandEyeMotions(
-      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kDeg);
+      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
     const HandEyeEstimate estimate = SolveHandEyeOpenCv(two, method);
     EXPECT_FALSE(estimate.summary.usable);

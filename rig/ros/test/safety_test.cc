@@ -1,5 +1,6 @@
 // Motion safety of the hardware backend: targets outside the envelope are refused before anything
 // is published, motions are cut into steps below the speed limits, the still window's statistics.
+#include "calib/units.h"
 #include "rig/ros/safety.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,6 @@
 
 namespace rigidcal::rig::ros_backend {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // A test double for the publishing side: counts what would go on move_jp. The executor below is
 // the backend's order of operations (plan, which throws, then publish every step), so a refused
@@ -40,7 +39,7 @@ class SafetyTest : public ::testing::Test {
 TEST_F(SafetyTest, TargetOutsideTheJointBoxIsRefusedBeforeAnythingIsPublished) {
   CountingPublisher publisher;
   Eigen::VectorXd goal(4);
-  goal << 25 * kDeg, 0, 0, 0;  // yaw beyond the envelope's 0.35 rad, within the ECM's limits
+  goal << 25 * kRadPerDeg, 0, 0, 0;  // yaw beyond the envelope's 0.35 rad, within the ECM's limits
   try {
     PlanAndPublish(ecm_, envelope_, Eigen::VectorXd::Zero(4), goal, publisher);
     FAIL() << "not refused";
@@ -83,8 +82,8 @@ TEST_F(SafetyTest, PathLeavingTheBoxBetweenInsideEndsIsRefused) {
   const kinematics::ArmModel psm = kinematics::NominalPsm("PSM1");
   ArmEnvelope envelope = DefaultEnvelope(psm);
   Eigen::VectorXd a = Eigen::VectorXd::Zero(6), b = Eigen::VectorXd::Zero(6);
-  a[0] = -60 * kDeg;
-  b[0] = 60 * kDeg;
+  a[0] = -60 * kRadPerDeg;
+  b[0] = 60 * kRadPerDeg;
   a[2] = b[2] = 0.2;
   const Eigen::Vector3d pa = kinematics::ForwardKinematics(psm, a).translation();
   const Eigen::Vector3d pb = kinematics::ForwardKinematics(psm, b).translation();
@@ -138,10 +137,10 @@ TEST_F(SafetyTest, StepsStayBelowTheSpeedLimits) {
 TEST_F(SafetyTest, TheStartMayBeOutsideButNotTheWayOut) {
   // An arm found outside the envelope may be commanded back in, not further out.
   Eigen::VectorXd outside = Eigen::VectorXd::Zero(4);
-  outside[0] = 22 * kDeg;
+  outside[0] = 22 * kRadPerDeg;
   EXPECT_NO_THROW(PlanJointMotion(ecm_, envelope_, outside, Eigen::VectorXd::Zero(4), 0.02));
   Eigen::VectorXd further = outside;
-  further[0] = 24 * kDeg;
+  further[0] = 24 * kRadPerDeg;
   EXPECT_THROW(PlanJointMotion(ecm_, envelope_, outside, further, 0.02), MotionRefused);
   // The ECM inserted to touch the board (far outside the envelope's 5 cm of insertion) may
   // retract to its calibration pose.

@@ -1,4 +1,4 @@
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,10 @@
 
 #include "sim/test/mujoco_fixture.h"
 
-namespace rigidcal::sim {
+namespace rigidcal::scenarios {
 namespace {
+
+using namespace sim;  // the simulated cell under test
 
 std::string Bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -32,7 +34,7 @@ SimulationConfig SmallConfig() {
   return config;
 }
 
-class SimulateTest : public testing::MujocoTest {};
+class SimulateTest : public sim::testing::MujocoTest {};
 
 TEST_F(SimulateTest, TheSameSeedGivesTheSameDatasetByteForByte) {
   std::vector<std::filesystem::path> folders;
@@ -84,7 +86,7 @@ TEST_F(SimulateTest, RenderWritesTheCalibrationView) {
 }
 
 
-// The fast mode (issue 6) changes only the camera's measurements: the same seed gives the same true
+// The fast mode changes only the camera's measurements: the same seed gives the same true
 // cell, the same touches, ECM readings and truth as the rendered mode, and the dataset says that
 // its camera measurements come from the analytic sensor model.
 TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTruth) {
@@ -129,4 +131,4 @@ TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTrut
 }
 
 }  // namespace
-}  // namespace rigidcal::sim
+}  // namespace rigidcal::scenarios

@@ -1,4 +1,4 @@
-#include "bench/plot.h"
+#include "report/chart.h"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +10,7 @@
 
 #include "dataset/files.h"
 
-namespace rigidcal::bench::plot {
+namespace rigidcal::report::chart {
 namespace {
 
 const cv::Scalar kBlack(0, 0, 0), kGrey(200, 200, 200), kDarkGrey(90, 90, 90);
@@ -248,4 +248,4 @@ void WritePng(const std::filesystem::path& file, const cv::Mat& bgr) {
   dataset::WriteFileAtomically(file, std::string(bytes.begin(), bytes.end()));
 }
 
-}  // namespace rigidcal::bench::plot
+}  // namespace rigidcal::report::chart

@@ -5,7 +5,7 @@
 //   ArUco detection and the whole camera pipeline on one 1280 x 720 RGB-D pair;
 //   one rendered capture, against the bare MuJoCo render-and-read loop of the same scene;
 //   one full trial (simulate + calibrate), on the rendered cell and on the analytic stand-in;
-//   one sweep trial of the fast mode (issue 6), with and without the quick benchmarks;
+//   one sweep trial of the fast mode, with and without the quick benchmarks;
 //   a sweep's trial throughput through sweep::RunSweep with 1 and 2 threads (items/s = trials/s).
 #include <benchmark/benchmark.h>
 
@@ -26,7 +26,7 @@
 #include "sim/config.h"
 #include "sim/mjcf.h"
 #include "sim/renderer.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "sim/simulator.h"
 #include "sweep/run.h"
 #include "sweep/sweep_config.h"
@@ -92,8 +92,8 @@ void BM_OpenCvHandEye5Captures(benchmark::State& state) {
 BENCHMARK(BM_OpenCvHandEye5Captures)->DenseRange(0, 6);
 
 // One synthetic RGB-D pair of the board seen from 0.37 m (the stand-in renderer of vision/test).
-const vision::RgbdFrame& BoardFrame() {
-  static const vision::RgbdFrame frame = vision::testing::RenderBoard(
+const vision::RgbdImages& BoardFrame() {
+  static const vision::RgbdImages frame = vision::testing::RenderBoard(
       Board{}, vision::testing::D435ColourCamera(), vision::testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
   return frame;
 }
@@ -142,7 +142,7 @@ BENCHMARK(BM_DetectMarker1280x720)->Unit(benchmark::kMillisecond);
 
 void BM_CameraPipeline1280x720(benchmark::State& state) {
   const CameraIntrinsics camera = vision::testing::D435ColourCamera();
-  const vision::RgbdFrame& frame = BoardFrame();
+  const vision::RgbdImages& frame = BoardFrame();
   for (auto _ : state) benchmark::DoNotOptimize(vision::EstimateCameraFromRgbd(frame, camera, Board{}));
 }
 BENCHMARK(BM_CameraPipeline1280x720)->Unit(benchmark::kMillisecond);
@@ -156,7 +156,7 @@ void BM_SimulatedCapture(benchmark::State& state) {
 BENCHMARK(BM_SimulatedCapture)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // ... against its limit: the same scene and camera, mjv_updateScene + mjr_render + mjr_readPixels
-// with nothing else (as sim/bench/render_bench.cc).
+// with nothing else (as speed/render_speed.cc).
 void BM_BareMujocoRenderAndRead(benchmark::State& state) {
   const sim::SimulationConfig config = sim::DefaultSimulationConfig();
   sim::Simulator simulator(config, 1);
@@ -181,7 +181,7 @@ void BM_FullTrialRendered(benchmark::State& state) {
   for (auto _ : state) {
     const std::filesystem::path staging = folder.string() + ".staging";
     std::filesystem::remove_all(staging);
-    dataset::WriteDataset(sim::SimulateDataset(sim::DefaultSimulationConfig(), seed++, staging), folder, staging);
+    dataset::WriteDataset(scenarios::SimulateDataset(sim::DefaultSimulationConfig(), seed++, staging), folder, staging);
     const dataset::Dataset data = dataset::ReadDataset(folder);
     benchmark::DoNotOptimize(scenarios::Calibrate(data, scenarios::MarkerPosesFromImages(data), {}));
     std::filesystem::remove_all(staging);
@@ -201,7 +201,7 @@ void BM_FullTrialAnalytic(benchmark::State& state) {
 BENCHMARK(BM_FullTrialAnalytic)->Unit(benchmark::kMillisecond);
 
 
-// The fast mode (issue 6): one sweep trial through RunBench with the analytic sensor model, the
+// The fast mode: one sweep trial through RunBench with the analytic sensor model, the
 // same simulator and touching procedure as the rendered cell but nothing rendered: simulate +
 // calibrate (every method) + evaluate; and the same with the quick benchmarks (grasping, dual-arm,
 // spiral, moving ECM). Beside them the rendered mode's calibration trial through RunBench.

@@ -1,9 +1,9 @@
-#include "bench/statistics.h"
+#include "report/statistics.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rigidcal::bench {
+namespace rigidcal::report {
 
 SampleStats SampleStatsOf(const std::vector<double>& values) {
   SampleStats stats;
@@ -64,4 +64,4 @@ MeanInterval MeanInterval95(const std::vector<double>& values) {
   return interval;
 }
 
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::report

@@ -1,4 +1,4 @@
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 #include <cmath>
 #include <cstdio>
@@ -11,23 +11,27 @@
 #include "dataset/files.h"
 #include "rig/charuco_poses.h"
 #include "rig/touching.h"
+#include "scenarios/record_dataset.h"
 #include "sim/analytic_sensor.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
 #include "vision/charuco_detection.h"
 #include "vision/images.h"
 
-namespace rigidcal::sim {
-namespace {
+namespace rigidcal::scenarios {
 
-// A frame in the dataset's image conventions (rgb8 as PNG, depth as 16-bit PNG in mm), by vision's
-// writers, the one place that encodes the project's images.
-void WriteFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
-                const std::filesystem::path& depth_file) {
-  const int W = frame.camera.width, H = frame.camera.height;
-  vision::WriteColorPng(color_file, cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data())));
-  vision::WriteDepthPng(depth_file, cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(frame.depth_mm.data())));
-}
+using sim::AnalyticSensorModelOf;
+using sim::ConfigError;
+using sim::DesignedBasePose;
+using sim::MakeRandom;
+using sim::NoiseConfig;
+using sim::ObserveMarker;
+using sim::RandomStream;
+using sim::SimulatedOperator;
+using sim::SimulationConfig;
+using sim::Simulator;
+
+namespace {
 
 void WriteText(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
@@ -75,16 +79,6 @@ dataset::Provenance MakeProvenance(const SimulationConfig& config, std::uint64_t
   return provenance;
 }
 
-dataset::Truth MakeTruth(const Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0) {
-  dataset::Truth truth;
-  for (std::string_view arm : kArmNames) {
-    truth.X_WB[std::string(arm)] = simulator.true_X_WB(std::string(arm));
-  }
-  truth.X_WC = simulator.TrueCameraPoseAt(q_ecm_capture0);
-  truth.X_KC = simulator.true_X_KC();
-  return truth;
-}
-
 rig::TouchingPlan PlanOf(const SimulationConfig& config) {
   rig::TouchingPlan plan;
   plan.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
@@ -95,38 +89,17 @@ rig::TouchingPlan PlanOf(const SimulationConfig& config) {
   return plan;
 }
 
-std::string ImageName(const char* kind, int id) {
-  char name[64];
-  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
-  return name;
-}
-
-// The dataset of a touching record without its images: arms, board, design adapter, intrinsics,
-// provenance, touches, and the captures' ECM readings.
-dataset::Dataset DatasetOf(const Simulator& simulator, const rig::TouchingRecord& record,
-                           const std::string& generator) {
+// What the simulated cell's dataset says of it besides the record: the design the calibration
+// knows (the adapter as designed), the intrinsics, the provenance.
+DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator) {
   const SimulationConfig& config = simulator.config();
-  dataset::Dataset dataset;
-  dataset.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
-  dataset.board = config.cell.board;
-  dataset.X_KA = config.cell.X_KA;  // the design: what the calibration knows
-  dataset.camera_file = "camera.yaml";
-  dataset.camera = simulator.intrinsics();
-  dataset.provenance = MakeProvenance(config, simulator.seed(), generator);
-  for (const rig::RecordedTouch& touch : record.touches) {
-    dataset::Touch row;
-    row.arm = touch.arm;
-    row.dot = touch.target.dot;
-    row.X_BTip = touch.measured_cp.X_BTip;
-    dataset.touches.push_back(row);
-  }
-  for (const rig::RecordedCapture& capture : record.captures) {
-    dataset::Capture row;
-    row.id = capture.id;
-    row.X_BkK = capture.ecm_measured_cp.X_BTip;
-    dataset.captures.push_back(row);
-  }
-  return dataset;
+  DatasetHeader header;
+  header.arms = {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
+  header.board = config.cell.board;
+  header.X_KA = config.cell.X_KA;
+  header.camera = simulator.intrinsics();
+  header.provenance = MakeProvenance(config, simulator.seed(), generator);
+  return header;
 }
 
 // The truth, and the camera's predictable error (scenarios/evaluate.h): aligned on the depth plane,
@@ -134,7 +107,7 @@ dataset::Dataset DatasetOf(const Simulator& simulator, const rig::TouchingRecord
 // image's white noise averages out over the tens of thousands of board points (under 0.02 mm).
 void AddTruth(const Simulator& simulator, dataset::Dataset* dataset) {
   const SimulationConfig& config = simulator.config();
-  dataset->truth = MakeTruth(simulator, config.procedure.ecm_calibration_jp);
+  dataset->truth = TruthOf(simulator, config.procedure.ecm_calibration_jp);
   const double range_m = (dataset->truth->X_WC->inverse().translation()).norm();
   dataset->provenance.emplace_back(
       "predicted.camera_depth_plane_m",
@@ -197,6 +170,16 @@ void AddCharucoTarget(const SimulationConfig& config, dataset::Dataset* dataset)
 
 }  // namespace
 
+dataset::Truth TruthOf(const Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0) {
+  dataset::Truth truth;
+  for (std::string_view arm : kArmNames) {
+    truth.X_WB[std::string(arm)] = simulator.true_X_WB(std::string(arm));
+  }
+  truth.X_WC = simulator.TrueCameraPoseAt(q_ecm_capture0);
+  truth.X_KC = simulator.true_X_KC();
+  return truth;
+}
+
 std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
   const SimulationConfig& config = simulator.config();
   const std::string ecm(kEcm);
@@ -216,23 +199,14 @@ std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
   return plan.q;
 }
 
-std::filesystem::path DefaultConfigPath() { return ModelsDirectory() / "cell.yaml"; }
-
 dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
                                  const std::filesystem::path& image_dir) {
   Simulator simulator(config, seed);
   SimulatedOperator touch_operator(simulator);
   const rig::TouchingRecord record =
       rig::RunTouchingProcedure(simulator, touch_operator, PlanOf(config));
-  dataset::Dataset dataset = DatasetOf(simulator, record, "rigidcal simulate");
-  std::filesystem::create_directories(image_dir / "images");
-  for (size_t j = 0; j < record.captures.size(); ++j) {
-    const rig::RecordedCapture& capture = record.captures[j];
-    dataset::Capture& row = dataset.captures[j];
-    row.color_file = ImageName("color", capture.id);
-    row.depth_file = ImageName("depth", capture.id);
-    WriteFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
-  }
+  dataset::Dataset dataset =
+      DatasetOfRecord(record, HeaderOf(simulator, "rigidcal simulate"), image_dir);
   AddCharucoTarget(config, &dataset);
   std::vector<CharucoFrame> session = RunCharucoSession(simulator, simulator);
   for (size_t j = 0; j < session.size(); ++j) {
@@ -240,10 +214,7 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
     row.id = static_cast<int>(j);
     row.X_BkK = session[j].X_BkK;
     row.color_file = ImageName("charuco", row.id);
-    const rig::RgbdFrame& frame = session[j].frame;
-    vision::WriteColorPng(image_dir / row.color_file,
-                          cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
-                                  const_cast<std::uint8_t*>(frame.rgb.data())));
+    WriteColorFrame(session[j].frame, image_dir / row.color_file);
     dataset.charuco_captures.push_back(row);
   }
   AddTruth(simulator, &dataset);
@@ -257,7 +228,8 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
   const rig::TouchingRecord record = rig::RunTouchingProcedure(rig, touch_operator, PlanOf(config));
   AnalyticDataset out;
   out.model = AnalyticSensorModelOf(config);
-  out.dataset = DatasetOf(simulator, record, "rigidcal simulate, analytic sensor model (fast mode)");
+  out.dataset = DatasetOfRecord(
+      record, HeaderOf(simulator, "rigidcal simulate, analytic sensor model (fast mode)"), {});
   out.dataset.provenance.emplace_back(
       "camera_measurements",
       "analytic sensor model (fast mode): the true geometry projected with the intrinsics plus the "
@@ -338,10 +310,10 @@ void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,
   simulator.arm(kEcm).move_jp(config.procedure.ecm_calibration_jp);
   const rig::RgbdFrame frame = simulator.camera().capture();
   std::filesystem::create_directories(out_dir);
-  WriteFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  WriteRgbdFrame(frame, out_dir / "color.png", out_dir / "depth.png");
   WriteText(out_dir / "camera.yaml", dataset::CameraYamlText(frame.camera));
   WriteText(out_dir / "truth.yaml",
-            dataset::TruthYamlText(MakeTruth(simulator, config.procedure.ecm_calibration_jp)));
+            dataset::TruthYamlText(TruthOf(simulator, config.procedure.ecm_calibration_jp)));
 }
 
-}  // namespace rigidcal::sim
+}  // namespace rigidcal::scenarios

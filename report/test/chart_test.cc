@@ -1,8 +1,8 @@
-#include "bench/plot.h"
+#include "report/chart.h"
 
 #include <gtest/gtest.h>
 
-namespace rigidcal::bench::plot {
+namespace rigidcal::report::chart {
 namespace {
 
 TEST(NiceTicks, RoundStepsCoveringTheRange) {
@@ -40,4 +40,4 @@ TEST(Viridis, EndsAndMissingValues) {
 }
 
 }  // namespace
-}  // namespace rigidcal::bench::plot
+}  // namespace rigidcal::report::chart

@@ -1,4 +1,4 @@
-#include "rig/ros/sim_node.h"
+#include "scenarios/ros/sim_node.h"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -15,11 +15,13 @@
 #include <thread>
 
 #include "calib/frames.h"
-#include "dataset/dataset.h"
 #include "rig/ros/conversions.h"
 #include "rig/ros/crtk_operating_state.h"
 
-namespace rigidcal::rig::ros_backend {
+namespace rigidcal::scenarios {
+
+using namespace rig::ros_backend;  // the backend's conversions and operating states
+
 namespace {
 
 struct ArmTopics {
@@ -28,16 +30,6 @@ struct ArmTopics {
 };
 
 }  // namespace
-
-std::string SimTruthYaml(const sim::Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0) {
-  dataset::Truth truth;
-  for (std::string_view arm : kArmNames) {
-    truth.X_WB[std::string(arm)] = simulator.true_X_WB(std::string(arm));
-  }
-  truth.X_WC = simulator.TrueCameraPoseAt(q_ecm_capture0);
-  truth.X_KC = simulator.true_X_KC();
-  return dataset::TruthYamlText(truth);
-}
 
 void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
                 const std::atomic<bool>& stop, std::ostream& log) {
@@ -84,7 +76,7 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         });
     topics.move_cp_pose = node.subscribe<geometry_msgs::PoseStamped>(
         "/" + name + "/move_cp", 100, [&, name](const geometry_msgs::PoseStamped::ConstPtr& msg) {
-          execute(name, [&] { simulator.arm(name).move_cp({TransformFromPoseMsg(msg->pose), GoalConstraint::kPose}); },
+          execute(name, [&] { simulator.arm(name).move_cp({TransformFromPoseMsg(msg->pose), rig::GoalConstraint::kPose}); },
                   "move_cp");
         });
     crtk_msgs::operating_state state;
@@ -105,7 +97,7 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         std_msgs::String reply;
         try {
           if (!IsKnownArm(arm) || id.empty()) throw std::invalid_argument("malformed request '" + msg->data + "'");
-          const TouchTarget touch{target == "above" ? 0 : std::stoi(target)};
+          const rig::TouchTarget touch{target == "above" ? 0 : std::stoi(target)};
           hands.PlaceTip(simulator.arm(arm), touch);
           reply.data = id + " ok";
         } catch (const std::exception& e) {
@@ -186,4 +178,4 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
       << " refused)" << std::endl;
 }
 
-}  // namespace rigidcal::rig::ros_backend
+}  // namespace rigidcal::scenarios

@@ -8,7 +8,7 @@
 //   ours:    the same, plus row flip, depth linearisation, the D435 noise model and the conversion
 //            to uint16 millimetres (Simulator's camera().capture()), and then each of its steps
 //            timed alone
-//   rigidcal_render_bench [FRAMES] [WIDTH HEIGHT]
+//   rigidcal_render_speed [FRAMES] [WIDTH HEIGHT]
 // Prints one line per loop; not a test.
 #include <chrono>
 #include <ctime>

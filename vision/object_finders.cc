@@ -1,23 +1,21 @@
-#include "bench/finders.h"
+#include "vision/object_finders.h"
 
-#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/sample_consensus/ransac.h>
-#include <pcl/sample_consensus/sac_model_plane.h>
 #include <pcl/search/kdtree.h>
+
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <optional>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "calib/plane_fit.h"
+#include "vision/ransac_plane.h"
 
-namespace rigidcal::bench {
+namespace rigidcal::vision {
 namespace {
 
 constexpr double kHuber_m = 0.5e-3;
@@ -28,39 +26,40 @@ double HuberWeight(double residual) {
   return a <= kHuber_m ? 1.0 : kHuber_m / a;
 }
 
-std::string WhyFrameInvalid(const rig::RgbdFrame& frame) {
-  const size_t pixels = static_cast<size_t>(frame.camera.width) * frame.camera.height;
-  if (pixels == 0) return "the frame has no pixels";
-  if (frame.rgb.size() != 3 * pixels) return "the colour image does not match the intrinsics";
-  if (frame.depth_mm.size() != pixels) return "the depth image does not match the intrinsics";
-  if (!frame.depth_m.empty() && frame.depth_m.size() != pixels) {
+// A frame whose images the finders can read: of `camera`'s size, continuous (read by pixel index).
+bool Fits(const cv::Mat& image, const CameraIntrinsics& camera, int type) {
+  return image.type() == type && image.cols == camera.width && image.rows == camera.height &&
+         image.isContinuous();
+}
+
+std::string WhyFrameInvalid(const RgbdImages& images, const CameraIntrinsics& camera) {
+  if (camera.width <= 0 || camera.height <= 0) return "the frame has no pixels";
+  if (!Fits(images.color_rgb8, camera, CV_8UC3)) return "the colour image does not match the intrinsics";
+  if (!Fits(images.depth_mm, camera, CV_16UC1)) return "the depth image does not match the intrinsics";
+  if (!images.depth_m.empty() && !Fits(images.depth_m, camera, CV_32FC1)) {
     return "the metric depth image does not match the intrinsics";
   }
   return {};
 }
 
-cv::Mat ColourOf(const rig::RgbdFrame& frame) {
-  return cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
-                 const_cast<std::uint8_t*>(frame.rgb.data()));
-}
-
 /// The depth of pixel index i in metres (0 = no data): the frame's metric depth where it has one
-/// (rig::RgbdFrame::depth_m, not rounded to the stream's millimetres), else its 16UC1 millimetres.
-double DepthAt_m(const rig::RgbdFrame& frame, size_t i) {
-  return frame.depth_m.empty() ? 1e-3 * frame.depth_mm[i] : static_cast<double>(frame.depth_m[i]);
+/// (not rounded to the stream's millimetres), else its 16UC1 millimetres.
+double DepthAt_m(const RgbdImages& images, size_t i) {
+  return images.depth_m.empty() ? 1e-3 * images.depth_mm.ptr<std::uint16_t>()[i]
+                                : static_cast<double>(images.depth_m.ptr<float>()[i]);
 }
 
 /// The back-projected points of the pixels of `mask` with valid depth, and their pixels.
-Eigen::Matrix3Xd PointsOf(const rig::RgbdFrame& frame, const cv::Mat& mask,
+Eigen::Matrix3Xd PointsOf(const RgbdImages& images, const CameraIntrinsics& camera, const cv::Mat& mask,
                           std::vector<cv::Point>* pixels = nullptr) {
   std::vector<Eigen::Vector3d> points;
   for (int v = 0; v < mask.rows; ++v) {
     const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
     for (int u = 0; u < mask.cols; ++u) {
       if (m[u] == 0) continue;
-      const double z_m = DepthAt_m(frame, static_cast<size_t>(v) * mask.cols + u);
+      const double z_m = DepthAt_m(images, static_cast<size_t>(v) * mask.cols + u);
       if (z_m <= 0) continue;
-      points.push_back(BackProjectPixel(frame.camera, Eigen::Vector2d(u, v), z_m));
+      points.push_back(BackProjectPixel(camera, Eigen::Vector2d(u, v), z_m));
       if (pixels) pixels->emplace_back(u, v);
     }
   }
@@ -116,26 +115,12 @@ std::vector<int> LargestCluster(const Eigen::Matrix3Xd& p, double tolerance_m) {
   return best;
 }
 
-/// The indices of the RANSAC plane's inliers (PCL), `threshold_m` from the plane.
+/// The indices of the RANSAC plane's inliers, `threshold_m` from the plane.
 std::vector<int> PlaneInliers(const Eigen::Matrix3Xd& p, double threshold_m) {
-  const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = CloudOf(p);
-  const pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
-      new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
-  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, threshold_m);
-  ransac.setMaxIterations(200);
-  // PCL prints a line for every degenerate sample it draws; library code prints nothing. The
-  // verbosity is PCL's global: one finder at a time sets and restores it (sweeps run trials in
-  // several threads).
-  static std::mutex verbosity_mutex;
-  const std::lock_guard<std::mutex> lock(verbosity_mutex);
-  const pcl::console::VERBOSITY_LEVEL verbosity = pcl::console::getVerbosityLevel();
-  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  const bool found = ransac.computeModel();
-  pcl::console::setVerbosityLevel(verbosity);
-  if (!found) return {};
-  std::vector<int> inliers;
-  ransac.getInliers(inliers);
-  return inliers;
+  RansacPlaneOptions options;
+  options.threshold_m = threshold_m;
+  options.max_iterations = 200;
+  return FindPlaneRansac(p, options).inliers;
 }
 
 }  // namespace
@@ -244,16 +229,17 @@ Eigen::Vector3d FitTorusCentre(const Eigen::Matrix3Xd& points, double centre_lin
   return c;
 }
 
-RingDetection FindRing(const rig::RgbdFrame& frame, const RingGeometry& ring) {
+RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
+                       const RingGeometry& ring) {
   RingDetection detection;
-  if (const std::string why = WhyFrameInvalid(frame); !why.empty()) {
+  if (const std::string why = WhyFrameInvalid(images, camera); !why.empty()) {
     detection.reason = why;
     return detection;
   }
-  const cv::Mat colour = ColourOf(frame);
+  const cv::Mat& colour = images.color_rgb8;
   const cv::Mat mask = SegmentColour(colour, RingColour());
   std::vector<cv::Point> pixels;
-  const Eigen::Matrix3Xd all = PointsOf(frame, mask, &pixels);
+  const Eigen::Matrix3Xd all = PointsOf(images, camera, mask, &pixels);
   constexpr int kMinRingPoints = 30;
   if (all.cols() < kMinRingPoints) {
     detection.reason = "no ring in view (" + std::to_string(all.cols()) + " ring-coloured pixels with depth)";
@@ -280,7 +266,7 @@ RingDetection FindRing(const rig::RgbdFrame& frame, const RingGeometry& ring) {
   cv::Mat board_mask = cv::Mat::zeros(colour.size(), CV_8UC1);
   board_mask(region).setTo(255);
   board_mask.setTo(0, ring_area);
-  const Eigen::Matrix3Xd board_all = PointsOf(frame, board_mask);
+  const Eigen::Matrix3Xd board_all = PointsOf(images, camera, board_mask);
   if (board_all.cols() < 50) {
     detection.reason = "too little board around the ring to fit its plane";
     return detection;
@@ -316,8 +302,8 @@ struct MarkerPixels {
   int area = 0;
 };
 
-MarkerPixels LargestMarkerComponent(const rig::RgbdFrame& frame) {
-  const cv::Mat mask = SegmentColour(ColourOf(frame), MarkerColour());
+MarkerPixels LargestMarkerComponent(const RgbdImages& images) {
+  const cv::Mat mask = SegmentColour(images.color_rgb8, MarkerColour());
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   int best = 0;
@@ -336,12 +322,13 @@ constexpr int kMinMarkerPixels = 12;
 
 /// The marker's pixels in `frame` (the largest component of its colour), or nothing with the reason
 /// in `detection`: an invalid frame, or too few pixels of the marker's colour.
-std::optional<MarkerPixels> MarkerPixelsOf(const rig::RgbdFrame& frame, MarkerDetection* detection) {
-  if (std::string why = WhyFrameInvalid(frame); !why.empty()) {
+std::optional<MarkerPixels> MarkerPixelsOf(const RgbdImages& images, const CameraIntrinsics& camera,
+                                           TipMarkerDetection* detection) {
+  if (std::string why = WhyFrameInvalid(images, camera); !why.empty()) {
     detection->reason = std::move(why);
     return std::nullopt;
   }
-  MarkerPixels marker = LargestMarkerComponent(frame);
+  MarkerPixels marker = LargestMarkerComponent(images);
   if (marker.area < kMinMarkerPixels) {
     detection->reason = "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
     return std::nullopt;
@@ -351,12 +338,13 @@ std::optional<MarkerPixels> MarkerPixelsOf(const rig::RgbdFrame& frame, MarkerDe
 
 }  // namespace
 
-MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
-  MarkerDetection detection;
-  const std::optional<MarkerPixels> found = MarkerPixelsOf(frame, &detection);
+TipMarkerDetection FindTipMarker(const RgbdImages& images, const CameraIntrinsics& camera,
+                                 double radius_m) {
+  TipMarkerDetection detection;
+  const std::optional<MarkerPixels> found = MarkerPixelsOf(images, camera, &detection);
   if (!found) return detection;
   const MarkerPixels& marker = *found;
-  const Eigen::Matrix3Xd points = PointsOf(frame, marker.mask);
+  const Eigen::Matrix3Xd points = PointsOf(images, camera, marker.mask);
   if (points.cols() < kMinMarkerPixels) {
     detection.reason = "the marker's pixels have no depth";
     return detection;
@@ -371,9 +359,10 @@ MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m) {
   return detection;
 }
 
-MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radius_m) {
-  MarkerDetection detection;
-  const std::optional<MarkerPixels> found = MarkerPixelsOf(frame, &detection);
+TipMarkerDetection FindTipMarkerAtCentroid(const RgbdImages& images, const CameraIntrinsics& camera,
+                                           double radius_m) {
+  TipMarkerDetection detection;
+  const std::optional<MarkerPixels> found = MarkerPixelsOf(images, camera, &detection);
   if (!found) return detection;
   const MarkerPixels& marker = *found;
   // The depth of the pixel nearest to the centroid, as the paper reads it. (A blob hidden in part
@@ -381,14 +370,14 @@ MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radi
   // against the truth shows it.)
   const int u = static_cast<int>(std::lround(marker.centroid.x()));
   const int v = static_cast<int>(std::lround(marker.centroid.y()));
-  const double z_m = DepthAt_m(frame, static_cast<size_t>(v) * frame.camera.width + u);
+  const double z_m = DepthAt_m(images, static_cast<size_t>(v) * camera.width + u);
   if (!(z_m > 0)) {
     detection.reason = "the marker's centroid pixel has no depth";
     return detection;
   }
   // The centroid itself (sub-pixel) is back-projected: near the sphere's nearest point its surface
   // is flat to second order, so the nearest pixel's depth holds there too.
-  const Eigen::Vector3d p_C_surface = BackProjectPixel(frame.camera, marker.centroid, z_m);
+  const Eigen::Vector3d p_C_surface = BackProjectPixel(camera, marker.centroid, z_m);
   detection.p_C = p_C_surface + radius_m * p_C_surface.normalized();
   detection.pixel = marker.centroid;
   detection.points = 1;
@@ -396,4 +385,4 @@ MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radi
   return detection;
 }
 
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::vision

@@ -1,4 +1,4 @@
-#include "bench/finders.h"
+#include "vision/object_finders.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "calib/test/testing.h"
 
-namespace rigidcal::bench {
+namespace rigidcal::vision {
 namespace {
 
 using rigidcal::testing::CompareMatrices;
@@ -58,7 +58,7 @@ struct Scene {
   Eigen::Vector3d sphere_centre_W = Eigen::Vector3d(-0.01, 0.015, 0.03);
   double R = 0.006, r = 0.0015, sphere_radius = 0.003;
   bool ring = true;
-  bool metric_depth = false;  ///< Also fill rig::RgbdFrame::depth_m (unrounded), as the simulator does.
+  bool metric_depth = false;  ///< Also fill RgbdImages::depth_m (unrounded), as the simulator does.
 
   Scene() {
     camera.width = 640, camera.height = 480;
@@ -84,12 +84,11 @@ struct Scene {
     return best;
   }
 
-  rig::RgbdFrame Render() const {
-    rig::RgbdFrame frame;
-    frame.camera = camera;
-    frame.rgb.assign(static_cast<size_t>(camera.width * camera.height * 3), 0);
-    frame.depth_mm.assign(static_cast<size_t>(camera.width * camera.height), 0);
-    if (metric_depth) frame.depth_m.assign(frame.depth_mm.size(), 0.0f);
+  RgbdImages Render() const {
+    RgbdImages frame;
+    frame.color_rgb8 = cv::Mat::zeros(camera.height, camera.width, CV_8UC3);
+    frame.depth_mm = cv::Mat::zeros(camera.height, camera.width, CV_16UC1);
+    if (metric_depth) frame.depth_m = cv::Mat::zeros(camera.height, camera.width, CV_32FC1);
     for (int v = 0; v < camera.height; ++v) {
       for (int u = 0; u < camera.width; ++u) {
         const Eigen::Vector3d ray_C((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1);
@@ -103,13 +102,13 @@ struct Scene {
         }
         const Eigen::Vector3d p_C = X_WC.inverse() * (X_WC.translation() + s * ray_W);
         const size_t i = static_cast<size_t>(v * camera.width + u);
-        frame.depth_mm[i] = static_cast<std::uint16_t>(std::lround(p_C.z() * 1e3));
-        if (metric_depth) frame.depth_m[i] = static_cast<float>(p_C.z());
+        frame.depth_mm.ptr<std::uint16_t>()[i] = static_cast<std::uint16_t>(std::lround(p_C.z() * 1e3));
+        if (metric_depth) frame.depth_m.ptr<float>()[i] = static_cast<float>(p_C.z());
         const std::array<std::uint8_t, 3> colour =
             what == 0 ? std::array<std::uint8_t, 3>{240, 240, 235}
                       : (ring ? std::array<std::uint8_t, 3>{242, 89, 25}
                               : std::array<std::uint8_t, 3>{25, 217, 51});
-        for (int c = 0; c < 3; ++c) frame.rgb[3 * i + static_cast<size_t>(c)] = colour[static_cast<size_t>(c)];
+        for (int c = 0; c < 3; ++c) frame.color_rgb8.ptr<std::uint8_t>()[3 * i + static_cast<size_t>(c)] = colour[static_cast<size_t>(c)];
       }
     }
     return frame;
@@ -123,7 +122,7 @@ constexpr double kQuantisationFloor_m = 0.1e-3;
 
 TEST(FindRing, FindsTheRingCentreOnAConstructedFrame) {
   const Scene scene;
-  const RingDetection found = FindRing(scene.Render(), RingGeometry{});
+  const RingDetection found = FindRing(scene.Render(), scene.camera, RingGeometry{});
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_GT(found.ring_points, 300);
   EXPECT_LT((scene.X_WC * found.p_C - scene.ring_centre_W).norm(), kQuantisationFloor_m);
@@ -134,7 +133,7 @@ TEST(FindTipMarker, FindsTheSphereCentreBehindItsVisibleSurface) {
   Scene scene;
   scene.ring = false;
   scene.sphere_radius = 0.005;
-  const MarkerDetection found = FindTipMarker(scene.Render(), scene.sphere_radius);
+  const TipMarkerDetection found = FindTipMarker(scene.Render(), scene.camera, scene.sphere_radius);
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), kQuantisationFloor_m);
 }
@@ -147,7 +146,7 @@ TEST(FindTipMarkerAtCentroid, OnExactDepthFindsTheCentreToAFractionOfAPixel) {
   scene.ring = false;
   scene.sphere_radius = 0.005;
   scene.metric_depth = true;
-  const MarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.sphere_radius);
+  const TipMarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_EQ(found.points, 1);
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.05e-3);
@@ -159,7 +158,7 @@ TEST(FindTipMarkerAtCentroid, OnMillimetreDepthIsOffByAtMostHalfAQuantum) {
   Scene scene;
   scene.ring = false;
   scene.sphere_radius = 0.005;
-  const MarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.sphere_radius);
+  const TipMarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.5e-3 + 0.05e-3);
 }
@@ -167,17 +166,17 @@ TEST(FindTipMarkerAtCentroid, OnMillimetreDepthIsOffByAtMostHalfAQuantum) {
 TEST(Finders, SayWhyWhenNothingIsInView) {
   Scene scene;
   scene.ring_centre_W = Eigen::Vector3d(0, 0, -1);  // under the board
-  const RingDetection ring = FindRing(scene.Render(), RingGeometry{});
+  const RingDetection ring = FindRing(scene.Render(), scene.camera, RingGeometry{});
   EXPECT_FALSE(ring.found);
   EXPECT_NE(ring.reason.find("no ring in view"), std::string::npos);
-  const MarkerDetection marker = FindTipMarker(scene.Render(), 0.003);
+  const TipMarkerDetection marker = FindTipMarker(scene.Render(), scene.camera, 0.003);
   EXPECT_FALSE(marker.found);
-  const MarkerDetection centroid = FindTipMarkerAtCentroid(scene.Render(), 0.003);
+  const TipMarkerDetection centroid = FindTipMarkerAtCentroid(scene.Render(), scene.camera, 0.003);
   EXPECT_FALSE(centroid.found);
   EXPECT_NE(centroid.reason.find("not in view"), std::string::npos);
-  EXPECT_FALSE(FindTipMarkerAtCentroid(rig::RgbdFrame{}, 0.003).found);
-  EXPECT_FALSE(FindRing(rig::RgbdFrame{}, RingGeometry{}).found);
+  EXPECT_FALSE(FindTipMarkerAtCentroid(RgbdImages{}, CameraIntrinsics{}, 0.003).found);
+  EXPECT_FALSE(FindRing(RgbdImages{}, CameraIntrinsics{}, RingGeometry{}).found);
 }
 
 }  // namespace
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::vision

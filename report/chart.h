@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace rigidcal::bench::plot {
+namespace rigidcal::report::chart {
 
 /// A qualitative palette (BGR), distinguishable for up to 10 series.
 cv::Scalar SeriesColour(int index);
@@ -61,4 +61,4 @@ cv::Mat WithTitle(const cv::Mat& image, const std::string& title, double scale =
 /// Writes a BGR image as PNG atomically (dataset::WriteFileAtomically). Throws std::runtime_error.
 void WritePng(const std::filesystem::path& file, const cv::Mat& bgr);
 
-}  // namespace rigidcal::bench::plot
+}  // namespace rigidcal::report::chart

@@ -1,4 +1,4 @@
-// The ChArUco session of the practitioner's AX = XB baseline (issue 12) in the rendered cell: the
+// The ChArUco session of the practitioner's AX = XB baseline in the rendered cell: the
 // target is rendered by MuJoCo as a texture, detected by OpenCV 4.6's cv::aruco on the rendered
 // pixels, and each capture's pose X_CT agrees with the truth.
 #include <gtest/gtest.h>
@@ -9,16 +9,18 @@
 
 #include "calib/metrics.h"
 #include "calib/test/testing.h"
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 #include "sim/simulator.h"
 #include "sim/test/mujoco_fixture.h"
 #include "vision/charuco_detection.h"
 #include "vision/images.h"
 
-namespace rigidcal::sim {
+namespace rigidcal::scenarios {
 namespace {
 
-class CharucoSessionTest : public testing::MujocoTest {};
+using namespace sim;  // the simulated cell under test
+
+class CharucoSessionTest : public sim::testing::MujocoTest {};
 
 TEST_F(CharucoSessionTest, TheRenderedTargetIsDetectedWhereItTrulyIs) {
   SimulationConfig config = DefaultSimulationConfig();
@@ -73,4 +75,4 @@ TEST_F(CharucoSessionTest, TheRenderedTargetIsDetectedWhereItTrulyIs) {
 }
 
 }  // namespace
-}  // namespace rigidcal::sim
+}  // namespace rigidcal::scenarios

@@ -1,4 +1,4 @@
-// Renders the simulated cell's calibration view (sim/simulate.h, RenderCalibrationView) and, for
+// Renders the simulated cell's calibration view (scenarios/simulate.h, RenderCalibrationView) and, for
 // the documentation, a false-colour depth image. A developer's tool; the command line's is
 // `rigidcal render`.
 //   rigidcal_render_view OUT_DIR [SEED] [CONFIG|-] [DOCS_DIR]
@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "sim/simulate.h"
+#include "scenarios/simulate.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   const rigidcal::sim::SimulationConfig config = argc > 3 && std::string(argv[3]) != "-"
                                                      ? rigidcal::sim::LoadSimulationConfig(argv[3])
                                                      : rigidcal::sim::DefaultSimulationConfig();
-  rigidcal::sim::RenderCalibrationView(config, seed, out);
+  rigidcal::scenarios::RenderCalibrationView(config, seed, out);
   // False colour: 0.2 .. 0.6 m over the colour map, black where no data.
   const cv::Mat depth = cv::imread((out / "depth.png").string(), cv::IMREAD_UNCHANGED);
   cv::Mat scaled;

@@ -1,8 +1,8 @@
 #pragma once
-// The simulator's jobs for the command line (`rigidcal simulate`, `rigidcal render`), at scenario
-// level: configuration in, files out. Library code: nothing printed, errors thrown.
+// The simulated cell's jobs for the command line (`rigidcal simulate`, `rigidcal render`):
+// configuration in, files out. Library code: nothing printed, errors thrown.
 //
-//   SimulationConfig config = LoadSimulationConfig(path);   // or DefaultSimulationConfig()
+//   sim::SimulationConfig config = sim::LoadSimulationConfig(path);  // or DefaultSimulationConfig()
 //   dataset::Dataset dataset = SimulateDataset(config, seed, staging_dir);
 //   dataset::WriteDataset(dataset, out_dir, staging_dir);
 //   RenderCalibrationView(config, seed, out_dir);
@@ -20,10 +20,7 @@ namespace rigidcal::sim {
 class Simulator;
 }
 
-namespace rigidcal::sim {
-
-/// The default configuration file, models/cell.yaml (every knob documented there, with its unit).
-std::filesystem::path DefaultConfigPath();
+namespace rigidcal::scenarios {
 
 /// Runs the touching procedure (rig/touching.h) on the simulated cell through the rig interface:
 /// PSM1, PSM2 and the ECM (with its adapter) touch dots 1..n and the point above the board, the
@@ -34,18 +31,22 @@ std::filesystem::path DefaultConfigPath();
 /// truth from the simulator's own API (arms' X_WB, X_WC at capture 0, X_KC). The same config and
 /// seed give the same bytes. Throws rig::UnreachableError (arm, target, residual) when the
 /// configured cell cannot be touched, EglError without OpenGL, ConfigError, MujocoError.
-/// With procedure.charuco_captures > 0 the ChArUco session follows (issue 12): the target laid on
+/// With procedure.charuco_captures > 0 the ChArUco session follows: the target laid on
 /// the board, the ECM through CharucoSessionPoses, a colour frame at each
 /// (image_dir/images/charuco_NNN.png, charuco_captures.csv), then the target taken away.
-dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,
+dataset::Dataset SimulateDataset(const sim::SimulationConfig& config, std::uint64_t seed,
                                  const std::filesystem::path& image_dir);
+
+/// The cell's truth: every arm's X_WB, the camera's X_KC, and X_WC with the ECM at
+/// `q_ecm_capture0` (the calibration pose a recording captures first).
+dataset::Truth TruthOf(const sim::Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0);
 
 /// One capture of the fast mode: where the camera truly was and what the analytic sensor model
 /// measured of the marker there.
 struct AnalyticCapture {
   int id = 0;
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();
-  AnalyticMarkerObservation marker;
+  sim::AnalyticMarkerObservation marker;
 };
 
 /// One capture of the fast mode's ChArUco session: where the camera truly was and the target's
@@ -67,25 +68,25 @@ struct AnalyticDataset {
   /// The ChArUco session's captures, in order (charuco_captures.csv's target columns hold each one's
   /// pose from these corners).
   std::vector<AnalyticCharucoCapture> charuco;
-  AnalyticSensorModel model;              ///< The model that measured them.
+  sim::AnalyticSensorModel model;              ///< The model that measured them.
 };
 
 /// The ECM poses of the configured cell's ChArUco session (rig/charuco_poses.h's rule, planned on
 /// the nominal ECM, the designed base placement and camera mount, and the configured X_WT).
 /// Throws ConfigError naming procedure.charuco_captures when the rule cannot find that many.
-std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator);
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const sim::Simulator& simulator);
 
-/// The fast mode of SimulateDataset (issue 6): the same simulator and touching procedure, but the
+/// The fast mode of SimulateDataset: the same simulator and touching procedure, but the
 /// captures render nothing; the marker measurements come from the analytic sensor model
 /// (sim/analytic_sensor.h, a stand-in for rendering and the vision pipeline) on the camera's true
 /// pose, drawn from the seed's RandomStream::kAnalyticCamera. Writes no file; needs no OpenGL.
 /// Throws rig::UnreachableError, ConfigError, MujocoError as SimulateDataset.
-AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uint64_t seed);
+AnalyticDataset SimulateDatasetAnalytic(const sim::SimulationConfig& config, std::uint64_t seed);
 
 /// Renders the calibration pose (PSMs parked, ECM at procedure.ecm_calibration_jp) into out_dir:
 /// color.png (rgb8 as PNG), depth.png (16-bit millimetres, 0 = no data), camera.yaml (ROS
 /// camera_calibration), truth.yaml (camera.X_WC, camera.X_KC, arms.*.X_WB). Creates out_dir.
-void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,
+void RenderCalibrationView(const sim::SimulationConfig& config, std::uint64_t seed,
                            const std::filesystem::path& out_dir);
 
-}  // namespace rigidcal::sim
+}  // namespace rigidcal::scenarios

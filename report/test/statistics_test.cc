@@ -1,4 +1,4 @@
-#include "bench/statistics.h"
+#include "report/statistics.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-namespace rigidcal::bench {
+namespace rigidcal::report {
 namespace {
 
 TEST(StatsOf, MaxMeanAndSampleStdInMillimetres) {
@@ -67,4 +67,4 @@ TEST(MeanInterval95, CoversTheMeanAsOftenAsItSays) {
 }
 
 }  // namespace
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::report

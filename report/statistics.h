@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-namespace rigidcal::bench {
+namespace rigidcal::report {
 
 struct ErrorStats {
   int count = 0;  ///< Errors summarised (finite ones only).
@@ -44,4 +44,4 @@ MeanInterval MeanInterval95(const std::vector<double>& values);
 /// there is none.
 ErrorStats StatsOf(const std::vector<double>& errors_m);
 
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::report

@@ -26,7 +26,7 @@
 
 #include "sim/simulator.h"
 
-namespace rigidcal::rig::ros_backend {
+namespace rigidcal::scenarios {
 
 struct SimNodeOptions {
   double arm_rate_hz = 100;    ///< measured_js / measured_cp / operating_state.
@@ -37,14 +37,9 @@ struct SimNodeOptions {
   double stop_after_s = 0;
 };
 
-/// The truth of the cell, as dataset::Truth text (truth.yaml): every arm's X_WB, the camera's X_KC
-/// and X_WC at the ECM joints `q_ecm_capture0` (the calibration pose the recording captures
-/// first), so that `rigidcal evaluate --truth` can judge a dataset recorded from the node.
-std::string SimTruthYaml(const sim::Simulator& simulator, const Eigen::VectorXd& q_ecm_capture0);
-
 /// Runs the node until `stop` is set (or stop_after_s). ros::init must have been called. Logs to
 /// `log`. Throws TopicTimeout-like std::runtime_error when there is no master.
 void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
                 const std::atomic<bool>& stop, std::ostream& log);
 
-}  // namespace rigidcal::rig::ros_backend
+}  // namespace rigidcal::scenarios

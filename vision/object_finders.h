@@ -1,7 +1,6 @@
 #pragma once
-// The camera's measurements of the benchmarks, from one RGB-D frame (rig::RgbdFrame: rgb8 and
-// depth aligned to it in millimetres), method-independent: every method's chain is applied to the
-// same measurement.
+// Finders of the benchmarks' objects in one RGB-D frame (RgbdImages: rgb8 and depth aligned to it),
+// independent of any calibration method: every method's chain is applied to the same measurement.
 //
 // The ring (benchmark 1): colour segmentation (the ring is orange, the board white), the ring's
 // pixels back-projected with their depth, the largest Euclidean cluster kept (PCL, rejecting
@@ -21,11 +20,18 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "bench/cell.h"
 #include "calib/camera_model.h"
-#include "rig/rig.h"
+#include "vision/images.h"
 
-namespace rigidcal::bench {
+namespace rigidcal::vision {
+
+/// The ring of benchmark 1 as the finder knows it (the object's design; metres).
+struct RingGeometry {
+  double outer_diameter_m = 0.015;
+  double tube_diameter_m = 0.003;
+  /// Radius of the tube's centre line about the ring's axis.
+  double centre_line_radius_m() const { return outer_diameter_m / 2 - tube_diameter_m / 2; }
+};
 
 /// A segmentation by hue (OpenCV's H in [0, 180)), saturation and value (0..255). Hue intervals
 /// may wrap (hue_low > hue_high means [hue_low, 180) and [0, hue_high]).
@@ -52,10 +58,13 @@ struct RingDetection {
   double fit_rms_m = 0;  ///< RMS distance of the ring's points from the fitted torus.
 };
 
-/// Finds the ring in one frame. `camera` are the frame's intrinsics.
-RingDetection FindRing(const rig::RgbdFrame& frame, const RingGeometry& ring);
+/// Finds the ring in one frame; `camera` are its intrinsics. The depth read is images.depth_m where
+/// it is present (metres, not rounded to the stream's millimetres), else images.depth_mm.
+RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
+                       const RingGeometry& ring);
 
-struct MarkerDetection {
+/// The coloured sphere on PSM1's tip (not an ArUco marker: that is MarkerDetection).
+struct TipMarkerDetection {
   bool found = false;
   std::string reason;
   Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  ///< The sphere's centre in C.
@@ -65,7 +74,8 @@ struct MarkerDetection {
 };
 
 /// Finds the coloured sphere of radius `radius_m` in one frame.
-MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m);
+TipMarkerDetection FindTipMarker(const RgbdImages& images, const CameraIntrinsics& camera,
+                                 double radius_m);
 
 /// The paper's observable of the same marker (../shared/method.md, benchmark 3: "finds the marker
 /// in the colour image, back-projects it with the depth value"): the centroid of the marker's
@@ -76,7 +86,8 @@ MarkerDetection FindTipMarker(const rig::RgbdFrame& frame, double radius_m);
 /// where the sphere fit averages every marker pixel. On exact images its error is the sphere's
 /// perspective (the centroid of its image is not the projection of its centre), under 0.01 mm at
 /// the cell's range.
-MarkerDetection FindTipMarkerAtCentroid(const rig::RgbdFrame& frame, double radius_m);
+TipMarkerDetection FindTipMarkerAtCentroid(const RgbdImages& images, const CameraIntrinsics& camera,
+                                           double radius_m);
 
 /// Least-squares centre of a sphere of known radius through `points` (3 x N, N >= 3), robust (Huber,
 /// 0.5 mm), started from `initial`. Exact points give the centre to about 1e-9 m.
@@ -91,4 +102,4 @@ Eigen::Vector3d FitTorusCentre(const Eigen::Matrix3Xd& points, double centre_lin
                                double tube_radius_m, const Eigen::Vector3d& axis,
                                const Eigen::Vector3d& plane_point, double* rms_m = nullptr);
 
-}  // namespace rigidcal::bench
+}  // namespace rigidcal::vision
