@@ -7,7 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
-    rgbd_noise.cc simulator.cc analytic_sensor.cc
+    rgbd_noise.cc true_cell.cc cell_state.cc simulator.cc analytic_sensor.cc
   PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig mujoco::mujoco
     Eigen3::Eigen
   PRIVATE_DEPENDS rigidcal::dataset rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp

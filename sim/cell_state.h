@@ -24,6 +24,9 @@ class CellState {
 
   const TrueCell& cell() const { return cell_; }
   const mjData& data() const { return *data_; }
+  /// The same for MuJoCo's functions that take a non-const mjData without changing the state
+  /// (mjv_updateScene, through Renderer::Render).
+  mjData& data_for_rendering() { return *data_; }
 
   /// The arm's true joint positions (MuJoCo's qpos; the encoders' coordinates).
   Eigen::VectorXd true_joints(const std::string& arm) const;

@@ -9,7 +9,6 @@
 #include "calib/frames.h"
 #include "kinematics/inverse_kinematics.h"
 #include "rig/reach.h"
-#include "sim/mjcf.h"
 #include "sim/rgbd_noise.h"
 #include "sim/urdf_arm.h"
 
@@ -40,12 +39,6 @@ kinematics::IkTask TaskOf(rig::GoalConstraint constraint) {
 
 }  // namespace
 
-std::mt19937_64 MakeRandom(std::uint64_t seed, RandomStream stream, std::uint32_t index) {
-  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                         static_cast<std::uint32_t>(stream), index};
-  return std::mt19937_64(sequence);
-}
-
 // --- the arm ------------------------------------------------------------------------------------
 
 class Simulator::SimArm : public rig::Arm {
@@ -57,17 +50,17 @@ class Simulator::SimArm : public rig::Arm {
   rig::JointState measured_js() override {
     const kinematics::ArmModel& arm = sim_.nominal_arm(name_);
     Eigen::VectorXd q = sim_.true_joints(name_);
-    const NoiseConfig& noise = sim_.config_.noise;
+    const NoiseConfig& noise = sim_.config().noise;
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (int i = 0; i < arm.dof(); ++i) {
       const bool revolute =
           arm.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
       const double sigma = revolute ? noise.joint_noise_rad : noise.joint_noise_m;
       const double draw =
-          gauss(sim_.joint_rng_);  // drawn always: the stream does not depend on sigma
+          gauss(sim_.state_.joint_rng());  // drawn always: the stream does not depend on sigma
       q[i] += sigma * draw;
     }
-    return {q, sim_.time_s_};
+    return {q, sim_.state_.time_s()};
   }
 
   rig::CartesianState measured_cp() override {
@@ -82,7 +75,7 @@ class Simulator::SimArm : public rig::Arm {
                                   std::to_string(dof()));
     }
     sim_.SetTrueJoints(name_, goal);  // the controller servos the encoders onto the goal
-    sim_.time_s_ += kMoveDuration_s;
+    sim_.state_.AdvanceTime(kMoveDuration_s);
   }
 
   void move_cp(const rig::CartesianGoal& goal) override {
@@ -114,9 +107,10 @@ class Simulator::SimCamera : public rig::Camera {
     // One key per capture from each stream (rgbd_noise.h): the noise of capture n of a run is the
     // same whatever the threads that draw it. The draws depend on the keys alone, so a second
     // thread makes them while this one renders (llvmpipe leaves a core idle for part of a frame).
-    const NoiseConfig& noise = sim_.config_.noise;
-    const std::uint64_t depth_key = sim_.depth_rng_(), colour_key = sim_.color_rng_();
-    const int width = sim_.config_.camera.width, height = sim_.config_.camera.height;
+    const NoiseConfig& noise = sim_.config().noise;
+    const std::uint64_t depth_key = sim_.state_.depth_rng()(),
+                        colour_key = sim_.state_.color_rng()();
+    const int width = sim_.config().camera.width, height = sim_.config().camera.height;
     std::future<void> drawn = std::async(std::launch::async, [&] {
       DrawFrameNoise(noise, width, height, depth_key, colour_key, draws_);
     });
@@ -137,8 +131,8 @@ class Simulator::SimCamera : public rig::Camera {
     out.rgb = std::move(frame.rgb);
     out.depth_mm = DepthToMillimetres(frame.depth_m);
     out.depth_m = std::move(frame.depth_m);  // rounded by the quantisation knob alone
-    out.timestamp_s = sim_.time_s_;
-    sim_.time_s_ += kCaptureDuration_s;
+    out.timestamp_s = sim_.state_.time_s();
+    sim_.state_.AdvanceTime(kCaptureDuration_s);
     return out;
   }
 
@@ -151,76 +145,13 @@ class Simulator::SimCamera : public rig::Camera {
 
 Simulator::Simulator(const SimulationConfig& config, std::uint64_t seed,
                      std::shared_ptr<EglContext> context)
-    : config_(config),
-      seed_(seed),
-      context_(std::move(context)),
-      joint_rng_(MakeRandom(seed, RandomStream::kJointReading)),
-      depth_rng_(MakeRandom(seed, RandomStream::kDepth)),
-      color_rng_(MakeRandom(seed, RandomStream::kColor)) {
-  InstallMujocoHandlers();
-  const NoiseConfig& noise = config_.noise;
-  std::mt19937_64 base_rng = MakeRandom(seed, RandomStream::kBasePlacement);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  CellTruthGeometry geometry;
-  std::uint32_t index = 0;
-  for (std::string_view arm_view : kArmNames) {
-    const std::string arm(arm_view);
-    const auto placement = config_.cell.arms.find(arm);
-    if (placement == config_.cell.arms.end()) {
-      throw ConfigError("the cell places no " + arm + " (cell.arms." + arm + ")");
-    }
-    nominal_[arm] = arm == kEcm ? kinematics::NominalEcm() : kinematics::NominalPsm(arm);
-    // The setup joints put the base off its design: a small rotation about a random axis and a
-    // translation, drawn whatever their size so that the stream does not depend on it.
-    const Eigen::Vector3d axis(gauss(base_rng), gauss(base_rng), gauss(base_rng));
-    const double angle = noise.base_rotation_jitter_deg * std::numbers::pi / 180 * gauss(base_rng);
-    const Eigen::Vector3d shift(gauss(base_rng), gauss(base_rng), gauss(base_rng));
-    Eigen::Isometry3d X_WB = DesignedBasePose(placement->second);
-    X_WB.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix() * X_WB.linear();
-    X_WB.translation() += noise.base_position_jitter_mm * 1e-3 * shift;
-    X_WB_true_[arm] = X_WB;
-    std::mt19937_64 arm_rng = MakeRandom(seed, RandomStream::kKinematicError, index++);
-    true_[arm] = DrawTrueArm(nominal_[arm], X_WB, noise.kinematic_error_mean_mm * 1e-3, arm_rng);
-    geometry.arms[arm] = ParseArmUrdf(ArmUrdf(true_[arm].model));
-    geometry.X_WB[arm] = X_WB;
-  }
-  std::mt19937_64 adapter_rng = MakeRandom(seed, RandomStream::kAdapter);
-  const Eigen::Vector3d adapter_error(gauss(adapter_rng), gauss(adapter_rng), gauss(adapter_rng));
-  X_KA_true_ = config_.cell.X_KA;
-  X_KA_true_.translation() += noise.adapter_tolerance_mm * 1e-3 * adapter_error;
-  geometry.X_KA = X_KA_true_;
-
-  mjcf_ = CellMjcf(config_.cell, config_.camera, geometry);
-  model_ = LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)},
-                                    {kCharucoTextureFile, CharucoTexturePng(config_.cell.charuco)}});
-  data_ = MakeData(*model_);
-  for (const auto& [arm, urdf] : geometry.arms) {
-    for (const UrdfJoint& joint : urdf.joints) {
-      const int id = mj_name2id(model_.get(), mjOBJ_JOINT, MjcfJointName(arm, joint.name).c_str());
-      if (id < 0) throw MujocoError("the model lacks joint " + MjcfJointName(arm, joint.name));
-      qpos_address_[arm].push_back(model_->jnt_qposadr[id]);
-    }
-    tip_site_[arm] = mj_name2id(model_.get(), mjOBJ_SITE, (arm + "/tip").c_str());
+    : cell_(config, seed), state_(cell_), context_(std::move(context)) {
+  for (const std::string& arm : cell_.arm_names())
     arms_[arm] = std::make_unique<SimArm>(*this, arm);
-  }
-  camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA, kCameraName);
-  const int ring_body = mj_name2id(model_.get(), mjOBJ_BODY, kRingBody);
-  ring_mocap_ = model_->body_mocapid[ring_body];
-  charuco_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kCharucoBody)];
   camera_ = std::make_unique<SimCamera>(*this);
-  // Start with the PSMs parked and the ECM at the calibration pose, when the plan says so.
-  for (const auto& [arm, q] : config_.procedure.park_jp) SetTrueJoints(arm, q);
-  if (config_.procedure.ecm_calibration_jp.size() == 4) {
-    SetTrueJoints(std::string(kEcm), config_.procedure.ecm_calibration_jp);
-  }
-  Forward();
 }
 
 Simulator::~Simulator() = default;
-
-std::vector<std::string> Simulator::arm_names() const {
-  return {std::string(kPsm1), std::string(kPsm2), std::string(kEcm)};
-}
 
 rig::Arm& Simulator::arm(std::string_view name) {
   const auto found = arms_.find(std::string(name));
@@ -232,99 +163,6 @@ rig::Arm& Simulator::arm(std::string_view name) {
 
 rig::Camera& Simulator::camera() { return *camera_; }
 
-const kinematics::ArmModel& Simulator::nominal_arm(const std::string& arm) const {
-  const auto found = nominal_.find(arm);
-  if (found == nominal_.end()) throw std::invalid_argument("no arm '" + arm + "'");
-  return found->second;
-}
-
-const TrueArm& Simulator::true_arm(const std::string& arm) const {
-  const auto found = true_.find(arm);
-  if (found == true_.end()) throw std::invalid_argument("no arm '" + arm + "'");
-  return found->second;
-}
-
-Eigen::Isometry3d Simulator::true_X_WB(const std::string& arm) const {
-  const auto found = X_WB_true_.find(arm);
-  if (found == X_WB_true_.end()) throw std::invalid_argument("no arm '" + arm + "'");
-  return found->second;
-}
-
-Eigen::VectorXd Simulator::true_joints(const std::string& arm) const {
-  const std::vector<int>& address = qpos_address_.at(arm);
-  Eigen::VectorXd q(static_cast<Eigen::Index>(address.size()));
-  for (size_t i = 0; i < address.size(); ++i)
-    q[static_cast<Eigen::Index>(i)] = data_->qpos[address[i]];
-  return q;
-}
-
-void Simulator::SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q) {
-  const kinematics::ArmModel& model = nominal_arm(arm);
-  if (q.size() != model.dof()) {
-    throw std::invalid_argument("SetTrueJoints(" + arm + "): wrong number of joints");
-  }
-  if (const std::string why = kinematics::WhyOutOfLimits(model, q); !why.empty()) {
-    throw rig::UnreachableError(arm, "joint goal", 0.0, 0.0, why);
-  }
-  const std::vector<int>& address = qpos_address_.at(arm);
-  for (size_t i = 0; i < address.size(); ++i)
-    data_->qpos[address[i]] = q[static_cast<Eigen::Index>(i)];
-  Forward();
-}
-
-Eigen::Isometry3d Simulator::true_X_WTip(const std::string& arm) const {
-  const int site = tip_site_.at(arm);
-  return PoseFromMujocoFrame(data_->site_xpos + 3 * site, data_->site_xmat + 9 * site);
-}
-
-Eigen::Isometry3d Simulator::true_X_WC() const {
-  return CameraPoseInWorld(*model_, *data_, camera_id_);
-}
-
-Eigen::Isometry3d Simulator::TrueCameraPoseAt(const Eigen::VectorXd& q_ecm) const {
-  const std::string ecm(kEcm);
-  return true_X_WB(ecm) * kinematics::ForwardKinematics(true_arm(ecm).model, q_ecm) * true_X_KC();
-}
-
-void Simulator::SeedReadingNoise(std::uint32_t run) {
-  joint_rng_ = MakeRandom(seed_, RandomStream::kJointReading, run);
-  depth_rng_ = MakeRandom(seed_, RandomStream::kDepth, run);
-  color_rng_ = MakeRandom(seed_, RandomStream::kColor, run);
-}
-
-void Simulator::PlaceRing(int location) {
-  const auto& locations = config_.cell.ring_locations;
-  if (location < 0 || location > static_cast<int>(locations.size())) {
-    throw std::invalid_argument("PlaceRing: location " + std::to_string(location) + " is not 0..." +
-                                std::to_string(locations.size()));
-  }
-  mjtNum* pos = data_->mocap_pos + 3 * ring_mocap_;
-  if (location == 0) {
-    pos[0] = 0, pos[1] = 0, pos[2] = -0.5;
-  } else {
-    const Eigen::Vector2d& xy = locations[static_cast<size_t>(location - 1)];
-    pos[0] = xy.x(), pos[1] = xy.y(), pos[2] = config_.cell.ring_tube_diameter_m / 2;
-  }
-  Forward();
-}
-
-void Simulator::PlaceCharucoTarget(bool visible) {
-  mjtNum* pos = data_->mocap_pos + 3 * charuco_mocap_;
-  mjtNum* quat = data_->mocap_quat + 4 * charuco_mocap_;
-  Eigen::Isometry3d X_WBody = Eigen::Isometry3d::Identity();
-  X_WBody.translation() = Eigen::Vector3d(0, 0, -0.6);
-  if (visible) X_WBody = CharucoBodyPose(config_.cell.charuco, config_.cell.X_WT);
-  const Eigen::Quaterniond q(X_WBody.linear());
-  for (int i = 0; i < 3; ++i) pos[i] = X_WBody.translation()[i];
-  quat[0] = q.w(), quat[1] = q.x(), quat[2] = q.y(), quat[3] = q.z();  // MuJoCo: w first
-  Forward();
-}
-
-void Simulator::Forward() {
-  mj_forward(model_.get(), data_.get());
-  ThrowOnDataWarnings(*data_);
-}
-
 std::shared_ptr<EglContext> Simulator::gl_context() {
   if (!context_) context_ = EglContext::Create();
   return context_;
@@ -332,16 +170,14 @@ std::shared_ptr<EglContext> Simulator::gl_context() {
 
 Renderer& Simulator::renderer() {
   if (!renderer_) {
-    renderer_ = std::make_unique<Renderer>(*model_, gl_context(), config_.camera.width,
-                                           config_.camera.height);
+    renderer_ = std::make_unique<Renderer>(cell_.model(), gl_context(), config().camera.width,
+                                           config().camera.height);
   }
   return *renderer_;
 }
 
-RenderedFrame Simulator::RenderExact() { return renderer().Render(*data_, camera_id_); }
-
-CameraIntrinsics Simulator::intrinsics() const {
-  return MujocoCameraIntrinsics(*model_, camera_id_, config_.camera.width, config_.camera.height);
+RenderedFrame Simulator::RenderExact() {
+  return renderer().Render(state_.data_for_rendering(), cell_.camera_id());
 }
 
 // --- the operator -------------------------------------------------------------------------------

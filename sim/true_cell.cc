@@ -52,8 +52,9 @@ TrueCell::TrueCell(const SimulationConfig& config, std::uint64_t seed)
   geometry.X_KA = X_KA_true_;
 
   mjcf_ = CellMjcf(config_.cell, config_.camera, geometry);
-  model_ = LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)},
-                                    {kCharucoTextureFile, CharucoTexturePng(config_.cell.charuco)}});
+  model_ =
+      LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)},
+                               {kCharucoTextureFile, CharucoTexturePng(config_.cell.charuco)}});
   for (const auto& [arm, urdf] : geometry.arms) {
     for (const UrdfJoint& joint : urdf.joints) {
       const int id = mj_name2id(model_.get(), mjOBJ_JOINT, MjcfJointName(arm, joint.name).c_str());
