@@ -35,7 +35,7 @@ BoardPoints ArmPoints(const dataset::Dataset& dataset, const std::string& arm) {
   points.p_FD.resize(3, dataset.board.dot_count());
   for (const dataset::Touch& touch : touches) {
     const Eigen::Vector3d p_B = arm == kEcm ? AdapterTipInBase(touch.X_BTip, dataset.X_KA)
-                                             : Eigen::Vector3d(touch.X_BTip.translation());
+                                            : Eigen::Vector3d(touch.X_BTip.translation());
     if (touch.dot == 0) {
       points.p_FAbove = p_B;
     } else {
@@ -96,7 +96,7 @@ void AddPredictedErrors(const Board& board, const BoardFrameSummary& procrustes,
   const Eigen::Vector3d dot_1 = board.DotsInBoard().col(0);
   auto predict = [&](const Eigen::Vector3d& target) {
     return fit == TreOf::kDotOne ? PredictedTreRmsDotOne(board, fle_m, target)
-                   : PredictedTreRms(board.DotsInBoard(), fle_m, target);
+                                 : PredictedTreRms(board.DotsInBoard(), fle_m, target);
   };
   estimate->diagnostics.emplace_back("fle_estimate_mm", fle_m * kMmPerM);
   estimate->diagnostics.emplace_back("predicted_tre_centre_mm",
@@ -115,11 +115,13 @@ std::string Row(const char* file, int line) {
 // AX = XB solution (`residuals`) its residuals finite and within theirs. An estimate that fails is
 // made unusable with the reason, its X dropped.
 // Returns whether it refused the estimate.
-bool GateHandEye(const PlausibilityBounds& bounds, const HandEyeSummary* residuals, Estimate* estimate) {
+bool GateHandEye(const PlausibilityBounds& bounds, const HandEyeSummary* residuals,
+                 Estimate* estimate) {
   if (!estimate->usable || !estimate->X) return false;
-  std::string why = residuals ? WhyHandEyeResidualsImplausible(residuals->rotation_residual_rad,
-                                                               residuals->translation_residual_m, bounds)
-                              : std::string();
+  std::string why = residuals
+                        ? WhyHandEyeResidualsImplausible(residuals->rotation_residual_rad,
+                                                         residuals->translation_residual_m, bounds)
+                        : std::string();
   if (why.empty()) why = WhyCameraOffsetImplausible(*estimate->X, bounds);
   if (why.empty()) return false;
   estimate->usable = false;
@@ -143,11 +145,14 @@ void MakeUnusable(const std::string& reason, BoardFrameEstimate* estimate) {
 
 // The captures' ECM poses with the given marker poses; why they cannot be used for AX = XB (a
 // capture without a marker pose, or no motion at all), or empty.
-std::string CollectMotions(const dataset::Dataset& dataset, const std::vector<std::optional<Eigen::Isometry3d>>& X_CM,
+std::string CollectMotions(const dataset::Dataset& dataset,
+                           const std::vector<std::optional<Eigen::Isometry3d>>& X_CM,
                            HandEyeMotions* motions) {
-  if (dataset.captures.size() <= 1) return "not run: captures.csv has no ECM motions (AX = XB needs at least 3 captures)";
+  if (dataset.captures.size() <= 1)
+    return "not run: captures.csv has no ECM motions (AX = XB needs at least 3 captures)";
   for (size_t j = 0; j < dataset.captures.size(); ++j) {
-    if (j >= X_CM.size() || !X_CM[j]) return "capture " + std::to_string(j) + " has no usable marker pose";
+    if (j >= X_CM.size() || !X_CM[j])
+      return "capture " + std::to_string(j) + " has no usable marker pose";
     motions->X_BkK.push_back(dataset.captures[j].X_BkK);
     motions->X_CM.push_back(*X_CM[j]);
   }
@@ -168,14 +173,17 @@ const std::vector<std::string>& HandEyeMethods() {
 
 MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
   MarkerPoses poses;
-  for (const dataset::Capture& capture : dataset.captures) poses.X_CM_per_capture.push_back(capture.X_CM);
+  for (const dataset::Capture& capture : dataset.captures)
+    poses.X_CM_per_capture.push_back(capture.X_CM);
   for (const dataset::CharucoCapture& capture : dataset.charuco_captures) {
     CharucoObservation observation;
     observation.X_CT = capture.X_CT;
-    if (!capture.X_CT) observation.reason = "ChArUco capture " + std::to_string(capture.id) + " has no target pose";
+    if (!capture.X_CT)
+      observation.reason = "ChArUco capture " + std::to_string(capture.id) + " has no target pose";
     poses.charuco.push_back(observation);
   }
-  CameraMeasurement given{kCameraMethodDepthPlane, std::nullopt, "captures.csv marker columns", {}, ""};
+  CameraMeasurement given{
+      kCameraMethodDepthPlane, std::nullopt, "captures.csv marker columns", {}, ""};
   if (dataset.captures.empty()) {
     given.reason = "captures.csv has no capture";
   } else {
@@ -216,7 +224,8 @@ CameraMeasurement MeasureCapture(const vision::RgbdImages& frame, const dataset:
   if (estimate->usable) {
     measurement.X_CM = estimate->marker.X_CM;
   } else {
-    measurement.reason = "capture " + std::to_string(capture.id) + " (" + capture.color_file + "): " + estimate->reason;
+    measurement.reason = "capture " + std::to_string(capture.id) + " (" + capture.color_file +
+                         "): " + estimate->reason;
   }
   return measurement;
 }
@@ -224,14 +233,17 @@ CameraMeasurement MeasureCapture(const vision::RgbdImages& frame, const dataset:
 }  // namespace
 
 // The paper's captures (captures.csv) measured on their images.
-MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image);
+MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
+                                       const std::filesystem::path& report_image);
 
-MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image) {
+MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
+                                  const std::filesystem::path& report_image) {
   MarkerPoses poses = PaperMarkerPosesFromImages(dataset, report_image);
   for (size_t j = 0; j < dataset.charuco_captures.size(); ++j) {
     const dataset::CharucoCapture& capture = dataset.charuco_captures[j];
     if (capture.color_file.empty()) continue;
-    const cv::Mat color = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
+    const cv::Mat color =
+        vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
     const vision::CharucoDetection detection =
         vision::DetectCharuco(color, *dataset.camera, *dataset.charuco_target);
     CharucoObservation& observation = poses.charuco[j];
@@ -242,13 +254,15 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset, const std::fi
     if (detection.usable) {
       observation.X_CT = detection.X_CT;
     } else {
-      observation.reason = "ChArUco capture " + std::to_string(capture.id) + " (" + capture.color_file + "): " + detection.reason;
+      observation.reason = "ChArUco capture " + std::to_string(capture.id) + " (" +
+                           capture.color_file + "): " + detection.reason;
     }
   }
   return poses;
 }
 
-MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const std::filesystem::path& report_image) {
+MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
+                                       const std::filesystem::path& report_image) {
   MarkerPoses poses = MarkerPosesFromCaptures(dataset);
   bool any_depth = false;
   for (size_t j = 0; j < dataset.captures.size(); ++j) {
@@ -257,9 +271,12 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const st
     if (capture.color_file.empty()) continue;
     const vision::RgbdImages frame =
         capture.depth_file.empty()
-            ? vision::RgbdImages{vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera), {}}
-            : vision::ReadRgbdImages(dataset.folder / capture.color_file, dataset.folder / capture.depth_file,
-                                    *dataset.camera);
+            ? vision::RgbdImages{vision::ReadColorPng(dataset.folder / capture.color_file,
+                                                      *dataset.camera),
+                                 {},
+                                 {}}
+            : vision::ReadRgbdImages(dataset.folder / capture.color_file,
+                                     dataset.folder / capture.depth_file, *dataset.camera);
     if (capture.depth_file.empty()) {
       const vision::MarkerPoseEstimate colour = vision::EstimateMarkerPose(
           frame, *dataset.camera, dataset.board, vision::MarkerPoseSource::kColourOnly);
@@ -278,11 +295,12 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset, const st
     if (j != 0) continue;
     // Capture 0 is the calibration pose: both camera methods measure it for Step 2.
     vision::CameraEstimate colour_range;
-    poses.calibration = {measurement,
-                         MeasureCapture(frame, dataset, capture, kCameraMethodColourRange, &colour_range)};
+    poses.calibration = {measurement, MeasureCapture(frame, dataset, capture,
+                                                     kCameraMethodColourRange, &colour_range)};
     if (!report_image.empty()) {
-      vision::SaveReportImage(report_image,
-                              vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, paper));
+      vision::SaveReportImage(
+          report_image,
+          vision::DrawCalibrationReport(frame.color_rgb8, *dataset.camera, dataset.board, paper));
     }
   }
   if (!any_depth) poses.X_CM_depth_per_capture.clear();
@@ -308,8 +326,9 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
     if (!observation || !observation->X_CT) {
       ++unusable;
       if (first_unusable.empty()) {
-        first_unusable = observation ? observation->reason
-                                     : "ChArUco capture " + std::to_string(capture.id) + " not measured";
+        first_unusable = observation
+                             ? observation->reason
+                             : "ChArUco capture " + std::to_string(capture.id) + " not measured";
       }
       continue;
     }
@@ -326,12 +345,13 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
     ids.push_back(capture.id);
   }
   const auto with_session = [&](Estimate estimate) {
-    estimate.diagnostics.emplace_back("setup", "ChArUco: " + std::to_string(dataset.charuco_captures.size()) +
-                                                   " captures of the " +
-                                                   std::to_string(dataset.charuco_target->squares_x) + " x " +
-                                                   std::to_string(dataset.charuco_target->squares_y) + " target");
+    estimate.diagnostics.emplace_back(
+        "setup", "ChArUco: " + std::to_string(dataset.charuco_captures.size()) +
+                     " captures of the " + std::to_string(dataset.charuco_target->squares_x) +
+                     " x " + std::to_string(dataset.charuco_target->squares_y) + " target");
     estimate.diagnostics.emplace_back("captures_unusable", unusable);
-    if (!first_unusable.empty()) estimate.diagnostics.emplace_back("first_unusable", first_unusable);
+    if (!first_unusable.empty())
+      estimate.diagnostics.emplace_back("first_unusable", first_unusable);
     return estimate;
   };
   std::string why;
@@ -351,11 +371,13 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
   }
   const HandEyeEstimate tsai = SolveHandEyeTsaiLenz(motions);
   file->hand_eye.emplace_back(kTsaiCharuco, with_session(GatedAxXb(tsai, bounds)));
-  file->hand_eye.emplace_back(kOpenCvParkCharuco,
-                              with_session(GatedAxXb(SolveHandEyeOpenCv(motions, OpenCvHandEyeMethod::kPark), bounds)));
+  file->hand_eye.emplace_back(
+      kOpenCvParkCharuco,
+      with_session(GatedAxXb(SolveHandEyeOpenCv(motions, OpenCvHandEyeMethod::kPark), bounds)));
 
   const auto refined = [&]() -> Estimate {
-    if (!tsai.summary.usable) return NotRun("its start, Tsai-Lenz, is unusable: " + tsai.summary.reason);
+    if (!tsai.summary.usable)
+      return NotRun("its start, Tsai-Lenz, is unusable: " + tsai.summary.reason);
     const OutlierRejection rejection = RejectHandEyeOutliers(motions, tsai.X_KC);
     HandEyeMotions kept;
     std::vector<CornerCapture> kept_corners;
@@ -370,14 +392,17 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
       }
     }
     std::string rejected;
-    for (int k : rejection.rejected) rejected += (rejected.empty() ? "" : ", ") + std::to_string(ids[static_cast<size_t>(k)]);
+    for (int k : rejection.rejected)
+      rejected += (rejected.empty() ? "" : ", ") + std::to_string(ids[static_cast<size_t>(k)]);
     if (const std::string degenerate = WhyMotionsDegenerate(kept); !degenerate.empty()) {
       return NotRun("after rejecting captures [" + rejected + "]: " + degenerate);
     }
     const HandEyeEstimate start = SolveHandEyeTsaiLenz(kept);
-    if (!start.summary.usable) return NotRun("Tsai-Lenz on the kept captures: " + start.summary.reason);
-    const RefinedHandEye result = RefineHandEyeOnCorners(
-        *dataset.camera, kept_corners, start.X_KC, MeanTargetInBase(kept.X_BkK, kept.X_CM, start.X_KC));
+    if (!start.summary.usable)
+      return NotRun("Tsai-Lenz on the kept captures: " + start.summary.reason);
+    const RefinedHandEye result =
+        RefineHandEyeOnCorners(*dataset.camera, kept_corners, start.X_KC,
+                               MeanTargetInBase(kept.X_BkK, kept.X_CM, start.X_KC));
     Estimate estimate;
     estimate.usable = result.summary.usable;
     estimate.reason = result.summary.reason;
@@ -385,17 +410,18 @@ void AddCharucoHandEye(const dataset::Dataset& dataset, const MarkerPoses& poses
     HandEyeSummary residuals;
     ComputeHandEyeResiduals(kept, result.X_KC, &residuals);
     const RefinementSummary& r = result.summary;
-    estimate.diagnostics = {{"captures_used", r.captures_used},
-                            {"captures_rejected", static_cast<int>(rejection.rejected.size())},
-                            {"rejected_captures", "[" + rejected + "]"},
-                            {"corners_used", r.corners_used},
-                            {"iterations", r.iterations},
-                            {"reprojection_rms_start_px", r.initial_rms_px},
-                            {"reprojection_rms_px", r.final_rms_px},
-                            {"predicted_rotation_sd_deg", r.predicted_rotation_sd_rad * kDegPerRad},
-                            {"predicted_translation_sd_mm", r.predicted_translation_sd_m * kMmPerM},
-                            {"rotation_residual_deg", residuals.rotation_residual_rad * kDegPerRad},
-                            {"translation_residual_mm", residuals.translation_residual_m * kMmPerM}};
+    estimate.diagnostics = {
+        {"captures_used", r.captures_used},
+        {"captures_rejected", static_cast<int>(rejection.rejected.size())},
+        {"rejected_captures", "[" + rejected + "]"},
+        {"corners_used", r.corners_used},
+        {"iterations", r.iterations},
+        {"reprojection_rms_start_px", r.initial_rms_px},
+        {"reprojection_rms_px", r.final_rms_px},
+        {"predicted_rotation_sd_deg", r.predicted_rotation_sd_rad * kDegPerRad},
+        {"predicted_translation_sd_mm", r.predicted_translation_sd_m * kMmPerM},
+        {"rotation_residual_deg", residuals.rotation_residual_rad * kDegPerRad},
+        {"translation_residual_mm", residuals.translation_residual_m * kMmPerM}};
     GateHandEye(bounds, &residuals, &estimate);
     return estimate;
   };
@@ -424,8 +450,9 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   // the first of an arm's touches, or of the captures, is the reason of what is built on them.
   std::map<std::string, std::string> touches_out_of_reach;
   for (const dataset::Touch& touch : dataset.touches) {
-    const std::string where = Row("touches.csv", touch.line) + " (" + touch.arm + ", " +
-                              (touch.dot == 0 ? std::string("above") : "dot " + std::to_string(touch.dot)) + ")";
+    const std::string where =
+        Row("touches.csv", touch.line) + " (" + touch.arm + ", " +
+        (touch.dot == 0 ? std::string("above") : "dot " + std::to_string(touch.dot)) + ")";
     const std::string why = WhyOutOfReach(touch.arm, touch.X_BTip, where, bounds);
     if (why.empty()) continue;
     outcome.failures.push_back(why);
@@ -434,9 +461,10 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   std::string captures_out_of_reach, capture_0_out_of_reach;
   for (size_t j = 0; j < dataset.captures.size(); ++j) {
     const dataset::Capture& capture = dataset.captures[j];
-    const std::string why = WhyOutOfReach(std::string(kEcm), capture.X_BkK,
-                                          Row("captures.csv", capture.line) + " (capture " + std::to_string(capture.id) + ")",
-                                          bounds);
+    const std::string why = WhyOutOfReach(
+        std::string(kEcm), capture.X_BkK,
+        Row("captures.csv", capture.line) + " (capture " + std::to_string(capture.id) + ")",
+        bounds);
     if (why.empty()) continue;
     outcome.failures.push_back(why);
     if (captures_out_of_reach.empty()) captures_out_of_reach = why;
@@ -467,7 +495,8 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     if (!gate_failure.empty()) {
       for (auto& [method, estimate] : estimates) MakeUnusable(gate_failure, &estimate);
-    } else if (const BoardFrameSummary& all_dots = estimates[kArmMethodProcrustes].summary; all_dots.usable) {
+    } else if (const BoardFrameSummary& all_dots = estimates[kArmMethodProcrustes].summary;
+               all_dots.usable) {
       const std::string why = WhyLayoutImplausible(all_dots.layout_rms_m, all_dots.layout_max_m,
                                                    dataset.board.dot_count(), layout_fle_m, bounds);
       if (!why.empty()) {
@@ -480,9 +509,10 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     result.method = options.arm_method;
     for (const char* method : {kArmMethodDotOne, kArmMethodProcrustes}) {
       Estimate estimate = ToEstimate(estimates[method]);
-      AddPredictedErrors(dataset.board, estimates[kArmMethodProcrustes].summary,
-                         std::string_view(method) == kArmMethodDotOne ? TreOf::kDotOne : TreOf::kProcrustes,
-                         &estimate);
+      AddPredictedErrors(
+          dataset.board, estimates[kArmMethodProcrustes].summary,
+          std::string_view(method) == kArmMethodDotOne ? TreOf::kDotOne : TreOf::kProcrustes,
+          &estimate);
       result.by_method.emplace_back(method, std::move(estimate));
     }
     const BoardFrameSummary& selected = estimates[options.arm_method].summary;
@@ -510,16 +540,19 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     const Estimate* selected = result.Selected();
     if (selected == nullptr) {
-      throw std::invalid_argument("camera method '" + options.camera_method + "' needs images in the captures");
+      throw std::invalid_argument("camera method '" + options.camera_method +
+                                  "' needs images in the captures");
     }
-    if (!selected->usable) outcome.failures.push_back("camera (" + options.camera_method + "): " + selected->reason);
+    if (!selected->usable)
+      outcome.failures.push_back("camera (" + options.camera_method + "): " + selected->reason);
     file.camera = std::move(result);
   }
 
   // Step 3: the paper's hand-eye, through each arm method's ECM registration and the paper's
   // camera registration; then through the colour-range camera registration, when measured.
   const bool has_ecm = arm_estimates.count(std::string(kEcm)) > 0;
-  std::set<std::string> refused_chains;  // "arm method/camera method" of the chains the gate refused
+  std::set<std::string>
+      refused_chains;  // "arm method/camera method" of the chains the gate refused
   auto paper_hand_eye = [&](const std::string& arm_method, const std::string& camera_method) {
     const auto camera = cameras.find(camera_method);
     if (!has_ecm) return NotRun("the dataset has no ECM touches");
@@ -528,18 +561,21 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     const BoardFrameEstimate& ecm = arm_estimates[std::string(kEcm)][arm_method];
     if (!ecm.summary.usable) return NotRun("ECM registration unusable: " + ecm.summary.reason);
-    if (!capture_0_out_of_reach.empty()) return NotRun("the calibration capture's ECM reading: " + capture_0_out_of_reach);
+    if (!capture_0_out_of_reach.empty())
+      return NotRun("the calibration capture's ECM reading: " + capture_0_out_of_reach);
     Estimate estimate;
     estimate.usable = true;
     estimate.X = HandEyeFromBoard(ecm.X_FW, dataset.captures[0].X_BkK, camera->second.X_FW);
-    estimate.diagnostics = {{"captures_used", 1},
-                            {"arm_method", arm_method},
-                            {"camera_method", camera_method}};
-    if (GateHandEye(bounds, nullptr, &estimate)) refused_chains.insert(arm_method + "/" + camera_method);
+    estimate.diagnostics = {
+        {"captures_used", 1}, {"arm_method", arm_method}, {"camera_method", camera_method}};
+    if (GateHandEye(bounds, nullptr, &estimate))
+      refused_chains.insert(arm_method + "/" + camera_method);
     return estimate;
   };
-  file.hand_eye.emplace_back(kArmMethodDotOne, paper_hand_eye(kArmMethodDotOne, kCameraMethodDepthPlane));
-  file.hand_eye.emplace_back(kArmMethodProcrustes, paper_hand_eye(kArmMethodProcrustes, kCameraMethodDepthPlane));
+  file.hand_eye.emplace_back(kArmMethodDotOne,
+                             paper_hand_eye(kArmMethodDotOne, kCameraMethodDepthPlane));
+  file.hand_eye.emplace_back(kArmMethodProcrustes,
+                             paper_hand_eye(kArmMethodProcrustes, kCameraMethodDepthPlane));
 
   // The AX = XB baselines, on every capture's colour-only marker pose.
   HandEyeMotions motions;
@@ -550,8 +586,8 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     const std::string degenerate = WhyMotionsDegenerate(motions);
     if (!degenerate.empty()) {
       why_no_motions = degenerate;
-      outcome.failures.push_back("AX = XB (captures.csv rows 0.." + std::to_string(dataset.captures.size() - 1) +
-                                 "): " + degenerate);
+      outcome.failures.push_back("AX = XB (captures.csv rows 0.." +
+                                 std::to_string(dataset.captures.size() - 1) + "): " + degenerate);
     }
   }
   if (!why_no_motions.empty()) {
@@ -561,33 +597,40 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   } else {
     file.hand_eye.emplace_back("tsai", GatedAxXb(SolveHandEyeTsaiLenz(motions), bounds));
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
-      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)), GatedAxXb(SolveHandEyeOpenCv(motions, method), bounds));
+      file.hand_eye.emplace_back(std::string(OpenCvHandEyeKey(method)),
+                                 GatedAxXb(SolveHandEyeOpenCv(motions, method), bounds));
     }
   }
   if (marker_poses.calibration.size() > 1) {
-    file.hand_eye.emplace_back(kCameraMethodColourRange, paper_hand_eye(kArmMethodDotOne, kCameraMethodColourRange));
+    file.hand_eye.emplace_back(kCameraMethodColourRange,
+                               paper_hand_eye(kArmMethodDotOne, kCameraMethodColourRange));
   }
   // The extra row: Tsai-Lenz on the depth-aligned marker poses (method.md, Step 2.2 applied to the
   // baseline's input), when the captures have depth.
   if (!marker_poses.X_CM_depth_per_capture.empty()) {
     HandEyeMotions depth_motions;
     std::string why = CollectMotions(dataset, marker_poses.X_CM_depth_per_capture, &depth_motions);
-    if (why.empty() && !captures_out_of_reach.empty()) why = "not run: an ECM reading is out of reach: " + captures_out_of_reach;
-    file.hand_eye.emplace_back(kTsaiDepth, why.empty() ? GatedAxXb(SolveHandEyeTsaiLenz(depth_motions), bounds) : NotRun(why));
+    if (why.empty() && !captures_out_of_reach.empty())
+      why = "not run: an ECM reading is out of reach: " + captures_out_of_reach;
+    file.hand_eye.emplace_back(
+        kTsaiDepth,
+        why.empty() ? GatedAxXb(SolveHandEyeTsaiLenz(depth_motions), bounds) : NotRun(why));
   }
   // The practitioner's AX = XB baseline, on the ChArUco session when the dataset has one.
   if (dataset.charuco_target) AddCharucoHandEye(dataset, marker_poses, bounds, &file);
   // The selected hand-eye (the paper's chain through the selected arm and camera methods) refused
   // by its gate is a failure; its other causes (the ECM, the camera, capture 0) are listed already.
-  const std::string selected_hand_eye =
-      options.camera_method == kCameraMethodColourRange ? options.camera_method : options.arm_method;
+  const std::string selected_hand_eye = options.camera_method == kCameraMethodColourRange
+                                            ? options.camera_method
+                                            : options.arm_method;
   // (The colour-range chain goes through the paper's ECM registration whatever the arm method.)
-  const std::string selected_chain = options.camera_method == kCameraMethodColourRange
-                                         ? std::string(kArmMethodDotOne) + "/" + kCameraMethodColourRange
-                                         : options.arm_method + "/" + kCameraMethodDepthPlane;
+  const std::string selected_chain =
+      options.camera_method == kCameraMethodColourRange
+          ? std::string(kArmMethodDotOne) + "/" + kCameraMethodColourRange
+          : options.arm_method + "/" + kCameraMethodDepthPlane;
   if (refused_chains.count(selected_chain) > 0) {
-    outcome.failures.push_back("hand-eye (" + selected_hand_eye + "): " +
-                               dataset::Find(file.hand_eye, selected_hand_eye)->reason);
+    outcome.failures.push_back("hand-eye (" + selected_hand_eye +
+                               "): " + dataset::Find(file.hand_eye, selected_hand_eye)->reason);
   }
   return outcome;
 }

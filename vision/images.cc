@@ -22,7 +22,8 @@ std::string SizeMismatch(const cv::Mat& image, const CameraIntrinsics& camera) {
 
 std::vector<uchar> ReadBytes(const std::filesystem::path& file) {
   std::error_code error;
-  if (!std::filesystem::exists(file, error)) throw ImageError(file, "the image file does not exist");
+  if (!std::filesystem::exists(file, error))
+    throw ImageError(file, "the image file does not exist");
   if (!std::filesystem::is_regular_file(file, error)) {
     throw ImageError(file, "is not a regular file");
   }
@@ -79,7 +80,8 @@ void WriteEncoded(const std::filesystem::path& file, const cv::Mat& image) {
   if (!cv::imencode(".png", image, bytes)) throw ImageError(file, "PNG encoding failed");
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw ImageError(file, "cannot be opened for writing");
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) throw ImageError(file, "writing the image file failed");
 }
@@ -106,14 +108,30 @@ std::string EncodingName(int cv_type) {
   const int channels = CV_MAT_CN(cv_type);
   std::string bits;
   switch (depth) {
-    case CV_8U: bits = "8-bit"; break;
-    case CV_8S: bits = "8-bit signed"; break;
-    case CV_16U: bits = "16-bit"; break;
-    case CV_16S: bits = "16-bit signed"; break;
-    case CV_32S: bits = "32-bit integer"; break;
-    case CV_32F: bits = "32-bit float"; break;
-    case CV_64F: bits = "64-bit float"; break;
-    default: bits = "unknown-depth"; break;
+    case CV_8U:
+      bits = "8-bit";
+      break;
+    case CV_8S:
+      bits = "8-bit signed";
+      break;
+    case CV_16U:
+      bits = "16-bit";
+      break;
+    case CV_16S:
+      bits = "16-bit signed";
+      break;
+    case CV_32S:
+      bits = "32-bit integer";
+      break;
+    case CV_32F:
+      bits = "32-bit float";
+      break;
+    case CV_64F:
+      bits = "64-bit float";
+      break;
+    default:
+      bits = "unknown-depth";
+      break;
   }
   return bits + " " + std::to_string(channels) + "-channel";
 }
@@ -158,24 +176,27 @@ cv::Mat ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& 
 }
 
 RgbdImages ReadRgbdImages(const std::filesystem::path& color_png,
-                        const std::filesystem::path& depth_png, const CameraIntrinsics& camera) {
-  return {ReadColorPng(color_png, camera), ReadDepthPng(depth_png, camera)};
+                          const std::filesystem::path& depth_png, const CameraIntrinsics& camera) {
+  RgbdImages images;
+  images.color_rgb8 = ReadColorPng(color_png, camera);
+  images.depth_mm = ReadDepthPng(depth_png, camera);
+  return images;
 }
 
 void WriteColorPng(const std::filesystem::path& file, const cv::Mat& color_rgb8) {
   if (color_rgb8.empty() || color_rgb8.type() != CV_8UC3) {
-    throw std::invalid_argument("WriteColorPng(" + file.string() + "): expected a CV_8UC3 rgb8 image, got " +
-                                (color_rgb8.empty() ? std::string("an empty one")
-                                                    : EncodingName(color_rgb8.type())));
+    throw std::invalid_argument(
+        "WriteColorPng(" + file.string() + "): expected a CV_8UC3 rgb8 image, got " +
+        (color_rgb8.empty() ? std::string("an empty one") : EncodingName(color_rgb8.type())));
   }
   WriteEncoded(file, OpenCvBgrFromRgb(color_rgb8));
 }
 
 void WriteDepthPng(const std::filesystem::path& file, const cv::Mat& depth_mm) {
   if (depth_mm.empty() || depth_mm.type() != CV_16UC1) {
-    throw std::invalid_argument("WriteDepthPng(" + file.string() + "): expected a CV_16UC1 image in mm, got " +
-                                (depth_mm.empty() ? std::string("an empty one")
-                                                  : EncodingName(depth_mm.type())));
+    throw std::invalid_argument(
+        "WriteDepthPng(" + file.string() + "): expected a CV_16UC1 image in mm, got " +
+        (depth_mm.empty() ? std::string("an empty one") : EncodingName(depth_mm.type())));
   }
   WriteEncoded(file, depth_mm);
 }
