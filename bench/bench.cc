@@ -123,8 +123,8 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   int captures_before = 0;
   double seconds_before = 0;
   const auto note_captures = [&](const std::string& stage) {
-    result.capture_timings.push_back({stage, cell.capture_count() - captures_before,
-                                      cell.capture_seconds() - seconds_before});
+    result.capture_timings.push_back(
+        {stage, cell.capture_count() - captures_before, cell.capture_seconds() - seconds_before});
     captures_before = cell.capture_count();
     seconds_before = cell.capture_seconds();
   };
@@ -156,8 +156,8 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   }
 
   if (options.run_moving_ecm) {
-    result.moving_ecm = RunGrasping(cell, measurements, result.methods, options.moving_ecm,
-                                    "moving_ecm", progress);
+    result.moving_ecm =
+        RunGrasping(cell, measurements, result.methods, options.moving_ecm, "moving_ecm", progress);
     result.timings_s.emplace_back("moving_ecm", clock.Lap());
     note_captures("moving_ecm");
   }

@@ -99,7 +99,8 @@ TipMarkerMeasurement AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
   detection.pixel = point.pixel;
   detection.points = point.points;
   vision::TipMarkerDetection centroid;
-  centroid.reason = "not modelled by the fast mode (the analytic sensor models the sphere fit only)";
+  centroid.reason =
+      "not modelled by the fast mode (the analytic sensor models the sphere fit only)";
   return {detection, centroid};
 }
 

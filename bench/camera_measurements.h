@@ -15,13 +15,13 @@
 #include <string>
 
 #include "bench/cell.h"
-#include "vision/object_finders.h"
 #include "dataset/dataset.h"
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
+#include "scenarios/simulate.h"
 #include "sim/analytic_sensor.h"
 #include "sim/config.h"
-#include "scenarios/simulate.h"
+#include "vision/object_finders.h"
 
 namespace rigidcal::bench {
 

@@ -25,8 +25,8 @@ std::vector<DualArmWaypoint> DualArmWaypoints(const DualArmOptions& options) {
         w.radius_m = r;
         w.plane_deg = phi;
         w.circle_deg = theta;
-        const Eigen::Vector3d direction =
-            std::cos(theta * kRadPerDeg) * e_phi + std::sin(theta * kRadPerDeg) * Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d direction = std::cos(theta * kRadPerDeg) * e_phi +
+                                          std::sin(theta * kRadPerDeg) * Eigen::Vector3d::UnitZ();
         w.p_W = c + r * direction;
         w.sin_latitude = direction.z();
         w.longitude_rad = std::hypot(direction.x(), direction.y()) < 1e-12

@@ -7,10 +7,10 @@
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 
+#include "calib/frames.h"
 #include "calib/units.h"
 #include "report/chart.h"
 #include "report/statistics.h"
-#include "calib/frames.h"
 
 namespace rigidcal::bench {
 namespace {
@@ -140,7 +140,8 @@ cv::Mat LambertPanel(const BenchResult& result, const std::string& method, doubl
     cv::line(panel, {left - 4, y}, {left, y}, cv::Scalar(0, 0, 0));
     report::chart::Text(panel, report::chart::TickLabel(s, 0.5), {left - 40, y + 4}, 0.4);
   }
-  report::chart::CentredText(panel, "longitude [deg]", left + map.width / 2, top + map.height + 38, 0.42);
+  report::chart::CentredText(panel, "longitude [deg]", left + map.width / 2, top + map.height + 38,
+                             0.42);
   report::chart::VerticalText(panel, "sin(latitude)", {12, top + map.height / 2}, 0.42);
   std::vector<double> deviations;
   for (const DualArmRow& row : result.dual_arm) {
@@ -149,9 +150,9 @@ cv::Mat LambertPanel(const BenchResult& result, const std::string& method, doubl
   }
   const report::ErrorStats stats = report::StatsOf(deviations);
   report::chart::CentredText(panel,
-                    method + "  (mean " + Format("%.3f", stats.mean_mm) + ", max " +
-                        Format("%.3f", stats.max_mm) + " mm)",
-                    left + map.width / 2, 24, 0.48);
+                             method + "  (mean " + Format("%.3f", stats.mean_mm) + ", max " +
+                                 Format("%.3f", stats.max_mm) + " mm)",
+                             left + map.width / 2, 24, 0.48);
   return panel;
 }
 
@@ -171,8 +172,8 @@ cv::Mat ColourBar(double max_mm, int width) {
     cv::line(bar, {x, 30}, {x, 35}, cv::Scalar(0, 0, 0));
     report::chart::CentredText(bar, report::chart::TickLabel(t, step), x, 50, 0.42);
   }
-  report::chart::CentredText(bar, "deviation of p_E1 - p_E2 from its mean [mm]  (grey: not reached)",
-                    width / 2, 66, 0.45);
+  report::chart::CentredText(
+      bar, "deviation of p_E1 - p_E2 from its mean [mm]  (grey: not reached)", width / 2, 66, 0.45);
   return bar;
 }
 
@@ -245,8 +246,9 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
       p[axis] = t;
       const cv::Point q = to_pixel(p);
       cv::circle(panel, q, 2, axis_colour, cv::FILLED);
-      report::chart::Text(panel, report::chart::TickLabel(t, step), q + cv::Point(axis == 2 ? -34 : -10, axis == 2 ? 4 : 16),
-                 0.35, axis_colour);
+      report::chart::Text(panel, report::chart::TickLabel(t, step),
+                          q + cv::Point(axis == 2 ? -34 : -10, axis == 2 ? 4 : 16), 0.35,
+                          axis_colour);
     }
     Eigen::Vector3d label = low;
     label[axis] = high[axis] + 0.12 * (high[axis] - low[axis]);
@@ -258,22 +260,24 @@ cv::Mat SpiralPanel(const BenchResult& result, const Method& method) {
     for (const Eigen::Vector3d& p : points) pixels.push_back(to_pixel(p));
     if (pixels.size() > 1) cv::polylines(panel, pixels, false, colour, thickness, cv::LINE_AA);
   };
-  const cv::Scalar truth_colour(0, 0, 0), kinematic_colour(180, 119, 31), camera_colour(40, 39, 214);
+  const cv::Scalar truth_colour(0, 0, 0), kinematic_colour(180, 119, 31),
+      camera_colour(40, 39, 214);
   polyline(truth, truth_colour, 1);
   polyline(kinematic, kinematic_colour, 2);
   polyline(camera, camera_colour, 1);
-  for (const Eigen::Vector3d& p : camera) cv::circle(panel, to_pixel(p), 2, camera_colour, cv::FILLED);
+  for (const Eigen::Vector3d& p : camera)
+    cv::circle(panel, to_pixel(p), 2, camera_colour, cv::FILLED);
   const report::ErrorStats stats = report::StatsOf(errors);
   report::chart::CentredText(panel, method.name, size.width / 2, 22, 0.6);
   report::chart::CentredText(panel,
-                    "|kinematic - camera|: mean " + Format("%.3f", stats.mean_mm) + ", max " +
-                        Format("%.3f", stats.max_mm) + " mm",
-                    size.width / 2, 42, 0.42);
+                             "|kinematic - camera|: mean " + Format("%.3f", stats.mean_mm) +
+                                 ", max " + Format("%.3f", stats.max_mm) + " mm",
+                             size.width / 2, 42, 0.42);
   int y = size.height - 40;
-  for (const auto& [label, colour] :
-       std::vector<std::pair<std::string, cv::Scalar>>{{"kinematic (X_WB1 measured_cp)", kinematic_colour},
-                                                       {"camera (X_WBk X_BkK X_KC p_C)", camera_colour},
-                                                       {"truth", truth_colour}}) {
+  for (const auto& [label, colour] : std::vector<std::pair<std::string, cv::Scalar>>{
+           {"kinematic (X_WB1 measured_cp)", kinematic_colour},
+           {"camera (X_WBk X_BkK X_KC p_C)", camera_colour},
+           {"truth", truth_colour}}) {
     cv::line(panel, {20, y}, {44, y}, colour, 2, cv::LINE_AA);
     report::chart::Text(panel, label, {50, y + 4}, 0.4);
     y += 14;
@@ -327,7 +331,8 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
     return cv::Point(static_cast<int>(std::lround((p.x() - crop.x + 0.5) * zoom - 0.5)),
                      static_cast<int>(std::lround((p.y() - crop.y + 0.5) * zoom - 0.5)));
   };
-  for (const Eigen::Vector2d& p : truth) cv::circle(view, to_view(p), 5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  for (const Eigen::Vector2d& p : truth)
+    cv::circle(view, to_view(p), 5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   for (const Eigen::Vector2d& p : detected) {
     const cv::Point q = to_view(p);
     cv::line(view, q + cv::Point(-4, -4), q + cv::Point(4, 4), cv::Scalar(40, 40, 40), 2);
@@ -337,7 +342,8 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
     std::vector<cv::Point> points;
     for (const Eigen::Vector2d& p : pixels) points.push_back(to_view(p));
     if (points.size() > 1) {
-      cv::polylines(view, points, false, report::chart::SeriesColour(MethodIndex(result, name)), 1, cv::LINE_AA);
+      cv::polylines(view, points, false, report::chart::SeriesColour(MethodIndex(result, name)), 1,
+                    cv::LINE_AA);
     }
   }
   // Legend beside the image.
@@ -348,14 +354,18 @@ cv::Mat ReprojectionFigure(const BenchResult& result) {
   const int x = view.cols + 14;
   report::chart::Text(out, "tool positions reprojected", {x, y}, 0.5);
   y += 18;
-  report::chart::Text(out, "(frame " + std::to_string(spiral.overlay_index) + ", x" + Format("%.1f", zoom) + " zoom)", {x, y}, 0.42);
+  report::chart::Text(
+      out,
+      "(frame " + std::to_string(spiral.overlay_index) + ", x" + Format("%.1f", zoom) + " zoom)",
+      {x, y}, 0.42);
   y += 18;
   report::chart::Text(out, "lines: PSM1's kinematics through each", {x, y}, 0.42);
   y += 16;
   report::chart::Text(out, "method's X_WB1, into the image by its X_WC", {x, y}, 0.42);
   y += 24;
   for (const auto& [name, pixels] : tracks) {
-    cv::line(out, {x, y}, {x + 26, y}, report::chart::SeriesColour(MethodIndex(result, name)), 2, cv::LINE_AA);
+    cv::line(out, {x, y}, {x + 26, y}, report::chart::SeriesColour(MethodIndex(result, name)), 2,
+             cv::LINE_AA);
     report::chart::Text(out, name, {x + 32, y + 5}, 0.45);
     y += 20;
   }
@@ -383,15 +393,17 @@ std::pair<double, double> LambertCylindrical(double x, double y, double z) {
 
 std::vector<Figure> WriteFigures(const BenchResult& result, const std::filesystem::path& out_dir) {
   std::vector<Figure> figures;
-  report::chart::WritePng(out_dir / "grasping_per_location.png",
-                 PerLocationChart(result, result.grasping,
-                                  "Benchmark 1, grasping: error per ring location and method"));
+  report::chart::WritePng(
+      out_dir / "grasping_per_location.png",
+      PerLocationChart(result, result.grasping,
+                       "Benchmark 1, grasping: error per ring location and method"));
   figures.push_back({"grasping_per_location.png",
                      "Benchmark 1: tool-tip error to the true ring centre per location (both PSMs, "
                      "every reach), per method."});
-  report::chart::WritePng(out_dir / "moving_ecm_per_location.png",
-                 PerLocationChart(result, result.moving_ecm,
-                                  "Benchmark 4, moving endoscope: error per ring location and method"));
+  report::chart::WritePng(
+      out_dir / "moving_ecm_per_location.png",
+      PerLocationChart(result, result.moving_ecm,
+                       "Benchmark 4, moving endoscope: error per ring location and method"));
   figures.push_back({"moving_ecm_per_location.png",
                      "Benchmark 4: the same with the ECM at poses it never had during calibration "
                      "(all poses pooled)."});
@@ -399,17 +411,20 @@ std::vector<Figure> WriteFigures(const BenchResult& result, const std::filesyste
   for (double radius : result.options.dual_arm.radii_m) {
     double scale = 0;
     for (const DualArmRow& row : result.dual_arm) {
-      if (row.waypoint.radius_m == radius && row.reached) scale = std::max(scale, row.deviation_m * kMmPerM);
+      if (row.waypoint.radius_m == radius && row.reached)
+        scale = std::max(scale, row.deviation_m * kMmPerM);
     }
     std::vector<cv::Mat> panels;
-    for (const Method* method : usable) panels.push_back(LambertPanel(result, method->name, radius, scale));
+    for (const Method* method : usable)
+      panels.push_back(LambertPanel(result, method->name, radius, scale));
     cv::Mat tiled = report::chart::Tile(panels, 3);
     cv::Mat bar = ColourBar(scale > 0 ? scale : 1, tiled.cols);
     cv::Mat figure;
     cv::vconcat(tiled, bar, figure);
     const std::string key = RadiusKey(radius);
-    figure = report::chart::WithTitle(figure, "Benchmark 2, dual-arm: r = " + Format("%.0f", radius * kMmPerM) +
-                                         " mm sphere, Lambert cylindrical equal-area map");
+    figure = report::chart::WithTitle(
+        figure, "Benchmark 2, dual-arm: r = " + Format("%.0f", radius * kMmPerM) +
+                    " mm sphere, Lambert cylindrical equal-area map");
     report::chart::WritePng(out_dir / ("dual_arm_" + key + ".png"), figure);
     figures.push_back({"dual_arm_" + key + ".png",
                        "Benchmark 2, r = " + Format("%.0f", radius * kMmPerM) +
@@ -418,12 +433,14 @@ std::vector<Figure> WriteFigures(const BenchResult& result, const std::filesyste
   }
   std::vector<cv::Mat> spiral_panels;
   for (const Method* method : usable) spiral_panels.push_back(SpiralPanel(result, *method));
-  report::chart::WritePng(out_dir / "spiral_3d.png",
-                 report::chart::WithTitle(report::chart::Tile(spiral_panels, 3),
-                                 "Benchmark 3, spiral: kinematic and camera trajectories in W"));
-  figures.push_back({"spiral_3d.png",
-                     "Benchmark 3: PSM1's trajectory from its kinematics (blue) and from the camera "
-                     "(red), both mapped into W by each method, and the truth (black)."});
+  report::chart::WritePng(
+      out_dir / "spiral_3d.png",
+      report::chart::WithTitle(report::chart::Tile(spiral_panels, 3),
+                               "Benchmark 3, spiral: kinematic and camera trajectories in W"));
+  figures.push_back(
+      {"spiral_3d.png",
+       "Benchmark 3: PSM1's trajectory from its kinematics (blue) and from the camera "
+       "(red), both mapped into W by each method, and the truth (black)."});
   const cv::Mat reprojection = ReprojectionFigure(result);
   if (!reprojection.empty()) {
     report::chart::WritePng(out_dir / "spiral_reprojection.png", reprojection);

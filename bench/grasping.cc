@@ -90,7 +90,8 @@ GraspingResult RunGrasping(BenchCell& cell, CameraMeasurements& measurements,
         observation.X_BkK = rig.arm(kEcm).measured_cp().X_BTip;
         observation.X_WC_true = cell.TrueCameraInW();
         observation.ring = measurements.MeasureRing(cell);
-        std::vector<GraspRow> rows = ReachObservedRing(cell, methods, observation, options.arms, options.ready_jp);
+        std::vector<GraspRow> rows =
+            ReachObservedRing(cell, methods, observation, options.arms, options.ready_jp);
         result.rows.insert(result.rows.end(), rows.begin(), rows.end());
         result.observations.push_back(std::move(observation));
         if (progress) progress(stage, ++done, total);

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "bench/cell.h"
-#include "vision/object_finders.h"
 #include "bench/methods.h"
+#include "vision/object_finders.h"
 
 namespace rigidcal::bench {
 
@@ -43,7 +43,8 @@ struct GraspRow {
   int ecm_pose = 0, location = 0, reach = 0;
   std::string method, arm;
   bool reached = false;
-  std::string reason;  ///< Why no error was measured (method unusable, ring not found, unreachable).
+  std::string
+      reason;  ///< Why no error was measured (method unusable, ring not found, unreachable).
   Eigen::Vector3d p_W_goal = Eigen::Vector3d::Zero();  ///< Where the method puts the ring, in W.
   Eigen::Vector3d p_W_tip_true = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W_ring_true = Eigen::Vector3d::Zero();
@@ -65,10 +66,10 @@ struct GraspRow {
 /// where it starts decides the joints it ends at, and with them the arm's kinematic error). Rows in
 /// method order, then arm order. An unusable method, a ring
 /// that was not found and an unreachable goal are rows with reached = false and the reason.
-std::vector<GraspRow> ReachObservedRing(BenchCell& cell, const std::vector<Method>& methods,
-                                        const RingObservation& observation,
-                                        const std::vector<std::string>& arms,
-                                        const std::map<std::string, Eigen::VectorXd>& ready_jp = {});
+std::vector<GraspRow> ReachObservedRing(
+    BenchCell& cell, const std::vector<Method>& methods, const RingObservation& observation,
+    const std::vector<std::string>& arms,
+    const std::map<std::string, Eigen::VectorXd>& ready_jp = {});
 
 /// The PSMs' start of every reach: joints at zero, inserted 0.12 m (the IK's seed away from the
 /// RCM, where a PSM's Jacobian is singular).

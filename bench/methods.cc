@@ -17,8 +17,7 @@ Eigen::Vector3d Method::CameraPointInW(const Eigen::Isometry3d& X_BkK,
   return CameraPoseInW(X_BkK) * p_C;
 }
 
-Eigen::Vector3d Method::WorldPointInBase(const std::string& arm,
-                                         const Eigen::Vector3d& p_W) const {
+Eigen::Vector3d Method::WorldPointInBase(const std::string& arm, const Eigen::Vector3d& p_W) const {
   const auto found = X_WB.find(arm);
   if (found == X_WB.end()) throw std::out_of_range("method " + name + " has no X_WB of " + arm);
   return found->second.inverse() * p_W;
@@ -52,8 +51,10 @@ std::string ArmMethodFor(const std::string& hand_eye_method) {
 std::string SetupOf(const std::string& hand_eye_method, const dataset::Estimate& estimate) {
   int captures = 0;
   for (const auto& [key, value] : estimate.diagnostics) {
-    if (key == "setup" && std::holds_alternative<std::string>(value)) return std::get<std::string>(value);
-    if (key == "captures_used" && std::holds_alternative<int>(value)) captures = std::get<int>(value);
+    if (key == "setup" && std::holds_alternative<std::string>(value))
+      return std::get<std::string>(value);
+    if (key == "captures_used" && std::holds_alternative<int>(value))
+      captures = std::get<int>(value);
   }
   if (hand_eye_method == "rigidcal" || hand_eye_method == "rigidcal_procrustes" ||
       hand_eye_method == "rigidcal_colour_range") {

@@ -11,10 +11,10 @@
 
 #include "bench/seeds.h"
 #include "calib/units.h"
-#include "report/statistics.h"
 #include "dataset/calibration_file.h"
 #include "dataset/csv.h"
 #include "dataset/files.h"
+#include "report/statistics.h"
 #include "sim/config.h"
 
 namespace rigidcal::bench {
@@ -41,7 +41,9 @@ json StatsJson(const std::vector<double>& errors_m) {
   return {{"max_mm", s.max_mm}, {"mean_mm", s.mean_mm}, {"std_mm", s.std_mm}, {"count", s.count}};
 }
 
-std::string RadiusKey(double radius_m) { return "r" + std::to_string(std::lround(radius_m * kMmPerM)); }
+std::string RadiusKey(double radius_m) {
+  return "r" + std::to_string(std::lround(radius_m * kMmPerM));
+}
 
 /// Which score of a reach a grasping section holds.
 enum class GraspScore { kTruth, kKnownLocation };
@@ -187,8 +189,10 @@ json MetaJson(const BenchResult& result, double report_seconds) {
                        {"centre_height_mm", o.dual_arm.centre_height_m * kMmPerM},
                        {"plane_step_deg", o.dual_arm.plane_step_deg},
                        {"circle_step_deg", o.dual_arm.circle_step_deg}};
-  bench["spiral"] = {{"frames", o.spiral.frames}, {"k_mm", o.spiral.k_m * kMmPerM},
-                     {"w_rad", o.spiral.w_rad}, {"t_start", o.spiral.t_start},
+  bench["spiral"] = {{"frames", o.spiral.frames},
+                     {"k_mm", o.spiral.k_m * kMmPerM},
+                     {"w_rad", o.spiral.w_rad},
+                     {"t_start", o.spiral.t_start},
                      {"t_end", o.spiral.t_end}};
   meta["bench"] = bench;
   json timings = json::object();
@@ -220,10 +224,10 @@ std::string CsvText(std::string text) {
 }
 
 std::string GraspingCsv(const GraspingResult& grasping) {
-  std::string text = dataset::CsvLine(
-      {"ecm_pose", "location", "reach", "method", "arm", "reached", "error_mm", "goal_x_mm",
-       "goal_y_mm", "goal_z_mm", "tip_x_mm", "tip_y_mm", "tip_z_mm", "ring_x_mm", "ring_y_mm",
-       "ring_z_mm", "known_location_error_mm", "reason"});
+  std::string text = dataset::CsvLine({"ecm_pose", "location", "reach", "method", "arm", "reached",
+                                       "error_mm", "goal_x_mm", "goal_y_mm", "goal_z_mm",
+                                       "tip_x_mm", "tip_y_mm", "tip_z_mm", "ring_x_mm", "ring_y_mm",
+                                       "ring_z_mm", "known_location_error_mm", "reason"});
   for (const GraspRow& r : grasping.rows) {
     const bool goal = r.reached || r.reason.rfind("unreachable", 0) == 0;
     text += dataset::CsvLine(
@@ -231,8 +235,8 @@ std::string GraspingCsv(const GraspingResult& grasping) {
          r.method, r.arm, r.reached ? "1" : "0", Mm(r.error_m), goal ? Mm(r.p_W_goal.x()) : "",
          goal ? Mm(r.p_W_goal.y()) : "", goal ? Mm(r.p_W_goal.z()) : "",
          r.reached ? Mm(r.p_W_tip_true.x()) : "", r.reached ? Mm(r.p_W_tip_true.y()) : "",
-         r.reached ? Mm(r.p_W_tip_true.z()) : "", Mm(r.p_W_ring_true.x()),
-         Mm(r.p_W_ring_true.y()), Mm(r.p_W_ring_true.z()), Mm(r.known_location_error_m),
+         r.reached ? Mm(r.p_W_tip_true.z()) : "", Mm(r.p_W_ring_true.x()), Mm(r.p_W_ring_true.y()),
+         Mm(r.p_W_ring_true.z()), Mm(r.known_location_error_m),
          r.reached ? "" : CsvText(r.reason)});
   }
   return text;
@@ -242,25 +246,23 @@ std::string ObservationsCsv(const BenchResult& result) {
   std::string text = dataset::CsvLine({"benchmark", "ecm_pose", "location", "reach", "found",
                                        "ring_points", "board_points", "fit_rms_mm",
                                        "finder_error_mm", "p_C_x_mm", "p_C_y_mm", "p_C_z_mm"});
-  for (const auto& [name, grasping] :
-       std::vector<std::pair<std::string, const GraspingResult*>>{{"grasping", &result.grasping},
-                                                                   {"moving_ecm", &result.moving_ecm}}) {
+  for (const auto& [name, grasping] : std::vector<std::pair<std::string, const GraspingResult*>>{
+           {"grasping", &result.grasping}, {"moving_ecm", &result.moving_ecm}}) {
     for (const RingObservation& o : grasping->observations) {
-      text += dataset::CsvLine({name, std::to_string(o.ecm_pose + 1), std::to_string(o.location),
-                                std::to_string(o.reach), o.ring.found ? "1" : "0",
-                                std::to_string(o.ring.ring_points),
-                                std::to_string(o.ring.board_points), Mm(o.ring.fit_rms_m),
-                                Mm(o.finder_error_m()), Mm(o.ring.p_C.x()), Mm(o.ring.p_C.y()),
-                                Mm(o.ring.p_C.z())});
+      text += dataset::CsvLine(
+          {name, std::to_string(o.ecm_pose + 1), std::to_string(o.location),
+           std::to_string(o.reach), o.ring.found ? "1" : "0", std::to_string(o.ring.ring_points),
+           std::to_string(o.ring.board_points), Mm(o.ring.fit_rms_m), Mm(o.finder_error_m()),
+           Mm(o.ring.p_C.x()), Mm(o.ring.p_C.y()), Mm(o.ring.p_C.z())});
     }
   }
   return text;
 }
 
 std::string DualArmCsv(const BenchResult& result) {
-  std::string text = dataset::CsvLine(
-      {"method", "radius_mm", "plane_deg", "circle_deg", "longitude_deg", "sin_latitude",
-       "reached", "d_x_mm", "d_y_mm", "d_z_mm", "deviation_mm", "reason"});
+  std::string text = dataset::CsvLine({"method", "radius_mm", "plane_deg", "circle_deg",
+                                       "longitude_deg", "sin_latitude", "reached", "d_x_mm",
+                                       "d_y_mm", "d_z_mm", "deviation_mm", "reason"});
   for (const DualArmRow& r : result.dual_arm) {
     const Eigen::Vector3d d = r.p_W_E1 - r.p_W_E2;
     char angle[64];
@@ -277,7 +279,9 @@ std::string DualArmCsv(const BenchResult& result) {
                    : "method unusable";
     }
     // Micrometres are enough here (the file is the largest of the outputs).
-    const auto um = [](double m) { return std::isfinite(m) ? Fixed(m * kMmPerM, 3) : std::string(); };
+    const auto um = [](double m) {
+      return std::isfinite(m) ? Fixed(m * kMmPerM, 3) : std::string();
+    };
     text += dataset::CsvLine({r.method, Fixed(r.waypoint.radius_m * kMmPerM, 0),
                               Fixed(r.waypoint.plane_deg, 0), Fixed(r.waypoint.circle_deg, 0),
                               angle, latitude, r.reached ? "1" : "0", r.reached ? um(d.x()) : "",
@@ -288,10 +292,10 @@ std::string DualArmCsv(const BenchResult& result) {
 }
 
 std::string SpiralRowsCsv(const std::vector<SpiralRow>& rows) {
-  std::string text = dataset::CsvLine(
-      {"method", "frame", "measured", "kin_x_mm", "kin_y_mm", "kin_z_mm", "cam_x_mm", "cam_y_mm",
-       "cam_z_mm", "true_x_mm", "true_y_mm", "true_z_mm", "kinematic_vs_camera_mm",
-       "kinematic_vs_true_mm", "camera_vs_true_mm", "reason"});
+  std::string text = dataset::CsvLine({"method", "frame", "measured", "kin_x_mm", "kin_y_mm",
+                                       "kin_z_mm", "cam_x_mm", "cam_y_mm", "cam_z_mm", "true_x_mm",
+                                       "true_y_mm", "true_z_mm", "kinematic_vs_camera_mm",
+                                       "kinematic_vs_true_mm", "camera_vs_true_mm", "reason"});
   for (const SpiralRow& r : rows) {
     const bool kin = std::isfinite(r.kinematic_vs_true_m);
     text += dataset::CsvLine(
@@ -299,8 +303,8 @@ std::string SpiralRowsCsv(const std::vector<SpiralRow>& rows) {
          kin ? Mm(r.p_W_kinematic.x()) : "", kin ? Mm(r.p_W_kinematic.y()) : "",
          kin ? Mm(r.p_W_kinematic.z()) : "", r.measured ? Mm(r.p_W_camera.x()) : "",
          r.measured ? Mm(r.p_W_camera.y()) : "", r.measured ? Mm(r.p_W_camera.z()) : "",
-         Mm(r.p_W_true.x()), Mm(r.p_W_true.y()), Mm(r.p_W_true.z()),
-         Mm(r.kinematic_vs_camera_m), Mm(r.kinematic_vs_true_m), Mm(r.camera_vs_true_m),
+         Mm(r.p_W_true.x()), Mm(r.p_W_true.y()), Mm(r.p_W_true.z()), Mm(r.kinematic_vs_camera_m),
+         Mm(r.kinematic_vs_true_m), Mm(r.camera_vs_true_m),
          r.measured ? "" : r.reason.substr(0, r.reason.find(':'))});
   }
   return text;
@@ -312,20 +316,19 @@ std::string SpiralCentroidCsv(const BenchResult& result) {
 }
 
 std::string CalibrationCsv(const BenchResult& result) {
-  std::string text = dataset::CsvLine({"transform", "method", "usable", "rotation_deg",
-                                       "translation_mm", "board_points_rms_mm",
-                                       "predicted_board_points_rms_mm", "reason"});
+  std::string text =
+      dataset::CsvLine({"transform", "method", "usable", "rotation_deg", "translation_mm",
+                        "board_points_rms_mm", "predicted_board_points_rms_mm", "reason"});
   for (const scenarios::ErrorRow& r : result.calibration_errors) {
     std::string reason = r.reason;
     for (char& c : reason) c = c == ',' ? ';' : c;
-    text += dataset::CsvLine({r.transform, r.method, r.usable ? "1" : "0",
-                              r.usable ? Fixed(r.rotation_deg, 5) : "",
-                              r.usable ? Fixed(r.translation_mm, 4) : "",
-                              std::isfinite(r.board_points_rms_mm) ? Fixed(r.board_points_rms_mm, 4) : "",
-                              std::isfinite(r.predicted_board_points_rms_mm)
-                                  ? Fixed(r.predicted_board_points_rms_mm, 4)
-                                  : "",
-                              reason});
+    text += dataset::CsvLine(
+        {r.transform, r.method, r.usable ? "1" : "0", r.usable ? Fixed(r.rotation_deg, 5) : "",
+         r.usable ? Fixed(r.translation_mm, 4) : "",
+         std::isfinite(r.board_points_rms_mm) ? Fixed(r.board_points_rms_mm, 4) : "",
+         std::isfinite(r.predicted_board_points_rms_mm) ? Fixed(r.predicted_board_points_rms_mm, 4)
+                                                        : "",
+         reason});
   }
   return text;
 }
@@ -336,10 +339,11 @@ std::string CalibrationCsv(const BenchResult& result) {
 // calibration.yaml are seed 1's)".
 std::string SeedsText(const BenchResult& result) {
   if (result.seeds.empty()) return "seed " + std::to_string(result.options.seed);
-  return "seeds " + std::to_string(result.seeds.front()) + ".." + std::to_string(result.seeds.back()) +
-         " (" + std::to_string(result.seeds.size()) +
+  return "seeds " + std::to_string(result.seeds.front()) + ".." +
+         std::to_string(result.seeds.back()) + " (" + std::to_string(result.seeds.size()) +
          " independent cells, pooled: every table is over all their trials; the figures and "
-         "calibration.yaml are seed " + std::to_string(result.seeds.front()) + "'s)";
+         "calibration.yaml are seed " +
+         std::to_string(result.seeds.front()) + "'s)";
 }
 
 // A table's method cell: the row's name and the setup its X_KC came from (bench/methods.h SetupOf),
@@ -362,10 +366,11 @@ void SeedTable(std::ostringstream& md, const BenchResult& result, const json& se
   for (const Method& method : result.methods) {
     const json& e = radius.empty() ? section.at(method.name) : section.at(method.name).at(radius);
     std::vector<double> values;
-    for (const json& v : e.at("per_seed_mean_mm")) values.push_back(v.is_number() ? v.get<double>() : NAN);
+    for (const json& v : e.at("per_seed_mean_mm"))
+      values.push_back(v.is_number() ? v.get<double>() : NAN);
     const report::MeanInterval over = report::MeanInterval95(values);
-    md << "| " << MethodLabel(method) << " | " << Fixed(over.mean) << " | " << IntervalText(e.at("mean_ci95_mm"))
-       << " | ";
+    md << "| " << MethodLabel(method) << " | " << Fixed(over.mean) << " | "
+       << IntervalText(e.at("mean_ci95_mm")) << " | ";
     if (e.contains("paired_diff_vs_rigidcal_mm")) {
       const json& d = e["paired_diff_vs_rigidcal_mm"];
       md << (d.at("mean").is_number() ? Fixed(d["mean"].get<double>()) : "-") << " | "
@@ -381,7 +386,9 @@ void SeedSection(std::ostringstream& md, const BenchResult& result, const json& 
   md << "## Over seeds: intervals and paired differences\n\n"
      << "Each seed is an independent simulated cell (its own kinematic error, bases, noise and "
         "calibration). The mean over seeds is the mean of the seeds' means with its 95 % interval "
-        "(Student t over " << result.seeds.size() << " seeds); the paired difference is each "
+        "(Student t over "
+     << result.seeds.size()
+     << " seeds); the paired difference is each "
         "method's mean minus `rigidcal`'s on the same seed, so an interval that excludes 0 says "
         "the two methods differ on cells like these.\n\n";
   md << "### 1. Grasping\n\n";
@@ -417,8 +424,9 @@ void GraspingTable(std::ostringstream& md, const BenchResult& result, const json
   for (const Method& method : result.methods) {
     const json& e = section.at(method.name);
     const auto arm_mean = [&](const char* arm) {
-      return e.contains("per_arm") && e["per_arm"].contains(arm) ? Cell(e["per_arm"][arm], "mean_mm")
-                                                                  : "-";
+      return e.contains("per_arm") && e["per_arm"].contains(arm)
+                 ? Cell(e["per_arm"][arm], "mean_mm")
+                 : "-";
     };
     std::string note = UnusableNote(e);
     if (note.empty() && e.at("not_measured").get<int>() > 0)
@@ -432,8 +440,8 @@ void GraspingTable(std::ostringstream& md, const BenchResult& result, const json
 void SpiralTable(std::ostringstream& md, const BenchResult& result, const json& section) {
   for (const Method& method : result.methods) {
     const json& e = section.at(method.name);
-    md << "| " << MethodLabel(method) << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm") << " | "
-       << Cell(e, "std_mm") << " | " << Cell(e.at("kinematic_vs_true"), "mean_mm") << " | "
+    md << "| " << MethodLabel(method) << " | " << Cell(e, "max_mm") << " | " << Cell(e, "mean_mm")
+       << " | " << Cell(e, "std_mm") << " | " << Cell(e.at("kinematic_vs_true"), "mean_mm") << " | "
        << Cell(e.at("camera_vs_true"), "mean_mm") << " | " << Cell(e.at("camera_vs_true"), "max_mm")
        << " | " << e.at("count").get<int>() << " | " << UnusableNote(e) << " |\n";
   }
@@ -450,8 +458,7 @@ json SummaryJson(const BenchResult& result, double report_seconds) {
   summary["spiral"] = SpiralJson(result, result.spiral.rows);
   summary["spiral_centroid"] = SpiralJson(result, result.spiral.centroid_rows);
   summary["moving_ecm"] = GraspingJson(result, result.moving_ecm, true);
-  summary["calibration"] =
-      scenarios::ErrorsJson(result.calibration_errors, {})["errors"];
+  summary["calibration"] = scenarios::ErrorsJson(result.calibration_errors, {})["errors"];
   summary["finders"] = FindersJson(result);
   summary["meta"] = MetaJson(result, report_seconds);
   return summary;
@@ -508,9 +515,11 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
         predicted.push_back(r->predicted_board_points_rms_mm);
       }
       const int unusable = static_cast<int>(rows[key].size() - rotation.size());
-      md << "| " << key.first << " | " << key.second << " | " << Fixed(report::SampleStatsOf(rotation).mean, 4)
-         << " | " << Fixed(report::SampleStatsOf(translation).mean, 3) << " | "
-         << Fixed(report::SampleStatsOf(board).mean) << " | " << Fixed(report::SampleStatsOf(predicted).mean) << " | "
+      md << "| " << key.first << " | " << key.second << " | "
+         << Fixed(report::SampleStatsOf(rotation).mean, 4) << " | "
+         << Fixed(report::SampleStatsOf(translation).mean, 3) << " | "
+         << Fixed(report::SampleStatsOf(board).mean) << " | "
+         << Fixed(report::SampleStatsOf(predicted).mean) << " | "
          << (unusable ? "unusable on " + std::to_string(unusable) + " seeds" : "") << " |\n";
     }
     md << "\n(Means over the seeds where the estimate was usable; every seed's row is in "
@@ -581,7 +590,8 @@ std::string ReportMarkdown(const BenchResult& result, const json& summary,
      << " reaches each (fewer reaches than benchmark 1, to keep the rendering short).\n\n";
   GraspingTable(md, result, summary.at("moving_ecm"));
   md << "\nMean per ECM pose [mm]:\n\n| method |";
-  for (size_t p = 0; p < result.options.moving_ecm.ecm_jp.size(); ++p) md << " pose " << p + 1 << " |";
+  for (size_t p = 0; p < result.options.moving_ecm.ecm_jp.size(); ++p)
+    md << " pose " << p + 1 << " |";
   md << "\n| --- |";
   for (size_t p = 0; p < result.options.moving_ecm.ecm_jp.size(); ++p) md << " ---: |";
   md << "\n";
@@ -661,7 +671,8 @@ std::string PooledCsv(const std::vector<BenchResult>& per_seed,
 std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
   std::string text = "seed,benchmark,method,radius_mm,mean_mm,max_mm,count\n";
   const auto number = [](const json& v) {  // empty where nothing was measured, as the other CSVs
-    return v.is_number() && std::isfinite(v.get<double>()) ? Fixed(v.get<double>(), 4) : std::string();
+    return v.is_number() && std::isfinite(v.get<double>()) ? Fixed(v.get<double>(), 4)
+                                                           : std::string();
   };
   for (const BenchResult& result : per_seed) {
     const json summary = SummaryJson(result, 0);
@@ -676,8 +687,8 @@ std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
     for (const auto& [method, e] : summary.at("dual_arm").items()) {
       for (double r : result.options.dual_arm.radii_m) {
         const json& stats = e.at(RadiusKey(r));
-        text += seed + ",dual_arm," + method + "," + std::to_string(std::lround(r * kMmPerM)) + "," +
-                number(stats.at("mean_mm")) + "," + number(stats.at("max_mm")) + "," +
+        text += seed + ",dual_arm," + method + "," + std::to_string(std::lround(r * kMmPerM)) +
+                "," + number(stats.at("mean_mm")) + "," + number(stats.at("max_mm")) + "," +
                 std::to_string(stats.at("count").get<int>()) + "\n";
       }
     }
@@ -687,19 +698,25 @@ std::string PerSeedCsv(const std::vector<BenchResult>& per_seed) {
 
 }  // namespace
 
-json WriteSeedsOutputs(const std::vector<BenchResult>& per_seed, const std::filesystem::path& out_dir) {
+json WriteSeedsOutputs(const std::vector<BenchResult>& per_seed,
+                       const std::filesystem::path& out_dir) {
   const auto start = std::chrono::steady_clock::now();
   const BenchResult pooled = PoolSeeds(per_seed);
   std::filesystem::create_directories(out_dir);
-  dataset::WriteFileAtomically(out_dir / "grasping.csv",
-                               PooledCsv(per_seed, [](const BenchResult& r) { return GraspingCsv(r.grasping); }));
-  dataset::WriteFileAtomically(out_dir / "moving_ecm.csv",
-                               PooledCsv(per_seed, [](const BenchResult& r) { return GraspingCsv(r.moving_ecm); }));
-  dataset::WriteFileAtomically(out_dir / "ring_observations.csv", PooledCsv(per_seed, ObservationsCsv));
+  dataset::WriteFileAtomically(
+      out_dir / "grasping.csv",
+      PooledCsv(per_seed, [](const BenchResult& r) { return GraspingCsv(r.grasping); }));
+  dataset::WriteFileAtomically(
+      out_dir / "moving_ecm.csv",
+      PooledCsv(per_seed, [](const BenchResult& r) { return GraspingCsv(r.moving_ecm); }));
+  dataset::WriteFileAtomically(out_dir / "ring_observations.csv",
+                               PooledCsv(per_seed, ObservationsCsv));
   dataset::WriteFileAtomically(out_dir / "dual_arm.csv", PooledCsv(per_seed, DualArmCsv));
   dataset::WriteFileAtomically(out_dir / "spiral.csv", PooledCsv(per_seed, SpiralCsv));
-  dataset::WriteFileAtomically(out_dir / "spiral_centroid.csv", PooledCsv(per_seed, SpiralCentroidCsv));
-  dataset::WriteFileAtomically(out_dir / "calibration_errors.csv", PooledCsv(per_seed, CalibrationCsv));
+  dataset::WriteFileAtomically(out_dir / "spiral_centroid.csv",
+                               PooledCsv(per_seed, SpiralCentroidCsv));
+  dataset::WriteFileAtomically(out_dir / "calibration_errors.csv",
+                               PooledCsv(per_seed, CalibrationCsv));
   dataset::WriteFileAtomically(out_dir / "per_seed.csv", PerSeedCsv(per_seed));
   dataset::WriteFileAtomically(out_dir / "calibration.yaml",
                                dataset::CalibrationYamlText(per_seed.front().calibration));

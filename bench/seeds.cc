@@ -90,7 +90,8 @@ BenchResult PoolSeeds(const std::vector<BenchResult>& per_seed) {
     Append(&pooled.spiral.centroid_rows, result.spiral.centroid_rows);
     Append(&pooled.calibration_errors, result.calibration_errors);
     for (const std::string& failure : result.calibration_failures) {
-      pooled.calibration_failures.push_back("seed " + std::to_string(result.options.seed) + ": " + failure);
+      pooled.calibration_failures.push_back("seed " + std::to_string(result.options.seed) + ": " +
+                                            failure);
     }
     for (const auto& [stage, seconds] : result.timings_s) {
       bool found = false;
@@ -113,8 +114,8 @@ BenchResult PoolSeeds(const std::vector<BenchResult>& per_seed) {
     for (const Method& method : result.methods) {
       if (method.usable) continue;
       std::string& reasons = unusable[method.name];
-      reasons += (reasons.empty() ? "" : "; ") + ("seed " + std::to_string(result.options.seed)) + ": " +
-                 method.reason;
+      reasons += (reasons.empty() ? "" : "; ") + ("seed " + std::to_string(result.options.seed)) +
+                 ": " + method.reason;
     }
   }
   for (Method& method : pooled.methods) {
@@ -133,7 +134,8 @@ void AddSeedStatistics(const std::vector<BenchResult>& per_seed, json* summary) 
     if (!summary->contains(section)) continue;
     for (auto& [method, entry] : (*summary)[section].items()) {
       const json::json_pointer at = json::json_pointer("/" + std::string(section)) / method;
-      const json::json_pointer reference = json::json_pointer("/" + std::string(section)) / kReference;
+      const json::json_pointer reference =
+          json::json_pointer("/" + std::string(section)) / kReference;
       const bool is_reference = method == kReference;
       if (std::string(section) != "dual_arm") {
         AddTo(&entry, summaries, at, reference, is_reference);
@@ -150,7 +152,8 @@ void AddSeedStatistics(const std::vector<BenchResult>& per_seed, json* summary) 
 std::vector<BenchResult> RunSeeds(const BenchOptions& options, std::uint64_t first, int count,
                                   int threads, const std::filesystem::path& work_dir,
                                   const ProgressFn& progress) {
-  if (count < 1 || threads < 1) throw std::invalid_argument("RunSeeds: count and threads must be >= 1");
+  if (count < 1 || threads < 1)
+    throw std::invalid_argument("RunSeeds: count and threads must be >= 1");
   std::vector<BenchResult> results(static_cast<size_t>(count));
   std::atomic<int> next{0};
   std::atomic<bool> failed{false};
@@ -161,7 +164,8 @@ std::vector<BenchResult> RunSeeds(const BenchOptions& options, std::uint64_t fir
     for (int i; !failed && (i = next++) < count;) {
       BenchOptions seed_options = options;
       seed_options.seed = first + static_cast<std::uint64_t>(i);
-      const std::filesystem::path seed_dir = work_dir / ("seed-" + std::to_string(seed_options.seed));
+      const std::filesystem::path seed_dir =
+          work_dir / ("seed-" + std::to_string(seed_options.seed));
       try {
         results[static_cast<size_t>(i)] = RunBench(seed_options, seed_dir);
       } catch (...) {

@@ -52,8 +52,8 @@ vision::RingGeometry SimulatedCell::ring() const {
 Eigen::Vector3d SimulatedCell::RingLocationInW(int location) const {
   const sim::CellConfig& cell = simulator_.config().cell;
   if (location < 1 || location > ring_location_count()) {
-    throw std::invalid_argument("RingLocationInW: location " + std::to_string(location) + " is not 1..." +
-                                std::to_string(ring_location_count()));
+    throw std::invalid_argument("RingLocationInW: location " + std::to_string(location) +
+                                " is not 1..." + std::to_string(ring_location_count()));
   }
   const Eigen::Vector2d& xy = cell.ring_locations[static_cast<size_t>(location - 1)];
   // The ring's centre (on the tube's centre-line plane) lies half a tube above the board.

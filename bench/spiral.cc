@@ -11,9 +11,9 @@ namespace rigidcal::bench {
 std::vector<Eigen::Vector3d> SpiralWaypoints(const SpiralOptions& options) {
   std::vector<Eigen::Vector3d> waypoints;
   for (int i = 0; i < options.frames; ++i) {
-    const double t = options.frames == 1
-                         ? options.t_start
-                         : options.t_start + (options.t_end - options.t_start) * i / (options.frames - 1);
+    const double t = options.frames == 1 ? options.t_start
+                                         : options.t_start + (options.t_end - options.t_start) * i /
+                                                                 (options.frames - 1);
     const double kt = options.k_m * t;
     waypoints.emplace_back(kt * std::cos(options.w_rad * t), kt * std::sin(options.w_rad * t), kt);
   }
@@ -55,8 +55,7 @@ SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame, SpiralFin
 
 SpiralResult RunSpiral(BenchCell& cell, const std::vector<Method>& methods,
                        const SpiralOptions& options, const Eigen::VectorXd& park_psm2_jp,
-                       const Eigen::VectorXd& ready_psm1_jp,
-                       const ProgressFn& progress) {
+                       const Eigen::VectorXd& ready_psm1_jp, const ProgressFn& progress) {
   ImageMeasurements images;
   return RunSpiral(cell, images, methods, options, park_psm2_jp, ready_psm1_jp, progress);
 }

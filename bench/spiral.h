@@ -16,17 +16,17 @@
 #include <vector>
 
 #include "bench/cell.h"
-#include "vision/object_finders.h"
 #include "bench/methods.h"
+#include "vision/object_finders.h"
 
 namespace rigidcal::bench {
 
 struct SpiralOptions {
   int frames = 80;
-  double k_m = 0.01;      ///< The spiral's k: metres per unit of t.
-  double w_rad = 4.712;   ///< The spiral's w: radians per unit of t (3 turns over t in 1..5).
-  double t_start = 1.0;   ///< z from k t_start = 10 mm ...
-  double t_end = 5.0;     ///< ... to k t_end = 50 mm.
+  double k_m = 0.01;     ///< The spiral's k: metres per unit of t.
+  double w_rad = 4.712;  ///< The spiral's w: radians per unit of t (3 turns over t in 1..5).
+  double t_start = 1.0;  ///< z from k t_start = 10 mm ...
+  double t_end = 5.0;    ///< ... to k t_end = 50 mm.
 };
 
 /// The spiral's waypoints in W, `frames` of them evenly in t.
@@ -40,9 +40,10 @@ struct SpiralFrame {
   std::string reason;
   Eigen::Isometry3d X_B1E1 = Eigen::Isometry3d::Identity();  ///< PSM1's measured_cp.
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();   ///< The ECM's measured_cp.
-  vision::TipMarkerDetection marker;              ///< FindTipMarker (the sphere fit): the benchmark's finder.
-  vision::TipMarkerDetection marker_at_centroid;  ///< FindTipMarkerAtCentroid: the paper's observable.
-  Eigen::Vector3d p_W_true = Eigen::Vector3d::Zero();  ///< The marker's true centre.
+  vision::TipMarkerDetection marker;  ///< FindTipMarker (the sphere fit): the benchmark's finder.
+  vision::TipMarkerDetection
+      marker_at_centroid;  ///< FindTipMarkerAtCentroid: the paper's observable.
+  Eigen::Vector3d p_W_true = Eigen::Vector3d::Zero();           ///< The marker's true centre.
   Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< The camera's true pose.
   /// The finder's own error: |X_WC_true * p_C - p_W_true| (NaN when not found).
   double finder_error_m() const;
@@ -69,7 +70,7 @@ SpiralRow SpiralErrors(const Method& method, const SpiralFrame& frame,
 
 struct SpiralResult {
   std::vector<SpiralFrame> frames;
-  std::vector<SpiralRow> rows;  ///< Method by method, frame by frame (the sphere fit).
+  std::vector<SpiralRow> rows;           ///< Method by method, frame by frame (the sphere fit).
   std::vector<SpiralRow> centroid_rows;  ///< The same on the paper's centroid observable.
   /// The colour image of the middle frame (rgb8), for the reprojection figure.
   rig::RgbdFrame overlay_frame;
@@ -90,7 +91,6 @@ SpiralResult RunSpiral(BenchCell& cell, CameraMeasurements& measurements,
 /// The same on images (ImageMeasurements: a capture and FindTipMarker per frame).
 SpiralResult RunSpiral(BenchCell& cell, const std::vector<Method>& methods,
                        const SpiralOptions& options, const Eigen::VectorXd& park_psm2_jp,
-                       const Eigen::VectorXd& ready_psm1_jp,
-                       const ProgressFn& progress = {});
+                       const Eigen::VectorXd& ready_psm1_jp, const ProgressFn& progress = {});
 
 }  // namespace rigidcal::bench

@@ -66,9 +66,9 @@ OutlierRejection RejectHandEyeOutliers(const HandEyeMotions& motions,
                                        const Eigen::Isometry3d& X_KC) {
   const size_t m = motions.X_BkK.size();
   if (m != motions.X_CM.size() || m < 3) {
-    throw std::invalid_argument("RejectHandEyeOutliers: needs at least 3 captures with a pose each (" +
-                                std::to_string(m) + " ECM poses, " +
-                                std::to_string(motions.X_CM.size()) + " marker poses)");
+    throw std::invalid_argument(
+        "RejectHandEyeOutliers: needs at least 3 captures with a pose each (" + std::to_string(m) +
+        " ECM poses, " + std::to_string(motions.X_CM.size()) + " marker poses)");
   }
   OutlierRejection out;
   for (size_t j = 0; j < m; ++j) {
@@ -131,8 +131,8 @@ RefinedHandEye RefineHandEyeOnCorners(const CameraIntrinsics& camera,
     return out;
   }
   if (captures.size() < 3) {
-    s.reason = "the refinement needs at least 3 captures; there are " +
-               std::to_string(captures.size());
+    s.reason =
+        "the refinement needs at least 3 captures; there are " + std::to_string(captures.size());
     return out;
   }
   Problem problem{camera, captures};
@@ -166,12 +166,12 @@ RefinedHandEye RefineHandEyeOnCorners(const CameraIntrinsics& camera,
       Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
       d[k % 6] = kStep;
       const bool camera_part = k < 6;
-      const bool ok_plus = problem.Residuals(camera_part ? Perturbed(out.X_KC, d) : out.X_KC,
-                                             camera_part ? out.X_BkT : Perturbed(out.X_BkT, d),
-                                             &r_plus);
-      const bool ok_minus = problem.Residuals(camera_part ? Perturbed(out.X_KC, -d) : out.X_KC,
-                                              camera_part ? out.X_BkT : Perturbed(out.X_BkT, -d),
-                                              &r_minus);
+      const bool ok_plus =
+          problem.Residuals(camera_part ? Perturbed(out.X_KC, d) : out.X_KC,
+                            camera_part ? out.X_BkT : Perturbed(out.X_BkT, d), &r_plus);
+      const bool ok_minus =
+          problem.Residuals(camera_part ? Perturbed(out.X_KC, -d) : out.X_KC,
+                            camera_part ? out.X_BkT : Perturbed(out.X_BkT, -d), &r_minus);
       if (!ok_plus || !ok_minus) return false;
       J.col(k) = (r_plus - r_minus) / (2 * kStep);
     }

@@ -41,8 +41,8 @@ inline constexpr double kOutlierFloorTranslation_m = 5e-4;
 inline constexpr double kOutlierFloorRotation_rad = 0.05 * std::numbers::pi / 180.0;
 
 struct OutlierRejection {
-  std::vector<int> inliers;   ///< Indices of the kept captures, ascending.
-  std::vector<int> rejected;  ///< Indices of the rejected ones, ascending.
+  std::vector<int> inliers;                    ///< Indices of the kept captures, ascending.
+  std::vector<int> rejected;                   ///< Indices of the rejected ones, ascending.
   std::vector<double> translation_residual_m;  ///< Per capture, the median pair misfit.
   std::vector<double> rotation_residual_rad;
 };

@@ -69,12 +69,14 @@ void AddBenchCommand(CLI::App& app) {
       "summary.json,\n"
       "CSVs, report.md and PNG figures into the output folder.");
   command->add_option("--out", options->out, "output folder")->capture_default_str();
-  CLI::Option* seed = AddSeedOption(command, &options->seed, "random seed (the simulated cell and its noise)");
+  CLI::Option* seed =
+      AddSeedOption(command, &options->seed, "random seed (the simulated cell and its noise)");
   command
-      ->add_option("--seeds", options->seeds,
-                   "run seeds 1..N (independent cells) and report every figure over them: pooled\n"
-                   "max/mean/std, the 95 % interval of the mean over seeds, and each method minus rigidcal\n"
-                   "paired seed by seed (docs/benchmarks.md, \"Over seeds\")")
+      ->add_option(
+          "--seeds", options->seeds,
+          "run seeds 1..N (independent cells) and report every figure over them: pooled\n"
+          "max/mean/std, the 95 % interval of the mean over seeds, and each method minus rigidcal\n"
+          "paired seed by seed (docs/benchmarks.md, \"Over seeds\")")
       ->check(CLI::Range(2, 1000))
       ->excludes(seed);
   command->add_option("--threads", options->threads, "seeds run at once (with --seeds)")
@@ -95,8 +97,7 @@ void AddBenchCommand(CLI::App& app) {
         bench::DefaultBenchOptions(config, options->seed, options->quick);
     const std::filesystem::path out(options->out);
     const std::filesystem::path work =
-        std::filesystem::temp_directory_path() /
-        ("rigidcal-bench-" + std::to_string(::getpid()));
+        std::filesystem::temp_directory_path() / ("rigidcal-bench-" + std::to_string(::getpid()));
     std::filesystem::remove_all(work);
     ProgressLine progress;
     const auto report = [&progress](const std::string& stage, int done, int total) {
@@ -106,7 +107,8 @@ void AddBenchCommand(CLI::App& app) {
     std::vector<bench::BenchResult> per_seed;
     try {
       if (options->seeds > 0) {
-        per_seed = bench::RunSeeds(bench_options, 1, options->seeds, options->threads, work, report);
+        per_seed =
+            bench::RunSeeds(bench_options, 1, options->seeds, options->threads, work, report);
         result = bench::PoolSeeds(per_seed);
       } else {
         result = bench::RunBench(bench_options, work, report);
@@ -119,12 +121,14 @@ void AddBenchCommand(CLI::App& app) {
     std::filesystem::remove_all(work);
     progress.Update("report", 0, 1);
     dataset::StagedFolder staged(out, options->writing);
-    const nlohmann::json summary = per_seed.empty() ? bench::WriteBenchOutputs(result, staged.path())
-                                                    : bench::WriteSeedsOutputs(per_seed, staged.path());
+    const nlohmann::json summary = per_seed.empty()
+                                       ? bench::WriteBenchOutputs(result, staged.path())
+                                       : bench::WriteSeedsOutputs(per_seed, staged.path());
     staged.Commit();
     progress.Finish();
-    std::printf("%-22s %12s %12s %12s %12s%s\n", "method", "grasp_mean", "dual_r40_mean", "spiral_mean",
-                "moving_mean", per_seed.empty() ? "" : "   grasp_mean_ci95   grasp_minus_rigidcal (ci95)");
+    std::printf("%-22s %12s %12s %12s %12s%s\n", "method", "grasp_mean", "dual_r40_mean",
+                "spiral_mean", "moving_mean",
+                per_seed.empty() ? "" : "   grasp_mean_ci95   grasp_minus_rigidcal (ci95)");
     for (const bench::Method& method : result.methods) {
       const nlohmann::json& grasping = summary["grasping"][method.name];
       std::string over_seeds;
@@ -134,11 +138,13 @@ void AddBenchCommand(CLI::App& app) {
                      Mm(ci.is_array() ? ci[1] : nlohmann::json()) + "]";
         if (grasping.contains("paired_diff_vs_rigidcal_mm")) {
           const nlohmann::json& d = grasping["paired_diff_vs_rigidcal_mm"];
-          over_seeds += "   " + Mm(d["mean"]) + " [" + Mm(d["ci95"].is_array() ? d["ci95"][0] : nlohmann::json()) +
-                        ", " + Mm(d["ci95"].is_array() ? d["ci95"][1] : nlohmann::json()) + "]";
+          over_seeds += "   " + Mm(d["mean"]) + " [" +
+                        Mm(d["ci95"].is_array() ? d["ci95"][0] : nlohmann::json()) + ", " +
+                        Mm(d["ci95"].is_array() ? d["ci95"][1] : nlohmann::json()) + "]";
         }
       }
-      std::printf("%-22s %12s %12s %12s %12s%s%s\n", method.name.c_str(), Mm(grasping["mean_mm"]).c_str(),
+      std::printf("%-22s %12s %12s %12s %12s%s%s\n", method.name.c_str(),
+                  Mm(grasping["mean_mm"]).c_str(),
                   Mm(summary["dual_arm"][method.name]["r40"]["mean_mm"]).c_str(),
                   Mm(summary["spiral"][method.name]["mean_mm"]).c_str(),
                   Mm(summary["moving_ecm"][method.name]["mean_mm"]).c_str(), over_seeds.c_str(),

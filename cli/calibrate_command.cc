@@ -60,12 +60,16 @@ void PrintSummary(const dataset::CalibrationFile& file) {
 std::string DatasetPathFrom(const std::filesystem::path& calibration_file,
                             const std::filesystem::path& dataset_folder) {
   const std::filesystem::path from = std::filesystem::absolute(calibration_file).parent_path();
-  return std::filesystem::absolute(dataset_folder).lexically_normal().lexically_relative(from.lexically_normal()).generic_string();
+  return std::filesystem::absolute(dataset_folder)
+      .lexically_normal()
+      .lexically_relative(from.lexically_normal())
+      .generic_string();
 }
 
 }  // namespace
 
-CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons, const std::string& headline)
+CalibrationFailed::CalibrationFailed(const std::vector<std::string>& reasons,
+                                     const std::string& headline)
     : std::runtime_error(headline), reasons_(reasons), headline_(headline) {}
 
 void AddCalibrateCommand(CLI::App& app) {
@@ -96,17 +100,24 @@ void AddCalibrateCommand(CLI::App& app) {
                    "arm registration whose X_WB is selected")
       ->check(CLI::IsMember({scenarios::kArmMethodDotOne, scenarios::kArmMethodProcrustes}))
       ->capture_default_str();
-  command->add_option("--camera-method", options->calibrate.camera_method,
-                      "camera registration whose X_WC is selected: rigidcal (method.md Step 2.2, the marker\n"
-                      "centre on the depth plane) or rigidcal_colour_range (orientation from depth, range from\n"
-                      "colour: for a depth camera with an uncalibrated scale bias; needs images)")
-      ->check(CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange}))
+  command
+      ->add_option(
+          "--camera-method", options->calibrate.camera_method,
+          "camera registration whose X_WC is selected: rigidcal (method.md Step 2.2, the marker\n"
+          "centre on the depth plane) or rigidcal_colour_range (orientation from depth, range "
+          "from\n"
+          "colour: for a depth camera with an uncalibrated scale bias; needs images)")
+      ->check(
+          CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange}))
       ->capture_default_str();
   command->add_option("--report", options->report,
-                      "calibration report image (PNG: the marker, its axes, the generated dots and the board frame\n"
-                      "drawn on capture 0; default: calibration_report.png beside the output, when there are images)");
+                      "calibration report image (PNG: the marker, its axes, the generated dots and "
+                      "the board frame\n"
+                      "drawn on capture 0; default: calibration_report.png beside the output, when "
+                      "there are images)");
   command->add_option("--plausibility", options->plausibility,
-                      "the plausibility gates' bounds (YAML, docs/plausibility.md; default: models/plausibility.yaml's\n"
+                      "the plausibility gates' bounds (YAML, docs/plausibility.md; default: "
+                      "models/plausibility.yaml's\n"
                       "values, compiled in)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   AddOutputFlags(command, &options->writing);
@@ -115,8 +126,9 @@ void AddCalibrateCommand(CLI::App& app) {
       options->calibrate.plausibility = scenarios::ReadPlausibilityBounds(options->plausibility);
     }
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
-    const bool has_images = std::any_of(data.captures.begin(), data.captures.end(),
-                                        [](const dataset::Capture& capture) { return !capture.color_file.empty(); });
+    const bool has_images =
+        std::any_of(data.captures.begin(), data.captures.end(),
+                    [](const dataset::Capture& capture) { return !capture.color_file.empty(); });
     const std::filesystem::path output(options->output);
     std::filesystem::path report = options->report;
     if (report.empty() && has_images) report = output.parent_path() / "calibration_report.png";
@@ -135,8 +147,9 @@ void AddCalibrateCommand(CLI::App& app) {
         if (!file.empty()) std::filesystem::remove(file, ignored);
       }
     } temporary_guard{report_temporary};
-    const scenarios::MarkerPoses poses = has_images ? scenarios::MarkerPosesFromImages(data, report_temporary)
-                                                    : scenarios::MarkerPosesFromCaptures(data);
+    const scenarios::MarkerPoses poses =
+        has_images ? scenarios::MarkerPosesFromImages(data, report_temporary)
+                   : scenarios::MarkerPosesFromCaptures(data);
     scenarios::CalibrationOutcome outcome = scenarios::Calibrate(data, poses, options->calibrate);
     if (!outcome.failures.empty()) throw CalibrationFailed(outcome.failures);
     // The dataset as seen from the calibration file, so that `evaluate` finds it from anywhere.
@@ -150,7 +163,8 @@ void AddCalibrateCommand(CLI::App& app) {
     if (!options->quiet) {
       PrintSummary(outcome.file);
       std::printf("wrote %s\n", options->output.c_str());
-      if (!report.empty() && std::filesystem::exists(report)) std::printf("wrote %s\n", report.c_str());
+      if (!report.empty() && std::filesystem::exists(report))
+        std::printf("wrote %s\n", report.c_str());
     }
   });
 }

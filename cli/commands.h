@@ -19,8 +19,9 @@ namespace rigidcal::cli {
 /// evaluate, the calibration's estimates disagree). main() prints the headline, then each reason.
 class CalibrationFailed : public std::runtime_error {
  public:
-  explicit CalibrationFailed(const std::vector<std::string>& reasons,
-                             const std::string& headline = "the calibration could not be made, nothing was written");
+  explicit CalibrationFailed(
+      const std::vector<std::string>& reasons,
+      const std::string& headline = "the calibration could not be made, nothing was written");
   const std::vector<std::string>& reasons() const { return reasons_; }
   const std::string& headline() const { return headline_; }
 
@@ -46,7 +47,7 @@ void AddBenchCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
-void AddRecordCommand(CLI::App& app);   // the ROS 1 backend; says so when built without it
+void AddRecordCommand(CLI::App& app);  // the ROS 1 backend; says so when built without it
 void AddSimNodeCommand(CLI::App& app);
 
 }  // namespace rigidcal::cli

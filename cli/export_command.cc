@@ -206,9 +206,13 @@ void AddExportCommand(CLI::App& app) {
     }
     // Where it writes, checked before anything is read or computed.
     dataset::OutputPlan plan(options->writing);
-    plan.Reads(options->calibration).Reads(options->camera).Reads(options->system).Reads(options->console);
+    plan.Reads(options->calibration)
+        .Reads(options->camera)
+        .Reads(options->system)
+        .Reads(options->console);
     if (!options->output.empty()) plan.WritesFile(options->output);
-    if (patching && options->setup == "fixed-cart" && !options->output.empty()) plan.WritesFile(SujFixedFile(*options));
+    if (patching && options->setup == "fixed-cart" && !options->output.empty())
+      plan.WritesFile(SujFixedFile(*options));
     plan.Check();
     exporting.reference = ReferenceOf(options->relative_to);
     exporting.camera_convention = ConventionOf(

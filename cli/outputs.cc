@@ -20,7 +20,8 @@ CLI::Option* AddSeedOption(CLI::App* command, std::uint64_t* seed, const std::st
             const bool digits = !text.empty() && text.size() <= 20 &&
                                 std::all_of(text.begin(), text.end(),
                                             [](unsigned char c) { return std::isdigit(c) != 0; });
-            if (!digits) return "a seed is a non-negative integer (0 to 2^64 - 1), not '" + text + "'";
+            if (!digits)
+              return "a seed is a non-negative integer (0 to 2^64 - 1), not '" + text + "'";
             return "";
           },
           "SEED"))

@@ -61,7 +61,8 @@ void AskPerson(const std::string& request) {
   std::cout << request << std::flush;
   std::string line;
   if (!std::getline(std::cin, line)) {
-    if (g_interrupt.load()) throw rb::Interrupted("interrupted (Ctrl-C) while waiting for the person");
+    if (g_interrupt.load())
+      throw rb::Interrupted("interrupted (Ctrl-C) while waiting for the person");
     throw std::runtime_error("stdin closed while waiting for the person to confirm: " + request);
   }
 }
@@ -83,24 +84,32 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
   data.X_KA = rb::AdapterInEcmTip(config);
   data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
   data.camera = record.captures.at(0).frame.camera;
-  data.provenance = {{"generator", "rigidcal record"},
-                     {"version", Version()},
-                     {"source_revision", SourceRevision()},
-                     {"backend", "ros"},
-                     {"mode", options.automatic ? "auto (simulation-only operator hook)" : "interactive"},
-                     {"date_utc", UtcNow()},
-                     {"ros_master_uri", rb::RosMasterUri()},
-                     {"config_file", options.config.empty() ? "(defaults: rig/ros/record.yaml)" : options.config}};
-  for (const auto& [topic, type] : rig.TopicsInUse()) data.provenance.emplace_back("topic." + topic, type);
+  data.provenance = {
+      {"generator", "rigidcal record"},
+      {"version", Version()},
+      {"source_revision", SourceRevision()},
+      {"backend", "ros"},
+      {"mode", options.automatic ? "auto (simulation-only operator hook)" : "interactive"},
+      {"date_utc", UtcNow()},
+      {"ros_master_uri", rb::RosMasterUri()},
+      {"config_file", options.config.empty() ? "(defaults: rig/ros/record.yaml)" : options.config}};
+  for (const auto& [topic, type] : rig.TopicsInUse())
+    data.provenance.emplace_back("topic." + topic, type);
   data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
   data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.camera_info_topic, "sensor_msgs/CameraInfo");
+  data.provenance.emplace_back("topic." + config.camera.camera_info_topic,
+                               "sensor_msgs/CameraInfo");
   const rb::RosTiming& t = config.timing;
-  data.provenance.emplace_back("config.timing.still_window_s", dataset::FormatNumber(t.still_window_s));
-  data.provenance.emplace_back("config.timing.still_position_m", dataset::FormatNumber(t.still_position_m));
-  data.provenance.emplace_back("config.timing.arm_max_age_s", dataset::FormatNumber(t.arm_max_age_s));
-  data.provenance.emplace_back("config.camera.sync_tolerance_s", dataset::FormatNumber(config.camera.sync_tolerance_s));
-  data.provenance.emplace_back("config.endoscope", kinematics::EndoscopeTypeName(*config.endoscope));
+  data.provenance.emplace_back("config.timing.still_window_s",
+                               dataset::FormatNumber(t.still_window_s));
+  data.provenance.emplace_back("config.timing.still_position_m",
+                               dataset::FormatNumber(t.still_position_m));
+  data.provenance.emplace_back("config.timing.arm_max_age_s",
+                               dataset::FormatNumber(t.arm_max_age_s));
+  data.provenance.emplace_back("config.camera.sync_tolerance_s",
+                               dataset::FormatNumber(config.camera.sync_tolerance_s));
+  data.provenance.emplace_back("config.endoscope",
+                               kinematics::EndoscopeTypeName(*config.endoscope));
   data.provenance.emplace_back("config.adapter.p_K0A_m",
                                dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
                                    dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
@@ -110,7 +119,8 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
 
 // The endoscope type from the configuration, or from the person; never assumed: it sets the ECM
 // tip frame of every capture and the adapter.
-kinematics::EndoscopeType ResolveEndoscope(const rb::RecordConfig& config, const RecordOptions& options) {
+kinematics::EndoscopeType ResolveEndoscope(const rb::RecordConfig& config,
+                                           const RecordOptions& options) {
   if (config.endoscope) return *config.endoscope;
   if (options.automatic || !::isatty(STDIN_FILENO)) {
     throw std::invalid_argument(
@@ -120,10 +130,12 @@ kinematics::EndoscopeType ResolveEndoscope(const rb::RecordConfig& config, const
         (options.config.empty() ? std::string("a --config file") : options.config));
   }
   while (true) {
-    std::cout << "Which endoscope is on the ECM, as the dVRK console is configured? straight, 30_up or 30_down: "
+    std::cout << "Which endoscope is on the ECM, as the dVRK console is configured? straight, "
+                 "30_up or 30_down: "
               << std::flush;
     std::string line;
-    if (!std::getline(std::cin, line)) throw std::runtime_error("stdin closed while asking for the endoscope type");
+    if (!std::getline(std::cin, line))
+      throw std::runtime_error("stdin closed while asking for the endoscope type");
     line.erase(0, line.find_first_not_of(" \t"));
     line.erase(line.find_last_not_of(" \t\r") + 1);
     if (const auto type = kinematics::EndoscopeTypeFromName(line)) return *type;
@@ -151,11 +163,13 @@ void Record(const RecordOptions& options) {
   rb::RosRigOptions rig_options;
   for (const rb::RosArmConfig& arm : config.arms) {
     const bool is_ecm = arm.name == "ECM";
-    rig_options.commanded[arm.name] = options.automatic || (is_ecm ? config.command_ecm : config.command_park);
+    rig_options.commanded[arm.name] =
+        options.automatic || (is_ecm ? config.command_ecm : config.command_park);
   }
   rig_options.dry_run = options.dry_run;
   rig_options.interrupt = &g_interrupt;
-  rig_options.ask_person = options.automatic ? std::function<void(const std::string&)>() : AskPerson;
+  rig_options.ask_person =
+      options.automatic ? std::function<void(const std::string&)>() : AskPerson;
   rig_options.log = &std::cout;
   std::cout << "connecting to the ROS master at " << rb::RosMasterUri() << std::endl;
   rb::RosRig rig(config, rig_options);
@@ -174,17 +188,21 @@ void Record(const RecordOptions& options) {
         rb::NominalModelOf(arm.name(), *config.endoscope), arm.measured_js().position);
     const double offset_m = (X_reported.translation() - X_nominal.translation()).norm();
     if (offset_m > 0.01) {
-      std::cout << "warning: " << arm.name() << "'s " << arm_config.cp_topic << " is " << offset_m * 1e3
-                << " mm from the nominal kinematics of its measured_js: "
+      std::cout << "warning: " << arm.name() << "'s " << arm_config.cp_topic << " is "
+                << offset_m * 1e3 << " mm from the nominal kinematics of its measured_js: "
                 << (arm_config.cp_topic == "measured_cp"
-                        ? "is a base frame set in the dVRK configuration (read local/measured_cp, cp_topic)"
+                        ? "is a base frame set in the dVRK configuration (read local/measured_cp, "
+                          "cp_topic)"
                         : "is another instrument fitted")
                 << "?\n";
     }
     // The 30 degree scopes turn the ECM tip by 30 degrees: 10 is far above the joints' noise.
-    const double turn_deg = Eigen::AngleAxisd(X_nominal.linear().transpose() * X_reported.linear()).angle() * 180 / std::numbers::pi;
+    const double turn_deg =
+        Eigen::AngleAxisd(X_nominal.linear().transpose() * X_reported.linear()).angle() * 180 /
+        std::numbers::pi;
     if (arm.name() == "ECM" && turn_deg > 10) {
-      std::cout << "warning: the ECM's tip is turned " << turn_deg << " degrees from the nominal kinematics with the "
+      std::cout << "warning: the ECM's tip is turned " << turn_deg
+                << " degrees from the nominal kinematics with the "
                 << kinematics::EndoscopeTypeName(*config.endoscope)
                 << " endoscope: is the dVRK console configured for another endoscope type?\n";
     }
@@ -200,7 +218,8 @@ void Record(const RecordOptions& options) {
   for (const rb::RosArmConfig& arm : config.arms) plan.arms.push_back(arm.name);
   plan.dot_count = config.board.dot_count();
   for (const auto& [arm, q] : config.park_jp) {
-    if (std::find(plan.arms.begin(), plan.arms.end(), arm) != plan.arms.end()) plan.park_jp[arm] = q;
+    if (std::find(plan.arms.begin(), plan.arms.end(), arm) != plan.arms.end())
+      plan.park_jp[arm] = q;
   }
   plan.ecm_calibration_jp = config.ecm_calibration_jp;
   plan.ecm_further_jp = config.ecm_further_jp;
@@ -213,7 +232,8 @@ void Record(const RecordOptions& options) {
     rig.HoldAll();
     throw;
   }
-  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (options.dry_run) {
     std::cout << "dry run: " << record.touches.size() << " touches and " << record.captures.size()
               << " captures gone through in " << elapsed_s
@@ -222,7 +242,8 @@ void Record(const RecordOptions& options) {
   }
   const std::filesystem::path out(options.out);
   dataset::StagedFolder staged(out, options.writing);
-  dataset::WriteDatasetFiles(MakeDataset(config, options, record, rig, staged.path()), staged.path());
+  dataset::WriteDatasetFiles(MakeDataset(config, options, record, rig, staged.path()),
+                             staged.path());
   staged.Commit();
   std::cout << "recorded " << record.touches.size() << " touches and " << record.captures.size()
             << " captures in " << elapsed_s << " s; wrote " << out.string() << "\n";
@@ -244,18 +265,23 @@ void AddRecordCommand(CLI::App& app) {
 #endif
   CLI::App* command = app.add_subcommand(
       "record",
-      "Record a calibration dataset on a real dVRK (PSM1, PSM2, ECM and a RealSense) over ROS 1: says\n"
-      "which arm and dot to touch, averages the arm's pose over a still window, then captures at the\n"
+      "Record a calibration dataset on a real dVRK (PSM1, PSM2, ECM and a RealSense) over ROS 1: "
+      "says\n"
+      "which arm and dot to touch, averages the arm's pose over a still window, then captures at "
+      "the\n"
       "calibration pose and the ECM poses for AX = XB. README.md, \"Calibrating a real dVRK\".");
   command->add_option("--backend", options->backend, "the hardware backend: ros")
       ->required()
       ->check(CLI::IsMember({"ros"}));
-  command->add_option("--out", options->out, "output dataset folder (written atomically at the end)")->required();
+  command
+      ->add_option("--out", options->out, "output dataset folder (written atomically at the end)")
+      ->required();
   command->add_option("--config", options->config,
                       "recording configuration (default: rig/ros/record.yaml's values)");
-  command->add_flag("--auto", options->automatic,
-                    "SIMULATION ONLY (rigidcal sim-node): the node's simulated operator places the tips and\n"
-                    "the tool commands the ECM and the parking, inside the envelope");
+  command->add_flag(
+      "--auto", options->automatic,
+      "SIMULATION ONLY (rigidcal sim-node): the node's simulated operator places the tips and\n"
+      "the tool commands the ECM and the parking, inside the envelope");
   command->add_flag("--dry-run", options->dry_run,
                     "print every motion the tool would command, command none, write nothing");
   AddOutputFlags(command, &options->writing);

@@ -37,33 +37,46 @@ void AddSimNodeCommand(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
       "sim-node",
-      "Run the simulated cell as a ROS node: /PSM1, /PSM2, /ECM measured_cp, measured_js, operating_state\n"
+      "Run the simulated cell as a ROS node: /PSM1, /PSM2, /ECM measured_cp, measured_js, "
+      "operating_state\n"
       "(move_jp, move_cp executed), the RealSense topics under /camera, and the simulation-only\n"
       "operator hook /rigidcal_sim/place_tip. Needs a ROS master (ROS_MASTER_URI).");
-  command->add_option("--config", options->config, "simulation configuration (default: models/cell.yaml's values)");
+  command->add_option("--config", options->config,
+                      "simulation configuration (default: models/cell.yaml's values)");
   AddSeedOption(command, &options->seed, "random seed of the cell");
-  command->add_option("--rate", options->rate_hz, "arm topics' rate, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  command->add_option("--rate", options->rate_hz, "arm topics' rate, Hz")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_option("--camera-rate", options->camera_rate_hz, "rendered frames per second")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--truth-out", options->truth_out,
-                      "write the cell's truth here (truth.yaml format; X_WC at the configured calibration pose)");
-  command->add_option("--cp-type", options->cp_type, "measured_cp as PoseStamped (dVRK >= 2.2) or TransformStamped")
+  command->add_option(
+      "--truth-out", options->truth_out,
+      "write the cell's truth here (truth.yaml format; X_WC at the configured calibration pose)");
+  command
+      ->add_option("--cp-type", options->cp_type,
+                   "measured_cp as PoseStamped (dVRK >= 2.2) or TransformStamped")
       ->capture_default_str()
       ->check(CLI::IsMember({"PoseStamped", "TransformStamped"}));
-  command->add_option("--stop-after", options->stop_after_s, "stop after this many seconds (0: run until Ctrl-C)");
+  command->add_option("--stop-after", options->stop_after_s,
+                      "stop after this many seconds (0: run until Ctrl-C)");
   AddOutputFlags(command, &options->writing);
   command->callback([options] {
 #ifdef RIGIDCAL_WITH_ROS
-    const sim::SimulationConfig config =
-        options->config.empty() ? sim::DefaultSimulationConfig() : sim::LoadSimulationConfig(options->config);
+    const sim::SimulationConfig config = options->config.empty()
+                                             ? sim::DefaultSimulationConfig()
+                                             : sim::LoadSimulationConfig(options->config);
     if (!options->truth_out.empty()) {
-      dataset::OutputPlan(options->writing).Reads(options->config).WritesFile(options->truth_out).Check();
+      dataset::OutputPlan(options->writing)
+          .Reads(options->config)
+          .WritesFile(options->truth_out)
+          .Check();
     }
     sim::Simulator simulator(config, options->seed);
     if (!options->truth_out.empty()) {
       dataset::WriteFileAtomically(options->truth_out,
-                                   dataset::TruthYamlText(scenarios::TruthOf(simulator, config.procedure.ecm_calibration_jp)));
+                                   dataset::TruthYamlText(scenarios::TruthOf(
+                                       simulator, config.procedure.ecm_calibration_jp)));
       std::cout << "wrote the truth to " << options->truth_out << std::endl;
     }
     std::signal(SIGINT, OnSignal);

@@ -17,7 +17,8 @@ struct SimulationOptions {
 void AddSimulationOptions(CLI::App* command, SimulationOptions* options) {
   command->add_option("--out", options->out, "output folder")->required();
   AddSeedOption(command, &options->seed, "random seed: the same seed gives the same bytes");
-  command->add_option("--config", options->config, "simulation configuration (default: models/cell.yaml's values)");
+  command->add_option("--config", options->config,
+                      "simulation configuration (default: models/cell.yaml's values)");
   AddOutputFlags(command, &options->writing);
 }
 
@@ -27,7 +28,8 @@ void CheckOutputs(const SimulationOptions& options) {
 }
 
 sim::SimulationConfig LoadConfig(const SimulationOptions& options) {
-  return options.config.empty() ? sim::DefaultSimulationConfig() : sim::LoadSimulationConfig(options.config);
+  return options.config.empty() ? sim::DefaultSimulationConfig()
+                                : sim::LoadSimulationConfig(options.config);
 }
 
 }  // namespace
@@ -36,7 +38,8 @@ void AddSimulateCommand(CLI::App& app) {
   auto options = std::make_shared<SimulationOptions>();
   CLI::App* command = app.add_subcommand(
       "simulate",
-      "Run the touching procedure and the captures in the simulated cell (MuJoCo, rendered RGB-D through\n"
+      "Run the touching procedure and the captures in the simulated cell (MuJoCo, rendered RGB-D "
+      "through\n"
       "EGL) and write a dataset with its ground truth (docs/dataset-format.md).");
   AddSimulationOptions(command, options.get());
   command->callback([options] {
@@ -44,7 +47,8 @@ void AddSimulateCommand(CLI::App& app) {
     CheckOutputs(*options);
     const std::filesystem::path out(options->out);
     dataset::StagedFolder staged(out, options->writing);
-    dataset::WriteDatasetFiles(scenarios::SimulateDataset(config, options->seed, staged.path()), staged.path());
+    dataset::WriteDatasetFiles(scenarios::SimulateDataset(config, options->seed, staged.path()),
+                               staged.path());
     staged.Commit();
     std::cout << "wrote " << out.string() << "\n";
   });
@@ -52,10 +56,11 @@ void AddSimulateCommand(CLI::App& app) {
 
 void AddRenderCommand(CLI::App& app) {
   auto options = std::make_shared<SimulationOptions>();
-  CLI::App* command = app.add_subcommand(
-      "render",
-      "Render the simulated cell at the calibration pose: color.png (rgb8), depth.png (16-bit mm, 0 = no\n"
-      "data), camera.yaml (ROS camera_calibration) and truth.yaml (camera.X_WC, camera.X_KC, arms).");
+  CLI::App* command = app.add_subcommand("render",
+                                         "Render the simulated cell at the calibration pose: "
+                                         "color.png (rgb8), depth.png (16-bit mm, 0 = no\n"
+                                         "data), camera.yaml (ROS camera_calibration) and "
+                                         "truth.yaml (camera.X_WC, camera.X_KC, arms).");
   AddSimulationOptions(command, options.get());
   command->callback([options] {
     const sim::SimulationConfig config = LoadConfig(*options);

@@ -35,10 +35,11 @@ class SweepProgress {
   SweepProgress() : terminal_(::isatty(2) == 1) {}
   void operator()(const sweep::Progress& p) {
     char line[160];
-    std::snprintf(line, sizeof line, "sweep: %d/%d trials%s, %.2f trials/s, %s left%s", p.done, p.total,
-                  p.resumed ? (" (" + std::to_string(p.resumed) + " found done)").c_str() : "",
-                  p.trials_per_second, p.trials_per_second > 0 ? Duration(p.seconds_left).c_str() : "?",
-                  p.failed ? (", " + std::to_string(p.failed) + " cells failed").c_str() : "");
+    std::snprintf(
+        line, sizeof line, "sweep: %d/%d trials%s, %.2f trials/s, %s left%s", p.done, p.total,
+        p.resumed ? (" (" + std::to_string(p.resumed) + " found done)").c_str() : "",
+        p.trials_per_second, p.trials_per_second > 0 ? Duration(p.seconds_left).c_str() : "?",
+        p.failed ? (", " + std::to_string(p.failed) + " cells failed").c_str() : "");
     if (terminal_) {
       std::fprintf(stderr, "\r\033[K%s", line);
       if (p.done == p.total) std::fprintf(stderr, "\n");
@@ -78,19 +79,24 @@ void AddSweepCommand(CLI::App& app) {
       "with the same arguments. A whole sweep also draws its figures into OUT/plots/.\n"
       "Sweep files: examples/sweeps/; on a Slurm cluster: examples/sweeps/slurm_submit.sh "
       "(sweep/README.md).");
-  command->add_option("--config", options->config, "sweep file (examples/sweeps/ has one per noise knob)")->required();
+  command
+      ->add_option("--config", options->config,
+                   "sweep file (examples/sweeps/ has one per noise knob)")
+      ->required();
   command->add_option("--out", options->out, "output folder")->capture_default_str();
   command->add_option("--shard", options->shard,
                       "run part i of N (0 <= i < N), or `auto`: SLURM_ARRAY_TASK_ID - "
                       "SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT (a whole array at once);\n"
                       "default the whole sweep, refused inside a Slurm array task (give the part: "
                       "examples/sweeps/slurm_array.sh)");
-  command->add_option("--threads", options->threads,
-                      "trials run at once (default: the CPUs this process may use, at most "
-                      "SLURM_CPUS_PER_TASK)")
+  command
+      ->add_option("--threads", options->threads,
+                   "trials run at once (default: the CPUs this process may use, at most "
+                   "SLURM_CPUS_PER_TASK)")
       ->capture_default_str();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures of a whole sweep");
-  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
+  command->add_flag("--parents", options->writing.parents,
+                    "create the output folder's missing parents");
   command->callback([options] {
     const sweep::SweepConfig config = sweep::LoadSweepConfig(options->config);
     dataset::OutputPlan(options->writing).Reads(options->config).WritesInto(options->out).Check();
@@ -109,13 +115,15 @@ void AddSweepCommand(CLI::App& app) {
                  sweep::ConfigId(config).c_str(), run.shard.index, run.shard.count, run.threads,
                  run.out_dir.string().c_str());
     const sweep::SweepSummary summary = sweep::RunSweep(config, run);
-    std::printf("%d trials (%d run now, %d found done, %d cells failed) in %.1f s: %s\n", summary.trials,
-                summary.ran, summary.resumed, summary.failed, summary.seconds, summary.table.string().c_str());
+    std::printf("%d trials (%d run now, %d found done, %d cells failed) in %.1f s: %s\n",
+                summary.trials, summary.ran, summary.resumed, summary.failed, summary.seconds,
+                summary.table.string().c_str());
     if (run.shard.count == 1 && !options->no_plot) {
       const sweep::PlotSummary plots = sweep::PlotSweep(summary.table, run.out_dir / "plots");
       std::printf("figures and report: %s\n", plots.report.string().c_str());
     } else if (run.shard.count > 1) {
-      std::printf("when every part is done: rigidcal merge %s --out DIR\n", run.out_dir.string().c_str());
+      std::printf("when every part is done: rigidcal merge %s --out DIR\n",
+                  run.out_dir.string().c_str());
     }
   });
 }
@@ -139,13 +147,14 @@ void AddMergeCommand(CLI::App& app) {
   command->add_option("inputs", options->inputs, "part folders or part files")->required();
   command->add_option("--out", options->out, "output folder")->required();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures");
-  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
+  command->add_flag("--parents", options->writing.parents,
+                    "create the output folder's missing parents");
   command->callback([options] {
     std::vector<std::filesystem::path> inputs(options->inputs.begin(), options->inputs.end());
     dataset::OutputPlan(options->writing).Reads(inputs).WritesInto(options->out).Check();
     const sweep::MergeSummary summary = sweep::MergeShards(inputs, options->out);
-    std::printf("merged %d parts: %d trials, %d rows: %s\n", summary.parts, summary.trials, summary.rows,
-                summary.table.string().c_str());
+    std::printf("merged %d parts: %d trials, %d rows: %s\n", summary.parts, summary.trials,
+                summary.rows, summary.table.string().c_str());
     if (!options->no_plot) {
       const sweep::PlotSummary plots =
           sweep::PlotSweep(summary.table, std::filesystem::path(options->out) / "plots");
@@ -168,7 +177,8 @@ void AddPlotCommand(CLI::App& app) {
       "same as tables.");
   command->add_option("sweep", options->sweep, "sweep folder or table")->required();
   command->add_option("--out", options->out, "output folder (default: SWEEP/plots)");
-  command->add_flag("--parents", options->writing.parents, "create the output folder's missing parents");
+  command->add_flag("--parents", options->writing.parents,
+                    "create the output folder's missing parents");
   command->callback([options] {
     std::filesystem::path table = options->sweep;
     if (std::filesystem::is_directory(table)) table /= "rows.csv";

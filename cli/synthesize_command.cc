@@ -21,7 +21,10 @@ void AddSynthesizeCommand(CLI::App& app) {
                          "in captures.csv, no rendering (scenarios/synthetic_cell.h). For fast "
                          "tests and examples; the MuJoCo\n"
                          "cell (`rigidcal simulate`) is the real harness.");
-  command->add_option("--out", options->out, "dataset folder to write (new, empty or an earlier output; replaced as one step)")
+  command
+      ->add_option(
+          "--out", options->out,
+          "dataset folder to write (new, empty or an earlier output; replaced as one step)")
       ->required();
   AddSeedOption(command, &options->seed, "random seed");
   command->add_flag("--exact", options->exact, "every noise knob at zero");

@@ -34,7 +34,8 @@ void EmitDiagnostics(YAML::Emitter& out, const Diagnostics& diagnostics) {
 void EmitEstimate(YAML::Emitter& out, const Estimate& estimate, const char* transform_key) {
   out << YAML::BeginMap;
   out << YAML::Key << "usable" << YAML::Value << estimate.usable;
-  out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted << YamlSafeText(estimate.reason);
+  out << YAML::Key << "reason" << YAML::Value << YAML::DoubleQuoted
+      << YamlSafeText(estimate.reason);
   if (estimate.X) {
     out << YAML::Key << transform_key << YAML::Value;
     EmitTransform(out, *estimate.X);
@@ -62,7 +63,9 @@ Estimate ReadEstimate(const YAML::Node& node, const char* transform_key,
     if (!diagnostics.IsMap()) context.Child("diagnostics").Fail(diagnostics, "expected a map");
     for (const auto& entry : diagnostics) {
       if (!entry.second.IsScalar()) {
-        context.Child("diagnostics").Child(entry.first.Scalar()).Fail(entry.second, "expected a value");
+        context.Child("diagnostics")
+            .Child(entry.first.Scalar())
+            .Fail(entry.second, "expected a value");
       }
       const std::string& text = entry.second.Scalar();
       // A text is written double-quoted (tag "!"), so a text "true" stays a text; a plain true is a flag.
@@ -105,11 +108,13 @@ EstimatesByMethod ReadEstimatesByMethod(const YAML::Node& node, const char* tran
   for (const auto& method : by_method) {
     estimates.by_method.emplace_back(
         method.first.Scalar(),
-        ReadEstimate(method.second, transform_key, context.Child("by_method").Child(method.first.Scalar())));
+        ReadEstimate(method.second, transform_key,
+                     context.Child("by_method").Child(method.first.Scalar())));
   }
   const Estimate* selected = estimates.Selected();
   if (selected == nullptr) {
-    context.Child("method").Fail(node["method"], "'" + estimates.method + "' is not one of by_method's methods");
+    context.Child("method").Fail(node["method"],
+                                 "'" + estimates.method + "' is not one of by_method's methods");
   }
   // The selected transform beside by_method is what users and exports read first: it must be the
   // selected estimate's (a hand edit of one and not the other is refused, not guessed).
@@ -119,8 +124,8 @@ EstimatesByMethod ReadEstimatesByMethod(const YAML::Node& node, const char* tran
     // is far below any calibration's meaning and far above rounding.
     if (!selected->X || !((X.matrix() - selected->X->matrix()).cwiseAbs().maxCoeff() <= 1e-9)) {
       context.Child(transform_key)
-          .Fail(top, std::string("differs from by_method.") + estimates.method + "." + transform_key +
-                         ", the selected method's: edit both, or remove this one");
+          .Fail(top, std::string("differs from by_method.") + estimates.method + "." +
+                         transform_key + ", the selected method's: edit both, or remove this one");
     }
   } else if (selected->X) {
     context.Fail(node, std::string("missing key '") + transform_key + "' (the selected method's)");
@@ -138,7 +143,8 @@ std::string CalibrationYamlText(const CalibrationFile& calibration) {
   out << YAML::Key << "meta" << YAML::Value << YAML::BeginMap;
   for (const auto& [key, value] : calibration.meta) {
     // The meta copies command-line paths and the dataset's provenance, whatever bytes they hold.
-    out << YAML::Key << YamlSafeText(key) << YAML::Value << YAML::DoubleQuoted << YamlSafeText(value);
+    out << YAML::Key << YamlSafeText(key) << YAML::Value << YAML::DoubleQuoted
+        << YamlSafeText(value);
   }
   out << YAML::EndMap;
   out << YAML::Key << "arms" << YAML::Value << YAML::BeginMap;
@@ -180,13 +186,15 @@ CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
   const YAML::Node meta = Require(root, "meta", context);
   if (!meta.IsMap()) context.Child("meta").Fail(meta, "expected a map");
   for (const auto& entry : meta) {
-    if (!entry.second.IsScalar()) context.Child("meta").Child(entry.first.Scalar()).Fail(entry.second, "expected a text value");
+    if (!entry.second.IsScalar())
+      context.Child("meta").Child(entry.first.Scalar()).Fail(entry.second, "expected a text value");
     calibration.meta.emplace_back(entry.first.Scalar(), entry.second.Scalar());
   }
   // A file cut short (a copy interrupted) must not read as a calibration of fewer arms: every
   // section is required, and the sections come in the order the writer puts them.
   const YAML::Node arms = Require(root, "arms", context);
-  if (!arms.IsMap() || arms.size() == 0) context.Child("arms").Fail(arms, "expected a map of the arms' results");
+  if (!arms.IsMap() || arms.size() == 0)
+    context.Child("arms").Fail(arms, "expected a map of the arms' results");
   for (const auto& entry : arms) {
     const std::string arm = entry.first.Scalar();
     const YamlContext arm_context = context.Child("arms").Child(arm);
@@ -197,11 +205,13 @@ CalibrationFile ReadCalibrationFile(const std::filesystem::path& file) {
     calibration.camera = ReadEstimatesByMethod(camera, "X_WC", context.Child("camera"));
   }
   const YAML::Node hand_eye = Require(root, "hand_eye", context);
-  if (!hand_eye.IsMap()) context.Child("hand_eye").Fail(hand_eye, "expected a map of the methods' estimates");
+  if (!hand_eye.IsMap())
+    context.Child("hand_eye").Fail(hand_eye, "expected a map of the methods' estimates");
   for (const auto& method : hand_eye) {
     calibration.hand_eye.emplace_back(
         method.first.Scalar(),
-        ReadEstimate(method.second, "X_KC", context.Child("hand_eye").Child(method.first.Scalar())));
+        ReadEstimate(method.second, "X_KC",
+                     context.Child("hand_eye").Child(method.first.Scalar())));
   }
   return calibration;
 }

@@ -48,7 +48,7 @@ const T* Find(const Named<T>& named, const std::string& key) {
 
 /// The estimates of one transform by every method, and the method selected for use.
 struct EstimatesByMethod {
-  std::string method;         ///< The selected method (whose X is written beside by_method).
+  std::string method;  ///< The selected method (whose X is written beside by_method).
   Named<Estimate> by_method;
 
   const Estimate* Selected() const { return Find(by_method, method); }
@@ -58,7 +58,7 @@ struct CalibrationFile {
   Provenance meta;
   Named<EstimatesByMethod> arms;            ///< X is X_WB, the arm's base in the board frame.
   std::optional<EstimatesByMethod> camera;  ///< X is X_WC, the camera in W at capture 0.
-  Named<Estimate> hand_eye;        ///< X is X_KC.
+  Named<Estimate> hand_eye;                 ///< X is X_KC.
 };
 
 /// The YAML text of a calibration file.

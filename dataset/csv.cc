@@ -108,14 +108,16 @@ std::string CsvLine(const std::vector<std::string>& fields) {
       return (byte < 0x20 && byte != '\t') || byte == 0x7F;
     });
     if (control || field.find(',') != std::string::npos || YamlSafeText(field) != field) {
-      throw std::invalid_argument("CsvLine: the CSV dialect (no quoting, UTF-8 text) cannot hold the field '" +
-                                  Printable(field.substr(0, 200)) +
-                                  "' (a comma, a line end, a control character or a byte that is not UTF-8)");
+      throw std::invalid_argument(
+          "CsvLine: the CSV dialect (no quoting, UTF-8 text) cannot hold the field '" +
+          Printable(field.substr(0, 200)) +
+          "' (a comma, a line end, a control character or a byte that is not UTF-8)");
     }
   }
   const std::string line = Join(fields);
   if (line.find_first_not_of(" \t") == std::string::npos && !fields.empty() && fields.size() < 2) {
-    throw std::invalid_argument("CsvLine: the CSV dialect cannot hold a row of one blank field (read as a blank line)");
+    throw std::invalid_argument(
+        "CsvLine: the CSV dialect cannot hold a row of one blank field (read as a blank line)");
   }
   return line + "\n";
 }

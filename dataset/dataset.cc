@@ -9,8 +9,8 @@
 #include "calib/transform.h"
 #include "dataset/csv.h"
 #include "dataset/files.h"
-#include "kinematics/dvrk_kinematics.h"
 #include "dataset/yaml_io.h"
+#include "kinematics/dvrk_kinematics.h"
 
 namespace rigidcal::dataset {
 namespace {
@@ -25,8 +25,9 @@ const std::vector<std::string> kCapturesHeader = {
     "marker_z", "marker_qx", "marker_qy", "marker_qz", "marker_qw"};
 
 const std::vector<std::string> kCharucoCapturesHeader = {
-    "id",     "ecm_x",    "ecm_y",    "ecm_z",     "ecm_qx",    "ecm_qy",    "ecm_qz",   "ecm_qw",
-    "color",  "target_x", "target_y", "target_z",  "target_qx", "target_qy", "target_qz", "target_qw"};
+    "id",        "ecm_x",     "ecm_y",     "ecm_z",    "ecm_qx",   "ecm_qy",
+    "ecm_qz",    "ecm_qw",    "color",     "target_x", "target_y", "target_z",
+    "target_qx", "target_qy", "target_qz", "target_qw"};
 
 std::string InputErrorText(const fs::path& file, int line, const std::string& message) {
   std::ostringstream text;
@@ -208,7 +209,8 @@ void ReadCharucoCaptures(Dataset* dataset) {
     if (id != static_cast<double>(dataset->charuco_captures.size())) {
       throw InputError(table.file, row.line,
                        "capture id " + row.fields[0] + " out of order: expected " +
-                           std::to_string(dataset->charuco_captures.size()) + " (ids count from 0)");
+                           std::to_string(dataset->charuco_captures.size()) +
+                           " (ids count from 0)");
     }
     capture.id = static_cast<int>(id);
     capture.X_BkK = ParsePose(table, row, 1);
@@ -230,10 +232,9 @@ void ReadCharucoCaptures(Dataset* dataset) {
 }
 
 CharucoTarget ReadCharucoTarget(const YAML::Node& node, const YamlContext& context) {
-  RejectUnknownKeys(node,
-                    {"aruco_dictionary", "squares_x", "squares_y", "square_length_m",
-                     "marker_length_m"},
-                    context);
+  RejectUnknownKeys(
+      node, {"aruco_dictionary", "squares_x", "squares_y", "square_length_m", "marker_length_m"},
+      context);
   CharucoTarget target;
   target.aruco_dictionary =
       ReadString(Require(node, "aruco_dictionary", context), context.Child("aruco_dictionary"));
@@ -416,9 +417,10 @@ Dataset ReadDataset(const fs::path& folder) {
   const fs::path file = folder / "dataset.yaml";
   const YAML::Node root = LoadYamlFile(file);
   const YamlContext context{file, ""};
-  RejectUnknownKeys(
-      root, {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera", "charuco_target", "provenance"},
-      context);
+  RejectUnknownKeys(root,
+                    {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera",
+                     "charuco_target", "provenance"},
+                    context);
   if (ReadString(Require(root, "format", context), context.Child("format")) != kFormatName) {
     context.Child("format").Fail(root["format"], std::string("expected '") + kFormatName + "'");
   }
@@ -460,7 +462,9 @@ Dataset ReadDataset(const fs::path& folder) {
   if (const YAML::Node endoscope = root["ecm_endoscope"]) {
     const std::string name = ReadString(endoscope, context.Child("ecm_endoscope"));
     const std::optional<kinematics::EndoscopeType> type = kinematics::EndoscopeTypeFromName(name);
-    if (!type) context.Child("ecm_endoscope").Fail(endoscope, "'" + name + "' is not straight, 30_up or 30_down");
+    if (!type)
+      context.Child("ecm_endoscope")
+          .Fail(endoscope, "'" + name + "' is not straight, 30_up or 30_down");
     dataset.ecm_endoscope = kinematics::EndoscopeTypeName(*type);
   }
   if (const YAML::Node camera = root["camera"]) {
@@ -523,7 +527,8 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
       << YAML::Value;
   EmitTransform(out, dataset.X_KA);
   out << YAML::EndMap;
-  if (dataset.ecm_endoscope) out << YAML::Key << "ecm_endoscope" << YAML::Value << *dataset.ecm_endoscope;
+  if (dataset.ecm_endoscope)
+    out << YAML::Key << "ecm_endoscope" << YAML::Value << *dataset.ecm_endoscope;
   if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
   if (dataset.charuco_target) {
     const CharucoTarget& target = *dataset.charuco_target;
@@ -544,7 +549,8 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
   for (const Touch& touch : dataset.touches) {
     // Through CsvLine, which refuses a field the dialect cannot hold (an arm or file name with a
     // comma or a line end) before anything is written.
-    std::vector<std::string> fields = {touch.arm, touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)};
+    std::vector<std::string> fields = {
+        touch.arm, touch.dot == 0 ? std::string("above") : std::to_string(touch.dot)};
     AppendPoseFields(fields, touch.X_BTip);
     touches += CsvLine(fields);
   }

@@ -62,7 +62,7 @@ struct Capture {
 struct CharucoCapture {
   int id = 0;
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< ECM measured_cp at the capture.
-  std::string color_file;  ///< Relative to the dataset folder; empty when absent.
+  std::string color_file;                 ///< Relative to the dataset folder; empty when absent.
   std::optional<Eigen::Isometry3d> X_CT;  ///< An externally measured target pose, when given.
   int line = 0;
 };

@@ -4,11 +4,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -86,7 +85,9 @@ size_t Utf8SequenceAt(const std::string& text, size_t i) {
   return length;
 }
 
-bool IsControl(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F; }
+bool IsControl(unsigned char c) {
+  return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F;
+}
 
 std::string HexByte(unsigned char c) {
   char code[8];
@@ -102,10 +103,11 @@ void CheckTextIsUtf8(const std::filesystem::path& file, const std::string& text)
     const auto c = static_cast<unsigned char>(text[i]);
     const size_t length = Utf8SequenceAt(text, i);
     if (length == 0 || IsControl(c)) {
-      throw InputError(file, line,
-                       std::string(length == 0 ? "a byte that is not UTF-8" : "a control character") +
-                           " (" + HexByte(c) + "): the file is corrupted or not UTF-8 text, which " +
-                           "is all rigidcal reads");
+      throw InputError(
+          file, line,
+          std::string(length == 0 ? "a byte that is not UTF-8" : "a control character") + " (" +
+              HexByte(c) + "): the file is corrupted or not UTF-8 text, which " +
+              "is all rigidcal reads");
     }
     if (c == '\n') ++line;
     i += length;

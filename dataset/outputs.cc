@@ -1,8 +1,8 @@
 #include "dataset/outputs.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -44,13 +44,20 @@ bool IsInside(const fs::path& path, const fs::path& folder) {
 // "a device node", "a folder", ... for the file type that a result must not replace.
 std::string KindOf(fs::file_type type) {
   switch (type) {
-    case fs::file_type::directory: return "a folder";
-    case fs::file_type::symlink: return "a symbolic link";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::fifo: return "a named pipe";
-    case fs::file_type::socket: return "a socket";
-    default: return "not a regular file";
+    case fs::file_type::directory:
+      return "a folder";
+    case fs::file_type::symlink:
+      return "a symbolic link";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::fifo:
+      return "a named pipe";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
   }
 }
 
@@ -62,15 +69,17 @@ fs::file_type TypeOf(const fs::path& path) {
 std::string Quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
 // Parent folders that do not exist yet, or a reason the parent cannot hold the output.
-std::string WhyParentNotUsable(const fs::path& output, bool parents, std::vector<fs::path>* to_create) {
+std::string WhyParentNotUsable(const fs::path& output, bool parents,
+                               std::vector<fs::path>* to_create) {
   const fs::path parent = ParentOf(output);
   std::error_code error;
   const fs::file_status status = fs::status(parent, error);
   if (fs::is_directory(status)) return "";
-  if (fs::exists(status)) return Quoted(parent) + " is not a folder, so " + Quoted(output) + " cannot be written";
+  if (fs::exists(status))
+    return Quoted(parent) + " is not a folder, so " + Quoted(output) + " cannot be written";
   if (!parents) {
-    return "the folder " + Quoted(parent) + " does not exist: create it, or pass --parents to have " +
-           "rigidcal create it";
+    return "the folder " + Quoted(parent) +
+           " does not exist: create it, or pass --parents to have " + "rigidcal create it";
   }
   to_create->push_back(parent);
   return "";
@@ -101,7 +110,8 @@ std::set<std::string> ReadManifest(const fs::path& folder) {
 std::vector<std::string> FilesUnder(const fs::path& folder) {
   std::vector<std::string> files;
   for (const fs::directory_entry& entry : fs::recursive_directory_iterator(folder)) {
-    if (entry.is_regular_file()) files.push_back(entry.path().lexically_relative(folder).generic_string());
+    if (entry.is_regular_file())
+      files.push_back(entry.path().lexically_relative(folder).generic_string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -188,9 +198,10 @@ void OutputPlan::Check() const {
     const fs::path resolved = Resolved(file);
     const fs::file_type type = TypeOf(file);
     if (type != fs::file_type::not_found && type != fs::file_type::regular) {
-      throw OutputError("cannot write " + Quoted(file) + ": it is " + KindOf(type) +
-                        ", and rigidcal writes results only to regular files (it would replace it): " +
-                        "name a file");
+      throw OutputError(
+          "cannot write " + Quoted(file) + ": it is " + KindOf(type) +
+          ", and rigidcal writes results only to regular files (it would replace it): " +
+          "name a file");
     }
     if (std::find(inputs_.begin(), inputs_.end(), resolved) != inputs_.end()) {
       throw OutputError("cannot write " + Quoted(file) + ": it is an input of this run, and the " +
@@ -202,7 +213,8 @@ void OutputPlan::Check() const {
                           ", which this run writes whole: name a file outside it");
       }
     }
-    if (const std::string why = WhyParentNotUsable(file, options_.parents, &to_create); !why.empty()) {
+    if (const std::string why = WhyParentNotUsable(file, options_.parents, &to_create);
+        !why.empty()) {
       throw OutputError("cannot write " + Quoted(file) + ": " + why);
     }
   }
@@ -211,14 +223,16 @@ void OutputPlan::Check() const {
     for (const fs::path& input : inputs_) {
       if (IsInside(input, resolved)) {
         throw OutputError("cannot write the folder " + Quoted(folder) + ": it holds " +
-                          Quoted(input) + ", an input of this run, which writing the folder would " +
+                          Quoted(input) +
+                          ", an input of this run, which writing the folder would " +
                           "destroy: name another folder");
       }
     }
     if (const std::string why = WhyFolderNotWritable(folder, options_); !why.empty()) {
       throw OutputError(why);
     }
-    if (const std::string why = WhyParentNotUsable(folder, options_.parents, &to_create); !why.empty()) {
+    if (const std::string why = WhyParentNotUsable(folder, options_.parents, &to_create);
+        !why.empty()) {
       throw OutputError("cannot write the folder " + Quoted(folder) + ": " + why);
     }
   }
@@ -238,7 +252,8 @@ void OutputPlan::Check() const {
   for (const fs::path& parent : to_create) {
     std::error_code error;
     fs::create_directories(parent, error);
-    if (error) throw OutputError("cannot create the folder " + Quoted(parent) + ": " + error.message());
+    if (error)
+      throw OutputError("cannot create the folder " + Quoted(parent) + ": " + error.message());
   }
 }
 
@@ -271,7 +286,8 @@ std::string WhyFolderNotWritable(const fs::path& folder, const OutputOptions& op
   for (size_t i = 0; i < foreign.size() && i < 3; ++i) list += (i ? ", " : "") + foreign[i];
   if (foreign.size() > 3) list += ", and " + std::to_string(foreign.size() - 3) + " more";
   return "will not write the folder " + Quoted(folder) + ": it holds files that this command " +
-         "did not write there (" + list + "), which replacing the folder would delete: name a new " +
+         "did not write there (" + list +
+         "), which replacing the folder would delete: name a new " +
          "or empty folder, or pass --force to write into it (then only rigidcal's own files are " +
          "replaced and the rest stays)";
 }

@@ -29,7 +29,8 @@ class OutputError : public std::runtime_error {
 
 /// The user's say over the policy (the commands' --force and --parents flags).
 struct OutputOptions {
-  bool force = false;    ///< Write into a folder that holds other files; only the command's own are replaced.
+  bool force =
+      false;  ///< Write into a folder that holds other files; only the command's own are replaced.
   bool parents = false;  ///< Create missing parent folders of the outputs.
 };
 

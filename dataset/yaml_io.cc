@@ -21,7 +21,8 @@ int LineOf(const YAML::Node& node) {
 // repeated key is a mistake to show, not a choice to make.
 void RejectDuplicateKeys(const YAML::Node& node, const YamlContext& context) {
   if (node.IsSequence()) {
-    for (size_t i = 0; i < node.size(); ++i) RejectDuplicateKeys(node[i], context.Child(std::to_string(i)));
+    for (size_t i = 0; i < node.size(); ++i)
+      RejectDuplicateKeys(node[i], context.Child(std::to_string(i)));
   }
   if (!node.IsMap()) return;
   std::vector<std::pair<std::string, int>> seen;

@@ -23,10 +23,13 @@ namespace fs = std::filesystem;
 // A folder of this process with the example dataset's files, made once.
 const fs::path& Folder() {
   static const fs::path folder = [] {
-    const fs::path made = fs::temp_directory_path() / ("rigidcal-fuzz-" + std::to_string(::getpid()));
+    const fs::path made =
+        fs::temp_directory_path() / ("rigidcal-fuzz-" + std::to_string(::getpid()));
     fs::create_directories(made);
-    for (const char* name : {"dataset.yaml", "touches.csv", "captures.csv", "camera.yaml", "truth.yaml"}) {
-      fs::copy_file(fs::path(RIGIDCAL_EXAMPLE_DATASET) / name, made / name, fs::copy_options::overwrite_existing);
+    for (const char* name :
+         {"dataset.yaml", "touches.csv", "captures.csv", "camera.yaml", "truth.yaml"}) {
+      fs::copy_file(fs::path(RIGIDCAL_EXAMPLE_DATASET) / name, made / name,
+                    fs::copy_options::overwrite_existing);
     }
     return made;
   }();
@@ -42,8 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ifstream in(fs::path(RIGIDCAL_EXAMPLE_DATASET) / file_name, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }();
-  std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     if (file_name == "calibration.yaml") {
       rigidcal::dataset::ReadCalibrationFile(file);

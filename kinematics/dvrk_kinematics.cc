@@ -116,16 +116,20 @@ ArmModel NominalPsm(const std::string& name) {
 
 std::string EndoscopeTypeName(EndoscopeType type) {
   switch (type) {
-    case EndoscopeType::kUp30: return "30_up";
-    case EndoscopeType::kDown30: return "30_down";
-    case EndoscopeType::kStraight: break;
+    case EndoscopeType::kUp30:
+      return "30_up";
+    case EndoscopeType::kDown30:
+      return "30_down";
+    case EndoscopeType::kStraight:
+      break;
   }
   return "straight";
 }
 
 std::optional<EndoscopeType> EndoscopeTypeFromName(const std::string& name) {
   auto ends_with = [&name](const std::string& tail) {
-    return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    return name.size() > tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   const bool dvrk = name.rfind("SCOPE_", 0) == 0;
   if (name == "straight" || (dvrk && ends_with("_STRAIGHT"))) return EndoscopeType::kStraight;
@@ -136,7 +140,9 @@ std::optional<EndoscopeType> EndoscopeTypeFromName(const std::string& name) {
 
 Eigen::Isometry3d X_K0K(EndoscopeType type) {
   // set_endoscope_type: UP composes the tip offset with a -30 degree rotation about X, DOWN +30.
-  const double angle_rad = type == EndoscopeType::kUp30 ? -kHalfPi / 3 : type == EndoscopeType::kDown30 ? kHalfPi / 3 : 0.0;
+  const double angle_rad = type == EndoscopeType::kUp30     ? -kHalfPi / 3
+                           : type == EndoscopeType::kDown30 ? kHalfPi / 3
+                                                            : 0.0;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(angle_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
   return X;

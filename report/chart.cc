@@ -171,8 +171,8 @@ cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size
         const double in_period = std::fmod(phase + t, 16.0);
         const double step = std::min(length - t, in_period < 10 ? 10 - in_period : 16 - in_period);
         if (in_period < 10 && length > 0) {
-          cv::line(area, a + (b - a) * (t / length), a + (b - a) * ((t + step) / length), s.colour, 2,
-                   cv::LINE_AA);
+          cv::line(area, a + (b - a) * (t / length), a + (b - a) * ((t + step) / length), s.colour,
+                   2, cv::LINE_AA);
         }
         t += step;
       }
@@ -194,7 +194,8 @@ cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size
         const cv::Point low(px(s.x[i]), py(s.y_low[i])), high(px(s.x[i]), py(s.y_high[i]));
         cv::line(area, low - shift, high - shift, s.colour, 1, cv::LINE_AA);
         cv::line(area, low - shift + cv::Point(-4, 0), low - shift + cv::Point(4, 0), s.colour, 1);
-        cv::line(area, high - shift + cv::Point(-4, 0), high - shift + cv::Point(4, 0), s.colour, 1);
+        cv::line(area, high - shift + cv::Point(-4, 0), high - shift + cv::Point(4, 0), s.colour,
+                 1);
       }
       if (s.markers) cv::circle(area, p - shift, 4, s.colour, cv::FILLED, cv::LINE_AA);
     }

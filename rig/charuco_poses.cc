@@ -35,9 +35,10 @@ std::string WhyTargetNotInView(const CameraIntrinsics& camera, const CharucoTarg
   const double grow = target.square_length_m / 2;
   const double u_min = image_margin * camera.width, u_max = camera.width - u_min;
   const double v_min = image_margin * camera.height, v_max = camera.height - v_min;
-  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(-grow, -grow), Eigen::Vector2d(size.x() + grow, -grow),
-                                    Eigen::Vector2d(size.x() + grow, size.y() + grow),
-                                    Eigen::Vector2d(-grow, size.y() + grow)}) {
+  for (const Eigen::Vector2d& xy :
+       {Eigen::Vector2d(-grow, -grow), Eigen::Vector2d(size.x() + grow, -grow),
+        Eigen::Vector2d(size.x() + grow, size.y() + grow),
+        Eigen::Vector2d(-grow, size.y() + grow)}) {
     const Eigen::Vector3d p_CQ = X_CT * Eigen::Vector3d(xy.x(), xy.y(), 0);
     if (!(p_CQ.z() > 0)) return "a corner of the target is behind the camera";
     const Eigen::Vector2d uv = ProjectToPixel(camera, p_CQ);
@@ -58,16 +59,17 @@ std::string WhyTargetNotInView(const CameraIntrinsics& camera, const CharucoTarg
   return "";
 }
 
-CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm, const Eigen::VectorXd& q_reference,
-                                 const Eigen::Isometry3d& X_KC, const Eigen::Isometry3d& X_BkT,
-                                 const CharucoTarget& target, const CameraIntrinsics& camera,
-                                 const CharucoPoseRule& rule) {
+CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm,
+                                 const Eigen::VectorXd& q_reference, const Eigen::Isometry3d& X_KC,
+                                 const Eigen::Isometry3d& X_BkT, const CharucoTarget& target,
+                                 const CameraIntrinsics& camera, const CharucoPoseRule& rule) {
   if (q_reference.size() != 4 || ecm.dof() != 4) {
     throw std::invalid_argument("PlanCharucoPoses: the ECM has 4 joints; q_reference has " +
                                 std::to_string(q_reference.size()));
   }
   if (rule.count < 3 || !(rule.yaw_pitch_step_rad > 0) || !(rule.roll_step_rad > 0)) {
-    throw std::invalid_argument("PlanCharucoPoses: count must be at least 3 and the steps positive");
+    throw std::invalid_argument(
+        "PlanCharucoPoses: count must be at least 3 and the steps positive");
   }
   CharucoPosePlan plan;
   const auto usable = [&](const Eigen::VectorXd& q, std::string* why) {
@@ -117,7 +119,8 @@ CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm, const Eigen::V
   plan.visible = static_cast<int>(visible.size());
 
   plan.q.push_back(q_reference);
-  std::vector<Eigen::Matrix3d> R_chosen = {(kinematics::ForwardKinematics(ecm, q_reference) * X_KC).linear()};
+  std::vector<Eigen::Matrix3d> R_chosen = {
+      (kinematics::ForwardKinematics(ecm, q_reference) * X_KC).linear()};
   std::vector<double> nearest(visible.size(), std::numeric_limits<double>::infinity());
   plan.min_pairwise_angle_rad = std::numeric_limits<double>::infinity();
   while (static_cast<int>(plan.q.size()) < rule.count) {
@@ -137,10 +140,10 @@ CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm, const Eigen::V
     plan.min_pairwise_angle_rad = std::min(plan.min_pairwise_angle_rad, best_angle);
   }
   if (static_cast<int>(plan.q.size()) < rule.count) {
-    plan.reason = "only " + std::to_string(plan.q.size()) + " distinct ECM poses see the target (of " +
-                  std::to_string(plan.candidates) + " in the envelope, " +
-                  std::to_string(plan.visible) + " see it whole); " + std::to_string(rule.count) +
-                  " were asked for";
+    plan.reason = "only " + std::to_string(plan.q.size()) +
+                  " distinct ECM poses see the target (of " + std::to_string(plan.candidates) +
+                  " in the envelope, " + std::to_string(plan.visible) + " see it whole); " +
+                  std::to_string(rule.count) + " were asked for";
     plan.q.clear();
   }
   return plan;

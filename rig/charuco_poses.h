@@ -67,9 +67,9 @@ std::string WhyTargetNotInView(const CameraIntrinsics& camera, const CharucoTarg
 /// `X_KC` the camera mount as designed and `X_BkT` the target roughly where it lies, both for
 /// planning only. Throws std::invalid_argument for a q_reference of the wrong size or a rule with
 /// count < 3 or steps not positive.
-CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm, const Eigen::VectorXd& q_reference,
-                                 const Eigen::Isometry3d& X_KC, const Eigen::Isometry3d& X_BkT,
-                                 const CharucoTarget& target, const CameraIntrinsics& camera,
-                                 const CharucoPoseRule& rule = {});
+CharucoPosePlan PlanCharucoPoses(const kinematics::ArmModel& ecm,
+                                 const Eigen::VectorXd& q_reference, const Eigen::Isometry3d& X_KC,
+                                 const Eigen::Isometry3d& X_BkT, const CharucoTarget& target,
+                                 const CameraIntrinsics& camera, const CharucoPoseRule& rule = {});
 
 }  // namespace rigidcal::rig

@@ -10,7 +10,8 @@ namespace rigidcal::rig {
 /// in W) for an arm whose base is at X_WB: its position inverse(X_WB) p_W, and its approach axis
 /// (the tip's z) half-way between the instrument's direction from the RCM and W's -z, so that the
 /// wrist bends by half the instrument's tilt, well inside its limits.
-inline Eigen::Isometry3d ReachPoseInBase(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_W) {
+inline Eigen::Isometry3d ReachPoseInBase(const Eigen::Isometry3d& X_WB,
+                                         const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p_BTarget = X_WB.inverse() * p_W;
   const Eigen::Vector3d shaft_B = p_BTarget.normalized();  // from the RCM (base origin)
   const Eigen::Vector3d down_B = X_WB.linear().transpose() * -Eigen::Vector3d::UnitZ();

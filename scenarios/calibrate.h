@@ -34,7 +34,6 @@ inline constexpr const char* kRefinedCharuco = "refined_charuco";
 /// after them).
 const std::vector<std::string>& HandEyeMethods();
 
-
 /// Camera registration methods (Step 2), by how the marker pose at capture 0 is measured:
 ///   rigidcal               method.md Step 2.2: the marker centre where its viewing ray meets the
 ///                          depth plane, the plane's normal as the marker's z (or, without images,
@@ -46,11 +45,11 @@ inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
 
 /// One measurement of the marker pose at the calibration capture.
 struct CameraMeasurement {
-  std::string method;                       ///< kCameraMethodDepthPlane or kCameraMethodColourRange.
-  std::optional<Eigen::Isometry3d> X_CM;    ///< Absent when it could not be measured.
-  std::string source;                       ///< In words, for the result's meta data.
+  std::string method;                     ///< kCameraMethodDepthPlane or kCameraMethodColourRange.
+  std::optional<Eigen::Isometry3d> X_CM;  ///< Absent when it could not be measured.
+  std::string source;                     ///< In words, for the result's meta data.
   dataset::Diagnostics diagnostics;
-  std::string reason;                       ///< Why X_CM is absent.
+  std::string reason;  ///< Why X_CM is absent.
 };
 
 /// One ChArUco capture as the camera measured it.
@@ -86,8 +85,9 @@ MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
                                   const std::filesystem::path& report_image = {});
 
 struct CalibrateOptions {
-  std::string arm_method = kArmMethodDotOne;           ///< Whose estimate becomes each arm's X_WB.
-  std::string camera_method = kCameraMethodDepthPlane;  ///< Whose estimate becomes the camera's X_WC.
+  std::string arm_method = kArmMethodDotOne;  ///< Whose estimate becomes each arm's X_WB.
+  std::string camera_method =
+      kCameraMethodDepthPlane;      ///< Whose estimate becomes the camera's X_WC.
   PlausibilityBounds plausibility;  ///< The gates' bounds (scenarios/plausibility.h).
 };
 

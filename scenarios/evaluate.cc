@@ -1,7 +1,5 @@
 #include "scenarios/evaluate.h"
 
-#include "scenarios/calibrate.h"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include "calib/error_theory.h"
 #include "calib/frames.h"
 #include "calib/metrics.h"
+#include "scenarios/calibrate.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -70,8 +69,8 @@ std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& pr
   const auto length = [](const std::string& key, const std::string& value) {
     double metres = 0;
     const auto result = std::from_chars(value.data(), value.data() + value.size(), metres);
-    if (result.ec != std::errc() || result.ptr != value.data() + value.size() || !std::isfinite(metres) ||
-        metres < 0) {
+    if (result.ec != std::errc() || result.ptr != value.data() + value.size() ||
+        !std::isfinite(metres) || metres < 0) {
       throw std::invalid_argument("dataset.yaml provenance." + key + ": '" + value +
                                   "' is not a length in metres (a finite number >= 0)");
     }
@@ -146,14 +145,17 @@ std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calib
   char factor[32];
   std::snprintf(factor, sizeof factor, "%g", bounds.disagreement_factor);
   // The bound of two registrations of one arm's touches against each other, and where it comes from.
-  auto arm_bound = [&](const std::string& arm, const std::string& method, double* bound_m) -> std::string {
+  auto arm_bound = [&](const std::string& arm, const std::string& method,
+                       double* bound_m) -> std::string {
     const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm);
     const double selected_m = estimates ? PredictedTreOf(estimates->Selected()) : kNaN;
-    const double other_m = estimates ? PredictedTreOf(dataset::Find(estimates->by_method, method)) : kNaN;
+    const double other_m =
+        estimates ? PredictedTreOf(dataset::Find(estimates->by_method, method)) : kNaN;
     if (std::isfinite(selected_m) && std::isfinite(other_m)) {
       *bound_m = std::max(bounds.disagreement_factor * std::hypot(selected_m, other_m), kFloor_m);
-      return std::string(factor) + " times the predicted errors in quadrature (" + Mm(selected_m) + " and " +
-             Mm(other_m) + ", " + arm + "'s predicted_tre_* diagnostics; plausibility.disagreement_factor)";
+      return std::string(factor) + " times the predicted errors in quadrature (" + Mm(selected_m) +
+             " and " + Mm(other_m) + ", " + arm +
+             "'s predicted_tre_* diagnostics; plausibility.disagreement_factor)";
     }
     *bound_m = bounds.disagreement_factor * bounds.touch_error_m;
     return "no predicted errors in the file: " + std::string(factor) +
@@ -167,27 +169,32 @@ std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calib
     std::string basis, selected;
     if (row.transform == "camera.X_WC") {
       bound_m = bounds.max_camera_disagreement_m;
-      basis = "plausibility.max_camera_disagreement_m: no predicted error for either camera registration";
+      basis =
+          "plausibility.max_camera_disagreement_m: no predicted error for either camera "
+          "registration";
       selected = calibration.camera ? calibration.camera->method : "";
     } else if (row.transform == "hand_eye.X_KC") {
       selected = selected_hand_eye;
       const bool chains = (row.method == kArmMethodDotOne || row.method == kArmMethodProcrustes) &&
                           (selected == kArmMethodDotOne || selected == kArmMethodProcrustes);
       if (chains) {
-        basis = arm_bound(std::string(kEcm), row.method, &bound_m) + " (the chains differ by the ECM's registration)";
+        basis = arm_bound(std::string(kEcm), row.method, &bound_m) +
+                " (the chains differ by the ECM's registration)";
       } else {
         bound_m = bounds.max_hand_eye_disagreement_m;
         basis = "plausibility.max_hand_eye_disagreement_m: no predicted error for " + row.method;
       }
     } else {
       const std::string arm = row.transform.substr(0, row.transform.find('.'));
-      if (const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm)) selected = estimates->method;
+      if (const dataset::EstimatesByMethod* estimates = dataset::Find(calibration.arms, arm))
+        selected = estimates->method;
       basis = arm_bound(arm, row.method, &bound_m);
     }
     const double disagreement_m = row.board_points_rms_mm * 1e-3;
     if (disagreement_m <= bound_m) continue;
-    flags.push_back(row.transform + " " + row.method + " disagrees with the selected " + selected + " by " +
-                    Mm(disagreement_m) + " at the board points, beyond " + Mm(bound_m) + " (" + basis + ")");
+    flags.push_back(row.transform + " " + row.method + " disagrees with the selected " + selected +
+                    " by " + Mm(disagreement_m) + " at the board points, beyond " + Mm(bound_m) +
+                    " (" + basis + ")");
   }
   return flags;
 }
@@ -196,7 +203,8 @@ std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibr
                                           const Board& board) {
   // The selected estimates stand in for the truth: EvaluateCalibration's measures, relative to them.
   dataset::Truth reference;
-  const auto selected = [](const dataset::EstimatesByMethod& estimates) -> std::optional<Eigen::Isometry3d> {
+  const auto selected =
+      [](const dataset::EstimatesByMethod& estimates) -> std::optional<Eigen::Isometry3d> {
     const dataset::Estimate* estimate = estimates.Selected();
     if (!estimate || !estimate->usable || !estimate->X) return std::nullopt;
     return *estimate->X;
@@ -215,7 +223,8 @@ std::vector<ErrorRow> CompareWithSelected(const dataset::CalibrationFile& calibr
   std::vector<ErrorRow> rows;
   for (ErrorRow& row : EvaluateCalibration(calibration, reference, board)) {
     const bool is_reference =
-        (row.transform == "camera.X_WC" && calibration.camera && row.method == calibration.camera->method) ||
+        (row.transform == "camera.X_WC" && calibration.camera &&
+         row.method == calibration.camera->method) ||
         (row.transform == "hand_eye.X_KC" && reference.X_KC && row.method == hand_eye_method);
     bool is_arm_reference = false;
     for (const auto& [arm, estimates] : calibration.arms) {
@@ -238,7 +247,8 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       if (row.usable) row.board_points_rms_mm = BoardPointsRmsMm(*estimate.X, it->second, board);
       if (stated_noise) {
         const double random_m = PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m);
-        row.predicted_board_points_rms_mm = std::hypot(random_m, stated_noise->touch_systematic_m) * 1e3;
+        row.predicted_board_points_rms_mm =
+            std::hypot(random_m, stated_noise->touch_systematic_m) * 1e3;
       }
       rows.push_back(row);
     }
@@ -246,7 +256,8 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   // The camera and the hand-eye are judged at the same board points as seen by the true camera at
   // capture 0 (p_C = X_CW p_W): where the estimate puts them in W, and in K.
   const std::optional<Eigen::Matrix3Xd> p_C =
-      truth.X_WC ? std::optional<Eigen::Matrix3Xd>(truth.X_WC->inverse() * BoardPoints(board)) : std::nullopt;
+      truth.X_WC ? std::optional<Eigen::Matrix3Xd>(truth.X_WC->inverse() * BoardPoints(board))
+                 : std::nullopt;
   auto rms_mm = [](const Eigen::Matrix3Xd& difference) {
     return std::sqrt(difference.colwise().squaredNorm().mean()) * 1e3;
   };
@@ -257,17 +268,20 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
     for (const auto& [method, estimate] : calibration.camera->by_method) {
       ErrorRow row = Compare("camera.X_WC", method, estimate, *truth.X_WC);
       if (row.usable) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_WC * *p_C);
-      if (std::isfinite(camera_m) && method == "rigidcal") row.predicted_board_points_rms_mm = camera_m * 1e3;
+      if (std::isfinite(camera_m) && method == "rigidcal")
+        row.predicted_board_points_rms_mm = camera_m * 1e3;
       rows.push_back(row);
     }
   }
   if (truth.X_KC) {
     for (const auto& [method, estimate] : calibration.hand_eye) {
       ErrorRow row = Compare("hand_eye.X_KC", method, estimate, *truth.X_KC);
-      if (row.usable && p_C) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
+      if (row.usable && p_C)
+        row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
       if (std::isfinite(camera_m) && (method == "rigidcal" || method == "rigidcal_procrustes")) {
         const double ecm_m =
-            std::hypot(PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m), stated_noise->touch_systematic_m);
+            std::hypot(PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m),
+                       stated_noise->touch_systematic_m);
         row.predicted_board_points_rms_mm = std::hypot(ecm_m, camera_m) * 1e3;
       }
       rows.push_back(row);
@@ -303,11 +317,13 @@ nlohmann::json ErrorsJson(const std::vector<ErrorRow>& rows, const dataset::Prov
   for (const auto& [key, value] : meta) json["meta"][key] = value;
   json["errors"] = nlohmann::json::array();
   for (const ErrorRow& row : rows) {
-    nlohmann::json entry = {{"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
+    nlohmann::json entry = {
+        {"transform", row.transform}, {"method", row.method}, {"usable", row.usable}};
     if (row.usable) {
       entry["rotation_deg"] = row.rotation_deg;
       entry["translation_mm"] = row.translation_mm;
-      if (std::isfinite(row.board_points_rms_mm)) entry["board_points_rms_mm"] = row.board_points_rms_mm;
+      if (std::isfinite(row.board_points_rms_mm))
+        entry["board_points_rms_mm"] = row.board_points_rms_mm;
     } else {
       entry["reason"] = row.reason;
     }

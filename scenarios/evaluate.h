@@ -51,8 +51,8 @@ inline constexpr const char* kCameraDepthPlaneKey = "predicted.camera_depth_plan
 
 /// What the noise settings predict, as a dataset's generator states them.
 struct StatedNoiseModel {
-  double touch_fle_m = 0;         ///< kTouchFleKey
-  double touch_systematic_m = 0;  ///< kTouchSystematicKey
+  double touch_fle_m = 0;                      ///< kTouchFleKey
+  double touch_systematic_m = 0;               ///< kTouchSystematicKey
   std::optional<double> camera_depth_plane_m;  ///< Absent when the generator does not say.
 };
 
@@ -61,9 +61,9 @@ struct StatedNoiseModel {
 /// `board` gives the points of board_points_rms_mm.
 /// `board` gives the points of board_points_rms_mm; `stated_noise`, when known, the predictions
 /// sqrt(theory(fle)^2 + systematic^2).
-std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibration,
-                                          const dataset::Truth& truth, const Board& board = Board{},
-                                          std::optional<StatedNoiseModel> stated_noise = std::nullopt);
+std::vector<ErrorRow> EvaluateCalibration(
+    const dataset::CalibrationFile& calibration, const dataset::Truth& truth,
+    const Board& board = Board{}, std::optional<StatedNoiseModel> stated_noise = std::nullopt);
 
 /// Without a truth (a dataset recorded on a real robot): what the calibration says about itself.
 /// Every estimate is compared with the selected one of its transform (the file's `method` of each

@@ -37,16 +37,22 @@ struct Key {
 const std::vector<Key>& Keys() {
   static const std::vector<Key> keys = {
       {"reach_margin_m", [](PlausibilityBounds& b) -> double& { return b.reach_margin_m; }, 1},
-      {"max_camera_offset_m", [](PlausibilityBounds& b) -> double& { return b.max_camera_offset_m; }, 1},
-      {"max_adapter_offset_m", [](PlausibilityBounds& b) -> double& { return b.max_adapter_offset_m; }, 1},
+      {"max_camera_offset_m",
+       [](PlausibilityBounds& b) -> double& { return b.max_camera_offset_m; }, 1},
+      {"max_adapter_offset_m",
+       [](PlausibilityBounds& b) -> double& { return b.max_adapter_offset_m; }, 1},
       {"touch_error_m", [](PlausibilityBounds& b) -> double& { return b.touch_error_m; }, 1},
-      {"layout_rms_factor", [](PlausibilityBounds& b) -> double& { return b.layout_rms_factor; }, 1},
-      {"layout_max_factor", [](PlausibilityBounds& b) -> double& { return b.layout_max_factor; }, 1},
+      {"layout_rms_factor", [](PlausibilityBounds& b) -> double& { return b.layout_rms_factor; },
+       1},
+      {"layout_max_factor", [](PlausibilityBounds& b) -> double& { return b.layout_max_factor; },
+       1},
       {"max_hand_eye_rotation_residual_deg",
-       [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_rotation_residual_rad; }, kDegPerRad},
+       [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_rotation_residual_rad; },
+       kDegPerRad},
       {"max_hand_eye_translation_residual_m",
        [](PlausibilityBounds& b) -> double& { return b.max_hand_eye_translation_residual_m; }, 1},
-      {"disagreement_factor", [](PlausibilityBounds& b) -> double& { return b.disagreement_factor; }, 1},
+      {"disagreement_factor",
+       [](PlausibilityBounds& b) -> double& { return b.disagreement_factor; }, 1},
       {"max_camera_disagreement_m",
        [](PlausibilityBounds& b) -> double& { return b.max_camera_disagreement_m; }, 1},
       {"max_hand_eye_disagreement_m",
@@ -84,7 +90,8 @@ dataset::Provenance PlausibilityMeta(const PlausibilityBounds& bounds) {
   PlausibilityBounds copy = bounds;
   dataset::Provenance meta;
   for (const Key& key : Keys()) {
-    meta.emplace_back(std::string("plausibility.") + key.name, dataset::YamlNumber(key.field(copy) * key.scale));
+    meta.emplace_back(std::string("plausibility.") + key.name,
+                      dataset::YamlNumber(key.field(copy) * key.scale));
   }
   return meta;
 }
@@ -92,7 +99,8 @@ dataset::Provenance PlausibilityMeta(const PlausibilityBounds& bounds) {
 std::string WhyOutOfReach(const std::string& arm, const Eigen::Isometry3d& X_BTip,
                           const std::string& where, const PlausibilityBounds& bounds) {
   if (!IsKnownArm(arm)) throw std::invalid_argument("WhyOutOfReach: unknown arm '" + arm + "'");
-  const kinematics::ArmModel model = arm == kEcm ? kinematics::NominalEcm() : kinematics::NominalPsm(arm);
+  const kinematics::ArmModel model =
+      arm == kEcm ? kinematics::NominalEcm() : kinematics::NominalPsm(arm);
   const Eigen::Vector3d p_BTip = X_BTip.translation();
   if (!X_BTip.matrix().allFinite()) return where + ": " + arm + "'s reading is not finite";
   const double nominal_m = kinematics::MaxTipDistance_m(model);
@@ -101,8 +109,11 @@ std::string WhyOutOfReach(const std::string& arm, const Eigen::Isometry3d& X_BTi
   if (distance_m <= reach_m) return {};
   return where + ": " + arm + "'s tip at " + Position(p_BTip) + " is " + Number(distance_m) +
          " m from its base (the RCM), beyond the arm's reach of " + Number(reach_m) + " m (" +
-         Number(nominal_m) + " m within its joint limits, facts.md, + plausibility.reach_margin_m " +
-         Number(bounds.reach_margin_m) + " m): not a reading of this arm relative to its RCM (a wrong value, or a base frame set in the "
+         Number(nominal_m) +
+         " m within its joint limits, facts.md, + plausibility.reach_margin_m " +
+         Number(bounds.reach_margin_m) +
+         " m): not a reading of this arm relative to its RCM (a wrong value, or a base frame set "
+         "in the "
          "dVRK configuration: docs/plausibility.md)";
 }
 
@@ -112,7 +123,8 @@ std::string WhyAdapterImplausible(const Eigen::Isometry3d& X_KA, const Plausibil
   if (offset_m <= bounds.max_adapter_offset_m) return {};
   return "the ECM adapter tip is " + Number(offset_m) + " m from the ECM tip (X_KA " +
          Position(X_KA.translation()) + "), beyond plausibility.max_adapter_offset_m " +
-         Number(bounds.max_adapter_offset_m) + " m: check ecm_adapter.X_KA in dataset.yaml (metres)";
+         Number(bounds.max_adapter_offset_m) +
+         " m: check ecm_adapter.X_KA in dataset.yaml (metres)";
 }
 
 std::string WhyCameraOffsetImplausible(const Eigen::Isometry3d& X_KC,
@@ -132,14 +144,17 @@ std::string WhyHandEyeResidualsImplausible(double rotation_residual_rad,
       translation_residual_m <= bounds.max_hand_eye_translation_residual_m) {
     return {};
   }
-  return "the solution does not fit the motions: RMS residual " + Number(rotation_residual_rad * kDegPerRad) +
-         " degrees and " + Number(translation_residual_m * 1e3) + " mm, against at most " +
+  return "the solution does not fit the motions: RMS residual " +
+         Number(rotation_residual_rad * kDegPerRad) + " degrees and " +
+         Number(translation_residual_m * 1e3) + " mm, against at most " +
          Number(bounds.max_hand_eye_rotation_residual_rad * kDegPerRad) + " degrees and " +
          Number(bounds.max_hand_eye_translation_residual_m * 1e3) +
-         " mm (plausibility.max_hand_eye_*_residual): an ECM reading or a marker pose of the captures is wrong";
+         " mm (plausibility.max_hand_eye_*_residual): an ECM reading or a marker pose of the "
+         "captures is wrong";
 }
 
-double LayoutTouchError_m(std::optional<double> stated_touch_fle_m, const PlausibilityBounds& bounds) {
+double LayoutTouchError_m(std::optional<double> stated_touch_fle_m,
+                          const PlausibilityBounds& bounds) {
   return std::max(stated_touch_fle_m.value_or(0.0), bounds.touch_error_m);
 }
 
@@ -150,10 +165,12 @@ std::string WhyLayoutImplausible(double layout_rms_m, double layout_max_m, int d
   const double max_rms_m = bounds.layout_rms_factor * expected_fre_m;
   const double max_one_m = bounds.layout_max_factor * fle_m;
   if (layout_rms_m <= max_rms_m && layout_max_m <= max_one_m) return {};
-  return "the touches do not fit the board's layout: all-dots residual RMS " + Millimetres(layout_rms_m) +
-         ", largest " + Millimetres(layout_max_m) + ", against at most " + Millimetres(max_rms_m) + " and " +
-         Millimetres(max_one_m) + " for a touch error of " + Millimetres(fle_m) +
-         " (Fitzpatrick-West FRE; docs/plausibility.md): a touch, the arm's readings or the adapter offset is wrong";
+  return "the touches do not fit the board's layout: all-dots residual RMS " +
+         Millimetres(layout_rms_m) + ", largest " + Millimetres(layout_max_m) +
+         ", against at most " + Millimetres(max_rms_m) + " and " + Millimetres(max_one_m) +
+         " for a touch error of " + Millimetres(fle_m) +
+         " (Fitzpatrick-West FRE; docs/plausibility.md): a touch, the arm's readings or the "
+         "adapter offset is wrong";
 }
 
 }  // namespace rigidcal::scenarios

@@ -185,12 +185,13 @@ std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
   const std::string ecm(kEcm);
   // What the lab knows: the ECM's nominal kinematics and designed placement, the mount's design and
   // where it laid the target.
-  const Eigen::Isometry3d X_BkT = DesignedBasePose(config.cell.arms.at(ecm)).inverse() * config.cell.X_WT;
+  const Eigen::Isometry3d X_BkT =
+      DesignedBasePose(config.cell.arms.at(ecm)).inverse() * config.cell.X_WT;
   rig::CharucoPoseRule rule;
   rule.count = config.procedure.charuco_captures;
-  const rig::CharucoPosePlan plan =
-      rig::PlanCharucoPoses(simulator.nominal_arm(ecm), config.procedure.ecm_calibration_jp,
-                            config.cell.X_KC, X_BkT, config.cell.charuco, simulator.intrinsics(), rule);
+  const rig::CharucoPosePlan plan = rig::PlanCharucoPoses(
+      simulator.nominal_arm(ecm), config.procedure.ecm_calibration_jp, config.cell.X_KC, X_BkT,
+      config.cell.charuco, simulator.intrinsics(), rule);
   if (!plan.reason.empty()) {
     throw ConfigError("procedure.charuco_captures: " + std::to_string(rule.count) +
                       " ChArUco poses cannot be chosen: " + plan.reason +
@@ -279,7 +280,8 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
     for (Eigen::Index q = 0; q < p_TQ.cols(); ++q) {
       const Eigen::Vector3d p_CQ = X_CT * Eigen::Vector3d(p_TQ.col(q));
       const Eigen::Vector2d noise(gauss(charuco_rng), gauss(charuco_rng));
-      const Eigen::Vector2d uv = ProjectToPixel(out.model.camera, p_CQ) + out.model.corner_sigma_px * noise;
+      const Eigen::Vector2d uv =
+          ProjectToPixel(out.model.camera, p_CQ) + out.model.corner_sigma_px * noise;
       if (p_CQ.z() <= 0 || uv.x() < 0 || uv.y() < 0 || uv.x() > out.model.camera.width - 1 ||
           uv.y() > out.model.camera.height - 1) {
         continue;
@@ -288,13 +290,14 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
       seen.push_back(uv);
     }
     capture.corners_px.resize(2, static_cast<Eigen::Index>(seen.size()));
-    for (size_t k = 0; k < seen.size(); ++k) capture.corners_px.col(static_cast<Eigen::Index>(k)) = seen[k];
+    for (size_t k = 0; k < seen.size(); ++k)
+      capture.corners_px.col(static_cast<Eigen::Index>(k)) = seen[k];
     dataset::CharucoCapture row;
     row.id = static_cast<int>(j);
     row.X_BkK = session[j].X_BkK;
     vision::CharucoDetection detection;
-    vision::EstimateCharucoPoseFromCorners(capture.ids, capture.corners_px, out.model.camera, target,
-                                           {}, &detection);
+    vision::EstimateCharucoPoseFromCorners(capture.ids, capture.corners_px, out.model.camera,
+                                           target, {}, &detection);
     if (detection.usable) row.X_CT = detection.X_CT;
     out.dataset.charuco_captures.push_back(row);
     out.charuco.push_back(std::move(capture));

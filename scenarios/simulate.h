@@ -68,7 +68,7 @@ struct AnalyticDataset {
   /// The ChArUco session's captures, in order (charuco_captures.csv's target columns hold each one's
   /// pose from these corners).
   std::vector<AnalyticCharucoCapture> charuco;
-  sim::AnalyticSensorModel model;              ///< The model that measured them.
+  sim::AnalyticSensorModel model;  ///< The model that measured them.
 };
 
 /// The ECM poses of the configured cell's ChArUco session (rig/charuco_poses.h's rule, planned on

@@ -37,7 +37,7 @@ struct SyntheticNoise {
 struct SyntheticCellConfig {
   Board board;
   SyntheticNoise noise;
-  int ecm_motions = 4;                                        ///< Captures after capture 0.
+  int ecm_motions = 4;                                  ///< Captures after capture 0.
   double ecm_motion_rad = 10 * std::numbers::pi / 180;  ///< Joint excursion per motion.
 };
 

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "sim/mjcf.h"
-#include "sim/rgbd_noise.h"
 #include "sim/renderer.h"
+#include "sim/rgbd_noise.h"
 #include "vision/aruco_detection.h"
 #include "vision/depth_alignment.h"
 
@@ -327,7 +327,8 @@ AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::V
   }
   // The biased depth scales the board under the ring about the camera; the fit keeps the ring's
   // centre half a tube above that plane.
-  const double sigma = model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
+  const double sigma =
+      model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
   point.p_C = (1 + model.depth_scale_bias) * (p_C_true - tube * n) + tube * n +
               sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;
@@ -363,7 +364,8 @@ AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen:
   }
   // The near surface as the biased depth sees it, the centre one radius behind it along the ray.
   const Eigen::Vector3d ray = p_C_true.normalized();
-  const double sigma = model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
+  const double sigma =
+      model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
   point.p_C = (1 + model.depth_scale_bias) * (p_C_true - r * ray) + r * ray +
               sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;

@@ -1,10 +1,5 @@
 #include "sim/config.h"
 
-#include "calib/units.h"
-#include "dataset/dataset.h"
-#include "dataset/yaml_io.h"
-#include "sim/urdf_arm.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -14,6 +9,10 @@
 #include <sstream>
 
 #include "calib/frames.h"
+#include "calib/units.h"
+#include "dataset/dataset.h"
+#include "dataset/yaml_io.h"
+#include "sim/urdf_arm.h"
 
 namespace rigidcal::sim {
 namespace {
@@ -150,8 +149,7 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
       {"depth_baseline_m", "B of the depth imager", &N::depth_baseline_m, false, true},
       {"depth_scale_bias", "relative depth scale error", &N::depth_scale_bias, true},
       {"depth_quantisation_mm", "depth rounded to this step", &N::depth_quantisation_mm},
-      {"disparity_search_px", "Z_min = f B / this, 0 = no minimum range",
-       &N::disparity_search_px},
+      {"disparity_search_px", "Z_min = f B / this, 0 = no minimum range", &N::disparity_search_px},
       {"grazing_margin_deg", "invalid where the incidence angle exceeds 90 - this",
        &N::grazing_margin_deg},
       {"depth_edge_jump_mm", "invalid where a 4-neighbour's depth jumps by more, 0 = off",
@@ -273,7 +271,8 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     }
     arms.RefuseUnknown();
     MapReader mount = cell.Child("camera_mount");
-    Eigen::Vector3d p_KC = c.X_KC.translation(), rpy_deg = RpyFromRotation(c.X_KC.linear()) / kRadPerDeg;
+    Eigen::Vector3d p_KC = c.X_KC.translation(),
+                    rpy_deg = RpyFromRotation(c.X_KC.linear()) / kRadPerDeg;
     mount.ReadVector3("p_KC_m", p_KC);
     mount.ReadVector3("rpy_KC_deg", rpy_deg);
     mount.RefuseUnknown();
@@ -295,9 +294,11 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     charuco.ReadVector3("p_WT_m", p_WT);
     charuco.Read("yaw_deg", yaw_WT_deg);
     charuco.RefuseUnknown();
-    if (const std::string why = c.charuco.WhyInvalid(); !why.empty()) charuco.Fail("cell.charuco", why);
-    c.X_WT.linear() = Eigen::AngleAxisd(yaw_WT_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                      Eigen::Vector3d(1, -1, -1).asDiagonal();
+    if (const std::string why = c.charuco.WhyInvalid(); !why.empty())
+      charuco.Fail("cell.charuco", why);
+    c.X_WT.linear() =
+        Eigen::AngleAxisd(yaw_WT_deg * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        Eigen::Vector3d(1, -1, -1).asDiagonal();
     c.X_WT.translation() = p_WT;
     cell.RefuseUnknown();
   }
@@ -315,7 +316,8 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
   // renderer this runs on) and far above any RGB-D camera (a D435's colour is 1920 x 1080).
   constexpr int kMaxImageSidePx = 8192;
   if (config.camera.width > kMaxImageSidePx || config.camera.height > kMaxImageSidePx) {
-    camera.Fail("camera", "width_px and height_px must be at most " + std::to_string(kMaxImageSidePx) +
+    camera.Fail("camera", "width_px and height_px must be at most " +
+                              std::to_string(kMaxImageSidePx) +
                               " (the simulated camera renders off-screen)");
   }
 
@@ -330,8 +332,8 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
         noise.Fail(noise.Key(knob.name), "must be a finite value > 0");
       }
       if (!std::isfinite(value) || (!knob.may_be_negative && value < 0)) {
-        noise.Fail(noise.Key(knob.name), knob.may_be_negative ? "must be finite"
-                                                   : "must be a finite value >= 0");
+        noise.Fail(noise.Key(knob.name),
+                   knob.may_be_negative ? "must be finite" : "must be a finite value >= 0");
       }
     }
   }
@@ -416,7 +418,8 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
     << "    square_length_m: " << Number(c.charuco.square_length_m) << "\n"
     << "    marker_length_m: " << Number(c.charuco.marker_length_m) << "\n"
     << "    p_WT_m: " << List(c.X_WT.translation()) << "\n"
-    << "    yaw_deg: " << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kRadPerDeg) << "\n";
+    << "    yaw_deg: "
+    << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kRadPerDeg) << "\n";
   y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
     << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
   const NoiseConfig& n = config.noise;

@@ -76,15 +76,15 @@ struct NoiseConfig {
       0.25;  ///< Operator's tip placement on a dot, 1 sigma per axis in-plane.
   double adapter_tolerance_mm = 0.1;  ///< True adapter tip off its design, 1 sigma per axis.
   // The D435 (facts.md, "RealSense D435").
-  double depth_subpixel = 0.08;       ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
-  double depth_focal_px = 640;        ///< f of the depth imager at 1280 x 720.
-  double depth_baseline_m = 0.05;     ///< B.
+  double depth_subpixel = 0.08;    ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
+  double depth_focal_px = 640;     ///< f of the depth imager at 1280 x 720.
+  double depth_baseline_m = 0.05;  ///< B.
   /// Relative depth scale error: a tared unit (facts.md: a few tenths of a percent after Intel's
   /// tare calibration; models/untared_d435.yaml has the out-of-box -1.93 %).
   double depth_scale_bias = -0.002;
-  double depth_quantisation_mm = 1;   ///< Depth rounded to this step (the 16UC1 format is mm).
-  double disparity_search_px = 126;   ///< Z_min = f B / this; 0 = no minimum range.
-  double grazing_margin_deg = 5;      ///< Invalid where the incidence angle exceeds 90 - this.
+  double depth_quantisation_mm = 1;  ///< Depth rounded to this step (the 16UC1 format is mm).
+  double disparity_search_px = 126;  ///< Z_min = f B / this; 0 = no minimum range.
+  double grazing_margin_deg = 5;     ///< Invalid where the incidence angle exceeds 90 - this.
   double depth_edge_jump_mm = 10;  ///< Invalid where a 4-neighbour's depth jumps by more; 0 = off.
   double color_noise_sigma = 2;    ///< Colour noise, 8-bit levels, 1 sigma per channel.
 
@@ -114,7 +114,7 @@ struct NoiseKnob {
   const char* name;         ///< "touch_placement_mm"
   const char* description;  ///< "operator's tip placement on a dot, 1 sigma per in-plane axis"
   double NoiseConfig::*member;
-  bool may_be_negative = false;  ///< depth_scale_bias only.
+  bool may_be_negative = false;   ///< depth_scale_bias only.
   bool must_be_positive = false;  ///< depth_focal_px, depth_baseline_m: parameters, not noise.
 };
 const std::vector<NoiseKnob>& NoiseKnobs();

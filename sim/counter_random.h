@@ -55,8 +55,7 @@ inline float UniformOpen23(std::uint32_t bits) {
       static_cast<std::int32_t>((bits >> 23) & 0xffu) - 127 + static_cast<std::int32_t>(above);
   const float m = std::bit_cast<float>((bits & 0x7fffffu) | ((127u - above) << 23));
   const float s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
-  const float series =
-      1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9))));
+  const float series = 1.0f + s2 * (1.0f / 3 + s2 * (1.0f / 5 + s2 * (1.0f / 7 + s2 * (1.0f / 9))));
   return static_cast<float>(exponent) * 0.693147180559945309f + 2.0f * s * series;
 }
 
@@ -68,18 +67,25 @@ inline float UniformOpen23(std::uint32_t bits) {
   const float r = __builtin_sqrtf(-2.0f * LogUnit(UniformOpen23(static_cast<std::uint32_t>(bits))));
   const std::uint32_t high = static_cast<std::uint32_t>(bits >> 32);
   const std::uint32_t quadrant = high >> 30;
-  const float x = (static_cast<float>((high >> 8) & 0x3fffffu) + 0.5f) * 0x1p-22f * 1.57079632679489662f -
-                  0.785398163397448310f;
+  const float x =
+      (static_cast<float>((high >> 8) & 0x3fffffu) + 0.5f) * 0x1p-22f * 1.57079632679489662f -
+      0.785398163397448310f;
   const float x2 = x * x;
   const float sine =
-      x * (1.0f - x2 * (1.0f / 6) * (1.0f - x2 * (1.0f / 20) * (1.0f - x2 * (1.0f / 42) * (1.0f - x2 * (1.0f / 72)))));
+      x * (1.0f -
+           x2 * (1.0f / 6) *
+               (1.0f - x2 * (1.0f / 20) * (1.0f - x2 * (1.0f / 42) * (1.0f - x2 * (1.0f / 72)))));
   const float cosine =
-      1.0f - x2 * 0.5f * (1.0f - x2 * (1.0f / 12) * (1.0f - x2 * (1.0f / 30) * (1.0f - x2 * (1.0f / 56) * (1.0f - x2 * (1.0f / 90)))));
+      1.0f - x2 * 0.5f *
+                 (1.0f - x2 * (1.0f / 12) *
+                             (1.0f - x2 * (1.0f / 30) *
+                                         (1.0f - x2 * (1.0f / 56) * (1.0f - x2 * (1.0f / 90)))));
   // The angle quadrant * pi/2 + x: rotate (cos x, sin x) by the quadrant. Odd quadrants swap the
   // two; quadrants 1 and 2 negate the first, 2 and 3 the second (sign bits, no branch).
   const bool swap = (quadrant & 1u) != 0;
   const float c = swap ? sine : cosine, s = swap ? cosine : sine;
-  const std::uint32_t flip0 = ((quadrant ^ (quadrant >> 1)) & 1u) << 31, flip1 = (quadrant >> 1) << 31;
+  const std::uint32_t flip0 = ((quadrant ^ (quadrant >> 1)) & 1u) << 31, flip1 = (quadrant >> 1)
+                                                                                 << 31;
   g0 = r * std::bit_cast<float>(std::bit_cast<std::uint32_t>(c) ^ flip0);
   g1 = r * std::bit_cast<float>(std::bit_cast<std::uint32_t>(s) ^ flip1);
 }
@@ -93,7 +99,8 @@ inline float NormalDeviate(std::uint64_t key, std::uint64_t n) {
 
 /// out[i] = NormalDeviate(key, first + i) for i < count: the bits first (a scalar loop, 64-bit
 /// multiplies), then Box-Muller over them (a loop that vectorises), in blocks that stay in cache.
-[[gnu::always_inline]] inline void FillNormals(std::uint64_t key, std::uint64_t first, std::size_t count, float* out) {
+[[gnu::always_inline]] inline void FillNormals(std::uint64_t key, std::uint64_t first,
+                                               std::size_t count, float* out) {
   constexpr std::size_t kBlockPairs = 512;
   std::uint64_t bits[kBlockPairs];
   float pairs[2 * kBlockPairs];
@@ -101,8 +108,8 @@ inline float NormalDeviate(std::uint64_t key, std::uint64_t n) {
   const std::size_t skip = static_cast<std::size_t>(first % 2);  // deviates before `first`
   std::size_t written = 0;
   for (std::uint64_t block = first_pair; block < end_pair; block += kBlockPairs) {
-    const std::size_t n = static_cast<std::size_t>(
-        end_pair - block < kBlockPairs ? end_pair - block : kBlockPairs);
+    const std::size_t n =
+        static_cast<std::size_t>(end_pair - block < kBlockPairs ? end_pair - block : kBlockPairs);
     for (std::size_t j = 0; j < n; ++j) bits[j] = CounterBits(key, block + j);
     for (std::size_t j = 0; j < n; ++j) NormalPair(bits[j], pairs[2 * j], pairs[2 * j + 1]);
     const std::size_t from = block == first_pair ? skip : 0;

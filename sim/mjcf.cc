@@ -158,8 +158,8 @@ Eigen::Isometry3d CharucoBodyPose(const CharucoTarget& target, const Eigen::Isom
   // the body, and the body's centre lies half the plate's thickness behind the print.
   Eigen::Isometry3d X_TBody = Eigen::Isometry3d::Identity();
   X_TBody.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  X_TBody.translation() = Eigen::Vector3d(target.size_m().x() / 2, target.size_m().y() / 2,
-                                          kCharucoThickness_m / 2);
+  X_TBody.translation() =
+      Eigen::Vector3d(target.size_m().x() / 2, target.size_m().y() / 2, kCharucoThickness_m / 2);
   return X_WT * X_TBody;
 }
 
@@ -203,10 +203,9 @@ std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
     const char* name;
     double x0, x1, y0, y1;
   };
-  for (const Piece& piece : {Piece{"board_top", -half, half, m, half},
-                             Piece{"board_bottom", -half, half, -half, -m},
-                             Piece{"board_left", -half, -m, -m, m},
-                             Piece{"board_right", m, half, -m, m}}) {
+  for (const Piece& piece :
+       {Piece{"board_top", -half, half, m, half}, Piece{"board_bottom", -half, half, -half, -m},
+        Piece{"board_left", -half, -m, -m, m}, Piece{"board_right", m, half, -m, m}}) {
     x << "    <geom name=\"" << piece.name << "\" type=\"box\" size=\""
       << MjcfNumbers({(piece.x1 - piece.x0) / 2, (piece.y1 - piece.y0) / 2, board_thickness / 2})
       << "\" pos=\""

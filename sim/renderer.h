@@ -19,9 +19,9 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
-#include <string>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "calib/camera_model.h"

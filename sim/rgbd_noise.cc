@@ -45,10 +45,10 @@ struct DepthPass {
   std::vector<float> ray_x;      ///< (u - cx) / fx per column: the ray through (u, v) is
   std::vector<float> ray_y;      ///< (ray_x[u], ray_y[v], 1), (v - cy) / fy per row.
   bool edge = false, grazing = false;
-  float edge_jump = 0;       ///< FloatAtOrBelow(depth_edge_jump_mm): |dz| > it is an edge.
-  float grazing_cos2 = 0;    ///< sin(grazing margin)^2.
-  Measurement measurement;   ///< scale 1 + bias, RMS_z / Z^2, step, FloatAtOrAbove(Z_min).
-  bool draws = false;        ///< Whether there is depth noise to draw.
+  float edge_jump = 0;      ///< FloatAtOrBelow(depth_edge_jump_mm): |dz| > it is an edge.
+  float grazing_cos2 = 0;   ///< sin(grazing margin)^2.
+  Measurement measurement;  ///< scale 1 + bias, RMS_z / Z^2, step, FloatAtOrAbove(Z_min).
+  bool draws = false;       ///< Whether there is depth noise to draw.
   /// The frame's deviates made beforehand (FrameDraws), or null: drawn row by row from `key`.
   const float* normals = nullptr;
   std::uint64_t key = 0;
@@ -134,8 +134,9 @@ template <bool... kFlags>
 [[gnu::always_inline]] inline void RowsWith(const DepthPass& p, int first_row, int end_row,
                                             float* g) {  // g: zeros, or a row's deviates
   if constexpr (sizeof...(kFlags) < 3) {
-    const bool flag = sizeof...(kFlags) == 0 ? p.edge : sizeof...(kFlags) == 1 ? p.grazing
-                                                                                : p.measurement.quantise;
+    const bool flag = sizeof...(kFlags) == 0   ? p.edge
+                      : sizeof...(kFlags) == 1 ? p.grazing
+                                               : p.measurement.quantise;
     if (flag) {
       RowsWith<kFlags..., true>(p, first_row, end_row, g);
     } else {
@@ -269,9 +270,7 @@ double MinimumRange(const NoiseConfig& noise) {
   return noise.depth_focal_px * noise.depth_baseline_m / noise.disparity_search_px;
 }
 
-int PixelPassThreads() {
-  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
-}
+int PixelPassThreads() { return std::thread::hardware_concurrency() >= 2 ? 2 : 1; }
 
 namespace {
 
@@ -332,9 +331,9 @@ void ForEachChannelBand(const RenderedFrame& frame, int threads, const Band& ban
   const size_t per_row = (channels + static_cast<size_t>(rows) - 1) / static_cast<size_t>(rows);
   ForEachBand(rows, threads, [&](int first, int end) {
     const size_t from = std::min(channels, (static_cast<size_t>(first) * per_row + 3) / 4 * 4);
-    const size_t to =
-        end == rows ? channels
-                    : std::min(channels, (static_cast<size_t>(end) * per_row + 3) / 4 * 4);
+    const size_t to = end == rows
+                          ? channels
+                          : std::min(channels, (static_cast<size_t>(end) * per_row + 3) / 4 * 4);
     if (from < to) band(from, to);
   });
 }

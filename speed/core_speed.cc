@@ -22,11 +22,11 @@
 #include "calib/test/testing.h"
 #include "dataset/dataset.h"
 #include "scenarios/calibrate.h"
+#include "scenarios/simulate.h"
 #include "scenarios/synthetic_cell.h"
 #include "sim/config.h"
 #include "sim/mjcf.h"
 #include "sim/renderer.h"
-#include "scenarios/simulate.h"
 #include "sim/simulator.h"
 #include "sweep/run.h"
 #include "sweep/sweep_config.h"
@@ -43,7 +43,8 @@ BoardPoints NoisyTouches(std::mt19937& rng) {
   const Eigen::Isometry3d X_BW = testing::RandomTransform(rng, 0.2);
   std::normal_distribution<double> noise(0.0, 0.5e-3);
   BoardPoints points{X_BW * board.DotsInBoard(), X_BW * Eigen::Vector3d(0, 0, 0.03)};
-  for (int i = 0; i < points.p_FD.cols(); ++i) points.p_FD.col(i) += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+  for (int i = 0; i < points.p_FD.cols(); ++i)
+    points.p_FD.col(i) += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
   return points;
 }
 
@@ -72,7 +73,8 @@ BENCHMARK(BM_BoardFrameByProcrustes);
 
 HandEyeMotions FiveCaptures() {
   std::mt19937 rng(2);
-  return testing::MakeHandEyeMotions(rng, 5, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3),
+  return testing::MakeHandEyeMotions(rng, 5, testing::RandomTransform(rng, 0.1),
+                                     testing::RandomTransform(rng, 0.3),
                                      15 * std::numbers::pi / 180);
 }
 
@@ -93,8 +95,9 @@ BENCHMARK(BM_OpenCvHandEye5Captures)->DenseRange(0, 6);
 
 // One synthetic RGB-D pair of the board seen from 0.37 m (the stand-in renderer of vision/test).
 const vision::RgbdImages& BoardFrame() {
-  static const vision::RgbdImages frame = vision::testing::RenderBoard(
-      Board{}, vision::testing::D435ColourCamera(), vision::testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
+  static const vision::RgbdImages frame =
+      vision::testing::RenderBoard(Board{}, vision::testing::D435ColourCamera(),
+                                   vision::testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
   return frame;
 }
 
@@ -102,7 +105,8 @@ void BM_DepthToPoints1280x720(benchmark::State& state) {
   const CameraIntrinsics camera = vision::testing::D435ColourCamera();
   const cv::Mat& depth = BoardFrame().depth_mm;  // made outside the timed loop
   for (auto _ : state) benchmark::DoNotOptimize(vision::DepthToPoints(depth, camera));
-  state.SetBytesProcessed(state.iterations() * static_cast<int64_t>(BoardFrame().depth_mm.total() * 2));
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<int64_t>(BoardFrame().depth_mm.total() * 2));
 }
 BENCHMARK(BM_DepthToPoints1280x720)->Unit(benchmark::kMillisecond);
 
@@ -143,7 +147,8 @@ BENCHMARK(BM_DetectMarker1280x720)->Unit(benchmark::kMillisecond);
 void BM_CameraPipeline1280x720(benchmark::State& state) {
   const CameraIntrinsics camera = vision::testing::D435ColourCamera();
   const vision::RgbdImages& frame = BoardFrame();
-  for (auto _ : state) benchmark::DoNotOptimize(vision::EstimateCameraFromRgbd(frame, camera, Board{}));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(vision::EstimateCameraFromRgbd(frame, camera, Board{}));
 }
 BENCHMARK(BM_CameraPipeline1280x720)->Unit(benchmark::kMillisecond);
 
@@ -167,7 +172,8 @@ void BM_BareMujocoRenderAndRead(benchmark::State& state) {
   mju_copy(data->qpos, simulator.data().qpos, model.nq);
   mj_forward(&model, data.get());
   sim::Renderer bare(model, simulator.gl_context(), config.camera.width, config.camera.height);
-  std::vector<std::uint8_t> rgb(static_cast<size_t>(config.camera.width) * config.camera.height * 3);
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(config.camera.width) * config.camera.height *
+                                3);
   std::vector<float> depth(static_cast<size_t>(config.camera.width) * config.camera.height);
   for (auto _ : state) bare.RenderRaw(*data, camera_id, rgb.data(), depth.data());
 }
@@ -176,14 +182,18 @@ BENCHMARK(BM_BareMujocoRenderAndRead)->Unit(benchmark::kMillisecond)->UseRealTim
 // A whole trial on the rendered cell: simulate (touching, 5 captures, PNG files) and calibrate
 // (every method, images through the pipeline).
 void BM_FullTrialRendered(benchmark::State& state) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rigidcal_benchmark_trial";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "rigidcal_benchmark_trial";
   std::uint64_t seed = 1;
   for (auto _ : state) {
     const std::filesystem::path staging = folder.string() + ".staging";
     std::filesystem::remove_all(staging);
-    dataset::WriteDataset(scenarios::SimulateDataset(sim::DefaultSimulationConfig(), seed++, staging), folder, staging);
+    dataset::WriteDataset(
+        scenarios::SimulateDataset(sim::DefaultSimulationConfig(), seed++, staging), folder,
+        staging);
     const dataset::Dataset data = dataset::ReadDataset(folder);
-    benchmark::DoNotOptimize(scenarios::Calibrate(data, scenarios::MarkerPosesFromImages(data), {}));
+    benchmark::DoNotOptimize(
+        scenarios::Calibrate(data, scenarios::MarkerPosesFromImages(data), {}));
     std::filesystem::remove_all(staging);
   }
   std::filesystem::remove_all(folder);
@@ -195,11 +205,11 @@ void BM_FullTrialAnalytic(benchmark::State& state) {
   std::uint64_t seed = 1;
   for (auto _ : state) {
     const dataset::Dataset data = scenarios::MakeSyntheticDataset({}, seed++);
-    benchmark::DoNotOptimize(scenarios::Calibrate(data, scenarios::MarkerPosesFromCaptures(data), {}));
+    benchmark::DoNotOptimize(
+        scenarios::Calibrate(data, scenarios::MarkerPosesFromCaptures(data), {}));
   }
 }
 BENCHMARK(BM_FullTrialAnalytic)->Unit(benchmark::kMillisecond);
-
 
 // The fast mode: one sweep trial through RunBench with the analytic sensor model, the
 // same simulator and touching procedure as the rendered cell but nothing rendered: simulate +
@@ -208,9 +218,11 @@ BENCHMARK(BM_FullTrialAnalytic)->Unit(benchmark::kMillisecond);
 void BM_FastModeTrial(benchmark::State& state) {
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    bench::BenchOptions options =
+        bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
     options.sensor = bench::SensorMode::kAnalytic;
-    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm =
+        false;
     benchmark::DoNotOptimize(bench::RunBench(options, {}));
   }
 }
@@ -219,7 +231,8 @@ BENCHMARK(BM_FastModeTrial)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_FastModeTrialQuickBenchmarks(benchmark::State& state) {
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    bench::BenchOptions options =
+        bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
     options.sensor = bench::SensorMode::kAnalytic;
     benchmark::DoNotOptimize(bench::RunBench(options, {}));
   }
@@ -227,11 +240,14 @@ void BM_FastModeTrialQuickBenchmarks(benchmark::State& state) {
 BENCHMARK(BM_FastModeTrialQuickBenchmarks)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RenderedModeTrial(benchmark::State& state) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rigidcal_benchmark_rendered_trial";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "rigidcal_benchmark_rendered_trial";
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    bench::BenchOptions options = bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
-    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm = false;
+    bench::BenchOptions options =
+        bench::DefaultBenchOptions(sim::DefaultSimulationConfig(), seed++, true);
+    options.run_grasping = options.run_dual_arm = options.run_spiral = options.run_moving_ecm =
+        false;
     benchmark::DoNotOptimize(bench::RunBench(options, folder));
     std::filesystem::remove_all(folder);
   }
@@ -242,7 +258,8 @@ BENCHMARK(BM_RenderedModeTrial)->Unit(benchmark::kMillisecond)->UseRealTime()->I
 // through the sweep's own thread pool and durable table, with state.range(0) threads: the
 // throughput the sweeps get, against one thread in the same run.
 void BM_SweepThroughput(benchmark::State& state) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rigidcal_benchmark_sweep";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / "rigidcal_benchmark_sweep";
   sweep::SweepConfig config;
   config.cell = sim::DefaultSimulationConfig();
   config.trials = 20;

@@ -11,8 +11,8 @@
 //   rigidcal_render_speed [FRAMES] [WIDTH HEIGHT]
 // Prints one line per loop; not a test.
 #include <chrono>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <vector>
 
@@ -121,13 +121,13 @@ int main(int argc, char** argv) {
             << frames << " frames each\n"
             << "one multisampled pass (update + render + read): " << one_pass_fps << " fps, "
             << 1e3 / one_pass_fps << " ms/frame\n"
-            << "bare renderer (update + colour pass + depth pass): " << bare_fps << " fps, " << 1e3 / bare_fps
-            << " ms/frame (CPU " << bare_cpu_ms << " ms/frame)\n"
+            << "bare renderer (update + colour pass + depth pass): " << bare_fps << " fps, "
+            << 1e3 / bare_fps << " ms/frame (CPU " << bare_cpu_ms << " ms/frame)\n"
             << "rigidcal capture (+ flip, linearise, noise, uint16 mm): " << ours_fps << " fps, "
             << 1e3 / ours_fps << " ms/frame (CPU " << ours_cpu_ms << " ms/frame)\n"
             << "its steps alone, ms/frame: the draws " << stage_ms[0]
-            << " (in a second thread, during the render), render + flip + linearise "
-            << stage_ms[1] << ", depth model " << stage_ms[2] << ", colour noise " << stage_ms[3]
-            << ", uint16 mm " << stage_ms[4] << " (" << threads << " threads)\n";
+            << " (in a second thread, during the render), render + flip + linearise " << stage_ms[1]
+            << ", depth model " << stage_ms[2] << ", colour noise " << stage_ms[3] << ", uint16 mm "
+            << stage_ms[4] << " (" << threads << " threads)\n";
   return 0;
 }

@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "dataset/files.h"
 #include "report/chart.h"
 #include "report/statistics.h"
-#include "dataset/files.h"
 #include "scenarios/calibrate.h"
 #include "sweep/rows.h"
 #include "sweep/run.h"
@@ -71,11 +71,17 @@ std::string FileSafe(std::string name) {
 std::vector<SweepMetric> ReportMetrics(const std::vector<std::string>& benchmarks_present) {
   using namespace scenarios;
   std::vector<SweepMetric> metrics = {
-      {"PSM1.X_WB.board_points_mm", "PSM1 base (X_WB): board points RMS, mm",
-       {kArmMethodDotOne, kArmMethodProcrustes}, "PSM1.X_WB.predicted_board_points_mm"},
-      {"camera.X_WC.board_points_mm", "camera in W at the calibration pose (X_WC): board points RMS, mm",
-       {kArmMethodDotOne, kCameraMethodColourRange}, "camera.X_WC.predicted_board_points_mm"},
-      {"hand_eye.X_KC.board_points_mm", "camera on the ECM tip (X_KC): board points RMS, mm", {},
+      {"PSM1.X_WB.board_points_mm",
+       "PSM1 base (X_WB): board points RMS, mm",
+       {kArmMethodDotOne, kArmMethodProcrustes},
+       "PSM1.X_WB.predicted_board_points_mm"},
+      {"camera.X_WC.board_points_mm",
+       "camera in W at the calibration pose (X_WC): board points RMS, mm",
+       {kArmMethodDotOne, kCameraMethodColourRange},
+       "camera.X_WC.predicted_board_points_mm"},
+      {"hand_eye.X_KC.board_points_mm",
+       "camera on the ECM tip (X_KC): board points RMS, mm",
+       {},
        "hand_eye.X_KC.predicted_board_points_mm"},
   };
   const std::map<std::string, std::string> titles = {
@@ -96,7 +102,8 @@ double LevelOf(const std::filesystem::path& table, const Row& row) {
   const std::string& text = row[ColumnIndex("level")];
   const double value = ParseOrNan(text);
   if (!std::isfinite(value)) {
-    throw dataset::InputError(table, 0, "a row's level '" + text + "' is not a number: the table is corrupt");
+    throw dataset::InputError(table, 0,
+                              "a row's level '" + text + "' is not a number: the table is corrupt");
   }
   return value;
 }
@@ -106,7 +113,8 @@ double LevelOf(const std::filesystem::path& table, const Row& row) {
 PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem::path& out_dir) {
   const TableContents contents = ReadTable(table, "");
   if (contents.rows.empty()) {
-    throw dataset::InputError(table, 0, "the table has no rows: nothing to plot (is the sweep finished?)");
+    throw dataset::InputError(table, 0,
+                              "the table has no rows: nothing to plot (is the sweep finished?)");
   }
   std::filesystem::create_directories(out_dir);
   std::filesystem::path meta_file = table;
@@ -124,7 +132,8 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
   std::map<std::string, std::set<double>> level_order;
   for (const Row& row : contents.rows) {
     const std::string& knob = row[c_source];
-    if (std::none_of(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; })) {
+    if (std::none_of(sources.begin(), sources.end(),
+                     [&](const Source& s) { return s.knob == knob; })) {
       sources.push_back(Source{knob, {}});
     }
     level_order[knob].insert(LevelOf(table, row));
@@ -132,7 +141,8 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
   std::set<std::string> trials_seen;  // trial indices are unique over the sweep
   for (const Row& row : contents.rows) {
     const std::string& knob = row[c_source];
-    Source& source = *std::find_if(sources.begin(), sources.end(), [&](const Source& s) { return s.knob == knob; });
+    Source& source = *std::find_if(sources.begin(), sources.end(),
+                                   [&](const Source& s) { return s.knob == knob; });
     const double value = LevelOf(table, row);
     const auto& order = level_order[knob];
     Level& level = source.levels[static_cast<int>(std::distance(order.begin(), order.find(value)))];
@@ -144,7 +154,8 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
       continue;
     }
     level.by_method[method].push_back(&row);
-    if (std::find(methods.begin(), methods.end(), method) == methods.end()) methods.push_back(method);
+    if (std::find(methods.begin(), methods.end(), method) == methods.end())
+      methods.push_back(method);
     for (const std::string& benchmark : BenchmarkNames()) {
       if (!row[ColumnIndex(benchmark + ".count")].empty() &&
           std::find(benchmarks.begin(), benchmarks.end(), benchmark) == benchmarks.end()) {
@@ -168,9 +179,12 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
        << meta_file.filename().string() << "`.\n\n";
   }
   md << "Figures: one per noise knob below; the dashed line is the theory's prediction.\n"
-        "Each cell: mean ± sample standard deviation over the trials at that level (with `(n/N)` when\n"
-        "only n of the N trials gave a value: the method was unusable in the others). `theory (m)`: the\n"
-        "error theory's prediction for method m (scenarios/evaluate.h), mean over the trials; none\n"
+        "Each cell: mean ± sample standard deviation over the trials at that level (with `(n/N)` "
+        "when\n"
+        "only n of the N trials gave a value: the method was unusable in the others). `theory "
+        "(m)`: the\n"
+        "error theory's prediction for method m (scenarios/evaluate.h), mean over the trials; "
+        "none\n"
         "exists for the AX = XB methods.\n";
 
   for (const Source& source : sources) {
@@ -178,15 +192,18 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     int failed = 0, trials = 0;
     for (const auto& [index, level] : source.levels) failed += level.failed, trials += level.trials;
     if (failed > 0) {
-      md << failed << " of " << trials << " trials failed (the arms could not touch the cell drawn): ";
+      md << failed << " of " << trials
+         << " trials failed (the arms could not touch the cell drawn): ";
       for (const auto& [index, level] : source.levels) {
-        if (level.failed) md << level.failed << " at " << dataset::FormatNumber(level.value) << "; ";
+        if (level.failed)
+          md << level.failed << " at " << dataset::FormatNumber(level.value) << "; ";
       }
       md << "\n\n";
     }
     std::vector<cv::Mat> panels;
     for (const SweepMetric& metric : metrics) {
-      const std::vector<std::string>& metric_methods = metric.methods.empty() ? methods : metric.methods;
+      const std::vector<std::string>& metric_methods =
+          metric.methods.empty() ? methods : metric.methods;
       const int column = ColumnIndex(metric.column);
       report::chart::Axes axes;
       axes.title = metric.title;
@@ -194,7 +211,8 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
       axes.y_label = "mm";
       std::vector<report::chart::Series> series;
       md << "**" << metric.title << "**\n\n| method |";
-      for (const auto& [index, level] : source.levels) md << " " << dataset::FormatNumber(level.value) << " |";
+      for (const auto& [index, level] : source.levels)
+        md << " " << dataset::FormatNumber(level.value) << " |";
       md << "\n|---|";
       for (size_t i = 0; i < source.levels.size(); ++i) md << "---|";
       md << "\n";
@@ -245,7 +263,10 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
           any = any || stat.n > 0;
           theory.x.push_back(level.value);
           theory.y.push_back(stat.mean);
-          cells += " " + (stat.n ? dataset::FormatNumber(std::round(stat.mean * 1000) / 1000) : std::string("-")) + " |";
+          cells += " " +
+                   (stat.n ? dataset::FormatNumber(std::round(stat.mean * 1000) / 1000)
+                           : std::string("-")) +
+                   " |";
         }
         if (!any) continue;
         md << "| theory (" << method << ") |" << cells << "\n";
@@ -256,7 +277,8 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     }
     const cv::Mat figure = report::chart::WithTitle(
         report::chart::Tile(panels, 2),
-        "noise sweep: " + source.knob + " (mean +- 1 sd over the trials; dashed: the error theory's prediction)");
+        "noise sweep: " + source.knob +
+            " (mean +- 1 sd over the trials; dashed: the error theory's prediction)");
     const std::filesystem::path file = out_dir / (FileSafe(source.knob) + ".png");
     report::chart::WritePng(file, figure);
     summary.figures.push_back(file);

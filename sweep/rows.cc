@@ -5,8 +5,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "report/statistics.h"
 #include "dataset/files.h"
+#include "report/statistics.h"
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
 
@@ -31,9 +31,10 @@ const std::vector<std::string>& StatFields() {
 }
 
 std::vector<std::string> MakeColumns() {
-  std::vector<std::string> columns = {"config_id", "trial_index", "source", "level", "trial",
-                                      "seed", "sensor", "trial_rows"};
-  for (const sim::NoiseKnob& knob : sim::NoiseKnobs()) columns.push_back("noise." + std::string(knob.name));
+  std::vector<std::string> columns = {"config_id", "trial_index", "source", "level",
+                                      "trial",     "seed",        "sensor", "trial_rows"};
+  for (const sim::NoiseKnob& knob : sim::NoiseKnobs())
+    columns.push_back("noise." + std::string(knob.name));
   for (const char* name : {"method", "arm_method", "hand_eye_method", "usable", "reason"}) {
     columns.push_back(name);
   }
@@ -47,7 +48,9 @@ std::vector<std::string> MakeColumns() {
   return columns;
 }
 
-std::string Number(double value) { return std::isfinite(value) ? dataset::FormatNumber(value) : ""; }
+std::string Number(double value) {
+  return std::isfinite(value) ? dataset::FormatNumber(value) : "";
+}
 
 // The dialect has no quoting (dataset::CsvLine refuses what it cannot hold): a reason's commas
 // become semicolons, its line ends and other control characters spaces, and bytes that are not
@@ -64,7 +67,9 @@ std::string Sanitised(std::string text) {
 class RowBuilder {
  public:
   RowBuilder() : row_(RowColumns().size()) {}
-  void Set(const std::string& column, std::string value) { row_.at(ColumnIndex(column)) = std::move(value); }
+  void Set(const std::string& column, std::string value) {
+    row_.at(ColumnIndex(column)) = std::move(value);
+  }
   void Set(const std::string& column, double value) { Set(column, Number(value)); }
   void SetStats(const std::string& benchmark, const report::ErrorStats& stats, int not_measured) {
     Set(benchmark + ".mean_mm", stats.mean_mm);
@@ -97,10 +102,12 @@ void SetTrial(RowBuilder& row, const SweepConfig& config, const Trial& trial, in
 // The camera registration whose X_WC a method's chain uses (the AX = XB methods have none of their
 // own: they estimate X_KC only).
 std::string CameraMethodOf(const bench::Method& method) {
-  if (method.name == scenarios::kArmMethodDotOne || method.name == scenarios::kArmMethodProcrustes) {
+  if (method.name == scenarios::kArmMethodDotOne ||
+      method.name == scenarios::kArmMethodProcrustes) {
     return scenarios::kCameraMethodDepthPlane;
   }
-  if (method.name == scenarios::kCameraMethodColourRange) return scenarios::kCameraMethodColourRange;
+  if (method.name == scenarios::kCameraMethodColourRange)
+    return scenarios::kCameraMethodColourRange;
   return "";
 }
 
@@ -148,7 +155,8 @@ int ColumnIndex(const std::string& name) {
 std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
                            const bench::BenchResult& result) {
   std::map<std::pair<std::string, std::string>, const scenarios::ErrorRow*> errors;
-  for (const scenarios::ErrorRow& e : result.calibration_errors) errors[{e.transform, e.method}] = &e;
+  for (const scenarios::ErrorRow& e : result.calibration_errors)
+    errors[{e.transform, e.method}] = &e;
 
   std::vector<Row> rows;
   const int trial_rows = static_cast<int>(result.methods.size());
@@ -177,8 +185,8 @@ std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
     }
     SetBenchmark(row, "grasping", Runs(config, "grasping"), result.grasping.rows, method.name,
                  [](const bench::GraspRow& r) { return r.reached ? r.error_m : NAN; });
-    SetBenchmark(row, "moving_ecm", Runs(config, "moving_ecm"), result.moving_ecm.rows,
-                 method.name, [](const bench::GraspRow& r) { return r.reached ? r.error_m : NAN; });
+    SetBenchmark(row, "moving_ecm", Runs(config, "moving_ecm"), result.moving_ecm.rows, method.name,
+                 [](const bench::GraspRow& r) { return r.reached ? r.error_m : NAN; });
     SetBenchmark(row, "dual_arm", Runs(config, "dual_arm"), result.dual_arm, method.name,
                  [](const bench::DualArmRow& r) { return r.reached ? r.deviation_m : NAN; });
     SetBenchmark(row, "spiral", Runs(config, "spiral"), result.spiral.rows, method.name,
@@ -186,7 +194,8 @@ std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
     if (Runs(config, "spiral")) {
       std::vector<double> kinematic_vs_camera;
       for (const bench::SpiralRow& r : result.spiral.rows) {
-        if (r.method == method.name && r.measured) kinematic_vs_camera.push_back(r.kinematic_vs_camera_m);
+        if (r.method == method.name && r.measured)
+          kinematic_vs_camera.push_back(r.kinematic_vs_camera_m);
       }
       row.Set("spiral.kinematic_vs_camera_mean_mm", report::StatsOf(kinematic_vs_camera).mean_mm);
     }

@@ -8,9 +8,9 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <cstdlib>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <map>
@@ -34,7 +34,8 @@ std::vector<std::string> SplitFields(const std::string& line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    fields.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) return fields;
     start = comma + 1;
   }
@@ -111,8 +112,10 @@ TableMeta MetaOf(const SweepConfig& config, const Shard& shard) {
 
 std::string MetaYaml(const TableMeta& meta) {
   std::ostringstream y;
-  y << "# What made the table beside this file (sweep/README.md). sensor: analytic is the fast mode\n"
-       "# (camera measurements from the analytic sensor model, no rendering); rendered is the MuJoCo\n"
+  y << "# What made the table beside this file (sweep/README.md). sensor: analytic is the fast "
+       "mode\n"
+       "# (camera measurements from the analytic sensor model, no rendering); rendered is the "
+       "MuJoCo\n"
        "# cell's images through the vision pipeline.\n"
     << "generator: " << meta.generator << "\n"
     << "version: " << meta.version << "\n"
@@ -131,11 +134,14 @@ TableMeta ReadMeta(const std::filesystem::path& file) {
   const YAML::Node root = dataset::LoadYamlFile(file);
   const dataset::YamlContext context{file, ""};
   TableMeta meta;
-  meta.generator = dataset::ReadString(dataset::Require(root, "generator", context), context.Child("generator"));
-  meta.version = dataset::ReadString(dataset::Require(root, "version", context), context.Child("version"));
+  meta.generator =
+      dataset::ReadString(dataset::Require(root, "generator", context), context.Child("generator"));
+  meta.version =
+      dataset::ReadString(dataset::Require(root, "version", context), context.Child("version"));
   meta.source_revision = dataset::ReadString(dataset::Require(root, "source_revision", context),
                                              context.Child("source_revision"));
-  meta.config_id = dataset::ReadString(dataset::Require(root, "config_id", context), context.Child("config_id"));
+  meta.config_id =
+      dataset::ReadString(dataset::Require(root, "config_id", context), context.Child("config_id"));
   const YAML::Node shard = dataset::Require(root, "shard", context);
   meta.shard.index = dataset::ReadInteger(dataset::Require(shard, "index", context.Child("shard")),
                                           context.Child("shard.index"));
@@ -148,8 +154,10 @@ TableMeta ReadMeta(const std::filesystem::path& file) {
                                               context.Child("trials_in_shard"));
   meta.total_trials = dataset::ReadInteger(dataset::Require(root, "total_trials", context),
                                            context.Child("total_trials"));
-  meta.sensor = dataset::ReadString(dataset::Require(root, "sensor", context), context.Child("sensor"));
-  meta.config_text = dataset::ReadString(dataset::Require(root, "config", context), context.Child("config"));
+  meta.sensor =
+      dataset::ReadString(dataset::Require(root, "sensor", context), context.Child("sensor"));
+  meta.config_text =
+      dataset::ReadString(dataset::Require(root, "config", context), context.Child("config"));
   return meta;
 }
 
@@ -170,23 +178,25 @@ TableContents ReadTable(const std::filesystem::path& file, const std::string& co
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line_number == 1) {
       if (line + "\n" != HeaderLine()) {
-        throw dataset::InputError(file, 1, "not a sweep table of this version (its header differs from "
-                                           "sweep/README.md's columns)");
+        throw dataset::InputError(file, 1,
+                                  "not a sweep table of this version (its header differs from "
+                                  "sweep/README.md's columns)");
       }
       continue;
     }
     if (line.empty()) continue;
     Row row = SplitFields(line);
     if (row.size() != RowColumns().size()) {
-      throw dataset::InputError(file, line_number,
-                                std::to_string(row.size()) + " fields, expected " +
-                                    std::to_string(RowColumns().size()));
+      throw dataset::InputError(
+          file, line_number,
+          std::to_string(row.size()) + " fields, expected " + std::to_string(RowColumns().size()));
     }
     const std::string& row_id = row[ColumnIndex("config_id")];
     if (id.empty()) id = row_id;
     if (row_id != id) {
-      throw dataset::InputError(file, line_number,
-                                "a row of another sweep (config id " + row_id + ", expected " + id + ")");
+      throw dataset::InputError(
+          file, line_number,
+          "a row of another sweep (config id " + row_id + ", expected " + id + ")");
     }
     const int trial = std::stoi(row[ColumnIndex("trial_index")]);
     if (!by_trial.count(trial)) order.push_back(trial);
@@ -196,9 +206,10 @@ TableContents ReadTable(const std::filesystem::path& file, const std::string& co
     std::vector<Row>& rows = by_trial[trial];
     const size_t expected = std::stoul(rows.front()[ColumnIndex("trial_rows")]);
     if (rows.size() > expected) {
-      throw dataset::InputError(file, 0, "trial " + std::to_string(trial) + " has " +
-                                             std::to_string(rows.size()) + " rows, more than its " +
-                                             std::to_string(expected) + " (written twice?)");
+      throw dataset::InputError(file, 0,
+                                "trial " + std::to_string(trial) + " has " +
+                                    std::to_string(rows.size()) + " rows, more than its " +
+                                    std::to_string(expected) + " (written twice?)");
     }
     if (rows.size() < expected) continue;  // cut short by a kill: it runs again
     contents.finished_trials.push_back(trial);
@@ -228,7 +239,8 @@ int DefaultThreads() {
     int slurm = 0;
     const char* end = per_task + std::strlen(per_task);
     const auto parsed = std::from_chars(per_task, end, slurm);
-    if (parsed.ec == std::errc() && parsed.ptr == end && slurm > 0) cpus = cpus > 0 ? std::min(cpus, slurm) : slurm;
+    if (parsed.ec == std::errc() && parsed.ptr == end && slurm > 0)
+      cpus = cpus > 0 ? std::min(cpus, slurm) : slurm;
   }
   return std::max(1, cpus);
 }
@@ -239,24 +251,27 @@ void CheckOutputFolder(const std::filesystem::path& out_dir, const std::string& 
   static const std::regex record_name(R"(sweep\.yaml|part-\d+-of-\d+\.yaml)");
   std::vector<std::filesystem::path> records;
   for (const auto& entry : std::filesystem::directory_iterator(out_dir)) {
-    if (std::regex_match(entry.path().filename().string(), record_name)) records.push_back(entry.path());
+    if (std::regex_match(entry.path().filename().string(), record_name))
+      records.push_back(entry.path());
   }
   std::sort(records.begin(), records.end());
   for (const std::filesystem::path& record : records) {
     const TableMeta existing = ReadMeta(record);
     if (existing.config_id != config_id) {
-      throw dataset::InputError(record, 0,
-                                "this folder holds a sweep of another configuration (config id " +
-                                    existing.config_id + ", this one is " + config_id +
-                                    "): nothing was changed; use another --out or remove the folder");
+      throw dataset::InputError(
+          record, 0,
+          "this folder holds a sweep of another configuration (config id " + existing.config_id +
+              ", this one is " + config_id +
+              "): nothing was changed; use another --out or remove the folder");
     }
     if (shard && existing.shard.count > 1 && existing.shard.count != shard->count) {
       throw dataset::InputError(
           record, 0,
-          "this folder holds part " + std::to_string(existing.shard.index) + " of this sweep split into " +
-              std::to_string(existing.shard.count) + " parts, and this run is part " +
-              std::to_string(shard->index) + " of " + std::to_string(shard->count) +
-              ": nothing was changed; give --shard i/" + std::to_string(existing.shard.count) +
+          "this folder holds part " + std::to_string(existing.shard.index) +
+              " of this sweep split into " + std::to_string(existing.shard.count) +
+              " parts, and this run is part " + std::to_string(shard->index) + " of " +
+              std::to_string(shard->count) + ": nothing was changed; give --shard i/" +
+              std::to_string(existing.shard.count) +
               " (a Slurm array task: examples/sweeps/slurm_array.sh SWEEP.yaml DIR " +
               std::to_string(existing.shard.count) + ") or use another --out");
     }
@@ -347,7 +362,8 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
         progress.failed = summary.failed;
         progress.elapsed_s = elapsed_s();
         progress.trials_per_second = ran > 0 ? ran / progress.elapsed_s : 0;
-        progress.seconds_left = ran > 0 ? (summary.trials - progress.done) / progress.trials_per_second : 0;
+        progress.seconds_left =
+            ran > 0 ? (summary.trials - progress.done) / progress.trials_per_second : 0;
         lock.unlock();
         options.progress(progress);
         lock.lock();
@@ -365,7 +381,8 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   // Complete: the table in trial order, so that its bytes do not depend on the threads or on resumes.
   TableContents contents = ReadTable(summary.table, id);
   if (static_cast<int>(contents.finished_trials.size()) != summary.trials) {
-    throw std::logic_error(summary.table.string() + ": " + std::to_string(contents.finished_trials.size()) +
+    throw std::logic_error(summary.table.string() + ": " +
+                           std::to_string(contents.finished_trials.size()) +
                            " trials finished of " + std::to_string(summary.trials));
   }
   dataset::WriteFileAtomically(summary.table, TableText(InTrialOrder(std::move(contents.rows))));

@@ -52,10 +52,10 @@ struct SweepOptions {
 
 struct SweepSummary {
   std::filesystem::path table, meta;  ///< The shard's rows and its record.
-  int trials = 0;    ///< In the shard.
-  int resumed = 0;   ///< Found finished at the start.
-  int ran = 0;       ///< Run now.
-  int failed = 0;    ///< Trials whose cell failed (FailedTrialRow), of all the shard's.
+  int trials = 0;                     ///< In the shard.
+  int resumed = 0;                    ///< Found finished at the start.
+  int ran = 0;                        ///< Run now.
+  int failed = 0;  ///< Trials whose cell failed (FailedTrialRow), of all the shard's.
   double seconds = 0;
 };
 

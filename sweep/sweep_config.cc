@@ -30,7 +30,8 @@ void CheckLevel(const sim::NoiseKnob& knob, double level, const YAML::Node& node
   // A subnormal level (below 2.2e-308) means nothing physical and does not survive the tables'
   // text round trip on every reader.
   if (level != 0 && std::abs(level) < std::numeric_limits<double>::min()) {
-    context.Fail(node, "level " + node.Scalar() + " is too small to be a level (|level| < 2.2e-308): use 0");
+    context.Fail(
+        node, "level " + node.Scalar() + " is too small to be a level (|level| < 2.2e-308): use 0");
   }
 }
 
@@ -50,7 +51,8 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
   const dataset::YamlContext context{file, ""};
   if (!root.IsMap()) context.Fail(root, "expected a map (sweep/README.md gives the format)");
   dataset::RejectUnknownKeys(
-      root, {"cell", "others", "seed", "trials", "sensor", "benchmarks", "quick_benchmarks", "sources"},
+      root,
+      {"cell", "others", "seed", "trials", "sensor", "benchmarks", "quick_benchmarks", "sources"},
       context);
 
   SweepConfig config;
@@ -88,7 +90,8 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
     } else if (text == "rendered") {
       config.sensor = bench::SensorMode::kRendered;
     } else {
-      context.Child("sensor").Fail(sensor, "'" + text + "' is not analytic (fast mode) or rendered");
+      context.Child("sensor").Fail(sensor,
+                                   "'" + text + "' is not analytic (fast mode) or rendered");
     }
   }
   if (const YAML::Node benchmarks = root["benchmarks"]) {
@@ -99,8 +102,8 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
       const std::string name = dataset::ReadString(benchmarks[i], at);
       const auto& known = BenchmarkNames();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
-        at.Fail(benchmarks[i], "unknown benchmark '" + name +
-                                   "' (grasping, dual_arm, spiral or moving_ecm)");
+        at.Fail(benchmarks[i],
+                "unknown benchmark '" + name + "' (grasping, dual_arm, spiral or moving_ecm)");
       }
       if (!named.insert(name).second) at.Fail(benchmarks[i], "'" + name + "' named twice");
     }
@@ -116,14 +119,16 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
   const YAML::Node sources = dataset::Require(root, "sources", context);
   const dataset::YamlContext at = context.Child("sources");
   if (!sources.IsMap() || sources.size() == 0) {
-    at.Fail(sources, "expected a map from noise knob (sim/config.h, models/cell.yaml) to its levels");
+    at.Fail(sources,
+            "expected a map from noise knob (sim/config.h, models/cell.yaml) to its levels");
   }
   for (const auto& entry : sources) {
     const std::string knob_name = entry.first.as<std::string>();
     const sim::NoiseKnob* knob = sim::FindNoiseKnob(knob_name);
     if (!knob) {
       std::string names;
-      for (const sim::NoiseKnob& k : sim::NoiseKnobs()) names += std::string(names.empty() ? "" : ", ") + k.name;
+      for (const sim::NoiseKnob& k : sim::NoiseKnobs())
+        names += std::string(names.empty() ? "" : ", ") + k.name;
       at.Fail(entry.first, "unknown noise knob '" + knob_name + "' (one of: " + names + ")");
     }
     const dataset::YamlContext knob_at = at.Child(knob_name);
@@ -132,16 +137,18 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
     const std::vector<std::string> ignored = sim::KnobsWithoutEffectInAnalyticMode();
     if (config.sensor == bench::SensorMode::kAnalytic &&
         std::find(ignored.begin(), ignored.end(), knob_name) != ignored.end()) {
-      at.Fail(entry.first, "'" + knob_name +
-                               "' has no effect in the analytic sensor mode (it acts on the rendered "
-                               "depth image's validity; docs/fast-mode.md): use sensor: rendered");
+      at.Fail(entry.first,
+              "'" + knob_name +
+                  "' has no effect in the analytic sensor mode (it acts on the rendered "
+                  "depth image's validity; docs/fast-mode.md): use sensor: rendered");
     }
     NoiseSource source{knob_name, dataset::ReadNumbers(entry.second, knob_at)};
     if (source.levels.empty()) knob_at.Fail(entry.second, "no level");
     for (size_t i = 0; i < source.levels.size(); ++i) {
       CheckLevel(*knob, source.levels[i], entry.second[i], knob_at);
       for (size_t j = 0; j < i; ++j) {
-        if (source.levels[j] == source.levels[i]) knob_at.Fail(entry.second[i], "a level given twice");
+        if (source.levels[j] == source.levels[i])
+          knob_at.Fail(entry.second[i], "a level given twice");
       }
     }
     config.sources.push_back(std::move(source));
@@ -180,8 +187,7 @@ std::string ConfigId(const SweepConfig& config) {
   return id;
 }
 
-sim::SimulationConfig TrialCell(const SweepConfig& config, const std::string& knob,
-                                double level) {
+sim::SimulationConfig TrialCell(const SweepConfig& config, const std::string& knob, double level) {
   sim::SimulationConfig cell = config.cell;
   if (config.others_zero) {
     for (const sim::NoiseKnob& k : sim::NoiseKnobs()) {

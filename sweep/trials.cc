@@ -76,7 +76,8 @@ std::string Shard::Name() const {
 Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
   if (slash == std::string::npos) {
-    throw std::invalid_argument("--shard '" + text + "': expected i/N (part i of N, 0 <= i < N) or auto");
+    throw std::invalid_argument("--shard '" + text +
+                                "': expected i/N (part i of N, 0 <= i < N) or auto");
   }
   return MakeShard(ParseInt(text.substr(0, slash), "--shard " + text),
                    ParseInt(text.substr(slash + 1), "--shard " + text), "--shard " + text);
@@ -87,7 +88,8 @@ Shard ShardFromEnvironment() {
   const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
   if (!id || !count) {
     throw std::invalid_argument(
-        "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not both set (not a Slurm "
+        "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not both set (not a "
+        "Slurm "
         "array task); give the part as --shard i/N");
   }
   const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
@@ -97,8 +99,9 @@ Shard ShardFromEnvironment() {
                            (min ? " SLURM_ARRAY_TASK_MIN=" + std::string(min) : "") +
                            (step ? " SLURM_ARRAY_TASK_STEP=" + std::string(step) : "");
   if (step && ParseInt(step, what) != 1) {
-    throw std::invalid_argument(what + ": an array with a step does not make contiguous parts; "
-                                       "give the part as --shard i/N");
+    throw std::invalid_argument(what +
+                                ": an array with a step does not make contiguous parts; "
+                                "give the part as --shard i/N");
   }
   const int first = min ? ParseInt(min, what) : 0;
   return MakeShard(ParseInt(id, what) - first, ParseInt(count, what), what);
@@ -113,8 +116,10 @@ Shard ChooseShard(const std::string& option) {
     throw std::invalid_argument(
         "--shard: this is a Slurm array task (SLURM_ARRAY_TASK_ID=" +
         std::string(std::getenv("SLURM_ARRAY_TASK_ID")) +
-        ") and a sweep does not guess its part: give --shard i/N (as examples/sweeps/slurm_array.sh "
-        "does), --shard auto (SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of SLURM_ARRAY_TASK_COUNT, "
+        ") and a sweep does not guess its part: give --shard i/N (as "
+        "examples/sweeps/slurm_array.sh "
+        "does), --shard auto (SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of "
+        "SLURM_ARRAY_TASK_COUNT, "
         "right only for the whole array at once), or --shard 0/1 for the whole sweep");
   }
   return {};

@@ -76,7 +76,8 @@ TEST_F(CliExportTest, PatchesA24SystemFileForAFixedCart) {
   // PSM1's RCM in the cart (board) frame is the example dataset's true one (truth.yaml), to the
   // calibration's touch noise (0.5 mm sigma over a 0.2 m lever): within 5 mm.
   const dataset::Truth truth = dataset::ReadTruth("examples/synthetic/truth.yaml");
-  EXPECT_LT((measured_cp.at("PSM1").translation() - truth.X_WB.at("PSM1").translation()).norm(), 0.005);
+  EXPECT_LT((measured_cp.at("PSM1").translation() - truth.X_WB.at("PSM1").translation()).norm(),
+            0.005);
   // Elsewhere, the SUJ entry names the file relative to the system file's folder.
   const ProgramRun elsewhere =
       Export("--format dvrk-2.4 --system " + (kData / "system-2.4-lab.json").string() + " -o " +

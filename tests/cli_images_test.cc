@@ -28,7 +28,8 @@ class CliImagesTest : public ::testing::Test {
     const fs::path staging = testing::TestTempPath("cli_images_staging_" + pid);
     fs::remove_all(source_);
     fs::remove_all(staging);
-    dataset::WriteDataset(scenarios::SimulateDataset(sim::DefaultSimulationConfig(), 3, staging), source_, staging);
+    dataset::WriteDataset(scenarios::SimulateDataset(sim::DefaultSimulationConfig(), 3, staging),
+                          source_, staging);
     fs::remove_all(staging);
   }
   static void TearDownTestSuite() { fs::remove_all(source_); }
@@ -47,14 +48,16 @@ class CliImagesTest : public ::testing::Test {
   };
   Result Calibrate() {
     const fs::path log = folder_ / "log.txt";
-    const std::string command = std::string(RIGIDCAL_BINARY) + " calibrate " + (folder_ / "data").string() +
-                                " -o " + (folder_ / "out" / "calibration.yaml").string() + " > " + log.string() +
-                                " 2>&1";
+    const std::string command =
+        std::string(RIGIDCAL_BINARY) + " calibrate " + (folder_ / "data").string() + " -o " +
+        (folder_ / "out" / "calibration.yaml").string() + " > " + log.string() + " 2>&1";
     const int status = std::system(command.c_str());
     return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
   }
   // Nothing written: no result, no report, no temporary file.
-  bool WroteNothing() const { return !fs::exists(folder_ / "out") || fs::is_empty(folder_ / "out"); }
+  bool WroteNothing() const {
+    return !fs::exists(folder_ / "out") || fs::is_empty(folder_ / "out");
+  }
   fs::path Image(const std::string& name) const { return folder_ / "data" / "images" / name; }
 
   static fs::path source_;
@@ -73,7 +76,8 @@ TEST_F(CliImagesTest, MissingImageIsBadInput) {
   fs::remove(Image("depth_002.png"));
   const Result result = Calibrate();
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("image 'images/depth_002.png' does not exist"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("image 'images/depth_002.png' does not exist"), std::string::npos)
+      << result.output;
   EXPECT_TRUE(WroteNothing());
 }
 
@@ -86,7 +90,8 @@ TEST_F(CliImagesTest, UnreadableImageIsBadInput) {
 }
 
 TEST_F(CliImagesTest, ImageOfTheWrongSizeIsBadInput) {
-  vision::WriteColorPng(Image("color_001.png"), cv::Mat(360, 640, CV_8UC3, cv::Scalar(200, 200, 200)));
+  vision::WriteColorPng(Image("color_001.png"),
+                        cv::Mat(360, 640, CV_8UC3, cv::Scalar(200, 200, 200)));
   const Result result = Calibrate();
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("color_001.png"), std::string::npos) << result.output;
@@ -103,10 +108,12 @@ TEST_F(CliImagesTest, DepthOfTheWrongEncodingIsBadInput) {
 }
 
 TEST_F(CliImagesTest, NoMarkerInTheCalibrationImageCannotCalibrate) {
-  vision::WriteColorPng(Image("color_000.png"), cv::Mat(720, 1280, CV_8UC3, cv::Scalar(180, 180, 180)));
+  vision::WriteColorPng(Image("color_000.png"),
+                        cv::Mat(720, 1280, CV_8UC3, cv::Scalar(180, 180, 180)));
   const Result result = Calibrate();
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_NE(result.output.find("camera (rigidcal): capture 0 (images/color_000.png)"), std::string::npos)
+  EXPECT_NE(result.output.find("camera (rigidcal): capture 0 (images/color_000.png)"),
+            std::string::npos)
       << result.output;
   EXPECT_TRUE(WroteNothing());
 }

@@ -28,7 +28,8 @@ struct ProgramRun {
 
 ProgramRun RunRigidcal(const std::string& arguments) {
   const fs::path log = testing::TestTempPath("rigidcal_plausibility.log");
-  const std::string command = std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command =
+      std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
@@ -49,17 +50,19 @@ class Work {
   fs::path Folder() const { return folder_; }
 
   // Replaces the first match of `pattern` in a dataset file (it must match).
-  void Edit(const std::string& file, const std::string& pattern, const std::string& replacement) const {
+  void Edit(const std::string& file, const std::string& pattern,
+            const std::string& replacement) const {
     const fs::path path = Data() / file;
     const std::string text = dataset::ReadTextFile(path);
-    const std::string edited =
-        std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+    const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
+                                                  std::regex_constants::format_first_only);
     ASSERT_NE(text, edited) << "pattern not found in " << file << ": " << pattern;
     dataset::WriteFileAtomically(path, edited);
   }
   // Sets the x of capture `id`'s ECM reading (captures.csv's second column) to `x`.
   void SetCaptureX(int id, const std::string& x) const {
-    Edit("captures.csv", "\n" + std::to_string(id) + ",[^,]*,", "\n" + std::to_string(id) + "," + x + ",");
+    Edit("captures.csv", "\n" + std::to_string(id) + ",[^,]*,",
+         "\n" + std::to_string(id) + "," + x + ",");
   }
   // Adds `dx` metres to the x of `arm`'s touch of dot `dot` (1..n).
   void ShiftTouchX(const std::string& arm, int dot, double dx) const {
@@ -105,16 +108,19 @@ void RunCase(const Case& c, const std::optional<EvaluateExpectation>& evaluate =
   fs::remove_all(folder);
   fs::create_directories(folder);
   const Work work(folder);
-  dataset::WriteDataset(scenarios::MakeSyntheticDataset(scenarios::SyntheticCellConfig{}, 3), work.Data());
+  dataset::WriteDataset(scenarios::MakeSyntheticDataset(scenarios::SyntheticCellConfig{}, 3),
+                        work.Data());
   const std::string extra = c.mutate(work);
   if (::testing::Test::HasFatalFailure()) return;
   const fs::path out = folder / "out" / "calibration.yaml";
   fs::create_directories(out.parent_path());
   const std::map<fs::path, std::string> before = Snapshot(folder);
-  const ProgramRun run = RunRigidcal("calibrate " + work.Data().string() + " -o " + out.string() + extra);
+  const ProgramRun run =
+      RunRigidcal("calibrate " + work.Data().string() + " -o " + out.string() + extra);
   EXPECT_EQ(run.exit_code, c.exit_code) << run.output;
   for (const std::string& fragment : c.fragments) {
-    EXPECT_NE(run.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in\n" << run.output;
+    EXPECT_NE(run.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in\n"
+                                                            << run.output;
   }
   if (c.exit_code != 0) {
     EXPECT_EQ(Snapshot(folder), before) << "a file was written, removed or changed";
@@ -124,11 +130,12 @@ void RunCase(const Case& c, const std::optional<EvaluateExpectation>& evaluate =
   if (evaluate) {
     const std::map<fs::path, std::string> calibrated = Snapshot(folder);
     const fs::path json = folder / "out" / "evaluation.json";
-    const ProgramRun e = RunRigidcal("evaluate " + out.string() + " --dataset " + work.Data().string() +
-                                     " --json " + json.string() + extra);
+    const ProgramRun e = RunRigidcal("evaluate " + out.string() + " --dataset " +
+                                     work.Data().string() + " --json " + json.string() + extra);
     EXPECT_EQ(e.exit_code, evaluate->exit_code) << e.output;
     for (const std::string& fragment : evaluate->fragments) {
-      EXPECT_NE(e.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in\n" << e.output;
+      EXPECT_NE(e.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in\n"
+                                                            << e.output;
     }
     if (evaluate->exit_code != 0) {
       EXPECT_EQ(Snapshot(folder), calibrated) << "evaluate wrote, removed or changed a file";
@@ -147,37 +154,84 @@ TEST(CliPlausibilityTest, CalibrateGates) {
       // The control row: the correct dataset passes every gate.
       {"unchanged", [](const Work&) { return std::string(); }, 0, {"wrote"}},
       // An ECM reading 1 km off at the calibration capture (X_KC = -1000 m, "usable").
-      {"ecm_capture_1km", [](const Work& w) { w.SetCaptureX(0, "1000"); return std::string(); }, 1,
-       {kNothingWritten, "captures.csv:2 (capture 0): ECM's tip at (1000,", "beyond the arm's reach of 0.3057 m"}},
-      {"ecm_capture_1e300", [](const Work& w) { w.SetCaptureX(0, "1e300"); return std::string(); }, 1,
+      {"ecm_capture_1km",
+       [](const Work& w) {
+         w.SetCaptureX(0, "1000");
+         return std::string();
+       },
+       1,
+       {kNothingWritten, "captures.csv:2 (capture 0): ECM's tip at (1000,",
+        "beyond the arm's reach of 0.3057 m"}},
+      {"ecm_capture_1e300",
+       [](const Work& w) {
+         w.SetCaptureX(0, "1e300");
+         return std::string();
+       },
+       1,
        {"captures.csv:2 (capture 0): ECM's tip at (1e+300,", "1e+300 m from its base"}},
       // A further capture off: Tsai's translation residual was inf and still "usable".
-      {"ecm_capture_3_1km", [](const Work& w) { w.SetCaptureX(3, "1000"); return std::string(); }, 1,
+      {"ecm_capture_3_1km",
+       [](const Work& w) {
+         w.SetCaptureX(3, "1000");
+         return std::string();
+       },
+       1,
        {"captures.csv:5 (capture 3): ECM's tip at (1000,"}},
       // Two readings out of reach: both listed.
-      {"two_readings", [](const Work& w) { w.SetCaptureX(2, "-3"); w.ShiftTouchX("PSM2", 4, 5.0); return std::string(); },
-       1, {"captures.csv:4 (capture 2): ECM's tip at (-3,", "touches.csv:14 (PSM2, dot 4): PSM2's tip at ("}},
+      {"two_readings",
+       [](const Work& w) {
+         w.SetCaptureX(2, "-3");
+         w.ShiftTouchX("PSM2", 4, 5.0);
+         return std::string();
+       },
+       1,
+       {"captures.csv:4 (capture 2): ECM's tip at (-3,",
+        "touches.csv:14 (PSM2, dot 4): PSM2's tip at ("}},
       // The adapter offset 1.03 m (ECM.X_WB 977 mm wrong, "usable").
-      {"adapter_1_03_m", [](const Work& w) { w.SetAdapterZ("1.03"); return std::string(); }, 1,
-       {"dataset.yaml ecm_adapter.X_KA: the ECM adapter tip is 1.03 m from the ECM tip", "max_adapter_offset_m 0.1 m"}},
+      {"adapter_1_03_m",
+       [](const Work& w) {
+         w.SetAdapterZ("1.03");
+         return std::string();
+       },
+       1,
+       {"dataset.yaml ecm_adapter.X_KA: the ECM adapter tip is 1.03 m from the ECM tip",
+        "max_adapter_offset_m 0.1 m"}},
       // The same with the adapter bound widened: the stand-in's ECM touches all have one orientation,
       // so the wrong offset shifts every touch alike and fits the layout, but the paper's chain then
       // puts the camera 0.87 m from the ECM tip, which the camera offset gate refuses.
       {"adapter_1_03_m_widened",
-       [](const Work& w) { w.SetAdapterZ("1.03"); return w.Bounds("plausibility:\n  max_adapter_offset_m: 2\n"); }, 1,
+       [](const Work& w) {
+         w.SetAdapterZ("1.03");
+         return w.Bounds("plausibility:\n  max_adapter_offset_m: 2\n");
+       },
+       1,
        {"hand-eye (rigidcal): X_KC puts the camera 0.86", "max_camera_offset_m 0.5 m"}},
       // One touch 3 cm off, well within reach: the layout gate (bound 7.07 mm RMS, 10.9 mm one dot).
-      {"touch_3_cm_off", [](const Work& w) { w.ShiftTouchX("PSM1", 3, 0.03); return std::string(); }, 1,
-       {"PSM1 (rigidcal): the touches do not fit the board's layout", "against at most 7.067 mm and 10.88 mm"}},
+      {"touch_3_cm_off",
+       [](const Work& w) {
+         w.ShiftTouchX("PSM1", 3, 0.03);
+         return std::string();
+       },
+       1,
+       {"PSM1 (rigidcal): the touches do not fit the board's layout",
+        "against at most 7.067 mm and 10.88 mm"}},
       // 5 mm off is within the bounds of a 2.72 mm touch error: accepted.
-      {"touch_5_mm_off", [](const Work& w) { w.ShiftTouchX("PSM1", 3, 0.005); return std::string(); }, 0, {"wrote"}},
+      {"touch_5_mm_off",
+       [](const Work& w) {
+         w.ShiftTouchX("PSM1", 3, 0.005);
+         return std::string();
+       },
+       0,
+       {"wrote"}},
       // A camera bound tighter than the stand-in cell's mount (0.152 m): the selected chain is refused.
       {"camera_bound_below_mount",
-       [](const Work& w) { return w.Bounds("plausibility:\n  max_camera_offset_m: 0.1\n"); }, 1,
+       [](const Work& w) { return w.Bounds("plausibility:\n  max_camera_offset_m: 0.1\n"); },
+       1,
        {"hand-eye (rigidcal): X_KC puts the camera 0.15", "max_camera_offset_m 0.1 m"}},
       // A bounds file with a misspelt key is bad input.
       {"bounds_file_misspelt",
-       [](const Work& w) { return w.Bounds("plausibility:\n  max_adaptor_offset_m: 2\n"); }, 2,
+       [](const Work& w) { return w.Bounds("plausibility:\n  max_adaptor_offset_m: 2\n"); },
+       2,
        {"bounds.yaml:2", "max_adaptor_offset_m"}},
   };
   for (const Case& c : cases) RunCase(c);
@@ -190,16 +244,19 @@ TEST(CliPlausibilityTest, EvaluateFlagsDisagreementsWithoutATruth) {
           EvaluateExpectation{0, {"No truth given", "wrote"}});
   // Issue 19: with the gates widened so that calibrate writes the 1.03 m adapter's result, Tsai-Lenz
   // (which does not use the ECM's touches) and the paper's chain disagree by about 1 m.
-  RunCase({"evaluate_adapter_widened",
-           [](const Work& w) {
-             w.SetAdapterZ("1.03");
-             return w.Bounds("plausibility:\n  max_adapter_offset_m: 2\n  max_camera_offset_m: 2\n");
-           },
-           0, {"wrote"}},
-          EvaluateExpectation{1,
-                              {"the estimates disagree beyond their predicted errors",
-                               "hand_eye.X_KC   tsai", "hand_eye.X_KC tsai disagrees with the selected rigidcal by",
-                               "plausibility.max_hand_eye_disagreement_m: no predicted error for tsai"}});
+  RunCase(
+      {"evaluate_adapter_widened",
+       [](const Work& w) {
+         w.SetAdapterZ("1.03");
+         return w.Bounds("plausibility:\n  max_adapter_offset_m: 2\n  max_camera_offset_m: 2\n");
+       },
+       0,
+       {"wrote"}},
+      EvaluateExpectation{
+          1,
+          {"the estimates disagree beyond their predicted errors", "hand_eye.X_KC   tsai",
+           "hand_eye.X_KC tsai disagrees with the selected rigidcal by",
+           "plausibility.max_hand_eye_disagreement_m: no predicted error for tsai"}});
 }
 
 }  // namespace

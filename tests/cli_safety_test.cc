@@ -28,7 +28,8 @@ struct ProgramRun {
 
 // Every file under `folder` with its content (links with their target, never followed), to prove
 // "untouched".
-void AddSnapshot(const fs::path& root, const fs::path& folder, std::map<std::string, std::string>* files) {
+void AddSnapshot(const fs::path& root, const fs::path& folder,
+                 std::map<std::string, std::string>* files) {
   for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().lexically_relative(root).generic_string();
     const fs::file_type type = fs::symlink_status(entry.path()).type();
@@ -54,7 +55,8 @@ class Work {
   Work() : folder_(testing::TestTempPath("safety")) {
     fs::remove_all(folder_);
     fs::create_directories(folder_);
-    dataset::WriteDataset(scenarios::MakeSyntheticDataset(scenarios::SyntheticCellConfig{}, 3), Data());
+    dataset::WriteDataset(scenarios::MakeSyntheticDataset(scenarios::SyntheticCellConfig{}, 3),
+                          Data());
   }
   ~Work() { fs::remove_all(folder_); }
 
@@ -65,8 +67,11 @@ class Work {
     fs::create_directories((folder_ / relative).parent_path());
     dataset::WriteFileAtomically(folder_ / relative, text);
   }
-  std::string Read(const fs::path& relative) const { return dataset::ReadTextFile(folder_ / relative); }
-  void Edit(const fs::path& relative, const std::string& pattern, const std::string& replacement) const {
+  std::string Read(const fs::path& relative) const {
+    return dataset::ReadTextFile(folder_ / relative);
+  }
+  void Edit(const fs::path& relative, const std::string& pattern,
+            const std::string& replacement) const {
     const std::string text = Read(relative);
     const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
                                                   std::regex_constants::format_first_only);
@@ -82,7 +87,8 @@ class Work {
   // Runs a shell command line with {rigidcal}, {work} and {data} filled in.
   ProgramRun Run(std::string command) const {
     const auto fill = [&command](const std::string& key, const std::string& value) {
-      for (size_t at; (at = command.find(key)) != std::string::npos;) command.replace(at, key.size(), value);
+      for (size_t at; (at = command.find(key)) != std::string::npos;)
+        command.replace(at, key.size(), value);
     };
     fill("{rigidcal}", RIGIDCAL_BINARY);
     fill("{work}", folder_.string());
@@ -119,7 +125,8 @@ std::string PngHeaderOnly(std::uint32_t width, std::uint32_t height) {
 
 // Row 0 of captures.csv names a colour image (the synthetic dataset has none).
 void NameColourImage(const Work& work, const std::string& file) {
-  work.Edit("data/captures.csv", "\n0,([^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*),,", "\n0,$1," + file + ",");
+  work.Edit("data/captures.csv", "\n0,([^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*),,",
+            "\n0,$1," + file + ",");
 }
 
 const Case kCases[] = {
@@ -145,17 +152,23 @@ const Case kCases[] = {
      "cannot write to standard output"},
     // Readers that refuse rather than guess.
     {"TransformFormsThatDisagree",
-     [](const Work& w) { w.Edit("data/dataset.yaml", "translation_m: \\[0, 0, 0.012\\]", "translation_m: [0, 0, 0.5]"); },
+     [](const Work& w) {
+       w.Edit("data/dataset.yaml", "translation_m: \\[0, 0, 0.012\\]",
+              "translation_m: [0, 0, 0.5]");
+     },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "disagree"},
     {"TransformWithOnlyOneRedundantForm",
-     [](const Work& w) { w.Edit("data/dataset.yaml", "\n    quaternion_xyzw: \\[0, 0, 0, 1\\]", ""); },
+     [](const Work& w) {
+       w.Edit("data/dataset.yaml", "\n    quaternion_xyzw: \\[0, 0, 0, 1\\]", "");
+     },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "give both"},
     {"SelectedTransformEditedByHand",
      [](const Work& w) {
        w.Calibrate();
        // The selected PSM1.X_WB moved by hand, in its one remaining form.
        w.Edit("cal/calibration.yaml",
-              "(PSM1:\n    X_WB:\n)      matrix:\n(        - \\[[^\\]]*\\]\n){4}      translation_m: \\[[^,]*,",
+              "(PSM1:\n    X_WB:\n)      matrix:\n(        - \\[[^\\]]*\\]\n){4}      "
+              "translation_m: \\[[^,]*,",
               "$1      translation_m: [0.5,");
      },
      "{rigidcal} evaluate {work}/cal/calibration.yaml --json {work}/e.json", 2,
@@ -163,9 +176,11 @@ const Case kCases[] = {
     {"SelectedTransformNaN",
      [](const Work& w) {
        w.Calibrate();
-       w.Edit("cal/calibration.yaml", "(PSM1:\n    X_WB:\n      matrix:\n        - \\[)[^,]*,", "$1 .nan,");
+       w.Edit("cal/calibration.yaml", "(PSM1:\n    X_WB:\n      matrix:\n        - \\[)[^,]*,",
+              "$1 .nan,");
      },
-     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2, "is not a finite number"},
+     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2,
+     "is not a finite number"},
     {"CalibrationCutShort",
      [](const Work& w) {
        w.Calibrate();
@@ -178,24 +193,30 @@ const Case kCases[] = {
        w.Calibrate();
        w.Edit("cal/calibration.yaml", "\nversion: 1\n", "\nversion: 7\n");
      },
-     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2, "version 7 is not supported"},
+     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2,
+     "version 7 is not supported"},
     {"CalibrationWithAnUnknownKey",
      [](const Work& w) {
        w.Calibrate();
        w.Edit("cal/calibration.yaml", "\nhand_eye:", "\nhand_eyes: {}\nhand_eye:");
      },
-     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2, "unknown key 'hand_eyes'"},
+     "{rigidcal} export {work}/cal/calibration.yaml --format dvrk-2.4", 2,
+     "unknown key 'hand_eyes'"},
     {"CameraInfoReadsTheCalibrationToo",
      [](const Work& w) { w.Write("garbage.yaml", "format: something else\n"); },
      "{rigidcal} export {work}/garbage.yaml --format camera-info --camera {data}/camera.yaml", 2,
      "expected 'rigidcal-calibration'"},
     {"DuplicateKeyWithBothLines",
-     [](const Work& w) { w.Edit("data/dataset.yaml", "\nversion: 1\n", "\nversion: 1\nversion: 1\n"); },
+     [](const Work& w) {
+       w.Edit("data/dataset.yaml", "\nversion: 1\n", "\nversion: 1\nversion: 1\n");
+     },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "appears twice (lines 2 and 3)"},
     {"StatedNoiseThatIsNotANumber",
      [](const Work& w) { w.Edit("data/dataset.yaml", "touch_fle_m: [^\n]*", "touch_fle_m: abc"); },
-     "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "provenance.predicted.touch_fle_m: 'abc' is not a length"},
-    {"NegativeSeed", nullptr, "{rigidcal} synthesize --out {work}/s --seed -1", 2, "non-negative integer"},
+     "{rigidcal} calibrate {data} -o {work}/out.yaml", 2,
+     "provenance.predicted.touch_fle_m: 'abc' is not a length"},
+    {"NegativeSeed", nullptr, "{rigidcal} synthesize --out {work}/s --seed -1", 2,
+     "non-negative integer"},
     {"ImageLinkLeadingOutOfTheDataset",
      [](const Work& w) {
        w.Write("outside.png", "x");
@@ -214,7 +235,9 @@ const Case kCases[] = {
      [](const Work& w) { w.Edit("data/dataset.yaml", "marker_id: 0", "marker_id: 999"); },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "marker_id 999 is not in DICT_4X4_50"},
     {"CameraTooLargeToRender",
-     [](const Work& w) { w.Write("cell.yaml", "camera: {width_px: 100000, height_px: 720, fovy_deg: 42}\n"); },
+     [](const Work& w) {
+       w.Write("cell.yaml", "camera: {width_px: 100000, height_px: 720, fovy_deg: 42}\n");
+     },
      "{rigidcal} simulate --config {work}/cell.yaml --out {work}/sim", 2, "at most 8192"},
     {"TooManyEcmPoses",
      [](const Work& w) {
@@ -222,10 +245,15 @@ const Case kCases[] = {
        for (int i = 0; i < 2000; ++i) poses += std::string(i ? ", " : "") + "[0, 0, 0, 0]";
        w.Write("cell.yaml", "procedure: {ecm_further_jp: [" + poses + "]}\n");
      },
-     "{rigidcal} simulate --config {work}/cell.yaml --out {work}/sim", 2, "2000 poses; at most 100"},
+     "{rigidcal} simulate --config {work}/cell.yaml --out {work}/sim", 2,
+     "2000 poses; at most 100"},
     // Text that is not what it claims: named, with its line.
     {"ByteThatIsNotUtf8",
-     [](const Work& w) { w.Edit("data/dataset.yaml", "\n  seed: 3", "\n  se\xFF" "ed: 3"); },
+     [](const Work& w) {
+       w.Edit("data/dataset.yaml", "\n  seed: 3",
+              "\n  se\xFF"
+              "ed: 3");
+     },
      "{rigidcal} calibrate {data} -o {work}/out.yaml", 2, "a byte that is not UTF-8 (0xFF)"},
     {"ControlCharacterInTheProvenance",
      [](const Work& w) { w.Edit("data/dataset.yaml", "\n  seed: 3", "\n  seed: 3\x01"); },
@@ -238,11 +266,13 @@ const Case kCases[] = {
      "{rigidcal} calibrate {work}/loop -o {work}/out.yaml", 2, "symbolic links"},
     {"DenormalSweepLevelBeforeAnyTrial",
      [](const Work& w) {
-       w.Write("sweep.yaml", "sensor: analytic\nseed: 1\ntrials: 2\nbenchmarks: []\nsources:\n  depth_subpixel: [0, 5e-324]\n");
+       w.Write("sweep.yaml",
+               "sensor: analytic\nseed: 1\ntrials: 2\nbenchmarks: []\nsources:\n  depth_subpixel: "
+               "[0, 5e-324]\n");
      },
      "{rigidcal} sweep --config {work}/sweep.yaml --out {work}/sw", 2, "too small to be a level"},
-    {"EmptySweepTableIsNotPlotted",
-     [](const Work& w) { w.Write("sw/rows.csv", ""); }, "{rigidcal} plot {work}/sw", 2, ""},
+    {"EmptySweepTableIsNotPlotted", [](const Work& w) { w.Write("sw/rows.csv", ""); },
+     "{rigidcal} plot {work}/sw", 2, ""},
 };
 
 class CliSafetyTest : public ::testing::TestWithParam<Case> {};
@@ -255,14 +285,17 @@ TEST_P(CliSafetyTest, RefusedWithItsMessageAndNothingTouched) {
   const ProgramRun run = work.Run(c.command);
   EXPECT_EQ(run.exit_code, c.exit_code) << run.output;
   EXPECT_NE(run.output.find(c.message), std::string::npos) << run.output;
-  EXPECT_EQ(run.output.find("filesystem error"), std::string::npos) << "a raw library message: " << run.output;
+  EXPECT_EQ(run.output.find("filesystem error"), std::string::npos)
+      << "a raw library message: " << run.output;
   EXPECT_EQ(run.output.find("Success"), std::string::npos) << run.output;
   EXPECT_EQ(Snapshot(work.folder()), before) << "the run changed files although it failed";
   EXPECT_TRUE(fs::is_character_file("/dev/full"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, CliSafetyTest, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<Case>& param_info) { return param_info.param.name; });
+                         [](const ::testing::TestParamInfo<Case>& param_info) {
+                           return param_info.param.name;
+                         });
 
 // --force writes into a folder of the user's files and replaces only rigidcal's own; a second run
 // without --force is then still refused (the folder still holds the user's files).
@@ -289,7 +322,8 @@ TEST(CliSafetyAcceptedTest, RerunReplacesItsOwnFolder) {
 
 TEST(CliSafetyAcceptedTest, ParentsCreatedWhenAsked) {
   Work work;
-  const ProgramRun run = work.Run("{rigidcal} calibrate {data} -q -o {work}/a/b/cal.yaml --parents");
+  const ProgramRun run =
+      work.Run("{rigidcal} calibrate {data} -q -o {work}/a/b/cal.yaml --parents");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(fs::is_regular_file(work.folder() / "a" / "b" / "cal.yaml"));
 }
@@ -310,7 +344,8 @@ TEST(CliSafetyAcceptedTest, DatasetFoundFromTheCalibrationFile) {
   Work work;
   work.Calibrate();
   EXPECT_NE(work.Read("cal/calibration.yaml").find("dataset: \"../data\""), std::string::npos);
-  const ProgramRun run = work.Run("cd / && {rigidcal} evaluate {work}/cal/calibration.yaml --json {work}/e.json");
+  const ProgramRun run =
+      work.Run("cd / && {rigidcal} evaluate {work}/cal/calibration.yaml --json {work}/e.json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_EQ(run.output.find("no dataset found"), std::string::npos) << run.output;
 }
@@ -326,14 +361,15 @@ TEST(CliSafetyAcceptedTest, HostilePathsInTheMetaReadBack) {
   const std::string quoted = "'" + (work.folder() / name).string() + "'";
   ProgramRun run = work.Run("{rigidcal} calibrate " + quoted + " -q -o {work}/cal.yaml");
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  run = work.Run("{rigidcal} evaluate {work}/cal.yaml --truth " + quoted.substr(0, quoted.size() - 1) +
-                 "/truth.yaml' --json {work}/e.json");
+  run = work.Run("{rigidcal} evaluate {work}/cal.yaml --truth " +
+                 quoted.substr(0, quoted.size() - 1) + "/truth.yaml' --json {work}/e.json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string json = work.Read("e.json");
   EXPECT_NE(json.find("caf\\\\xE9"), std::string::npos) << "the byte as its \\xNN text";
   // Written from the calibration folder, the dataset's path is in the meta too (relative to it).
-  run = work.Run("cd {work} && {rigidcal} calibrate " + quoted + " -q -o " + quoted.substr(0, quoted.size() - 1) +
-                 "/cal.yaml' && {rigidcal} evaluate " + quoted.substr(0, quoted.size() - 1) + "/cal.yaml'");
+  run = work.Run("cd {work} && {rigidcal} calibrate " + quoted + " -q -o " +
+                 quoted.substr(0, quoted.size() - 1) + "/cal.yaml' && {rigidcal} evaluate " +
+                 quoted.substr(0, quoted.size() - 1) + "/cal.yaml'");
   EXPECT_EQ(run.exit_code, 0) << run.output;
 }
 

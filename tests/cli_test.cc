@@ -67,18 +67,20 @@ class CliTest : public ::testing::Test {
 // A recorded dataset has no truth: evaluate then compares every estimate with the selected one.
 TEST_F(CliTest, EvaluatesWithoutTruthAgainstTheSelectedEstimates) {
   ASSERT_EQ(Calibrate().exit_code, 0);
-  const ProgramRun run = RunRigidcal("evaluate " + Output().string() + " --dataset " +
-                                     (folder_ / "data").string() + " --json " +
-                                     (folder_ / "self.json").string());
+  const ProgramRun run =
+      RunRigidcal("evaluate " + Output().string() + " --dataset " + (folder_ / "data").string() +
+                  " --json " + (folder_ / "self.json").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("No truth given"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("PSM1.X_WB       rigidcal_procrustes"), std::string::npos) << run.output;
-  EXPECT_EQ(run.output.find("PSM1.X_WB       rigidcal "), std::string::npos) << "the reference itself";
+  EXPECT_NE(run.output.find("PSM1.X_WB       rigidcal_procrustes"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("PSM1.X_WB       rigidcal "), std::string::npos)
+      << "the reference itself";
   EXPECT_NE(run.output.find("hand_eye.X_KC   tsai"), std::string::npos) << run.output;
   const std::string json = dataset::ReadTextFile(folder_ / "self.json");
   EXPECT_NE(json.find("none: estimates compared with the selected ones"), std::string::npos);
-  const ProgramRun bad = RunRigidcal("evaluate " + Output().string() + " --dataset " +
-                                     (folder_ / "nowhere").string());
+  const ProgramRun bad =
+      RunRigidcal("evaluate " + Output().string() + " --dataset " + (folder_ / "nowhere").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("no dataset here"), std::string::npos) << bad.output;
 }
@@ -103,11 +105,15 @@ TEST_F(CliTest, CalibratesAndEvaluates) {
 TEST_F(CliTest, ExportsTheDvrkJson) {
   ASSERT_EQ(Calibrate().exit_code, 0);
   const fs::path json = folder_ / "dvrk.json";
-  const ProgramRun run = RunRigidcal("export " + Output().string() + " --format dvrk-2.4 -o " + json.string());
+  const ProgramRun run =
+      RunRigidcal("export " + Output().string() + " --format dvrk-2.4 -o " + json.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(dataset::ReadTextFile(json).find("\"base_frame\""), std::string::npos);
   EXPECT_EQ(RunRigidcal("export " + Output().string() + " --format pdf").exit_code, 2);
-  EXPECT_EQ(RunRigidcal("export " + Output().string() + " --format easy-handeye --hand-eye-method opencv_li").exit_code, 2);
+  EXPECT_EQ(RunRigidcal("export " + Output().string() +
+                        " --format easy-handeye --hand-eye-method opencv_li")
+                .exit_code,
+            2);
 }
 
 TEST_F(CliTest, VersionHelpAndUsage) {

@@ -1,7 +1,6 @@
 // Simulate -> calibrate (ArUco on rendered pixels, alignment on rendered depth) -> compare with the
 // simulator's ground truth: the "done when" of the end-to-end calibration.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -13,8 +12,8 @@
 #include "dataset/dataset.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
-#include "sim/config.h"
 #include "scenarios/simulate.h"
+#include "sim/config.h"
 
 namespace rigidcal {
 namespace {
@@ -47,9 +46,11 @@ SimulatedRun SimulateAndCalibrate(const sim::SimulationConfig& config, std::uint
   return run;
 }
 
-const dataset::Estimate& Get(const dataset::Named<dataset::Estimate>& named, const std::string& key) {
+const dataset::Estimate& Get(const dataset::Named<dataset::Estimate>& named,
+                             const std::string& key) {
   const dataset::Estimate* estimate = dataset::Find(named, key);
-  if (estimate == nullptr || !estimate->usable || !estimate->X) throw std::runtime_error(key + " not usable");
+  if (estimate == nullptr || !estimate->usable || !estimate->X)
+    throw std::runtime_error(key + " not usable");
   return *estimate;
 }
 
@@ -68,7 +69,8 @@ TEST(EndToEndTest, NoiseFreeCellCalibratesToTheRenderersFloor) {
   for (const auto& [arm, estimates] : run.calibration.arms) {
     for (const auto& [method, estimate] : estimates.by_method) {
       ASSERT_TRUE(estimate.usable) << arm << " " << method << ": " << estimate.reason;
-      EXPECT_TRUE(testing::CompareTransforms(*estimate.X, truth.X_WB.at(arm), 0.01 * kRadPerDeg, 0.05e-3))
+      EXPECT_TRUE(
+          testing::CompareTransforms(*estimate.X, truth.X_WB.at(arm), 0.01 * kRadPerDeg, 0.05e-3))
           << arm << " " << method;
     }
   }
@@ -79,14 +81,16 @@ TEST(EndToEndTest, NoiseFreeCellCalibratesToTheRenderersFloor) {
   // the in-plane rotation stays (about 0.01 degrees here, 0.07 mm at the dots).
   const Eigen::Isometry3d X_WC = *Get(run.calibration.camera->by_method, "rigidcal").X;
   std::vector<Eigen::Vector3d> p_W_targets;
-  for (int i = 0; i < run.data.board.dot_count(); ++i) p_W_targets.push_back(run.data.board.DotsInBoard().col(i));
+  for (int i = 0; i < run.data.board.dot_count(); ++i)
+    p_W_targets.push_back(run.data.board.DotsInBoard().col(i));
   for (const auto& xy : config.cell.ring_locations) p_W_targets.emplace_back(xy.x(), xy.y(), 0.0);
   for (const Eigen::Vector3d& p_W : p_W_targets) {
     const Eigen::Vector3d p_C = truth.X_WC->inverse() * p_W;
     EXPECT_LT((X_WC * p_C - p_W).norm(), 0.3e-3) << "target " << p_W.transpose();
   }
   // The camera on the ECM (0.3 mm and 0.1 degrees).
-  EXPECT_TRUE(testing::CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC, 0.1 * kRadPerDeg, 0.3e-3));
+  EXPECT_TRUE(testing::CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC,
+                                         0.1 * kRadPerDeg, 0.3e-3));
 }
 
 TEST(EndToEndTest, WithAnUntaredCameraThePapersChainBeatsTsaiAndTheDepthBiasShowsAsPredicted) {
@@ -98,10 +102,12 @@ TEST(EndToEndTest, WithAnUntaredCameraThePapersChainBeatsTsaiAndTheDepthBiasShow
   const SimulatedRun run = SimulateAndCalibrate(config, 7);
   ASSERT_TRUE(run.failures.empty()) << run.failures.front();
   const dataset::Truth& truth = *run.data.truth;
-  const TransformError paper = CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC);
+  const TransformError paper =
+      CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *truth.X_KC);
   const TransformError colour_range =
       CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal_colour_range").X, *truth.X_KC);
-  const TransformError tsai = CompareTransforms(*Get(run.calibration.hand_eye, "tsai").X, *truth.X_KC);
+  const TransformError tsai =
+      CompareTransforms(*Get(run.calibration.hand_eye, "tsai").X, *truth.X_KC);
   // Rotation: the depth plane fixes the camera's tilt far better than AX = XB over the small
   // motions an RCM allows (Tsai-Lenz's error grows as 1 / motion angle, facts.md).
   EXPECT_LT(paper.rotation_rad, tsai.rotation_rad);
@@ -124,17 +130,20 @@ class AccuracyRegressionTest : public ::testing::Test {
   static constexpr int kSeeds = 8;
   static void SetUpTestSuite() {
     const sim::SimulationConfig config = sim::DefaultSimulationConfig();
-    for (int k = 0; k < kSeeds; ++k) runs_.push_back(SimulateAndCalibrate(config, 100 + static_cast<std::uint64_t>(k)));
+    for (int k = 0; k < kSeeds; ++k)
+      runs_.push_back(SimulateAndCalibrate(config, 100 + static_cast<std::uint64_t>(k)));
   }
   static void TearDownTestSuite() { runs_.clear(); }
 
   // (measured board-point RMS error, predicted) of one transform and method over every seed, mm.
-  static std::vector<std::pair<double, double>> Errors(const std::string& transform, const std::string& method) {
+  static std::vector<std::pair<double, double>> Errors(const std::string& transform,
+                                                       const std::string& method) {
     std::vector<std::pair<double, double>> errors;
     for (const SimulatedRun& run : runs_) {
       EXPECT_TRUE(run.failures.empty());
-      const auto rows = scenarios::EvaluateCalibration(run.calibration, *run.data.truth, run.data.board,
-                                                       scenarios::StatedNoiseModelOf(run.data.provenance));
+      const auto rows =
+          scenarios::EvaluateCalibration(run.calibration, *run.data.truth, run.data.board,
+                                         scenarios::StatedNoiseModelOf(run.data.provenance));
       for (const scenarios::ErrorRow& row : rows) {
         if (row.transform.find(transform) == std::string::npos || row.method != method) continue;
         EXPECT_TRUE(row.usable) << row.transform << " " << method << ": " << row.reason;
@@ -199,8 +208,10 @@ TEST_F(AccuracyRegressionTest, PapersChainRotatesBetterThanTsaiOnEverySeed) {
   // and the RCM keeps the ECM's motions small: on every seed the depth-aligned chain must turn less
   // wrongly than Tsai-Lenz. (The comparison, not a number: a change that breaks either shows.)
   for (const SimulatedRun& run : runs_) {
-    const TransformError paper = CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *run.data.truth->X_KC);
-    const TransformError tsai = CompareTransforms(*Get(run.calibration.hand_eye, "tsai").X, *run.data.truth->X_KC);
+    const TransformError paper =
+        CompareTransforms(*Get(run.calibration.hand_eye, "rigidcal").X, *run.data.truth->X_KC);
+    const TransformError tsai =
+        CompareTransforms(*Get(run.calibration.hand_eye, "tsai").X, *run.data.truth->X_KC);
     EXPECT_LT(paper.rotation_rad, tsai.rotation_rad);
   }
 }

@@ -21,8 +21,8 @@
 #include <filesystem>
 
 #include "bench/bench.h"
-#include "report/statistics.h"
 #include "calib/test/testing.h"
+#include "report/statistics.h"
 #include "sim/config.h"
 
 namespace rigidcal {
@@ -112,9 +112,10 @@ TEST(NoiseFreeFloorTest, ThePapersChainIsExactToTheHarnesssFloorInEveryCameraBen
   // on any image is the geometry: the visible part's centroid lies on the sphere's disc, so the
   // point is off by less than one radius (3 mm) in every frame.
   EXPECT_LT(report::StatsOf(centroid).max_mm, 3.0);
-  std::printf("noise-free floor: grasping vs known location %.4f mm, spiral (centroid) %.4f mm "
-              "mean, %.4f max\n",
-              MeanMm(known), MeanMm(centroid), report::StatsOf(centroid).max_mm);
+  std::printf(
+      "noise-free floor: grasping vs known location %.4f mm, spiral (centroid) %.4f mm "
+      "mean, %.4f max\n",
+      MeanMm(known), MeanMm(centroid), report::StatsOf(centroid).max_mm);
 }
 
 }  // namespace

@@ -52,7 +52,8 @@ void CheckSweeps(int trials_per_level) {
   const scenarios::PlausibilityBounds bounds;
   int sweeps = 0;
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(RIGIDCAL_SOURCE_DIR) / "examples/sweeps")) {
+  for (const auto& entry :
+       fs::directory_iterator(fs::path(RIGIDCAL_SOURCE_DIR) / "examples/sweeps")) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
@@ -81,12 +82,14 @@ void CheckSweeps(int trials_per_level) {
       const scenarios::CalibrationOutcome outcome =
           scenarios::Calibrate(data, bench::MarkerPosesFromAnalytic(analytic), {});
       const std::string where = file.filename().string() + " " + trial.source + " = " +
-                                std::to_string(trial.level) + ", trial " + std::to_string(trial.trial);
+                                std::to_string(trial.level) + ", trial " +
+                                std::to_string(trial.trial);
       EXPECT_TRUE(outcome.failures.empty()) << where << ": " << outcome.failures.front();
       // No estimate refused by a gate (the gates' reasons; OpenCV's own refusals are not theirs).
       for (const auto& [arm, estimates] : outcome.file.arms) {
         for (const auto& [method, estimate] : estimates.by_method) {
-          EXPECT_TRUE(estimate.usable) << where << ": " << arm << " " << method << ": " << estimate.reason;
+          EXPECT_TRUE(estimate.usable)
+              << where << ": " << arm << " " << method << ": " << estimate.reason;
         }
       }
       for (const auto& [method, estimate] : outcome.file.hand_eye) {
@@ -94,57 +97,68 @@ void CheckSweeps(int trials_per_level) {
                            estimate.reason.find("X_KC") != std::string::npos;
         EXPECT_FALSE(gated) << where << ": hand-eye " << method << ": " << estimate.reason;
         if (!estimate.usable) continue;
-        margins.Add("camera offset |p_KC|", estimate.X->translation().norm() / bounds.max_camera_offset_m);
+        margins.Add("camera offset |p_KC|",
+                    estimate.X->translation().norm() / bounds.max_camera_offset_m);
         margins.Add("AX = XB rotation residual",
-                    NumberIn(estimate.diagnostics, "rotation_residual_deg") * std::numbers::pi / 180 /
-                        bounds.max_hand_eye_rotation_residual_rad);
+                    NumberIn(estimate.diagnostics, "rotation_residual_deg") * std::numbers::pi /
+                        180 / bounds.max_hand_eye_rotation_residual_rad);
         margins.Add("AX = XB translation residual",
                     NumberIn(estimate.diagnostics, "translation_residual_mm") * 1e-3 /
                         bounds.max_hand_eye_translation_residual_m);
       }
       // The layout gate's ratios, with the touch error it uses for this dataset.
-      const std::optional<scenarios::StatedNoiseModel> stated = scenarios::StatedNoiseModelOf(data.provenance);
+      const std::optional<scenarios::StatedNoiseModel> stated =
+          scenarios::StatedNoiseModelOf(data.provenance);
       const double fle_m = scenarios::LayoutTouchError_m(
           stated ? std::optional<double>(stated->touch_fle_m) : std::nullopt, bounds);
       const int n = data.board.dot_count();
       for (const auto& [arm, estimates] : outcome.file.arms) {
-        const dataset::Estimate* all_dots = dataset::Find(estimates.by_method, scenarios::kArmMethodProcrustes);
+        const dataset::Estimate* all_dots =
+            dataset::Find(estimates.by_method, scenarios::kArmMethodProcrustes);
         margins.Add("layout RMS", NumberIn(all_dots->diagnostics, "layout_rms_mm") * 1e-3 /
                                       (bounds.layout_rms_factor * std::sqrt(1 - 2.0 / n) * fle_m));
-        margins.Add("layout largest dot",
-                    NumberIn(all_dots->diagnostics, "layout_max_mm") * 1e-3 / (bounds.layout_max_factor * fle_m));
+        margins.Add("layout largest dot", NumberIn(all_dots->diagnostics, "layout_max_mm") * 1e-3 /
+                                              (bounds.layout_max_factor * fle_m));
       }
       for (const dataset::Touch& touch : data.touches) {
         const double reach_m = (touch.arm == "ECM" ? 0.2557 : 0.2335) + bounds.reach_margin_m;
-        margins.Add("touch reach " + touch.arm.substr(0, 3), touch.X_BTip.translation().norm() / reach_m);
+        margins.Add("touch reach " + touch.arm.substr(0, 3),
+                    touch.X_BTip.translation().norm() / reach_m);
       }
       for (const dataset::Capture& capture : data.captures) {
-        margins.Add("capture reach", capture.X_BkK.translation().norm() / (0.2557 + bounds.reach_margin_m));
+        margins.Add("capture reach",
+                    capture.X_BkK.translation().norm() / (0.2557 + bounds.reach_margin_m));
       }
       margins.Add("adapter |p_KA|", data.X_KA.translation().norm() / bounds.max_adapter_offset_m);
       // evaluate without a truth: nothing flagged.
-      const std::vector<scenarios::ErrorRow> rows = scenarios::CompareWithSelected(outcome.file, data.board);
-      const std::vector<std::string> flags = scenarios::FlagDisagreements(outcome.file, rows, bounds);
+      const std::vector<scenarios::ErrorRow> rows =
+          scenarios::CompareWithSelected(outcome.file, data.board);
+      const std::vector<std::string> flags =
+          scenarios::FlagDisagreements(outcome.file, rows, bounds);
       EXPECT_TRUE(flags.empty()) << where << ": " << flags.front();
       for (const scenarios::ErrorRow& row : rows) {
         if (!row.usable) continue;
-        const std::string kind = row.transform == "camera.X_WC" ? "camera disagreement"
-                                 : row.transform == "hand_eye.X_KC" && row.method != "rigidcal_procrustes"
-                                     ? "hand-eye disagreement"
-                                     : "";
+        const std::string kind =
+            row.transform == "camera.X_WC" ? "camera disagreement"
+            : row.transform == "hand_eye.X_KC" && row.method != "rigidcal_procrustes"
+                ? "hand-eye disagreement"
+                : "";
         if (kind.empty()) continue;
         if (kind == "hand-eye disagreement") {
-          margins.Add(kind + " (" + row.method + ")", row.board_points_rms_mm * 1e-3 / bounds.max_hand_eye_disagreement_m);
+          margins.Add(kind + " (" + row.method + ")",
+                      row.board_points_rms_mm * 1e-3 / bounds.max_hand_eye_disagreement_m);
         }
         margins.Add(kind, row.board_points_rms_mm * 1e-3 /
                               (kind == "camera disagreement" ? bounds.max_camera_disagreement_m
                                                              : bounds.max_hand_eye_disagreement_m));
       }
     }
-    std::printf("%s (%d trials per level, %d not simulated: a dot out of the true arm's reach): largest "
-                "fraction of each bound\n",
-                file.filename().c_str(), trials_per_level, unreachable);
-    for (const auto& [quantity, ratio] : margins.largest) std::printf("  %-30s %.3f\n", quantity.c_str(), ratio);
+    std::printf(
+        "%s (%d trials per level, %d not simulated: a dot out of the true arm's reach): largest "
+        "fraction of each bound\n",
+        file.filename().c_str(), trials_per_level, unreachable);
+    for (const auto& [quantity, ratio] : margins.largest)
+      std::printf("  %-30s %.3f\n", quantity.c_str(), ratio);
   }
   EXPECT_GE(sweeps, 10) << "examples/sweeps/ should hold the fast-mode sweeps";
 }

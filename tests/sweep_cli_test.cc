@@ -47,8 +47,9 @@ ProgramRun RunSlurmScript(const std::string& arguments, const std::string& assig
   const fs::path log = testing::TestTempPath("slurm_array.log");
   std::string command = "env";
   for (const std::string& name : unset) command += " -u " + name;
-  command += " " + rigidcal + " " + assignments + " bash " RIGIDCAL_SOURCE_DIR "/examples/sweeps/slurm_array.sh " +
-             arguments + " > " + log.string() + " 2>&1";
+  command += " " + rigidcal + " " + assignments +
+             " bash " RIGIDCAL_SOURCE_DIR "/examples/sweeps/slurm_array.sh " + arguments + " > " +
+             log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
 }
@@ -85,7 +86,8 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
   const fs::path config = WriteSweepFile("sweep.yaml", 3);
   const fs::path whole = FreshPath("whole"), parts = FreshPath("parts"),
                  merged = FreshPath("merged");
-  const ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + whole.string());
+  const ProgramRun run =
+      RunRigidcal("sweep --config " + config.string() + " --out " + whole.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("9 trials"), std::string::npos) << run.output;
   EXPECT_TRUE(fs::exists(whole / "plots" / "report.md"));
@@ -94,13 +96,18 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
   // Part 0 by --shard; parts 1 and 2 by the example Slurm script with the variables Slurm sets: part
   // 1 as a task of the array 0-2, part 2 as one index resubmitted alone (sbatch --array=2: an array
   // of one, SLURM_ARRAY_TASK_MIN=2), which must run part 2 of 3, not the whole sweep.
-  ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard 0/3").exit_code, 0);
-  for (const char* variables : {"SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=0",
-                                "SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=1 SLURM_ARRAY_TASK_MIN=2"}) {
+  ASSERT_EQ(
+      RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard 0/3")
+          .exit_code,
+      0);
+  for (const char* variables :
+       {"SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=0",
+        "SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=1 SLURM_ARRAY_TASK_MIN=2"}) {
     const ProgramRun task = RunSlurmScript(config.string() + " " + parts.string() + " 3",
                                            std::string(variables) + " SLURM_CPUS_PER_TASK=1");
     ASSERT_EQ(task.exit_code, 0) << variables << "\n" << task.output;
-    EXPECT_NE(task.output.find("1 threads"), std::string::npos) << task.output;  // SLURM_CPUS_PER_TASK
+    EXPECT_NE(task.output.find("1 threads"), std::string::npos)
+        << task.output;  // SLURM_CPUS_PER_TASK
   }
   EXPECT_FALSE(fs::exists(parts / "rows.csv"));
   const ProgramRun merge = RunRigidcal("merge " + parts.string() + " --out " + merged.string());
@@ -119,10 +126,14 @@ TEST(SweepCliTest, AWholeSweepEqualsItsShardsMerged) {
   // A part of another sweep is refused, and nothing is written.
   const fs::path other_config = WriteSweepFile("other.yaml", 3, 12);
   const fs::path other = FreshPath("other"), refused = FreshPath("refused");
-  ASSERT_EQ(RunRigidcal("sweep --config " + other_config.string() + " --out " + other.string() + " --shard 1/3").exit_code, 0);
-  const ProgramRun bad = RunRigidcal("merge " + (parts / "part-000-of-003.csv").string() + " " +
-                                     (other / "part-001-of-003.csv").string() + " " +
-                                     (parts / "part-002-of-003.csv").string() + " --out " + refused.string());
+  ASSERT_EQ(RunRigidcal("sweep --config " + other_config.string() + " --out " + other.string() +
+                        " --shard 1/3")
+                .exit_code,
+            0);
+  const ProgramRun bad =
+      RunRigidcal("merge " + (parts / "part-000-of-003.csv").string() + " " +
+                  (other / "part-001-of-003.csv").string() + " " +
+                  (parts / "part-002-of-003.csv").string() + " --out " + refused.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("a part of another sweep"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(refused / "rows.csv"));
@@ -132,13 +143,16 @@ TEST(SweepCliTest, AKilledSweepResumesToTheSameTable) {
   // 30 trials on one thread: long enough (a few seconds) to be killed after a few have finished.
   const fs::path config = WriteSweepFile("sweep.yaml", 10);
   const fs::path reference = FreshPath("reference"), out = FreshPath("killed");
-  ASSERT_EQ(RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + reference.string()).exit_code, 0);
+  ASSERT_EQ(
+      RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + reference.string())
+          .exit_code,
+      0);
 
   const fs::path pid_file = testing::TestTempPath("pid");
-  const std::string start = std::string(RIGIDCAL_BINARY) + " sweep --no-plot --threads 1 --config " +
-                            config.string() + " --out " + out.string() + " > " +
-                            testing::TestTempPath("killed.log").string() + " 2>&1 & echo $! > " +
-                            pid_file.string();
+  const std::string start = std::string(RIGIDCAL_BINARY) +
+                            " sweep --no-plot --threads 1 --config " + config.string() + " --out " +
+                            out.string() + " > " + testing::TestTempPath("killed.log").string() +
+                            " 2>&1 & echo $! > " + pid_file.string();
   ASSERT_EQ(std::system(start.c_str()), 0);
   const pid_t pid = std::stoi(Read(pid_file));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -149,18 +163,22 @@ TEST(SweepCliTest, AKilledSweepResumesToTheSameTable) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the shell reaps it
   const size_t finished = FinishedTrials(out / "rows.csv");
   ASSERT_GE(finished, 3u);
-  ASSERT_LT(finished, 30u) << "the sweep finished before it could be killed: the test proves nothing";
+  ASSERT_LT(finished, 30u)
+      << "the sweep finished before it could be killed: the test proves nothing";
 
-  const ProgramRun resumed = RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + out.string());
+  const ProgramRun resumed =
+      RunRigidcal("sweep --no-plot --config " + config.string() + " --out " + out.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find(std::to_string(finished) + " found done"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find(std::to_string(finished) + " found done"), std::string::npos)
+      << resumed.output;
   EXPECT_EQ(Read(out / "rows.csv"), Read(reference / "rows.csv"));
 }
 
 TEST(SweepCliTest, BadArgumentsAreRefused) {
   const fs::path config = WriteSweepFile("sweep.yaml", 1);
   const fs::path out = FreshPath("bad");
-  ProgramRun run = RunRigidcal("sweep --config " + config.string() + " --out " + out.string() + " --shard 3/3");
+  ProgramRun run =
+      RunRigidcal("sweep --config " + config.string() + " --out " + out.string() + " --shard 3/3");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.output.find("part 3 is not in 0..2"), std::string::npos) << run.output;
   run = RunRigidcal("sweep --shard auto --config " + config.string() + " --out " + out.string(),
@@ -209,7 +227,8 @@ TEST(SweepCliTest, TheSlurmScriptRefusesWhatWouldGoWrongOnTheCluster) {
   };
   refuses(RunSlurmScript(args, task), "usage");  // N missing: no array size guessed
   refuses(RunSlurmScript(args + " two", task), "not a number of parts");
-  refuses(RunSlurmScript(args + " 2", "", "RIGIDCAL=" + std::string(RIGIDCAL_BINARY), {"SLURM_ARRAY_TASK_ID"}),
+  refuses(RunSlurmScript(args + " 2", "", "RIGIDCAL=" + std::string(RIGIDCAL_BINARY),
+                         {"SLURM_ARRAY_TASK_ID"}),
           "not an array task");
   refuses(RunSlurmScript(args + " 1", task), "array index 1 is not a part of 0..0");
   // The old default: a path relative to wherever the job starts.
@@ -219,28 +238,37 @@ TEST(SweepCliTest, TheSlurmScriptRefusesWhatWouldGoWrongOnTheCluster) {
   refuses(RunSlurmScript(args + " 2", task, "PATH=/usr/bin:/bin", {"RIGIDCAL"}), "not found");
   // On PATH, it is found.
   const ProgramRun on_path = RunSlurmScript(
-      args + " 2", task, "PATH=" + fs::path(RIGIDCAL_BINARY).parent_path().string() + ":/usr/bin:/bin",
-      {"RIGIDCAL"});
+      args + " 2", task,
+      "PATH=" + fs::path(RIGIDCAL_BINARY).parent_path().string() + ":/usr/bin:/bin", {"RIGIDCAL"});
   EXPECT_EQ(on_path.exit_code, 0) << on_path.output;
   EXPECT_TRUE(fs::exists(parts / "part-001-of-002.csv"));
   // A whole run into the parts folder (the old trap of a resubmitted index) is refused.
-  const ProgramRun whole = RunRigidcal("sweep --config " + config.string() + " --out " + parts.string());
+  const ProgramRun whole =
+      RunRigidcal("sweep --config " + config.string() + " --out " + parts.string());
   EXPECT_EQ(whole.exit_code, 2) << whole.output;
   EXPECT_NE(whole.output.find("split into 2 parts"), std::string::npos) << whole.output;
   EXPECT_FALSE(fs::exists(parts / "rows.csv"));
 }
 
 TEST(SweepCliTest, MergeRefusesAFolderOfAnotherSweep) {
-  const fs::path config = WriteSweepFile("sweep.yaml", 1), other_config = WriteSweepFile("other.yaml", 1, 12);
+  const fs::path config = WriteSweepFile("sweep.yaml", 1),
+                 other_config = WriteSweepFile("other.yaml", 1, 12);
   const fs::path parts = FreshPath("merge-parts"), taken = FreshPath("merge-taken");
   for (const char* shard : {"0/2", "1/2"}) {
-    ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() + " --shard " + shard).exit_code, 0);
+    ASSERT_EQ(RunRigidcal("sweep --config " + config.string() + " --out " + parts.string() +
+                          " --shard " + shard)
+                  .exit_code,
+              0);
   }
-  ASSERT_EQ(RunRigidcal("sweep --no-plot --config " + other_config.string() + " --out " + taken.string()).exit_code, 0);
+  ASSERT_EQ(
+      RunRigidcal("sweep --no-plot --config " + other_config.string() + " --out " + taken.string())
+          .exit_code,
+      0);
   const std::string before = Read(taken / "rows.csv");
   const ProgramRun run = RunRigidcal("merge " + parts.string() + " --out " + taken.string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("holds a sweep of another configuration"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("holds a sweep of another configuration"), std::string::npos)
+      << run.output;
   EXPECT_EQ(Read(taken / "rows.csv"), before);
   EXPECT_FALSE(fs::exists(taken / "plots"));
 }

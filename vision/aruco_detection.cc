@@ -76,11 +76,11 @@ std::string NothingFoundReason(const cv::Mat& gray, const Board& board,
 const std::vector<std::string>& ArucoDictionaryNames() {
   // In the order of cv::aruco::PREDEFINED_DICTIONARY_NAME (OpenCV 4.6, aruco/dictionary.hpp).
   static const std::vector<std::string> names = {
-      "DICT_4X4_50",         "DICT_4X4_100",        "DICT_4X4_250",        "DICT_4X4_1000",
-      "DICT_5X5_50",         "DICT_5X5_100",        "DICT_5X5_250",        "DICT_5X5_1000",
-      "DICT_6X6_50",         "DICT_6X6_100",        "DICT_6X6_250",        "DICT_6X6_1000",
-      "DICT_7X7_50",         "DICT_7X7_100",        "DICT_7X7_250",        "DICT_7X7_1000",
-      "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_16h5",  "DICT_APRILTAG_25h9",  "DICT_APRILTAG_36h10",
+      "DICT_4X4_50",         "DICT_4X4_100",       "DICT_4X4_250",       "DICT_4X4_1000",
+      "DICT_5X5_50",         "DICT_5X5_100",       "DICT_5X5_250",       "DICT_5X5_1000",
+      "DICT_6X6_50",         "DICT_6X6_100",       "DICT_6X6_250",       "DICT_6X6_1000",
+      "DICT_7X7_50",         "DICT_7X7_100",       "DICT_7X7_250",       "DICT_7X7_1000",
+      "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_16h5", "DICT_APRILTAG_25h9", "DICT_APRILTAG_36h10",
       "DICT_APRILTAG_36h11"};
   return names;
 }
@@ -179,9 +179,9 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
   const cv::Mat K = CameraMatrixCv(camera), distortion = DistortionCv(camera);
   std::vector<cv::Mat> rvecs, tvecs;
   cv::Mat reprojection_errors;
-  const int solutions =
-      cv::solvePnPGeneric(object_points, image_points, K, distortion, rvecs, tvecs, false,
-                          cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), reprojection_errors);
+  const int solutions = cv::solvePnPGeneric(object_points, image_points, K, distortion, rvecs,
+                                            tvecs, false, cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(),
+                                            cv::noArray(), reprojection_errors);
   if (solutions < 1) {
     detection.reason = "marker pose: OpenCV's IPPE found no pose for the detected corners";
     detection.usable = false;
@@ -189,7 +189,8 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
   }
   cv::Mat rvec = rvecs[0].clone(), tvec = tvecs[0].clone();
   if (solutions > 1) {
-    const double best = reprojection_errors.at<double>(0), other = reprojection_errors.at<double>(1);
+    const double best = reprojection_errors.at<double>(0),
+                 other = reprojection_errors.at<double>(1);
     detection.ambiguity_ratio = best > 0 ? other / best : std::numeric_limits<double>::infinity();
   }
   cv::solvePnPRefineLM(object_points, image_points, K, distortion, rvec, tvec);
@@ -203,8 +204,9 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
   detection.reprojection_rms_px = std::sqrt(squared / 8);
   detection.min_side_px = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < 4; ++k) {
-    detection.min_side_px = std::min(
-        detection.min_side_px, (detection.corners_px[k] - detection.corners_px[(k + 1) % 4]).norm());
+    detection.min_side_px =
+        std::min(detection.min_side_px,
+                 (detection.corners_px[k] - detection.corners_px[(k + 1) % 4]).norm());
   }
   const Eigen::Vector3d towards_camera = -detection.X_CM.translation().normalized();
   const Eigen::Vector3d z_M = detection.X_CM.linear().col(2);

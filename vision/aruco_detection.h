@@ -59,9 +59,9 @@ struct MarkerDetectionOptions {
 /// reported (with usable = false).
 struct MarkerDetection {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  bool found = false;   ///< The board's marker (dictionary and id) was detected exactly once.
-  bool usable = false;  ///< Found and within every limit of MarkerDetectionOptions.
-  std::string reason;   ///< Why it is not usable; empty when it is.
+  bool found = false;         ///< The board's marker (dictionary and id) was detected exactly once.
+  bool usable = false;        ///< Found and within every limit of MarkerDetectionOptions.
+  std::string reason;         ///< Why it is not usable; empty when it is.
   std::vector<int> ids_seen;  ///< All ids of the board's dictionary in the image, ascending.
   std::array<Eigen::Vector2d, 4> corners_px{};  ///< Refined corners, OpenCV order (see above).
   /// The marker pose from the colour image alone (IPPE for squares, refined by Levenberg-Marquardt
@@ -71,8 +71,8 @@ struct MarkerDetection {
   /// The reprojection RMS of IPPE's other solution (the mirror pose tilted the other way) over
   /// that of the chosen one: near 1 the colour image cannot tell the two tilts apart.
   double ambiguity_ratio = kNaN;
-  double min_side_px = kNaN;          ///< The shortest of the four sides in the image.
-  double viewing_angle_rad = kNaN;    ///< Between the marker normal and the ray to its centre.
+  double min_side_px = kNaN;        ///< The shortest of the four sides in the image.
+  double viewing_angle_rad = kNaN;  ///< Between the marker normal and the ray to its centre.
 };
 
 /// Detects the board's marker in `color_rgb8` (CV_8UC3, RGB order, the camera's size) and estimates

@@ -8,14 +8,14 @@
 #include "calib/units.h"
 
 namespace rigidcal::vision {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 std::string MarkerPoseSourceName(MarkerPoseSource source) {
   switch (source) {
-    case MarkerPoseSource::kColourOnly: return "colour-only";
-    case MarkerPoseSource::kDepthAligned: return "depth-aligned";
+    case MarkerPoseSource::kColourOnly:
+      return "colour-only";
+    case MarkerPoseSource::kDepthAligned:
+      return "depth-aligned";
   }
   return "unknown";
 }
@@ -23,7 +23,8 @@ std::string MarkerPoseSourceName(MarkerPoseSource source) {
 std::string WhyFrameInvalid(const RgbdImages& frame, const CameraIntrinsics& camera,
                             MarkerPoseSource source) {
   if (std::string why = WhyColorImageInvalid(frame.color_rgb8, camera); !why.empty()) return why;
-  if (source == MarkerPoseSource::kDepthAligned) return WhyDepthImageInvalid(frame.depth_mm, camera);
+  if (source == MarkerPoseSource::kDepthAligned)
+    return WhyDepthImageInvalid(frame.depth_mm, camera);
   return "";
 }
 
@@ -49,8 +50,8 @@ MarkerPoseEstimate EstimateMarkerPose(const RgbdImages& frame, const CameraIntri
     return estimate;
   }
   if (source == MarkerPoseSource::kDepthAligned) {
-    estimate.alignment =
-        AlignMarkerOnDepth(frame.depth_mm, camera, board, estimate.detection.X_CM, options.alignment);
+    estimate.alignment = AlignMarkerOnDepth(frame.depth_mm, camera, board, estimate.detection.X_CM,
+                                            options.alignment);
     estimate.alignment_ran = true;
     if (!estimate.alignment.usable) {
       estimate.reason = estimate.alignment.reason;
@@ -88,8 +89,8 @@ std::string DescribeEstimate(const CameraEstimate& estimate) {
   const MarkerPoseEstimate& marker = estimate.marker;
   const MarkerDetection& detection = marker.detection;
   text.precision(2);
-  text << "camera estimate (" << MarkerPoseSourceName(marker.source) << "): "
-       << (estimate.usable ? "usable" : "NOT usable: " + estimate.reason) << "\n";
+  text << "camera estimate (" << MarkerPoseSourceName(marker.source)
+       << "): " << (estimate.usable ? "usable" : "NOT usable: " + estimate.reason) << "\n";
   text << "marker: " << (detection.found ? "found" : "not found") << ", ids seen [";
   for (size_t i = 0; i < detection.ids_seen.size(); ++i) {
     text << (i ? ", " : "") << detection.ids_seen[i];

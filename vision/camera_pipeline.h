@@ -48,7 +48,7 @@ struct CameraEstimate {
   bool usable = false;
   std::string reason;  ///< Why it is not usable (first failing stage); empty when usable.
   Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();  ///< The board frame in the camera.
-  MarkerPoseEstimate marker;     ///< Steps 2.1 and 2.2.
+  MarkerPoseEstimate marker;                               ///< Steps 2.1 and 2.2.
   BoardFrameEstimate board_frame;  ///< Steps 2.3 and 2.4 (board_frame.X_FW is X_CW).
 };
 

@@ -41,7 +41,8 @@ Eigen::Matrix3Xd OpenCvCharucoCorners(const CharucoTarget& target) {
 
 cv::Mat CharucoTargetImage(const CharucoTarget& target, int px_per_square, int margin_px) {
   if (px_per_square < 10 || margin_px < 0) {
-    throw std::invalid_argument("CharucoTargetImage: px_per_square must be at least 10, margin >= 0");
+    throw std::invalid_argument(
+        "CharucoTargetImage: px_per_square must be at least 10, margin >= 0");
   }
   // The board for drawing is given in pixels: CharucoBoard::draw fits the board's float lengths to
   // the image, and with metres (0.025f * 8 / 1600 against 0.15f / 1200) the float round-off makes
@@ -105,8 +106,9 @@ CharucoDetection DetectCharuco(const cv::Mat& color_rgb8, const CameraIntrinsics
     }
     const int half_window = std::clamp(static_cast<int>(nearest - 2), 1, 5);
     std::vector<cv::Point2f> one = {charuco_corners[k]};
-    cv::cornerSubPix(gray, one, cv::Size(half_window, half_window), cv::Size(),
-                     cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, 100, 0.001));
+    cv::cornerSubPix(
+        gray, one, cv::Size(half_window, half_window), cv::Size(),
+        cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, 100, 0.001));
     charuco_corners[k] = one[0];
   }
   std::vector<size_t> order(charuco_ids.size());

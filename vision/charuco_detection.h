@@ -28,9 +28,9 @@ struct CharucoDetectionOptions {
 struct CharucoDetection {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   bool usable = false;
-  std::string reason;        ///< Why not usable; empty when it is.
-  int markers_seen = 0;      ///< Markers of the target's dictionary found.
-  std::vector<int> ids;      ///< Chessboard corner ids found (calib/charuco_target.h), ascending.
+  std::string reason;    ///< Why not usable; empty when it is.
+  int markers_seen = 0;  ///< Markers of the target's dictionary found.
+  std::vector<int> ids;  ///< Chessboard corner ids found (calib/charuco_target.h), ascending.
   Eigen::Matrix2Xd corners_px;  ///< Column k: where corner ids[k] is, pixels.
   Eigen::Isometry3d X_CT = Eigen::Isometry3d::Identity();  ///< The target in the camera.
   double reprojection_rms_px = kNaN;

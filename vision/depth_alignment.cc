@@ -1,6 +1,5 @@
 #include "vision/depth_alignment.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -20,8 +19,8 @@ struct Plane {
   Eigen::Vector3d point, normal;  // normal unit
 };
 
-bool RansacPlaneOf(const Eigen::Matrix3Xd& p_CQ, double threshold_m, const AlignmentOptions& options,
-                   Plane& plane) {
+bool RansacPlaneOf(const Eigen::Matrix3Xd& p_CQ, double threshold_m,
+                   const AlignmentOptions& options, Plane& plane) {
   RansacPlaneOptions ransac;
   ransac.threshold_m = threshold_m;
   ransac.max_iterations = options.ransac_max_iterations;
@@ -65,8 +64,8 @@ cv::Mat BoardRegionMask(const CameraIntrinsics& camera, const Eigen::Isometry3d&
   std::vector<cv::Point> polygon;
   for (int k = 0; k < kSides; ++k) {
     const double angle = 2 * std::numbers::pi * k / kSides;
-    const Eigen::Vector3d p_CQ = X_CM * Eigen::Vector3d(radius_m * std::cos(angle),
-                                                        radius_m * std::sin(angle), 0);
+    const Eigen::Vector3d p_CQ =
+        X_CM * Eigen::Vector3d(radius_m * std::cos(angle), radius_m * std::sin(angle), 0);
     if (!(p_CQ.z() > 0)) continue;  // behind the camera: not part of what it sees
     const Eigen::Vector2d pixel = ProjectToPixel(camera, p_CQ);
     // fillPoly takes integer vertices: 8 fractional bits put them on a 1/256 px grid.
@@ -74,7 +73,8 @@ cv::Mat BoardRegionMask(const CameraIntrinsics& camera, const Eigen::Isometry3d&
                          static_cast<int>(std::lround(pixel.y() * 256)));
   }
   if (polygon.size() >= 3) {
-    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255), cv::LINE_8, 8);
+    cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(255), cv::LINE_8,
+                 8);
   }
   return mask;
 }
@@ -172,7 +172,8 @@ DepthAlignment AlignMarkerOnDepth(const cv::Mat& depth_mm, const CameraIntrinsic
     why << "the plane fit's residual is implausible for the sensor: robust RMS "
         << alignment.residual_scale_m * 1e3 << " mm, more than " << options.max_residual_ratio
         << " times the " << alignment.expected_rms_m * 1e3 << " mm expected at "
-        << alignment.median_depth_m << " m (a noisy depth image, or the region is not the flat board)";
+        << alignment.median_depth_m
+        << " m (a noisy depth image, or the region is not the flat board)";
   } else if (alignment.inlier_fraction < options.min_inlier_fraction) {
     why << "the board region is not one plane: only " << 100 * alignment.inlier_fraction
         << " % of its " << alignment.valid_points << " depth points lie within "

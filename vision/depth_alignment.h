@@ -80,13 +80,13 @@ struct DepthAlignment {
   /// The aligned marker pose (metres); the colour pose, unchanged, when not usable.
   Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
   double region_radius_m = kNaN;  ///< Of the board region about the marker centre.
-  int region_pixels = 0;   ///< Pixels in the board region.
-  int valid_points = 0;    ///< Of them, pixels with depth.
-  int plane_inliers = 0;   ///< Valid points within the inlier threshold of the final plane.
-  double valid_fraction = kNaN;      ///< valid_points / region_pixels.
-  double inlier_fraction = kNaN;     ///< plane_inliers / valid_points.
-  double median_depth_m = kNaN;      ///< Of the valid points.
-  double expected_rms_m = kNaN;      ///< DepthNoiseModel::ReadingRms_m at the median depth.
+  int region_pixels = 0;          ///< Pixels in the board region.
+  int valid_points = 0;           ///< Of them, pixels with depth.
+  int plane_inliers = 0;          ///< Valid points within the inlier threshold of the final plane.
+  double valid_fraction = kNaN;   ///< valid_points / region_pixels.
+  double inlier_fraction = kNaN;  ///< plane_inliers / valid_points.
+  double median_depth_m = kNaN;   ///< Of the valid points.
+  double expected_rms_m = kNaN;   ///< DepthNoiseModel::ReadingRms_m at the median depth.
   double inlier_threshold_m = kNaN;  ///< RANSAC's and the re-selection's distance threshold.
   double plane_rms_m = kNaN;         ///< RMS distance of the inliers from the least-squares plane.
   double residual_scale_m = kNaN;    ///< 1.4826 x median distance of all valid points.

@@ -25,7 +25,7 @@ namespace {
 /// (within a unit of float's last place of depth / 1000: 3e-8 m at 0.5 m); 0 stays 0. A loop that
 /// vectorises.
 RIGIDCAL_VISION_PIXEL_PASS void MillimetresToMetres(const uint16_t* __restrict depth_mm,
-                                                   float* __restrict z_m, size_t n) {
+                                                    float* __restrict z_m, size_t n) {
   for (size_t u = 0; u < n; ++u) z_m[u] = static_cast<float>(depth_mm[u]) * 0.001f;
 }
 
@@ -42,7 +42,8 @@ Eigen::Matrix3Xd DepthToPoints(const cv::Mat& depth_mm, const CameraIntrinsics& 
     throw std::invalid_argument("DepthToPoints: " + why);
   }
   if (!mask.empty() && (mask.type() != CV_8UC1 || mask.size() != depth_mm.size())) {
-    throw std::invalid_argument("DepthToPoints: the mask must be CV_8UC1 of the depth image's size");
+    throw std::invalid_argument(
+        "DepthToPoints: the mask must be CV_8UC1 of the depth image's size");
   }
   // Count first so that the matrix is allocated once.
   Eigen::Index count = 0;

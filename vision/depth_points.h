@@ -17,10 +17,10 @@ namespace rigidcal::vision {
 /// D435 at 1280 x 720 (s = 0.08, f = 640 px, B = 50 mm): 0.23 mm at 0.3 m, 0.63 mm at 0.5 m before
 /// quantisation.
 struct DepthNoiseModel {
-  double subpixel = 0.08;        ///< s, pixels (0.03 to 0.1 for the D435).
-  double focal_px = 640;         ///< f of the depth imager (not of the colour camera).
-  double baseline_m = 0.050;     ///< B.
-  double quantisation_m = 0.001; ///< One unit of the depth image.
+  double subpixel = 0.08;         ///< s, pixels (0.03 to 0.1 for the D435).
+  double focal_px = 640;          ///< f of the depth imager (not of the colour camera).
+  double baseline_m = 0.050;      ///< B.
+  double quantisation_m = 0.001;  ///< One unit of the depth image.
 
   /// The stereo RMS_z at depth z (metres), quantisation excluded.
   double StereoRms_m(double z_m) const { return z_m * z_m * subpixel / (focal_px * baseline_m); }
@@ -52,7 +52,8 @@ struct OrganisedPoints {
 
   /// The point of pixel (u, v), metres in C (zero where no data). Precondition: u, v inside.
   Eigen::Vector3f Point(int u, int v) const {
-    const float z = z_m[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u)];
+    const float z =
+        z_m[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(u)];
     return {ray_x[static_cast<size_t>(u)] * z, ray_y[static_cast<size_t>(v)] * z, z};
   }
 };

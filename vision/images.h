@@ -62,7 +62,7 @@ cv::Mat ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& 
 
 /// Both images of a capture; see ReadColorPng and ReadDepthPng.
 RgbdImages ReadRgbdImages(const std::filesystem::path& color_png,
-                        const std::filesystem::path& depth_png, const CameraIntrinsics& camera);
+                          const std::filesystem::path& depth_png, const CameraIntrinsics& camera);
 
 /// Writes `color_rgb8` (CV_8UC3, RGB order) as a PNG, whatever the file's extension. Throws
 /// std::invalid_argument for another type, ImageError when the file cannot be written.

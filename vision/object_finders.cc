@@ -4,12 +4,11 @@
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
 #include "calib/plane_fit.h"
@@ -34,8 +33,10 @@ bool Fits(const cv::Mat& image, const CameraIntrinsics& camera, int type) {
 
 std::string WhyFrameInvalid(const RgbdImages& images, const CameraIntrinsics& camera) {
   if (camera.width <= 0 || camera.height <= 0) return "the frame has no pixels";
-  if (!Fits(images.color_rgb8, camera, CV_8UC3)) return "the colour image does not match the intrinsics";
-  if (!Fits(images.depth_mm, camera, CV_16UC1)) return "the depth image does not match the intrinsics";
+  if (!Fits(images.color_rgb8, camera, CV_8UC3))
+    return "the colour image does not match the intrinsics";
+  if (!Fits(images.depth_mm, camera, CV_16UC1))
+    return "the depth image does not match the intrinsics";
   if (!images.depth_m.empty() && !Fits(images.depth_m, camera, CV_32FC1)) {
     return "the metric depth image does not match the intrinsics";
   }
@@ -50,8 +51,8 @@ double DepthAt_m(const RgbdImages& images, size_t i) {
 }
 
 /// The back-projected points of the pixels of `mask` with valid depth, and their pixels.
-Eigen::Matrix3Xd PointsOf(const RgbdImages& images, const CameraIntrinsics& camera, const cv::Mat& mask,
-                          std::vector<cv::Point>* pixels = nullptr) {
+Eigen::Matrix3Xd PointsOf(const RgbdImages& images, const CameraIntrinsics& camera,
+                          const cv::Mat& mask, std::vector<cv::Point>* pixels = nullptr) {
   std::vector<Eigen::Vector3d> points;
   for (int v = 0; v < mask.rows; ++v) {
     const std::uint8_t* m = mask.ptr<std::uint8_t>(v);
@@ -80,7 +81,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr CloudOf(const Eigen::Matrix3Xd& p) {
 
 Eigen::Matrix3Xd Columns(const Eigen::Matrix3Xd& p, const std::vector<int>& indices) {
   Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(indices.size()));
-  for (size_t i = 0; i < indices.size(); ++i) out.col(static_cast<Eigen::Index>(i)) = p.col(indices[i]);
+  for (size_t i = 0; i < indices.size(); ++i)
+    out.col(static_cast<Eigen::Index>(i)) = p.col(indices[i]);
   return out;
 }
 
@@ -100,7 +102,8 @@ std::vector<int> LargestCluster(const Eigen::Matrix3Xd& p, double tolerance_m) {
     std::vector<int> members = {static_cast<int>(seed)};
     label[seed] = next;
     for (size_t k = 0; k < members.size(); ++k) {
-      tree.radiusSearch((*cloud)[static_cast<size_t>(members[k])], tolerance_m, neighbours, distances);
+      tree.radiusSearch((*cloud)[static_cast<size_t>(members[k])], tolerance_m, neighbours,
+                        distances);
       for (int n : neighbours) {
         if (label[static_cast<size_t>(n)] < 0) {
           label[static_cast<size_t>(n)] = next;
@@ -189,7 +192,8 @@ Eigen::Vector3d FitTorusCentre(const Eigen::Matrix3Xd& points, double centre_lin
   const Eigen::Vector3d centroid = points.rowwise().mean();
   const Eigen::Vector3d origin = centroid - n.dot(centroid - plane_point) * n;
   Eigen::Vector2d ab = Eigen::Vector2d::Zero();
-  const auto residual = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& c, Eigen::Vector2d* J) {
+  const auto residual = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& c,
+                            Eigen::Vector2d* J) {
     const Eigen::Vector3d d = p - c;
     const double h = d.dot(n);
     const Eigen::Vector3d w = d - h * n;
@@ -242,7 +246,8 @@ RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
   const Eigen::Matrix3Xd all = PointsOf(images, camera, mask, &pixels);
   constexpr int kMinRingPoints = 30;
   if (all.cols() < kMinRingPoints) {
-    detection.reason = "no ring in view (" + std::to_string(all.cols()) + " ring-coloured pixels with depth)";
+    detection.reason =
+        "no ring in view (" + std::to_string(all.cols()) + " ring-coloured pixels with depth)";
     return detection;
   }
   // Strays (noise, a partly seen object of the same colour) are dropped: the largest cluster wins.
@@ -257,9 +262,9 @@ RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
   // The board around the ring: a box twice the ring's image size, less the ring (dilated).
   const cv::Rect box = cv::boundingRect(ring_pixels);
   const int margin = std::max(box.width, box.height);
-  const cv::Rect region = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin,
-                                   box.height + 2 * margin) &
-                          cv::Rect(0, 0, colour.cols, colour.rows);
+  const cv::Rect region =
+      cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+      cv::Rect(0, 0, colour.cols, colour.rows);
   cv::Mat ring_area = cv::Mat::zeros(colour.size(), CV_8UC1);
   for (const cv::Point& pixel : ring_pixels) ring_area.at<std::uint8_t>(pixel) = 255;
   cv::dilate(ring_area, ring_area, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(9, 9)));
@@ -330,7 +335,8 @@ std::optional<MarkerPixels> MarkerPixelsOf(const RgbdImages& images, const Camer
   }
   MarkerPixels marker = LargestMarkerComponent(images);
   if (marker.area < kMinMarkerPixels) {
-    detection->reason = "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
+    detection->reason =
+        "the marker is not in view (" + std::to_string(marker.area) + " marker pixels)";
     return std::nullopt;
   }
   return marker;

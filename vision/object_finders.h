@@ -51,8 +51,8 @@ cv::Mat SegmentColour(const cv::Mat& color_rgb8, const ColourRange& range);
 
 struct RingDetection {
   bool found = false;
-  std::string reason;  ///< Why not found; empty when found.
-  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  ///< The ring's centre in C.
+  std::string reason;                              ///< Why not found; empty when found.
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();   ///< The ring's centre in C.
   Eigen::Vector3d n_C = Eigen::Vector3d::UnitZ();  ///< The board normal in C, towards the camera.
   int ring_points = 0, board_points = 0;
   double fit_rms_m = 0;  ///< RMS distance of the ring's points from the fitted torus.
@@ -67,7 +67,7 @@ RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
 struct TipMarkerDetection {
   bool found = false;
   std::string reason;
-  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();  ///< The sphere's centre in C.
+  Eigen::Vector3d p_C = Eigen::Vector3d::Zero();    ///< The sphere's centre in C.
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< Centroid of its pixels.
   int points = 0;
   double fit_rms_m = 0;

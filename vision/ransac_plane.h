@@ -9,7 +9,7 @@
 namespace rigidcal::vision {
 
 struct RansacPlaneOptions {
-  double threshold_m = 0;   ///< A point within this distance of the plane is an inlier.
+  double threshold_m = 0;  ///< A point within this distance of the plane is an inlier.
   int max_iterations = 500;
   double probability = 0.99;  ///< Of drawing one all-inlier sample (PCL's stopping rule).
   /// At most this many points, evenly strided, are handed to RANSAC; 0: every point.
@@ -18,8 +18,8 @@ struct RansacPlaneOptions {
 
 struct RansacPlane {
   bool found = false;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< The plane's point nearest the origin.
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< Unit; its sign is RANSAC's.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    ///< The plane's point nearest the origin.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< Unit; its sign is RANSAC's.
   /// Indices into the points handed to RANSAC (after the stride: index k is column k * stride).
   std::vector<int> inliers;
 };

@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <numbers>
-#include <optional>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -44,8 +44,8 @@ void DrawAxes(cv::Mat& image, const CameraIntrinsics& camera, const Eigen::Isome
   }
 }
 
-void DrawCircleInPlane(cv::Mat& image, const CameraIntrinsics& camera, const Eigen::Isometry3d& X_CM,
-                       double radius_m, const cv::Scalar& colour) {
+void DrawCircleInPlane(cv::Mat& image, const CameraIntrinsics& camera,
+                       const Eigen::Isometry3d& X_CM, double radius_m, const cv::Scalar& colour) {
   constexpr int kSides = 180;
   std::optional<cv::Point2d> previous;
   for (int k = 0; k <= kSides; ++k) {
@@ -106,8 +106,8 @@ cv::Mat DrawCalibrationReport(const cv::Mat& color_rgb8, const CameraIntrinsics&
       const auto dot = Project(camera, p_CD.col(i));
       if (!dot) continue;
       cv::circle(report, Fixed(*dot), 7 << kShift, report_colours::kDot, 2, cv::LINE_AA, kShift);
-      cv::putText(report, std::to_string(i + 1), cv::Point(static_cast<int>(dot->x) + 9,
-                                                           static_cast<int>(dot->y) - 9),
+      cv::putText(report, std::to_string(i + 1),
+                  cv::Point(static_cast<int>(dot->x) + 9, static_cast<int>(dot->y) - 9),
                   cv::FONT_HERSHEY_SIMPLEX, 0.5, report_colours::kDot, 1, cv::LINE_AA);
     }
   }
@@ -115,18 +115,19 @@ cv::Mat DrawCalibrationReport(const cv::Mat& color_rgb8, const CameraIntrinsics&
     DrawAxes(report, camera, estimate.X_CW, board.dot_radius_m, 1);
     const auto origin = Project(camera, estimate.X_CW.translation());
     if (origin) {
-      cv::putText(report, "W", cv::Point(static_cast<int>(origin->x) - 20,
-                                         static_cast<int>(origin->y) + 20),
+      cv::putText(report, "W",
+                  cv::Point(static_cast<int>(origin->x) - 20, static_cast<int>(origin->y) + 20),
                   cv::FONT_HERSHEY_SIMPLEX, 0.6, report_colours::kText, 2, cv::LINE_AA);
     }
   }
   DrawText(report, DescribeEstimate(estimate),
            estimate.usable ? report_colours::kText : report_colours::kTextUnusable);
-  cv::putText(report,
-              "green: detected marker (corner 0 ringed); axes x red, y green, z blue: thin colour-only "
-              "pose, thick depth-aligned, long thin W; magenta: generated dots; yellow: depth region",
-              cv::Point(8, report.rows - 10), cv::FONT_HERSHEY_SIMPLEX, 0.4, report_colours::kText,
-              1, cv::LINE_AA);
+  cv::putText(
+      report,
+      "green: detected marker (corner 0 ringed); axes x red, y green, z blue: thin colour-only "
+      "pose, thick depth-aligned, long thin W; magenta: generated dots; yellow: depth region",
+      cv::Point(8, report.rows - 10), cv::FONT_HERSHEY_SIMPLEX, 0.4, report_colours::kText, 1,
+      cv::LINE_AA);
   return report;
 }
 

@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include "report/statistics.h"
 #include "calib/test/testing.h"
+#include "report/statistics.h"
 
 namespace rigidcal::bench {
 namespace {
 
-double MaxOf(const std::vector<double>& errors_m) { return report::StatsOf(errors_m).max_mm * 1e-3; }
+double MaxOf(const std::vector<double>& errors_m) {
+  return report::StatsOf(errors_m).max_mm * 1e-3;
+}
 
 // With every noise knob at zero the calibration of the arms is exact, and what is left of every
 // benchmark's error is the camera's measurement floor. With a single-sampled depth
@@ -42,7 +44,8 @@ TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
   for (const GraspRow& row : result.grasping.rows) {
     if (row.method == "rigidcal" && row.reached) grasp.push_back(row.error_m);
   }
-  for (const RingObservation& o : result.grasping.observations) finder.push_back(o.finder_error_m());
+  for (const RingObservation& o : result.grasping.observations)
+    finder.push_back(o.finder_error_m());
   for (const GraspRow& row : result.moving_ecm.rows) {
     if (row.method == "rigidcal" && row.reached) moving.push_back(row.error_m);
   }
@@ -69,7 +72,6 @@ TEST(RunBench, WithZeroNoiseEveryErrorIsTheCamerasFloor) {
     }
   }
 }
-
 
 // The fast mode: one RunBench call renders nothing, writes nothing, and still measures every
 // benchmark; without noise the analytic sensor keeps the depth stream's 1 mm step and the rendered

@@ -20,15 +20,16 @@ TEST(DualArmWaypoints, CirclesInPlanesTurnedAboutZ) {
   }
   // The first circle lies in W's x-z plane; plane 9 (90 degrees) in the y-z plane.
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(w[0].p_W, Eigen::Vector3d(0.01, 0, 0.045), 1e-15));
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(w[9 * 36].p_W, Eigen::Vector3d(0, 0.01, 0.045), 1e-15));
-  EXPECT_NEAR(w[9].sin_latitude, 1.0, 1e-15);  // theta = 90: the top of the sphere
+  EXPECT_TRUE(
+      rigidcal::testing::CompareMatrices(w[9 * 36].p_W, Eigen::Vector3d(0, 0.01, 0.045), 1e-15));
+  EXPECT_NEAR(w[9].sin_latitude, 1.0, 1e-15);                 // theta = 90: the top of the sphere
   EXPECT_NEAR(w[18].longitude_rad, std::numbers::pi, 1e-12);  // theta = 180: the far side
 }
 
 TEST(DeviationsFromMean, OfAKnownSet) {
   const std::vector<double> d =
-      DeviationsFromMean({Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 3, 0),
-                          Eigen::Vector3d(0, -3, 0)});
+      DeviationsFromMean({Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                          Eigen::Vector3d(0, 3, 0), Eigen::Vector3d(0, -3, 0)});
   EXPECT_NEAR(d[0], 1, 1e-15);
   EXPECT_NEAR(d[2], 3, 1e-15);
 }
@@ -53,9 +54,10 @@ TEST(RunDualArm, AConstantOffsetIsNoErrorAndATurnAboutTheCentreIsItsChord) {
   E.translation() = c - E.linear() * c;
   auto turned_bases = cell.X_WB_true;
   turned_bases["PSM2"] = E.inverse() * turned_bases["PSM2"];
-  const std::vector<DualArmRow> rows =
-      RunDualArm(cell, {testing::MethodWith("offset", offset_bases), testing::MethodWith("turned", turned_bases)},
-                 options);
+  const std::vector<DualArmRow> rows = RunDualArm(
+      cell,
+      {testing::MethodWith("offset", offset_bases), testing::MethodWith("turned", turned_bases)},
+      options);
   for (const DualArmRow& row : rows) {
     ASSERT_TRUE(row.reached);
     if (row.method == "offset") {
@@ -74,7 +76,8 @@ TEST(RunDualArm, UnreachableWaypointsAreCountedNotMeasured) {
   DualArmOptions options;
   options.plane_step_deg = 45;
   options.circle_step_deg = 45;
-  const std::vector<DualArmRow> rows = RunDualArm(cell, {testing::MethodWith("m", cell.X_WB_true)}, options);
+  const std::vector<DualArmRow> rows =
+      RunDualArm(cell, {testing::MethodWith("m", cell.X_WB_true)}, options);
   int unreached = 0;
   for (const DualArmRow& row : rows) {
     if (!row.reached) {

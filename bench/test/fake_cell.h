@@ -15,7 +15,8 @@ namespace rigidcal::bench::testing {
 
 class IdealArm : public rig::Arm {
  public:
-  explicit IdealArm(std::string name, int dof) : name_(std::move(name)), q_(Eigen::VectorXd::Zero(dof)) {}
+  explicit IdealArm(std::string name, int dof)
+      : name_(std::move(name)), q_(Eigen::VectorXd::Zero(dof)) {}
   const std::string& name() const override { return name_; }
   int dof() const override { return static_cast<int>(q_.size()); }
   rig::JointState measured_js() override { return {q_, 0}; }
@@ -68,7 +69,8 @@ class FakeCell : public BenchCell {
   Eigen::Vector3d RingLocationInW(int) const override { return ring_centre_W; }
   Eigen::Vector3d TrueRingCentreInW() const override { return ring_centre_W; }
   Eigen::Vector3d TrueTipInW(const std::string& arm) const override {
-    return X_WB_true.at(arm) * const_cast<FakeRig&>(rig_).arm(arm).measured_cp().X_BTip.translation();
+    return X_WB_true.at(arm) *
+           const_cast<FakeRig&>(rig_).arm(arm).measured_cp().X_BTip.translation();
   }
   Eigen::Isometry3d TrueCameraInW() const override { return X_WC_true; }
   double tip_marker_radius_m() const override { return 0.003; }
@@ -99,7 +101,8 @@ inline std::map<std::string, Eigen::Isometry3d> ExampleBases() {
 }
 
 /// A usable method whose X_WB are `bases` and X_KC is `X_KC`.
-inline Method MethodWith(const std::string& name, const std::map<std::string, Eigen::Isometry3d>& bases,
+inline Method MethodWith(const std::string& name,
+                         const std::map<std::string, Eigen::Isometry3d>& bases,
                          const Eigen::Isometry3d& X_KC = Eigen::Isometry3d::Identity()) {
   Method method;
   method.name = name;

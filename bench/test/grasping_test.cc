@@ -11,7 +11,8 @@ namespace {
 
 // The ring seen by a perfect camera: p_C from the true camera chain, so that every error comes
 // from the arms' registration.
-RingObservation Seen(const testing::FakeCell& cell, const Method& truth, const Eigen::Isometry3d& X_BkK) {
+RingObservation Seen(const testing::FakeCell& cell, const Method& truth,
+                     const Eigen::Isometry3d& X_BkK) {
   RingObservation o;
   o.location = 1;
   o.ring.found = true;
@@ -27,8 +28,8 @@ TEST(ReachObservedRing, PerfectCalibrationReachesTheRingExactly) {
   cell.X_WB_true = testing::ExampleBases();
   cell.ring_centre_W = Eigen::Vector3d(0.07, -0.07, 0.0015);
   const Method truth = testing::MethodWith("truth", cell.X_WB_true);
-  const std::vector<GraspRow> rows =
-      ReachObservedRing(cell, {truth}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
+  const std::vector<GraspRow> rows = ReachObservedRing(
+      cell, {truth}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
   ASSERT_EQ(rows.size(), 2u);
   for (const GraspRow& row : rows) {
     EXPECT_TRUE(row.reached);
@@ -45,15 +46,16 @@ TEST(ReachObservedRing, AMisCalibratedArmGetsItsExactlyComputedError) {
   // X_WB1_est = D * X_WB1_true. The arm goes to inverse(X_WB1_est) p in B1, truly at
   // X_WB1_true inverse(X_WB1_est) p = inverse(D) p in W: the error is |inverse(D) p - p|.
   Eigen::Isometry3d D = Eigen::Isometry3d::Identity();
-  D.linear() = Eigen::AngleAxisd(std::numbers::pi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  D.linear() =
+      Eigen::AngleAxisd(std::numbers::pi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
   D.translation() = Eigen::Vector3d(0.001, 0, 0);
   auto bases = cell.X_WB_true;
   bases["PSM1"] = D * bases["PSM1"];
   const Method wrong = testing::MethodWith("wrong", bases);
   // The camera chain runs through the ECM's registration, which is right, so the ring is seen
   // where it is: only PSM1's registration errs.
-  const std::vector<GraspRow> rows =
-      ReachObservedRing(cell, {wrong}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
+  const std::vector<GraspRow> rows = ReachObservedRing(
+      cell, {wrong}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
   const Eigen::Vector3d p = cell.ring_centre_W;
   const double expected = (D.inverse() * p - p).norm();
   EXPECT_GT(expected, 0.5e-3);  // a test that could fail: the two errors do not cancel here
@@ -74,8 +76,8 @@ TEST(ReachObservedRing, AWrongHandEyeMovesBothArmsByTheSameCameraError) {
   Eigen::Isometry3d X_KC_wrong = X_KC;
   X_KC_wrong.translation() += Eigen::Vector3d(0, 0.002, 0);
   const Method wrong = testing::MethodWith("wrong", cell.X_WB_true, X_KC_wrong);
-  const std::vector<GraspRow> rows =
-      ReachObservedRing(cell, {wrong}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
+  const std::vector<GraspRow> rows = ReachObservedRing(
+      cell, {wrong}, Seen(cell, truth, Eigen::Isometry3d::Identity()), {"PSM1", "PSM2"});
   // p_W = X_WBk X_KC' p_C = p + X_WBk (X_KC' - X_KC) p_C: a 2 mm shift turned by R_WBk.
   EXPECT_NEAR(rows[0].error_m, 0.002, 1e-12);
   EXPECT_NEAR(rows[1].error_m, 0.002, 1e-12);

@@ -43,9 +43,9 @@ TEST(MethodsOf, PairsEachHandEyeWithItsArmMethodAndKeepsTheUnusable) {
   ASSERT_EQ(methods.size(), 4u);
   EXPECT_EQ(methods[0].arm_method, "rigidcal");
   EXPECT_EQ(methods[1].arm_method, "rigidcal_procrustes");
-  EXPECT_NEAR(methods[1].X_WB.at("PSM1").translation().x() -
-                  methods[0].X_WB.at("PSM1").translation().x(),
-              0.001, 1e-15);
+  EXPECT_NEAR(
+      methods[1].X_WB.at("PSM1").translation().x() - methods[0].X_WB.at("PSM1").translation().x(),
+      0.001, 1e-15);
   EXPECT_EQ(methods[2].arm_method, "rigidcal");  // AX = XB: the default touch registration
   EXPECT_TRUE(methods[2].usable);
   EXPECT_FALSE(methods[3].usable);
@@ -68,11 +68,12 @@ TEST(Method, TheChainOfStep3) {
   X_BkK.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
   X_BkK.translation() = Eigen::Vector3d(0.01, 0.02, 0.03);
   const Eigen::Vector3d p_C(0.01, -0.02, 0.35);
-  const Eigen::Vector3d expected =
-      method.X_WB.at("ECM") * (X_BkK * (method.X_KC * p_C));
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(method.CameraPointInW(X_BkK, p_C), expected, 1e-15));
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(
-      method.WorldPointInBase("PSM1", expected), method.X_WB.at("PSM1").inverse() * expected, 1e-15));
+  const Eigen::Vector3d expected = method.X_WB.at("ECM") * (X_BkK * (method.X_KC * p_C));
+  EXPECT_TRUE(
+      rigidcal::testing::CompareMatrices(method.CameraPointInW(X_BkK, p_C), expected, 1e-15));
+  EXPECT_TRUE(rigidcal::testing::CompareMatrices(method.WorldPointInBase("PSM1", expected),
+                                                 method.X_WB.at("PSM1").inverse() * expected,
+                                                 1e-15));
 }
 
 TEST(ReachGoal, PositionInTheBaseAndApproachHalfWayDown) {

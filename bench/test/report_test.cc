@@ -76,7 +76,8 @@ TEST(SummaryJson, HasEveryBenchmarkMethodAndRadius) {
   EXPECT_NEAR(s["grasping_known_location"]["rigidcal"]["mean_mm"].get<double>(), 0.3, 1e-12);
   EXPECT_EQ(s["grasping_known_location"]["tsai"]["count"].get<int>(), 0);
   EXPECT_NEAR(s["spiral_centroid"]["rigidcal"]["mean_mm"].get<double>(), 1.1, 1e-12);
-  EXPECT_NEAR(s["spiral_centroid"]["rigidcal"]["camera_vs_true"]["mean_mm"].get<double>(), 1.2, 1e-12);
+  EXPECT_NEAR(s["spiral_centroid"]["rigidcal"]["camera_vs_true"]["mean_mm"].get<double>(), 1.2,
+              1e-12);
   EXPECT_TRUE(s.contains("moving_ecm"));
   EXPECT_TRUE(s.contains("calibration"));
   EXPECT_EQ(s["meta"]["seed"].get<int>(), 7);
@@ -90,13 +91,15 @@ TEST(WriteBenchOutputs, WritesTheTablesCsvsAndFigures) {
   const std::filesystem::path out = rigidcal::testing::TestTempPath("bench");
   std::filesystem::remove_all(out);
   WriteBenchOutputs(ExampleResult(), out);
-  for (const char* file : {"summary.json", "report.md", "grasping.csv", "dual_arm.csv", "spiral.csv", "spiral_centroid.csv",
-                           "moving_ecm.csv", "calibration_errors.csv", "grasping_per_location.png",
-                           "dual_arm_r10.png", "dual_arm_r40.png", "spiral_3d.png"}) {
+  for (const char* file :
+       {"summary.json", "report.md", "grasping.csv", "dual_arm.csv", "spiral.csv",
+        "spiral_centroid.csv", "moving_ecm.csv", "calibration_errors.csv",
+        "grasping_per_location.png", "dual_arm_r10.png", "dual_arm_r40.png", "spiral_3d.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
   }
   std::ifstream report(out / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  const std::string text((std::istreambuf_iterator<char>(report)),
+                         std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| tsai |"), std::string::npos);  // the unusable method keeps its row
   EXPECT_NE(text.find("unusable: hand-eye unusable: degenerate"), std::string::npos);
   EXPECT_NE(text.find("![dual_arm_r20.png](dual_arm_r20.png)"), std::string::npos);

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "bench/report.h"
-#include "report/statistics.h"
 #include "bench/test/fake_cell.h"
 #include "calib/test/testing.h"
 #include "dataset/files.h"
+#include "report/statistics.h"
 
 namespace rigidcal::bench {
 namespace {
@@ -40,7 +40,8 @@ BenchResult SeedResult(std::uint64_t seed, double e_m, double offset_m, bool tsa
 }
 
 TEST(PoolSeeds, RowsOfEverySeedAndAMethodUsableOnlyWhereEverySeedHadIt) {
-  const BenchResult pooled = PoolSeeds({SeedResult(1, 0.001, 0.0005), SeedResult(2, 0.002, 0.0005, false)});
+  const BenchResult pooled =
+      PoolSeeds({SeedResult(1, 0.001, 0.0005), SeedResult(2, 0.002, 0.0005, false)});
   EXPECT_EQ(pooled.seeds, (std::vector<std::uint64_t>{1, 2}));
   EXPECT_EQ(pooled.grasping.rows.size(), 8u);
   EXPECT_TRUE(pooled.methods[0].usable);
@@ -76,7 +77,8 @@ TEST(AddSeedStatistics, IntervalsOverSeedsAndPairedDifferences) {
 }
 
 TEST(AddSeedStatistics, ASeedWithoutMeasurementsIsNullAndLeftOutOfThePairs) {
-  std::vector<BenchResult> seeds = {SeedResult(1, 0.001, 0.0005), SeedResult(2, 0.002, 0.0005, false),
+  std::vector<BenchResult> seeds = {SeedResult(1, 0.001, 0.0005),
+                                    SeedResult(2, 0.002, 0.0005, false),
                                     SeedResult(3, 0.003, 0.0005)};
   nlohmann::json summary = SummaryJson(PoolSeeds(seeds), 0);
   AddSeedStatistics(seeds, &summary);

@@ -15,7 +15,8 @@ TEST(SimulatedCell, TruthComesFromTheSimulatorsOwnAccessors) {
   cell.PlaceRing(3);
   const Eigen::Vector2d& xy = config.cell.ring_locations[2];
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(
-      cell.TrueRingCentreInW(), Eigen::Vector3d(xy.x(), xy.y(), config.cell.ring_tube_diameter_m / 2), 1e-15));
+      cell.TrueRingCentreInW(),
+      Eigen::Vector3d(xy.x(), xy.y(), config.cell.ring_tube_diameter_m / 2), 1e-15));
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(cell.TrueTipInW("PSM1"),
                                                  simulator.true_X_WTip("PSM1").translation(), 0));
   EXPECT_DOUBLE_EQ(cell.tip_marker_radius_m(), config.cell.psm1_marker_diameter_m / 2);

@@ -18,7 +18,8 @@ TEST(SpiralWaypoints, FollowTheSpiralOfMethodMd) {
     const double kt = options.k_m * t;
     EXPECT_TRUE(rigidcal::testing::CompareMatrices(
         w[static_cast<size_t>(i)],
-        Eigen::Vector3d(kt * std::cos(options.w_rad * t), kt * std::sin(options.w_rad * t), kt), 1e-15));
+        Eigen::Vector3d(kt * std::cos(options.w_rad * t), kt * std::sin(options.w_rad * t), kt),
+        1e-15));
   }
 }
 

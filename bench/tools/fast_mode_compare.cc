@@ -22,8 +22,8 @@
 #include "report/statistics.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
-#include "sim/config.h"
 #include "scenarios/simulate.h"
+#include "sim/config.h"
 #include "sim/simulator.h"
 
 namespace {

@@ -54,8 +54,9 @@ Session MakeSession(std::mt19937& rng, int m, double sigma_px) {
   const CharucoTarget target;
   const CameraIntrinsics camera = D435Colour();
   Session s;
-  s.X_KC = MakeTransform(Eigen::AngleAxisd(-10 * kRadPerDeg, Eigen::Vector3d::UnitY()).toRotationMatrix(),
-                         {0.1, 0.0, -0.12});
+  s.X_KC = MakeTransform(
+      Eigen::AngleAxisd(-10 * kRadPerDeg, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+      {0.1, 0.0, -0.12});
   s.X_BkT = MakeTransform(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
                           {-0.1, -0.07, -0.25});
   const Eigen::Vector3d p_BkCentre =
@@ -78,7 +79,8 @@ Session MakeSession(std::mt19937& rng, int m, double sigma_px) {
     bool inside = true;
     for (Eigen::Index q = 0; q < p_TQ.cols(); ++q) {
       const Eigen::Vector2d uv = ProjectToPixel(camera, X_CT * Eigen::Vector3d(p_TQ.col(q)));
-      inside = inside && uv.x() > 0 && uv.y() > 0 && uv.x() < camera.width && uv.y() < camera.height;
+      inside =
+          inside && uv.x() > 0 && uv.y() > 0 && uv.x() < camera.width && uv.y() < camera.height;
       capture.uv.col(q) = uv + sigma_px * Eigen::Vector2d(noise(rng), noise(rng));
     }
     if (!inside) continue;
@@ -96,7 +98,8 @@ TEST(HandEyeRefinementTest, ExactCornersRecoverTheTruthFromTsaiLenz) {
     // A start off the truth as a noisy Tsai-Lenz would be: 5 mm and 1 degree.
     Eigen::Isometry3d X_KC0 = s.X_KC;
     X_KC0.translation() += Eigen::Vector3d(0.003, -0.004, 0.0);
-    X_KC0.linear() = X_KC0.linear() * Eigen::AngleAxisd(kRadPerDeg, Eigen::Vector3d(1, 1, 0).normalized());
+    X_KC0.linear() =
+        X_KC0.linear() * Eigen::AngleAxisd(kRadPerDeg, Eigen::Vector3d(1, 1, 0).normalized());
     const Eigen::Isometry3d X_BkT0 = MeanTargetInBase(s.motions.X_BkK, s.motions.X_CM, X_KC0);
     const RefinedHandEye refined = RefineHandEyeOnCorners(D435Colour(), s.captures, X_KC0, X_BkT0);
     ASSERT_TRUE(refined.summary.usable) << refined.summary.reason;
@@ -121,8 +124,9 @@ TEST(HandEyeRefinementTest, NoisyCornersErrIsWhatTheCramerRaoBoundPredicts) {
     const Session s = MakeSession(rng, 15, 0.2);
     const HandEyeEstimate tsai = SolveHandEyeTsaiLenz(s.motions);
     ASSERT_TRUE(tsai.summary.usable) << tsai.summary.reason;
-    const RefinedHandEye refined = RefineHandEyeOnCorners(
-        D435Colour(), s.captures, tsai.X_KC, MeanTargetInBase(s.motions.X_BkK, s.motions.X_CM, tsai.X_KC));
+    const RefinedHandEye refined =
+        RefineHandEyeOnCorners(D435Colour(), s.captures, tsai.X_KC,
+                               MeanTargetInBase(s.motions.X_BkK, s.motions.X_CM, tsai.X_KC));
     ASSERT_TRUE(refined.summary.usable) << refined.summary.reason;
     sum_t2 += (refined.X_KC.translation() - s.X_KC.translation()).squaredNorm();
     const double angle = RotationAngleBetween(refined.X_KC.linear(), s.X_KC.linear());

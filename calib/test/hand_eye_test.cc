@@ -16,7 +16,8 @@ TEST(TsaiLenzTest, ExactMotionsRecoverTheCameraPose) {
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
     const Eigen::Isometry3d X_BkM = testing::RandomTransform(rng, 0.3);
-    const HandEyeMotions motions = testing::MakeHandEyeMotions(rng, 5, X_KC, X_BkM, 30 * kRadPerDeg);
+    const HandEyeMotions motions =
+        testing::MakeHandEyeMotions(rng, 5, X_KC, X_BkM, 30 * kRadPerDeg);
     const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
     ASSERT_TRUE(estimate.summary.usable) << estimate.summary.reason;
     EXPECT_TRUE(testing::CompareTransforms(estimate.X_KC, X_KC, 1e-9, 1e-9));
@@ -39,8 +40,9 @@ TEST(TsaiLenzTest, SmallRcmMotionsStillRecoverExactly) {
 
 TEST(TsaiLenzTest, FewerThanTwoMotionsIsUnusable) {
   std::mt19937 rng(9);
-  const HandEyeMotions motions = testing::MakeHandEyeMotions(
-      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
+  const HandEyeMotions motions =
+      testing::MakeHandEyeMotions(rng, 2, testing::RandomTransform(rng, 0.1),
+                                  testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   const HandEyeEstimate estimate = SolveHandEyeTsaiLenz(motions);
   EXPECT_FALSE(estimate.summary.usable);
   EXPECT_NE(estimate.summary.reason.find("at least 3 captures"), std::string::npos);
@@ -77,8 +79,9 @@ TEST(TsaiLenzTest, NoRotationIsUnusable) {
 
 TEST(TsaiLenzTest, NonFinitePosesThrow) {
   std::mt19937 rng(12);
-  HandEyeMotions motions = testing::MakeHandEyeMotions(
-      rng, 4, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
+  HandEyeMotions motions =
+      testing::MakeHandEyeMotions(rng, 4, testing::RandomTransform(rng, 0.1),
+                                  testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   motions.X_CM[2].translation().x() = NAN;
   EXPECT_THROW(SolveHandEyeTsaiLenz(motions), std::invalid_argument);
   motions.X_CM.pop_back();

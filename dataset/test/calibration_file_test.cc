@@ -22,7 +22,8 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   calibration.arms.emplace_back("PSM1", arm);
   EstimatesByMethod camera;
   camera.method = "rigidcal";
-  camera.by_method.emplace_back("rigidcal", Estimate{true, "", testing::RandomTransform(rng, 0.3), {}});
+  camera.by_method.emplace_back("rigidcal",
+                                Estimate{true, "", testing::RandomTransform(rng, 0.3), {}});
   calibration.camera = camera;
   calibration.hand_eye.emplace_back(
       "tsai", Estimate{false, "AX = XB needs at least 3 captures", std::nullopt, {}});
@@ -46,7 +47,8 @@ TEST(CalibrationFileTest, RoundTripKeepsEveryMethodAndItsVerdict) {
   EXPECT_FALSE(read.hand_eye[0].second.X.has_value());
   ASSERT_TRUE(read.camera.has_value());
   ASSERT_NE(read.camera->Selected(), nullptr);
-  EXPECT_TRUE(testing::CompareTransforms(*read.camera->Selected()->X, *camera.by_method[0].second.X, 1e-15, 0));
+  EXPECT_TRUE(testing::CompareTransforms(*read.camera->Selected()->X, *camera.by_method[0].second.X,
+                                         1e-15, 0));
   // The file carries the arm's selected X_WB at the top of the arm, as the layout asks.
   EXPECT_NE(ReadTextFile(file).find("PSM1:\n    X_WB:"), std::string::npos) << ReadTextFile(file);
 }
@@ -58,7 +60,9 @@ TEST(CalibrationFileTest, DiagnosticNamedTwiceIsRefusedByTheWriter) {
   EstimatesByMethod arm;
   arm.method = "rigidcal";
   arm.by_method.emplace_back(
-      "rigidcal", Estimate{true, "", Eigen::Isometry3d::Identity(), {{"plane_rms_mm", 0.1}, {"plane_rms_mm", 0.2}}});
+      "rigidcal",
+      Estimate{
+          true, "", Eigen::Isometry3d::Identity(), {{"plane_rms_mm", 0.1}, {"plane_rms_mm", 0.2}}});
   calibration.arms.emplace_back("PSM1", arm);
   EXPECT_THROW(CalibrationYamlText(calibration), std::logic_error);
 }

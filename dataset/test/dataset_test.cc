@@ -115,7 +115,8 @@ TEST_F(DatasetTest, EcmEndoscopeIsKeptAndChecked) {
   EXPECT_EQ(ReadDataset(folder_).ecm_endoscope, "30_up");
   Edit("dataset.yaml", "ecm_endoscope: SCOPE_Classic_HD_UP", "ecm_endoscope: 45_left");
   EXPECT_NE(ReadError().find("dataset.yaml:"), std::string::npos);
-  EXPECT_NE(ReadError().find("ecm_endoscope: '45_left' is not straight, 30_up or 30_down"), std::string::npos)
+  EXPECT_NE(ReadError().find("ecm_endoscope: '45_left' is not straight, 30_up or 30_down"),
+            std::string::npos)
       << ReadError();
 }
 

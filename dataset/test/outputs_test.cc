@@ -159,12 +159,15 @@ TEST(OutputPlanTest, ResultsGetTheUsualPermissions) {
     staged.Commit();
   }
   ::umask(mask);
-  const auto mode = [](const fs::path& path) { return fs::status(path).permissions() & fs::perms::all; };
+  const auto mode = [](const fs::path& path) {
+    return fs::status(path).permissions() & fs::perms::all;
+  };
   const fs::perms file = fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
                          fs::perms::others_read;
   EXPECT_EQ(mode(folder / "a.txt"), file);
   EXPECT_EQ(mode(folder / "out" / "b.txt"), file);
-  EXPECT_EQ(mode(folder / "out"), fs::perms::all & ~(fs::perms::group_write | fs::perms::others_write));
+  EXPECT_EQ(mode(folder / "out"),
+            fs::perms::all & ~(fs::perms::group_write | fs::perms::others_write));
 }
 
 }  // namespace

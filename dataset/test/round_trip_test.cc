@@ -75,8 +75,8 @@ std::vector<std::string> HostileTexts() {
 // Bytes that are not UTF-8 (a stray Latin-1 byte, a truncated sequence, an overlong encoding, a
 // surrogate, a code point beyond U+10FFFF): YAML is Unicode text and cannot hold them.
 std::vector<std::string> NotUtf8Texts() {
-  return {"Latin-1 \xe9t\xe9", "truncated \xc3", "overlong \xc0\xaf", "surrogate \xed\xa0\x80",
-          "beyond \xf5\x80\x80\x80", "lone continuation \x80"};
+  return {"Latin-1 \xe9t\xe9",      "truncated \xc3",          "overlong \xc0\xaf",
+          "surrogate \xed\xa0\x80", "beyond \xf5\x80\x80\x80", "lone continuation \x80"};
 }
 
 // What a writer of YAML makes of text it copies: the text itself, except for the bytes YAML cannot
@@ -103,7 +103,8 @@ TEST(RoundTripTest, CalibrationFileReadsBackEveryCopiedText) {
     CalibrationFile calibration;
     // The meta copies the command line (dataset path, output path) and the dataset's provenance.
     calibration.meta = {{"dataset", text}, {"provenance." + std::to_string(i), text}};
-    if (!text.empty() && text.find('.') == std::string::npos) calibration.meta.emplace_back(text, "a key");
+    if (!text.empty() && text.find('.') == std::string::npos)
+      calibration.meta.emplace_back(text, "a key");
     EstimatesByMethod arm;
     arm.method = "rigidcal";
     arm.by_method.emplace_back("rigidcal",
@@ -144,7 +145,8 @@ Dataset SmallDataset() {
   Dataset dataset;
   dataset.arms = {"PSM1"};
   for (int k = 1; k <= dataset.board.dot_count() + 1; ++k) {
-    dataset.touches.push_back({"PSM1", k % (dataset.board.dot_count() + 1), testing::RandomTransform(rng, 0.2), 0});
+    dataset.touches.push_back(
+        {"PSM1", k % (dataset.board.dot_count() + 1), testing::RandomTransform(rng, 0.2), 0});
   }
   Capture capture;
   capture.X_BkK = testing::RandomTransform(rng, 0.2);

@@ -54,16 +54,20 @@ TEST(DvrkKinematicsTest, EndoscopeTypeTurnsTheEcmTipAboutItsX) {
   Eigen::VectorXd q(4);
   q << 0.2, -0.3, 0.1, 0.4;
   const Eigen::Isometry3d X_BK0 = ForwardKinematics(NominalEcm(), q);
-  for (const auto& [type, angle_deg] : {std::pair{EndoscopeType::kUp30, -30.0}, std::pair{EndoscopeType::kDown30, 30.0}}) {
+  for (const auto& [type, angle_deg] :
+       {std::pair{EndoscopeType::kUp30, -30.0}, std::pair{EndoscopeType::kDown30, 30.0}}) {
     const Eigen::Isometry3d X_BK = ForwardKinematics(NominalEcm(type), q);
-    EXPECT_TRUE(testing::CompareMatrices(X_BK.translation(), X_BK0.translation(), 1e-15)) << "the same point";
+    EXPECT_TRUE(testing::CompareMatrices(X_BK.translation(), X_BK0.translation(), 1e-15))
+        << "the same point";
     const Eigen::Matrix3d R_K0K = X_BK0.linear().transpose() * X_BK.linear();
     const Eigen::AngleAxisd turn(R_K0K);
-    EXPECT_NEAR(turn.angle() * (turn.axis().x() > 0 ? 1 : -1) * 180 / std::numbers::pi, angle_deg, 1e-12);
+    EXPECT_NEAR(turn.angle() * (turn.axis().x() > 0 ? 1 : -1) * 180 / std::numbers::pi, angle_deg,
+                1e-12);
     EXPECT_NEAR(std::abs(turn.axis().x()), 1.0, 1e-12) << "about x";
     EXPECT_EQ(EndoscopeTypeFromName(EndoscopeTypeName(type)), type);
   }
-  EXPECT_TRUE(testing::CompareTransforms(ForwardKinematics(NominalEcm(EndoscopeType::kStraight), q), X_BK0, 0, 0));
+  EXPECT_TRUE(testing::CompareTransforms(ForwardKinematics(NominalEcm(EndoscopeType::kStraight), q),
+                                         X_BK0, 0, 0));
   EXPECT_EQ(EndoscopeTypeFromName("SCOPE_Classic_HD_UP"), EndoscopeType::kUp30);
   EXPECT_EQ(EndoscopeTypeFromName("SCOPE_Si_HD_STRAIGHT"), EndoscopeType::kStraight);
   EXPECT_EQ(EndoscopeTypeFromName("sideways"), std::nullopt);
@@ -91,7 +95,9 @@ TEST(DvrkKinematicsTest, MaxTipDistanceBoundsEveryReachableTipAndIsAttained) {
       for (int i = 0; i < arm.dof(); ++i) {
         const DhJoint& joint = arm.joints[static_cast<size_t>(i)];
         const double u = std::uniform_real_distribution<double>(0, 1)(rng);
-        q[i] = u < 0.25 ? joint.lower : u < 0.5 ? joint.upper : joint.lower + (u - 0.5) * 2 * (joint.upper - joint.lower);
+        q[i] = u < 0.25  ? joint.lower
+               : u < 0.5 ? joint.upper
+                         : joint.lower + (u - 0.5) * 2 * (joint.upper - joint.lower);
       }
       largest_m = std::max(largest_m, ForwardKinematics(arm, q).translation().norm());
     }

@@ -34,7 +34,7 @@ TEST(Chart, DrawsIntoTheRequestedSize) {
 }
 
 TEST(Viridis, EndsAndMissingValues) {
-  EXPECT_EQ(Viridis(0), cv::Scalar(84, 1, 68));    // BGR of (68, 1, 84)
+  EXPECT_EQ(Viridis(0), cv::Scalar(84, 1, 68));  // BGR of (68, 1, 84)
   EXPECT_EQ(Viridis(1), cv::Scalar(37, 231, 253));
   EXPECT_EQ(Viridis(NAN), cv::Scalar(220, 220, 220));
 }

@@ -27,11 +27,10 @@ void CheckBuffer(const sensor_msgs::Image& image, int bytes_per_pixel) {
   }
   if (image.step < image.width * static_cast<std::uint32_t>(bytes_per_pixel) ||
       image.data.size() < static_cast<size_t>(image.step) * image.height) {
-    throw std::invalid_argument("image " + image.encoding + " " + std::to_string(image.width) +
-                                " x " + std::to_string(image.height) + ": row step " +
-                                std::to_string(image.step) + " and " +
-                                std::to_string(image.data.size()) +
-                                " bytes do not hold its pixels");
+    throw std::invalid_argument(
+        "image " + image.encoding + " " + std::to_string(image.width) + " x " +
+        std::to_string(image.height) + ": row step " + std::to_string(image.step) + " and " +
+        std::to_string(image.data.size()) + " bytes do not hold its pixels");
   }
 }
 
@@ -189,7 +188,8 @@ CameraIntrinsics IntrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info) {
   camera.cy = info.K[5];
   if (info.K[1] != 0.0 || info.K[3] != 0.0 || info.K[6] != 0.0 || info.K[7] != 0.0 ||
       info.K[8] != 1.0) {
-    throw std::invalid_argument("camera_info K is not a pinhole camera matrix [fx 0 cx; 0 fy cy; 0 0 1]");
+    throw std::invalid_argument(
+        "camera_info K is not a pinhole camera matrix [fx 0 cx; 0 fy cy; 0 0 1]");
   }
   camera.distortion_model = info.distortion_model.empty() ? "plumb_bob" : info.distortion_model;
   if (camera.distortion_model != "plumb_bob") {

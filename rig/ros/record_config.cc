@@ -53,17 +53,18 @@ void ReadArms(const YAML::Node& node, const YamlContext& context, RecordConfig* 
     if (!IsKnownArm(name)) arm_context.Fail(entry.first, "unknown arm (PSM1, PSM2 or ECM)");
     const YAML::Node settings = entry.second;
     if (!settings.IsMap()) arm_context.Fail(settings, "expected a map");
-    dataset::RejectUnknownKeys(settings,
-                               {"prefix", "cp_topic", "measured_cp_type", "move_cp_type",
-                                "require_operating_state"},
-                               arm_context);
+    dataset::RejectUnknownKeys(
+        settings,
+        {"prefix", "cp_topic", "measured_cp_type", "move_cp_type", "require_operating_state"},
+        arm_context);
     RosArmConfig arm;
     arm.name = name;
     arm.prefix = "/" + name;
     ReadStringInto(settings, "prefix", &arm.prefix, arm_context);
     ReadStringInto(settings, "cp_topic", &arm.cp_topic, arm_context);
     if (arm.cp_topic != "local/measured_cp" && arm.cp_topic != "measured_cp") {
-      arm_context.Child("cp_topic").Fail(settings["cp_topic"], "expected local/measured_cp or measured_cp");
+      arm_context.Child("cp_topic")
+          .Fail(settings["cp_topic"], "expected local/measured_cp or measured_cp");
     }
     ReadStringInto(settings, "measured_cp_type", &arm.measured_cp_type, arm_context);
     ReadStringInto(settings, "move_cp_type", &arm.move_cp_type, arm_context);
@@ -89,8 +90,8 @@ Eigen::VectorXd ReadJoints(const YAML::Node& node, const kinematics::ArmModel& m
                            const YamlContext& context) {
   const std::vector<double> values = dataset::ReadNumbers(node, context);
   if (static_cast<int>(values.size()) != model.dof()) {
-    context.Fail(node, "expected " + std::to_string(model.dof()) + " joint values for " +
-                           model.name);
+    context.Fail(node,
+                 "expected " + std::to_string(model.dof()) + " joint values for " + model.name);
   }
   return ToVector(values);
 }
@@ -103,11 +104,11 @@ void ReadEnvelope(const YAML::Node& node, const YamlContext& context, RecordConf
     if (!IsKnownArm(name)) arm_context.Fail(entry.first, "unknown arm (PSM1, PSM2 or ECM)");
     const YAML::Node settings = entry.second;
     if (!settings.IsMap()) arm_context.Fail(settings, "expected a map");
-    dataset::RejectUnknownKeys(settings,
-                               {"joint_lower", "joint_upper", "tip_box_min_m", "tip_box_max_m",
-                                "max_revolute_speed_deg_s", "max_prismatic_speed_mm_s",
-                                "max_tip_speed_mm_s"},
-                               arm_context);
+    dataset::RejectUnknownKeys(
+        settings,
+        {"joint_lower", "joint_upper", "tip_box_min_m", "tip_box_max_m", "max_revolute_speed_deg_s",
+         "max_prismatic_speed_mm_s", "max_tip_speed_mm_s"},
+        arm_context);
     const kinematics::ArmModel model = NominalModelOf(name);
     ArmEnvelope& envelope = config->envelope[name];
     if (const YAML::Node v = settings["joint_lower"]) {
@@ -135,8 +136,10 @@ void ReadEnvelope(const YAML::Node& node, const YamlContext& context, RecordConf
     for (int i = 0; i < model.dof() && envelope.joint_lower.size() == model.dof() &&
                     envelope.joint_upper.size() == model.dof();
          ++i) {
-      envelope.joint_lower[i] = std::max(envelope.joint_lower[i], model.joints[static_cast<size_t>(i)].lower);
-      envelope.joint_upper[i] = std::min(envelope.joint_upper[i], model.joints[static_cast<size_t>(i)].upper);
+      envelope.joint_lower[i] =
+          std::max(envelope.joint_lower[i], model.joints[static_cast<size_t>(i)].lower);
+      envelope.joint_upper[i] =
+          std::min(envelope.joint_upper[i], model.joints[static_cast<size_t>(i)].upper);
     }
   }
 }
@@ -214,15 +217,15 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
   if (root.IsNull()) return config;
   if (!root.IsMap()) context.Fail(root, "expected a map at the top level");
   dataset::RejectUnknownKeys(root,
-                             {"arms", "camera", "timing", "envelope", "board", "adapter", "endoscope",
-                              "procedure", "sim_operator_prefix"},
+                             {"arms", "camera", "timing", "envelope", "board", "adapter",
+                              "endoscope", "procedure", "sim_operator_prefix"},
                              context);
   if (const YAML::Node arms = root["arms"]) ReadArms(arms, context.Child("arms"), &config);
   if (const YAML::Node camera = root["camera"]) {
     const YamlContext c = context.Child("camera");
     if (!camera.IsMap()) c.Fail(camera, "expected a map");
-    dataset::RejectUnknownKeys(camera,
-                               {"color_topic", "depth_topic", "camera_info_topic", "sync_tolerance_s"}, c);
+    dataset::RejectUnknownKeys(
+        camera, {"color_topic", "depth_topic", "camera_info_topic", "sync_tolerance_s"}, c);
     ReadStringInto(camera, "color_topic", &config.camera.color_topic, c);
     ReadStringInto(camera, "depth_topic", &config.camera.depth_topic, c);
     ReadStringInto(camera, "camera_info_topic", &config.camera.camera_info_topic, c);
@@ -263,7 +266,8 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
   if (const YAML::Node envelope = root["envelope"]) {
     ReadEnvelope(envelope, context.Child("envelope"), &config);
   }
-  if (const YAML::Node board = root["board"]) ReadBoard(board, context.Child("board"), &config.board);
+  if (const YAML::Node board = root["board"])
+    ReadBoard(board, context.Child("board"), &config.board);
   if (const YAML::Node adapter = root["adapter"]) {
     const YamlContext c = context.Child("adapter");
     if (!adapter.IsMap()) c.Fail(adapter, "expected a map");
@@ -276,17 +280,20 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
   if (const YAML::Node endoscope = root["endoscope"]) {
     const std::string name = dataset::ReadString(endoscope, context.Child("endoscope"));
     config.endoscope = kinematics::EndoscopeTypeFromName(name);
-    if (!config.endoscope) context.Child("endoscope").Fail(endoscope, "'" + name + "': expected straight, 30_up or 30_down");
+    if (!config.endoscope)
+      context.Child("endoscope")
+          .Fail(endoscope, "'" + name + "': expected straight, 30_up or 30_down");
   }
   if (const YAML::Node procedure = root["procedure"]) {
     const YamlContext c = context.Child("procedure");
     if (!procedure.IsMap()) c.Fail(procedure, "expected a map");
-    dataset::RejectUnknownKeys(procedure,
-                               {"command_ecm", "command_park", "park_jp", "ecm_calibration_jp",
-                                "ecm_further_jp"},
-                               c);
-    if (const YAML::Node v = procedure["command_ecm"]) config.command_ecm = ReadBool(v, c.Child("command_ecm"));
-    if (const YAML::Node v = procedure["command_park"]) config.command_park = ReadBool(v, c.Child("command_park"));
+    dataset::RejectUnknownKeys(
+        procedure,
+        {"command_ecm", "command_park", "park_jp", "ecm_calibration_jp", "ecm_further_jp"}, c);
+    if (const YAML::Node v = procedure["command_ecm"])
+      config.command_ecm = ReadBool(v, c.Child("command_ecm"));
+    if (const YAML::Node v = procedure["command_park"])
+      config.command_park = ReadBool(v, c.Child("command_park"));
     const kinematics::ArmModel ecm = kinematics::NominalEcm();
     if (const YAML::Node v = procedure["ecm_calibration_jp"]) {
       config.ecm_calibration_jp = ReadJoints(v, ecm, c.Child("ecm_calibration_jp"));
@@ -305,7 +312,8 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
       config.park_jp.clear();
       for (const auto& entry : v) {
         const std::string name = entry.first.as<std::string>();
-        if (name != kPsm1 && name != kPsm2) p.Child(name).Fail(entry.first, "only PSM1 and PSM2 park");
+        if (name != kPsm1 && name != kPsm2)
+          p.Child(name).Fail(entry.first, "only PSM1 and PSM2 park");
         config.park_jp[name] = ReadJoints(entry.second, NominalModelOf(name), p.Child(name));
       }
     }
@@ -318,7 +326,8 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
 }
 
 Eigen::Isometry3d AdapterInEcmTip(const RecordConfig& config) {
-  if (!config.endoscope) throw std::invalid_argument("AdapterInEcmTip: the endoscope type is not set");
+  if (!config.endoscope)
+    throw std::invalid_argument("AdapterInEcmTip: the endoscope type is not set");
   return kinematics::X_K0K(*config.endoscope).inverse() * config.X_K0A;
 }
 
@@ -337,11 +346,12 @@ std::string WhyRecordConfigInvalid(const RecordConfig& config) {
   }
   if (!has_ecm) return "arms: the ECM is needed to move the camera";
   const RosTiming& t = config.timing;
-  for (double value : {t.topic_timeout_s, t.arm_max_age_s, t.camera_max_age_s, t.motion_timeout_s,
-                       t.revolute_tolerance_rad, t.prismatic_tolerance_m, t.command_rate_hz,
-                       t.still_window_s, t.still_position_m, t.still_rotation_rad,
-                       config.camera.sync_tolerance_s}) {
-    if (!(value > 0) || !std::isfinite(value)) return "timing: every timeout, age, tolerance and rate must be positive";
+  for (double value :
+       {t.topic_timeout_s, t.arm_max_age_s, t.camera_max_age_s, t.motion_timeout_s,
+        t.revolute_tolerance_rad, t.prismatic_tolerance_m, t.command_rate_hz, t.still_window_s,
+        t.still_position_m, t.still_rotation_rad, config.camera.sync_tolerance_s}) {
+    if (!(value > 0) || !std::isfinite(value))
+      return "timing: every timeout, age, tolerance and rate must be positive";
   }
   if (t.still_min_samples < 2) return "timing.still_min_samples: at least 2 readings";
   if (std::string why = config.board.WhyInvalid(); !why.empty()) return "board: " + why;
@@ -350,8 +360,10 @@ std::string WhyRecordConfigInvalid(const RecordConfig& config) {
   std::vector<Eigen::VectorXd> goals = {config.ecm_calibration_jp};
   goals.insert(goals.end(), config.ecm_further_jp.begin(), config.ecm_further_jp.end());
   for (size_t j = 0; j < goals.size(); ++j) {
-    const std::string label = j == 0 ? "ecm_calibration_jp" : "ecm_further_jp[" + std::to_string(j - 1) + "]";
-    if (goals[j].size() != ecm.dof()) return "procedure." + label + ": not " + std::to_string(ecm.dof()) + " joints";
+    const std::string label =
+        j == 0 ? "ecm_calibration_jp" : "ecm_further_jp[" + std::to_string(j - 1) + "]";
+    if (goals[j].size() != ecm.dof())
+      return "procedure." + label + ": not " + std::to_string(ecm.dof()) + " joints";
     if (std::string why = WhyOutside(ecm, ecm_envelope, goals[j]); !why.empty()) {
       return "procedure." + label + " is outside the envelope: " + why;
     }

@@ -36,25 +36,25 @@ struct RosArmConfig {
 };
 
 struct RosCameraConfig {
-  std::string color_topic = "/camera/color/image_raw";                  ///< rgb8 (bgr8 converted)
-  std::string depth_topic = "/camera/aligned_depth_to_color/image_raw"; ///< 16UC1, millimetres
+  std::string color_topic = "/camera/color/image_raw";                   ///< rgb8 (bgr8 converted)
+  std::string depth_topic = "/camera/aligned_depth_to_color/image_raw";  ///< 16UC1, millimetres
   std::string camera_info_topic = "/camera/color/camera_info";
   double sync_tolerance_s = 0.01;  ///< Colour and depth stamps must agree within this.
 };
 
 /// Every wait of the backend, and what counts as fresh and as still.
 struct RosTiming {
-  double topic_timeout_s = 5;     ///< Longest wait for any topic's next message.
-  double arm_max_age_s = 0.5;     ///< An arm reading older than this (or stamped 0) is refused.
-  double camera_max_age_s = 2;    ///< Likewise a camera frame.
-  double motion_timeout_s = 30;   ///< After the last step: longest wait to arrive at the goal.
+  double topic_timeout_s = 5;    ///< Longest wait for any topic's next message.
+  double arm_max_age_s = 0.5;    ///< An arm reading older than this (or stamped 0) is refused.
+  double camera_max_age_s = 2;   ///< Likewise a camera frame.
+  double motion_timeout_s = 30;  ///< After the last step: longest wait to arrive at the goal.
   double revolute_tolerance_rad = 1e-3;  ///< Arrived when every joint is within these.
   double prismatic_tolerance_m = 2e-4;
-  double command_rate_hz = 50;    ///< Motion steps per second.
-  double still_window_s = 0.5;    ///< A touch is the mean of measured_cp over this window...
-  int still_min_samples = 5;      ///< ...of at least this many readings...
-  double still_position_m = 5e-4; ///< ...none farther than this from their mean...
-  double still_rotation_rad = 0.01; ///< ...nor turned more than this: else the arm is moving.
+  double command_rate_hz = 50;       ///< Motion steps per second.
+  double still_window_s = 0.5;       ///< A touch is the mean of measured_cp over this window...
+  int still_min_samples = 5;         ///< ...of at least this many readings...
+  double still_position_m = 5e-4;    ///< ...none farther than this from their mean...
+  double still_rotation_rad = 0.01;  ///< ...nor turned more than this: else the arm is moving.
 };
 
 struct RecordConfig {
@@ -96,8 +96,9 @@ std::string WhyRecordConfigInvalid(const RecordConfig& config);
 
 /// The nominal kinematic model of a dVRK arm by name (kinematics/dvrk_kinematics.h), the ECM's with
 /// the given endoscope.
-kinematics::ArmModel NominalModelOf(const std::string& arm,
-                                    kinematics::EndoscopeType endoscope = kinematics::EndoscopeType::kStraight);
+kinematics::ArmModel NominalModelOf(
+    const std::string& arm,
+    kinematics::EndoscopeType endoscope = kinematics::EndoscopeType::kStraight);
 
 /// The adapter tip in the tip frame K of the configured endoscope: inverse(X_K0K) * X_K0A.
 /// Throws std::invalid_argument when the endoscope is not set.

@@ -85,8 +85,8 @@ std::string TopicType(const std::string& topic, double timeout_s,
     ThrowIfInterrupted(interrupt);
     if (SteadyClock::now() >= deadline) {
       throw TopicTimeout(topic, "timeout: " + topic + " is not advertised after " +
-                                    Seconds(timeout_s) + " (ROS master " +
-                                    ros::master::getURI() + ")");
+                                    Seconds(timeout_s) + " (ROS master " + ros::master::getURI() +
+                                    ")");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -117,7 +117,8 @@ class RosArm : public Arm {
       : arm_(arm),
         timing_(config.timing),
         envelope_(config.envelope.at(arm.name)),
-        model_(NominalModelOf(arm.name, config.endoscope.value_or(kinematics::EndoscopeType::kStraight))),
+        model_(NominalModelOf(arm.name,
+                              config.endoscope.value_or(kinematics::EndoscopeType::kStraight))),
         options_(options),
         log_(options.log ? *options.log : std::cout) {
     const auto commanded = options.commanded.find(arm.name);
@@ -143,9 +144,11 @@ class RosArm : public Arm {
     if (!options.dry_run) {
       move_jp_pub_ = node.advertise<sensor_msgs::JointState>(JoinTopic(arm.prefix, "move_jp"), 10);
       if (arm.move_cp_type == "TransformStamped") {
-        move_cp_pub_ = node.advertise<geometry_msgs::TransformStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
+        move_cp_pub_ =
+            node.advertise<geometry_msgs::TransformStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
       } else {
-        move_cp_pub_ = node.advertise<geometry_msgs::PoseStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
+        move_cp_pub_ =
+            node.advertise<geometry_msgs::PoseStamped>(JoinTopic(arm.prefix, "move_cp"), 10);
       }
       hold_pub_ = node.advertise<std_msgs::Empty>(JoinTopic(arm.prefix, "hold"), 1);
     }
@@ -158,7 +161,10 @@ class RosArm : public Arm {
     std::unique_lock lock(mutex_);
     const bool fresh = WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
                                [&] { return js_ && IsFresh(js_->stamp, timing_.arm_max_age_s); });
-    if (!fresh) throw TopicTimeout(js_topic_, "timeout: " + WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
+    if (!fresh)
+      throw TopicTimeout(
+          js_topic_,
+          "timeout: " + WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
     if (js_->q.size() != model_.dof()) {
       throw std::runtime_error(js_topic_ + " reports " + std::to_string(js_->q.size()) +
                                " joint positions; " + arm_.name + " has " +
@@ -182,11 +188,14 @@ class RosArm : public Arm {
     };
     if (!WaitFor(lock, cv_, timing_.still_window_s + timing_.topic_timeout_s, options_.interrupt,
                  window_complete)) {
-      throw TopicTimeout(cp_topic_, "timeout: no " + std::to_string(timing_.still_min_samples) +
-                                        " readings over the " + Seconds(timing_.still_window_s) +
-                                        " still window on " + cp_topic_ + " within " +
-                                        Seconds(timing_.still_window_s + timing_.topic_timeout_s) +
-                                        " (" + WhyNoFreshReading(cp_topic_, cp_.empty() ? nullptr : &cp_.back().stamp, cp_zero_stamps_) + ")");
+      throw TopicTimeout(cp_topic_,
+                         "timeout: no " + std::to_string(timing_.still_min_samples) +
+                             " readings over the " + Seconds(timing_.still_window_s) +
+                             " still window on " + cp_topic_ + " within " +
+                             Seconds(timing_.still_window_s + timing_.topic_timeout_s) + " (" +
+                             WhyNoFreshReading(cp_topic_, cp_.empty() ? nullptr : &cp_.back().stamp,
+                                               cp_zero_stamps_) +
+                             ")");
     }
     // The window is at least still_window_s and at least still_min_samples readings: when the
     // publisher stalls (a loaded machine), it lasts until enough readings came.
@@ -211,8 +220,8 @@ class RosArm : public Arm {
           << timing_.still_window_s << " s still window: its tip strayed "
           << window.max_position_spread_m * 1e3 << " mm and "
           << window.max_rotation_spread_rad * kDegPerRad << " deg from its mean (at most "
-          << timing_.still_position_m * 1e3 << " mm, "
-          << timing_.still_rotation_rad * kDegPerRad << " deg)";
+          << timing_.still_position_m * 1e3 << " mm, " << timing_.still_rotation_rad * kDegPerRad
+          << " deg)";
       throw ArmMovingError(why.str());
     }
     return {window.X_BTip_mean, last.toSec()};
@@ -258,8 +267,9 @@ class RosArm : public Arm {
     const Eigen::VectorXd q_start = measured_js().position;
     kinematics::IkOptions ik;
     ik.task = goal.constraint == GoalConstraint::kPose ? kinematics::IkTask::kPose
-              : goal.constraint == GoalConstraint::kPosition ? kinematics::IkTask::kPosition
-                                                             : kinematics::IkTask::kPositionAndApproach;
+              : goal.constraint == GoalConstraint::kPosition
+                  ? kinematics::IkTask::kPosition
+                  : kinematics::IkTask::kPositionAndApproach;
     const kinematics::IkResult result = kinematics::SolveIk(model_, goal.X_BTip, q_start, ik);
     if (!result.converged) {
       throw UnreachableError(arm_.name, "move_cp goal", result.position_residual_m,
@@ -284,8 +294,10 @@ class RosArm : public Arm {
       X.linear() = q0.slerp(t, q1).toRotationMatrix();
       X.translation() = (1 - t) * X_start.translation() + t * X_goal.translation();
       for (int k = 0; k < 3; ++k) {
-        if (X.translation()[k] < envelope_.p_BTip_min[k] || X.translation()[k] > envelope_.p_BTip_max[k]) {
-          throw MotionRefused("refused: " + arm_.name + " move_cp: the straight tip path leaves the envelope's box");
+        if (X.translation()[k] < envelope_.p_BTip_min[k] ||
+            X.translation()[k] > envelope_.p_BTip_max[k]) {
+          throw MotionRefused("refused: " + arm_.name +
+                              " move_cp: the straight tip path leaves the envelope's box");
         }
       }
       poses.push_back(X);
@@ -332,14 +344,16 @@ class RosArm : public Arm {
     }
     // Where the arm is, inside its limits: an encoder at an end stop reads a hair beyond it, and
     // the controller would refuse a goal there.
-    if (q) move_jp_pub_.publish(JointStateMsg(kinematics::ClampToLimits(model_, *q), ros::Time::now()));
+    if (q)
+      move_jp_pub_.publish(JointStateMsg(kinematics::ClampToLimits(model_, *q), ros::Time::now()));
     hold_pub_.publish(std_msgs::Empty());
   }
 
   std::vector<std::pair<std::string, std::string>> Topics() const {
     std::vector<std::pair<std::string, std::string>> topics = {
         {js_topic_, "sensor_msgs/JointState"}, {cp_topic_, cp_type_}};
-    if (arm_.require_operating_state) topics.emplace_back(state_topic_, "crtk_msgs/operating_state");
+    if (arm_.require_operating_state)
+      topics.emplace_back(state_topic_, "crtk_msgs/operating_state");
     if (!options_.dry_run) {
       topics.emplace_back(move_jp_pub_.getTopic(), "sensor_msgs/JointState");
       topics.emplace_back(move_cp_pub_.getTopic(), "geometry_msgs/" + arm_.move_cp_type);
@@ -352,7 +366,8 @@ class RosArm : public Arm {
     return !stamp.isZero() && (ros::Time::now() - stamp).toSec() <= max_age_s;
   }
 
-  std::string WhyNoFreshReading(const std::string& topic, const ros::Time* last, int zero_stamps) const {
+  std::string WhyNoFreshReading(const std::string& topic, const ros::Time* last,
+                                int zero_stamps) const {
     std::ostringstream why;
     why << "no fresh reading on " << topic << " within " << Seconds(timing_.topic_timeout_s);
     if (!last) {
@@ -361,7 +376,8 @@ class RosArm : public Arm {
       why << ": the last one is " << Seconds((ros::Time::now() - *last).toSec()) << " old (at most "
           << Seconds(timing_.arm_max_age_s) << ")";
     }
-    if (zero_stamps > 0) why << "; " << zero_stamps << " readings stamped 0 (CRTK's invalid) were refused";
+    if (zero_stamps > 0)
+      why << "; " << zero_stamps << " readings stamped 0 (CRTK's invalid) were refused";
     return why.str();
   }
 
@@ -373,25 +389,31 @@ class RosArm : public Arm {
     request << std::fixed << std::setprecision(1) << arm_.name
             << ": move the arm by hand to about joints [";
     for (int i = 0; i < plan.q_goal.size(); ++i) {
-      const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-      request << (i ? ", " : "") << plan.q_goal[i] * (revolute ? kDegPerRad : kMmPerM) << (revolute ? " deg" : " mm");
+      const bool revolute =
+          model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+      request << (i ? ", " : "") << plan.q_goal[i] * (revolute ? kDegPerRad : kMmPerM)
+              << (revolute ? " deg" : " mm");
     }
-    request << "] (out of the camera's view for a PSM; a pose turned about a new axis for the ECM), "
-               "keep it there and press Enter ";
+    request
+        << "] (out of the camera's view for a PSM; a pose turned about a new axis for the ECM), "
+           "keep it there and press Enter ";
     options_.ask_person(request.str());
   }
 
   void RequireReady() {
     if (!arm_.require_operating_state) return;
     std::unique_lock lock(mutex_);
-    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt, [&] { return state_.has_value(); })) {
-      throw TopicTimeout(state_topic_, "timeout: no message on " + state_topic_ + " within " +
-                                           Seconds(timing_.topic_timeout_s) +
-                                           " (nothing is commanded to an arm whose state is unknown)");
+    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
+                 [&] { return state_.has_value(); })) {
+      throw TopicTimeout(state_topic_,
+                         "timeout: no message on " + state_topic_ + " within " +
+                             Seconds(timing_.topic_timeout_s) +
+                             " (nothing is commanded to an arm whose state is unknown)");
     }
     if (state_->state != "ENABLED" || !state_->is_homed) {
-      throw ArmNotReady(arm_.name + " is " + state_->state + (state_->is_homed ? "" : " and not homed") +
-                        " (" + state_topic_ + "): enable and home it in the dVRK console; "
+      throw ArmNotReady(arm_.name + " is " + state_->state +
+                        (state_->is_homed ? "" : " and not homed") + " (" + state_topic_ +
+                        "): enable and home it in the dVRK console; "
                         "nothing was commanded");
     }
   }
@@ -405,15 +427,20 @@ class RosArm : public Arm {
       if ((ros::Time::now() - heard).toSec() > timing_.topic_timeout_s) return silent = true;
       if (!js_ || js_->stamp < after || js_->q.size() != goal.size()) return false;
       for (int i = 0; i < goal.size(); ++i) {
-        const bool revolute = model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-        if (std::abs(js_->q[i] - goal[i]) > (revolute ? timing_.revolute_tolerance_rad : timing_.prismatic_tolerance_m)) return false;
+        const bool revolute =
+            model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+        if (std::abs(js_->q[i] - goal[i]) >
+            (revolute ? timing_.revolute_tolerance_rad : timing_.prismatic_tolerance_m))
+          return false;
       }
       return true;
     };
     const bool done = WaitFor(lock, cv_, timing_.motion_timeout_s, options_.interrupt, arrived);
     if (silent) {
-      throw TopicTimeout(js_topic_, "timeout: " + arm_.name + " stopped reporting while moving to its goal: " +
-                                        WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
+      throw TopicTimeout(
+          js_topic_,
+          "timeout: " + arm_.name + " stopped reporting while moving to its goal: " +
+              WhyNoFreshReading(js_topic_, js_ ? &js_->stamp : nullptr, js_zero_stamps_));
     }
     if (!done) {
       std::ostringstream why;
@@ -422,8 +449,10 @@ class RosArm : public Arm {
       if (!js_) {
         why << " has sent nothing)";
       } else {
-        why << " last heard " << Seconds((ros::Time::now() - js_->stamp).toSec()) << " ago, off the goal by "
-            << (js_->q.size() == goal.size() ? (js_->q - goal).cwiseAbs().maxCoeff() : -1.0) << " rad or m)";
+        why << " last heard " << Seconds((ros::Time::now() - js_->stamp).toSec())
+            << " ago, off the goal by "
+            << (js_->q.size() == goal.size() ? (js_->q - goal).cwiseAbs().maxCoeff() : -1.0)
+            << " rad or m)";
       }
       throw TopicTimeout(js_topic_, why.str());
     }
@@ -505,9 +534,11 @@ class RosCamera : public Camera {
 
   CameraIntrinsics intrinsics() const override {
     std::unique_lock lock(mutex_);
-    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt, [&] { return info_ != nullptr; })) {
-      throw TopicTimeout(camera_.camera_info_topic, "timeout: no message on " + camera_.camera_info_topic +
-                                                        " within " + Seconds(timing_.topic_timeout_s));
+    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
+                 [&] { return info_ != nullptr; })) {
+      throw TopicTimeout(camera_.camera_info_topic, "timeout: no message on " +
+                                                        camera_.camera_info_topic + " within " +
+                                                        Seconds(timing_.topic_timeout_s));
     }
     return IntrinsicsFromCameraInfo(*info_);
   }
@@ -523,7 +554,8 @@ class RosCamera : public Camera {
           if ((*c)->header.stamp < request) break;
           for (auto d = depth_.rbegin(); d != depth_.rend(); ++d) {
             if ((*d)->header.stamp < request) break;
-            if (std::abs(((*c)->header.stamp - (*d)->header.stamp).toSec()) <= camera_.sync_tolerance_s) {
+            if (std::abs(((*c)->header.stamp - (*d)->header.stamp).toSec()) <=
+                camera_.sync_tolerance_s) {
               color = *c;
               depth = *d;
               return info_ != nullptr;
@@ -537,28 +569,32 @@ class RosCamera : public Camera {
         std::ostringstream why;
         why << "timeout: no colour and depth frame stamped within "
             << camera_.sync_tolerance_s * 1e3 << " ms of each other and newer than the request on "
-            << camera_.color_topic << " and " << camera_.depth_topic << " within " << Seconds(timeout_s)
-            << " (last colour: " << Age(color_) << ", last depth: " << Age(depth_)
+            << camera_.color_topic << " and " << camera_.depth_topic << " within "
+            << Seconds(timeout_s) << " (last colour: " << Age(color_)
+            << ", last depth: " << Age(depth_)
             << (info_ ? "" : "; nothing on " + camera_.camera_info_topic) << ")";
-        const std::string topic = color_.empty() || Stale(color_) ? camera_.color_topic
+        const std::string topic = color_.empty() || Stale(color_)   ? camera_.color_topic
                                   : depth_.empty() || Stale(depth_) ? camera_.depth_topic
                                                                     : camera_.camera_info_topic;
         throw TopicTimeout(topic, why.str());
       }
       info = info_;
     }
-    if (color->header.stamp.isZero() || (ros::Time::now() - color->header.stamp).toSec() > timing_.camera_max_age_s) {
+    if (color->header.stamp.isZero() ||
+        (ros::Time::now() - color->header.stamp).toSec() > timing_.camera_max_age_s) {
       throw TopicTimeout(camera_.color_topic, camera_.color_topic + ": the frame is stale");
     }
     RgbdFrame frame;
     frame.camera = IntrinsicsFromCameraInfo(*info);
-    if (static_cast<int>(color->width) != frame.camera.width || static_cast<int>(color->height) != frame.camera.height ||
-        color->width != depth->width || color->height != depth->height) {
-      throw std::runtime_error("camera: colour " + std::to_string(color->width) + " x " + std::to_string(color->height) +
-                               ", depth " + std::to_string(depth->width) + " x " + std::to_string(depth->height) +
-                               " and " + camera_.camera_info_topic + " " + std::to_string(frame.camera.width) + " x " +
-                               std::to_string(frame.camera.height) +
-                               " differ: the depth must be aligned to colour (" + camera_.depth_topic + ")");
+    if (static_cast<int>(color->width) != frame.camera.width ||
+        static_cast<int>(color->height) != frame.camera.height || color->width != depth->width ||
+        color->height != depth->height) {
+      throw std::runtime_error(
+          "camera: colour " + std::to_string(color->width) + " x " + std::to_string(color->height) +
+          ", depth " + std::to_string(depth->width) + " x " + std::to_string(depth->height) +
+          " and " + camera_.camera_info_topic + " " + std::to_string(frame.camera.width) + " x " +
+          std::to_string(frame.camera.height) + " differ: the depth must be aligned to colour (" +
+          camera_.depth_topic + ")");
     }
     try {
       frame.rgb = Rgb8FromImageMsg(*color);
@@ -707,12 +743,14 @@ void SimHookOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
     ThrowIfInterrupted(impl_->interrupt);
     if (SteadyClock::now() >= deadline) {
       throw TopicTimeout(impl_->done_topic, "timeout: nothing publishes " + impl_->done_topic +
-                                                " after " + Seconds(impl_->timeout_s) + " (is rigidcal sim-node running?)");
+                                                " after " + Seconds(impl_->timeout_s) +
+                                                " (is rigidcal sim-node running?)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std_msgs::String request;
-  request.data = arm.name() + " " + (target.is_above() ? "above" : std::to_string(target.dot)) + " " + id;
+  request.data =
+      arm.name() + " " + (target.is_above() ? "above" : std::to_string(target.dot)) + " " + id;
   impl_->request.publish(request);
   std::unique_lock lock(impl_->mutex);
   std::string reply;
@@ -726,13 +764,15 @@ void SimHookOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
     return false;
   };
   if (!WaitFor(lock, impl_->cv, impl_->timeout_s, impl_->interrupt, answered)) {
-    throw TopicTimeout(impl_->done_topic, "timeout: no answer on " + impl_->done_topic + " within " +
-                                              Seconds(impl_->timeout_s) + " to the request to place " +
-                                              arm.name() + " on " + target.label());
+    throw TopicTimeout(impl_->done_topic, "timeout: no answer on " + impl_->done_topic +
+                                              " within " + Seconds(impl_->timeout_s) +
+                                              " to the request to place " + arm.name() + " on " +
+                                              target.label());
   }
   impl_->replies.clear();
   if (reply != "ok") {
-    throw std::runtime_error("sim-node could not place " + arm.name() + " on " + target.label() + ": " + reply);
+    throw std::runtime_error("sim-node could not place " + arm.name() + " on " + target.label() +
+                             ": " + reply);
   }
 }
 

@@ -36,8 +36,7 @@ void CheckSize(const kinematics::ArmModel& model, const Eigen::VectorXd& q, cons
                                 std::to_string(model.dof()));
   }
   if (!q.allFinite()) {
-    throw std::invalid_argument("PlanJointMotion(" + model.name + "): " + what +
-                                " is not finite");
+    throw std::invalid_argument("PlanJointMotion(" + model.name + "): " + what + " is not finite");
   }
 }
 
@@ -99,7 +98,8 @@ std::string WhyEnvelopeInvalid(const kinematics::ArmModel& model, const ArmEnvel
   }
   for (int k = 0; k < 3; ++k) {
     if (!(envelope.p_BTip_min[k] < envelope.p_BTip_max[k])) {
-      why << model.name << ": the envelope's tip box is empty along axis " << "xyz"[k];
+      why << model.name << ": the envelope's tip box is empty along axis "
+          << "xyz"[k];
       return why.str();
     }
   }
@@ -119,10 +119,10 @@ std::string WhyOutside(const kinematics::ArmModel& model, const ArmEnvelope& env
     const double scale = IsRevolute(model, i) ? 180.0 / std::numbers::pi : 1e3;
     const char* unit = IsRevolute(model, i) ? " deg" : " mm";
     if (q[i] < envelope.joint_lower[i] || q[i] > envelope.joint_upper[i]) {
-      why << model.name << " joint " << i + 1 << " ("
-          << model.joints[static_cast<size_t>(i)].name << ") at " << q[i] * scale << unit
-          << " is outside the envelope's [" << envelope.joint_lower[i] * scale << ", "
-          << envelope.joint_upper[i] * scale << "]" << unit;
+      why << model.name << " joint " << i + 1 << " (" << model.joints[static_cast<size_t>(i)].name
+          << ") at " << q[i] * scale << unit << " is outside the envelope's ["
+          << envelope.joint_lower[i] * scale << ", " << envelope.joint_upper[i] * scale << "]"
+          << unit;
       return why.str();
     }
   }
@@ -159,13 +159,16 @@ JointMotionPlan PlanJointMotion(const kinematics::ArmModel& model, const ArmEnve
   // joint travel, whichever is finer, so no excursion between steps escapes the box.
   const Eigen::VectorXd delta = q_goal - q_start;
   const Eigen::Vector3d p_start = kinematics::ForwardKinematics(model, q_start).translation();
-  const double tip_chord_m = (kinematics::ForwardKinematics(model, q_goal).translation() - p_start).norm();
+  const double tip_chord_m =
+      (kinematics::ForwardKinematics(model, q_goal).translation() - p_start).norm();
   double joint_steps_needed = 0, checks_needed = tip_chord_m / 1e-3;
   for (int i = 0; i < model.dof(); ++i) {
     const bool revolute = IsRevolute(model, i);
-    const double speed = revolute ? envelope.max_revolute_speed_rad_s : envelope.max_prismatic_speed_m_s;
+    const double speed =
+        revolute ? envelope.max_revolute_speed_rad_s : envelope.max_prismatic_speed_m_s;
     joint_steps_needed = std::max(joint_steps_needed, std::abs(delta[i]) / (speed * step_period_s));
-    checks_needed = std::max(checks_needed, std::abs(delta[i]) / (revolute ? 0.1 * std::numbers::pi / 180 : 1e-4));
+    checks_needed = std::max(checks_needed,
+                             std::abs(delta[i]) / (revolute ? 0.1 * std::numbers::pi / 180 : 1e-4));
   }
   const int checks = std::max(1, static_cast<int>(std::ceil(checks_needed)));
   double path_length_m = 0;
@@ -178,8 +181,8 @@ JointMotionPlan PlanJointMotion(const kinematics::ArmModel& model, const ArmEnve
     // (A joint read a hair beyond its limit, as an encoder at the end stop reads, counts alike.)
     if (const std::string why = WhyOutside(model, envelope, q);
         !why.empty() && !NoFurtherOut(start_excess, ExcessOf(model, envelope, q))) {
-      throw MotionRefused("refused: " + model.name + " move_jp to " + goal_text +
-                          ": on the way, " + why);
+      throw MotionRefused("refused: " + model.name + " move_jp to " + goal_text + ": on the way, " +
+                          why);
     }
     const Eigen::Vector3d p = kinematics::ForwardKinematics(model, q).translation();
     path_length_m += (p - p_previous).norm();
@@ -188,14 +191,17 @@ JointMotionPlan PlanJointMotion(const kinematics::ArmModel& model, const ArmEnve
   // The tip's speed is at most its path length over the duration when the steps are even in
   // joint space; the tip moves at a varying rate along the path, so keep a margin of 1.5 for the
   // fastest part (the path above is sampled finely enough to bound it).
-  const double tip_steps_needed = 1.5 * path_length_m / (envelope.max_tip_speed_m_s * step_period_s);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(joint_steps_needed, tip_steps_needed))));
+  const double tip_steps_needed =
+      1.5 * path_length_m / (envelope.max_tip_speed_m_s * step_period_s);
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::max(joint_steps_needed, tip_steps_needed))));
   JointMotionPlan plan;
   plan.arm = model.name;
   plan.q_start = q_start;
   plan.q_goal = q_goal;
   plan.step_period_s = step_period_s;
-  for (int s = 1; s <= steps; ++s) plan.steps.push_back(q_start + delta * (static_cast<double>(s) / steps));
+  for (int s = 1; s <= steps; ++s)
+    plan.steps.push_back(q_start + delta * (static_cast<double>(s) / steps));
   plan.steps.back() = q_goal;
   // Check the tip speed of every step against the limit (the margin above should make this hold;
   // if the path is very uneven, refuse rather than move fast).
@@ -241,7 +247,8 @@ StillWindow SummariseStillWindow(const std::vector<Eigen::Isometry3d>& X_BTip_re
   window.X_BTip_mean.linear() = q_mean.toRotationMatrix();
   window.X_BTip_mean.translation() = p_mean;
   for (const Eigen::Isometry3d& X : X_BTip_readings) {
-    window.max_position_spread_m = std::max(window.max_position_spread_m, (X.translation() - p_mean).norm());
+    window.max_position_spread_m =
+        std::max(window.max_position_spread_m, (X.translation() - p_mean).norm());
     window.max_rotation_spread_rad = std::max(
         window.max_rotation_spread_rad, Eigen::Quaterniond(X.rotation()).angularDistance(q_mean));
   }

@@ -32,7 +32,8 @@ class MotionRefused : public std::runtime_error {
 /// The envelope of one arm.
 struct ArmEnvelope {
   Eigen::VectorXd joint_lower, joint_upper;  ///< Within the model's limits (intersected with them).
-  Eigen::Vector3d p_BTip_min = Eigen::Vector3d::Constant(-0.3);  ///< The tip's box in B (RCM), metres.
+  Eigen::Vector3d p_BTip_min =
+      Eigen::Vector3d::Constant(-0.3);  ///< The tip's box in B (RCM), metres.
   Eigen::Vector3d p_BTip_max = Eigen::Vector3d::Constant(0.3);
   double max_revolute_speed_rad_s = 0.2;
   double max_prismatic_speed_m_s = 0.02;
@@ -78,8 +79,8 @@ JointMotionPlan PlanJointMotion(const kinematics::ArmModel& model, const ArmEnve
 /// The spread of a window of tip readings, for "is the arm still".
 struct StillWindow {
   int samples = 0;
-  double max_position_spread_m = 0;   ///< Largest distance of a reading from the mean position.
-  double max_rotation_spread_rad = 0; ///< Largest angle of a reading from the mean rotation.
+  double max_position_spread_m = 0;    ///< Largest distance of a reading from the mean position.
+  double max_rotation_spread_rad = 0;  ///< Largest angle of a reading from the mean rotation.
   Eigen::Isometry3d X_BTip_mean = Eigen::Isometry3d::Identity();
 };
 

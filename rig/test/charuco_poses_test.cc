@@ -19,7 +19,8 @@ struct Cell {
   CharucoTarget target;
   CameraIntrinsics camera;
   Cell() {
-    X_KC.linear() = Eigen::AngleAxisd(-10 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_KC.linear() = Eigen::AngleAxisd(-10 * std::numbers::pi / 180, Eigen::Vector3d::UnitY())
+                        .toRotationMatrix();
     X_KC.translation() = Eigen::Vector3d(0.1, 0, -0.12);
     // T at the chessboard's corner, its y and z turned down (OpenCV's frame, calib/charuco_target.h).
     X_BkT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
@@ -62,14 +63,17 @@ TEST(CharucoPosesTest, FifteenPosesInsideTheEnvelopeSeeTheTargetAndSpreadTheRota
   // rotation axes of the motions from the reference span 3-D.
   EXPECT_GT(plan.min_pairwise_angle_rad, 5 * std::numbers::pi / 180);
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  const Eigen::Matrix3d R0 = (kinematics::ForwardKinematics(cell.ecm, plan.q[0]) * cell.X_KC).linear();
+  const Eigen::Matrix3d R0 =
+      (kinematics::ForwardKinematics(cell.ecm, plan.q[0]) * cell.X_KC).linear();
   for (size_t j = 1; j < plan.q.size(); ++j) {
-    const Eigen::Matrix3d Rj = (kinematics::ForwardKinematics(cell.ecm, plan.q[j]) * cell.X_KC).linear();
+    const Eigen::Matrix3d Rj =
+        (kinematics::ForwardKinematics(cell.ecm, plan.q[j]) * cell.X_KC).linear();
     const Eigen::Vector3d axis = Eigen::AngleAxisd(R0.transpose() * Rj).axis();
     scatter += axis * axis.transpose();
     EXPECT_GT(Angle(R0, Rj), 5 * std::numbers::pi / 180);
   }
-  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
+  const Eigen::Vector3d spread =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
   EXPECT_GT(spread.minCoeff(), 0.5);  // of 14: no axis direction is missing
   // Deterministic.
   const CharucoPosePlan again = PlanCharucoPoses(cell.ecm, Eigen::Vector4d::Zero(), cell.X_KC,

@@ -61,23 +61,32 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
     ArmTopics& topics = arms[name];
     topics.measured_js = node.advertise<sensor_msgs::JointState>("/" + name + "/measured_js", 10);
     if (options.cp_type == "PoseStamped") {
-      topics.measured_cp = node.advertise<geometry_msgs::PoseStamped>("/" + name + "/measured_cp", 10);
-      topics.local_measured_cp = node.advertise<geometry_msgs::PoseStamped>("/" + name + "/local/measured_cp", 10);
+      topics.measured_cp =
+          node.advertise<geometry_msgs::PoseStamped>("/" + name + "/measured_cp", 10);
+      topics.local_measured_cp =
+          node.advertise<geometry_msgs::PoseStamped>("/" + name + "/local/measured_cp", 10);
     } else {
-      topics.measured_cp = node.advertise<geometry_msgs::TransformStamped>("/" + name + "/measured_cp", 10);
+      topics.measured_cp =
+          node.advertise<geometry_msgs::TransformStamped>("/" + name + "/measured_cp", 10);
       topics.local_measured_cp =
           node.advertise<geometry_msgs::TransformStamped>("/" + name + "/local/measured_cp", 10);
     }
-    topics.operating_state =
-        node.advertise<crtk_msgs::operating_state>("/" + name + "/operating_state", 1, /*latch=*/true);
+    topics.operating_state = node.advertise<crtk_msgs::operating_state>(
+        "/" + name + "/operating_state", 1, /*latch=*/true);
     topics.move_jp = node.subscribe<sensor_msgs::JointState>(
         "/" + name + "/move_jp", 100, [&, name](const sensor_msgs::JointState::ConstPtr& msg) {
-          execute(name, [&] { simulator.arm(name).move_jp(JointPositionsFromMsg(*msg)); }, "move_jp");
+          execute(
+              name, [&] { simulator.arm(name).move_jp(JointPositionsFromMsg(*msg)); }, "move_jp");
         });
     topics.move_cp_pose = node.subscribe<geometry_msgs::PoseStamped>(
         "/" + name + "/move_cp", 100, [&, name](const geometry_msgs::PoseStamped::ConstPtr& msg) {
-          execute(name, [&] { simulator.arm(name).move_cp({TransformFromPoseMsg(msg->pose), rig::GoalConstraint::kPose}); },
-                  "move_cp");
+          execute(
+              name,
+              [&] {
+                simulator.arm(name).move_cp(
+                    {TransformFromPoseMsg(msg->pose), rig::GoalConstraint::kPose});
+              },
+              "move_cp");
         });
     crtk_msgs::operating_state state;
     state.header.stamp = ros::Time::now();
@@ -96,7 +105,8 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         words >> arm >> target >> id;
         std_msgs::String reply;
         try {
-          if (!IsKnownArm(arm) || id.empty()) throw std::invalid_argument("malformed request '" + msg->data + "'");
+          if (!IsKnownArm(arm) || id.empty())
+            throw std::invalid_argument("malformed request '" + msg->data + "'");
           const rig::TouchTarget touch{target == "above" ? 0 : std::stoi(target)};
           hands.PlaceTip(simulator.arm(arm), touch);
           reply.data = id + " ok";
@@ -107,7 +117,8 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         place_done.publish(reply);
       });
   ros::Publisher color = node.advertise<sensor_msgs::Image>("/camera/color/image_raw", 2);
-  ros::Publisher depth = node.advertise<sensor_msgs::Image>("/camera/aligned_depth_to_color/image_raw", 2);
+  ros::Publisher depth =
+      node.advertise<sensor_msgs::Image>("/camera/aligned_depth_to_color/image_raw", 2);
   ros::Publisher info = node.advertise<sensor_msgs::CameraInfo>("/camera/color/camera_info", 2);
   const sensor_msgs::CameraInfo camera_info = CameraInfoFromIntrinsics(simulator.intrinsics());
 
@@ -118,8 +129,8 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
   const auto camera_period = std::chrono::duration<double>(1.0 / options.camera_rate_hz);
   auto next_arm = started, next_camera = started;
   while (!stop.load() && ros::ok()) {
-    if (options.stop_after_s > 0 &&
-        std::chrono::steady_clock::now() - started > std::chrono::duration<double>(options.stop_after_s)) {
+    if (options.stop_after_s > 0 && std::chrono::steady_clock::now() - started >
+                                        std::chrono::duration<double>(options.stop_after_s)) {
       break;
     }
     ros::spinOnce();
@@ -135,9 +146,11 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         // The dVRK reports the nominal kinematics of the same reading: local/measured_cp relative
         // to the RCM, measured_cp = base frame * local. The base frame is the true X_WB, as a
         // console whose base frames an earlier registration set: a recording must read local/.
-        const Eigen::Isometry3d X_BTip = kinematics::ForwardKinematics(simulator.nominal_arm(name), js.position);
+        const Eigen::Isometry3d X_BTip =
+            kinematics::ForwardKinematics(simulator.nominal_arm(name), js.position);
         const Eigen::Isometry3d X_WTip = simulator.true_X_WB(name) * X_BTip;
-        const auto publish = [&](ros::Publisher& publisher, const Eigen::Isometry3d& X, const char* frame_id) {
+        const auto publish = [&](ros::Publisher& publisher, const Eigen::Isometry3d& X,
+                                 const char* frame_id) {
           if (options.cp_type == "PoseStamped") {
             geometry_msgs::PoseStamped cp;
             cp.header.stamp = stamp;
@@ -162,8 +175,10 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
       // Stamped when the scene was read: the arms cannot move during the render (one thread).
       const ros::Time stamp = ros::Time::now();
       const rig::RgbdFrame frame = simulator.camera().capture();
-      sensor_msgs::Image color_msg = ImageMsgFromRgb8(frame.rgb, frame.camera.width, frame.camera.height);
-      sensor_msgs::Image depth_msg = ImageMsgFromDepthMm(frame.depth_mm, frame.camera.width, frame.camera.height);
+      sensor_msgs::Image color_msg =
+          ImageMsgFromRgb8(frame.rgb, frame.camera.width, frame.camera.height);
+      sensor_msgs::Image depth_msg =
+          ImageMsgFromDepthMm(frame.depth_mm, frame.camera.width, frame.camera.height);
       sensor_msgs::CameraInfo info_msg = camera_info;
       color_msg.header.stamp = depth_msg.header.stamp = info_msg.header.stamp = stamp;
       color_msg.header.frame_id = depth_msg.header.frame_id = info_msg.header.frame_id =

@@ -29,8 +29,9 @@
 namespace rigidcal::scenarios {
 
 struct SimNodeOptions {
-  double arm_rate_hz = 100;    ///< measured_js / measured_cp / operating_state.
-  double camera_rate_hz = 2;   ///< Rendered frames per second (each render takes ~0.1 s on llvmpipe).
+  double arm_rate_hz = 100;  ///< measured_js / measured_cp / operating_state.
+  double camera_rate_hz =
+      2;  ///< Rendered frames per second (each render takes ~0.1 s on llvmpipe).
   std::string cp_type = "PoseStamped";  ///< measured_cp as PoseStamped or TransformStamped.
   std::string operator_prefix = "/rigidcal_sim";
   /// Stops the node after this many seconds of running (0: until interrupted); for tests.

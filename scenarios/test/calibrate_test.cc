@@ -107,15 +107,18 @@ TEST(CalibrateTest, ParallelEcmRotationsFailAxXb) {
 TEST(CalibrateTest, ReadingsOutOfReachAreEachAFailureNamingTheReading) {
   dataset::Dataset data = ExactDataset();
   for (dataset::Touch& touch : data.touches) {
-    if (touch.arm == "PSM1" && touch.dot == 2) touch.X_BTip.translation() = Eigen::Vector3d(0, 0, -0.5);
+    if (touch.arm == "PSM1" && touch.dot == 2)
+      touch.X_BTip.translation() = Eigen::Vector3d(0, 0, -0.5);
   }
   data.captures[2].X_BkK.translation() = Eigen::Vector3d(1000, 0, 0);
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 2u) << "one per reading, no other";
-  EXPECT_NE(outcome.failures[0].find("touches.csv (PSM1, dot 2): PSM1's tip at (0, 0, -0.5) m is 0.5 m from its base"),
+  EXPECT_NE(outcome.failures[0].find(
+                "touches.csv (PSM1, dot 2): PSM1's tip at (0, 0, -0.5) m is 0.5 m from its base"),
             std::string::npos)
       << outcome.failures[0];
-  EXPECT_NE(outcome.failures[1].find("captures.csv (capture 2): ECM's tip at (1000, 0, 0) m"), std::string::npos)
+  EXPECT_NE(outcome.failures[1].find("captures.csv (capture 2): ECM's tip at (1000, 0, 0) m"),
+            std::string::npos)
       << outcome.failures[1];
   for (const auto& [method, estimate] : outcome.file.arms[0].second.by_method) {
     EXPECT_FALSE(estimate.usable) << method;
@@ -132,8 +135,10 @@ TEST(CalibrateTest, TheCalibrationCaptureOutOfReachRefusesThePapersChain) {
   data.captures[0].X_BkK.translation() = Eigen::Vector3d(1e300, 0, 0);
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 1u);
-  EXPECT_NE(outcome.failures[0].find("1e+300 m from its base"), std::string::npos) << outcome.failures[0];
-  for (const auto& [method, estimate] : outcome.file.hand_eye) EXPECT_FALSE(estimate.usable) << method;
+  EXPECT_NE(outcome.failures[0].find("1e+300 m from its base"), std::string::npos)
+      << outcome.failures[0];
+  for (const auto& [method, estimate] : outcome.file.hand_eye)
+    EXPECT_FALSE(estimate.usable) << method;
 }
 
 // An adapter offset beyond its bound is a failure naming dataset.yaml's key, and the ECM's
@@ -143,7 +148,8 @@ TEST(CalibrateTest, AnAdapterOffsetBeyondItsBoundRefusesTheEcm) {
   data.X_KA.translation() = Eigen::Vector3d(0, 0, 1.03);
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 1u);
-  EXPECT_NE(outcome.failures[0].find("dataset.yaml ecm_adapter.X_KA: the ECM adapter tip is 1.03 m from the ECM tip"),
+  EXPECT_NE(outcome.failures[0].find(
+                "dataset.yaml ecm_adapter.X_KA: the ECM adapter tip is 1.03 m from the ECM tip"),
             std::string::npos)
       << outcome.failures[0];
   EXPECT_FALSE(dataset::Find(outcome.file.arms, "ECM")->Selected()->usable);
@@ -160,7 +166,8 @@ TEST(CalibrateTest, TouchesThatDoNotFitTheLayoutRefuseTheArm) {
   }
   const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
   ASSERT_EQ(outcome.failures.size(), 1u);
-  EXPECT_NE(outcome.failures[0].find("PSM2 (rigidcal): the touches do not fit the board's layout"), std::string::npos)
+  EXPECT_NE(outcome.failures[0].find("PSM2 (rigidcal): the touches do not fit the board's layout"),
+            std::string::npos)
       << outcome.failures[0];
   for (const auto& [method, estimate] : dataset::Find(outcome.file.arms, "PSM2")->by_method) {
     EXPECT_FALSE(estimate.usable) << method;
@@ -200,7 +207,9 @@ TEST(CalibrateTest, ACameraOffsetBeyondItsBoundRefusesTheHandEye) {
     options.arm_method = arm_method;
     const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), options);
     ASSERT_EQ(outcome.failures.size(), 1u);
-    EXPECT_EQ(outcome.failures[0].find(std::string("hand-eye (") + arm_method + "): X_KC puts the camera 0.1521 m"), 0u)
+    EXPECT_EQ(outcome.failures[0].find(std::string("hand-eye (") + arm_method +
+                                       "): X_KC puts the camera 0.1521 m"),
+              0u)
         << outcome.failures[0];
     for (const auto& [method, estimate] : outcome.file.hand_eye) {
       EXPECT_FALSE(estimate.usable) << method;
@@ -216,11 +225,13 @@ TEST(CalibrateTest, NoisyCellsPassEveryGate) {
     const CalibrationOutcome outcome = Calibrate(data, MarkerPosesFromCaptures(data), {});
     ASSERT_TRUE(outcome.failures.empty()) << "seed " << seed << ": " << outcome.failures.front();
     for (const auto& [method, estimate] : outcome.file.hand_eye) {
-      EXPECT_EQ(estimate.reason.find("plausibility"), std::string::npos) << seed << " " << method << ": " << estimate.reason;
+      EXPECT_EQ(estimate.reason.find("plausibility"), std::string::npos)
+          << seed << " " << method << ": " << estimate.reason;
     }
     if (seed == 1) {
       int bounds = 0;
-      for (const auto& [key, value] : outcome.file.meta) bounds += key.rfind("plausibility.", 0) == 0;
+      for (const auto& [key, value] : outcome.file.meta)
+        bounds += key.rfind("plausibility.", 0) == 0;
       EXPECT_EQ(bounds, 11);
     }
   }

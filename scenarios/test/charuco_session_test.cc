@@ -49,11 +49,15 @@ TEST_F(CharucoSessionTest, TheRenderedTargetIsDetectedWhereItTrulyIs) {
     const Eigen::Isometry3d X_CT_true =
         simulator.TrueCameraPoseAt(poses[j]).inverse() * simulator.true_X_WT();
     const double mm = (detection.X_CT.translation() - X_CT_true.translation()).norm() * 1e3;
-    const double deg = RotationAngleBetween(detection.X_CT.linear(), X_CT_true.linear()) * 180 / std::numbers::pi;
+    const double deg =
+        RotationAngleBetween(detection.X_CT.linear(), X_CT_true.linear()) * 180 / std::numbers::pi;
     Eigen::Vector2d mean_offset = Eigen::Vector2d::Zero();
     for (size_t k = 0; k < detection.ids.size(); ++k) {
-      const Eigen::Vector3d p_CQ = X_CT_true * Eigen::Vector3d(dataset.charuco_target->CornersInTarget().col(detection.ids[k]));
-      mean_offset += detection.corners_px.col(static_cast<Eigen::Index>(k)) - ProjectToPixel(*dataset.camera, p_CQ);
+      const Eigen::Vector3d p_CQ =
+          X_CT_true *
+          Eigen::Vector3d(dataset.charuco_target->CornersInTarget().col(detection.ids[k]));
+      mean_offset += detection.corners_px.col(static_cast<Eigen::Index>(k)) -
+                     ProjectToPixel(*dataset.camera, p_CQ);
     }
     mean_offset /= static_cast<double>(detection.ids.size());
     // The corners carry no common offset (OpenCV 4.6's +0.5 px, vision/charuco_detection.cc): the
@@ -69,8 +73,9 @@ TEST_F(CharucoSessionTest, TheRenderedTargetIsDetectedWhereItTrulyIs) {
     EXPECT_LT(mm, 0.15) << capture.color_file;
     EXPECT_LT(deg, 0.1) << capture.color_file;
   }
-  std::printf("ChArUco session, noise-free seed 7: %d corners, worst X_CT error %.4f mm, %.4f deg\n",
-              corners, worst_mm, worst_deg);
+  std::printf(
+      "ChArUco session, noise-free seed 7: %d corners, worst X_CT error %.4f mm, %.4f deg\n",
+      corners, worst_mm, worst_deg);
   std::filesystem::remove_all(staging);
 }
 

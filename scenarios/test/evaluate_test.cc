@@ -49,7 +49,8 @@ TEST(EvaluateTest, AgreeingEstimatesAreNotFlagged) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const dataset::Dataset data = MakeSyntheticDataset(SyntheticCellConfig{}, seed);
     const dataset::CalibrationFile file = Calibrate(data, MarkerPosesFromCaptures(data), {}).file;
-    const std::vector<std::string> flags = FlagDisagreements(file, CompareWithSelected(file, data.board));
+    const std::vector<std::string> flags =
+        FlagDisagreements(file, CompareWithSelected(file, data.board));
     EXPECT_TRUE(flags.empty()) << "seed " << seed << ": " << flags.front();
   }
 }
@@ -73,7 +74,8 @@ TEST(EvaluateTest, DisagreementsBeyondTheirBoundsAreFlaggedWithTheBound) {
     if (arm != "PSM1") continue;
     dataset::Estimate* all_dots = Mutable(estimates.by_method, kArmMethodProcrustes);
     all_dots->X->linear() =
-        all_dots->X->linear() * Eigen::AngleAxisd(2 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        all_dots->X->linear() *
+        Eigen::AngleAxisd(2 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
   dataset::Estimate second_camera = *file.camera->Selected();
   second_camera.X->translation().z() += 0.03;
@@ -81,15 +83,27 @@ TEST(EvaluateTest, DisagreementsBeyondTheirBoundsAreFlaggedWithTheBound) {
   const std::filesystem::path path = testing::TestTempPath("flagged.yaml");
   dataset::WriteFileAtomically(path, dataset::CalibrationYamlText(file));
   for (const dataset::CalibrationFile& calibration : {file, dataset::ReadCalibrationFile(path)}) {
-    const std::vector<std::string> flags = FlagDisagreements(calibration, CompareWithSelected(calibration, data.board));
+    const std::vector<std::string> flags =
+        FlagDisagreements(calibration, CompareWithSelected(calibration, data.board));
     ASSERT_EQ(flags.size(), 3u);
-    EXPECT_EQ(flags[0].find("PSM1.X_WB rigidcal_procrustes disagrees with the selected rigidcal by"), 0u) << flags[0];
-    EXPECT_NE(flags[0].find("3 times the predicted errors in quadrature"), std::string::npos) << flags[0];
-    EXPECT_EQ(flags[1].find("camera.X_WC rigidcal_colour_range disagrees with the selected rigidcal by 30 mm"), 0u)
+    EXPECT_EQ(
+        flags[0].find("PSM1.X_WB rigidcal_procrustes disagrees with the selected rigidcal by"), 0u)
+        << flags[0];
+    EXPECT_NE(flags[0].find("3 times the predicted errors in quadrature"), std::string::npos)
+        << flags[0];
+    EXPECT_EQ(
+        flags[1].find(
+            "camera.X_WC rigidcal_colour_range disagrees with the selected rigidcal by 30 mm"),
+        0u)
         << flags[1];
-    EXPECT_NE(flags[1].find("beyond 25 mm (plausibility.max_camera_disagreement_m"), std::string::npos) << flags[1];
-    EXPECT_EQ(flags[2].find("hand_eye.X_KC tsai disagrees with the selected rigidcal by"), 0u) << flags[2];
-    EXPECT_NE(flags[2].find("beyond 100 mm (plausibility.max_hand_eye_disagreement_m"), std::string::npos) << flags[2];
+    EXPECT_NE(flags[1].find("beyond 25 mm (plausibility.max_camera_disagreement_m"),
+              std::string::npos)
+        << flags[1];
+    EXPECT_EQ(flags[2].find("hand_eye.X_KC tsai disagrees with the selected rigidcal by"), 0u)
+        << flags[2];
+    EXPECT_NE(flags[2].find("beyond 100 mm (plausibility.max_hand_eye_disagreement_m"),
+              std::string::npos)
+        << flags[2];
   }
   // Wider bounds accept the same file.
   PlausibilityBounds wide;

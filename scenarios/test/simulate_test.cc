@@ -85,7 +85,6 @@ TEST_F(SimulateTest, RenderWritesTheCalibrationView) {
   EXPECT_EQ(dataset::ReadCameraYaml(out / "camera.yaml").width, 640);
 }
 
-
 // The fast mode changes only the camera's measurements: the same seed gives the same true
 // cell, the same touches, ECM readings and truth as the rendered mode, and the dataset says that
 // its camera measurements come from the analytic sensor model.
@@ -105,8 +104,10 @@ TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTrut
   for (size_t j = 0; j < fast.captures.size(); ++j) {
     EXPECT_TRUE(fast.captures[j].X_BkK.isApprox(rendered.captures[j].X_BkK, 0)) << "capture " << j;
     EXPECT_TRUE(fast.captures[j].color_file.empty());
-    EXPECT_TRUE(analytic.captures[j].marker.colour_only.usable) << analytic.captures[j].marker.colour_only.reason;
-    EXPECT_TRUE(analytic.captures[j].marker.depth_plane.usable) << analytic.captures[j].marker.depth_plane.reason;
+    EXPECT_TRUE(analytic.captures[j].marker.colour_only.usable)
+        << analytic.captures[j].marker.colour_only.reason;
+    EXPECT_TRUE(analytic.captures[j].marker.depth_plane.usable)
+        << analytic.captures[j].marker.depth_plane.reason;
   }
   for (const auto& [arm, X_WB] : rendered.truth->X_WB) {
     EXPECT_TRUE(fast.truth->X_WB.at(arm).isApprox(X_WB, 0)) << arm;
@@ -120,11 +121,13 @@ TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTrut
     }
     return std::string("(absent)");
   };
-  for (const char* key : {"predicted.touch_fle_m", "predicted.touch_systematic_m",
-                          "predicted.camera_depth_plane_m", "seed", "config.noise.depth_scale_bias"}) {
+  for (const char* key :
+       {"predicted.touch_fle_m", "predicted.touch_systematic_m", "predicted.camera_depth_plane_m",
+        "seed", "config.noise.depth_scale_bias"}) {
     EXPECT_EQ(value(fast.provenance, key), value(rendered.provenance, key)) << key;
   }
-  EXPECT_NE(value(fast.provenance, "generator").find("analytic sensor model (fast mode)"), std::string::npos);
+  EXPECT_NE(value(fast.provenance, "generator").find("analytic sensor model (fast mode)"),
+            std::string::npos);
   EXPECT_NE(value(fast.provenance, "camera_measurements").find("analytic sensor model (fast mode)"),
             std::string::npos);
   std::filesystem::remove_all(staging);

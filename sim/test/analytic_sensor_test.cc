@@ -161,7 +161,8 @@ TEST(AnalyticSensorTest, TheRenderedCornerErrorFollowsItsMeasuredTerms) {
   }
   for (int k = 0; k < 4; ++k) {
     const CornerFrame frame = CornerFrameOf(true_px, k);
-    EXPECT_NEAR(std::abs(frame.grid_turn_rad), 15 * kRadPerDeg, 1 * kRadPerDeg) << k;  // the perspective's
+    EXPECT_NEAR(std::abs(frame.grid_turn_rad), 15 * kRadPerDeg, 1 * kRadPerDeg)
+        << k;  // the perspective's
     const double expected_tangential =
         -model.corner_turn_amplitude_px * std::sin(4 * frame.grid_turn_rad);
     EXPECT_NEAR(inward[k], model.corner_inward_bias_px, 0.07 * model.corner_inward_sd_px) << k;

@@ -4,7 +4,6 @@
 
 #include <fstream>
 
-
 namespace rigidcal::sim {
 namespace {
 

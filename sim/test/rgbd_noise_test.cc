@@ -156,11 +156,12 @@ RenderedFrame Scene(int width, int height) {
     for (int u = 0; u < width; ++u) {
       const size_t i = static_cast<size_t>(v) * width + u;
       float z = 0.37f + 0.0004f * u + 0.0002f * v;
-      if (u > width / 2) z += 0.05f;                      // a depth step
+      if (u > width / 2) z += 0.05f;                             // a depth step
       if ((u - 10) * (u - 10) + (v - 10) * (v - 10) < 9) z = 0;  // a hole
-      if (u > width - 6) z = 0.3f + 0.02f * u;             // a nearly edge-on strip
+      if (u > width - 6) z = 0.3f + 0.02f * u;                   // a nearly edge-on strip
       frame.depth_m[i] = z;
-      for (int k = 0; k < 3; ++k) frame.rgb[3 * i + k] = static_cast<std::uint8_t>((u * 7 + v * 3 + k * 50) % 256);
+      for (int k = 0; k < 3; ++k)
+        frame.rgb[3 * i + k] = static_cast<std::uint8_t>((u * 7 + v * 3 + k * 50) % 256);
     }
   }
   return frame;
@@ -192,7 +193,8 @@ TEST(RgbdNoiseTest, TheSameKeyGivesTheSameBytesWhateverTheThreadsAndThePath) {
   // pixel of the plane is its depth, scaled, plus RMS_z times that deviate, on the 1 mm grid.
   const size_t i = 40 * 160 + 30;
   const double z = scene.depth_m[i];
-  const double expected = z * (1 + noise.depth_scale_bias) + DepthNoiseRms(noise, z) * NormalDeviate(77, i);
+  const double expected =
+      z * (1 + noise.depth_scale_bias) + DepthNoiseRms(noise, z) * NormalDeviate(77, i);
   EXPECT_NEAR(one.depth_m[i], 1e-3 * std::round(expected * 1e3), 1e-7);
   // Another key, other noise.
   RenderedFrame other = scene;
@@ -228,15 +230,19 @@ TEST(RgbdNoiseTest, TheMasksAreThoseOfThePixelByPixelModel) {
         if (all_valid) {
           auto point = [&](int uu, int vv) {
             const double zz = at(uu, vv);
-            return Eigen::Vector3d((uu - camera.cx) / camera.fx * zz, (vv - camera.cy) / camera.fy * zz, zz);
+            return Eigen::Vector3d((uu - camera.cx) / camera.fx * zz,
+                                   (vv - camera.cy) / camera.fy * zz, zz);
           };
-          const Eigen::Vector3d n = (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
+          const Eigen::Vector3d n =
+              (point(u + 1, v) - point(u - 1, v)).cross(point(u, v + 1) - point(u, v - 1));
           const Eigen::Vector3d ray = point(u, v);
-          if (std::abs(n.dot(ray)) < std::sin(5 * std::numbers::pi / 180) * n.norm() * ray.norm()) invalid = true;
+          if (std::abs(n.dot(ray)) < std::sin(5 * std::numbers::pi / 180) * n.norm() * ray.norm())
+            invalid = true;
         }
       }
       const float expected = z0 <= 0 ? z0 : (invalid ? 0.0f : z0);
-      ASSERT_EQ(frame.depth_m[static_cast<size_t>(v) * W + u], expected) << "pixel " << u << ", " << v;
+      ASSERT_EQ(frame.depth_m[static_cast<size_t>(v) * W + u], expected)
+          << "pixel " << u << ", " << v;
       invalidated += invalid ? 1 : 0;
     }
   }

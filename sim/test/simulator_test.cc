@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/aruco.hpp>
-#include <thread>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "calib/test/testing.h"
 #include "kinematics/inverse_kinematics.h"
@@ -227,7 +227,6 @@ TEST_F(SimulatorTest, TheOperatorPutsTheTrueTipOnTheTrueDot) {
   }
 }
 
-
 // The sweeps run trials in several threads at once, each with its own simulator: model loading is
 // serialised (mujoco_support.cc), and each simulator creates its own OpenGL context in its own
 // thread at its first capture (Mesa's llvmpipe through EGL here). Two simulators capturing in two
@@ -266,7 +265,8 @@ TEST(SimulatorThreadsTest, TwoSimulatorsCaptureInTwoThreadsAsEachDoesAlone) {
     ASSERT_EQ(threaded[k].size(), 2u);
     for (size_t j = 0; j < 2; ++j) {
       EXPECT_EQ(threaded[k][j].rgb, alone[k][j].rgb) << "seed " << 21 + k << " capture " << j;
-      EXPECT_EQ(threaded[k][j].depth_mm, alone[k][j].depth_mm) << "seed " << 21 + k << " capture " << j;
+      EXPECT_EQ(threaded[k][j].depth_mm, alone[k][j].depth_mm)
+          << "seed " << 21 + k << " capture " << j;
     }
   }
   // And the two seeds' cells differ (the test would pass trivially on blank frames otherwise).

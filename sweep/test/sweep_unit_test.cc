@@ -3,12 +3,11 @@
 // refusals. The real trials (the simulator in fast mode, a real kill of the program) are tested in
 // tests/sweep_cli_test.cc.
 #include <gtest/gtest.h>
-
 #include <sched.h>
 
 #include <atomic>
-#include <map>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "calib/test/testing.h"
@@ -177,8 +176,8 @@ class SlurmVariables {
     Set("SLURM_ARRAY_TASK_STEP", step);
   }
   ~SlurmVariables() {
-    for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN",
-                             "SLURM_ARRAY_TASK_STEP"}) {
+    for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT",
+                             "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_STEP"}) {
       unsetenv(name);
     }
   }
@@ -216,7 +215,8 @@ TEST(TrialsTest, SlurmArrayVariablesGiveTheShardOnlyWhenAsked) {
     ExpectInvalid([] { ChooseShard(""); }, "does not guess its part");
   }
   {
-    const SlurmVariables array("4", "4", nullptr);  // --array=0-3 sets MIN=0; without it 0 is assumed
+    const SlurmVariables array("4", "4",
+                               nullptr);  // --array=0-3 sets MIN=0; without it 0 is assumed
     ExpectInvalid([] { ShardFromEnvironment(); }, "part 4 is not in 0..3");
   }
   {
@@ -264,13 +264,16 @@ SweepOptions Options(const fs::path& out, Shard shard = {}, int threads = 2) {
   options.out_dir = out;
   options.shard = shard;
   options.threads = threads;
-  options.runner = [](const SweepConfig& c, const Trial& t, const fs::path&) { return StandInRows(c, t); };
+  options.runner = [](const SweepConfig& c, const Trial& t, const fs::path&) {
+    return StandInRows(c, t);
+  };
   return options;
 }
 
 TEST(RunSweepTest, AWholeSweepEqualsItsThreeShardsMerged) {
   const SweepConfig config = SmallConfig();
-  const fs::path whole = TestTempPath("whole"), parts = TestTempPath("parts"), merged = TestTempPath("merged");
+  const fs::path whole = TestTempPath("whole"), parts = TestTempPath("parts"),
+                 merged = TestTempPath("merged");
   const SweepSummary summary = RunSweep(config, Options(whole));
   EXPECT_EQ(summary.trials, 20);
   EXPECT_EQ(summary.ran, 20);
@@ -284,7 +287,8 @@ TEST(RunSweepTest, AWholeSweepEqualsItsThreeShardsMerged) {
   // One row per trial and method, every trial once.
   const TableContents contents = ReadTable(whole / "rows.csv", ConfigId(config));
   EXPECT_EQ(contents.rows.size(), 40u);
-  EXPECT_EQ(std::set<int>(contents.finished_trials.begin(), contents.finished_trials.end()).size(), 20u);
+  EXPECT_EQ(std::set<int>(contents.finished_trials.begin(), contents.finished_trials.end()).size(),
+            20u);
 }
 
 TEST(RunSweepTest, AnInterruptedSweepResumesWithoutLosingOrRepeatingATrial) {
@@ -381,7 +385,8 @@ TEST(MergeTest, RefusesAFolderOfAnotherSweep) {
       MergeShards({parts}, out);
       ADD_FAILURE() << "merged into " << out;
     } catch (const dataset::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("holds a sweep of another configuration"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("holds a sweep of another configuration"),
+                std::string::npos)
           << e.what();
     }
     for (const auto& [file, text] : files) EXPECT_EQ(Read(file), text) << file;
@@ -416,7 +421,8 @@ TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
   // An unfinished part: drop its last trial's rows.
   const fs::path c = TestTempPath("c");
   fs::create_directories(c);
-  for (const char* name : {"part-000-of-002.csv", "part-000-of-002.yaml", "part-001-of-002.csv", "part-001-of-002.yaml"}) {
+  for (const char* name : {"part-000-of-002.csv", "part-000-of-002.yaml", "part-001-of-002.csv",
+                           "part-001-of-002.yaml"}) {
     fs::copy_file(a / name, c / name);
   }
   std::string text = Read(c / "part-001-of-002.csv");
@@ -434,9 +440,10 @@ TEST(MergeTest, RefusesPartsThatDoNotMakeOneSweep) {
 TEST(RowsTest, AHostileReasonReadsBack) {
   const SweepConfig config = SmallConfig();
   const Trial trial = EnumerateTrials(config)[1];
-  for (const std::string& reason : {std::string("a, b\nc\r\nd"), std::string("tab\tNUL\0x", 9),
-                                   std::string("\x1b[31m red, \x7f"), std::string("Latin-1 \xe9t\xe9 \xc3"),
-                                   std::string("# \"quoted\": 'x' [y] {z}"), std::string(5000, ',')}) {
+  for (const std::string& reason :
+       {std::string("a, b\nc\r\nd"), std::string("tab\tNUL\0x", 9),
+        std::string("\x1b[31m red, \x7f"), std::string("Latin-1 \xe9t\xe9 \xc3"),
+        std::string("# \"quoted\": 'x' [y] {z}"), std::string(5000, ',')}) {
     bench::BenchResult result;
     bench::Method method;
     method.name = method.hand_eye_method = method.arm_method = "rigidcal";
@@ -450,7 +457,8 @@ TEST(RowsTest, AHostileReasonReadsBack) {
     ASSERT_EQ(read.rows.size(), 1u) << dataset::Printable(reason);
     const std::string& written = read.rows[0][ColumnIndex("reason")];
     EXPECT_EQ(written.find_first_of(",\n\r"), std::string::npos);
-    EXPECT_EQ(dataset::YamlSafeText(written), written) << "not UTF-8: " << dataset::Printable(written);
+    EXPECT_EQ(dataset::YamlSafeText(written), written)
+        << "not UTF-8: " << dataset::Printable(written);
     EXPECT_EQ(read.rows[0], rows[0]);
   }
 }

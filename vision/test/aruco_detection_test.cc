@@ -55,7 +55,8 @@ TEST_F(ArucoDetectionTest, CornersAreTheMarkersInOpenCvOrder) {
 TEST_F(ArucoDetectionTest, ColourPoseIsNearTheTruth) {
   const MarkerDetection detection = DetectAt(0.35, 30 * kRadPerDeg);
   ASSERT_TRUE(detection.usable) << detection.reason;
-  EXPECT_TRUE(rigidcal::testing::CompareTransforms(detection.X_CM, X_CW_, 1.0 * kRadPerDeg, 1.5e-3));
+  EXPECT_TRUE(
+      rigidcal::testing::CompareTransforms(detection.X_CM, X_CW_, 1.0 * kRadPerDeg, 1.5e-3));
 }
 
 TEST_F(ArucoDetectionTest, NoMarkerIsNotFound) {
@@ -113,8 +114,8 @@ TEST_F(ArucoDetectionTest, ObliqueMarkerIsTooOblique) {
 }
 
 TEST_F(ArucoDetectionTest, DuplicateMarkerIsAmbiguous) {
-  const RgbdImages frame = testing::RenderBoard(
-      board_, camera_, testing::CameraLookingAtBoard(0.35, 0, 0, 0));
+  const RgbdImages frame =
+      testing::RenderBoard(board_, camera_, testing::CameraLookingAtBoard(0.35, 0, 0, 0));
   // The marker (79 px) with 20 px of white board around it, pasted a second time onto the
   // background at the left.
   cv::Mat twice = frame.color_rgb8.clone();
@@ -150,9 +151,12 @@ TEST(ArucoDictionaryTest, NamesMapToOpenCvsEnum) {
 
 TEST(MarkerCornersTest, OpenCvOrderAndCentre) {
   const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(0.04);
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.col(0), Eigen::Vector3d(-0.02, 0.02, 0), 0));
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.col(2), Eigen::Vector3d(0.02, -0.02, 0), 0));
-  EXPECT_TRUE(rigidcal::testing::CompareMatrices(p_MCorner.rowwise().mean(), Eigen::Vector3d::Zero(), 0));
+  EXPECT_TRUE(
+      rigidcal::testing::CompareMatrices(p_MCorner.col(0), Eigen::Vector3d(-0.02, 0.02, 0), 0));
+  EXPECT_TRUE(
+      rigidcal::testing::CompareMatrices(p_MCorner.col(2), Eigen::Vector3d(0.02, -0.02, 0), 0));
+  EXPECT_TRUE(
+      rigidcal::testing::CompareMatrices(p_MCorner.rowwise().mean(), Eigen::Vector3d::Zero(), 0));
 }
 
 // Where the rendered cell's corner error comes from (docs/fast-mode.md: on MuJoCo's frames every
@@ -179,8 +183,9 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
   camera.distortion = {0, 0, 0, 0, 0};
   Board board;
   cv::Mat bits;  // 6 x 6 cells, the black border included; row 0 is the marker's top (+y in M)
-  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.aruco_dictionary)),
-                        board.marker_id, 6, bits, 1);
+  cv::aruco::drawMarker(
+      cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.aruco_dictionary)),
+      board.marker_id, 6, bits, 1);
   constexpr int kSamples = 16;
   constexpr double kWhite = 245, kBlack = 11;  // the rendered frames' levels
   std::mt19937 rng(3);
@@ -204,8 +209,8 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
         for (int a = 0; a < kSamples; ++a) {
           for (int b = 0; b < kSamples; ++b) {
             // Pixel (u, v) covers [u - 1/2, u + 1/2] x [v - 1/2, v + 1/2] (OpenCV's centres).
-            const Eigen::Vector2d m = cell_of(Eigen::Vector2d(u - 0.5 + (a + 0.5) / kSamples,
-                                                              v - 0.5 + (b + 0.5) / kSamples));
+            const Eigen::Vector2d m = cell_of(
+                Eigen::Vector2d(u - 0.5 + (a + 0.5) / kSamples, v - 0.5 + (b + 0.5) / kSamples));
             const int column = static_cast<int>(std::floor(m.x() + 3)),
                       row = static_cast<int>(std::floor(3 - m.y()));
             const bool black = column >= 0 && column < 6 && row >= 0 && row < 6 &&

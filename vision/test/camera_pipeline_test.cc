@@ -82,19 +82,21 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
               "tilt deg", "range mm", "inpl deg");
   PoseErrors worst_colour, worst_depth;
   for (const Viewpoint& view : kViewpoints) {
-    const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
+    const Eigen::Isometry3d X_CW =
+        testing::CameraLookingAtBoard(view.distance_m, view.tilt_deg * kRadPerDeg,
+                                      view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
     const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW);
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_);
     ASSERT_TRUE(estimate.usable) << estimate.reason;
     const PoseErrors colour = Errors(estimate.marker.detection.X_CM, X_CW, board_);
     const PoseErrors depth = Errors(estimate.X_CW, X_CW, board_);
-    std::printf("%5.2f %5.0f %5.0f %5.0f |              %8.3f %8.3f %8.3f %8.3f |                "
-                "%8.3f %8.3f %8.3f %8.3f\n",
-                view.distance_m, view.tilt_deg, view.azimuth_deg, view.roll_deg,
-                colour.max_point_m * 1e3, colour.tilt_rad / kRadPerDeg, colour.range_m * 1e3,
-                colour.in_plane_rad / kRadPerDeg, depth.max_point_m * 1e3, depth.tilt_rad / kRadPerDeg,
-                depth.range_m * 1e3, depth.in_plane_rad / kRadPerDeg);
+    std::printf(
+        "%5.2f %5.0f %5.0f %5.0f |              %8.3f %8.3f %8.3f %8.3f |                "
+        "%8.3f %8.3f %8.3f %8.3f\n",
+        view.distance_m, view.tilt_deg, view.azimuth_deg, view.roll_deg, colour.max_point_m * 1e3,
+        colour.tilt_rad / kRadPerDeg, colour.range_m * 1e3, colour.in_plane_rad / kRadPerDeg,
+        depth.max_point_m * 1e3, depth.tilt_rad / kRadPerDeg, depth.range_m * 1e3,
+        depth.in_plane_rad / kRadPerDeg);
     EXPECT_LT(depth.max_point_m, 0.5e-3) << view.distance_m << " " << view.tilt_deg;
     // The depth plane is fitted to 40000 to 90000 points quantised to 1 mm. Were the rounding
     // errors independent its tilt would be good to 0.29 mm / (sqrt(40000) x 25 mm) = 0.003 degrees
@@ -105,7 +107,8 @@ TEST_F(CameraPipelineTest, RecoversTheCameraPoseWithinHalfAMillimetre) {
     EXPECT_LT(depth.tilt_rad, 0.05 * kRadPerDeg);
     EXPECT_LT(std::abs(depth.range_m), 0.05e-3);
     // X_CW by Step 1's construction is the aligned marker pose (M = W on this board).
-    EXPECT_TRUE(rigidcal::testing::CompareTransforms(estimate.X_CW, estimate.marker.X_CM, 1e-9, 1e-9));
+    EXPECT_TRUE(
+        rigidcal::testing::CompareTransforms(estimate.X_CW, estimate.marker.X_CM, 1e-9, 1e-9));
     for (PoseErrors* worst : {&worst_colour, &worst_depth}) {
       const PoseErrors& e = worst == &worst_colour ? colour : depth;
       worst->max_point_m = std::max(worst->max_point_m, e.max_point_m);
@@ -132,8 +135,9 @@ TEST_F(CameraPipelineTest, ContourRefinementAlsoRecoversTheCameraPose) {
   options.detection.corner_refinement = CornerRefinement::kContour;
   for (size_t i = 1; i < kViewpoints.size(); i += 3) {
     const Viewpoint& view = kViewpoints[i];
-    const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
+    const Eigen::Isometry3d X_CW =
+        testing::CameraLookingAtBoard(view.distance_m, view.tilt_deg * kRadPerDeg,
+                                      view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
     const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW);
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_, options);
     ASSERT_TRUE(estimate.usable) << estimate.reason;
@@ -148,8 +152,9 @@ TEST_F(CameraPipelineTest, ContourRefinementAlsoRecoversTheCameraPose) {
 // 0.02 mm (about 6 sigma of the larger term) of the noise-free one.
 TEST_F(CameraPipelineTest, D435DepthNoiseChangesTheEstimateByMicrometres) {
   for (const Viewpoint& view : {Viewpoint{0.35, 25, 40, 10}, Viewpoint{0.42, 40, 220, -20}}) {
-    const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-        view.distance_m, view.tilt_deg * kRadPerDeg, view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
+    const Eigen::Isometry3d X_CW =
+        testing::CameraLookingAtBoard(view.distance_m, view.tilt_deg * kRadPerDeg,
+                                      view.azimuth_deg * kRadPerDeg, view.roll_deg * kRadPerDeg);
     testing::SyntheticBoardOptions options;
     const RgbdImages clean = testing::RenderBoard(board_, camera_, X_CW, options);
     const CameraEstimate reference = EstimateCameraFromRgbd(clean, camera_, board_);
@@ -177,8 +182,9 @@ TEST_F(CameraPipelineTest, D435DepthNoiseChangesTheEstimateByMicrometres) {
 TEST_F(CameraPipelineTest, DistortionInTheIntrinsicsIsUsed) {
   CameraIntrinsics camera = camera_;
   camera.distortion = {0.08, -0.15, 0.0005, -0.0003, 0.05};
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(
-      0.35, 30 * kRadPerDeg, 60 * kRadPerDeg, 0, Eigen::Vector3d(0.03, -0.02, 0));  // off the image centre
+  const Eigen::Isometry3d X_CW =
+      testing::CameraLookingAtBoard(0.35, 30 * kRadPerDeg, 60 * kRadPerDeg, 0,
+                                    Eigen::Vector3d(0.03, -0.02, 0));  // off the image centre
   const RgbdImages frame = testing::RenderBoard(board_, camera, X_CW);
   const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera, board_);
   ASSERT_TRUE(estimate.usable) << estimate.reason;
@@ -190,7 +196,8 @@ TEST_F(CameraPipelineTest, DistortionInTheIntrinsicsIsUsed) {
 // range (MarkerCentre::kColourRange) leaves only the colour range error (up to 1.6 mm in the
 // viewpoints above) while the plane's normal is unaffected by a scale about the camera centre.
 TEST_F(CameraPipelineTest, DepthScaleBiasMovesTheMethodsCentreButNotTheColourRange) {
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 40 * kRadPerDeg, 0);
+  const Eigen::Isometry3d X_CW =
+      testing::CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 40 * kRadPerDeg, 0);
   testing::SyntheticBoardOptions options;
   options.depth_scale = 1.02;
   const RgbdImages frame = testing::RenderBoard(board_, camera_, X_CW, options);
@@ -202,13 +209,15 @@ TEST_F(CameraPipelineTest, DepthScaleBiasMovesTheMethodsCentreButNotTheColourRan
   ASSERT_TRUE(colour_range.usable) << colour_range.reason;
   const PoseErrors plane_errors = Errors(on_plane.X_CW, X_CW, board_);
   const PoseErrors colour_errors = Errors(colour_range.X_CW, X_CW, board_);
-  std::printf("2%% depth scale bias: centre on the depth plane: range %.2f mm, max %.2f mm; colour "
-              "range: range %.2f mm, max %.2f mm\n",
-              plane_errors.range_m * 1e3, plane_errors.max_point_m * 1e3,
-              colour_errors.range_m * 1e3, colour_errors.max_point_m * 1e3);
+  std::printf(
+      "2%% depth scale bias: centre on the depth plane: range %.2f mm, max %.2f mm; colour "
+      "range: range %.2f mm, max %.2f mm\n",
+      plane_errors.range_m * 1e3, plane_errors.max_point_m * 1e3, colour_errors.range_m * 1e3,
+      colour_errors.max_point_m * 1e3);
   EXPECT_NEAR(plane_errors.range_m, 0.02 * 0.35, 0.5e-3);
   EXPECT_LT(std::abs(colour_errors.range_m), 1.5e-3);
-  EXPECT_LT(colour_errors.tilt_rad, 0.05 * kRadPerDeg);  // the quantisation bias of the tilt test above
+  EXPECT_LT(colour_errors.tilt_rad,
+            0.05 * kRadPerDeg);  // the quantisation bias of the tilt test above
 }
 
 // For the AX = XB baselines: the colour-only pose needs no depth and is the detector's; the
@@ -230,15 +239,16 @@ TEST_F(CameraPipelineTest, MarkerPoseForHandEyeBaselines) {
   EXPECT_TRUE(rigidcal::testing::CompareTransforms(colour.X_CM, aligned.detection.X_CM, 0, 0));
   EXPECT_EQ(MarkerPoseSourceName(colour.source), "colour-only");
   // The camera estimate from the colour-only pose is the comparison row.
-  const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board_, {},
-                                                         MarkerPoseSource::kColourOnly);
+  const CameraEstimate estimate =
+      EstimateCameraFromRgbd(frame, camera_, board_, {}, MarkerPoseSource::kColourOnly);
   ASSERT_TRUE(estimate.usable) << estimate.reason;
   EXPECT_LT(Errors(estimate.X_CW, X_CW, board_).max_point_m, 3e-3);
 }
 
 // Every bad input is a result with a reason, never an exception and never a silent estimate.
 TEST_F(CameraPipelineTest, BadInputsAreUnusableWithTheReason) {
-  const Eigen::Isometry3d X_CW = testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 30 * kRadPerDeg, 0);
+  const Eigen::Isometry3d X_CW =
+      testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 30 * kRadPerDeg, 0);
   const RgbdImages good = testing::RenderBoard(board_, camera_, X_CW);
   auto reason_for = [&](const RgbdImages& frame, const Board& board) {
     const CameraEstimate estimate = EstimateCameraFromRgbd(frame, camera_, board);
@@ -277,17 +287,18 @@ TEST_F(CameraPipelineTest, BadInputsAreUnusableWithTheReason) {
   good.depth_mm.convertTo(frame.depth_mm, CV_32F);
   EXPECT_TRUE(Contains(reason_for(frame, board_), "32-bit float"));
   // Too small and too oblique come through from the detector.
-  const RgbdImages far = testing::RenderBoard(board_, camera_,
-                                             testing::CameraLookingAtBoard(1.0, 10 * kRadPerDeg, 0, 0));
+  const RgbdImages far = testing::RenderBoard(
+      board_, camera_, testing::CameraLookingAtBoard(1.0, 10 * kRadPerDeg, 0, 0));
   EXPECT_TRUE(Contains(reason_for(far, board_), "too small"));
   const RgbdImages oblique = testing::RenderBoard(
-      board_, camera_, testing::CameraLookingAtBoard(0.3, 68 * kRadPerDeg, 20 * kRadPerDeg, 5 * kRadPerDeg));
+      board_, camera_,
+      testing::CameraLookingAtBoard(0.3, 68 * kRadPerDeg, 20 * kRadPerDeg, 5 * kRadPerDeg));
   EXPECT_TRUE(Contains(reason_for(oblique, board_), "too obliquely"));
 }
 
 TEST_F(CameraPipelineTest, InvalidBoardOrIntrinsicsThrow) {
-  const RgbdImages frame = testing::RenderBoard(board_, camera_,
-                                               testing::CameraLookingAtBoard(0.35, 0, 0, 0));
+  const RgbdImages frame =
+      testing::RenderBoard(board_, camera_, testing::CameraLookingAtBoard(0.35, 0, 0, 0));
   Board bad = board_;
   bad.dot_radius_m = 0;
   EXPECT_THROW(EstimateCameraFromRgbd(frame, camera_, bad), std::invalid_argument);
@@ -300,9 +311,9 @@ TEST_F(CameraPipelineTest, DescriptionHasEveryDiagnostic) {
   const RgbdImages frame = testing::RenderBoard(
       board_, camera_, testing::CameraLookingAtBoard(0.35, 20 * kRadPerDeg, 0, 0));
   const std::string text = DescribeEstimate(EstimateCameraFromRgbd(frame, camera_, board_));
-  for (const char* fragment : {"usable", "marker: found", "ids seen [0]", "reprojection RMS",
-                               "valid fraction", "inliers", "RMS", "depth correction", " mm",
-                               " deg", "X_CW"}) {
+  for (const char* fragment :
+       {"usable", "marker: found", "ids seen [0]", "reprojection RMS", "valid fraction", "inliers",
+        "RMS", "depth correction", " mm", " deg", "X_CW"}) {
     EXPECT_TRUE(Contains(text, fragment)) << fragment << " not in\n" << text;
   }
   RgbdImages blank = frame;

@@ -12,7 +12,8 @@ namespace {
 
 TEST(CharucoDetectionTest, TheTargetsCornersAreOpenCvsChessboardCorners) {
   const CharucoTarget target;
-  EXPECT_TRUE(testing::CompareMatrices(target.CornersInTarget(), OpenCvCharucoCorners(target), 1e-7));
+  EXPECT_TRUE(
+      testing::CompareMatrices(target.CornersInTarget(), OpenCvCharucoCorners(target), 1e-7));
   CharucoTarget odd;
   odd.squares_x = 5;
   odd.squares_y = 7;

@@ -30,8 +30,9 @@ TEST(AlignPoseOnPlaneTest, CentreOnRayAndPlaneNormalAsZAndXProjected) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
-    X_CM.linear() = rigidcal::testing::RandomRotationByAngle(rng, 0.5) *
-                    Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X_CM.linear() =
+        rigidcal::testing::RandomRotationByAngle(rng, 0.5) *
+        Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
     X_CM.translation() = Eigen::Vector3d(0.03, -0.02, 0.4);
     const Eigen::Vector3d p_CP(0.01, 0.0, 0.41);
     Eigen::Vector3d n_C = Eigen::Vector3d(0.1, -0.2, 1.0).normalized();
@@ -44,8 +45,8 @@ TEST(AlignPoseOnPlaneTest, CentreOnRayAndPlaneNormalAsZAndXProjected) {
     EXPECT_NEAR(std::abs(z.dot(n_C)), 1, 1e-15);
     EXPECT_LT(z.dot(p), 0);  // faces the camera
     const Eigen::Vector3d x_old = X_CM.linear().col(0);
-    EXPECT_TRUE(rigidcal::testing::CompareMatrices(
-        X_CM_aligned.linear().col(0), (x_old - x_old.dot(z) * z).normalized(), 1e-15));
+    EXPECT_TRUE(rigidcal::testing::CompareMatrices(X_CM_aligned.linear().col(0),
+                                                   (x_old - x_old.dot(z) * z).normalized(), 1e-15));
     EXPECT_NEAR(X_CM_aligned.linear().determinant(), 1, 1e-12);
   }
 }
@@ -68,7 +69,8 @@ class DepthAlignmentTest : public ::testing::Test {
 // 4 mm of the colour pose to round-off (the plane is fitted to 80000 exact points; 1e-9).
 TEST_F(DepthAlignmentTest, ExactPlaneRemovesTiltAndRangeErrors) {
   const Eigen::Isometry3d X_CM_colour = Perturbed(X_CW_, 3 * kRadPerDeg, 4e-3, 0);
-  const DepthAlignment alignment = AlignMarkerOnDepth(Render().depth_mm, camera_, board_, X_CM_colour);
+  const DepthAlignment alignment =
+      AlignMarkerOnDepth(Render().depth_mm, camera_, board_, X_CM_colour);
   ASSERT_TRUE(alignment.usable) << alignment.reason;
   // The centre moves along the colour ray, which misses the true centre by 4 mm x tan(0) = 0 here
   // (the range error is along the true ray); the tilt is removed about the marker's x axis, so x
@@ -167,9 +169,9 @@ TEST_F(DepthAlignmentTest, RegionMaskIsTheProjectedCircle) {
 }
 
 TEST_F(DepthAlignmentTest, PreconditionsThrow) {
-  EXPECT_THROW(AlignMarkerOnDepth(cv::Mat(camera_.height, camera_.width, CV_8UC1), camera_, board_,
-                                  X_CW_),
-               std::invalid_argument);
+  EXPECT_THROW(
+      AlignMarkerOnDepth(cv::Mat(camera_.height, camera_.width, CV_8UC1), camera_, board_, X_CW_),
+      std::invalid_argument);
   EXPECT_THROW(AlignMarkerOnDepth(cv::Mat(10, 10, CV_16UC1), camera_, board_, X_CW_),
                std::invalid_argument);
 }

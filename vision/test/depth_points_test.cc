@@ -66,8 +66,8 @@ TEST(DepthToPointsTest, OrganisedPointsAreTheSamePointsInFloat) {
   // pixel is DepthToPoints's (double) to float's resolution (6e-8 relative, 3e-8 m at 0.5 m; the
   // bound adds the rays' own float rounding), and its invalid pixels are zero.
   const CameraIntrinsics camera = testing::D435ColourCamera();
-  const RgbdImages frame = testing::RenderBoard(Board{}, camera,
-                                               testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
+  const RgbdImages frame =
+      testing::RenderBoard(Board{}, camera, testing::CameraLookingAtBoard(0.37, 0.2, 0.5, 0.3));
   const Eigen::Matrix3Xd p_CQ = DepthToPoints(frame.depth_mm, camera);
   OrganisedPoints points;
   DepthToOrganisedPoints(frame.depth_mm, camera, points);
@@ -92,8 +92,9 @@ TEST(DepthToPointsTest, OrganisedPointsRefuseDistortionAndWrongImages) {
   CameraIntrinsics camera = testing::D435ColourCamera();
   OrganisedPoints points;
   points.width = 7;
-  EXPECT_THROW(DepthToOrganisedPoints(cv::Mat(camera.height, camera.width, CV_8UC1), camera, points),
-               std::invalid_argument);
+  EXPECT_THROW(
+      DepthToOrganisedPoints(cv::Mat(camera.height, camera.width, CV_8UC1), camera, points),
+      std::invalid_argument);
   EXPECT_THROW(DepthToOrganisedPoints(cv::Mat(480, 640, CV_16UC1), camera, points),
                std::invalid_argument);
   camera.distortion = {0.05, -0.1, 0.001, -0.0005, 0.02};

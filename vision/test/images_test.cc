@@ -92,7 +92,8 @@ TEST_F(ImagesTest, MissingFileIsNamed) {
   ExpectImageError([&] { ReadColorPng(file, camera_); }, file, "does not exist");
   ExpectImageError([&] { ReadDepthPng(file, camera_); }, file, "does not exist");
   WriteColorPng(folder_ / "c.png", ColourImage());
-  ExpectImageError([&] { ReadRgbdImages(folder_ / "c.png", file, camera_); }, file, "does not exist");
+  ExpectImageError([&] { ReadRgbdImages(folder_ / "c.png", file, camera_); }, file,
+                   "does not exist");
 }
 
 TEST_F(ImagesTest, UnreadableFileIsNamed) {
@@ -125,7 +126,8 @@ TEST_F(ImagesTest, WrongEncodingIsNamed) {
   cv::imwrite(deep.string(), cv::Mat(camera_.height, camera_.width, CV_16UC3, cv::Scalar(1, 2, 3)));
   ExpectImageError([&] { ReadColorPng(deep, camera_); }, deep, "16-bit 3-channel");
   const fs::path alpha = folder_ / "alpha.png";
-  cv::imwrite(alpha.string(), cv::Mat(camera_.height, camera_.width, CV_8UC4, cv::Scalar(1, 2, 3, 4)));
+  cv::imwrite(alpha.string(),
+              cv::Mat(camera_.height, camera_.width, CV_8UC4, cv::Scalar(1, 2, 3, 4)));
   ExpectImageError([&] { ReadColorPng(alpha, camera_); }, alpha, "8-bit 4-channel");
   // 8-bit depth (a depth image saved through an 8-bit viewer), colour saved as depth.
   const fs::path depth8 = folder_ / "depth8.png";

@@ -38,7 +38,8 @@ TEST(FitTorusCentre, ExactPointsOfTheUpperTubeGiveTheCentre) {
   Eigen::Matrix3Xd points(3, 400);
   for (int i = 0; i < 400; ++i) {
     const double a = 2 * std::numbers::pi * i / 400.0;
-    const double b = std::numbers::pi * ((i * 7) % 100) / 100.0 - std::numbers::pi / 2;  // upper half
+    const double b =
+        std::numbers::pi * ((i * 7) % 100) / 100.0 - std::numbers::pi / 2;  // upper half
     const Eigen::Vector3d radial = std::cos(a) * u + std::sin(a) * v;
     points.col(i) = centre + (R + r * std::sin(b)) * radial + r * std::cos(b) * axis;
   }
@@ -102,13 +103,16 @@ struct Scene {
         }
         const Eigen::Vector3d p_C = X_WC.inverse() * (X_WC.translation() + s * ray_W);
         const size_t i = static_cast<size_t>(v * camera.width + u);
-        frame.depth_mm.ptr<std::uint16_t>()[i] = static_cast<std::uint16_t>(std::lround(p_C.z() * 1e3));
+        frame.depth_mm.ptr<std::uint16_t>()[i] =
+            static_cast<std::uint16_t>(std::lround(p_C.z() * 1e3));
         if (metric_depth) frame.depth_m.ptr<float>()[i] = static_cast<float>(p_C.z());
         const std::array<std::uint8_t, 3> colour =
             what == 0 ? std::array<std::uint8_t, 3>{240, 240, 235}
                       : (ring ? std::array<std::uint8_t, 3>{242, 89, 25}
                               : std::array<std::uint8_t, 3>{25, 217, 51});
-        for (int c = 0; c < 3; ++c) frame.color_rgb8.ptr<std::uint8_t>()[3 * i + static_cast<size_t>(c)] = colour[static_cast<size_t>(c)];
+        for (int c = 0; c < 3; ++c)
+          frame.color_rgb8.ptr<std::uint8_t>()[3 * i + static_cast<size_t>(c)] =
+              colour[static_cast<size_t>(c)];
       }
     }
     return frame;
@@ -146,7 +150,8 @@ TEST(FindTipMarkerAtCentroid, OnExactDepthFindsTheCentreToAFractionOfAPixel) {
   scene.ring = false;
   scene.sphere_radius = 0.005;
   scene.metric_depth = true;
-  const TipMarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
+  const TipMarkerDetection found =
+      FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_EQ(found.points, 1);
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.05e-3);
@@ -158,7 +163,8 @@ TEST(FindTipMarkerAtCentroid, OnMillimetreDepthIsOffByAtMostHalfAQuantum) {
   Scene scene;
   scene.ring = false;
   scene.sphere_radius = 0.005;
-  const TipMarkerDetection found = FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
+  const TipMarkerDetection found =
+      FindTipMarkerAtCentroid(scene.Render(), scene.camera, scene.sphere_radius);
   ASSERT_TRUE(found.found) << found.reason;
   EXPECT_LT((scene.X_WC * found.p_C - scene.sphere_centre_W).norm(), 0.5e-3 + 0.05e-3);
 }

@@ -43,7 +43,8 @@ TEST_F(ReportImageTest, DrawsTheDotsMarkerAndAxesWhereTheyProject) {
   for (Eigen::Index i = 0; i < p_CD.cols(); ++i) {
     // The ring (radius 7 px, 2 px wide) passes 7 px left of the dot's centre.
     const Eigen::Vector2d centre = ProjectToPixel(camera_, p_CD.col(i));
-    EXPECT_EQ(At(report, centre + Eigen::Vector2d(-7, 0)), cv::Vec3b(255, 0, 255)) << "dot " << i + 1;
+    EXPECT_EQ(At(report, centre + Eigen::Vector2d(-7, 0)), cv::Vec3b(255, 0, 255))
+        << "dot " << i + 1;
     // ... and the dot itself is left as it was (black), but for dot 1, where W's x axis ends.
     if (i > 0) {
       EXPECT_LT(At(report, centre)[0], 40) << "dot " << i + 1;

@@ -46,8 +46,8 @@ CameraIntrinsics D435ColourCamera() {
 cv::Mat MakeBoardTexture(const Board& board, const SyntheticBoardOptions& options) {
   const int n = TexturePixels(options);
   const double res = options.texture_resolution_m;
-  cv::Mat texture(n, n, CV_8UC3, cv::Scalar(options.board_rgb[0], options.board_rgb[1],
-                                            options.board_rgb[2]));
+  cv::Mat texture(n, n, CV_8UC3,
+                  cv::Scalar(options.board_rgb[0], options.board_rgb[1], options.board_rgb[2]));
   const double centre = (n - 1) / 2.0;
   auto pixel_of = [&](double x_m, double y_m) {
     return cv::Point2d(centre + x_m / res, centre - y_m / res);
@@ -66,8 +66,9 @@ cv::Mat MakeBoardTexture(const Board& board, const SyntheticBoardOptions& option
     const int id = options.drawn_marker_id < 0 ? board.marker_id : options.drawn_marker_id;
     const int side = static_cast<int>(std::lround(board.marker_size_m / res));
     if ((n - side) % 2 != 0) {
-      throw std::invalid_argument("MakeBoardTexture: board and marker sides in texture pixels must "
-                                  "have the same parity, so that the marker is centred exactly");
+      throw std::invalid_argument(
+          "MakeBoardTexture: board and marker sides in texture pixels must "
+          "have the same parity, so that the marker is centred exactly");
     }
     cv::Mat marker;
     cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary)), id,
@@ -103,7 +104,7 @@ Eigen::Isometry3d CameraLookingAtBoard(double distance_m, double tilt_rad, doubl
 }
 
 RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
-                      const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options) {
+                       const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options) {
   const cv::Mat texture = MakeBoardTexture(board, options);
   const int n = texture.cols;
   const double res = options.texture_resolution_m, centre = (n - 1) / 2.0;

@@ -30,7 +30,7 @@ struct SyntheticBoardOptions {
   double dot_disc_radius_m = 0.003;    ///< Printed dots' radius.
   cv::Vec3b board_rgb{255, 255, 255};
   cv::Vec3b background_rgb{40, 90, 150};  ///< Not grey, so that a channel swap shows.
-  int supersampling = 3;               ///< Rays per pixel along each axis for the colour image.
+  int supersampling = 3;                  ///< Rays per pixel along each axis for the colour image.
   /// The marker drawn: id and dictionary; negative / empty means the board's own. No marker at all
   /// when draw_marker is false.
   int drawn_marker_id = -1;
@@ -38,10 +38,10 @@ struct SyntheticBoardOptions {
   bool draw_marker = true;
   /// Depth range of the sensor: D435 minimum range f B / 126 = 0.25 m at 1280 x 720 (facts.md).
   double depth_min_m = 0.25, depth_max_m = 3.0;
-  double depth_scale = 1.0;        ///< Multiplies the true depth (the D435's scale bias).
-  bool depth_noise = false;        ///< Gaussian noise of `noise` (before quantisation).
+  double depth_scale = 1.0;  ///< Multiplies the true depth (the D435's scale bias).
+  bool depth_noise = false;  ///< Gaussian noise of `noise` (before quantisation).
   DepthNoiseModel noise;
-  unsigned seed = 1;               ///< For the depth noise.
+  unsigned seed = 1;  ///< For the depth noise.
 };
 
 /// The D435 colour camera at 1280 x 720 with fx = fy = 920 px (facts.md), principal point at the
@@ -61,6 +61,6 @@ Eigen::Isometry3d CameraLookingAtBoard(double distance_m, double tilt_rad, doubl
 
 /// Renders the RGB-D pair the camera `camera` at X_CW sees (see the file comment).
 RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
-                      const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options = {});
+                       const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options = {});
 
 }  // namespace rigidcal::vision::testing

@@ -11,7 +11,8 @@ namespace rigidcal::vision::testing {
 namespace {
 
 TEST(SyntheticRgbdTest, CameraLooksAtTheTargetFromTheDistance) {
-  const Eigen::Isometry3d X_CW = CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 30 * kRadPerDeg, 10 * kRadPerDeg);
+  const Eigen::Isometry3d X_CW =
+      CameraLookingAtBoard(0.35, 25 * kRadPerDeg, 30 * kRadPerDeg, 10 * kRadPerDeg);
   EXPECT_TRUE(rigidcal::testing::CompareMatrices(X_CW * Eigen::Vector3d::Zero(),
                                                  Eigen::Vector3d(0, 0, 0.35), 1e-12));
   // The camera is above the board (W z towards the camera) and its axis is tilted by 25 degrees.

@@ -60,8 +60,8 @@ TEST(OpenCvHandEyeRcmTest, RcmMotionsAreSolvedByFiveMethodsAndRefusedByAndreffAn
   const int trials = 50;
   for (int trial = 0; trial < trials; ++trial) {
     const Eigen::Isometry3d X_KC = testing::RandomTransform(rng, 0.1);
-    const HandEyeMotions motions =
-        testing::MakeHandEyeMotions(rng, 5, X_KC, testing::RandomTransform(rng, 0.3), 30 * kRadPerDeg);
+    const HandEyeMotions motions = testing::MakeHandEyeMotions(
+        rng, 5, X_KC, testing::RandomTransform(rng, 0.3), 30 * kRadPerDeg);
     for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
       const HandEyeEstimate estimate = SolveHandEyeOpenCv(motions, method);
       if (!estimate.summary.usable) {
@@ -102,8 +102,9 @@ TEST(OpenCvHandEyeLargeMotionTest, OpenCvTsaiIsRefusedWhereTheProjectsTsaiIsRigh
 
 TEST(OpenCvHandEyeDegenerateTest, DegenerateMotionsAreRefusedBeforeOpenCvRuns) {
   std::mt19937 rng(17);
-  const HandEyeMotions two = testing::MakeHandEyeMotions(
-      rng, 2, testing::RandomTransform(rng, 0.1), testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
+  const HandEyeMotions two =
+      testing::MakeHandEyeMotions(rng, 2, testing::RandomTransform(rng, 0.1),
+                                  testing::RandomTransform(rng, 0.3), 20 * kRadPerDeg);
   for (OpenCvHandEyeMethod method : AllOpenCvHandEyeMethods()) {
     const HandEyeEstimate estimate = SolveHandEyeOpenCv(two, method);
     EXPECT_FALSE(estimate.summary.usable);

@@ -12,21 +12,25 @@ namespace {
 
 // This test is C++17 like the code it tests (ROS 1's headers), so calib/test/testing.h (C++20)
 // is not available: its two comparisons, in miniature, printing both values.
-::testing::AssertionResult Near(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tolerance) {
+::testing::AssertionResult Near(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                double tolerance) {
   if (a.rows() == b.rows() && a.cols() == b.cols() && (a - b).cwiseAbs().maxCoeff() <= tolerance) {
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure() << "\n" << a << "\nvs\n" << b << "\ntolerance " << tolerance;
 }
 
-::testing::AssertionResult NearTransform(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
+::testing::AssertionResult NearTransform(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                         double tolerance) {
   return Near(a.matrix(), b.matrix(), tolerance);
 }
 
 Eigen::Isometry3d RandomTransform(std::mt19937& rng) {
   std::normal_distribution<double> gauss(0, 1);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng)).normalized().toRotationMatrix();
+  X.linear() = Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng))
+                   .normalized()
+                   .toRotationMatrix();
   X.translation() = 0.3 * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
   return X;
 }
@@ -66,7 +70,8 @@ TEST(ConversionsTest, ImagesKeepTheTopRowFirstAndHonourStepAndEncoding) {
   bgr.data.assign(bgr.step * height, 0);
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u)
-      for (int c = 0; c < 3; ++c) bgr.data[v * bgr.step + 3 * u + (2 - c)] = rgb[(v * width + u) * 3 + c];
+      for (int c = 0; c < 3; ++c)
+        bgr.data[v * bgr.step + 3 * u + (2 - c)] = rgb[(v * width + u) * 3 + c];
   EXPECT_EQ(Rgb8FromImageMsg(bgr), rgb);
 
   std::vector<std::uint16_t> depth_mm = {0, 370, 65535, 1, 2, 1000};

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <numbers>
 
 #include "calib/test/testing.h"
@@ -40,7 +40,8 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
     EXPECT_EQ(loaded.arms[i].name, defaults.arms[i].name);
     EXPECT_EQ(loaded.arms[i].prefix, defaults.arms[i].prefix);
     EXPECT_EQ(loaded.arms[i].cp_topic, defaults.arms[i].cp_topic);
-    EXPECT_EQ(loaded.arms[i].cp_topic, "local/measured_cp") << "relative to the RCM whatever the console's base frame";
+    EXPECT_EQ(loaded.arms[i].cp_topic, "local/measured_cp")
+        << "relative to the RCM whatever the console's base frame";
     EXPECT_EQ(loaded.arms[i].measured_cp_type, defaults.arms[i].measured_cp_type);
     EXPECT_EQ(loaded.arms[i].require_operating_state, defaults.arms[i].require_operating_state);
   }
@@ -61,10 +62,12 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
     EXPECT_NEAR(other.max_revolute_speed_rad_s, envelope.max_revolute_speed_rad_s, 1e-12) << arm;
     EXPECT_NEAR(other.max_tip_speed_m_s, envelope.max_tip_speed_m_s, 1e-12) << arm;
   }
-  EXPECT_TRUE(testing::CompareMatrices(loaded.ecm_calibration_jp, defaults.ecm_calibration_jp, 1e-12));
+  EXPECT_TRUE(
+      testing::CompareMatrices(loaded.ecm_calibration_jp, defaults.ecm_calibration_jp, 1e-12));
   ASSERT_EQ(loaded.ecm_further_jp.size(), defaults.ecm_further_jp.size());
   for (size_t j = 0; j < loaded.ecm_further_jp.size(); ++j) {
-    EXPECT_TRUE(testing::CompareMatrices(loaded.ecm_further_jp[j], defaults.ecm_further_jp[j], 1e-12));
+    EXPECT_TRUE(
+        testing::CompareMatrices(loaded.ecm_further_jp[j], defaults.ecm_further_jp[j], 1e-12));
   }
   EXPECT_TRUE(testing::CompareTransforms(loaded.X_K0A, defaults.X_K0A, 0, 1e-12));
   EXPECT_EQ(loaded.endoscope, defaults.endoscope);
@@ -74,9 +77,9 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
 }
 
 TEST(RecordConfigTest, UnitsAreConvertedAtTheBoundary) {
-  const RecordConfig config = LoadRecordConfig(Write(
-      "procedure:\n  ecm_calibration_jp: [0.1, 0, 0.02, 0]\n"
-      "timing: {still_position_mm: 0.3, still_rotation_deg: 1}\n"));
+  const RecordConfig config =
+      LoadRecordConfig(Write("procedure:\n  ecm_calibration_jp: [0.1, 0, 0.02, 0]\n"
+                             "timing: {still_position_mm: 0.3, still_rotation_deg: 1}\n"));
   EXPECT_NEAR(config.ecm_calibration_jp[0], 0.1, 1e-12);
   EXPECT_NEAR(config.ecm_calibration_jp[2], 0.020, 1e-12);
   EXPECT_NEAR(config.timing.still_position_m, 3e-4, 1e-12);
@@ -88,28 +91,40 @@ TEST(RecordConfigTest, UnitsAreConvertedAtTheBoundary) {
 // in the tip frame of a 30 degree up scope (K = K0 Rx(-30 deg)), and the ECM model follows.
 TEST(RecordConfigTest, TheEndoscopeTypeSetsTheTipFrameOfTheAdapter) {
   EXPECT_THROW(AdapterInEcmTip(DefaultRecordConfig()), std::invalid_argument);
-  const RecordConfig up = LoadRecordConfig(Write("endoscope: 30_up\nadapter: {p_KA_m: [0, 0, 0.04]}\n"));
+  const RecordConfig up =
+      LoadRecordConfig(Write("endoscope: 30_up\nadapter: {p_KA_m: [0, 0, 0.04]}\n"));
   ASSERT_EQ(up.endoscope, kinematics::EndoscopeType::kUp30);
-  EXPECT_TRUE(testing::CompareMatrices(AdapterInEcmTip(up).translation(), Eigen::Vector3d(0, -0.02, 0.04 * std::sqrt(3.0) / 2), 1e-15));
+  EXPECT_TRUE(testing::CompareMatrices(AdapterInEcmTip(up).translation(),
+                                       Eigen::Vector3d(0, -0.02, 0.04 * std::sqrt(3.0) / 2),
+                                       1e-15));
   const RecordConfig straight = LoadRecordConfig(Write("endoscope: straight\n"));
   EXPECT_TRUE(testing::CompareTransforms(AdapterInEcmTip(straight), straight.X_K0A, 0, 0));
   // The model's tip with the same joints: A is where it was, whichever frame it is written in.
   Eigen::VectorXd q(4);
   q << 0.1, -0.2, 0.03, 0.3;
-  const Eigen::Vector3d p_B_up = kinematics::ForwardKinematics(NominalModelOf("ECM", *up.endoscope), q) * AdapterInEcmTip(up).translation();
-  const Eigen::Vector3d p_B_straight = kinematics::ForwardKinematics(NominalModelOf("ECM"), q) * up.X_K0A.translation();
+  const Eigen::Vector3d p_B_up =
+      kinematics::ForwardKinematics(NominalModelOf("ECM", *up.endoscope), q) *
+      AdapterInEcmTip(up).translation();
+  const Eigen::Vector3d p_B_straight =
+      kinematics::ForwardKinematics(NominalModelOf("ECM"), q) * up.X_K0A.translation();
   EXPECT_TRUE(testing::CompareMatrices(p_B_up, p_B_straight, 1e-15));
-  EXPECT_NE(ErrorOf("endoscope: 45_left\n").find("endoscope: '45_left': expected straight, 30_up or 30_down"), std::string::npos);
+  EXPECT_NE(ErrorOf("endoscope: 45_left\n")
+                .find("endoscope: '45_left': expected straight, 30_up or 30_down"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("arms:\n  ECM: {cp_topic: setpoint_cp}\n").find("cp_topic"), std::string::npos);
 }
 
 TEST(RecordConfigTest, BadValuesNameTheKey) {
-  EXPECT_NE(ErrorOf("timing: {topic_timeout_s: 5, still_windw_s: 1}\n").find("still_windw_s"), std::string::npos);
+  EXPECT_NE(ErrorOf("timing: {topic_timeout_s: 5, still_windw_s: 1}\n").find("still_windw_s"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("arms:\n  PSM3: {prefix: /PSM3}\n").find("unknown arm"), std::string::npos);
-  EXPECT_NE(ErrorOf("arms:\n  ECM: {measured_cp_type: Pose}\n").find("measured_cp_type"), std::string::npos);
-  EXPECT_NE(ErrorOf("procedure:\n  ecm_calibration_jp: [0, 0, 0]\n").find("4 joint values"), std::string::npos);
+  EXPECT_NE(ErrorOf("arms:\n  ECM: {measured_cp_type: Pose}\n").find("measured_cp_type"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("procedure:\n  ecm_calibration_jp: [0, 0, 0]\n").find("4 joint values"),
+            std::string::npos);
   // A capture pose outside the envelope is refused when the file is read, before any motion.
-  EXPECT_NE(ErrorOf("procedure:\n  ecm_further_jp: [[0.5, 0, 0, 0], [0, 0.1, 0, 0]]\n").find("outside the envelope"),
+  EXPECT_NE(ErrorOf("procedure:\n  ecm_further_jp: [[0.5, 0, 0, 0], [0, 0.1, 0, 0]]\n")
+                .find("outside the envelope"),
             std::string::npos);
   EXPECT_NE(ErrorOf("arms:\n  PSM1: {}\n").find("ECM"), std::string::npos);
 }

@@ -3,6 +3,8 @@
 // anything is published, counted by a subscriber on the arm's command topics, the way the dVRK
 // console subscribes to them; then a legal motion is published, which shows the counter works.
 // C++17 like the code it tests (ROS 1's headers).
+#include "rig/ros/ros_rig.h"
+
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -16,7 +18,6 @@
 #include "kinematics/dvrk_kinematics.h"
 #include "rig/ros/record_config.h"
 #include "rig/ros/ros_node.h"
-#include "rig/ros/ros_rig.h"
 
 namespace rigidcal::rig::ros_backend {
 namespace {
@@ -34,7 +35,8 @@ TEST(RosRigTest, TargetOutsideTheEnvelopeIsRefusedBeforeAnythingIsPublished) {
   ros::Subscriber jp = node.subscribe<sensor_msgs::JointState>(
       "/ECM/move_jp", 1000, [&](const sensor_msgs::JointState::ConstPtr&) { ++move_jp_received; });
   ros::Subscriber cp = node.subscribe<geometry_msgs::PoseStamped>(
-      "/ECM/move_cp", 1000, [&](const geometry_msgs::PoseStamped::ConstPtr&) { ++move_cp_received; });
+      "/ECM/move_cp", 1000,
+      [&](const geometry_msgs::PoseStamped::ConstPtr&) { ++move_cp_received; });
   // Wait until the rig's publishers are connected to the counters, so a message would be seen.
   for (int i = 0; i < 200 && (jp.getNumPublishers() == 0 || cp.getNumPublishers() == 0); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -49,7 +51,8 @@ TEST(RosRigTest, TargetOutsideTheEnvelopeIsRefusedBeforeAnythingIsPublished) {
   // A Cartesian goal the ECM can reach, but 15 cm inserted: beyond the envelope's 5 cm.
   Eigen::VectorXd deep = Eigen::VectorXd::Zero(4);
   deep[2] = 0.15;
-  const CartesianGoal goal{kinematics::ForwardKinematics(kinematics::NominalEcm(), deep), GoalConstraint::kPosition};
+  const CartesianGoal goal{kinematics::ForwardKinematics(kinematics::NominalEcm(), deep),
+                           GoalConstraint::kPosition};
   EXPECT_THROW(ecm.move_cp(goal), MotionRefused);
   std::this_thread::sleep_for(std::chrono::seconds(1));  // anything in flight would arrive
   EXPECT_EQ(move_jp_received.load(), 0);
@@ -73,7 +76,8 @@ TEST(RosRigTest, AnAbsentTopicTimesOutNamingIt) {
     FAIL() << "no timeout";
   } catch (const TopicTimeout& e) {
     EXPECT_EQ(e.topic(), "/NO_SUCH_ARM/local/measured_cp") << "the default pose topic";
-    EXPECT_NE(std::string(e.what()).find("/NO_SUCH_ARM/local/measured_cp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/NO_SUCH_ARM/local/measured_cp"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,6 +1,5 @@
 // Motion safety of the hardware backend: targets outside the envelope are refused before anything
 // is published, motions are cut into steps below the speed limits, the still window's statistics.
-#include "calib/units.h"
 #include "rig/ros/safety.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 #include <random>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "rig/ros/record_config.h"
 
 namespace rigidcal::rig::ros_backend {
@@ -54,14 +54,16 @@ TEST_F(SafetyTest, TargetOutsideTheModelLimitsIsRefused) {
   CountingPublisher publisher;
   Eigen::VectorXd goal = Eigen::VectorXd::Zero(4);
   goal[2] = 0.3;  // insertion beyond the ECM's 0.255 m
-  EXPECT_THROW(PlanAndPublish(ecm_, envelope_, Eigen::VectorXd::Zero(4), goal, publisher), MotionRefused);
+  EXPECT_THROW(PlanAndPublish(ecm_, envelope_, Eigen::VectorXd::Zero(4), goal, publisher),
+               MotionRefused);
   EXPECT_EQ(publisher.published, 0);
 }
 
 TEST_F(SafetyTest, TipOutsideTheBoxIsRefusedEvenWithinTheJointBox) {
   // A box around the ECM's tip at the start that the goal's 2 cm of insertion leaves.
   ArmEnvelope narrow = envelope_;
-  const Eigen::Vector3d p_start = kinematics::ForwardKinematics(ecm_, Eigen::VectorXd::Zero(4)).translation();
+  const Eigen::Vector3d p_start =
+      kinematics::ForwardKinematics(ecm_, Eigen::VectorXd::Zero(4)).translation();
   narrow.p_BTip_min = p_start - Eigen::Vector3d::Constant(0.005);
   narrow.p_BTip_max = p_start + Eigen::Vector3d::Constant(0.005);
   CountingPublisher publisher;
@@ -108,15 +110,18 @@ TEST_F(SafetyTest, PathLeavingTheBoxBetweenInsideEndsIsRefused) {
 TEST_F(SafetyTest, StepsStayBelowTheSpeedLimits) {
   for (const Eigen::VectorXd& goal : config_.ecm_further_jp) {
     const double period_s = 0.02;
-    const JointMotionPlan plan = PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(4), goal, period_s);
+    const JointMotionPlan plan =
+        PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(4), goal, period_s);
     ASSERT_FALSE(plan.steps.empty());
     EXPECT_TRUE(testing::CompareMatrices(plan.steps.back(), goal, 0));
     Eigen::VectorXd previous = Eigen::VectorXd::Zero(4);
     Eigen::Vector3d p_previous = kinematics::ForwardKinematics(ecm_, previous).translation();
     for (const Eigen::VectorXd& step : plan.steps) {
       for (int i = 0; i < 4; ++i) {
-        const double limit = i == 2 ? envelope_.max_prismatic_speed_m_s : envelope_.max_revolute_speed_rad_s;
-        EXPECT_LE(std::abs(step[i] - previous[i]) / period_s, limit * (1 + 1e-9)) << "joint " << i + 1;
+        const double limit =
+            i == 2 ? envelope_.max_prismatic_speed_m_s : envelope_.max_revolute_speed_rad_s;
+        EXPECT_LE(std::abs(step[i] - previous[i]) / period_s, limit * (1 + 1e-9))
+            << "joint " << i + 1;
       }
       const Eigen::Vector3d p = kinematics::ForwardKinematics(ecm_, step).translation();
       EXPECT_LE((p - p_previous).norm() / period_s, envelope_.max_tip_speed_m_s * (1 + 1e-9));
@@ -127,7 +132,8 @@ TEST_F(SafetyTest, StepsStayBelowTheSpeedLimits) {
     // limit (1.5 is the planner's margin for an uneven tip speed).
     double joint_time_s = 0;
     for (int i = 0; i < 4; ++i) {
-      const double limit = i == 2 ? envelope_.max_prismatic_speed_m_s : envelope_.max_revolute_speed_rad_s;
+      const double limit =
+          i == 2 ? envelope_.max_prismatic_speed_m_s : envelope_.max_revolute_speed_rad_s;
       joint_time_s = std::max(joint_time_s, std::abs(goal[i]) / limit);
     }
     EXPECT_GE(plan.duration_s(), joint_time_s - 1e-9);
@@ -156,10 +162,12 @@ TEST_F(SafetyTest, TheStartMayBeOutsideButNotTheWayOut) {
 }
 
 TEST_F(SafetyTest, BadSizesAreCallerErrors) {
-  EXPECT_THROW(PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(4), 0.02),
-               std::invalid_argument);
-  EXPECT_THROW(PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), 0),
-               std::invalid_argument);
+  EXPECT_THROW(
+      PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(4), 0.02),
+      std::invalid_argument);
+  EXPECT_THROW(
+      PlanJointMotion(ecm_, envelope_, Eigen::VectorXd::Zero(4), Eigen::VectorXd::Zero(4), 0),
+      std::invalid_argument);
 }
 
 TEST(StillWindowTest, MeanAndSpreadOfReadings) {
@@ -171,13 +179,16 @@ TEST(StillWindowTest, MeanAndSpreadOfReadings) {
   for (int k = 0; k < 400; ++k) {
     Eigen::Isometry3d X = X_true;
     X.translation() += sigma_m * Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
-    X.linear() = X.linear() * Eigen::AngleAxisd(sigma_rad * gauss(rng), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X.linear() =
+        X.linear() *
+        Eigen::AngleAxisd(sigma_rad * gauss(rng), Eigen::Vector3d::UnitX()).toRotationMatrix();
     readings.push_back(X);
   }
   const StillWindow window = SummariseStillWindow(readings);
   EXPECT_EQ(window.samples, 400);
   // The mean of 400 readings is within 5 standard errors (5 sigma / sqrt(400)) of the truth.
-  EXPECT_TRUE(testing::CompareTransforms(window.X_BTip_mean, X_true, 5 * sigma_rad / 20, 5 * sqrt(3.0) * sigma_m / 20));
+  EXPECT_TRUE(testing::CompareTransforms(window.X_BTip_mean, X_true, 5 * sigma_rad / 20,
+                                         5 * sqrt(3.0) * sigma_m / 20));
   EXPECT_GT(window.max_position_spread_m, sigma_m);
   EXPECT_LT(window.max_position_spread_m, 8 * sigma_m);
   // A reading 2 mm away shows as a spread near 2 mm.
