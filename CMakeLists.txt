@@ -81,6 +81,7 @@ endif()
 add_subdirectory(calib)        # calibration mathematics; Eigen only
 add_subdirectory(vision)       # image pipeline: ArUco, depth alignment (OpenCV, PCL)
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
+add_subdirectory(bag)          # recorded bags (ROS 1 bag) read into typed, stamped messages
 add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; Eigen only
 add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; a rig backend
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)

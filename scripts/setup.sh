@@ -26,6 +26,10 @@ packages=(
   # messages it decodes, for debugging against rigidcal sim-node)
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   python3-roslaunch rosout python3-rostopic python3-sensor-msgs python3-geometry-msgs
+  # `rigidcal import` of ROS 1 bags (bag/ros1_bag.h: librosbag-storage; its header includes ROS 2's
+  # pluginlib, which needs rcpputils' and ament_index_cpp's headers) and the test's recorder
+  # (librosbag-dev: rosbag::Recorder, the library `rosbag record` runs)
+  librosbag-storage-dev librcpputils-dev libament-index-cpp-dev librosbag-dev
 )
 
 missing=()
