@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddPlotCommand(app);
   rigidcal::cli::AddRecordCommand(app);
   rigidcal::cli::AddSimNodeCommand(app);
+  rigidcal::cli::AddImportCommand(app);
   try {
     app.parse(argc, argv);
     // A result printed to a full disk or a closed pipe is a failed run, not exit 0 with a short file.

@@ -1,0 +1,501 @@
+#include "scenarios/import_bag.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <opencv2/core.hpp>
+#include <sstream>
+
+#include "calib/frames.h"
+#include "calib/units.h"
+#include "calib/version.h"
+#include "dataset/files.h"
+#include "kinematics/dvrk_kinematics.h"
+#include "rig/ros/safety.h"
+#include "vision/images.h"
+
+namespace rigidcal::scenarios {
+namespace {
+
+namespace rb = rig::ros_backend;
+
+std::string JoinTopic(const std::string& prefix, const std::string& name) {
+  if (!prefix.empty() && prefix.back() == '/') return prefix + name;
+  return prefix + "/" + name;
+}
+
+std::string Fixed(double value, int digits = 3) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << value;
+  return out.str();
+}
+
+std::string JoinReasons(const std::vector<std::string>& reasons) {
+  std::string text = "the bag cannot be imported:";
+  for (const std::string& reason : reasons) text += "\n  - " + reason;
+  return text;
+}
+
+std::string TargetLabel(int index, int dot_count) {
+  return index < dot_count ? "dot " + std::to_string(index + 1) : "above";
+}
+
+// Readings older than max_age_s when the recorder received them (the header stamp against the
+// bag's receipt time), dropped as `record` refuses them; how many were dropped.
+template <class Sample>
+int DropStale(std::vector<Sample>& samples, double max_age_s) {
+  const auto stale = [&](const Sample& s) { return s.receipt_s - s.stamp_s > max_age_s; };
+  const auto before = samples.size();
+  samples.erase(std::remove_if(samples.begin(), samples.end(), stale), samples.end());
+  return static_cast<int>(before - samples.size());
+}
+
+struct TopicCheck {
+  std::vector<std::string>* reasons;
+  const bag::Recording* recording;
+  // The topic's usable messages; a reason when there are none (missing, all stamped 0, all stale).
+  template <class Sample>
+  bool Usable(const std::string& topic, const std::vector<Sample>* samples, int stale, double max_age_s) {
+    if (!recording->topic_types.count(topic)) {
+      std::string known;
+      for (const auto& [name, type] : recording->topic_types) known += (known.empty() ? "" : ", ") + name;
+      reasons->push_back(topic + ": not in the bag (its topics: " + (known.empty() ? "none" : known) + ")");
+      return false;
+    }
+    if (samples && !samples->empty()) return true;
+    const auto zero = recording->zero_stamps.find(topic);
+    std::string why = topic + ": no usable message";
+    if (zero != recording->zero_stamps.end()) why += "; " + std::to_string(zero->second) + " stamped 0 (CRTK's invalid)";
+    if (stale > 0) {
+      why += "; " + std::to_string(stale) + " older than " + Fixed(max_age_s, 2) +
+             " s when recorded (header stamp against the bag's receipt time: are the clocks synchronised?)";
+    }
+    if (zero == recording->zero_stamps.end() && stale == 0) why += " (the topic is in the bag, silent)";
+    reasons->push_back(why);
+    return false;
+  }
+};
+
+// Gaps longer than the timeout between `from_s` and `to_s`: the topic went silent.
+template <class Sample>
+void CheckSilence(const std::string& topic, const std::vector<Sample>& samples, double from_s, double to_s,
+                  double timeout_s, double t0, std::vector<std::string>& reasons) {
+  double previous = from_s;
+  for (const Sample& s : samples) {
+    if (s.stamp_s < from_s) continue;
+    if (s.stamp_s > to_s) break;
+    if (s.stamp_s - previous > timeout_s) {
+      reasons.push_back(topic + ": silent for " + Fixed(s.stamp_s - previous, 1) + " s (from " + Fixed(previous - t0) +
+                        " s to " + Fixed(s.stamp_s - t0) + " s after the bag's first stamp; at most " +
+                        Fixed(timeout_s, 1) + " s, timing.topic_timeout_s)");
+      return;
+    }
+    previous = s.stamp_s;
+  }
+  if (to_s - previous > timeout_s) {
+    reasons.push_back(topic + ": silent for the last " + Fixed(to_s - previous, 1) + " s of the procedure (from " +
+                      Fixed(previous - t0) + " s after the bag's first stamp)");
+  }
+}
+
+const bag::StampedJoints* NearestJoints(const std::vector<bag::StampedJoints>& joints, double stamp_s) {
+  const bag::StampedJoints* best = nullptr;
+  for (const bag::StampedJoints& j : joints) {
+    if (!best || std::abs(j.stamp_s - stamp_s) < std::abs(best->stamp_s - stamp_s)) best = &j;
+    if (j.stamp_s > stamp_s && best != &j) break;
+  }
+  return best;
+}
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+std::string ImageName(const char* kind, int id) {
+  char name[64];
+  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
+  return name;
+}
+
+}  // namespace
+
+ImportRefused::ImportRefused(std::vector<std::string> reasons)
+    : std::runtime_error(JoinReasons(reasons)), reasons_(std::move(reasons)) {}
+
+std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& poses, const rb::RosTiming& timing) {
+  std::vector<StillWindow> windows;
+  const int n = static_cast<int>(poses.size());
+  if (n < 2) return windows;
+  std::vector<double> intervals;
+  for (int i = 1; i < n; ++i) intervals.push_back(poses[i].stamp_s - poses[i - 1].stamp_s);
+  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+  const double median_interval_s = intervals[intervals.size() / 2];
+  int first = 0;
+  while (first < n) {
+    // Grow the run while each reading stays within the tolerances of the run's mean.
+    Eigen::Vector3d sum = poses[first].X.translation();
+    const Eigen::Matrix3d R_first = poses[first].X.linear();
+    int end = first + 1;
+    for (; end < n; ++end) {
+      const Eigen::Vector3d mean = sum / (end - first);
+      const double moved_m = (poses[end].X.translation() - mean).norm();
+      const double turned_rad = Eigen::AngleAxisd(R_first.transpose() * poses[end].X.linear()).angle();
+      if (moved_m > timing.still_position_m || turned_rad > timing.still_rotation_rad) break;
+      sum += poses[end].X.translation();
+    }
+    // The growth compares each reading with the mean so far; against the run's final mean, the
+    // first readings of a slow approach (or the last of a slow departure) may stray farther:
+    // trim them, as `record`'s criterion is the spread about the window's own mean.
+    while (end - first >= 2) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int i = first; i < end; ++i) mean += poses[i].X.translation();
+      mean /= end - first;
+      const double front_m = (poses[first].X.translation() - mean).norm();
+      const double back_m = (poses[end - 1].X.translation() - mean).norm();
+      if (std::max(front_m, back_m) <= timing.still_position_m) break;
+      if (front_m >= back_m) {
+        ++first;
+      } else {
+        --end;
+      }
+    }
+    // Then the readings of the approach or departure that the tolerance lets through (a slow arm
+    // moves well under 0.5 mm per reading) would bias the mean: trim end readings farther from
+    // the mean than 5 times the run's median distance from it. For still readings with isotropic
+    // noise sigma the median distance is about 1.5 sigma (Maxwell), so this cuts beyond about
+    // 7.7 sigma: never a still reading, every moving one.
+    while (end - first >= 4) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int i = first; i < end; ++i) mean += poses[i].X.translation();
+      mean /= end - first;
+      std::vector<double> distances;
+      for (int i = first; i < end; ++i) distances.push_back((poses[i].X.translation() - mean).norm());
+      std::vector<double> sorted = distances;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      const double limit_m = 5 * sorted[sorted.size() / 2];
+      if (std::max(distances.front(), distances.back()) <= limit_m) break;
+      if (distances.front() >= distances.back()) {
+        ++first;
+      } else {
+        --end;
+      }
+    }
+    const int count = end - first;
+    const double span_s = poses[end - 1].stamp_s - poses[first].stamp_s;
+    if (count >= timing.still_min_samples && span_s + median_interval_s >= timing.still_window_s) {
+      std::vector<Eigen::Isometry3d> readings;
+      for (int i = first; i < end; ++i) readings.push_back(poses[i].X);
+      const rb::StillWindow summary = rb::SummariseStillWindow(readings);
+      if (summary.max_position_spread_m <= timing.still_position_m &&
+          summary.max_rotation_spread_rad <= timing.still_rotation_rad) {
+        StillWindow window;
+        window.first = first;
+        window.count = count;
+        window.start_s = poses[first].stamp_s;
+        window.end_s = poses[end - 1].stamp_s;
+        window.complete_count = count;
+        window.complete_s = window.end_s;
+        for (int i = first; i < end; ++i) {
+          if (poses[i].stamp_s >= window.start_s + timing.still_window_s) {
+            window.complete_count = i - first + 1;
+            window.complete_s = poses[i].stamp_s;
+            break;
+          }
+        }
+        window.X_BTip_mean = summary.X_BTip_mean;
+        window.max_position_spread_m = summary.max_position_spread_m;
+        window.max_rotation_spread_rad = summary.max_rotation_spread_rad;
+        windows.push_back(window);
+      }
+    }
+    // The readings trimmed off the end start the next run (a departure may be the next approach).
+    first = end;
+  }
+  return windows;
+}
+
+rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::RecordConfig& config,
+                                        std::vector<std::string>* log) {
+  const rb::RosTiming& timing = config.timing;
+  const rb::RosCameraConfig& camera = config.camera;
+  bag::TopicSelection selection;
+  std::map<std::string, std::string> cp_topic, js_topic;
+  for (const rb::RosArmConfig& arm : config.arms) {
+    cp_topic[arm.name] = JoinTopic(arm.prefix, arm.cp_topic);
+    js_topic[arm.name] = JoinTopic(arm.prefix, "measured_js");
+    selection.poses.push_back(cp_topic[arm.name]);
+    selection.joints.push_back(js_topic[arm.name]);
+  }
+  selection.images = {camera.color_topic, camera.depth_topic};
+  selection.camera_infos = {camera.camera_info_topic};
+  bag::Recording recording = reader.Read(selection);
+
+  std::vector<std::string> reasons;
+  TopicCheck check{&reasons, &recording};
+  auto find = [](auto& by_topic, const std::string& topic) {
+    auto found = by_topic.find(topic);
+    return found == by_topic.end() ? nullptr : &found->second;
+  };
+  std::map<std::string, int> stale;
+  for (auto& [topic, samples] : recording.poses) stale[topic] = DropStale(samples, timing.arm_max_age_s);
+  for (auto& [topic, samples] : recording.joints) stale[topic] = DropStale(samples, timing.arm_max_age_s);
+  for (auto& [topic, samples] : recording.images) stale[topic] = DropStale(samples, timing.camera_max_age_s);
+  for (const rb::RosArmConfig& arm : config.arms) {
+    check.Usable(cp_topic[arm.name], find(recording.poses, cp_topic[arm.name]), stale[cp_topic[arm.name]],
+                 timing.arm_max_age_s);
+    check.Usable(js_topic[arm.name], find(recording.joints, js_topic[arm.name]), stale[js_topic[arm.name]],
+                 timing.arm_max_age_s);
+  }
+  check.Usable(camera.color_topic, find(recording.images, camera.color_topic), stale[camera.color_topic],
+               timing.camera_max_age_s);
+  check.Usable(camera.depth_topic, find(recording.images, camera.depth_topic), stale[camera.depth_topic],
+               timing.camera_max_age_s);
+  check.Usable(camera.camera_info_topic, find(recording.camera_infos, camera.camera_info_topic), 0,
+               timing.camera_max_age_s);
+  if (!reasons.empty()) throw ImportRefused(reasons);
+
+  double t0 = 1e300;
+  for (const auto& [topic, samples] : recording.poses) t0 = std::min(t0, samples.front().stamp_s);
+  auto say = [&](const std::string& line) {
+    if (log) log->push_back(line);
+  };
+  auto at = [&](double stamp_s) { return Fixed(stamp_s - t0) + " s"; };
+  for (const auto& [topic, count] : recording.zero_stamps) {
+    say(topic + ": " + std::to_string(count) + " messages stamped 0 (CRTK's invalid) left out");
+  }
+  for (const auto& [topic, count] : stale) {
+    if (count > 0) say(topic + ": " + std::to_string(count) + " messages too old when recorded left out");
+  }
+
+  // The procedure, arm by arm (the top of the header).
+  const int dot_count = config.board.dot_count();
+  const int targets = dot_count + 1;
+  const int capture_count = 1 + static_cast<int>(config.ecm_further_jp.size());
+  rig::TouchingRecord record;
+  double after_s = -1e300;  // the previous arm's last touch ended here
+  std::vector<StillWindow> capture_windows;
+  double procedure_start_s = 0, procedure_end_s = 0;
+  for (const rb::RosArmConfig& arm : config.arms) {
+    const std::vector<bag::StampedPose>& poses = recording.poses.at(cp_topic[arm.name]);
+    const std::vector<bag::StampedJoints>& joints = recording.joints.at(js_topic[arm.name]);
+    std::vector<StillWindow> windows;
+    bool resting_skipped = false;
+    for (const StillWindow& w : FindStillWindows(poses, timing)) {
+      if (w.end_s <= after_s) continue;
+      if (windows.empty() && !resting_skipped && (w.first == 0 || w.start_s <= after_s)) {
+        resting_skipped = true;  // at rest from before this arm's turn, until it first moves
+        continue;
+      }
+      windows.push_back(w);
+    }
+    const bool is_ecm = arm.name == kEcm;
+    const int needed = targets + (is_ecm ? capture_count : 0);
+    if (static_cast<int>(windows.size()) < needed) {
+      std::ostringstream why;
+      why << arm.name << ": " << windows.size() << " still windows on " << cp_topic[arm.name]
+          << (after_s > -1e299 ? " after the previous arm's last touch (" + at(after_s) + ")" : "")
+          << ", the procedure needs " << needed << " (" << targets << " touches: dots 1.." << dot_count << " and above"
+          << (is_ecm ? ", then " + std::to_string(capture_count) + " capture poses" : "") << "): missing ";
+      std::vector<std::string> missing;
+      for (int i = static_cast<int>(windows.size()); i < needed; ++i) {
+        missing.push_back(i < targets ? TargetLabel(i, dot_count) : "capture " + std::to_string(i - targets));
+      }
+      for (size_t i = 0; i < missing.size(); ++i) why << (i ? ", " : "") << missing[i];
+      if (!is_ecm) why << " (the last window found may be the arm's rest after its touches)";
+      why << " (a still window: at least " << timing.still_min_samples << " readings over "
+          << timing.still_window_s << " s within " << timing.still_position_m * kMmPerM << " mm and "
+          << timing.still_rotation_rad * kDegPerRad << " deg; found:";
+      for (const StillWindow& w : windows) why << " " << at(w.start_s) << "-" << at(w.end_s);
+      why << ")";
+      reasons.push_back(why.str());
+      throw ImportRefused(reasons);
+    }
+    if (record.touches.empty()) procedure_start_s = windows.front().start_s;
+    for (int i = 0; i < targets; ++i) {
+      const StillWindow& w = windows[static_cast<size_t>(i)];
+      rig::RecordedTouch touch;
+      touch.arm = arm.name;
+      touch.target = {i < dot_count ? i + 1 : 0};
+      touch.measured_cp = {w.X_BTip_mean, w.end_s};
+      if (const bag::StampedJoints* js = NearestJoints(joints, w.complete_s)) {
+        touch.measured_js = {js->position, js->stamp_s};
+      }
+      record.touches.push_back(touch);
+      say(arm.name + " " + touch.target.label() + ": still from " + at(w.start_s) + " to " + at(w.end_s) + " (" +
+          std::to_string(w.count) + " readings, spread " + Fixed(w.max_position_spread_m * kMmPerM) + " mm)");
+    }
+    after_s = windows[static_cast<size_t>(targets - 1)].end_s;
+    procedure_end_s = after_s;
+    if (is_ecm) {
+      capture_windows.assign(windows.begin() + targets, windows.begin() + needed);
+      procedure_end_s = capture_windows.back().end_s;
+    }
+  }
+  for (const rb::RosArmConfig& arm : config.arms) {
+    CheckSilence(cp_topic[arm.name], recording.poses.at(cp_topic[arm.name]), procedure_start_s, procedure_end_s,
+                 timing.topic_timeout_s, t0, reasons);
+    CheckSilence(js_topic[arm.name], recording.joints.at(js_topic[arm.name]), procedure_start_s, procedure_end_s,
+                 timing.topic_timeout_s, t0, reasons);
+  }
+
+  // The captures: the first colour and depth pair after the ECM has been still for the window.
+  std::vector<bag::StampedImage>& colors = recording.images.at(camera.color_topic);
+  std::vector<bag::StampedImage>& depths = recording.images.at(camera.depth_topic);
+  const CameraIntrinsics intrinsics = recording.camera_infos.at(camera.camera_info_topic).front().intrinsics;
+  const std::vector<bag::StampedPose>& ecm_poses = recording.poses.at(cp_topic[std::string(kEcm)]);
+  const std::vector<bag::StampedJoints>& ecm_joints = recording.joints.at(js_topic[std::string(kEcm)]);
+  std::vector<std::pair<bag::StampedImage*, bag::StampedImage*>> frames;
+  for (size_t j = 0; j < capture_windows.size(); ++j) {
+    const StillWindow& w = capture_windows[j];
+    bag::StampedImage *color = nullptr, *depth = nullptr;
+    int in_window = 0;
+    for (bag::StampedImage& c : colors) {
+      if (c.stamp_s <= w.complete_s) continue;
+      if (c.stamp_s > w.end_s) break;
+      ++in_window;
+      for (bag::StampedImage& d : depths) {
+        if (d.stamp_s > w.complete_s && d.stamp_s <= w.end_s &&
+            std::abs(d.stamp_s - c.stamp_s) <= camera.sync_tolerance_s) {
+          depth = &d;
+          break;
+        }
+      }
+      if (depth) {
+        color = &c;
+        break;
+      }
+    }
+    if (!color) {
+      std::ostringstream why;
+      why << "capture " << j << " (the ECM still from " << at(w.start_s) << " to " << at(w.end_s)
+          << "): no colour and depth frame stamped within " << camera.sync_tolerance_s * 1e3
+          << " ms of each other after the ECM had been still for " << timing.still_window_s << " s ("
+          << in_window << " colour frames on " << camera.color_topic << " in that time"
+          << (stale[camera.color_topic] + stale[camera.depth_topic] > 0 ? "; frames too old when recorded were left out"
+                                                                         : "")
+          << ")";
+      reasons.push_back(why.str());
+      continue;
+    }
+    if (color->width != intrinsics.width || color->height != intrinsics.height || depth->width != color->width ||
+        depth->height != color->height) {
+      reasons.push_back("capture " + std::to_string(j) + ": colour " + std::to_string(color->width) + " x " +
+                        std::to_string(color->height) + ", depth " + std::to_string(depth->width) + " x " +
+                        std::to_string(depth->height) + " and " + camera.camera_info_topic + " " +
+                        std::to_string(intrinsics.width) + " x " + std::to_string(intrinsics.height) +
+                        " differ: the depth must be aligned to colour (" + camera.depth_topic + ")");
+      continue;
+    }
+    frames.emplace_back(color, depth);
+  }
+  if (!reasons.empty()) throw ImportRefused(reasons);
+  std::vector<bag::StampedImage*> wanted_colors, wanted_depths;
+  for (auto& [c, d] : frames) {
+    wanted_colors.push_back(c);
+    wanted_depths.push_back(d);
+  }
+  reader.FetchImages(camera.color_topic, wanted_colors);
+  reader.FetchImages(camera.depth_topic, wanted_depths);
+  for (size_t j = 0; j < capture_windows.size(); ++j) {
+    const StillWindow& w = capture_windows[j];
+    // The ECM's pose as `record` averages it: over the first still_window_s after it arrived.
+    std::vector<Eigen::Isometry3d> readings;
+    for (int i = w.first; i < w.first + w.complete_count; ++i) readings.push_back(ecm_poses[static_cast<size_t>(i)].X);
+    rig::RecordedCapture capture;
+    capture.id = static_cast<int>(j);
+    capture.ecm_measured_cp = {rb::SummariseStillWindow(readings).X_BTip_mean, w.complete_s};
+    if (const bag::StampedJoints* js = NearestJoints(ecm_joints, w.complete_s)) {
+      capture.ecm_measured_js = {js->position, js->stamp_s};
+    }
+    capture.frame.camera = intrinsics;
+    capture.frame.rgb = bag::Rgb8Of(*frames[j].first, camera.color_topic);
+    capture.frame.depth_mm = bag::DepthMmOf(*frames[j].second, camera.depth_topic);
+    capture.frame.timestamp_s = frames[j].first->stamp_s;
+    frames[j].first->data.clear();
+    frames[j].second->data.clear();
+    record.captures.push_back(std::move(capture));
+    say("capture " + std::to_string(j) + ": the ECM still from " + at(w.start_s) + " to " + at(w.end_s) +
+        ", frame stamped " + at(frames[j].first->stamp_s));
+  }
+  return record;
+}
+
+dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files, const rb::RecordConfig& config,
+                            const std::string& config_file, const std::filesystem::path& image_dir,
+                            std::vector<std::string>* log) {
+  if (!config.endoscope) {
+    throw std::invalid_argument(
+        "the endoscope type is not in the import configuration: add 'endoscope: straight' (or 30_up, 30_down, as "
+        "the dVRK console was configured when the bag was recorded) to " +
+        (config_file.empty() ? std::string("a --config file") : config_file));
+  }
+  const std::unique_ptr<bag::BagReader> reader = bag::OpenBags(files);
+  const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log);
+
+  // TODO(issue 17): the lead's scenarios/record_dataset.h (DatasetOfRecord) replaces what follows
+  // once it is on main; until then the same dataset `record` writes (cli/record_command.cc).
+  dataset::Dataset data;
+  for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
+  data.board = config.board;
+  data.X_KA = rb::AdapterInEcmTip(config);
+  data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
+  data.camera_file = "camera.yaml";
+  data.camera = record.captures.at(0).frame.camera;
+  data.provenance = {{"generator", "rigidcal import"},
+                     {"version", Version()},
+                     {"source_revision", SourceRevision()},
+                     {"date_utc", UtcNow()},
+                     {"config_file", config_file.empty() ? "(defaults: rig/ros/record.yaml)" : config_file}};
+  for (size_t i = 0; i < files.size(); ++i) {
+    data.provenance.emplace_back("bag." + std::to_string(i), std::filesystem::absolute(files[i]).string());
+  }
+  for (const rb::RosArmConfig& arm : config.arms) {
+    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, arm.cp_topic), "measured_cp of " + arm.name);
+    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"), "measured_js of " + arm.name);
+  }
+  data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
+  data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
+  data.provenance.emplace_back("topic." + config.camera.camera_info_topic, "sensor_msgs/CameraInfo");
+  const rb::RosTiming& t = config.timing;
+  data.provenance.emplace_back("config.timing.still_window_s", dataset::FormatNumber(t.still_window_s));
+  data.provenance.emplace_back("config.timing.still_min_samples", std::to_string(t.still_min_samples));
+  data.provenance.emplace_back("config.timing.still_position_m", dataset::FormatNumber(t.still_position_m));
+  data.provenance.emplace_back("config.timing.still_rotation_rad", dataset::FormatNumber(t.still_rotation_rad));
+  data.provenance.emplace_back("config.timing.arm_max_age_s", dataset::FormatNumber(t.arm_max_age_s));
+  data.provenance.emplace_back("config.timing.camera_max_age_s", dataset::FormatNumber(t.camera_max_age_s));
+  data.provenance.emplace_back("config.camera.sync_tolerance_s", dataset::FormatNumber(config.camera.sync_tolerance_s));
+  data.provenance.emplace_back("config.endoscope", kinematics::EndoscopeTypeName(*config.endoscope));
+  data.provenance.emplace_back("config.adapter.p_K0A_m", dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
+                                                             dataset::FormatNumber(config.X_K0A.translation().y()) +
+                                                             " " + dataset::FormatNumber(config.X_K0A.translation().z()));
+  for (const rig::RecordedTouch& touch : record.touches) {
+    dataset::Touch row;
+    row.arm = touch.arm;
+    row.dot = touch.target.dot;
+    row.X_BTip = touch.measured_cp.X_BTip;
+    data.touches.push_back(row);
+  }
+  std::filesystem::create_directories(image_dir / "images");
+  for (const rig::RecordedCapture& capture : record.captures) {
+    dataset::Capture row;
+    row.id = capture.id;
+    row.X_BkK = capture.ecm_measured_cp.X_BTip;
+    row.color_file = ImageName("color", capture.id);
+    row.depth_file = ImageName("depth", capture.id);
+    const int W = capture.frame.camera.width, H = capture.frame.camera.height;
+    vision::WriteColorPng(image_dir / row.color_file,
+                          cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(capture.frame.rgb.data())));
+    vision::WriteDepthPng(image_dir / row.depth_file,
+                          cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(capture.frame.depth_mm.data())));
+    data.captures.push_back(row);
+  }
+  return data;
+}
+
+}  // namespace rigidcal::scenarios

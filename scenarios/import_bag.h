@@ -1,0 +1,81 @@
+#pragma once
+// `rigidcal import`: a recorded bag (ROS 1 bag; bag/recording.h) of the touching procedure
+// (rig/touching.h) turned into a dataset, offline, with nothing of rigidcal on the robot's
+// computer. There is no person pressing Enter in a bag, so the touches and the captures are found
+// in the arms' pose streams (issue 17):
+//   - a still window is a run of an arm's measured_cp readings none farther than
+//     timing.still_position_m nor turned more than timing.still_rotation_rad from the run's mean,
+//     of at least timing.still_min_samples readings covering timing.still_window_s: the same
+//     thresholds as `record`'s still window (rig/ros/record_config.h);
+//   - the procedure's order: PSM1's touches (dots 1..n, then the point above), then PSM2's, then
+//     the ECM's (its adapter), then the ECM's m + 1 capture poses (capture 0 the calibration
+//     pose). Each arm's windows are taken after the previous arm's last touch; the window in which
+//     an arm rests from before then (or from the bag's start) until it first moves is not a touch.
+//     Windows after the last ones needed (a PSM parked out of the camera's view) are not used;
+//   - a touch is the mean pose over its whole window; a capture's ECM pose the mean over its
+//     first still_window_s (what `record` averages after the ECM arrives), and its frame the first
+//     colour and depth pair stamped within camera.sync_tolerance_s of each other after that, and
+//     inside the window, as `record` takes it.
+// Refused, with every reason (ImportRefused), and nothing written: a topic missing from the bag or
+// silent (no message for longer than timing.topic_timeout_s while the procedure runs), readings
+// all stamped 0 or all older than timing.arm_max_age_s / camera_max_age_s when recorded (the
+// recorder's receipt time against the header stamp), fewer still windows than touches or
+// captures (saying which are missing), a capture without a fresh frame inside its window.
+// Clocks: header stamps throughout, as `record` uses them.
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bag/recording.h"
+#include "dataset/dataset.h"
+#include "rig/ros/record_config.h"
+#include "rig/touching.h"
+
+namespace rigidcal::scenarios {
+
+/// The bag's content could not give the procedure's touches and captures: every reason, each
+/// naming the topic, the arm or the window.
+class ImportRefused : public std::runtime_error {
+ public:
+  explicit ImportRefused(std::vector<std::string> reasons);
+  const std::vector<std::string>& reasons() const { return reasons_; }
+
+ private:
+  std::vector<std::string> reasons_;
+};
+
+/// One still window of an arm's pose stream.
+struct StillWindow {
+  double start_s = 0, end_s = 0;  ///< Header stamps of its first and last readings.
+  int first = 0, count = 0;       ///< Its readings: poses[first .. first + count - 1].
+  /// The stamp of the first reading at or after start_s + still_window_s (the reading that
+  /// completes `record`'s window; the last reading if the window is shorter by one interval).
+  double complete_s = 0;
+  int complete_count = 0;  ///< Readings from start_s to complete_s.
+  Eigen::Isometry3d X_BTip_mean = Eigen::Isometry3d::Identity();  ///< Over the whole window.
+  double max_position_spread_m = 0, max_rotation_spread_rad = 0;
+};
+
+/// The still windows of one pose stream (sorted by stamp), in time order, by the thresholds of
+/// `timing` (see the top of this file). A run's readings cover still_window_s when their span plus
+/// the stream's median reading interval reaches it (n readings at interval dt cover n dt).
+std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& poses,
+                                          const rig::ros_backend::RosTiming& timing);
+
+/// The bag's touches and captures, found as the top of this file says; `log` gets one line per
+/// window used (arm, target, times from the bag's first stamp, readings). Throws ImportRefused.
+rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rig::ros_backend::RecordConfig& config,
+                                        std::vector<std::string>* log = nullptr);
+
+/// The whole job: reads the bags, finds the procedure, writes the captures' images into
+/// `image_dir`/images/ and returns the dataset (its provenance: the generator, the bag files, the
+/// topics with their types, the thresholds, the configuration file). `config_file` is for the
+/// provenance only. Throws ImportRefused, bag::BagError.
+dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
+                            const rig::ros_backend::RecordConfig& config, const std::string& config_file,
+                            const std::filesystem::path& image_dir, std::vector<std::string>* log = nullptr);
+
+}  // namespace rigidcal::scenarios

@@ -1,0 +1,261 @@
+// The import's still windows and its refusals on a synthetic recording of the procedure: the
+// streams a dVRK and a RealSense publish (arms at 100 Hz with a few micrometres of reading noise,
+// frames at 2 Hz), built here with known dwell times and positions. The real format end to end is
+// tests/ros_bag_import.sh (rosbag record against rigidcal sim-node).
+#include "scenarios/import_bag.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+namespace rigidcal::scenarios {
+namespace {
+
+namespace rb = rig::ros_backend;
+
+constexpr double kArmPeriodS = 0.01;
+constexpr double kCameraPeriodS = 0.5;
+// The dVRK's reading noise at the tip: about one encoder count, 2 micrometres (the ROS end-to-end
+// test's figure); far inside the 0.5 mm still tolerance.
+constexpr double kNoiseM = 2e-6;
+
+// One arm's dwells (where the tip rests, from when to when); between dwells it moves in a
+// straight line at constant speed (a jump when two dwells touch).
+struct Dwell {
+  Eigen::Vector3d p;
+  double from_s, to_s;
+};
+
+class SyntheticBag : public bag::BagReader {
+ public:
+  bag::Recording recording;
+  bag::Recording Read(const bag::TopicSelection&) override { return recording; }
+  void FetchImages(const std::string& topic, const std::vector<bag::StampedImage*>& images) override {
+    for (bag::StampedImage* image : images) {
+      image->data.assign(static_cast<size_t>(image->step) * image->height, topic.find("depth") != std::string::npos ? 1 : 7);
+    }
+  }
+};
+
+class ImportBagTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_ = rb::DefaultRecordConfig();
+    config_.endoscope = kinematics::EndoscopeType::kStraight;
+    // PSM1 rests 1 s, touches 9 targets 0.6 s each (jumps, as the simulated hands place a tip),
+    // then parks (a 2 s motion); PSM2 likewise after it; the ECM then touches and moves through
+    // 5 capture poses, 1 s motions and 1.2 s dwells.
+    double t = 1;
+    for (const std::string arm : {"PSM1", "PSM2", "ECM"}) {
+      std::vector<Dwell>& dwells = dwells_[arm];
+      dwells.push_back({Eigen::Vector3d(0, 0, -0.1), 0, t});
+      for (int i = 0; i < 9; ++i) {
+        dwells.push_back({Eigen::Vector3d(0.05 * std::cos(i), 0.05 * std::sin(i), -0.15 + 0.03 * (i == 8)), t, t + 0.6});
+        t += 0.6;
+      }
+      const double park_start = t;
+      t += 2;
+      dwells.push_back({Eigen::Vector3d(0.1, 0.1, -0.05), t, 1e9});
+      if (arm == "ECM") {
+        dwells.pop_back();
+        for (int j = 0; j < 5; ++j) {
+          t = park_start + 1 + 2.2 * j;
+          dwells.push_back({Eigen::Vector3d(0.01 * j, -0.01 * j, -0.12), t, t + 1.2});
+        }
+        t += 1.2;
+      }
+    }
+    end_s_ = t + 1;
+  }
+
+  // The streams of the dwells: every arm reading and every frame.
+  void Build() {
+    std::mt19937 random(17);
+    std::normal_distribution<double> noise(0, kNoiseM);
+    for (const auto& [arm, dwells] : dwells_) {
+      const std::string cp = "/" + arm + "/local/measured_cp", js = "/" + arm + "/measured_js";
+      bag_.recording.topic_types[cp] = "geometry_msgs/PoseStamped";
+      bag_.recording.topic_types[js] = "sensor_msgs/JointState";
+      for (double t = 0; t < end_s_; t += kArmPeriodS) {
+        const double stamp = 1000 + t;
+        Eigen::Vector3d p = dwells.back().p;
+        for (size_t k = 0; k < dwells.size(); ++k) {
+          if (t < dwells[k].from_s) {  // moving from dwell k-1 to dwell k
+            const Dwell& a = dwells[k - 1];
+            const double s = (t - a.to_s) / (dwells[k].from_s - a.to_s);
+            p = a.p + s * (dwells[k].p - a.p);
+            break;
+          }
+          if (t <= dwells[k].to_s) {
+            p = dwells[k].p;
+            break;
+          }
+        }
+        bag::StampedPose pose{stamp, stamp + 0.001, Eigen::Isometry3d::Identity()};
+        pose.X.translation() = p + Eigen::Vector3d(noise(random), noise(random), noise(random));
+        bag_.recording.poses[cp].push_back(pose);
+        bag_.recording.joints[js].push_back({stamp, stamp + 0.001, Eigen::VectorXd::Zero(arm == "ECM" ? 4 : 6)});
+      }
+    }
+    const std::string color = config_.camera.color_topic, depth = config_.camera.depth_topic;
+    bag_.recording.topic_types[color] = bag_.recording.topic_types[depth] = "sensor_msgs/Image";
+    bag_.recording.topic_types[config_.camera.camera_info_topic] = "sensor_msgs/CameraInfo";
+    int ordinal = 0;
+    for (double t = 0.003; t < end_s_; t += kCameraPeriodS, ++ordinal) {
+      bag::StampedImage c{1000 + t, 1000 + t + 0.1, 4, 3, "rgb8", false, 12, {}, ordinal};
+      bag::StampedImage d{1000 + t, 1000 + t + 0.1, 4, 3, "16UC1", false, 8, {}, ordinal};
+      bag_.recording.images[color].push_back(c);
+      bag_.recording.images[depth].push_back(d);
+    }
+    CameraIntrinsics camera;
+    camera.width = 4;
+    camera.height = 3;
+    camera.fx = camera.fy = 3;
+    camera.cx = 2;
+    camera.cy = 1.5;
+    bag_.recording.camera_infos[config_.camera.camera_info_topic].push_back({1000, 1000, camera});
+  }
+
+  std::vector<std::string> Refusal() {
+    try {
+      TouchingRecordOfBag(bag_, config_);
+    } catch (const ImportRefused& e) {
+      return e.reasons();
+    }
+    ADD_FAILURE() << "the bag was imported";
+    return {};
+  }
+
+  static bool Mentions(const std::vector<std::string>& reasons, const std::string& text) {
+    for (const std::string& r : reasons) {
+      if (r.find(text) != std::string::npos) return true;
+    }
+    return false;
+  }
+
+  rb::RecordConfig config_;
+  std::map<std::string, std::vector<Dwell>> dwells_;
+  double end_s_ = 0;
+  SyntheticBag bag_;
+};
+
+TEST_F(ImportBagTest, FindsEveryDwellAsAStillWindow) {
+  Build();
+  const auto windows = FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
+  // The rest, 9 touches, the parked rest.
+  ASSERT_EQ(windows.size(), 11u);
+  for (int i = 1; i <= 9; ++i) {
+    const Dwell& dwell = dwells_["PSM1"][static_cast<size_t>(i)];
+    // Start and end within one reading of the dwell's (a reading on the boundary belongs to either).
+    EXPECT_NEAR(windows[static_cast<size_t>(i)].start_s - 1000, dwell.from_s, kArmPeriodS + 1e-9);
+    EXPECT_NEAR(windows[static_cast<size_t>(i)].end_s - 1000, dwell.to_s, kArmPeriodS + 1e-9);
+    // The mean of ~60 readings of 2 um noise: within 2 um (over 5 sigma of the mean's 0.26 um
+    // per axis).
+    EXPECT_LT((windows[static_cast<size_t>(i)].X_BTip_mean.translation() - dwell.p).norm(), 2e-6);
+    EXPECT_NEAR(windows[static_cast<size_t>(i)].complete_s - windows[static_cast<size_t>(i)].start_s,
+                config_.timing.still_window_s, kArmPeriodS + 1e-9);
+  }
+}
+
+TEST_F(ImportBagTest, ADwellShorterThanTheStillWindowIsNone) {
+  Build();
+  config_.timing.still_window_s = 0.7;  // the touches dwell 0.6 s
+  const auto windows = FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
+  EXPECT_EQ(windows.size(), 2u);  // the rest and the parked rest
+}
+
+TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTheStillWindow) {
+  Build();
+  std::vector<std::string> log;
+  const rig::TouchingRecord record = TouchingRecordOfBag(bag_, config_, &log);
+  ASSERT_EQ(record.touches.size(), 27u);
+  for (size_t k = 0; k < 27; ++k) {
+    const std::string arm = k < 9 ? "PSM1" : k < 18 ? "PSM2" : "ECM";
+    EXPECT_EQ(record.touches[k].arm, arm);
+    EXPECT_EQ(record.touches[k].target.dot, k % 9 == 8 ? 0 : static_cast<int>(k % 9) + 1);
+    EXPECT_LT((record.touches[k].measured_cp.X_BTip.translation() - dwells_[arm][k % 9 + 1].p).norm(), 2e-6);
+  }
+  ASSERT_EQ(record.captures.size(), 5u);
+  for (size_t j = 0; j < 5; ++j) {
+    const Dwell& dwell = dwells_["ECM"][10 + j];
+    // The first frame stamped after the ECM has been still for 0.5 s: frames every 0.5 s from 3 ms.
+    const double after_s = dwell.from_s + config_.timing.still_window_s;
+    const double expected_s = 0.003 + kCameraPeriodS * std::ceil((after_s - 0.003) / kCameraPeriodS);
+    EXPECT_NEAR(record.captures[j].frame.timestamp_s - 1000, expected_s, 1e-6) << "capture " << j;
+    EXPECT_LT((record.captures[j].ecm_measured_cp.X_BTip.translation() - dwell.p).norm(), 3e-6);
+    EXPECT_EQ(record.captures[j].frame.rgb.size(), 36u);
+    EXPECT_EQ(record.captures[j].frame.depth_mm.size(), 12u);
+  }
+  EXPECT_EQ(log.size(), 32u);  // a line per touch and per capture
+}
+
+TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
+  Build();
+  bag_.recording.topic_types.erase("/PSM2/measured_js");
+  bag_.recording.joints.erase("/PSM2/measured_js");
+  const auto reasons = Refusal();
+  EXPECT_TRUE(Mentions(reasons, "/PSM2/measured_js: not in the bag")) << ::testing::PrintToString(reasons);
+}
+
+TEST_F(ImportBagTest, RefusesATopicWhoseMessagesAreAllStampedZero) {
+  Build();
+  bag_.recording.poses.erase("/ECM/local/measured_cp");
+  bag_.recording.zero_stamps["/ECM/local/measured_cp"] = 1200;
+  const auto reasons = Refusal();
+  EXPECT_TRUE(Mentions(reasons, "/ECM/local/measured_cp: no usable message; 1200 stamped 0"))
+      << ::testing::PrintToString(reasons);
+}
+
+TEST_F(ImportBagTest, RefusesStaleReadingsSayingToCheckTheClocks) {
+  Build();
+  for (auto& pose : bag_.recording.poses.at("/PSM1/local/measured_cp")) pose.stamp_s -= 2;  // a clock 2 s behind
+  const auto reasons = Refusal();
+  EXPECT_TRUE(Mentions(reasons, "/PSM1/local/measured_cp: no usable message")) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "clocks synchronised")) << ::testing::PrintToString(reasons);
+}
+
+TEST_F(ImportBagTest, RefusesATopicSilentDuringTheProcedure) {
+  Build();
+  auto& js = bag_.recording.joints.at("/ECM/measured_js");
+  js.erase(std::remove_if(js.begin(), js.end(), [](const auto& s) { return s.stamp_s > 1005 && s.stamp_s < 1012; }),
+           js.end());
+  const auto reasons = Refusal();
+  EXPECT_TRUE(Mentions(reasons, "/ECM/measured_js: silent for 7.0")) << ::testing::PrintToString(reasons);
+}
+
+TEST_F(ImportBagTest, RefusesFewerStillWindowsThanTouchesSayingWhichAreMissing) {
+  // PSM2 never holds still on its last two targets: from dot 7 it drifts slowly (5 mm/s, 2.5 mm
+  // over a still window) until after the bag's end, instead of the two dwells and the parking.
+  std::vector<Dwell>& psm2 = dwells_["PSM2"];
+  psm2.erase(psm2.begin() + 8, psm2.begin() + 10);
+  psm2.back().from_s = end_s_ + 10;
+  Build();
+  const auto reasons = Refusal();
+  EXPECT_TRUE(Mentions(reasons, "PSM2: 7 still windows")) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "missing dot 8, above")) << ::testing::PrintToString(reasons);
+}
+
+TEST_F(ImportBagTest, RefusesACaptureWithoutAFrameInItsWindowNamingIt) {
+  Build();
+  const Dwell& capture3 = dwells_["ECM"][13];
+  auto& images = bag_.recording.images.at(config_.camera.color_topic);
+  images.erase(std::remove_if(images.begin(), images.end(),
+                              [&](const auto& s) {
+                                return s.stamp_s - 1000 > capture3.from_s && s.stamp_s - 1000 < capture3.to_s + 0.1;
+                              }),
+               images.end());
+  const auto reasons = Refusal();
+  ASSERT_EQ(reasons.size(), 1u) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "capture 3 (the ECM still from")) << reasons[0];
+}
+
+TEST_F(ImportBagTest, WritesNothingWhenRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "rigidcal_import_bag_test_missing";
+  std::filesystem::remove_all(dir);
+  EXPECT_THROW(ImportBags({dir / "none.bag"}, config_, "", dir / "images_here"), bag::BagError);
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+}  // namespace
+}  // namespace rigidcal::scenarios
