@@ -201,10 +201,12 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
         window.end_s = poses[end - 1].stamp_s;
         window.complete_count = count;
         window.complete_s = window.end_s;
+        window.complete_receipt_s = poses[end - 1].receipt_s;
         for (int i = first; i < end; ++i) {
-          if (poses[i].stamp_s >= window.start_s + timing.still_window_s) {
+          if (poses[i].stamp_s >= poses[first].receipt_s + timing.still_window_s) {
             window.complete_count = i - first + 1;
             window.complete_s = poses[i].stamp_s;
+            window.complete_receipt_s = poses[i].receipt_s;
             break;
           }
         }
@@ -232,6 +234,13 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     selection.poses.push_back(cp_topic[arm.name]);
     selection.joints.push_back(js_topic[arm.name]);
   }
+  // The ECM's move_jp commands, when the bag has them (a recording of a commanded procedure).
+  const rb::RosArmConfig* ecm_config = nullptr;
+  for (const rb::RosArmConfig& arm : config.arms) {
+    if (arm.name == kEcm) ecm_config = &arm;
+  }
+  const std::string ecm_move_jp = JoinTopic(ecm_config ? ecm_config->prefix : "/ECM", "move_jp");
+  selection.joints.push_back(ecm_move_jp);
   selection.images = {camera.color_topic, camera.depth_topic};
   selection.camera_infos = {camera.camera_info_topic};
   bag::Recording recording = reader.Read(selection);
@@ -350,17 +359,52 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
   const CameraIntrinsics intrinsics = recording.camera_infos.at(camera.camera_info_topic).front().intrinsics;
   const std::vector<bag::StampedPose>& ecm_poses = recording.poses.at(cp_topic[std::string(kEcm)]);
   const std::vector<bag::StampedJoints>& ecm_joints = recording.joints.at(js_topic[std::string(kEcm)]);
+  // A commanded ECM (its move_jp in the bag) has arrived, as `record` counts it, at its first
+  // reading one command period after its last command (record's motion loop sleeps one period
+  // after the last step, then waits for a reading at the goal): the window starts there.
+  if (const auto commands = recording.joints.find(ecm_move_jp);
+      commands != recording.joints.end() && !commands->second.empty()) {
+    for (StillWindow& w : capture_windows) {
+      double last_command_s = -1e300;
+      for (const bag::StampedJoints& c : commands->second) {
+        if (c.stamp_s > w.end_s) break;
+        last_command_s = c.stamp_s;
+      }
+      const double arrived_after_s = last_command_s + 1 / timing.command_rate_hz;
+      if (arrived_after_s <= w.start_s) continue;
+      int first = w.first;
+      while (first < w.first + w.count && ecm_poses[static_cast<size_t>(first)].stamp_s < arrived_after_s) ++first;
+      if (first + timing.still_min_samples >= w.first + w.count) continue;  // too little left: keep it whole
+      w.count -= first - w.first;
+      w.first = first;
+      w.start_s = ecm_poses[static_cast<size_t>(first)].stamp_s;
+      w.complete_count = w.count;
+      w.complete_s = w.end_s;
+      w.complete_receipt_s = ecm_poses[static_cast<size_t>(w.first + w.count - 1)].receipt_s;
+      for (int i = w.first; i < w.first + w.count; ++i) {
+        const bag::StampedPose& reading = ecm_poses[static_cast<size_t>(i)];
+        if (reading.stamp_s >= ecm_poses[static_cast<size_t>(w.first)].receipt_s + timing.still_window_s) {
+          w.complete_count = i - w.first + 1;
+          w.complete_s = reading.stamp_s;
+          w.complete_receipt_s = reading.receipt_s;
+          break;
+        }
+      }
+    }
+    say(ecm_move_jp + ": the ECM's commands are in the bag: each capture counted from one command period after "
+        "the last command before it");
+  }
   std::vector<std::pair<bag::StampedImage*, bag::StampedImage*>> frames;
   for (size_t j = 0; j < capture_windows.size(); ++j) {
     const StillWindow& w = capture_windows[j];
     bag::StampedImage *color = nullptr, *depth = nullptr;
     int in_window = 0;
     for (bag::StampedImage& c : colors) {
-      if (c.stamp_s <= w.complete_s) continue;
+      if (c.stamp_s <= w.complete_receipt_s) continue;
       if (c.stamp_s > w.end_s) break;
       ++in_window;
       for (bag::StampedImage& d : depths) {
-        if (d.stamp_s > w.complete_s && d.stamp_s <= w.end_s &&
+        if (d.stamp_s > w.complete_receipt_s && d.stamp_s <= w.end_s &&
             std::abs(d.stamp_s - c.stamp_s) <= camera.sync_tolerance_s) {
           depth = &d;
           break;

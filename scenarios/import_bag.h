@@ -14,8 +14,12 @@
 //     Windows after the last ones needed (a PSM parked out of the camera's view) are not used;
 //   - a touch is the mean pose over its whole window; a capture's ECM pose the mean over its
 //     first still_window_s (what `record` averages after the ECM arrives), and its frame the first
-//     colour and depth pair stamped within camera.sync_tolerance_s of each other after that, and
-//     inside the window, as `record` takes it.
+//     colour and depth pair stamped within camera.sync_tolerance_s of each other after that
+//     window was complete as the recording computer heard it (the bag's receipt time of the
+//     completing reading), and inside the window, as `record` takes it. When the bag holds the ECM's move_jp commands (a
+//     commanded procedure, `rosbag record -a`), a capture's window starts, as `record` counts
+//     the arrival, at the first reading one command period (timing.command_rate_hz) after the
+//     last command; without them, at the first still reading.
 // Refused, with every reason (ImportRefused), and nothing written: a topic missing from the bag or
 // silent (no message for longer than timing.topic_timeout_s while the procedure runs), readings
 // all stamped 0 or all older than timing.arm_max_age_s / camera_max_age_s when recorded (the
@@ -51,9 +55,11 @@ class ImportRefused : public std::runtime_error {
 struct StillWindow {
   double start_s = 0, end_s = 0;  ///< Header stamps of its first and last readings.
   int first = 0, count = 0;       ///< Its readings: poses[first .. first + count - 1].
-  /// The stamp of the first reading at or after start_s + still_window_s (the reading that
-  /// completes `record`'s window; the last reading if the window is shorter by one interval).
+  /// The stamp of the first reading stamped still_window_s or more after the first reading was
+  /// received (the reading that completes `record`'s window, which starts when the arrival is
+  /// heard; the last reading if the window is shorter by one interval), and when it was received.
   double complete_s = 0;
+  double complete_receipt_s = 0;
   int complete_count = 0;  ///< Readings from start_s to complete_s.
   Eigen::Isometry3d X_BTip_mean = Eigen::Isometry3d::Identity();  ///< Over the whole window.
   double max_position_spread_m = 0, max_rotation_spread_rad = 0;

@@ -90,6 +90,26 @@ if(RIGIDCAL_ROS_ENABLED)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
+# `rigidcal import` of a ROS 1 bag (tests/ros_bag_import.sh): `rosbag record` (tests/rosbag_record.cc,
+# rosbag's recorder library, which Debian ships without its executable) records the topics while
+# `rigidcal record --auto` runs against `rigidcal sim-node`; the bag, imported, must calibrate
+# within 0.01 mm of the live recording (issue 17).
+if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
+  find_library(RIGIDCAL_ROSBAG_LIBRARY rosbag)
+  find_library(RIGIDCAL_TOPIC_TOOLS_LIBRARY topic_tools)
+  if(RIGIDCAL_ROSBAG_LIBRARY AND RIGIDCAL_TOPIC_TOOLS_LIBRARY)
+    add_executable(rosbag_record rosbag_record.cc)
+    target_link_libraries(rosbag_record PRIVATE ${RIGIDCAL_ROSBAG_LIBRARY} ${RIGIDCAL_TOPIC_TOOLS_LIBRARY}
+                          rigidcal_rosbag_storage rigidcal_warnings)
+    set_target_properties(rosbag_record PROPERTIES CXX_STANDARD 17)
+    add_test(NAME ros_bag_import_calibrates
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh calibrates $<TARGET_FILE:rigidcal>
+                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import)
+    set_tests_properties(ros_bag_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+endif()
+
 # The output policy and the strict readers (issue 19): a table of careless and hostile inputs, each
 # with its exit code, its message and every file left as it was.
 rigidcal_test(cli_safety_test

@@ -102,7 +102,9 @@ class ImportBagTest : public ::testing::Test {
     bag_.recording.topic_types[color] = bag_.recording.topic_types[depth] = "sensor_msgs/Image";
     bag_.recording.topic_types[config_.camera.camera_info_topic] = "sensor_msgs/CameraInfo";
     int ordinal = 0;
-    for (double t = 0.003; t < end_s_; t += kCameraPeriodS, ++ordinal) {
+    // Frames every 0.5 s at 0.253 s past the arm readings' grid: never within a reading interval of
+    // a window's completion (the dwells start on whole 0.1 s), so the expected frame is clear.
+    for (double t = 0.253; t < end_s_; t += kCameraPeriodS, ++ordinal) {
       bag::StampedImage c{1000 + t, 1000 + t + 0.1, 4, 3, "rgb8", false, 12, {}, ordinal};
       bag::StampedImage d{1000 + t, 1000 + t + 0.1, 4, 3, "16UC1", false, 8, {}, ordinal};
       bag_.recording.images[color].push_back(c);
@@ -179,9 +181,9 @@ TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTh
   ASSERT_EQ(record.captures.size(), 5u);
   for (size_t j = 0; j < 5; ++j) {
     const Dwell& dwell = dwells_["ECM"][10 + j];
-    // The first frame stamped after the ECM has been still for 0.5 s: frames every 0.5 s from 3 ms.
-    const double after_s = dwell.from_s + config_.timing.still_window_s;
-    const double expected_s = 0.003 + kCameraPeriodS * std::ceil((after_s - 0.003) / kCameraPeriodS);
+    // The first frame stamped after the ECM has been still for 0.5 s (the reading after that).
+    const double after_s = dwell.from_s + config_.timing.still_window_s + kArmPeriodS;
+    const double expected_s = 0.253 + kCameraPeriodS * std::ceil((after_s - 0.253) / kCameraPeriodS);
     EXPECT_NEAR(record.captures[j].frame.timestamp_s - 1000, expected_s, 1e-6) << "capture " << j;
     EXPECT_LT((record.captures[j].ecm_measured_cp.X_BTip.translation() - dwell.p).norm(), 3e-6);
     EXPECT_EQ(record.captures[j].frame.rgb.size(), 36u);

@@ -1,0 +1,148 @@
+#!/usr/bin/env bash
+# `rigidcal import` of a ROS 1 bag written by `rosbag record` (ctest label `ros`, when the ROS 1
+# backend and the bag reader are built; issue 17):
+#   calibrates  a roscore of its own on loopback, `rigidcal sim-node --seed 7`, and rosbag's
+#               recorder on the topics `record` reads, while `rigidcal record --backend ros --auto`
+#               runs the procedure; the bag is imported, and both datasets are calibrated. The
+#               bag holds the very messages `record` read, so the import must find the same
+#               touches and the same frames: every selected transform of the two calibrations
+#               within 0.01 mm of each other at the board (the issue's bar; the touches' windows
+#               may differ by a reading or two at their ends, which moves a mean of ~50 readings of
+#               about 2 um noise by well under 0.1 um), and the captures' images byte-identical.
+#               Then the same bag refused, exit code 1, naming what is wrong, nothing written:
+#               a topic it lacks (the colour topic renamed in the configuration), and fewer still
+#               windows than touches (a still window longer than the touches' dwell).
+# Usage: ros_bag_import.sh calibrates RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
+set -euo pipefail
+mode=$1
+rigidcal=$(realpath "$2")
+recorder=$(realpath "$3")
+work=$4
+config=$(dirname "$(realpath "$0")")/ros_record_fast.yaml
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+pids=()
+cleanup() {
+  # Only the processes this script started, by their ids (each leads its own process group).
+  for pid in "${pids[@]}"; do kill -INT -- "-$pid" 2>/dev/null || true; done
+  sleep 1
+  for pid in "${pids[@]}"; do kill -KILL -- "-$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+
+port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
+setsid roscore -p "$port" > roscore.log 2>&1 &
+pids+=($!)
+for _ in $(seq 1 100); do
+  python3 -c "import xmlrpc.client; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
+    2> /dev/null && break
+  sleep 0.2
+done
+
+[ "$mode" = calibrates ] || { echo "unknown mode $mode"; exit 2; }
+mkdir -p node_truth
+setsid "$rigidcal" sim-node --seed 7 --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
+pids+=($!)
+topics=()
+for arm in PSM1 PSM2 ECM; do topics+=("/$arm/local/measured_cp" "/$arm/measured_js"); done
+# The ECM's commands too (what `rosbag record -a` would hold): the import counts a commanded arm as
+# arrived as record does (scenarios/import_bag.h).
+topics+=(/ECM/move_jp)
+topics+=(/camera/color/image_raw /camera/aligned_depth_to_color/image_raw /camera/color/camera_info)
+# lz4-compressed chunks, as a lab would record images (`rosbag record --lz4`).
+setsid "$recorder" -O cell.bag --lz4 "${topics[@]}" > recorder.log 2>&1 &
+recorder_pid=$!
+pids+=($recorder_pid)
+# The recorder subscribes once the node advertises: wait until it has every topic.
+for _ in $(seq 1 150); do
+  subscribed=$(python3 - "$ROS_MASTER_URI" "${topics[@]}" <<'PY'
+import sys, xmlrpc.client
+state = xmlrpc.client.ServerProxy(sys.argv[1]).getSystemState("/probe")[2][1]
+subs = {topic for topic, nodes in state if any(n.startswith("/record") for n in nodes)}
+print(sum(t in subs for t in sys.argv[2:]))
+PY
+)
+  [ "$subscribed" -eq "${#topics[@]}" ] && break
+  sleep 0.2
+done
+[ "$subscribed" -eq "${#topics[@]}" ] || { echo "the recorder subscribed to $subscribed of ${#topics[@]} topics"; cat recorder.log; exit 1; }
+
+"$rigidcal" record --backend ros --auto --config "$config" --out recorded | tail -1
+sleep 1  # the recorder's queue: the last messages written
+kill -INT "$recorder_pid"
+for _ in $(seq 1 100); do [ -e cell.bag ] && [ ! -e cell.bag.active ] && break; sleep 0.1; done
+ls -l cell.bag
+t0=$(date +%s.%N)
+"$rigidcal" import cell.bag --config "$config" --out imported | tee import.log
+t1=$(date +%s.%N)
+python3 -c "print('import took %.1f s' % ($t1 - $t0))"
+grep -q 'generator: "rigidcal import"\|generator: rigidcal import' imported/dataset.yaml || { echo "provenance lacks the generator"; exit 1; }
+for image in recorded/images/*.png; do
+  cmp -s "$image" "imported/images/$(basename "$image")" || { echo "$(basename "$image") differs: another frame was taken"; exit 1; }
+done
+echo "every capture's colour and depth image identical"
+"$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
+"$rigidcal" calibrate imported -o imported_calibration.yaml > imported_calibrate.log
+python3 - <<'EOF_PY'
+import math, sys, yaml
+# Where each transform is used: the board's points (centre and the 8 dots, R = 50 mm) for X_WB
+# and X_WC (compared through their inverses, as points of W seen from B or C), points 0.37 m in
+# front of the camera (the board's range) for X_KC. Plain Python: no numpy on a bare Debian.
+a = yaml.safe_load(open("recorded_calibration.yaml"))
+b = yaml.safe_load(open("imported_calibration.yaml"))
+board_W = [(0.0, 0.0, 0.0)] + [(0.05 * math.cos(math.radians(t)), 0.05 * math.sin(math.radians(t)), 0.0)
+                               for t in range(0, 360, 45)]
+view_C = [(x, y, 0.37) for x in (-0.05, 0, 0.05) for y in (-0.05, 0, 0.05)]
+def apply(X, p):
+    return [sum(X[r][c] * p[c] for c in range(3)) + X[r][3] for r in range(3)]
+def apply_inverse(X, p):  # R^T (p - t)
+    d = [p[r] - X[r][3] for r in range(3)]
+    return [sum(X[r][c] * d[r] for r in range(3)) for c in range(3)]
+def difference_mm(name, X, Y):
+    f, points = (apply, view_C) if name == "X_KC" else (apply_inverse, board_W)
+    return 1e3 * max(math.dist(f(X, p), f(Y, p)) for p in points)
+failures, checked = [], 0
+sections = [(f"arms.{arm}", a["arms"][arm], b["arms"][arm], "X_WB") for arm in a["arms"]]
+sections += [("camera", a["camera"], b["camera"], "X_WC")]
+# hand_eye lists its methods directly; the paper's chain (rigidcal) is what calibrate selects.
+sections += [("hand_eye", {"X_KC": a["hand_eye"]["rigidcal"]["X_KC"], "method": "rigidcal", "by_method": a["hand_eye"]},
+              {"X_KC": b["hand_eye"]["rigidcal"]["X_KC"], "by_method": b["hand_eye"]}, "X_KC")]
+for where, x, y, name in sections:
+    if name in x:  # the selected estimate: the issue's bar
+        d = difference_mm(name, x[name]["matrix"], y[name]["matrix"])
+        checked += 1
+        status = "ok" if d <= 0.01 else "DIFFERS"
+        print(f"{where:12s} {name} selected ({x.get('method')}): {d:.6f} mm <= 0.01  {status}")
+        if status != "ok":
+            failures.append(f"{where} {name}: {d:.4f} mm")
+    for method, e in sorted(x.get("by_method", {}).items()):
+        f = y.get("by_method", {}).get(method)
+        if not e.get("usable") or f is None or not f.get("usable") or name not in e:
+            continue
+        print(f"{where:12s} {name} {method:24s} {difference_mm(name, e[name]['matrix'], f[name]['matrix']):.6f} mm")
+print(f"{checked} selected transforms compared")
+if failures or checked < 5:
+    print("\n".join(failures) or "too few transforms compared")
+    sys.exit(1)
+EOF_PY
+
+refused() {  # refused NAME EXPECTED_TEXT: import with NAME.yaml must fail with exit 1 and write nothing
+  set +e
+  "$rigidcal" import cell.bag --config "$1.yaml" --out "$1" > "$1.log" 2>&1
+  local code=$?
+  set -e
+  cat "$1.log" | tail -3
+  [ "$code" -eq 1 ] || { echo "$1: exit code $code, not 1"; exit 1; }
+  grep -qF "$2" "$1.log" || { echo "$1: the message does not say '$2'"; exit 1; }
+  [ ! -e "$1" ] || { echo "$1: a refused import wrote a dataset"; exit 1; }
+  ! ls -a | grep -q "^\.$1\|^$1" || { echo "$1: something named after --out was left: $(ls -a)"; exit 1; }
+}
+{ cat "$config"; printf 'camera:\n  color_topic: /camera/color/image_rect\n'; } > no_colour.yaml
+refused no_colour "/camera/color/image_rect: not in the bag"
+{ cat "$config"; printf 'timing:\n  still_window_s: 0.7\n'; } > long_window.yaml
+refused long_window "the procedure needs 9 (9 touches: dots 1..8 and above): missing"
+echo "refusals ok"
