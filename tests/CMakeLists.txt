@@ -32,7 +32,7 @@ rigidcal_test(noise_free_floor_test
 # The program on rendered images that are missing, broken or show no usable board.
 rigidcal_test(cli_images_test
   SOURCES cli_images_test.cc
-  DEPENDS rigidcal::sim rigidcal::vision rigidcal::dataset rigidcal::calib_testing
+  DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::vision rigidcal::dataset rigidcal::calib_testing
   LABELS cli)
 target_compile_definitions(cli_images_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_images_test rigidcal)
@@ -93,7 +93,7 @@ endif()
 # `rigidcal import` of a ROS 1 bag (tests/ros_bag_import.sh): `rosbag record` (tests/rosbag_record.cc,
 # rosbag's recorder library, which Debian ships without its executable) records the topics while
 # `rigidcal record --auto` runs against `rigidcal sim-node`; the bag, imported, must calibrate
-# within 0.01 mm of the live recording (issue 17).
+# within 0.01 mm of the live recording.
 if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
   find_library(RIGIDCAL_ROSBAG_LIBRARY rosbag)
   find_library(RIGIDCAL_TOPIC_TOOLS_LIBRARY topic_tools)
@@ -110,7 +110,7 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
   endif()
 endif()
 
-# The output policy and the strict readers (issue 19): a table of careless and hostile inputs, each
+# The output policy and the strict readers: a table of careless and hostile inputs, each
 # with its exit code, its message and every file left as it was.
 rigidcal_test(cli_safety_test
   SOURCES cli_safety_test.cc
