@@ -10,13 +10,15 @@ namespace {
 
 void CheckBuffer(const StampedImage& image, const std::string& topic, int bytes_per_pixel) {
   if (image.width <= 0 || image.height <= 0) {
-    throw BagError(topic + ": image of " + std::to_string(image.width) + " x " + std::to_string(image.height) + " pixels");
+    throw BagError(topic + ": image of " + std::to_string(image.width) + " x " +
+                   std::to_string(image.height) + " pixels");
   }
   const size_t row = static_cast<size_t>(image.width) * bytes_per_pixel;
   if (image.step < row || image.data.size() < static_cast<size_t>(image.step) * image.height) {
-    throw BagError(topic + ": image buffer of " + std::to_string(image.data.size()) + " bytes (step " +
-                   std::to_string(image.step) + ") does not hold " + std::to_string(image.width) + " x " +
-                   std::to_string(image.height) + " pixels of " + image.encoding);
+    throw BagError(topic + ": image buffer of " + std::to_string(image.data.size()) +
+                   " bytes (step " + std::to_string(image.step) + ") does not hold " +
+                   std::to_string(image.width) + " x " + std::to_string(image.height) +
+                   " pixels of " + image.encoding);
   }
 }
 
@@ -32,7 +34,8 @@ bool HostIsBigEndian() {
 std::vector<std::uint8_t> Rgb8Of(const StampedImage& image, const std::string& topic) {
   const bool bgr = image.encoding == "bgr8";
   if (image.encoding != "rgb8" && !bgr) {
-    throw BagError(topic + ": colour image encoding '" + image.encoding + "': expected rgb8 (or bgr8)");
+    throw BagError(topic + ": colour image encoding '" + image.encoding +
+                   "': expected rgb8 (or bgr8)");
   }
   CheckBuffer(image, topic, 3);
   std::vector<std::uint8_t> rgb(static_cast<size_t>(image.width) * image.height * 3);
@@ -72,8 +75,9 @@ std::vector<std::uint16_t> DepthMmOf(const StampedImage& image, const std::strin
   return depth;
 }
 
-CameraIntrinsics IntrinsicsOfCameraInfo(const std::string& topic, const std::string& frame_id, int width,
-                                        int height, const double (&K)[9], const std::string& distortion_model,
+CameraIntrinsics IntrinsicsOfCameraInfo(const std::string& topic, const std::string& frame_id,
+                                        int width, int height, const double (&K)[9],
+                                        const std::string& distortion_model,
                                         const std::vector<double>& D) {
   CameraIntrinsics camera;
   camera.camera_name = frame_id.empty() ? "camera" : frame_id;
@@ -123,7 +127,8 @@ std::unique_ptr<BagReader> OpenBags(const std::vector<std::filesystem::path>& fi
 #ifdef RIGIDCAL_BAG_WITH_ROS1
     return OpenRos1Bags(files);
 #else
-    throw BagError(files.front().string() + ": a ROS 1 bag, and this rigidcal was built without the ROS 1 bag "
+    throw BagError(files.front().string() +
+                   ": a ROS 1 bag, and this rigidcal was built without the ROS 1 bag "
                    "reader (librosbag-storage-dev; scripts/setup.sh installs it)");
 #endif
   }

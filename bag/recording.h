@@ -74,8 +74,8 @@ struct TopicSelection {
 
 /// The messages read, per topic, sorted by header stamp (stable: equal stamps keep bag order).
 struct Recording {
-  std::vector<std::string> files;                                ///< The bags read.
-  std::map<std::string, std::string> topic_types;                ///< Every topic in the bags.
+  std::vector<std::string> files;                  ///< The bags read.
+  std::map<std::string, std::string> topic_types;  ///< Every topic in the bags.
   std::map<std::string, std::vector<StampedPose>> poses;
   std::map<std::string, std::vector<StampedJoints>> joints;
   std::map<std::string, std::vector<StampedImage>> images;

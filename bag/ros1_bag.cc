@@ -17,8 +17,8 @@ namespace {
 
 // A quaternion (x, y, z, w: ROS's order) that is not unit is refused rather than normalised: the
 // publisher is broken. 1e-6 is far above the float rounding of a serialised unit quaternion.
-Eigen::Isometry3d IsometryOf(const std::string& topic, double px, double py, double pz, double qx, double qy,
-                             double qz, double qw) {
+Eigen::Isometry3d IsometryOf(const std::string& topic, double px, double py, double pz, double qx,
+                             double qy, double qz, double qw) {
   const Eigen::Quaterniond q(qw, qx, qy, qz);
   if (!std::isfinite(q.norm()) || std::abs(q.norm() - 1) > 1e-6 || !std::isfinite(px + py + pz)) {
     throw BagError(topic + ": a pose with a non-unit or non-finite quaternion or position");
@@ -80,7 +80,8 @@ class Ros1Bags : public BagReader {
         const std::string& type = m.getDataType();
         const double receipt_s = m.getTime().toSec();
         auto refuse_type = [&](const char* expected) {
-          throw BagError(topic + ": messages of type " + type + " in the bag, expected " + expected);
+          throw BagError(topic + ": messages of type " + type + " in the bag, expected " +
+                         expected);
         };
         auto zero = [&](const ros::Time& stamp) {
           if (!stamp.isZero()) return false;
@@ -95,16 +96,16 @@ class Ros1Bags : public BagReader {
               const auto& p = msg->pose;
               recording.poses[topic].push_back(
                   {msg->header.stamp.toSec(), receipt_s,
-                   IsometryOf(topic, p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y,
-                              p.orientation.z, p.orientation.w)});
+                   IsometryOf(topic, p.position.x, p.position.y, p.position.z, p.orientation.x,
+                              p.orientation.y, p.orientation.z, p.orientation.w)});
             } else if (type == "geometry_msgs/TransformStamped") {
               const auto msg = m.instantiate<geometry_msgs::TransformStamped>();
               if (zero(msg->header.stamp)) break;
               const auto& t = msg->transform;
               recording.poses[topic].push_back(
                   {msg->header.stamp.toSec(), receipt_s,
-                   IsometryOf(topic, t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y,
-                              t.rotation.z, t.rotation.w)});
+                   IsometryOf(topic, t.translation.x, t.translation.y, t.translation.z,
+                              t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w)});
             } else {
               refuse_type("geometry_msgs/PoseStamped or TransformStamped");
             }
@@ -114,8 +115,10 @@ class Ros1Bags : public BagReader {
             if (type != "sensor_msgs/JointState") refuse_type("sensor_msgs/JointState");
             const auto msg = m.instantiate<sensor_msgs::JointState>();
             if (zero(msg->header.stamp)) break;
-            StampedJoints joints{msg->header.stamp.toSec(), receipt_s, Eigen::VectorXd(msg->position.size())};
-            for (size_t i = 0; i < msg->position.size(); ++i) joints.position[static_cast<int>(i)] = msg->position[i];
+            StampedJoints joints{msg->header.stamp.toSec(), receipt_s,
+                                 Eigen::VectorXd(msg->position.size())};
+            for (size_t i = 0; i < msg->position.size(); ++i)
+              joints.position[static_cast<int>(i)] = msg->position[i];
             recording.joints[topic].push_back(std::move(joints));
             break;
           }
@@ -145,7 +148,8 @@ class Ros1Bags : public BagReader {
             recording.camera_infos[topic].push_back(
                 {msg->header.stamp.toSec(), receipt_s,
                  IntrinsicsOfCameraInfo(topic, msg->header.frame_id, static_cast<int>(msg->width),
-                                        static_cast<int>(msg->height), K, msg->distortion_model, msg->D)});
+                                        static_cast<int>(msg->height), K, msg->distortion_model,
+                                        msg->D)});
             break;
           }
         }
@@ -175,11 +179,14 @@ class Ros1Bags : public BagReader {
       const auto wanted = by_ordinal.find(ordinal++);
       if (wanted == by_ordinal.end()) continue;
       const auto msg = m.instantiate<sensor_msgs::Image>();
-      if (!msg) throw BagError(topic + ": message " + std::to_string(wanted->first) + " is not a sensor_msgs/Image");
+      if (!msg)
+        throw BagError(topic + ": message " + std::to_string(wanted->first) +
+                       " is not a sensor_msgs/Image");
       wanted->second->data = msg->data;
       if (++found == by_ordinal.size()) return;
     }
-    throw BagError(topic + ": " + std::to_string(by_ordinal.size() - found) + " images not found on the second read");
+    throw BagError(topic + ": " + std::to_string(by_ordinal.size() - found) +
+                   " images not found on the second read");
   }
 
  private:

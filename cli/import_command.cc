@@ -21,7 +21,8 @@ struct ImportOptions {
 
 void Import(const ImportOptions& options) {
   namespace rb = rig::ros_backend;
-  rb::RecordConfig config = options.config.empty() ? rb::DefaultRecordConfig() : rb::LoadRecordConfig(options.config);
+  rb::RecordConfig config =
+      options.config.empty() ? rb::DefaultRecordConfig() : rb::LoadRecordConfig(options.config);
   if (const std::string why = rb::WhyRecordConfigInvalid(config); !why.empty()) {
     throw std::invalid_argument("the import configuration: " + why);
   }
@@ -46,8 +47,9 @@ void Import(const ImportOptions& options) {
   if (!options.quiet) {
     for (const std::string& line : log) std::cout << line << "\n";
   }
-  std::cout << "imported " << data.touches.size() << " touches and " << data.captures.size() << " captures from "
-            << files.size() << " bag file" << (files.size() == 1 ? "" : "s") << "; wrote " << options.out << "\n";
+  std::cout << "imported " << data.touches.size() << " touches and " << data.captures.size()
+            << " captures from " << files.size() << " bag file" << (files.size() == 1 ? "" : "s")
+            << "; wrote " << options.out << "\n";
 }
 
 }  // namespace
@@ -56,17 +58,23 @@ void AddImportCommand(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
   CLI::App* command = app.add_subcommand(
       "import",
-      "Turn a bag recorded during the touching procedure (rosbag record: a ROS 1 bag) into a dataset,\n"
+      "Turn a bag recorded during the touching procedure (rosbag record: a ROS 1 bag) into a "
+      "dataset,\n"
       "offline: the touches and the captures are the still windows of the arms' poses, in the\n"
       "procedure's order. README.md, \"Recording with rosbag\".");
-  command->add_option("bags", options->bags, "the bag files of one recording (split parts together)")
+  command
+      ->add_option("bags", options->bags, "the bag files of one recording (split parts together)")
       ->required()
       ->check(CLI::ExistingFile);
-  command->add_option("--out", options->out, "output dataset folder (written atomically at the end)")->required();
-  command->add_option("--config", options->config,
-                      "the recording configuration: topics, timing (the still window), board, adapter, endoscope\n"
-                      "(rig/ros/record.yaml's keys; default: its values, which lack the endoscope)");
-  command->add_flag("--quiet", options->quiet, "print only the last line, not the window of every touch");
+  command
+      ->add_option("--out", options->out, "output dataset folder (written atomically at the end)")
+      ->required();
+  command->add_option(
+      "--config", options->config,
+      "the recording configuration: topics, timing (the still window), board, adapter, endoscope\n"
+      "(rig/ros/record.yaml's keys; default: its values, which lack the endoscope)");
+  command->add_flag("--quiet", options->quiet,
+                    "print only the last line, not the window of every touch");
   AddOutputFlags(command, &options->writing);
   command->callback([options] { Import(*options); });
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <ctime>
 #include <map>
-#include <opencv2/core.hpp>
 #include <sstream>
 
 #include "calib/frames.h"
@@ -13,7 +12,7 @@
 #include "dataset/files.h"
 #include "kinematics/dvrk_kinematics.h"
 #include "rig/ros/safety.h"
-#include "vision/images.h"
+#include "scenarios/record_dataset.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -58,22 +57,28 @@ struct TopicCheck {
   const bag::Recording* recording;
   // The topic's usable messages; a reason when there are none (missing, all stamped 0, all stale).
   template <class Sample>
-  bool Usable(const std::string& topic, const std::vector<Sample>* samples, int stale, double max_age_s) {
+  bool Usable(const std::string& topic, const std::vector<Sample>* samples, int stale,
+              double max_age_s) {
     if (!recording->topic_types.count(topic)) {
       std::string known;
-      for (const auto& [name, type] : recording->topic_types) known += (known.empty() ? "" : ", ") + name;
-      reasons->push_back(topic + ": not in the bag (its topics: " + (known.empty() ? "none" : known) + ")");
+      for (const auto& [name, type] : recording->topic_types)
+        known += (known.empty() ? "" : ", ") + name;
+      reasons->push_back(topic +
+                         ": not in the bag (its topics: " + (known.empty() ? "none" : known) + ")");
       return false;
     }
     if (samples && !samples->empty()) return true;
     const auto zero = recording->zero_stamps.find(topic);
     std::string why = topic + ": no usable message";
-    if (zero != recording->zero_stamps.end()) why += "; " + std::to_string(zero->second) + " stamped 0 (CRTK's invalid)";
+    if (zero != recording->zero_stamps.end())
+      why += "; " + std::to_string(zero->second) + " stamped 0 (CRTK's invalid)";
     if (stale > 0) {
       why += "; " + std::to_string(stale) + " older than " + Fixed(max_age_s, 2) +
-             " s when recorded (header stamp against the bag's receipt time: are the clocks synchronised?)";
+             " s when recorded (header stamp against the bag's receipt time: are the clocks "
+             "synchronised?)";
     }
-    if (zero == recording->zero_stamps.end() && stale == 0) why += " (the topic is in the bag, silent)";
+    if (zero == recording->zero_stamps.end() && stale == 0)
+      why += " (the topic is in the bag, silent)";
     reasons->push_back(why);
     return false;
   }
@@ -81,27 +86,30 @@ struct TopicCheck {
 
 // Gaps longer than the timeout between `from_s` and `to_s`: the topic went silent.
 template <class Sample>
-void CheckSilence(const std::string& topic, const std::vector<Sample>& samples, double from_s, double to_s,
-                  double timeout_s, double t0, std::vector<std::string>& reasons) {
+void CheckSilence(const std::string& topic, const std::vector<Sample>& samples, double from_s,
+                  double to_s, double timeout_s, double t0, std::vector<std::string>& reasons) {
   double previous = from_s;
   for (const Sample& s : samples) {
     if (s.stamp_s < from_s) continue;
     if (s.stamp_s > to_s) break;
     if (s.stamp_s - previous > timeout_s) {
-      reasons.push_back(topic + ": silent for " + Fixed(s.stamp_s - previous, 1) + " s (from " + Fixed(previous - t0) +
-                        " s to " + Fixed(s.stamp_s - t0) + " s after the bag's first stamp; at most " +
-                        Fixed(timeout_s, 1) + " s, timing.topic_timeout_s)");
+      reasons.push_back(topic + ": silent for " + Fixed(s.stamp_s - previous, 1) + " s (from " +
+                        Fixed(previous - t0) + " s to " + Fixed(s.stamp_s - t0) +
+                        " s after the bag's first stamp; at most " + Fixed(timeout_s, 1) +
+                        " s, timing.topic_timeout_s)");
       return;
     }
     previous = s.stamp_s;
   }
   if (to_s - previous > timeout_s) {
-    reasons.push_back(topic + ": silent for the last " + Fixed(to_s - previous, 1) + " s of the procedure (from " +
-                      Fixed(previous - t0) + " s after the bag's first stamp)");
+    reasons.push_back(topic + ": silent for the last " + Fixed(to_s - previous, 1) +
+                      " s of the procedure (from " + Fixed(previous - t0) +
+                      " s after the bag's first stamp)");
   }
 }
 
-const bag::StampedJoints* NearestJoints(const std::vector<bag::StampedJoints>& joints, double stamp_s) {
+const bag::StampedJoints* NearestJoints(const std::vector<bag::StampedJoints>& joints,
+                                        double stamp_s) {
   const bag::StampedJoints* best = nullptr;
   for (const bag::StampedJoints& j : joints) {
     if (!best || std::abs(j.stamp_s - stamp_s) < std::abs(best->stamp_s - stamp_s)) best = &j;
@@ -117,18 +125,13 @@ std::string UtcNow() {
   return text;
 }
 
-std::string ImageName(const char* kind, int id) {
-  char name[64];
-  std::snprintf(name, sizeof name, "images/%s_%03d.png", kind, id);
-  return name;
-}
-
 }  // namespace
 
 ImportRefused::ImportRefused(std::vector<std::string> reasons)
     : std::runtime_error(JoinReasons(reasons)), reasons_(std::move(reasons)) {}
 
-std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& poses, const rb::RosTiming& timing) {
+std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& poses,
+                                          const rb::RosTiming& timing) {
   std::vector<StillWindow> windows;
   const int n = static_cast<int>(poses.size());
   if (n < 2) return windows;
@@ -145,7 +148,8 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
     for (; end < n; ++end) {
       const Eigen::Vector3d mean = sum / (end - first);
       const double moved_m = (poses[end].X.translation() - mean).norm();
-      const double turned_rad = Eigen::AngleAxisd(R_first.transpose() * poses[end].X.linear()).angle();
+      const double turned_rad =
+          Eigen::AngleAxisd(R_first.transpose() * poses[end].X.linear()).angle();
       if (moved_m > timing.still_position_m || turned_rad > timing.still_rotation_rad) break;
       sum += poses[end].X.translation();
     }
@@ -175,7 +179,8 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
       for (int i = first; i < end; ++i) mean += poses[i].X.translation();
       mean /= end - first;
       std::vector<double> distances;
-      for (int i = first; i < end; ++i) distances.push_back((poses[i].X.translation() - mean).norm());
+      for (int i = first; i < end; ++i)
+        distances.push_back((poses[i].X.translation() - mean).norm());
       std::vector<double> sorted = distances;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       const double limit_m = 5 * sorted[sorted.size() / 2];
@@ -252,19 +257,22 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     return found == by_topic.end() ? nullptr : &found->second;
   };
   std::map<std::string, int> stale;
-  for (auto& [topic, samples] : recording.poses) stale[topic] = DropStale(samples, timing.arm_max_age_s);
-  for (auto& [topic, samples] : recording.joints) stale[topic] = DropStale(samples, timing.arm_max_age_s);
-  for (auto& [topic, samples] : recording.images) stale[topic] = DropStale(samples, timing.camera_max_age_s);
+  for (auto& [topic, samples] : recording.poses)
+    stale[topic] = DropStale(samples, timing.arm_max_age_s);
+  for (auto& [topic, samples] : recording.joints)
+    stale[topic] = DropStale(samples, timing.arm_max_age_s);
+  for (auto& [topic, samples] : recording.images)
+    stale[topic] = DropStale(samples, timing.camera_max_age_s);
   for (const rb::RosArmConfig& arm : config.arms) {
-    check.Usable(cp_topic[arm.name], find(recording.poses, cp_topic[arm.name]), stale[cp_topic[arm.name]],
-                 timing.arm_max_age_s);
-    check.Usable(js_topic[arm.name], find(recording.joints, js_topic[arm.name]), stale[js_topic[arm.name]],
-                 timing.arm_max_age_s);
+    check.Usable(cp_topic[arm.name], find(recording.poses, cp_topic[arm.name]),
+                 stale[cp_topic[arm.name]], timing.arm_max_age_s);
+    check.Usable(js_topic[arm.name], find(recording.joints, js_topic[arm.name]),
+                 stale[js_topic[arm.name]], timing.arm_max_age_s);
   }
-  check.Usable(camera.color_topic, find(recording.images, camera.color_topic), stale[camera.color_topic],
-               timing.camera_max_age_s);
-  check.Usable(camera.depth_topic, find(recording.images, camera.depth_topic), stale[camera.depth_topic],
-               timing.camera_max_age_s);
+  check.Usable(camera.color_topic, find(recording.images, camera.color_topic),
+               stale[camera.color_topic], timing.camera_max_age_s);
+  check.Usable(camera.depth_topic, find(recording.images, camera.depth_topic),
+               stale[camera.depth_topic], timing.camera_max_age_s);
   check.Usable(camera.camera_info_topic, find(recording.camera_infos, camera.camera_info_topic), 0,
                timing.camera_max_age_s);
   if (!reasons.empty()) throw ImportRefused(reasons);
@@ -279,7 +287,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     say(topic + ": " + std::to_string(count) + " messages stamped 0 (CRTK's invalid) left out");
   }
   for (const auto& [topic, count] : stale) {
-    if (count > 0) say(topic + ": " + std::to_string(count) + " messages too old when recorded left out");
+    if (count > 0)
+      say(topic + ": " + std::to_string(count) + " messages too old when recorded left out");
   }
 
   // The procedure, arm by arm (the top of the header).
@@ -309,17 +318,20 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       std::ostringstream why;
       why << arm.name << ": " << windows.size() << " still windows on " << cp_topic[arm.name]
           << (after_s > -1e299 ? " after the previous arm's last touch (" + at(after_s) + ")" : "")
-          << ", the procedure needs " << needed << " (" << targets << " touches: dots 1.." << dot_count << " and above"
-          << (is_ecm ? ", then " + std::to_string(capture_count) + " capture poses" : "") << "): missing ";
+          << ", the procedure needs " << needed << " (" << targets << " touches: dots 1.."
+          << dot_count << " and above"
+          << (is_ecm ? ", then " + std::to_string(capture_count) + " capture poses" : "")
+          << "): missing ";
       std::vector<std::string> missing;
       for (int i = static_cast<int>(windows.size()); i < needed; ++i) {
-        missing.push_back(i < targets ? TargetLabel(i, dot_count) : "capture " + std::to_string(i - targets));
+        missing.push_back(i < targets ? TargetLabel(i, dot_count)
+                                      : "capture " + std::to_string(i - targets));
       }
       for (size_t i = 0; i < missing.size(); ++i) why << (i ? ", " : "") << missing[i];
       if (!is_ecm) why << " (the last window found may be the arm's rest after its touches)";
       why << " (a still window: at least " << timing.still_min_samples << " readings over "
-          << timing.still_window_s << " s within " << timing.still_position_m * kMmPerM << " mm and "
-          << timing.still_rotation_rad * kDegPerRad << " deg; found:";
+          << timing.still_window_s << " s within " << timing.still_position_m * kMmPerM
+          << " mm and " << timing.still_rotation_rad * kDegPerRad << " deg; found:";
       for (const StillWindow& w : windows) why << " " << at(w.start_s) << "-" << at(w.end_s);
       why << ")";
       reasons.push_back(why.str());
@@ -336,8 +348,9 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
         touch.measured_js = {js->position, js->stamp_s};
       }
       record.touches.push_back(touch);
-      say(arm.name + " " + touch.target.label() + ": still from " + at(w.start_s) + " to " + at(w.end_s) + " (" +
-          std::to_string(w.count) + " readings, spread " + Fixed(w.max_position_spread_m * kMmPerM) + " mm)");
+      say(arm.name + " " + touch.target.label() + ": still from " + at(w.start_s) + " to " +
+          at(w.end_s) + " (" + std::to_string(w.count) + " readings, spread " +
+          Fixed(w.max_position_spread_m * kMmPerM) + " mm)");
     }
     after_s = windows[static_cast<size_t>(targets - 1)].end_s;
     procedure_end_s = after_s;
@@ -347,18 +360,20 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     }
   }
   for (const rb::RosArmConfig& arm : config.arms) {
-    CheckSilence(cp_topic[arm.name], recording.poses.at(cp_topic[arm.name]), procedure_start_s, procedure_end_s,
-                 timing.topic_timeout_s, t0, reasons);
-    CheckSilence(js_topic[arm.name], recording.joints.at(js_topic[arm.name]), procedure_start_s, procedure_end_s,
-                 timing.topic_timeout_s, t0, reasons);
+    CheckSilence(cp_topic[arm.name], recording.poses.at(cp_topic[arm.name]), procedure_start_s,
+                 procedure_end_s, timing.topic_timeout_s, t0, reasons);
+    CheckSilence(js_topic[arm.name], recording.joints.at(js_topic[arm.name]), procedure_start_s,
+                 procedure_end_s, timing.topic_timeout_s, t0, reasons);
   }
 
   // The captures: the first colour and depth pair after the ECM has been still for the window.
   std::vector<bag::StampedImage>& colors = recording.images.at(camera.color_topic);
   std::vector<bag::StampedImage>& depths = recording.images.at(camera.depth_topic);
-  const CameraIntrinsics intrinsics = recording.camera_infos.at(camera.camera_info_topic).front().intrinsics;
+  const CameraIntrinsics intrinsics =
+      recording.camera_infos.at(camera.camera_info_topic).front().intrinsics;
   const std::vector<bag::StampedPose>& ecm_poses = recording.poses.at(cp_topic[std::string(kEcm)]);
-  const std::vector<bag::StampedJoints>& ecm_joints = recording.joints.at(js_topic[std::string(kEcm)]);
+  const std::vector<bag::StampedJoints>& ecm_joints =
+      recording.joints.at(js_topic[std::string(kEcm)]);
   // A commanded ECM (its move_jp in the bag) has arrived, as `record` counts it, at its first
   // reading one command period after its last command (record's motion loop sleeps one period
   // after the last step, then waits for a reading at the goal): the window starts there.
@@ -373,8 +388,11 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       const double arrived_after_s = last_command_s + 1 / timing.command_rate_hz;
       if (arrived_after_s <= w.start_s) continue;
       int first = w.first;
-      while (first < w.first + w.count && ecm_poses[static_cast<size_t>(first)].stamp_s < arrived_after_s) ++first;
-      if (first + timing.still_min_samples >= w.first + w.count) continue;  // too little left: keep it whole
+      while (first < w.first + w.count &&
+             ecm_poses[static_cast<size_t>(first)].stamp_s < arrived_after_s)
+        ++first;
+      if (first + timing.still_min_samples >= w.first + w.count)
+        continue;  // too little left: keep it whole
       w.count -= first - w.first;
       w.first = first;
       w.start_s = ecm_poses[static_cast<size_t>(first)].stamp_s;
@@ -383,7 +401,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       w.complete_receipt_s = ecm_poses[static_cast<size_t>(w.first + w.count - 1)].receipt_s;
       for (int i = w.first; i < w.first + w.count; ++i) {
         const bag::StampedPose& reading = ecm_poses[static_cast<size_t>(i)];
-        if (reading.stamp_s >= ecm_poses[static_cast<size_t>(w.first)].receipt_s + timing.still_window_s) {
+        if (reading.stamp_s >=
+            ecm_poses[static_cast<size_t>(w.first)].receipt_s + timing.still_window_s) {
           w.complete_count = i - w.first + 1;
           w.complete_s = reading.stamp_s;
           w.complete_receipt_s = reading.receipt_s;
@@ -391,7 +410,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
         }
       }
     }
-    say(ecm_move_jp + ": the ECM's commands are in the bag: each capture counted from one command period after "
+    say(ecm_move_jp +
+        ": the ECM's commands are in the bag: each capture counted from one command period after "
         "the last command before it");
   }
   std::vector<std::pair<bag::StampedImage*, bag::StampedImage*>> frames;
@@ -419,21 +439,23 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       std::ostringstream why;
       why << "capture " << j << " (the ECM still from " << at(w.start_s) << " to " << at(w.end_s)
           << "): no colour and depth frame stamped within " << camera.sync_tolerance_s * 1e3
-          << " ms of each other after the ECM had been still for " << timing.still_window_s << " s ("
-          << in_window << " colour frames on " << camera.color_topic << " in that time"
-          << (stale[camera.color_topic] + stale[camera.depth_topic] > 0 ? "; frames too old when recorded were left out"
-                                                                         : "")
+          << " ms of each other after the ECM had been still for " << timing.still_window_s
+          << " s (" << in_window << " colour frames on " << camera.color_topic << " in that time"
+          << (stale[camera.color_topic] + stale[camera.depth_topic] > 0
+                  ? "; frames too old when recorded were left out"
+                  : "")
           << ")";
       reasons.push_back(why.str());
       continue;
     }
-    if (color->width != intrinsics.width || color->height != intrinsics.height || depth->width != color->width ||
-        depth->height != color->height) {
-      reasons.push_back("capture " + std::to_string(j) + ": colour " + std::to_string(color->width) + " x " +
-                        std::to_string(color->height) + ", depth " + std::to_string(depth->width) + " x " +
-                        std::to_string(depth->height) + " and " + camera.camera_info_topic + " " +
-                        std::to_string(intrinsics.width) + " x " + std::to_string(intrinsics.height) +
-                        " differ: the depth must be aligned to colour (" + camera.depth_topic + ")");
+    if (color->width != intrinsics.width || color->height != intrinsics.height ||
+        depth->width != color->width || depth->height != color->height) {
+      reasons.push_back(
+          "capture " + std::to_string(j) + ": colour " + std::to_string(color->width) + " x " +
+          std::to_string(color->height) + ", depth " + std::to_string(depth->width) + " x " +
+          std::to_string(depth->height) + " and " + camera.camera_info_topic + " " +
+          std::to_string(intrinsics.width) + " x " + std::to_string(intrinsics.height) +
+          " differ: the depth must be aligned to colour (" + camera.depth_topic + ")");
       continue;
     }
     frames.emplace_back(color, depth);
@@ -450,7 +472,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     const StillWindow& w = capture_windows[j];
     // The ECM's pose as `record` averages it: over the first still_window_s after it arrived.
     std::vector<Eigen::Isometry3d> readings;
-    for (int i = w.first; i < w.first + w.complete_count; ++i) readings.push_back(ecm_poses[static_cast<size_t>(i)].X);
+    for (int i = w.first; i < w.first + w.complete_count; ++i)
+      readings.push_back(ecm_poses[static_cast<size_t>(i)].X);
     rig::RecordedCapture capture;
     capture.id = static_cast<int>(j);
     capture.ecm_measured_cp = {rb::SummariseStillWindow(readings).X_BTip_mean, w.complete_s};
@@ -464,82 +487,75 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     frames[j].first->data.clear();
     frames[j].second->data.clear();
     record.captures.push_back(std::move(capture));
-    say("capture " + std::to_string(j) + ": the ECM still from " + at(w.start_s) + " to " + at(w.end_s) +
-        ", frame stamped " + at(frames[j].first->stamp_s));
+    say("capture " + std::to_string(j) + ": the ECM still from " + at(w.start_s) + " to " +
+        at(w.end_s) + ", frame stamped " + at(frames[j].first->stamp_s));
   }
   return record;
 }
 
-dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files, const rb::RecordConfig& config,
-                            const std::string& config_file, const std::filesystem::path& image_dir,
-                            std::vector<std::string>* log) {
+dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
+                            const rb::RecordConfig& config, const std::string& config_file,
+                            const std::filesystem::path& image_dir, std::vector<std::string>* log) {
   if (!config.endoscope) {
     throw std::invalid_argument(
-        "the endoscope type is not in the import configuration: add 'endoscope: straight' (or 30_up, 30_down, as "
+        "the endoscope type is not in the import configuration: add 'endoscope: straight' (or "
+        "30_up, 30_down, as "
         "the dVRK console was configured when the bag was recorded) to " +
         (config_file.empty() ? std::string("a --config file") : config_file));
   }
   const std::unique_ptr<bag::BagReader> reader = bag::OpenBags(files);
   const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log);
 
-  // TODO(issue 17): the lead's scenarios/record_dataset.h (DatasetOfRecord) replaces what follows
-  // once it is on main; until then the same dataset `record` writes (cli/record_command.cc).
-  dataset::Dataset data;
+  DatasetHeader data;
   for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
   data.board = config.board;
   data.X_KA = rb::AdapterInEcmTip(config);
   data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
-  data.camera_file = "camera.yaml";
   data.camera = record.captures.at(0).frame.camera;
-  data.provenance = {{"generator", "rigidcal import"},
-                     {"version", Version()},
-                     {"source_revision", SourceRevision()},
-                     {"date_utc", UtcNow()},
-                     {"config_file", config_file.empty() ? "(defaults: rig/ros/record.yaml)" : config_file}};
+  data.provenance = {
+      {"generator", "rigidcal import"},
+      {"version", Version()},
+      {"source_revision", SourceRevision()},
+      {"date_utc", UtcNow()},
+      {"config_file", config_file.empty() ? "(defaults: rig/ros/record.yaml)" : config_file}};
   for (size_t i = 0; i < files.size(); ++i) {
-    data.provenance.emplace_back("bag." + std::to_string(i), std::filesystem::absolute(files[i]).string());
+    data.provenance.emplace_back("bag." + std::to_string(i),
+                                 std::filesystem::absolute(files[i]).string());
   }
   for (const rb::RosArmConfig& arm : config.arms) {
-    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, arm.cp_topic), "measured_cp of " + arm.name);
-    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"), "measured_js of " + arm.name);
+    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, arm.cp_topic),
+                                 "measured_cp of " + arm.name);
+    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"),
+                                 "measured_js of " + arm.name);
   }
   data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
   data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.camera_info_topic, "sensor_msgs/CameraInfo");
+  data.provenance.emplace_back("topic." + config.camera.camera_info_topic,
+                               "sensor_msgs/CameraInfo");
   const rb::RosTiming& t = config.timing;
-  data.provenance.emplace_back("config.timing.still_window_s", dataset::FormatNumber(t.still_window_s));
-  data.provenance.emplace_back("config.timing.still_min_samples", std::to_string(t.still_min_samples));
-  data.provenance.emplace_back("config.timing.still_position_m", dataset::FormatNumber(t.still_position_m));
-  data.provenance.emplace_back("config.timing.still_rotation_rad", dataset::FormatNumber(t.still_rotation_rad));
-  data.provenance.emplace_back("config.timing.arm_max_age_s", dataset::FormatNumber(t.arm_max_age_s));
-  data.provenance.emplace_back("config.timing.camera_max_age_s", dataset::FormatNumber(t.camera_max_age_s));
-  data.provenance.emplace_back("config.camera.sync_tolerance_s", dataset::FormatNumber(config.camera.sync_tolerance_s));
-  data.provenance.emplace_back("config.endoscope", kinematics::EndoscopeTypeName(*config.endoscope));
-  data.provenance.emplace_back("config.adapter.p_K0A_m", dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
-                                                             dataset::FormatNumber(config.X_K0A.translation().y()) +
-                                                             " " + dataset::FormatNumber(config.X_K0A.translation().z()));
-  for (const rig::RecordedTouch& touch : record.touches) {
-    dataset::Touch row;
-    row.arm = touch.arm;
-    row.dot = touch.target.dot;
-    row.X_BTip = touch.measured_cp.X_BTip;
-    data.touches.push_back(row);
-  }
-  std::filesystem::create_directories(image_dir / "images");
-  for (const rig::RecordedCapture& capture : record.captures) {
-    dataset::Capture row;
-    row.id = capture.id;
-    row.X_BkK = capture.ecm_measured_cp.X_BTip;
-    row.color_file = ImageName("color", capture.id);
-    row.depth_file = ImageName("depth", capture.id);
-    const int W = capture.frame.camera.width, H = capture.frame.camera.height;
-    vision::WriteColorPng(image_dir / row.color_file,
-                          cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(capture.frame.rgb.data())));
-    vision::WriteDepthPng(image_dir / row.depth_file,
-                          cv::Mat(H, W, CV_16UC1, const_cast<std::uint16_t*>(capture.frame.depth_mm.data())));
-    data.captures.push_back(row);
-  }
-  return data;
+  data.provenance.emplace_back("config.timing.still_window_s",
+                               dataset::FormatNumber(t.still_window_s));
+  data.provenance.emplace_back("config.timing.still_min_samples",
+                               std::to_string(t.still_min_samples));
+  data.provenance.emplace_back("config.timing.still_position_m",
+                               dataset::FormatNumber(t.still_position_m));
+  data.provenance.emplace_back("config.timing.still_rotation_rad",
+                               dataset::FormatNumber(t.still_rotation_rad));
+  data.provenance.emplace_back("config.timing.arm_max_age_s",
+                               dataset::FormatNumber(t.arm_max_age_s));
+  data.provenance.emplace_back("config.timing.camera_max_age_s",
+                               dataset::FormatNumber(t.camera_max_age_s));
+  data.provenance.emplace_back("config.timing.command_rate_hz",
+                               dataset::FormatNumber(t.command_rate_hz));
+  data.provenance.emplace_back("config.camera.sync_tolerance_s",
+                               dataset::FormatNumber(config.camera.sync_tolerance_s));
+  data.provenance.emplace_back("config.endoscope",
+                               kinematics::EndoscopeTypeName(*config.endoscope));
+  data.provenance.emplace_back("config.adapter.p_K0A_m",
+                               dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
+                                   dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
+                                   dataset::FormatNumber(config.X_K0A.translation().z()));
+  return DatasetOfRecord(record, data, image_dir);
 }
 
 }  // namespace rigidcal::scenarios

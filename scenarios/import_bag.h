@@ -2,7 +2,7 @@
 // `rigidcal import`: a recorded bag (ROS 1 bag; bag/recording.h) of the touching procedure
 // (rig/touching.h) turned into a dataset, offline, with nothing of rigidcal on the robot's
 // computer. There is no person pressing Enter in a bag, so the touches and the captures are found
-// in the arms' pose streams (issue 17):
+// in the arms' pose streams:
 //   - a still window is a run of an arm's measured_cp readings none farther than
 //     timing.still_position_m nor turned more than timing.still_rotation_rad from the run's mean,
 //     of at least timing.still_min_samples readings covering timing.still_window_s: the same
@@ -73,7 +73,8 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
 
 /// The bag's touches and captures, found as the top of this file says; `log` gets one line per
 /// window used (arm, target, times from the bag's first stamp, readings). Throws ImportRefused.
-rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rig::ros_backend::RecordConfig& config,
+rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader,
+                                        const rig::ros_backend::RecordConfig& config,
                                         std::vector<std::string>* log = nullptr);
 
 /// The whole job: reads the bags, finds the procedure, writes the captures' images into
@@ -81,7 +82,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rig::ros_b
 /// topics with their types, the thresholds, the configuration file). `config_file` is for the
 /// provenance only. Throws ImportRefused, bag::BagError.
 dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
-                            const rig::ros_backend::RecordConfig& config, const std::string& config_file,
-                            const std::filesystem::path& image_dir, std::vector<std::string>* log = nullptr);
+                            const rig::ros_backend::RecordConfig& config,
+                            const std::string& config_file, const std::filesystem::path& image_dir,
+                            std::vector<std::string>* log = nullptr);
 
 }  // namespace rigidcal::scenarios

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `rigidcal import` of a ROS 1 bag written by `rosbag record` (ctest label `ros`, when the ROS 1
-# backend and the bag reader are built; issue 17):
+# backend and the bag reader are built):
 #   calibrates  a roscore of its own on loopback, `rigidcal sim-node --seed 7`, and rosbag's
 #               recorder on the topics `record` reads, while `rigidcal record --backend ros --auto`
 #               runs the procedure; the bag is imported, and both datasets are calibrated. The
@@ -132,14 +132,13 @@ EOF_PY
 
 refused() {  # refused NAME EXPECTED_TEXT: import with NAME.yaml must fail with exit 1 and write nothing
   set +e
-  "$rigidcal" import cell.bag --config "$1.yaml" --out "$1" > "$1.log" 2>&1
+  "$rigidcal" import cell.bag --config "$1.yaml" --out "out_$1" > "$1.log" 2>&1
   local code=$?
   set -e
-  cat "$1.log" | tail -3
+  tail -n 3 "$1.log"
   [ "$code" -eq 1 ] || { echo "$1: exit code $code, not 1"; exit 1; }
   grep -qF "$2" "$1.log" || { echo "$1: the message does not say '$2'"; exit 1; }
-  [ ! -e "$1" ] || { echo "$1: a refused import wrote a dataset"; exit 1; }
-  ! ls -a | grep -q "^\.$1\|^$1" || { echo "$1: something named after --out was left: $(ls -a)"; exit 1; }
+  ! ls -a | grep -q "out_$1" || { echo "$1: a refused import left something at --out: $(ls -a)"; exit 1; }
 }
 { cat "$config"; printf 'camera:\n  color_topic: /camera/color/image_rect\n'; } > no_colour.yaml
 refused no_colour "/camera/color/image_rect: not in the bag"

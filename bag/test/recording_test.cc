@@ -8,7 +8,8 @@
 namespace rigidcal::bag {
 namespace {
 
-StampedImage Image(const std::string& encoding, int width, int height, int bytes_per_pixel, int padding = 0) {
+StampedImage Image(const std::string& encoding, int width, int height, int bytes_per_pixel,
+                   int padding = 0) {
   StampedImage image;
   image.encoding = encoding;
   image.width = width;
@@ -57,8 +58,8 @@ TEST(DepthMmOf, ReadsEitherEndianness) {
 
 TEST(IntrinsicsOfCameraInfo, ConvertsKAndTreatsAllZeroDAsNone) {
   const double K[9] = {920, 0, 640, 0, 921, 360, 0, 0, 1};
-  const CameraIntrinsics camera =
-      IntrinsicsOfCameraInfo("/info", "camera_color_optical_frame", 1280, 720, K, "plumb_bob", {0, 0, 0, 0, 0});
+  const CameraIntrinsics camera = IntrinsicsOfCameraInfo(
+      "/info", "camera_color_optical_frame", 1280, 720, K, "plumb_bob", {0, 0, 0, 0, 0});
   EXPECT_EQ(camera.fx, 920);
   EXPECT_EQ(camera.fy, 921);
   EXPECT_EQ(camera.cx, 640);
@@ -70,7 +71,8 @@ TEST(IntrinsicsOfCameraInfo, ConvertsKAndTreatsAllZeroDAsNone) {
 }
 
 TEST(OpenBags, RefusesWhatIsNotABagNamingTheFile) {
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "rigidcal_not_a_bag.txt";
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "rigidcal_not_a_bag.txt";
   std::ofstream(file) << "hello";
   try {
     OpenBags({file});

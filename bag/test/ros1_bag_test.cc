@@ -87,7 +87,8 @@ class Ros1BagTest : public ::testing::Test {
 
 TopicSelection Selection() {
   TopicSelection selection;
-  selection.poses = {"/PSM1/local/measured_cp", "/ECM/local/measured_cp", "/PSM2/local/measured_cp"};
+  selection.poses = {"/PSM1/local/measured_cp", "/ECM/local/measured_cp",
+                     "/PSM2/local/measured_cp"};
   selection.joints = {"/PSM1/measured_js"};
   selection.images = {"/camera/aligned_depth_to_color/image_raw"};
   selection.camera_infos = {"/camera/color/camera_info"};
@@ -95,7 +96,8 @@ TopicSelection Selection() {
 }
 
 TEST_F(Ros1BagTest, ReadsEveryTypeFromSplitCompressedBagsInStampOrder) {
-  for (auto compression : {rosbag::compression::Uncompressed, rosbag::compression::LZ4, rosbag::compression::BZ2}) {
+  for (auto compression :
+       {rosbag::compression::Uncompressed, rosbag::compression::LZ4, rosbag::compression::BZ2}) {
     const std::vector<fs::path> files = WriteRecording(compression);
     const std::unique_ptr<BagReader> reader = OpenBags(files);
     Recording recording = reader->Read(Selection());
@@ -105,7 +107,8 @@ TEST_F(Ros1BagTest, ReadsEveryTypeFromSplitCompressedBagsInStampOrder) {
     EXPECT_NEAR(p.receipt_s, 107.001, 1e-9);
     EXPECT_DOUBLE_EQ(p.X.translation().x(), 0.007);
     // The quaternion (x, y, z, w) = (sqrt(1/2), 0, 0, sqrt(1/2)): 90 degrees about x.
-    EXPECT_NEAR((p.X.linear() * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);
+    EXPECT_NEAR((p.X.linear() * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 0,
+                1e-12);
     EXPECT_EQ(recording.zero_stamps["/PSM1/local/measured_cp"], 2);
     ASSERT_EQ(recording.poses["/ECM/local/measured_cp"].size(), 10u);  // TransformStamped
     EXPECT_DOUBLE_EQ(recording.poses["/ECM/local/measured_cp"][3].X.translation().z(), 0.2);
@@ -116,7 +119,8 @@ TEST_F(Ros1BagTest, ReadsEveryTypeFromSplitCompressedBagsInStampOrder) {
     EXPECT_EQ(recording.camera_infos["/camera/color/camera_info"][0].intrinsics.fx, 920);
     EXPECT_EQ(recording.topic_types["/ECM/local/measured_cp"], "geometry_msgs/TransformStamped");
     // Images: headers first, the payloads of the chosen ones on request.
-    std::vector<StampedImage>& images = recording.images["/camera/aligned_depth_to_color/image_raw"];
+    std::vector<StampedImage>& images =
+        recording.images["/camera/aligned_depth_to_color/image_raw"];
     ASSERT_EQ(images.size(), 10u);
     EXPECT_TRUE(images[8].data.empty());
     reader->FetchImages("/camera/aligned_depth_to_color/image_raw", {&images[8], &images[2]});
@@ -134,7 +138,8 @@ TEST_F(Ros1BagTest, RefusesATopicOfAnotherTypeNamingIt) {
     OpenBags(files)->Read(selection);
     FAIL();
   } catch (const BagError& e) {
-    EXPECT_NE(std::string(e.what()).find("/PSM1/local/measured_cp: messages of type geometry_msgs/PoseStamped"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "/PSM1/local/measured_cp: messages of type geometry_msgs/PoseStamped"),
               std::string::npos)
         << e.what();
   }

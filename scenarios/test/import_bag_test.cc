@@ -31,9 +31,11 @@ class SyntheticBag : public bag::BagReader {
  public:
   bag::Recording recording;
   bag::Recording Read(const bag::TopicSelection&) override { return recording; }
-  void FetchImages(const std::string& topic, const std::vector<bag::StampedImage*>& images) override {
+  void FetchImages(const std::string& topic,
+                   const std::vector<bag::StampedImage*>& images) override {
     for (bag::StampedImage* image : images) {
-      image->data.assign(static_cast<size_t>(image->step) * image->height, topic.find("depth") != std::string::npos ? 1 : 7);
+      image->data.assign(static_cast<size_t>(image->step) * image->height,
+                         topic.find("depth") != std::string::npos ? 1 : 7);
     }
   }
 };
@@ -51,7 +53,9 @@ class ImportBagTest : public ::testing::Test {
       std::vector<Dwell>& dwells = dwells_[arm];
       dwells.push_back({Eigen::Vector3d(0, 0, -0.1), 0, t});
       for (int i = 0; i < 9; ++i) {
-        dwells.push_back({Eigen::Vector3d(0.05 * std::cos(i), 0.05 * std::sin(i), -0.15 + 0.03 * (i == 8)), t, t + 0.6});
+        dwells.push_back(
+            {Eigen::Vector3d(0.05 * std::cos(i), 0.05 * std::sin(i), -0.15 + 0.03 * (i == 8)), t,
+             t + 0.6});
         t += 0.6;
       }
       const double park_start = t;
@@ -95,7 +99,8 @@ class ImportBagTest : public ::testing::Test {
         bag::StampedPose pose{stamp, stamp + 0.001, Eigen::Isometry3d::Identity()};
         pose.X.translation() = p + Eigen::Vector3d(noise(random), noise(random), noise(random));
         bag_.recording.poses[cp].push_back(pose);
-        bag_.recording.joints[js].push_back({stamp, stamp + 0.001, Eigen::VectorXd::Zero(arm == "ECM" ? 4 : 6)});
+        bag_.recording.joints[js].push_back(
+            {stamp, stamp + 0.001, Eigen::VectorXd::Zero(arm == "ECM" ? 4 : 6)});
       }
     }
     const std::string color = config_.camera.color_topic, depth = config_.camera.depth_topic;
@@ -144,7 +149,8 @@ class ImportBagTest : public ::testing::Test {
 
 TEST_F(ImportBagTest, FindsEveryDwellAsAStillWindow) {
   Build();
-  const auto windows = FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
+  const auto windows =
+      FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
   // The rest, 9 touches, the parked rest.
   ASSERT_EQ(windows.size(), 11u);
   for (int i = 1; i <= 9; ++i) {
@@ -155,15 +161,17 @@ TEST_F(ImportBagTest, FindsEveryDwellAsAStillWindow) {
     // The mean of ~60 readings of 2 um noise: within 2 um (over 5 sigma of the mean's 0.26 um
     // per axis).
     EXPECT_LT((windows[static_cast<size_t>(i)].X_BTip_mean.translation() - dwell.p).norm(), 2e-6);
-    EXPECT_NEAR(windows[static_cast<size_t>(i)].complete_s - windows[static_cast<size_t>(i)].start_s,
-                config_.timing.still_window_s, kArmPeriodS + 1e-9);
+    EXPECT_NEAR(
+        windows[static_cast<size_t>(i)].complete_s - windows[static_cast<size_t>(i)].start_s,
+        config_.timing.still_window_s, kArmPeriodS + 1e-9);
   }
 }
 
 TEST_F(ImportBagTest, ADwellShorterThanTheStillWindowIsNone) {
   Build();
   config_.timing.still_window_s = 0.7;  // the touches dwell 0.6 s
-  const auto windows = FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
+  const auto windows =
+      FindStillWindows(bag_.recording.poses.at("/PSM1/local/measured_cp"), config_.timing);
   EXPECT_EQ(windows.size(), 2u);  // the rest and the parked rest
 }
 
@@ -176,14 +184,17 @@ TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTh
     const std::string arm = k < 9 ? "PSM1" : k < 18 ? "PSM2" : "ECM";
     EXPECT_EQ(record.touches[k].arm, arm);
     EXPECT_EQ(record.touches[k].target.dot, k % 9 == 8 ? 0 : static_cast<int>(k % 9) + 1);
-    EXPECT_LT((record.touches[k].measured_cp.X_BTip.translation() - dwells_[arm][k % 9 + 1].p).norm(), 2e-6);
+    EXPECT_LT(
+        (record.touches[k].measured_cp.X_BTip.translation() - dwells_[arm][k % 9 + 1].p).norm(),
+        2e-6);
   }
   ASSERT_EQ(record.captures.size(), 5u);
   for (size_t j = 0; j < 5; ++j) {
     const Dwell& dwell = dwells_["ECM"][10 + j];
     // The first frame stamped after the ECM has been still for 0.5 s (the reading after that).
     const double after_s = dwell.from_s + config_.timing.still_window_s + kArmPeriodS;
-    const double expected_s = 0.253 + kCameraPeriodS * std::ceil((after_s - 0.253) / kCameraPeriodS);
+    const double expected_s =
+        0.253 + kCameraPeriodS * std::ceil((after_s - 0.253) / kCameraPeriodS);
     EXPECT_NEAR(record.captures[j].frame.timestamp_s - 1000, expected_s, 1e-6) << "capture " << j;
     EXPECT_LT((record.captures[j].ecm_measured_cp.X_BTip.translation() - dwell.p).norm(), 3e-6);
     EXPECT_EQ(record.captures[j].frame.rgb.size(), 36u);
@@ -197,7 +208,8 @@ TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
   bag_.recording.topic_types.erase("/PSM2/measured_js");
   bag_.recording.joints.erase("/PSM2/measured_js");
   const auto reasons = Refusal();
-  EXPECT_TRUE(Mentions(reasons, "/PSM2/measured_js: not in the bag")) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "/PSM2/measured_js: not in the bag"))
+      << ::testing::PrintToString(reasons);
 }
 
 TEST_F(ImportBagTest, RefusesATopicWhoseMessagesAreAllStampedZero) {
@@ -211,19 +223,23 @@ TEST_F(ImportBagTest, RefusesATopicWhoseMessagesAreAllStampedZero) {
 
 TEST_F(ImportBagTest, RefusesStaleReadingsSayingToCheckTheClocks) {
   Build();
-  for (auto& pose : bag_.recording.poses.at("/PSM1/local/measured_cp")) pose.stamp_s -= 2;  // a clock 2 s behind
+  for (auto& pose : bag_.recording.poses.at("/PSM1/local/measured_cp"))
+    pose.stamp_s -= 2;  // a clock 2 s behind
   const auto reasons = Refusal();
-  EXPECT_TRUE(Mentions(reasons, "/PSM1/local/measured_cp: no usable message")) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "/PSM1/local/measured_cp: no usable message"))
+      << ::testing::PrintToString(reasons);
   EXPECT_TRUE(Mentions(reasons, "clocks synchronised")) << ::testing::PrintToString(reasons);
 }
 
 TEST_F(ImportBagTest, RefusesATopicSilentDuringTheProcedure) {
   Build();
   auto& js = bag_.recording.joints.at("/ECM/measured_js");
-  js.erase(std::remove_if(js.begin(), js.end(), [](const auto& s) { return s.stamp_s > 1005 && s.stamp_s < 1012; }),
+  js.erase(std::remove_if(js.begin(), js.end(),
+                          [](const auto& s) { return s.stamp_s > 1005 && s.stamp_s < 1012; }),
            js.end());
   const auto reasons = Refusal();
-  EXPECT_TRUE(Mentions(reasons, "/ECM/measured_js: silent for 7.0")) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "/ECM/measured_js: silent for 7.0"))
+      << ::testing::PrintToString(reasons);
 }
 
 TEST_F(ImportBagTest, RefusesFewerStillWindowsThanTouchesSayingWhichAreMissing) {
@@ -244,7 +260,8 @@ TEST_F(ImportBagTest, RefusesACaptureWithoutAFrameInItsWindowNamingIt) {
   auto& images = bag_.recording.images.at(config_.camera.color_topic);
   images.erase(std::remove_if(images.begin(), images.end(),
                               [&](const auto& s) {
-                                return s.stamp_s - 1000 > capture3.from_s && s.stamp_s - 1000 < capture3.to_s + 0.1;
+                                return s.stamp_s - 1000 > capture3.from_s &&
+                                       s.stamp_s - 1000 < capture3.to_s + 0.1;
                               }),
                images.end());
   const auto reasons = Refusal();
