@@ -84,7 +84,7 @@ include(Layers)
 add_subdirectory(calib)        # calibration mathematics; Eigen only
 add_subdirectory(kinematics)   # dVRK arm kinematics (modified DH); Eigen only
 add_subdirectory(dataset)      # the dataset and result file formats (YAML, CSV)
-add_subdirectory(bag)          # recorded bags (ROS 1 bag) read into typed, stamped messages
+add_subdirectory(bag)          # recorded bags (ROS 1 bag, MCAP) read into typed, stamped messages
 add_subdirectory(vision)       # image pipeline: ArUco, depth alignment, object finders (OpenCV, PCL)
 add_subdirectory(report)       # statistics, charts and tables of results
 add_subdirectory(rig)          # the backend interface (arms, camera), CRTK-named; its backends

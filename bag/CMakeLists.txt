@@ -1,6 +1,6 @@
-# rigidcal::bag: recorded bags read into typed, stamped messages (bag/recording.h): the ROS 1 bag
-# reader through Debian's librosbag-storage (bag/ros1_bag.h), when the ROS 1 backend is built and
-# librosbag-storage-dev is found. Depends on calib only: scenarios/import_bag.h turns a recording
+# rigidcal::bag: recorded bags read into typed, stamped messages (bag/recording.h): MCAP (ROS 2's
+# bags, bag/mcap.h; always built), and ROS 1 bags through Debian's librosbag-storage
+# (bag/ros1_bag.h), when the ROS 1 backend is built and librosbag-storage-dev is found. Depends on calib only: scenarios/import_bag.h turns a recording
 # into a dataset.
 set(bag_ros1 OFF)
 if(RIGIDCAL_ROS_ENABLED)
@@ -40,9 +40,14 @@ if(RIGIDCAL_ROS_ENABLED)
 endif()
 set(RIGIDCAL_BAG_ROS1 ${bag_ros1} PARENT_SCOPE)
 
+# MCAP's chunk compressions: libzstd and liblz4 (their pkg-config files).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RIGIDCAL_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(RIGIDCAL_LZ4 REQUIRED IMPORTED_TARGET liblz4)
 rigidcal_library(bag
-  SOURCES recording.cc
-  PUBLIC_DEPENDS rigidcal::calib)
+  SOURCES recording.cc mcap.cc
+  PUBLIC_DEPENDS rigidcal::calib
+  PRIVATE_DEPENDS PkgConfig::RIGIDCAL_ZSTD PkgConfig::RIGIDCAL_LZ4)
 if(bag_ros1)
   # A library of its own: ROS 1's generated message headers need C++17 (rig/ros/README.md).
   rigidcal_library(bag_ros1
@@ -57,6 +62,11 @@ endif()
 if(RIGIDCAL_BUILD_TESTS)
   rigidcal_test(bag_recording_test
     SOURCES test/recording_test.cc
+    DEPENDS rigidcal::bag
+    LABELS unit)
+  # On the fixtures scripts/mcap/write_fixture.mjs wrote with the MCAP reference writer.
+  rigidcal_test(bag_mcap_test
+    SOURCES test/mcap_test.cc
     DEPENDS rigidcal::bag
     LABELS unit)
   if(bag_ros1)

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "bag/mcap.h"
 #include "bag/ros1_bag.h"
 
 namespace rigidcal::bag {
@@ -132,7 +133,7 @@ std::unique_ptr<BagReader> OpenBags(const std::vector<std::filesystem::path>& fi
                    "reader (librosbag-storage-dev; scripts/setup.sh installs it)");
 #endif
   }
-  throw BagError(files.front().string() + ": an MCAP file; this rigidcal does not read MCAP yet");
+  return OpenMcapFiles(files);
 }
 
 }  // namespace rigidcal::bag

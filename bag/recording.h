@@ -1,7 +1,7 @@
 #pragma once
 // A recorded bag, read into typed, stamped messages: what rigidcal needs of a dVRK's and a
 // RealSense's topics (facts.md, "dVRK software interfaces"), whatever the bag format (ROS 1 bag,
-// bag/ros1_bag.h; MCAP, later). Format-neutral and ROS-free: the readers turn bytes into these,
+// bag/ros1_bag.h; MCAP, bag/mcap.h). Format-neutral and ROS-free: the readers turn bytes into these,
 // and scenarios/import_bag.h turns these into a dataset.
 //
 // Frames (calib/frames.h): a pose topic is an arm's measured_cp, X_BTip (the tip E or K in the
@@ -96,8 +96,8 @@ class BagReader {
   virtual void FetchImages(const std::string& topic, const std::vector<StampedImage*>& images) = 0;
 };
 
-/// Opens the files as one recording, by their format (a ROS 1 bag: "#ROSBAG V2.0"; others are
-/// refused, naming the file and what its first bytes are). Throws BagError for a missing or
+/// Opens the files as one recording, by their format (a ROS 1 bag: "#ROSBAG V2.0"; MCAP: its
+/// magic; anything else is refused, naming the file). Throws BagError for a missing or
 /// unreadable file, a format this build cannot read, or files of different formats.
 std::unique_ptr<BagReader> OpenBags(const std::vector<std::filesystem::path>& files);
 

@@ -1,5 +1,5 @@
 #pragma once
-// `rigidcal import`: a recorded bag (ROS 1 bag; bag/recording.h) of the touching procedure
+// `rigidcal import`: a recorded bag (ROS 1 bag or MCAP; bag/recording.h) of the touching procedure
 // (rig/touching.h) turned into a dataset, offline, with nothing of rigidcal on the robot's
 // computer. There is no person pressing Enter in a bag, so the touches and the captures are found
 // in the arms' pose streams:

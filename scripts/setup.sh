@@ -18,6 +18,7 @@ packages=(
   liburdfdom-dev                             # the arm models
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libzstd-dev liblz4-dev                     # bag/: MCAP's chunk compressions (rigidcal import)
   # CI's fuzzing step (.ci/fuzz.sh): clang with libFuzzer and its sanitizer runtimes; ccache keeps
   # CI's second and third trees (build-asan, build-fuzz) from compiling everything from nothing
   clang libclang-rt-14-dev ccache
