@@ -49,6 +49,6 @@ void AddMergeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);  // the ROS 1 backend; says so when built without it
 void AddSimNodeCommand(CLI::App& app);
-void AddImportCommand(CLI::App& app);   // bags recorded with rosbag (scenarios/import_bag.h)
+void AddImportCommand(CLI::App& app);  // bags recorded with rosbag (scenarios/import_bag.h)
 
 }  // namespace rigidcal::cli

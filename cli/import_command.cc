@@ -59,8 +59,10 @@ void AddImportCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "import",
       "Turn a bag recorded during the touching procedure (rosbag record: a ROS 1 bag; ros2 bag\n"
-      "record: its .mcap files) into a dataset, offline: the touches and the captures are the still\n"
-      "windows of the arms' poses, in the procedure's order. README.md, \"Recording with rosbag\".");
+      "record: its .mcap files) into a dataset, offline: the touches and the captures are the "
+      "still\n"
+      "windows of the arms' poses, in the procedure's order. README.md, \"Recording with "
+      "rosbag\".");
   command
       ->add_option("bags", options->bags, "the bag files of one recording (split parts together)")
       ->required()
