@@ -18,6 +18,7 @@ packages=(
   liburdfdom-dev                             # the arm models
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libzstd-dev liblz4-dev                     # bag/: MCAP's chunk compressions (rigidcal import)
   # CI's fuzzing step (.ci/fuzz.sh): clang with libFuzzer and its sanitizer runtimes; ccache keeps
   # CI's second and third trees (build-asan, build-fuzz) from compiling everything from nothing
   clang libclang-rt-14-dev ccache
@@ -27,6 +28,10 @@ packages=(
   # messages it decodes, for debugging against rigidcal sim-node)
   libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev
   python3-roslaunch rosout python3-rostopic python3-sensor-msgs python3-geometry-msgs
+  # `rigidcal import` of ROS 1 bags (bag/ros1_bag.h: librosbag-storage; its header includes ROS 2's
+  # pluginlib, which needs rcpputils' and ament_index_cpp's headers) and the test's recorder
+  # (librosbag-dev: rosbag::Recorder, the library `rosbag record` runs)
+  librosbag-storage-dev librcpputils-dev libament-index-cpp-dev librosbag-dev
 )
 
 missing=()
