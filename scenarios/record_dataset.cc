@@ -40,6 +40,21 @@ dataset::Dataset DatasetOfRecord(const rig::TouchingRecord& record, const Datase
   return dataset;
 }
 
+void AddCharucoSession(const CharucoTarget& target, const std::vector<CharucoFrame>& session,
+                       const std::filesystem::path& image_dir, dataset::Dataset* dataset) {
+  if (session.empty()) return;
+  dataset->charuco_target = target;
+  std::filesystem::create_directories(image_dir / "images");
+  for (size_t j = 0; j < session.size(); ++j) {
+    dataset::CharucoCapture row;
+    row.id = static_cast<int>(j);
+    row.X_BkK = session[j].X_BkK;
+    row.color_file = ImageName("charuco", row.id);
+    WriteColorFrame(session[j].frame, image_dir / row.color_file);
+    dataset->charuco_captures.push_back(row);
+  }
+}
+
 std::string ImageName(std::string_view kind, int id) {
   char number[16];
   std::snprintf(number, sizeof number, "%03d", id);

@@ -18,6 +18,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "calib/charuco_target.h"
 #include "dataset/dataset.h"
 #include "rig/rig.h"
 #include "rig/touching.h"
@@ -45,6 +46,20 @@ struct DatasetHeader {
 /// one (a source whose captures hold no pixels) no file is written and no image named.
 dataset::Dataset DatasetOfRecord(const rig::TouchingRecord& record, const DatasetHeader& header,
                                  const std::filesystem::path& image_dir);
+
+/// One capture of the ChArUco session (the practitioner's AX = XB baseline): the ECM's measured_cp
+/// once it was still at the pose, and the frame taken there (its colour image is what is kept).
+struct CharucoFrame {
+  Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();
+  rig::RgbdFrame frame;
+};
+
+/// Adds a ChArUco session to `dataset`, for every source that records one (`rigidcal simulate`,
+/// `rigidcal record`): the target's geometry (dataset.yaml's charuco_target) and a
+/// charuco_captures.csv row per frame, ids 0.., each frame's colour image written to
+/// image_dir/ImageName("charuco", id) and named in its row. No frames: nothing added (no session).
+void AddCharucoSession(const CharucoTarget& target, const std::vector<CharucoFrame>& session,
+                       const std::filesystem::path& image_dir, dataset::Dataset* dataset);
 
 /// A capture's image file, relative to the dataset folder: "images/KIND_NNN.png".
 std::string ImageName(std::string_view kind, int id);

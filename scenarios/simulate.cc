@@ -141,10 +141,6 @@ class AnalyticCaptureRig : public rig::Rig, rig::Camera {
 
 // The ChArUco session on any rig: the target laid on the board, the ECM to each pose, one frame
 // each, the ECM's reading after it arrived; the target taken away after.
-struct CharucoFrame {
-  Eigen::Isometry3d X_BkK;
-  rig::RgbdFrame frame;
-};
 std::vector<CharucoFrame> RunCharucoSession(Simulator& simulator, rig::Rig& rig) {
   std::vector<CharucoFrame> frames;
   if (simulator.config().procedure.charuco_captures == 0) return frames;
@@ -208,16 +204,8 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
       rig::RunTouchingProcedure(simulator, touch_operator, PlanOf(config));
   dataset::Dataset dataset =
       DatasetOfRecord(record, HeaderOf(simulator, "rigidcal simulate"), image_dir);
-  AddCharucoTarget(config, &dataset);
-  std::vector<CharucoFrame> session = RunCharucoSession(simulator, simulator);
-  for (size_t j = 0; j < session.size(); ++j) {
-    dataset::CharucoCapture row;
-    row.id = static_cast<int>(j);
-    row.X_BkK = session[j].X_BkK;
-    row.color_file = ImageName("charuco", row.id);
-    WriteColorFrame(session[j].frame, image_dir / row.color_file);
-    dataset.charuco_captures.push_back(row);
-  }
+  AddCharucoSession(config.cell.charuco, RunCharucoSession(simulator, simulator), image_dir,
+                    &dataset);
   AddTruth(simulator, &dataset);
   return dataset;
 }
