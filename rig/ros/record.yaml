@@ -102,4 +102,29 @@ procedure:
   # Further ECM poses for AX = XB: rotations about non-parallel axes, inside the envelope.
   ecm_further_jp: [[0.12, 0, 0, 0.2], [0, 0.12, 0, -0.2], [-0.1, -0.08, 0.02, 0.3], [0.08, -0.12, 0, -0.3]]
 
+# The ChArUco session (the practitioner's AX = XB baseline; README, "Calibrating a real dVRK"): after
+# the touching procedure, the person lays the target where the camera sees it, and the ECM goes
+# through `captures` poses chosen by rig/charuco_poses.h's rule (rotations spread over the ECM's
+# envelope, roll included, the target whole in view on the nominal kinematics), each checked against
+# the envelope before it is commanded; at each, the ECM still (the still window) and one colour
+# frame (images/charuco_NNN.png, charuco_captures.csv). The plan is checked before the touching
+# starts: a target out of view or too few poses is refused then, with nothing moved.
+charuco:
+  captures: 0                     # 0: no session; 3 to 100 poses
+  aruco_dictionary: DICT_5X5_100  # the target as printed (OpenCV 4.6 CharucoBoard; calib/charuco_target.h)
+  squares_x: 8
+  squares_y: 6
+  square_length_m: 0.025
+  marker_length_m: 0.0185
+  # Needed with captures > 0, no default (each lab measures its own; a few cm and degrees do):
+  # where the target lies, its frame T (the chessboard's outer corner at the drawing's top left, x
+  # along squares_x, z into the print) in the ECM's base frame Bk (its RCM), R = Rz Ry Rx; e.g.
+  # lying face up 0.247 m below the RCM:
+  # p_BkT_m: [-0.1, 0.075, -0.247]
+  # rpy_BkT_deg: [180, 0, 0]
+  # and the camera's optical frame C (OpenCV axes) on the straight scope's tip frame K0, as the
+  # mount is designed:
+  # p_K0C_m: [0.1, 0, -0.12]
+  # rpy_K0C_deg: [0, -10, 0]
+
 sim_operator_prefix: /rigidcal_sim  # SIMULATION ONLY (--auto against rigidcal sim-node): the simulated operator's topics

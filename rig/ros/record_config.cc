@@ -44,6 +44,50 @@ void ReadStringInto(const YAML::Node& map, const char* key, std::string* value,
   if (const YAML::Node node = map[key]) *value = dataset::ReadString(node, context.Child(key));
 }
 
+// R = Rz(yaw) Ry(pitch) Rx(roll), as models/cell.yaml's camera_mount.
+Eigen::Isometry3d PoseFromXyzRpy(const Eigen::Vector3d& p_m, const Eigen::Vector3d& rpy_rad) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(rpy_rad.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy_rad.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy_rad.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  X.translation() = p_m;
+  return X;
+}
+
+// A pose given as `p_key` (metres) and `rpy_key` (degrees), both or neither.
+std::optional<Eigen::Isometry3d> ReadPose(const YAML::Node& map, const char* p_key,
+                                          const char* rpy_key, const YamlContext& context) {
+  const YAML::Node p = map[p_key], rpy = map[rpy_key];
+  if (!p && !rpy) return std::nullopt;
+  if (!p) context.Fail(map, std::string(rpy_key) + " without " + p_key);
+  if (!rpy) context.Fail(map, std::string(p_key) + " without " + rpy_key);
+  return PoseFromXyzRpy(ReadVector3(p, context.Child(p_key)),
+                        ReadVector3(rpy, context.Child(rpy_key)) * kRadPerDeg);
+}
+
+void ReadCharuco(const YAML::Node& node, const YamlContext& context, RosCharucoConfig* charuco) {
+  if (!node.IsMap()) context.Fail(node, "expected a map");
+  dataset::RejectUnknownKeys(
+      node,
+      {"captures", "aruco_dictionary", "squares_x", "squares_y", "square_length_m",
+       "marker_length_m", "p_BkT_m", "rpy_BkT_deg", "p_K0C_m", "rpy_K0C_deg"},
+      context);
+  if (const YAML::Node v = node["captures"])
+    charuco->captures = dataset::ReadInteger(v, context.Child("captures"));
+  CharucoTarget& target = charuco->target;
+  ReadStringInto(node, "aruco_dictionary", &target.aruco_dictionary, context);
+  if (const YAML::Node v = node["squares_x"])
+    target.squares_x = dataset::ReadInteger(v, context.Child("squares_x"));
+  if (const YAML::Node v = node["squares_y"])
+    target.squares_y = dataset::ReadInteger(v, context.Child("squares_y"));
+  ReadNumberInto(node, "square_length_m", &target.square_length_m, context);
+  ReadNumberInto(node, "marker_length_m", &target.marker_length_m, context);
+  if (const std::string why = target.WhyInvalid(); !why.empty()) context.Fail(node, why);
+  if (auto X = ReadPose(node, "p_BkT_m", "rpy_BkT_deg", context)) charuco->X_BkT = X;
+  if (auto X = ReadPose(node, "p_K0C_m", "rpy_K0C_deg", context)) charuco->X_K0C = X;
+}
+
 void ReadArms(const YAML::Node& node, const YamlContext& context, RecordConfig* config) {
   if (!node.IsMap()) context.Fail(node, "expected a map from arm name to its settings");
   config->arms.clear();
@@ -218,7 +262,7 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
   if (!root.IsMap()) context.Fail(root, "expected a map at the top level");
   dataset::RejectUnknownKeys(root,
                              {"arms", "camera", "timing", "envelope", "board", "adapter",
-                              "endoscope", "procedure", "sim_operator_prefix"},
+                              "endoscope", "procedure", "charuco", "sim_operator_prefix"},
                              context);
   if (const YAML::Node arms = root["arms"]) ReadArms(arms, context.Child("arms"), &config);
   if (const YAML::Node camera = root["camera"]) {
@@ -318,6 +362,8 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
       }
     }
   }
+  if (const YAML::Node charuco = root["charuco"])
+    ReadCharuco(charuco, context.Child("charuco"), &config.charuco);
   ReadStringInto(root, "sim_operator_prefix", &config.sim_operator_prefix, context);
   if (const std::string why = WhyRecordConfigInvalid(config); !why.empty()) {
     throw dataset::InputError(file, 0, why);
@@ -329,6 +375,14 @@ Eigen::Isometry3d AdapterInEcmTip(const RecordConfig& config) {
   if (!config.endoscope)
     throw std::invalid_argument("AdapterInEcmTip: the endoscope type is not set");
   return kinematics::X_K0K(*config.endoscope).inverse() * config.X_K0A;
+}
+
+Eigen::Isometry3d CameraMountInEcmTip(const RecordConfig& config) {
+  if (!config.endoscope)
+    throw std::invalid_argument("CameraMountInEcmTip: the endoscope type is not set");
+  if (!config.charuco.X_K0C)
+    throw std::invalid_argument("CameraMountInEcmTip: charuco.p_K0C_m / rpy_K0C_deg are not set");
+  return kinematics::X_K0K(*config.endoscope).inverse() * *config.charuco.X_K0C;
 }
 
 std::string WhyRecordConfigInvalid(const RecordConfig& config) {
@@ -370,6 +424,22 @@ std::string WhyRecordConfigInvalid(const RecordConfig& config) {
   }
   if (config.ecm_further_jp.size() < 2) {
     return "procedure.ecm_further_jp: at least 2 further ECM poses (AX = XB needs two motions)";
+  }
+  const RosCharucoConfig& charuco = config.charuco;
+  if (charuco.captures != 0) {
+    if (charuco.captures < 3 || charuco.captures > 100) {
+      return "charuco.captures: " + std::to_string(charuco.captures) +
+             ": 0 (no ChArUco session) or 3 to 100 poses (AX = XB needs 3)";
+    }
+    if (std::string why = charuco.target.WhyInvalid(); !why.empty()) return "charuco: " + why;
+    if (!charuco.X_BkT) {
+      return "charuco: a session (captures " + std::to_string(charuco.captures) +
+             ") needs where the target lies: p_BkT_m and rpy_BkT_deg";
+    }
+    if (!charuco.X_K0C) {
+      return "charuco: a session (captures " + std::to_string(charuco.captures) +
+             ") needs the camera mount as designed: p_K0C_m and rpy_K0C_deg";
+    }
   }
   for (const auto& [arm, q] : config.park_jp) {
     const auto envelope = config.envelope.find(arm);

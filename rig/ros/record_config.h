@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calib/board.h"
+#include "calib/charuco_target.h"
 #include "rig/ros/safety.h"
 
 namespace rigidcal::rig::ros_backend {
@@ -57,6 +58,23 @@ struct RosTiming {
   double still_rotation_rad = 0.01;  ///< ...nor turned more than this: else the arm is moving.
 };
 
+/// The ChArUco session (the practitioner's AX = XB baseline, rig/charuco_poses.h): after the
+/// touching procedure, the ECM through `captures` poses chosen by the pose rule, one colour frame
+/// of the target at each. What the rule plans with is what a lab knows before the session: the
+/// target's geometry, roughly where it lies and the camera mount as designed.
+struct RosCharucoConfig {
+  int captures = 0;      ///< 0: no session (the default); else 3 to 100 poses.
+  CharucoTarget target;  ///< As printed (OpenCV 4.6 CharucoBoard's layout).
+  /// Where the target lies, its frame T (calib/charuco_target.h: z into the print) in the ECM's
+  /// base frame Bk (the RCM, as local/measured_cp reports it), measured roughly (a ruler: a few
+  /// centimetres and degrees do; the rule keeps a margin). Needed when captures > 0.
+  std::optional<Eigen::Isometry3d> X_BkT;
+  /// The camera's optical frame C on the straight scope's tip frame K0 (z along the shaft), as the
+  /// mount is designed; the plan uses X_KC = inverse(X_K0K(endoscope)) * X_K0C. Needed when
+  /// captures > 0.
+  std::optional<Eigen::Isometry3d> X_K0C;
+};
+
 struct RecordConfig {
   std::vector<RosArmConfig> arms;  ///< PSM1, PSM2, ECM by default.
   RosCameraConfig camera;
@@ -78,6 +96,7 @@ struct RecordConfig {
   std::map<std::string, Eigen::VectorXd> park_jp;
   Eigen::VectorXd ecm_calibration_jp;           ///< Capture 0.
   std::vector<Eigen::VectorXd> ecm_further_jp;  ///< Captures 1..m (AX = XB).
+  RosCharucoConfig charuco;                     ///< The ChArUco session; none by default.
   /// Simulation-only operator hook of `rigidcal sim-node` (topic prefix), used by --auto.
   std::string sim_operator_prefix = "/rigidcal_sim";
 };
@@ -99,6 +118,10 @@ std::string WhyRecordConfigInvalid(const RecordConfig& config);
 kinematics::ArmModel NominalModelOf(
     const std::string& arm,
     kinematics::EndoscopeType endoscope = kinematics::EndoscopeType::kStraight);
+
+/// The camera mount as designed in the tip frame K of the configured endoscope:
+/// inverse(X_K0K) * X_K0C. Throws std::invalid_argument when the endoscope or the mount is not set.
+Eigen::Isometry3d CameraMountInEcmTip(const RecordConfig& config);
 
 /// The adapter tip in the tip frame K of the configured endoscope: inverse(X_K0K) * X_K0A.
 /// Throws std::invalid_argument when the endoscope is not set.

@@ -114,6 +114,56 @@ TEST(RecordConfigTest, TheEndoscopeTypeSetsTheTipFrameOfTheAdapter) {
   EXPECT_NE(ErrorOf("arms:\n  ECM: {cp_topic: setpoint_cp}\n").find("cp_topic"), std::string::npos);
 }
 
+TEST(RecordConfigTest, TheChArUcoSessionIsOffByDefaultAndReadWithItsUnits) {
+  const RecordConfig defaults = DefaultRecordConfig();
+  EXPECT_EQ(defaults.charuco.captures, 0) << "no session unless asked for";
+  EXPECT_FALSE(defaults.charuco.X_BkT) << "where the target lies is measured, never assumed";
+  EXPECT_FALSE(defaults.charuco.X_K0C);
+  const RecordConfig loaded = LoadRecordConfig("rig/ros/record.yaml");
+  EXPECT_EQ(loaded.charuco.captures, 0);
+  EXPECT_EQ(loaded.charuco.target.aruco_dictionary, defaults.charuco.target.aruco_dictionary);
+  EXPECT_EQ(loaded.charuco.target.squares_x, defaults.charuco.target.squares_x);
+  EXPECT_EQ(loaded.charuco.target.squares_y, defaults.charuco.target.squares_y);
+  EXPECT_DOUBLE_EQ(loaded.charuco.target.square_length_m, defaults.charuco.target.square_length_m);
+  EXPECT_DOUBLE_EQ(loaded.charuco.target.marker_length_m, defaults.charuco.target.marker_length_m);
+
+  // Lying face up below the RCM (R = Rz Ry Rx: roll 180 degrees turns y and z over), and the mount
+  // 10 cm beside the shaft, tilted 10 degrees about y; on a 30 degree scope the mount is turned
+  // into its tip frame as the adapter is.
+  const RecordConfig session =
+      LoadRecordConfig(Write("endoscope: 30_up\ncharuco:\n  captures: 12\n  squares_x: 7\n"
+                             "  p_BkT_m: [-0.1, 0.075, -0.247]\n  rpy_BkT_deg: [180, 0, 0]\n"
+                             "  p_K0C_m: [0.1, 0, -0.12]\n  rpy_K0C_deg: [0, -10, 0]\n"));
+  EXPECT_EQ(session.charuco.captures, 12);
+  EXPECT_EQ(session.charuco.target.squares_x, 7);
+  ASSERT_TRUE(session.charuco.X_BkT && session.charuco.X_K0C);
+  Eigen::Isometry3d X_BkT = Eigen::Isometry3d::Identity();
+  X_BkT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  X_BkT.translation() = Eigen::Vector3d(-0.1, 0.075, -0.247);
+  EXPECT_TRUE(testing::CompareTransforms(*session.charuco.X_BkT, X_BkT, 1e-15, 1e-15));
+  Eigen::Isometry3d X_K0C = Eigen::Isometry3d::Identity();
+  X_K0C.linear() =
+      Eigen::AngleAxisd(-10 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_K0C.translation() = Eigen::Vector3d(0.1, 0, -0.12);
+  EXPECT_TRUE(testing::CompareTransforms(*session.charuco.X_K0C, X_K0C, 1e-15, 1e-15));
+  EXPECT_TRUE(testing::CompareTransforms(
+      CameraMountInEcmTip(session),
+      kinematics::X_K0K(kinematics::EndoscopeType::kUp30).inverse() * X_K0C, 1e-15, 1e-15));
+
+  // A session needs where the target lies and the mount; captures 0 or 3 to 100.
+  EXPECT_NE(ErrorOf("charuco: {captures: 10, p_K0C_m: [0, 0, 0], rpy_K0C_deg: [0, 0, 0]}\n")
+                .find("p_BkT_m and rpy_BkT_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("charuco: {captures: 10, p_BkT_m: [0, 0, 0], rpy_BkT_deg: [0, 0, 0]}\n")
+                .find("p_K0C_m and rpy_K0C_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("charuco: {captures: 2}\n").find("charuco.captures: 2"), std::string::npos);
+  EXPECT_NE(ErrorOf("charuco: {p_BkT_m: [0, 0, 0]}\n").find("without rpy_BkT_deg"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("charuco: {squares_x: 2}\n").find("charuco"), std::string::npos);
+  EXPECT_NE(ErrorOf("charuco: {captures: 5, p_BkT: [0, 0, 0]}\n").find("p_BkT"), std::string::npos);
+}
+
 TEST(RecordConfigTest, BadValuesNameTheKey) {
   EXPECT_NE(ErrorOf("timing: {topic_timeout_s: 5, still_windw_s: 1}\n").find("still_windw_s"),
             std::string::npos);
