@@ -40,7 +40,8 @@ void AddSimNodeCommand(CLI::App& app) {
       "Run the simulated cell as a ROS node: /PSM1, /PSM2, /ECM measured_cp, measured_js, "
       "operating_state\n"
       "(move_jp, move_cp executed), the RealSense topics under /camera, and the simulation-only\n"
-      "operator hook /rigidcal_sim/place_tip. Needs a ROS master (ROS_MASTER_URI).");
+      "operator hooks /rigidcal_sim/place_tip and place_charuco. Needs a ROS master "
+      "(ROS_MASTER_URI).");
   command->add_option("--config", options->config,
                       "simulation configuration (default: models/cell.yaml's values)");
   AddSeedOption(command, &options->seed, "random seed of the cell");

@@ -704,76 +704,97 @@ std::vector<std::pair<std::string, std::string>> RosRig::TopicsInUse() const {
 
 struct SimHookOperator::Impl {
   ros::NodeHandle node;
-  ros::Publisher request;
-  ros::Subscriber done;
-  std::string request_topic, done_topic;
+  ros::Publisher request, charuco_request;
+  ros::Subscriber done, charuco_done;
+  std::string request_topic, done_topic, charuco_request_topic, charuco_done_topic;
   double timeout_s = 5;
   const std::atomic<bool>* interrupt = nullptr;
   std::mutex mutex;
   std::condition_variable cv;
   std::deque<std::string> replies;
   int sequence = 0;
+
+  // Publishes "TEXT #ID" on `publisher` once it and the reply's subscription are connected, and
+  // returns the node's answer to #ID on `reply_topic` ("ok" or "error: why").
+  std::string Ask(ros::Publisher& publisher, const ros::Subscriber& replies_sub,
+                  const std::string& reply_topic, const std::string& text,
+                  const std::string& what) {
+    const std::string id = "#" + std::to_string(++sequence);
+    WaitForSubscriber(publisher, timeout_s, interrupt);
+    // The reply subscription must be connected too, else the answer is lost.
+    const auto deadline = SteadyClock::now() + std::chrono::duration<double>(timeout_s);
+    while (replies_sub.getNumPublishers() == 0) {
+      ThrowIfInterrupted(interrupt);
+      if (SteadyClock::now() >= deadline) {
+        throw TopicTimeout(reply_topic, "timeout: nothing publishes " + reply_topic + " after " +
+                                            Seconds(timeout_s) +
+                                            " (is rigidcal sim-node running?)");
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std_msgs::String request_msg;
+    request_msg.data = text + " " + id;
+    publisher.publish(request_msg);
+    std::unique_lock lock(mutex);
+    std::string reply;
+    auto answered = [&] {
+      for (const std::string& r : replies) {
+        if (r.rfind(id + " ", 0) == 0) {
+          reply = r.substr(id.size() + 1);
+          return true;
+        }
+      }
+      return false;
+    };
+    if (!WaitFor(lock, cv, timeout_s, interrupt, answered)) {
+      throw TopicTimeout(reply_topic, "timeout: no answer on " + reply_topic + " within " +
+                                          Seconds(timeout_s) + " to the request to " + what);
+    }
+    replies.clear();
+    return reply;
+  }
 };
 
 SimHookOperator::SimHookOperator(const RecordConfig& config, const std::atomic<bool>* interrupt)
     : impl_(std::make_unique<Impl>()) {
   impl_->request_topic = JoinTopic(config.sim_operator_prefix, "place_tip");
   impl_->done_topic = JoinTopic(config.sim_operator_prefix, "place_tip_done");
+  impl_->charuco_request_topic = JoinTopic(config.sim_operator_prefix, "place_charuco");
+  impl_->charuco_done_topic = JoinTopic(config.sim_operator_prefix, "place_charuco_done");
   impl_->timeout_s = config.timing.topic_timeout_s;
   impl_->interrupt = interrupt;
   impl_->request = impl_->node.advertise<std_msgs::String>(impl_->request_topic, 10);
+  impl_->charuco_request =
+      impl_->node.advertise<std_msgs::String>(impl_->charuco_request_topic, 10);
   Impl* impl = impl_.get();
-  impl_->done = impl_->node.subscribe<std_msgs::String>(
-      impl_->done_topic, 10, [impl](const std_msgs::String::ConstPtr& msg) {
-        std::lock_guard lock(impl->mutex);
-        impl->replies.push_back(msg->data);
-        impl->cv.notify_all();
-      });
+  const auto on_reply = [impl](const std_msgs::String::ConstPtr& msg) {
+    std::lock_guard lock(impl->mutex);
+    impl->replies.push_back(msg->data);
+    impl->cv.notify_all();
+  };
+  impl_->done = impl_->node.subscribe<std_msgs::String>(impl_->done_topic, 10, on_reply);
+  impl_->charuco_done =
+      impl_->node.subscribe<std_msgs::String>(impl_->charuco_done_topic, 10, on_reply);
 }
 
 SimHookOperator::~SimHookOperator() = default;
 
 void SimHookOperator::PlaceTip(Arm& arm, const TouchTarget& target) {
-  const int sequence = ++impl_->sequence;
-  const std::string id = "#" + std::to_string(sequence);
-  WaitForSubscriber(impl_->request, impl_->timeout_s, impl_->interrupt);
-  // The reply subscription must be connected too, else the answer is lost.
-  const auto deadline = SteadyClock::now() + std::chrono::duration<double>(impl_->timeout_s);
-  while (impl_->done.getNumPublishers() == 0) {
-    ThrowIfInterrupted(impl_->interrupt);
-    if (SteadyClock::now() >= deadline) {
-      throw TopicTimeout(impl_->done_topic, "timeout: nothing publishes " + impl_->done_topic +
-                                                " after " + Seconds(impl_->timeout_s) +
-                                                " (is rigidcal sim-node running?)");
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  std_msgs::String request;
-  request.data =
-      arm.name() + " " + (target.is_above() ? "above" : std::to_string(target.dot)) + " " + id;
-  impl_->request.publish(request);
-  std::unique_lock lock(impl_->mutex);
-  std::string reply;
-  auto answered = [&] {
-    for (const std::string& r : impl_->replies) {
-      if (r.rfind(id + " ", 0) == 0) {
-        reply = r.substr(id.size() + 1);
-        return true;
-      }
-    }
-    return false;
-  };
-  if (!WaitFor(lock, impl_->cv, impl_->timeout_s, impl_->interrupt, answered)) {
-    throw TopicTimeout(impl_->done_topic, "timeout: no answer on " + impl_->done_topic +
-                                              " within " + Seconds(impl_->timeout_s) +
-                                              " to the request to place " + arm.name() + " on " +
-                                              target.label());
-  }
-  impl_->replies.clear();
+  const std::string reply =
+      impl_->Ask(impl_->request, impl_->done, impl_->done_topic,
+                 arm.name() + " " + (target.is_above() ? "above" : std::to_string(target.dot)),
+                 "place " + arm.name() + " on " + target.label());
   if (reply != "ok") {
     throw std::runtime_error("sim-node could not place " + arm.name() + " on " + target.label() +
                              ": " + reply);
   }
+}
+
+void SimHookOperator::PlaceCharucoTarget(bool laid) {
+  const std::string what = laid ? "lay the ChArUco target" : "take the ChArUco target away";
+  const std::string reply = impl_->Ask(impl_->charuco_request, impl_->charuco_done,
+                                       impl_->charuco_done_topic, laid ? "lay" : "remove", what);
+  if (reply != "ok") throw std::runtime_error("sim-node could not " + what + ": " + reply);
 }
 
 void InteractiveOperator::PlaceTip(Arm& arm, const TouchTarget& target) {

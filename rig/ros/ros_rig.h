@@ -111,6 +111,10 @@ class SimHookOperator : public Operator {
   SimHookOperator(const RecordConfig& config, const std::atomic<bool>* interrupt);
   ~SimHookOperator() override;
   void PlaceTip(Arm& arm, const TouchTarget& target) override;
+  /// The ChArUco session's target: asks the node to lay it where the simulated cell has it (true)
+  /// or to take it away (false): "lay" / "remove" on `<prefix>/place_charuco`, answered on
+  /// `<prefix>/place_charuco_done`. Throws TopicTimeout naming the topic.
+  void PlaceCharucoTarget(bool laid);
 
  private:
   struct Impl;

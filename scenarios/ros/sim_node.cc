@@ -116,6 +116,28 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         }
         place_done.publish(reply);
       });
+  // SIMULATION ONLY: the person laying the ChArUco target (the practitioner's AX = XB baseline)
+  // where the cell has it (cell.charuco's X_WT), or taking it away. Request "lay ID" or
+  // "remove ID", answer "ID ok" or "ID error: why".
+  ros::Publisher charuco_done =
+      node.advertise<std_msgs::String>(options.operator_prefix + "/place_charuco_done", 10);
+  ros::Subscriber place_charuco = node.subscribe<std_msgs::String>(
+      options.operator_prefix + "/place_charuco", 10, [&](const std_msgs::String::ConstPtr& msg) {
+        std::istringstream words(msg->data);
+        std::string action, id;
+        words >> action >> id;
+        std_msgs::String reply;
+        if ((action == "lay" || action == "remove") && !id.empty()) {
+          simulator.PlaceCharucoTarget(action == "lay");
+          reply.data = id + " ok";
+          log << "sim-node: ChArUco target " << (action == "lay" ? "laid" : "taken away")
+              << std::endl;
+        } else {
+          reply.data = id + " error: malformed request '" + msg->data + "' (lay ID or remove ID)";
+          log << "sim-node: place_charuco " << msg->data << ": malformed" << std::endl;
+        }
+        charuco_done.publish(reply);
+      });
   ros::Publisher color = node.advertise<sensor_msgs::Image>("/camera/color/image_raw", 2);
   ros::Publisher depth =
       node.advertise<sensor_msgs::Image>("/camera/aligned_depth_to_color/image_raw", 2);

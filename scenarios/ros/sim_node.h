@@ -17,6 +17,9 @@
 //                            rgb8, 16UC1 mm, camera_info; rendered at the camera rate, one stamp
 //   /rigidcal_sim/place_tip, place_tip_done   SIMULATION ONLY: the simulated operator's hands
 //                            (sim::SimulatedOperator) put a tip on a true target on request.
+//   /rigidcal_sim/place_charuco, place_charuco_done   SIMULATION ONLY: the person's hands laying
+//                            the ChArUco target at the cell's X_WT ("lay") or taking it away
+//                            ("remove"), for the session of `rigidcal record`.
 // Every message is stamped with the ROS time at which its state was read or rendered.
 
 #include <atomic>
