@@ -16,14 +16,18 @@
 #include <csignal>
 #include <ctime>
 #include <numbers>
+#include <sstream>
 
+#include "calib/units.h"
 #include "calib/version.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "kinematics/dvrk_kinematics.h"
+#include "rig/charuco_poses.h"
 #include "rig/ros/record_config.h"
 #include "rig/ros/ros_node.h"
 #include "rig/ros/ros_rig.h"
+#include "rig/ros/safety.h"
 #include "rig/touching.h"
 #include "scenarios/record_dataset.h"
 #endif
@@ -114,7 +118,104 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
                                dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
                                    dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
                                    dataset::FormatNumber(config.X_K0A.translation().z()));
+  const rb::RosCharucoConfig& charuco = config.charuco;
+  if (charuco.captures > 0) {
+    // What the session's poses were planned from (rig/charuco_poses.h), as configured.
+    const auto xyz_rpy = [](const Eigen::Isometry3d& X) {
+      const Eigen::Vector3d p = X.translation();
+      const Eigen::Vector3d ypr = X.linear().eulerAngles(2, 1, 0) * kDegPerRad;
+      return "p_m " + dataset::FormatNumber(p.x()) + " " + dataset::FormatNumber(p.y()) + " " +
+             dataset::FormatNumber(p.z()) + "; rpy_deg " + dataset::FormatNumber(ypr[2]) + " " +
+             dataset::FormatNumber(ypr[1]) + " " + dataset::FormatNumber(ypr[0]);
+    };
+    data.provenance.emplace_back("config.charuco.captures", std::to_string(charuco.captures));
+    data.provenance.emplace_back("config.charuco.X_BkT", xyz_rpy(*charuco.X_BkT));
+    data.provenance.emplace_back("config.charuco.X_K0C", xyz_rpy(*charuco.X_K0C));
+    data.provenance.emplace_back("charuco.pose_rule", "rig/charuco_poses.h");
+  }
   return scenarios::DatasetOfRecord(record, data, image_dir);
+}
+
+// The ChArUco session's ECM poses (rig/charuco_poses.h's rule on the nominal ECM of the configured
+// endoscope, the calibration pose, the mount's design, where the target lies, the camera_info's
+// intrinsics, the ECM's envelope), each checked against the envelope: planned before anyone
+// touches a dot, so that a target out of view or a pose outside the envelope is refused with
+// nothing moved and nothing written. None when the configuration asks for no session.
+std::vector<Eigen::VectorXd> PlanSession(const rb::RecordConfig& config, rig::Rig& rig) {
+  const rb::RosCharucoConfig& charuco = config.charuco;
+  if (charuco.captures == 0) return {};
+  const rb::ArmEnvelope& envelope = config.envelope.at("ECM");
+  rig::CharucoPoseRule rule;
+  rule.count = charuco.captures;
+  rule.joint_lower = envelope.joint_lower.head<4>();
+  rule.joint_upper = envelope.joint_upper.head<4>();
+  rule.p_BkK_min = envelope.p_BTip_min;
+  rule.p_BkK_max = envelope.p_BTip_max;
+  const rig::CharucoPosePlan plan =
+      rig::PlanCharucoPoses(rb::NominalModelOf("ECM", *config.endoscope), config.ecm_calibration_jp,
+                            rb::CameraMountInEcmTip(config), *charuco.X_BkT, charuco.target,
+                            rig.camera().intrinsics(), rule);
+  if (!plan.reason.empty()) {
+    throw std::invalid_argument(
+        "the ChArUco session: " + std::to_string(charuco.captures) +
+        " poses cannot be chosen with the target in view: " + plan.reason +
+        (plan.candidates > 0
+             ? " (" + std::to_string(plan.candidates) + " poses inside the envelope, " +
+                   std::to_string(plan.visible) + " seeing the target)"
+             : std::string()) +
+        ". Is the target where charuco.p_BkT_m / rpy_BkT_deg say, the mount "
+        "as charuco.p_K0C_m / rpy_K0C_deg? Fewer charuco.captures? Nothing was moved or written");
+  }
+  // The same check every commanded motion gets (rig/ros/safety.h), before any is commanded.
+  const kinematics::ArmModel ecm = rb::NominalModelOf("ECM");
+  for (size_t j = 0; j < plan.q.size(); ++j) {
+    if (const std::string why = rb::WhyOutside(ecm, envelope, plan.q[j]); !why.empty()) {
+      throw rb::MotionRefused("the ChArUco session's pose " + std::to_string(j) +
+                              " is outside the ECM's envelope: " + why +
+                              "; nothing was moved or written");
+    }
+  }
+  std::ostringstream message;
+  message.precision(3);
+  message << "the ChArUco session: " << plan.q.size() << " ECM poses planned (of " << plan.visible
+          << " seeing the target; camera orientations at least "
+          << plan.min_pairwise_angle_rad * kDegPerRad << " deg apart)";
+  std::cout << message.str() << std::endl;
+  return plan.q;
+}
+
+// The session, after the touching procedure (the PSMs are parked or out of view): the target
+// laid (by the person, or the simulator's hook with --auto), then at each pose the ECM moved
+// (commanded inside the envelope, or by the person), its measured_cp over the still window and
+// one fresh frame; the target taken away after.
+std::vector<scenarios::CharucoFrame> RunCharucoSession(const std::vector<Eigen::VectorXd>& poses,
+                                                       rig::Rig& rig,
+                                                       rb::SimHookOperator* sim_hook) {
+  std::vector<scenarios::CharucoFrame> session;
+  if (poses.empty()) return session;
+  if (sim_hook) {
+    sim_hook->PlaceCharucoTarget(true);
+  } else {
+    AskPerson(
+        "ChArUco session: lay the ChArUco target flat where the configuration says "
+        "(charuco.p_BkT_m), "
+        "printed side up, whole in the camera's view, the arms out of it; press Enter ");
+  }
+  rig::Arm& ecm = rig.arm("ECM");
+  for (size_t j = 0; j < poses.size(); ++j) {
+    std::cout << "ChArUco capture " << j + 1 << " of " << poses.size() << std::endl;
+    ecm.move_jp(poses[j]);
+    scenarios::CharucoFrame frame;
+    frame.X_BkK = ecm.measured_cp().X_BTip;  // the still window
+    frame.frame = rig.camera().capture();    // newer than the still window
+    session.push_back(std::move(frame));
+  }
+  if (sim_hook) {
+    sim_hook->PlaceCharucoTarget(false);
+  } else {
+    std::cout << "ChArUco session done: the target may be taken away" << std::endl;
+  }
+  return session;
 }
 
 // The endoscope type from the configuration, or from the person; never assumed: it sets the ECM
@@ -207,9 +308,13 @@ void Record(const RecordOptions& options) {
                 << " endoscope: is the dVRK console configured for another endoscope type?\n";
     }
   }
+  const std::vector<Eigen::VectorXd> session_poses = PlanSession(config, rig);
   std::unique_ptr<rig::Operator> touch_operator;
+  rb::SimHookOperator* sim_hook = nullptr;
   if (options.automatic) {
-    touch_operator = std::make_unique<rb::SimHookOperator>(config, &g_interrupt);
+    auto hook = std::make_unique<rb::SimHookOperator>(config, &g_interrupt);
+    sim_hook = hook.get();
+    touch_operator = std::move(hook);
   } else {
     touch_operator = std::make_unique<rb::InteractiveOperator>(AskPerson, std::cout);
   }
@@ -226,8 +331,10 @@ void Record(const RecordOptions& options) {
 
   const auto started = std::chrono::steady_clock::now();
   rig::TouchingRecord record;
+  std::vector<scenarios::CharucoFrame> session;
   try {
     record = rig::RunTouchingProcedure(rig, *touch_operator, plan);
+    session = RunCharucoSession(session_poses, rig, sim_hook);
   } catch (const rb::Interrupted&) {
     rig.HoldAll();
     throw;
@@ -235,18 +342,21 @@ void Record(const RecordOptions& options) {
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (options.dry_run) {
-    std::cout << "dry run: " << record.touches.size() << " touches and " << record.captures.size()
-              << " captures gone through in " << elapsed_s
-              << " s; no motion was commanded and no dataset written\n";
+    std::cout << "dry run: " << record.touches.size() << " touches, " << record.captures.size()
+              << " captures and " << session.size() << " ChArUco captures gone through in "
+              << elapsed_s << " s; no motion was commanded and no dataset written\n";
     return;
   }
   const std::filesystem::path out(options.out);
   dataset::StagedFolder staged(out, options.writing);
-  dataset::WriteDatasetFiles(MakeDataset(config, options, record, rig, staged.path()),
-                             staged.path());
+  dataset::Dataset dataset = MakeDataset(config, options, record, rig, staged.path());
+  scenarios::AddCharucoSession(config.charuco.target, session, staged.path(), &dataset);
+  dataset::WriteDatasetFiles(dataset, staged.path());
   staged.Commit();
   std::cout << "recorded " << record.touches.size() << " touches and " << record.captures.size()
-            << " captures in " << elapsed_s << " s; wrote " << out.string() << "\n";
+            << " captures";
+  if (!session.empty()) std::cout << " and " << session.size() << " ChArUco captures";
+  std::cout << " in " << elapsed_s << " s; wrote " << out.string() << "\n";
 }
 
 }  // namespace
