@@ -5,7 +5,10 @@
 #               measured_cp carries a base frame, which would spoil the registration); the recorded
 #               dataset, with its endoscope type, is calibrated and
 #               evaluated against the node's truth, and its errors compared with the in-process
-#               simulator's on the same seed (`rigidcal simulate --seed 7`).
+#               simulator's on the same seed (`rigidcal simulate --seed 7`). Both record the
+#               ChArUco session (15 poses; tests/ros_record_charuco.yaml for record): its
+#               tsai_charuco and refined_charuco estimates must be usable, and refined_charuco's
+#               X_KC within a bound of the truth.
 #   node-stops  the same, with the node killed part-way: record must fail with a timeout that
 #               names the topic, and leave no dataset (nor a staging folder) behind.
 #   dry-run     record --dry-run: every motion printed, none commanded (the node executes no
@@ -14,14 +17,18 @@
 #   interrupt   Ctrl-C (SIGINT) to record during its first commanded motion: it stops, tells the
 #               arms to hold (the node executes the holds without refusing any), exits non-zero
 #               and leaves nothing at --out.
+#   charuco-refuses  record with the ChArUco target configured out of the camera's view: refused
+#               before the touching starts (exit 2, the message names the target and the view),
+#               nothing moved (the node executes no move command) and nothing written.
 #   refuses     rig/ros/test/ros_rig_test.cc (its path is the 4th argument) against the node: a
 #               target outside the envelope is refused before anything is published.
-# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|interrupt|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
+# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|interrupt|charuco-refuses|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
 work=$3
 config=$(dirname "$(realpath "$0")")/ros_record_fast.yaml
+charuco_config=$(dirname "$(realpath "$0")")/ros_record_charuco.yaml
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -59,21 +66,23 @@ start_node() {
 
 if [ "$mode" = calibrates ]; then
   t0=$(date +%s.%N)
-  # record does not record the ChArUco session (the practitioner's AX = XB baseline, README): the
-  # in-process dataset leaves it out too, so that both have the same estimates to compare.
-  printf 'procedure:\n  charuco_captures: 0\n' > no_charuco.yaml
-  "$rigidcal" simulate --seed 7 --config no_charuco.yaml --out inproc > /dev/null
+  # Both with the ChArUco session (the practitioner's AX = XB baseline, README): the in-process
+  # one with models/cell.yaml's 15 poses, record with the same cell's target and mount.
+  cat "$config" "$charuco_config" > with_charuco.yaml
+  "$rigidcal" simulate --seed 7 --out inproc > /dev/null
   "$rigidcal" calibrate inproc -o inproc_calibration.yaml > inproc_calibrate.log
   "$rigidcal" evaluate inproc_calibration.yaml --truth inproc/truth.yaml --json inproc_evaluation.json > /dev/null
   t1=$(date +%s.%N)
   start_node 1
-  "$rigidcal" record --backend ros --auto --config "$config" --out recorded | tee record.log
+  "$rigidcal" record --backend ros --auto --config with_charuco.yaml --out recorded | tee record.log
   t2=$(date +%s.%N)
   "$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
   "$rigidcal" evaluate recorded_calibration.yaml --truth node_truth/truth.yaml --json recorded_evaluation.json
   grep -q "generator: \"rigidcal record\"\|generator: rigidcal record" recorded/dataset.yaml \
     || { echo "provenance lacks the generator"; exit 1; }
   grep -q "^ecm_endoscope: straight" recorded/dataset.yaml || { echo "the endoscope type is not recorded"; exit 1; }
+  [ "$(tail -n +2 recorded/charuco_captures.csv | wc -l)" -eq 15 ] || { echo "expected 15 ChArUco captures"; exit 1; }
+  [ -f recorded/images/charuco_014.png ] || { echo "no images/charuco_014.png"; exit 1; }
   python3 -c "print('timings: in-process simulate + calibrate + evaluate %.1f s, ROS record %.1f s' % ($t1 - $t0, $t2 - $t1))"
   # The comparison, transform by transform (evaluation.json: errors[] with transform, method,
   # board_points_rms_mm). The two runs share the true cell (seed 7) and the simulated operator's
@@ -109,8 +118,13 @@ for key, a in sorted(inproc.items()):
         tolerance = 0.05
     elif method.startswith("rigidcal"):
         tolerance = 0.5
-    elif method in ("tsai", "tsai_depth"):
+    elif method in ("tsai", "tsai_depth", "tsai_charuco"):
         tolerance = 0.5 * x + 1.0
+    elif method == "refined_charuco":
+        # The same true cell and (the same rule on the same design) the same 15 poses; fresh
+        # colour noise moves the ChArUco corners by a fraction of a pixel, and the reprojection
+        # refinement over 15 x 35 corners averages it: agree within 0.5 mm, as rigidcal's.
+        tolerance = 0.5
     else:
         continue  # OpenCV's solvers: compared through tsai, the same AX = XB data
     checked += 1
@@ -119,6 +133,19 @@ for key, a in sorted(inproc.items()):
     if status != "ok":
         failures.append(f"{key}: {x:.3f} mm in process, {y:.3f} mm from ROS")
 print(f"{checked} estimates compared")
+# The session's estimates against the truth. refined_charuco's X_KC: the ECM's readings carry the
+# true arm's kinematic error (noise model: 1.02 mm mean at the tip, facts.md "dVRK accuracy"),
+# which no hand-eye solver removes, so the bound is twice that: 2 mm (and 0.5 degrees: 2 mm over
+# the 0.23 m from the camera to the target's far corner). The in-process session on this seed
+# gives 0.80 mm and 0.20 degrees.
+for method in ("tsai_charuco", "refined_charuco"):
+    e = recorded.get(("hand_eye.X_KC", method))
+    if e is None or not e["usable"]:
+        failures.append(f"{method}: no usable X_KC from the ROS recording: {e and e.get('reason')}")
+        continue
+    print(f"hand_eye.X_KC  {method:24s} ROS {e['translation_mm']:7.3f} mm {e['rotation_deg']:6.3f} deg from the truth")
+    if method == "refined_charuco" and (e["translation_mm"] > 2.0 or e["rotation_deg"] > 0.5):
+        failures.append(f"refined_charuco X_KC {e['translation_mm']:.3f} mm, {e['rotation_deg']:.3f} deg: over 2 mm / 0.5 deg")
 if failures or checked < 8:
     print("\n".join(failures) or "too few estimates compared")
     sys.exit(1)
@@ -168,6 +195,24 @@ elif [ "$mode" = interrupt ]; then
   grep -q "(0 refused)" sim-node-5.log || { echo "the node refused a command (a hold outside the limits?)"; exit 1; }
   [ ! -e interrupted ] || { echo "a dataset was left at --out"; exit 1; }
   ! ls -a | grep -q "interrupted" || { echo "something named after --out was left: $(ls -a)"; exit 1; }
+elif [ "$mode" = charuco-refuses ]; then
+  start_node 6
+  # The target 0.5 m to the side of where it lies: no pose of the envelope sees it.
+  sed -e 's/p_BkT_m: \[-0.1,/p_BkT_m: [0.4,/' "$charuco_config" > moved_target.yaml
+  grep -q "p_BkT_m: \[0.4," moved_target.yaml || { echo "the test's sed did not move the target"; exit 1; }
+  cat "$config" moved_target.yaml > out_of_view.yaml
+  set +e
+  "$rigidcal" record --backend ros --auto --config out_of_view.yaml --out refused > record.log 2>&1
+  code=$?
+  set -e
+  kill -INT "$node_pid"
+  for _ in $(seq 1 50); do grep -q "sim-node: stopped" sim-node-6.log && break; sleep 0.1; done
+  cat record.log sim-node-6.log
+  [ "$code" -eq 2 ] || { echo "record with the target out of view exited $code, not 2"; exit 1; }
+  grep -q "ChArUco session.*target in view.*outside the view" record.log || { echo "the refusal does not name the target and the view"; exit 1; }
+  grep -q "charuco.p_BkT_m" record.log || { echo "the refusal does not name the key to check"; exit 1; }
+  grep -q "after executing 0 move commands" sim-node-6.log || { echo "something moved before the refusal"; exit 1; }
+  [ ! -e refused ] || { echo "a refused recording wrote a dataset"; exit 1; }
 elif [ "$mode" = refuses ]; then
   start_node 4
   "$4"
