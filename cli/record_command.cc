@@ -30,6 +30,7 @@
 #include "rig/ros/safety.h"
 #include "rig/touching.h"
 #include "scenarios/record_dataset.h"
+#include "scenarios/recording_header.h"
 #endif
 
 namespace rigidcal::cli {
@@ -53,13 +54,6 @@ void InstallSigintHandler() {
   sigaction(SIGINT, &action, nullptr);
 }
 
-std::string UtcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
-
 // What the person is asked, on stdout; their Enter on stdin.
 void AskPerson(const std::string& request) {
   std::cout << request << std::flush;
@@ -80,44 +74,19 @@ struct RecordOptions {
 dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions& options,
                              const rig::TouchingRecord& record, const rb::RosRig& rig,
                              const std::filesystem::path& image_dir) {
-  scenarios::DatasetHeader data;
-  for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
-  data.board = config.board;
-  // The adapter, designed along the shaft (K0), in the tip frame K of the endoscope the dVRK
-  // reports the ECM with: the frame of the captures' ECM poses too.
-  data.X_KA = rb::AdapterInEcmTip(config);
-  data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
-  data.camera = record.captures.at(0).frame.camera;
-  data.provenance = {
+  dataset::Provenance provenance = {
       {"generator", "rigidcal record"},
       {"version", Version()},
       {"source_revision", SourceRevision()},
       {"backend", "ros"},
       {"mode", options.automatic ? "auto (simulation-only operator hook)" : "interactive"},
-      {"date_utc", UtcNow()},
+      {"date_utc", scenarios::UtcNow()},
       {"ros_master_uri", rb::RosMasterUri()},
       {"config_file", options.config.empty() ? "(defaults: rig/ros/record.yaml)" : options.config}};
   for (const auto& [topic, type] : rig.TopicsInUse())
-    data.provenance.emplace_back("topic." + topic, type);
-  data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.camera_info_topic,
-                               "sensor_msgs/CameraInfo");
-  const rb::RosTiming& t = config.timing;
-  data.provenance.emplace_back("config.timing.still_window_s",
-                               dataset::FormatNumber(t.still_window_s));
-  data.provenance.emplace_back("config.timing.still_position_m",
-                               dataset::FormatNumber(t.still_position_m));
-  data.provenance.emplace_back("config.timing.arm_max_age_s",
-                               dataset::FormatNumber(t.arm_max_age_s));
-  data.provenance.emplace_back("config.camera.sync_tolerance_s",
-                               dataset::FormatNumber(config.camera.sync_tolerance_s));
-  data.provenance.emplace_back("config.endoscope",
-                               kinematics::EndoscopeTypeName(*config.endoscope));
-  data.provenance.emplace_back("config.adapter.p_K0A_m",
-                               dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
-                                   dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
-                                   dataset::FormatNumber(config.X_K0A.translation().z()));
+    provenance.emplace_back("topic." + topic, type);
+  scenarios::DatasetHeader data =
+      scenarios::RecordingHeader(config, record.captures.at(0).frame.camera, std::move(provenance));
   const rb::RosCharucoConfig& charuco = config.charuco;
   if (charuco.captures > 0) {
     // What the session's poses were planned from (rig/charuco_poses.h), as configured.

@@ -13,6 +13,7 @@
 #include "kinematics/dvrk_kinematics.h"
 #include "rig/ros/safety.h"
 #include "scenarios/record_dataset.h"
+#include "scenarios/recording_header.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -116,13 +117,6 @@ const bag::StampedJoints* NearestJoints(const std::vector<bag::StampedJoints>& j
     if (j.stamp_s > stamp_s && best != &j) break;
   }
   return best;
-}
-
-std::string UtcNow() {
-  const std::time_t now = std::time(nullptr);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
 }
 
 }  // namespace
@@ -506,55 +500,24 @@ dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
   const std::unique_ptr<bag::BagReader> reader = bag::OpenBags(files);
   const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log);
 
-  DatasetHeader data;
-  for (const rb::RosArmConfig& arm : config.arms) data.arms.push_back(arm.name);
-  data.board = config.board;
-  data.X_KA = rb::AdapterInEcmTip(config);
-  data.ecm_endoscope = kinematics::EndoscopeTypeName(*config.endoscope);
-  data.camera = record.captures.at(0).frame.camera;
-  data.provenance = {
+  dataset::Provenance provenance = {
       {"generator", "rigidcal import"},
       {"version", Version()},
       {"source_revision", SourceRevision()},
       {"date_utc", UtcNow()},
       {"config_file", config_file.empty() ? "(defaults: rig/ros/record.yaml)" : config_file}};
   for (size_t i = 0; i < files.size(); ++i) {
-    data.provenance.emplace_back("bag." + std::to_string(i),
-                                 std::filesystem::absolute(files[i]).string());
+    provenance.emplace_back("bag." + std::to_string(i),
+                            std::filesystem::absolute(files[i]).string());
   }
   for (const rb::RosArmConfig& arm : config.arms) {
-    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, arm.cp_topic),
-                                 "measured_cp of " + arm.name);
-    data.provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"),
-                                 "measured_js of " + arm.name);
+    provenance.emplace_back("topic." + JoinTopic(arm.prefix, arm.cp_topic),
+                            "measured_cp of " + arm.name);
+    provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"),
+                            "measured_js of " + arm.name);
   }
-  data.provenance.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
-  data.provenance.emplace_back("topic." + config.camera.camera_info_topic,
-                               "sensor_msgs/CameraInfo");
-  const rb::RosTiming& t = config.timing;
-  data.provenance.emplace_back("config.timing.still_window_s",
-                               dataset::FormatNumber(t.still_window_s));
-  data.provenance.emplace_back("config.timing.still_min_samples",
-                               std::to_string(t.still_min_samples));
-  data.provenance.emplace_back("config.timing.still_position_m",
-                               dataset::FormatNumber(t.still_position_m));
-  data.provenance.emplace_back("config.timing.still_rotation_rad",
-                               dataset::FormatNumber(t.still_rotation_rad));
-  data.provenance.emplace_back("config.timing.arm_max_age_s",
-                               dataset::FormatNumber(t.arm_max_age_s));
-  data.provenance.emplace_back("config.timing.camera_max_age_s",
-                               dataset::FormatNumber(t.camera_max_age_s));
-  data.provenance.emplace_back("config.timing.command_rate_hz",
-                               dataset::FormatNumber(t.command_rate_hz));
-  data.provenance.emplace_back("config.camera.sync_tolerance_s",
-                               dataset::FormatNumber(config.camera.sync_tolerance_s));
-  data.provenance.emplace_back("config.endoscope",
-                               kinematics::EndoscopeTypeName(*config.endoscope));
-  data.provenance.emplace_back("config.adapter.p_K0A_m",
-                               dataset::FormatNumber(config.X_K0A.translation().x()) + " " +
-                                   dataset::FormatNumber(config.X_K0A.translation().y()) + " " +
-                                   dataset::FormatNumber(config.X_K0A.translation().z()));
+  const DatasetHeader data =
+      RecordingHeader(config, record.captures.at(0).frame.camera, std::move(provenance));
   return DatasetOfRecord(record, data, image_dir);
 }
 
