@@ -17,9 +17,31 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 differ=0
 
-# The lines that name where or when a result was made, not what it is.
+# What names where or when a result was made, not what it is: revisions (replaced by REV), the
+# version, dates, paths of the inputs, and the stage timings. JSON files lose those keys (python3);
+# text files those lines.
 normalise() {
-  grep -vE 'source_revision|revision|"version"|version:|dataset:|"calibration"|"calibration\.dataset"|"truth"|seconds|frames_per_second|^\| (calibrate|simulate|dual_arm|grasping|moving_ecm|spiral|report|total) \| [0-9.]+ \|' "$1"
+  if [[ "$1" == *.json ]]; then
+    python3 - "$1" <<'PY'
+import json, sys
+TIMINGS = {"timings_s", "capture_seconds", "frames_per_second"}
+# Provenance: only where the value is text (a revision, a date, a path), never a result.
+WHERE = {"source_revision", "version", "date_utc", "calibration", "calibration.dataset", "truth",
+         "dataset"}
+def strip(value):
+    if isinstance(value, dict):
+        return {k: strip(v) for k, v in value.items()
+                if k not in TIMINGS and not (isinstance(v, str) and (k in WHERE or
+                                                     k.endswith(".source_revision")))}
+    if isinstance(value, list):
+        return [strip(v) for v in value]
+    return value
+print(json.dumps(strip(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))
+PY
+  else
+    sed -E 's/\b[0-9a-f]{12}(-dirty)?\b/REV/g' "$1" |
+      grep -vE 'source_revision|version:|date_utc|dataset:|seconds|frames_per_second|^\| (calibrate|simulate|dual_arm|grasping|moving_ecm|spiral|report|total) \| [0-9.]+ \|'
+  fi
 }
 compare() {  # regenerated committed
   if [ ! -f "$1" ]; then echo "missing  $2 (not regenerated)"; differ=1; return; fi
@@ -45,7 +67,7 @@ done
 "$rigidcal" bench --out "$work/bench" --seed 7 > /dev/null
 for f in results/bench/*; do compare "$work/bench/$(basename "$f")" "$f"; done
 for knob in "${knobs[@]}"; do
-  "$rigidcal" sweep --config "examples/sweeps/$knob.yaml" --out "$work/sweeps/$knob" --parents > /dev/null
+  "$rigidcal" sweep --config "examples/sweeps/$knob.yaml" --out "$work/sweeps/$knob" --parents > /dev/null 2>&1
   gunzip -c "results/sweeps/$knob/rows.csv.gz" > "$work/$knob.committed_rows.csv"
   compare "$work/sweeps/$knob/rows.csv" "$work/$knob.committed_rows.csv"
   while IFS= read -r f; do compare "$work/sweeps/$knob/$f" "results/sweeps/$knob/$f"; done \
