@@ -238,16 +238,7 @@ class McapFiles : public BagReader {
         }
       }
     });
-    auto sort = [](auto& by_topic) {
-      for (auto& [topic, samples] : by_topic) {
-        std::stable_sort(samples.begin(), samples.end(),
-                         [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
-      }
-    };
-    sort(recording.poses);
-    sort(recording.joints);
-    sort(recording.images);
-    sort(recording.camera_infos);
+    SortByStamp(&recording);
     return recording;
   }
 

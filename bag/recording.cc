@@ -1,5 +1,6 @@
 #include "bag/recording.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -31,6 +32,19 @@ bool HostIsBigEndian() {
 }
 
 }  // namespace
+
+void SortByStamp(Recording* recording) {
+  const auto sort = [](auto& by_topic) {
+    for (auto& [topic, samples] : by_topic) {
+      std::stable_sort(samples.begin(), samples.end(),
+                       [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
+    }
+  };
+  sort(recording->poses);
+  sort(recording->joints);
+  sort(recording->images);
+  sort(recording->camera_infos);
+}
 
 std::vector<std::uint8_t> Rgb8Of(const StampedImage& image, const std::string& topic) {
   const bool bgr = image.encoding == "bgr8";

@@ -84,6 +84,10 @@ struct Recording {
   std::map<std::string, int> zero_stamps;
 };
 
+/// Puts every topic's messages in header-stamp order (stable: equal stamps keep the bag's order).
+/// Each reader calls it once it has read its files.
+void SortByStamp(Recording* recording);
+
 /// One recording's bag files, open for reading. A recording may be split over several files
 /// (`rosbag record --split`): they are read as one, in stamp order.
 class BagReader {

@@ -29,14 +29,6 @@ Eigen::Isometry3d IsometryOf(const std::string& topic, double px, double py, dou
   return X;
 }
 
-template <class Samples>
-void SortByStamp(std::map<std::string, Samples>& by_topic) {
-  for (auto& [topic, samples] : by_topic) {
-    std::stable_sort(samples.begin(), samples.end(),
-                     [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
-  }
-}
-
 class Ros1Bags : public BagReader {
  public:
   explicit Ros1Bags(const std::vector<std::filesystem::path>& files) {
@@ -160,10 +152,7 @@ class Ros1Bags : public BagReader {
     } catch (const ros::Exception& e) {
       throw BagError(files_.front() + ": a message could not be decoded: " + e.what());
     }
-    SortByStamp(recording.poses);
-    SortByStamp(recording.joints);
-    SortByStamp(recording.images);
-    SortByStamp(recording.camera_infos);
+    SortByStamp(&recording);
     return recording;
   }
 

@@ -18,30 +18,14 @@ mode=$1
 rigidcal=$(realpath "$2")
 recorder=$(realpath "$3")
 work=$4
-config=$(dirname "$(realpath "$0")")/ros_record_fast.yaml
+tests_dir=$(dirname "$(realpath "$0")")
+config=$tests_dir/ros_record_fast.yaml
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 
-pids=()
-cleanup() {
-  # Only the processes this script started, by their ids (each leads its own process group).
-  for pid in "${pids[@]}"; do kill -INT -- "-$pid" 2>/dev/null || true; done
-  sleep 1
-  for pid in "${pids[@]}"; do kill -KILL -- "-$pid" 2>/dev/null || true; done
-}
-trap cleanup EXIT
-
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
-export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
-setsid roscore -p "$port" > roscore.log 2>&1 &
-pids+=($!)
-for _ in $(seq 1 100); do
-  python3 -c "import xmlrpc.client; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
-    2> /dev/null && break
-  sleep 0.2
-done
+# roscore on a port of its own; `pids` and the cleanup at exit (ros_graph.sh).
+source "$tests_dir/ros_graph.sh"
 
 [ "$mode" = calibrates ] || { echo "unknown mode $mode"; exit 2; }
 mkdir -p node_truth

@@ -27,35 +27,15 @@ set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
 work=$3
-config=$(dirname "$(realpath "$0")")/ros_record_fast.yaml
-charuco_config=$(dirname "$(realpath "$0")")/ros_record_charuco.yaml
+tests_dir=$(dirname "$(realpath "$0")")
+config=$tests_dir/ros_record_fast.yaml
+charuco_config=$tests_dir/ros_record_charuco.yaml
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 
-pids=()
-cleanup() {
-  # Only the processes this script started, by their ids (each leads its own process group).
-  for pid in "${pids[@]}"; do kill -INT -- "-$pid" 2>/dev/null || true; done
-  sleep 1
-  for pid in "${pids[@]}"; do kill -KILL -- "-$pid" 2>/dev/null || true; done
-}
-trap cleanup EXIT
-
-# A port of our own on loopback, so that parallel tests and a user's roscore do not meet.
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
-export ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/ros_log
-setsid roscore -p "$port" > roscore.log 2>&1 &
-pids+=($!)
-for _ in $(seq 1 100); do
-  python3 -c "import xmlrpc.client, sys; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
-    2> /dev/null && break
-  sleep 0.2
-done
-python3 -c "import xmlrpc.client; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getSystemState('/probe')" \
-  || { echo "roscore did not start on port $port"; cat roscore.log; exit 1; }
-echo "roscore on $ROS_MASTER_URI"
+# roscore on a port of its own; `pids` and the cleanup at exit (ros_graph.sh).
+source "$tests_dir/ros_graph.sh"
 
 start_node() {
   mkdir -p node_truth
