@@ -92,6 +92,7 @@ add_subdirectory(sim)          # the simulated cell: MuJoCo, EGL, noise models; 
 add_subdirectory(scenarios)    # the only layer that composes: every job the command line runs
 add_subdirectory(bench)        # the paper's benchmarks on the simulated cell, every method vs the truth
 add_subdirectory(sweep)        # noise sweeps: seeded trials, shards, resume, merge, plots
+add_subdirectory(budget)       # the error budget: which error source limits each method
 add_subdirectory(cli)          # the `rigidcal` program
 add_subdirectory(speed)        # speed measurements (not the paper's benchmarks)
 if(RIGIDCAL_FUZZ)

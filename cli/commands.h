@@ -47,6 +47,7 @@ void AddBenchCommand(CLI::App& app);
 void AddSweepCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 void AddPlotCommand(CLI::App& app);
+void AddBudgetCommand(CLI::App& app);  // the error budget (budget/)
 void AddRecordCommand(CLI::App& app);  // the ROS 1 backend; says so when built without it
 void AddSimNodeCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);  // bags recorded with rosbag (scenarios/import_bag.h)

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddSweepCommand(app);
   rigidcal::cli::AddMergeCommand(app);
   rigidcal::cli::AddPlotCommand(app);
+  rigidcal::cli::AddBudgetCommand(app);
   rigidcal::cli::AddRecordCommand(app);
   rigidcal::cli::AddSimNodeCommand(app);
   rigidcal::cli::AddImportCommand(app);

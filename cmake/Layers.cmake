@@ -3,7 +3,7 @@
 # may use a layer above it or beside it unless listed here: tests/layers_test (CheckLayerIncludes.cmake)
 # fails on an #include that breaks this, and rigidcal_check_layer_links() fails the configuration
 # on a link that does.
-set(RIGIDCAL_LAYERS calib kinematics dataset bag vision report rig sim scenarios bench sweep cli)
+set(RIGIDCAL_LAYERS calib kinematics dataset bag vision report rig sim scenarios bench sweep budget cli)
 set(RIGIDCAL_LAYER_USES_calib      "")
 set(RIGIDCAL_LAYER_USES_kinematics "calib")
 set(RIGIDCAL_LAYER_USES_dataset    "calib;kinematics")  # kinematics: the endoscope types' names
@@ -15,6 +15,7 @@ set(RIGIDCAL_LAYER_USES_sim        "calib;kinematics;dataset;vision;rig")
 set(RIGIDCAL_LAYER_USES_scenarios  "calib;kinematics;dataset;bag;vision;rig;sim")
 set(RIGIDCAL_LAYER_USES_bench      "calib;kinematics;dataset;vision;report;rig;sim;scenarios")
 set(RIGIDCAL_LAYER_USES_sweep      "calib;kinematics;dataset;vision;report;rig;sim;scenarios;bench")
+set(RIGIDCAL_LAYER_USES_budget     "calib;kinematics;dataset;vision;report;rig;sim;scenarios;bench;sweep")
 set(RIGIDCAL_LAYER_USES_cli        "${RIGIDCAL_LAYERS}")
 # Above every layer, so they may use any: the program's end-to-end tests, the speed measurements and
 # the fuzz targets.

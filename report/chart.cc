@@ -218,6 +218,100 @@ cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size
   return image;
 }
 
+cv::Mat StackedBars(const Bars& bars, int width) {
+  const int bar_height = 22, gap = 10, top = 50, bottom = 60, legend_width = 290;
+  int note_width = 0;
+  for (const std::string& note : bars.notes) {
+    int base = 0;
+    note_width = std::max(note_width, cv::getTextSize(note, kFont, 0.45, 1, &base).width + 16);
+  }
+  int label_width = 0;
+  for (const std::string& category : bars.categories) {
+    int base = 0;
+    label_width = std::max(label_width, cv::getTextSize(category, kFont, 0.45, 1, &base).width);
+  }
+  const int rows = static_cast<int>(bars.categories.size());
+  const int legend_rows = static_cast<int>(bars.stacks.size()) + (bars.marks.empty() ? 0 : 1);
+  const int plot_height = std::max(rows * (bar_height + gap) + gap, legend_rows * 22 + 20);
+  cv::Mat image(top + plot_height + bottom, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const cv::Rect plot(label_width + 20, top,
+                      width - label_width - 20 - note_width - legend_width - 20, plot_height);
+  double x_max = 0;
+  for (int c = 0; c < rows; ++c) {
+    double sum = 0;
+    for (double v : bars.values[static_cast<size_t>(c)]) sum += std::isfinite(v) ? v : 0.0;
+    x_max = std::max(x_max, sum);
+    for (const std::vector<double>* marks : {&bars.marks, &bars.mark_high}) {
+      if (static_cast<int>(marks->size()) > c && std::isfinite((*marks)[static_cast<size_t>(c)])) {
+        x_max = std::max(x_max, (*marks)[static_cast<size_t>(c)]);
+      }
+    }
+  }
+  if (!(x_max > 0)) x_max = 1;
+  const std::vector<double> ticks = NiceTicks(0, x_max * 1.05);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1;
+  x_max = std::max(x_max * 1.05, ticks.back());
+  const auto px = [&](double x) {
+    return plot.x + static_cast<int>(std::lround(x / x_max * plot.width));
+  };
+  for (double x : ticks) {
+    cv::line(image, {px(x), plot.y}, {px(x), plot.y + plot.height}, kGrey, 1);
+    CentredText(image, TickLabel(x, step), px(x), plot.y + plot.height + 20, 0.45);
+  }
+  cv::rectangle(image, plot, kBlack, 1);
+  CentredText(image, bars.title, width / 2, 30, 0.65, kBlack, 1);
+  CentredText(image, bars.x_label, plot.x + plot.width / 2, image.rows - 16, 0.55);
+  for (int c = 0; c < rows; ++c) {
+    const int y = plot.y + gap + c * (bar_height + gap);
+    int base = 0;
+    const cv::Size text =
+        cv::getTextSize(bars.categories[static_cast<size_t>(c)], kFont, 0.45, 1, &base);
+    Text(image, bars.categories[static_cast<size_t>(c)], {plot.x - 8 - text.width, y + 16}, 0.45);
+    double at = 0;
+    const std::vector<double>& values = bars.values[static_cast<size_t>(c)];
+    for (size_t s = 0; s < values.size(); ++s) {
+      if (!(std::isfinite(values[s]) && values[s] > 0)) continue;
+      const int x0 = px(at), x1 = px(at + values[s]);
+      if (x1 > x0) {
+        cv::rectangle(image, cv::Rect(x0, y, x1 - x0, bar_height),
+                      SeriesColour(static_cast<int>(s)), cv::FILLED);
+      }
+      at += values[s];
+    }
+    if (static_cast<int>(bars.notes.size()) > c) {
+      Text(image, bars.notes[static_cast<size_t>(c)], {plot.x + plot.width + 8, y + 16}, 0.45);
+    }
+    if (static_cast<int>(bars.marks.size()) > c &&
+        std::isfinite(bars.marks[static_cast<size_t>(c)])) {
+      const int x = px(bars.marks[static_cast<size_t>(c)]);
+      cv::line(image, {x, y - 3}, {x, y + bar_height + 3}, kBlack, 2);
+      const bool has_interval = static_cast<int>(bars.mark_low.size()) > c &&
+                                std::isfinite(bars.mark_low[static_cast<size_t>(c)]) &&
+                                std::isfinite(bars.mark_high[static_cast<size_t>(c)]);
+      if (has_interval) {
+        const int low = px(bars.mark_low[static_cast<size_t>(c)]);
+        const int high = px(bars.mark_high[static_cast<size_t>(c)]);
+        const int ym = y + bar_height + 5;
+        cv::line(image, {low, ym}, {high, ym}, kBlack, 1);
+        cv::line(image, {low, ym - 3}, {low, ym + 3}, kBlack, 1);
+        cv::line(image, {high, ym - 3}, {high, ym + 3}, kBlack, 1);
+      }
+    }
+  }
+  int y = plot.y + 14;
+  const int x = plot.x + plot.width + note_width + 20;
+  for (size_t s = 0; s < bars.stacks.size(); ++s) {
+    cv::rectangle(image, cv::Rect(x, y - 8, 26, 14), SeriesColour(static_cast<int>(s)), cv::FILLED);
+    Text(image, bars.stacks[s], {x + 34, y + 5}, 0.45);
+    y += 22;
+  }
+  if (!bars.marks.empty()) {
+    cv::line(image, {x + 13, y - 9}, {x + 13, y + 7}, kBlack, 2);
+    Text(image, bars.mark_label, {x + 34, y + 5}, 0.45);
+  }
+  return image;
+}
+
 cv::Mat Tile(const std::vector<cv::Mat>& panels, int columns) {
   if (panels.empty()) return cv::Mat(10, 10, CV_8UC3, cv::Scalar(255, 255, 255));
   const cv::Size cell = panels.front().size();

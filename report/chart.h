@@ -52,6 +52,20 @@ struct Axes {
 /// A line/scatter chart with its legend on the right.
 cv::Mat Chart(const Axes& axes, const std::vector<Series>& series, cv::Size size = {1100, 620});
 
+/// A horizontal stacked bar chart: one bar per category (a row, labelled on the left), made of one
+/// segment per stack (a colour, named in the legend on the right). `values[c][s]` is category c's
+/// segment of stack s (>= 0; NaN or 0: none). `marks[c]` (optional, NaN: none) draws a black tick
+/// across bar c at that value, with the interval `mark_low`..`mark_high` as a line beside it.
+struct Bars {
+  std::string title, x_label;
+  std::vector<std::string> categories, stacks;
+  std::vector<std::vector<double>> values;
+  std::vector<double> marks, mark_low, mark_high;
+  std::string mark_label;          ///< The legend's word for the tick.
+  std::vector<std::string> notes;  ///< Optional: a text right of each bar (its total, say).
+};
+cv::Mat StackedBars(const Bars& bars, int width = 1300);
+
 /// Panels tiled row by row, `columns` wide, on white; all panels take the first one's size.
 cv::Mat Tile(const std::vector<cv::Mat>& panels, int columns);
 

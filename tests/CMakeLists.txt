@@ -46,6 +46,14 @@ target_compile_definitions(sweep_cli_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE
                            RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_cli_test rigidcal)
 
+# The error budget end to end: its files and record, its refusals.
+rigidcal_test(budget_cli_test
+  SOURCES budget_cli_test.cc
+  DEPENDS rigidcal::dataset rigidcal::calib_testing nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(budget_cli_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
+add_dependencies(budget_cli_test rigidcal)
+
 # The fast mode (the analytic sensor model) against the rendered mode on the same seeds: their
 # error statistics agree within the Monte-Carlo spread and the rendered mode's zero-noise floor.
 rigidcal_test(fast_mode_agreement_test
