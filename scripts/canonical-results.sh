@@ -6,6 +6,8 @@
 #                         paired differences); its per-trial CSVs (40 MB) are not kept
 #   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
+#   results/budget/       rigidcal budget --seeds 20 (which error source limits each method, fast
+#                         mode; budget/README.md); `--only-budget` runs only it
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
 # the configuration in each result's meta data regenerate it byte for byte.
 set -euo pipefail
@@ -13,9 +15,10 @@ cd "$(dirname "$0")/.."
 rigidcal=build/cli/rigidcal
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-sweeps=yes main=yes
+sweeps=yes main=yes budget=yes
 [ "${1:-}" = "--no-sweeps" ] && sweeps=no
-[ "${1:-}" = "--only-sweeps" ] && main=no
+[ "${1:-}" = "--only-sweeps" ] && main=no budget=no
+[ "${1:-}" = "--only-budget" ] && main=no sweeps=no
 if [ $main = yes ]; then
 "$rigidcal" simulate --out "$work/dataset" --seed 7
 mkdir -p results/calibration
@@ -44,4 +47,11 @@ if [ $sweeps = yes ]; then
     # The table compressed (3.4 MB -> 0.5 MB for 500 trials); `gunzip -k` it to re-plot or merge.
     gzip -9 -n -f "results/sweeps/$knob/rows.csv"
   done
+fi
+if [ $budget = yes ]; then
+  rm -rf results/budget
+  "$rigidcal" budget --seeds 20 --threads 2 --out results/budget
+  # Every trial's rows compressed; `gunzip -k` it to read them.
+  gzip -9 -n -f results/budget/trials.csv
+  sed -i 's/^trials.csv$/trials.csv.gz/' results/budget/.rigidcal-output
 fi
