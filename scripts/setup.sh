@@ -38,6 +38,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node and npm for the MCAP reference writer's scripts (scripts/mcap/: the fixtures and the MCAP
+# end-to-end test, ros_mcap_import_calibrates): Debian's, unless a node with npm is already there
+# (another vendor's nodejs package bundles npm, and Debian's npm would conflict with it).
+command -v npm > /dev/null || missing+=(nodejs npm)
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   sudo_cmd=()
@@ -45,6 +49,14 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   "${sudo_cmd[@]}" apt-get update -q
   "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# scripts/mcap's npm packages, at the versions its package-lock.json pins (MIT, ISC, Apache-2.0,
+# BSD-3-Clause, 0BSD; from the npm registry). Without them (offline) the MCAP end-to-end test is
+# skipped, saying so; nothing else needs them.
+if [ ! -d scripts/mcap/node_modules ] || [ scripts/mcap/package-lock.json -nt scripts/mcap/node_modules ]; then
+  (cd scripts/mcap && npm ci --no-audit --no-fund) ||
+    echo "setup: npm ci in scripts/mcap failed: ros_mcap_import_calibrates will be skipped"
 fi
 
 [ "${1:-}" = "--no-build" ] && exit 0

@@ -91,10 +91,10 @@ if(RIGIDCAL_ROS_ENABLED)
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 
-# `rigidcal import` of a ROS 1 bag (tests/ros_bag_import.sh): `rosbag record` (tests/rosbag_record.cc,
-# rosbag's recorder library, which Debian ships without its executable) records the topics while
-# `rigidcal record --auto` runs against `rigidcal sim-node`; the bag, imported, must calibrate
-# within 0.01 mm of the live recording.
+# `rigidcal import` of a ROS 1 bag and of an MCAP file (tests/ros_bag_import.sh): `rosbag record`
+# (tests/rosbag_record.cc, rosbag's recorder library, which Debian ships without its executable)
+# records the topics while `rigidcal record --auto` runs against `rigidcal sim-node`; the bag, or
+# its MCAP rewrite, imported, must calibrate within 0.01 mm of the live recording.
 if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
   find_library(RIGIDCAL_ROSBAG_LIBRARY rosbag)
   find_library(RIGIDCAL_TOPIC_TOOLS_LIBRARY topic_tools)
@@ -108,6 +108,13 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
                      $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import)
     set_tests_properties(ros_bag_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
                          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # The same recording rewritten as a ROS 2 MCAP file by the MCAP reference writer
+    # (scripts/mcap/ros1_to_mcap.mjs); skipped when node or scripts/mcap's npm packages are absent.
+    add_test(NAME ros_mcap_import_calibrates
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh mcap $<TARGET_FILE:rigidcal>
+                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_mcap_import)
+    set_tests_properties(ros_mcap_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
+                         SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endif()
 

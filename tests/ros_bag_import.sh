@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
-# `rigidcal import` of a ROS 1 bag written by `rosbag record` (ctest label `ros`, when the ROS 1
-# backend and the bag reader are built):
-#   calibrates  a roscore of its own on loopback, `rigidcal sim-node --seed 7`, and rosbag's
-#               recorder on the topics `record` reads, while `rigidcal record --backend ros --auto`
-#               runs the procedure; the bag is imported, and both datasets are calibrated. The
-#               bag holds the very messages `record` read, so the import must find the same
-#               touches and the same frames: every selected transform of the two calibrations
-#               within 0.01 mm of each other at the board (the issue's bar; the touches' windows
-#               may differ by a reading or two at their ends, which moves a mean of ~50 readings of
-#               about 2 um noise by well under 0.1 um), and the captures' images byte-identical.
-#               Then the same bag refused, exit code 1, naming what is wrong, nothing written:
-#               a topic it lacks (the colour topic renamed in the configuration), and fewer still
-#               windows than touches (a still window longer than the touches' dwell).
-# Usage: ros_bag_import.sh calibrates RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
+# `rigidcal import` of a recording of the simulated cell, against the live `record` of the same
+# cell (ctest label `ros`, when the ROS 1 backend and the bag reader are built). Both modes record
+# the same way: a roscore of its own on loopback, `rigidcal sim-node --seed 7`, and rosbag's
+# recorder on the topics `record` reads, while `rigidcal record --backend ros --auto` runs the
+# procedure. Then
+#   calibrates  imports the ROS 1 bag (lz4 chunks, as a lab records images);
+#   mcap        rewrites the bag, every message, as a ROS 2 MCAP file with the MCAP reference
+#               writer (scripts/mcap/ros1_to_mcap.mjs: @mcap/core, @foxglove/cdr; CDR messages,
+#               ros2msg schemas, zstd chunks: what `ros2 bag record -s mcap` writes) and imports
+#               that. Skipped (exit 77) when node or scripts/mcap's npm packages are absent
+#               (scripts/setup.sh installs them).
+# Both datasets are calibrated. The bag holds the very messages `record` read, so the import must
+# find the same touches and the same frames: every selected transform of the two calibrations
+# within 0.01 mm of each other at the board (the issue's bar; the touches' windows may differ by a
+# reading or two at their ends, which moves a mean of ~50 readings of about 2 um noise by well
+# under 0.1 um), and the captures' images byte-identical. Then the same recording refused, exit
+# code 1, naming what is wrong, nothing written: a topic it lacks (the colour topic renamed in the
+# configuration), and fewer still windows than touches (a still window longer than the touches'
+# dwell).
+# Usage: ros_bag_import.sh calibrates|mcap RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -20,6 +26,20 @@ recorder=$(realpath "$3")
 work=$4
 tests_dir=$(dirname "$(realpath "$0")")
 config=$tests_dir/ros_record_fast.yaml
+mcap_dir=$(realpath "$tests_dir/../scripts/mcap")
+case "$mode" in
+  calibrates) ;;
+  mcap)
+    command -v node > /dev/null || { echo "skipped: node is not installed (scripts/setup.sh installs nodejs)"; exit 77; }
+    missing=$(cd "$mcap_dir" && node --input-type=module -e '
+      const missing = [];
+      for (const p of ["@mcap/core", "@foxglove/cdr", "@foxglove/rosbag", "@foxglove/wasm-zstd", "lz4js"])
+        await import(p).catch(() => missing.push(p));
+      console.log(missing.join(" "));')
+    [ -z "$missing" ] || { echo "skipped: npm packages missing in $mcap_dir: $missing (cd scripts/mcap && npm ci; scripts/setup.sh does it)"; exit 77; }
+    ;;
+  *) echo "unknown mode $mode"; exit 2 ;;
+esac
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -27,7 +47,6 @@ cd "$work"
 # roscore on a port of its own; `pids` and the cleanup at exit (ros_graph.sh).
 source "$tests_dir/ros_graph.sh"
 
-[ "$mode" = calibrates ] || { echo "unknown mode $mode"; exit 2; }
 mkdir -p node_truth
 setsid "$rigidcal" sim-node --seed 7 --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
 pids+=($!)
@@ -60,8 +79,17 @@ sleep 1  # the recorder's queue: the last messages written
 kill -INT "$recorder_pid"
 for _ in $(seq 1 100); do [ -e cell.bag ] && [ ! -e cell.bag.active ] && break; sleep 0.1; done
 ls -l cell.bag
+bag=cell.bag
+if [ "$mode" = mcap ]; then
+  t0=$(date +%s.%N)
+  node "$mcap_dir/ros1_to_mcap.mjs" cell.bag cell.mcap
+  t1=$(date +%s.%N)
+  python3 -c "print('the MCAP written in %.1f s' % ($t1 - $t0))"
+  bag=cell.mcap
+  rm cell.bag  # the import must read the MCAP alone
+fi
 t0=$(date +%s.%N)
-"$rigidcal" import cell.bag --config "$config" --out imported | tee import.log
+"$rigidcal" import "$bag" --config "$config" --out imported | tee import.log
 t1=$(date +%s.%N)
 python3 -c "print('import took %.1f s' % ($t1 - $t0))"
 grep -q 'generator: "rigidcal import"\|generator: rigidcal import' imported/dataset.yaml || { echo "provenance lacks the generator"; exit 1; }
@@ -116,7 +144,7 @@ EOF_PY
 
 refused() {  # refused NAME EXPECTED_TEXT: import with NAME.yaml must fail with exit 1 and write nothing
   set +e
-  "$rigidcal" import cell.bag --config "$1.yaml" --out "out_$1" > "$1.log" 2>&1
+  "$rigidcal" import "$bag" --config "$1.yaml" --out "out_$1" > "$1.log" 2>&1
   local code=$?
   set -e
   tail -n 3 "$1.log"

@@ -4,7 +4,7 @@
 // chunked), once per chunk compression: none, zstd, lz4. The values follow formulas the test
 // checks (message i of a topic is stamped 100 + i / 100 s). All licences MIT or ISC (lz4js).
 //
-//   cd scripts/mcap && npm install && node write_fixture.mjs ../../bag/test/data
+//   cd scripts/mcap && npm ci && node write_fixture.mjs ../../bag/test/data
 import { McapWriter } from "@mcap/core";
 import { CdrWriter } from "@foxglove/cdr";
 import * as zstd from "@foxglove/wasm-zstd";
