@@ -1,6 +1,7 @@
 # The `rigidcal` program: argument parsing and what to print; the work is in scenarios/.
 add_executable(rigidcal main.cc outputs.cc calibrate_command.cc evaluate_command.cc export_command.cc simulate_command.cc synthesize_command.cc bench_command.cc
-  sweep_command.cc record_command.cc sim_node_command.cc import_command.cc)
+  sweep_command.cc record_command.cc sim_node_command.cc import_command.cc
+  guide_command.cc)
 target_link_libraries(rigidcal PRIVATE rigidcal::scenarios rigidcal::rig_ros_common rigidcal::sim rigidcal::bench rigidcal::sweep rigidcal::dataset rigidcal::vision CLI11::CLI11 rigidcal_warnings)
 if(RIGIDCAL_ROS_ENABLED)
   # `record` and `sim-node` (the ROS 1 backend); without it they say the build lacks it.

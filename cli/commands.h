@@ -50,5 +50,6 @@ void AddPlotCommand(CLI::App& app);
 void AddRecordCommand(CLI::App& app);  // the ROS 1 backend; says so when built without it
 void AddSimNodeCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);  // bags recorded with rosbag (scenarios/import_bag.h)
+void AddGuideCommand(CLI::App& app);   // the procedure's moments for import --events
 
 }  // namespace rigidcal::cli

@@ -1,4 +1,4 @@
-// `rigidcal import BAG... --out DATASET [--config FILE]`: a bag recorded with the lab's own tools
+// `rigidcal import BAG... --out DATASET [--config FILE] [--events FILE]`: a bag recorded with the lab's own tools
 // (`rosbag record`) during the touching procedure, turned into a dataset offline
 // (scenarios/import_bag.h), so that calibrate, evaluate and export work on it unchanged. Written
 // atomically: a refused bag leaves nothing at --out.
@@ -14,7 +14,7 @@ namespace {
 
 struct ImportOptions {
   std::vector<std::string> bags;
-  std::string out, config;
+  std::string out, config, events;
   bool quiet = false;
   dataset::OutputOptions writing;
 };
@@ -29,13 +29,17 @@ void Import(const ImportOptions& options) {
   std::vector<std::filesystem::path> files(options.bags.begin(), options.bags.end());
   dataset::OutputPlan plan(options.writing);
   plan.Reads(options.config);
+  plan.Reads(options.events);
   for (const auto& file : files) plan.Reads(file);
   plan.WritesFolder(options.out).Check();
+  std::vector<scenarios::ProcedureEvent> events;
+  if (!options.events.empty()) events = scenarios::LoadEvents(options.events);
   dataset::StagedFolder staged(options.out, options.writing);
   std::vector<std::string> log;
   dataset::Dataset data;
   try {
-    data = scenarios::ImportBags(files, config, options.config, staged.path(), &log);
+    data = scenarios::ImportBags(files, config, options.config, staged.path(), &log,
+                                 options.events.empty() ? nullptr : &events, options.events);
   } catch (const scenarios::ImportRefused& e) {
     if (!options.quiet) {
       for (const std::string& line : log) std::cout << line << "\n";
@@ -74,6 +78,10 @@ void AddImportCommand(CLI::App& app) {
       "--config", options->config,
       "the recording configuration: topics, timing (the still window), board, adapter, endoscope\n"
       "(rig/ros/record.yaml's keys; default: its values, which lack the endoscope)");
+  command->add_option(
+      "--events", options->events,
+      "events.yaml from `rigidcal guide`: each touch and capture is the still window that holds\n"
+      "its marked moment (refused, naming the event, when none does), not the windows in order");
   command->add_flag("--quiet", options->quiet,
                     "print only the last line, not the window of every touch");
   AddOutputFlags(command, &options->writing);

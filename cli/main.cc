@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   rigidcal::cli::AddRecordCommand(app);
   rigidcal::cli::AddSimNodeCommand(app);
   rigidcal::cli::AddImportCommand(app);
+  rigidcal::cli::AddGuideCommand(app);
   try {
     app.parse(argc, argv);
     // A result printed to a full disk or a closed pipe is a failed run, not exit 0 with a short file.

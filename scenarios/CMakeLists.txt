@@ -5,14 +5,14 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 rigidcal_library(scenarios
   SOURCES
     calibrate.cc dvrk_config.cc evaluate.cc export.cc jsonc.cc plausibility.cc synthetic_cell.cc
-    record_dataset.cc recording_header.cc simulate.cc import_bag.cc
+    record_dataset.cc recording_header.cc simulate.cc import_bag.cc procedure_events.cc
   PUBLIC_DEPENDS rigidcal::dataset rigidcal::rig rigidcal::sim nlohmann_json::nlohmann_json rigidcal::bag
     rigidcal::rig_ros_common
   PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics rigidcal::vision
-    opencv_core)
+    opencv_core yaml-cpp)
 
 if(RIGIDCAL_BUILD_TESTS)
-  foreach(name calibrate dvrk_config evaluate export jsonc plausibility synthetic_cell import_bag)
+  foreach(name calibrate dvrk_config evaluate export jsonc plausibility synthetic_cell import_bag procedure_events)
     rigidcal_test(scenarios_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::scenarios rigidcal::calib_testing

@@ -222,7 +222,15 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
 }
 
 rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::RecordConfig& config,
-                                        std::vector<std::string>* log) {
+                                        std::vector<std::string>* log,
+                                        const std::vector<ProcedureEvent>* events) {
+  const std::vector<ProcedureStep> steps = ProcedureSteps(config);
+  std::map<std::string, double> event_s;  // step label: its stamp
+  if (events) {
+    if (std::vector<std::string> why = WhyEventsDoNotMatch(steps, *events); !why.empty())
+      throw ImportRefused(why);
+    for (const ProcedureEvent& e : *events) event_s[e.step] = e.stamp_s();
+  }
   const rb::RosTiming& timing = config.timing;
   const rb::RosCameraConfig& camera = config.camera;
   bag::TopicSelection selection;
@@ -277,6 +285,7 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     if (log) log->push_back(line);
   };
   auto at = [&](double stamp_s) { return Fixed(stamp_s - t0) + " s"; };
+  say("times from the bag's first stamp, " + Fixed(t0, 6) + " s (UTC seconds since 1970)");
   for (const auto& [topic, count] : recording.zero_stamps) {
     say(topic + ": " + std::to_string(count) + " messages stamped 0 (CRTK's invalid) left out");
   }
@@ -297,17 +306,66 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     const std::vector<bag::StampedPose>& poses = recording.poses.at(cp_topic[arm.name]);
     const std::vector<bag::StampedJoints>& joints = recording.joints.at(js_topic[arm.name]);
     std::vector<StillWindow> windows;
-    bool resting_skipped = false;
-    for (const StillWindow& w : FindStillWindows(poses, timing)) {
-      if (w.end_s <= after_s) continue;
-      if (windows.empty() && !resting_skipped && (w.first == 0 || w.start_s <= after_s)) {
-        resting_skipped = true;  // at rest from before this arm's turn, until it first moves
-        continue;
-      }
-      windows.push_back(w);
-    }
     const bool is_ecm = arm.name == kEcm;
     const int needed = targets + (is_ecm ? capture_count : 0);
+    if (events) {
+      // The window that holds each of this arm's steps' stamps, in the procedure's order.
+      const std::vector<StillWindow> all = FindStillWindows(poses, timing);
+      std::map<int, std::string> taken;  // window index: the step that took it
+      for (const ProcedureStep& step : steps) {
+        if (step.arm != arm.name) continue;
+        const std::string label = step.Label();
+        const double t = event_s.at(label);
+        int found = -1, nearest = -1;
+        double nearest_s = 1e300;
+        for (int k = 0; k < static_cast<int>(all.size()); ++k) {
+          const StillWindow& w = all[static_cast<size_t>(k)];
+          if (w.start_s <= t && t <= w.end_s) found = k;
+          const double away_s = std::max(w.start_s - t, t - w.end_s);
+          if (away_s < nearest_s) {
+            nearest_s = away_s;
+            nearest = k;
+          }
+        }
+        if (found < 0) {
+          std::ostringstream why;
+          why << "event '" << label << "' (stamped " << at(t) << "): in no still window of "
+              << cp_topic[arm.name];
+          if (nearest >= 0) {
+            const StillWindow& w = all[static_cast<size_t>(nearest)];
+            why << " (the nearest: " << at(w.start_s) << " to " << at(w.end_s) << ", "
+                << Fixed(nearest_s) << " s away)";
+          }
+          if (t < poses.front().stamp_s || t > poses.back().stamp_s) {
+            why << "; the arm's readings span " << at(poses.front().stamp_s) << " to "
+                << at(poses.back().stamp_s)
+                << ": is the guide's clock the robot's (both synchronised)?";
+          }
+          reasons.push_back(why.str());
+          continue;
+        }
+        if (const auto other = taken.find(found); other != taken.end()) {
+          reasons.push_back(
+              "events '" + other->second + "' and '" + label + "' in the same still window of " +
+              cp_topic[arm.name] + " (" + at(all[static_cast<size_t>(found)].start_s) + " to " +
+              at(all[static_cast<size_t>(found)].end_s) + "): the tip did not move between them");
+          continue;
+        }
+        taken[found] = label;
+        windows.push_back(all[static_cast<size_t>(found)]);
+      }
+      if (static_cast<int>(windows.size()) < needed) continue;  // the reasons say why
+    } else {
+      bool resting_skipped = false;
+      for (const StillWindow& w : FindStillWindows(poses, timing)) {
+        if (w.end_s <= after_s) continue;
+        if (windows.empty() && !resting_skipped && (w.first == 0 || w.start_s <= after_s)) {
+          resting_skipped = true;  // at rest from before this arm's turn, until it first moves
+          continue;
+        }
+        windows.push_back(w);
+      }
+    }
     if (static_cast<int>(windows.size()) < needed) {
       std::ostringstream why;
       why << arm.name << ": " << windows.size() << " still windows on " << cp_topic[arm.name]
@@ -344,7 +402,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       record.touches.push_back(touch);
       say(arm.name + " " + touch.target.label() + ": still from " + at(w.start_s) + " to " +
           at(w.end_s) + " (" + std::to_string(w.count) + " readings, spread " +
-          Fixed(w.max_position_spread_m * kMmPerM) + " mm)");
+          Fixed(w.max_position_spread_m * kMmPerM) + " mm)" +
+          (events ? ", marked at " + at(event_s.at(arm.name + " " + touch.target.label())) : ""));
     }
     after_s = windows[static_cast<size_t>(targets - 1)].end_s;
     procedure_end_s = after_s;
@@ -353,6 +412,7 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       procedure_end_s = capture_windows.back().end_s;
     }
   }
+  if (!reasons.empty()) throw ImportRefused(reasons);  // events in no window
   for (const rb::RosArmConfig& arm : config.arms) {
     CheckSilence(cp_topic[arm.name], recording.poses.at(cp_topic[arm.name]), procedure_start_s,
                  procedure_end_s, timing.topic_timeout_s, t0, reasons);
@@ -482,14 +542,19 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     frames[j].second->data.clear();
     record.captures.push_back(std::move(capture));
     say("capture " + std::to_string(j) + ": the ECM still from " + at(w.start_s) + " to " +
-        at(w.end_s) + ", frame stamped " + at(frames[j].first->stamp_s));
+        at(w.end_s) + ", frame stamped " + at(frames[j].first->stamp_s) +
+        (events
+             ? ", marked at " + at(event_s.at(std::string(kEcm) + " capture " + std::to_string(j)))
+             : ""));
   }
   return record;
 }
 
 dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
                             const rb::RecordConfig& config, const std::string& config_file,
-                            const std::filesystem::path& image_dir, std::vector<std::string>* log) {
+                            const std::filesystem::path& image_dir, std::vector<std::string>* log,
+                            const std::vector<ProcedureEvent>* events,
+                            const std::string& events_file) {
   if (!config.endoscope) {
     throw std::invalid_argument(
         "the endoscope type is not in the import configuration: add 'endoscope: straight' (or "
@@ -498,7 +563,7 @@ dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
         (config_file.empty() ? std::string("a --config file") : config_file));
   }
   const std::unique_ptr<bag::BagReader> reader = bag::OpenBags(files);
-  const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log);
+  const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log, events);
 
   dataset::Provenance provenance = {
       {"generator", "rigidcal import"},
@@ -506,6 +571,9 @@ dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
       {"source_revision", SourceRevision()},
       {"date_utc", UtcNow()},
       {"config_file", config_file.empty() ? "(defaults: rig/ros/record.yaml)" : config_file}};
+  provenance.emplace_back("touches_from",
+                          events ? "the events marked in " + events_file + " (rigidcal guide)"
+                                 : "the still windows in the procedure's order");
   for (size_t i = 0; i < files.size(); ++i) {
     provenance.emplace_back("bag." + std::to_string(i),
                             std::filesystem::absolute(files[i]).string());

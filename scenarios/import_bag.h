@@ -26,6 +26,10 @@
 // recorder's receipt time against the header stamp), fewer still windows than touches or
 // captures (saying which are missing), a capture without a fresh frame inside its window.
 // Clocks: header stamps throughout, as `record` uses them.
+// Given the moments a person marked with `rigidcal guide` (scenarios/procedure_events.h), each
+// touch and capture is instead the still window of its arm that holds its step's stamp, whatever
+// other windows there are (a parked arm, a pause on the way); refused, naming the event, when the
+// stamp falls in no still window of the bag or two steps' stamps in one window.
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -37,6 +41,7 @@
 #include "dataset/dataset.h"
 #include "rig/ros/record_config.h"
 #include "rig/touching.h"
+#include "scenarios/procedure_events.h"
 
 namespace rigidcal::scenarios {
 
@@ -71,19 +76,25 @@ struct StillWindow {
 std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& poses,
                                           const rig::ros_backend::RosTiming& timing);
 
-/// The bag's touches and captures, found as the top of this file says; `log` gets one line per
-/// window used (arm, target, times from the bag's first stamp, readings). Throws ImportRefused.
+/// The bag's touches and captures, found as the top of this file says (by the still windows in the
+/// procedure's order, or, given `events`, by the windows that hold them: one event per step of
+/// ProcedureSteps(config)); `log` gets the bag's first stamp and one line per window used (arm,
+/// target, times from the bag's first stamp, readings). Throws ImportRefused.
 rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader,
                                         const rig::ros_backend::RecordConfig& config,
-                                        std::vector<std::string>* log = nullptr);
+                                        std::vector<std::string>* log = nullptr,
+                                        const std::vector<ProcedureEvent>* events = nullptr);
 
 /// The whole job: reads the bags, finds the procedure, writes the captures' images into
 /// `image_dir`/images/ and returns the dataset (its provenance: the generator, the bag files, the
-/// topics with their types, the thresholds, the configuration file). `config_file` is for the
-/// provenance only. Throws ImportRefused, bag::BagError.
+/// topics with their types, the thresholds, the configuration file and the events file).
+/// `config_file` and `events_file` are for the provenance only; `events` as TouchingRecordOfBag.
+/// Throws ImportRefused, bag::BagError.
 dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
                             const rig::ros_backend::RecordConfig& config,
                             const std::string& config_file, const std::filesystem::path& image_dir,
-                            std::vector<std::string>* log = nullptr);
+                            std::vector<std::string>* log = nullptr,
+                            const std::vector<ProcedureEvent>* events = nullptr,
+                            const std::string& events_file = "");
 
 }  // namespace rigidcal::scenarios

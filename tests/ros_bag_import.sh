@@ -157,3 +157,77 @@ refused no_colour "/camera/color/image_rect: not in the bag"
 { cat "$config"; printf 'timing:\n  still_window_s: 0.7\n'; } > long_window.yaml
 refused long_window "the procedure needs 9 (9 touches: dots 1..8 and above): missing"
 echo "refusals ok"
+
+# The marked moments (`rigidcal guide`, `import --events`). The guide, its Enters piped: a stamp per
+# step, in order, of this computer's clock; input that ends early writes nothing.
+steps=32  # 3 arms x (8 dots + above) + 5 captures (ros_record_fast.yaml)
+before=$(date +%s.%N)
+printf '\n%.0s' $(seq $steps) | "$rigidcal" guide --config "$config" --out guide_events.yaml > guide.log
+after=$(date +%s.%N)
+tail -n 1 guide.log
+set +e
+printf '\n\n' | "$rigidcal" guide --config "$config" --out short_events.yaml > guide_short.log 2>&1
+code=$?
+set -e
+[ "$code" -eq 1 ] && grep -qF "the input ended at step 3 of $steps (PSM1 dot 3)" guide_short.log &&
+  [ ! -e short_events.yaml ] || { echo "guide, input ended early: exit $code"; cat guide_short.log; exit 1; }
+# The bag's own moments for the guide's steps: the middle of each window the automatic import
+# took (its log), written into the guide's file in place of its stamps; and PSM1's dot 3 marked
+# between two windows (the tip moving), which must be refused by name.
+python3 - "$before" "$after" "$steps" <<'EOF_PY'
+import re, sys, yaml
+before, after, steps = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3])
+guide = yaml.safe_load(open("guide_events.yaml"))
+assert guide["generator"] == "rigidcal guide", guide
+events = guide["events"]
+stamps = [e["sec"] + 1e-9 * e["nanosec"] for e in events]
+assert len(events) == steps and stamps == sorted(stamps), events
+assert before <= stamps[0] and stamps[-1] <= after, (before, stamps[0], stamps[-1], after)
+assert [e["step"] for e in events[:10]] == [f"PSM1 dot {i}" for i in range(1, 9)] + ["PSM1 above", "PSM2 dot 1"]
+log = open("import.log").read()
+t0 = float(re.search(r"times from the bag's first stamp, ([0-9.]+) s", log).group(1))
+windows = {}
+for arm, target, a, b in re.findall(r"^(PSM1|PSM2|ECM) (dot \d|above): still from ([0-9.]+) s to ([0-9.]+) s", log, re.M):
+    windows[f"{arm} {target}"] = (float(a), float(b))
+for j, a, b in re.findall(r"^capture (\d): the ECM still from ([0-9.]+) s to ([0-9.]+) s", log, re.M):
+    windows[f"ECM capture {j}"] = (float(a), float(b))
+def stamp(event, t):
+    event["sec"], event["nanosec"] = int(t), int(round((t - int(t)) * 1e9)) % 1000000000
+for e in events:
+    a, b = windows[e["step"]]
+    stamp(e, t0 + 0.5 * (a + b))
+yaml.safe_dump(guide, open("events.yaml", "w"), sort_keys=False)
+# The widest gap between two of PSM1's touches: an Enter pressed while the tip moved.
+psm1 = [windows[f"PSM1 dot {i}"] for i in range(1, 9)] + [windows["PSM1 above"]]
+gap, k = max((psm1[i + 1][0] - psm1[i][1], i) for i in range(8))
+assert gap > 0.005, f"PSM1's touches are {gap * 1e3:.1f} ms apart at most: no moment between them"
+moved = events[k]["step"]
+stamp(events[k], t0 + 0.5 * (psm1[k][1] + psm1[k + 1][0]))
+yaml.safe_dump(guide, open("moving_events.yaml", "w"), sort_keys=False)
+open("moving_step", "w").write(moved)
+print(f"events at the middle of every window; {moved} moved into a {gap * 1e3:.0f} ms gap")
+EOF_PY
+"$rigidcal" import "$bag" --config "$config" --events events.yaml --out imported_events > import_events.log
+tail -n 1 import_events.log
+grep -q "marked at" import_events.log || { echo "import --events did not say the marked moments"; exit 1; }
+# The same windows as the automatic import, so the same dataset (its provenance apart).
+compared=0
+for file in $(cd imported && find . -type f ! -name dataset.yaml ! -name .rigidcal-output); do
+  cmp -s "imported/$file" "imported_events/$file" || { echo "import --events: $file differs"; exit 1; }
+  compared=$((compared + 1))
+done
+[ "$compared" -ge 13 ] || { echo "import --events: only $compared files compared"; exit 1; }  # touches, captures, camera, 10 images
+grep -q "touches_from:.*events.yaml" imported_events/dataset.yaml || { echo "the dataset does not record the events file"; exit 1; }
+echo "import --events: the same dataset as the still windows in order ($compared files identical)"
+refused_events() {  # like refused(), with --events
+  set +e
+  "$rigidcal" import "$bag" --config "$config" --events "$1.yaml" --out "out_$1" > "$1.log" 2>&1
+  local code=$?
+  set -e
+  tail -n 2 "$1.log"
+  [ "$code" -eq 1 ] || { echo "$1: exit code $code, not 1"; exit 1; }
+  grep -qF "$2" "$1.log" || { echo "$1: the message does not say '$2'"; exit 1; }
+  [ ! -e "out_$1" ] || { echo "$1: a refused import left something at --out"; exit 1; }
+}
+refused_events moving_events "event '$(cat moving_step)' (stamped"
+echo "events refusals ok"

@@ -200,7 +200,7 @@ TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTh
     EXPECT_EQ(record.captures[j].frame.rgb.size(), 36u);
     EXPECT_EQ(record.captures[j].frame.depth_mm.size(), 12u);
   }
-  EXPECT_EQ(log.size(), 32u);  // a line per touch and per capture
+  EXPECT_EQ(log.size(), 33u);  // the bag's first stamp, a line per touch and per capture
 }
 
 TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
@@ -267,6 +267,104 @@ TEST_F(ImportBagTest, RefusesACaptureWithoutAFrameInItsWindowNamingIt) {
   const auto reasons = Refusal();
   ASSERT_EQ(reasons.size(), 1u) << ::testing::PrintToString(reasons);
   EXPECT_TRUE(Mentions(reasons, "capture 3 (the ECM still from")) << reasons[0];
+}
+
+// Events at each dwell's middle, as `rigidcal guide` marks them (a stamp per step, relative to the
+// synthetic bag's clock, which starts at 1000 s).
+std::vector<ProcedureEvent> EventsAtTheMiddleOf(
+    const std::map<std::string, std::vector<Dwell>>& dwells, const rb::RecordConfig& config) {
+  std::vector<ProcedureEvent> events;
+  for (const ProcedureStep& step : ProcedureSteps(config)) {
+    const std::vector<Dwell>& arm = dwells.at(step.arm);
+    const Dwell& d = step.capture >= 0 ? arm[10 + static_cast<size_t>(step.capture)]
+                                       : arm[step.dot > 0 ? static_cast<size_t>(step.dot) : 9];
+    const double t = 1000 + 0.5 * (d.from_s + d.to_s);
+    events.push_back({step.Label(), static_cast<std::int64_t>(t),
+                      static_cast<std::uint32_t>(std::llround((t - std::floor(t)) * 1e9))});
+  }
+  return events;
+}
+
+TEST_F(ImportBagTest, WithEventsTakesTheWindowsThatHoldThem) {
+  Build();
+  const auto events = EventsAtTheMiddleOf(dwells_, config_);
+  const rig::TouchingRecord automatic = TouchingRecordOfBag(bag_, config_);
+  const rig::TouchingRecord marked = TouchingRecordOfBag(bag_, config_, nullptr, &events);
+  ASSERT_EQ(marked.touches.size(), 27u);
+  ASSERT_EQ(marked.captures.size(), 5u);
+  // The same windows, so the same means and the same frames.
+  for (size_t k = 0; k < 27; ++k) {
+    EXPECT_EQ(marked.touches[k].measured_cp.X_BTip.matrix(),
+              automatic.touches[k].measured_cp.X_BTip.matrix());
+  }
+  for (size_t j = 0; j < 5; ++j)
+    EXPECT_EQ(marked.captures[j].frame.timestamp_s, automatic.captures[j].frame.timestamp_s);
+}
+
+TEST_F(ImportBagTest, WithEventsAPauseBetweenTouchesIsNotATouch) {
+  // PSM1 pauses 1 s on its way from dot 4 to dot 5 (a hand resting): a still window that the
+  // windows in order take as dot 5, shifting every later touch; the marked moments skip it.
+  std::vector<Dwell>& psm1 = dwells_["PSM1"];
+  const Eigen::Vector3d halfway = 0.5 * (psm1[4].p + psm1[5].p);
+  for (size_t k = 5; k < psm1.size(); ++k) {
+    psm1[k].from_s += 1.5;
+    psm1[k].to_s += 1.5;
+  }
+  psm1.insert(psm1.begin() + 5, Dwell{halfway, psm1[4].to_s + 0.2, psm1[4].to_s + 1.2});
+  const Dwell dot5 = psm1[6];
+  psm1.erase(psm1.begin() + 5);  // the events are of the procedure's dwells only
+  auto events = EventsAtTheMiddleOf(dwells_, config_);
+  psm1.insert(psm1.begin() + 5, Dwell{halfway, dot5.from_s - 1.3, dot5.from_s - 0.3});
+  Build();
+  const rig::TouchingRecord automatic = TouchingRecordOfBag(bag_, config_);
+  EXPECT_LT((automatic.touches[4].measured_cp.X_BTip.translation() - halfway).norm(), 2e-6)
+      << "the pause was expected to be taken as dot 5 without events";
+  const rig::TouchingRecord marked = TouchingRecordOfBag(bag_, config_, nullptr, &events);
+  for (int dot = 1; dot <= 9; ++dot) {
+    const Dwell& d = psm1[static_cast<size_t>(dot < 5 ? dot : dot + 1)];
+    EXPECT_LT((marked.touches[static_cast<size_t>(dot - 1)].measured_cp.X_BTip.translation() - d.p)
+                  .norm(),
+              2e-6)
+        << "PSM1 target " << dot;
+  }
+}
+
+TEST_F(ImportBagTest, WithEventsRefusesEventsInNoWindowOrTwoInOneNamingThem) {
+  Build();
+  const auto refusal = [&](const std::vector<ProcedureEvent>& events) {
+    try {
+      TouchingRecordOfBag(bag_, config_, nullptr, &events);
+    } catch (const ImportRefused& e) {
+      return e.reasons();
+    }
+    ADD_FAILURE() << "imported";
+    return std::vector<std::string>{};
+  };
+  // PSM2's dot 3 marked before its tip left dot 2 (Enter pressed early).
+  auto events = EventsAtTheMiddleOf(dwells_, config_);
+  events[11] = {"PSM2 dot 3", events[10].sec, events[10].nanosec + 1};
+  auto reasons = refusal(events);
+  EXPECT_TRUE(Mentions(reasons, "events 'PSM2 dot 2' and 'PSM2 dot 3' in the same still window"))
+      << ::testing::PrintToString(reasons);
+  // Capture 0 marked while the ECM was still moving to it (halfway through its 1 s motion).
+  events = EventsAtTheMiddleOf(dwells_, config_);
+  const double moving_s = 1000 + dwells_["ECM"][10].from_s - 0.5;
+  events[27].sec = static_cast<std::int64_t>(moving_s);
+  events[27].nanosec =
+      static_cast<std::uint32_t>(std::llround((moving_s - std::floor(moving_s)) * 1e9));
+  reasons = refusal(events);
+  ASSERT_EQ(reasons.size(), 1u) << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "event 'ECM capture 0' (stamped "));
+  EXPECT_TRUE(Mentions(reasons, "in no still window of /ECM/local/measured_cp (the nearest: "))
+      << reasons[0];
+  // The guide's clock eight hours ahead of the robot's from PSM2's dot 3 on.
+  events = EventsAtTheMiddleOf(dwells_, config_);
+  for (size_t k = 11; k < events.size(); ++k) events[k].sec += 8 * 3600;
+  reasons = refusal(events);
+  EXPECT_TRUE(Mentions(reasons, "event 'PSM2 dot 3' (stamped "))
+      << ::testing::PrintToString(reasons);
+  EXPECT_TRUE(Mentions(reasons, "is the guide's clock the robot's"))
+      << ::testing::PrintToString(reasons);
 }
 
 TEST_F(ImportBagTest, WritesNothingWhenRefused) {
