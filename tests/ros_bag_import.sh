@@ -17,7 +17,10 @@
 # under 0.1 um), and the captures' images byte-identical. Then the same recording refused, exit
 # code 1, naming what is wrong, nothing written: a topic it lacks (the colour topic renamed in the
 # configuration), and fewer still windows than touches (a still window longer than the touches'
-# dwell).
+# dwell). Last, the marked moments: `rigidcal guide` on piped Enters (a stamp per step, in order,
+# of this computer's clock; input that ends early writes nothing), its file given the middle of
+# each window the import took, and `import --events` with it: the same dataset, file for file; an
+# event moved to where the tip was moving is refused, naming the event.
 # Usage: ros_bag_import.sh calibrates|mcap RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
 set -euo pipefail
 mode=$1
