@@ -91,8 +91,8 @@ void AddSweepCommand(CLI::App& app) {
                       "examples/sweeps/slurm_array.sh)");
   command
       ->add_option("--threads", options->threads,
-                   "trials run at once (default: the CPUs this process may use, at most "
-                   "SLURM_CPUS_PER_TASK)")
+                   "trials run at once (default: the CPUs this process may use, at most its "
+                   "cgroup's CPU quota and SLURM_CPUS_PER_TASK)")
       ->capture_default_str();
   command->add_flag("--no-plot", options->no_plot, "do not draw the figures of a whole sweep");
   command->add_flag("--parents", options->writing.parents,

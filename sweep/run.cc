@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -230,11 +231,107 @@ std::string TableText(const std::vector<Row>& rows) {
   return text;
 }
 
+namespace {
+
+// A positive decimal integer that fills `text`, else nullopt.
+std::optional<long long> PositiveInteger(const std::string& text) {
+  long long value = 0;
+  const char* end = text.data() + text.size();
+  const auto parsed = std::from_chars(text.data(), end, value);
+  if (text.empty() || parsed.ec != std::errc() || parsed.ptr != end || value <= 0)
+    return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::optional<int> CpusOfCpuMax(const std::string& cpu_max) {
+  std::string text = cpu_max;
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  const size_t space = text.find(' ');
+  if (space == std::string::npos) return std::nullopt;
+  const std::optional<long long> quota = PositiveInteger(text.substr(0, space));
+  const std::optional<long long> period = PositiveInteger(text.substr(space + 1));
+  if (!quota || !period) return std::nullopt;  // "max PERIOD": no limit
+  const long long cpus = (*quota + *period - 1) / *period;
+  return static_cast<int>(std::min<long long>(cpus, std::numeric_limits<int>::max()));
+}
+
+std::optional<std::string> CgroupV2Path(const std::string& proc_self_cgroup) {
+  std::istringstream lines(proc_self_cgroup);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("0::", 0) != 0) continue;
+    const std::string path = line.substr(3);
+    if (path.empty() || path.front() != '/' || path.find("/..") != std::string::npos)
+      return std::nullopt;
+    return path;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::filesystem::path> CgroupV2Mount(const std::string& proc_self_mountinfo) {
+  // Each line: ID PARENT MAJOR:MINOR ROOT MOUNT_POINT OPTIONS [OPTIONAL...] - TYPE SOURCE OPTIONS
+  // (proc(5)); a mount point with a space in it is written with \040, which no cgroup2 mount has.
+  std::istringstream lines(proc_self_mountinfo);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    std::vector<std::string> field;
+    for (std::string f; fields >> f;) field.push_back(f);
+    const auto dash = std::find(field.begin(), field.end(), "-");
+    if (field.size() >= 5 && dash != field.end() && dash + 1 != field.end() &&
+        *(dash + 1) == "cgroup2")
+      return std::filesystem::path(field[4]);
+  }
+  return std::nullopt;
+}
+
+std::optional<int> CgroupCpuLimit(const std::filesystem::path& mount,
+                                  const std::string& cgroup_path) {
+  std::optional<int> least;
+  std::filesystem::path relative = std::filesystem::path(cgroup_path).relative_path();
+  while (true) {
+    std::error_code error;
+    const std::filesystem::path file = mount / relative / "cpu.max";
+    if (std::filesystem::is_regular_file(file, error)) {
+      std::string text;
+      try {
+        text = dataset::ReadTextFile(file);
+      } catch (const std::exception&) {
+        text.clear();  // unreadable: no limit known from it
+      }
+      if (const std::optional<int> cpus = CpusOfCpuMax(text))
+        least = least ? std::min(*least, *cpus) : *cpus;
+    }
+    if (relative.empty()) return least;
+    relative = relative.parent_path();
+  }
+}
+
+namespace {
+
+// The cgroup v2 quota of this process (CgroupCpuLimit of its own cgroup), or nullopt.
+std::optional<int> OwnCgroupCpuLimit() {
+  try {
+    const std::optional<std::filesystem::path> mount =
+        CgroupV2Mount(dataset::ReadTextFile("/proc/self/mountinfo"));
+    const std::optional<std::string> path =
+        CgroupV2Path(dataset::ReadTextFile("/proc/self/cgroup"));
+    if (!mount || !path) return std::nullopt;
+    return CgroupCpuLimit(*mount, *path);
+  } catch (const std::exception&) {
+    return std::nullopt;  // no /proc: no quota known
+  }
+}
+
+}  // namespace
+
 int DefaultThreads() {
   int cpus = static_cast<int>(std::thread::hardware_concurrency());
   cpu_set_t set;
   CPU_ZERO(&set);
   if (::sched_getaffinity(0, sizeof set, &set) == 0) cpus = CPU_COUNT(&set);
+  if (const std::optional<int> quota = OwnCgroupCpuLimit())
+    cpus = cpus > 0 ? std::min(cpus, *quota) : *quota;
   if (const char* per_task = std::getenv("SLURM_CPUS_PER_TASK")) {
     int slurm = 0;
     const char* end = per_task + std::strlen(per_task);

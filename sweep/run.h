@@ -37,10 +37,34 @@ using TrialRunner = std::function<std::vector<Row>(const SweepConfig&, const Tri
                                                    const std::filesystem::path& work_dir)>;
 
 /// The trials a sweep runs at once by default: the CPUs this process may run on (sched_getaffinity:
-/// what taskset, a cgroup's cpuset or Slurm's task affinity leaves it), at most SLURM_CPUS_PER_TASK
-/// when that is set to a positive integer (a Slurm job without task affinity still sees every core
-/// of the node), and at least 1.
+/// what taskset, a cgroup's cpuset or Slurm's task affinity leaves it), at most the CPUs its cgroup
+/// v2 quota allows (CgroupCpuLimit: a container's `--cpus`, systemd's CPUQuota), at most
+/// SLURM_CPUS_PER_TASK when that is set to a positive integer (a Slurm job without task affinity
+/// still sees every core of the node), and at least 1.
 int DefaultThreads();
+
+/// The CPUs a cgroup v2 `cpu.max` text allows: "QUOTA PERIOD" (microseconds of CPU time per period
+/// of wall time, both positive integers; a newline may follow) gives QUOTA / PERIOD rounded up (1.5
+/// CPUs: 2 threads, which the quota slows to 1.5 CPUs between them; rounding down would leave half
+/// a CPU unused), and at least 1. "max PERIOD" (no limit) and any other text give nullopt.
+std::optional<int> CpusOfCpuMax(const std::string& cpu_max);
+
+/// The process's cgroup v2 path in `/proc/self/cgroup`'s text: the "0::PATH" line's PATH (absolute,
+/// relative to the cgroup2 mount), or nullopt when there is none (cgroup v1 only) or it is not a
+/// plain absolute path (holds "..": a cgroup outside this namespace's root).
+std::optional<std::string> CgroupV2Path(const std::string& proc_self_cgroup);
+
+/// The mount point of the cgroup2 filesystem in `/proc/self/mountinfo`'s text (the first mount of
+/// type cgroup2: /sys/fs/cgroup on a unified host, /sys/fs/cgroup/unified on a hybrid one), or
+/// nullopt when there is none.
+std::optional<std::filesystem::path> CgroupV2Mount(const std::string& proc_self_mountinfo);
+
+/// The CPUs the cgroup quotas allow a process in cgroup `cgroup_path` (CgroupV2Path) of the
+/// hierarchy mounted at `mount`: the least of CpusOfCpuMax over the `cpu.max` files of that cgroup
+/// and each of its ancestors up to the mount (a parent's quota binds its children; the root cgroup
+/// has no cpu.max), or nullopt when none of them sets a limit or can be read.
+std::optional<int> CgroupCpuLimit(const std::filesystem::path& mount,
+                                  const std::string& cgroup_path);
 
 struct SweepOptions {
   std::filesystem::path out_dir;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -257,6 +258,57 @@ TEST(RunSweepTest, ThreadsDefaultToTheCpusThisProcessMayUse) {
   setenv("SLURM_CPUS_PER_TASK", "two", 1);
   EXPECT_EQ(DefaultThreads(), all);
   unsetenv("SLURM_CPUS_PER_TASK");
+}
+
+// The cgroup v2 quota from texts and a folder made here, never the machine's own cgroup (which a
+// test cannot set, and which differs between a laptop, a container and CI).
+TEST(RunSweepTest, CgroupCpuMaxGivesTheCpusItsQuotaAllows) {
+  EXPECT_EQ(CpusOfCpuMax("200000 100000\n"), 2);
+  EXPECT_EQ(CpusOfCpuMax("100000 100000"), 1);
+  EXPECT_EQ(CpusOfCpuMax("150000 100000\n"), 2);  // 1.5 CPUs: rounded up
+  EXPECT_EQ(CpusOfCpuMax("50000 100000\n"), 1);   // half a CPU: still one thread
+  EXPECT_EQ(CpusOfCpuMax("1000 1000000\n"), 1);
+  EXPECT_EQ(CpusOfCpuMax("400000 100000\n"), 4);
+  EXPECT_EQ(CpusOfCpuMax("99999999999999 1\n"), std::numeric_limits<int>::max());
+  for (const char* no_limit :
+       {"max 100000\n", "max 100000", "", "\n", "100000", "0 100000", "100000 0", "-5 100000",
+        "1.5 1", "100000  100000", "abc def", "100000 100000 extra"})
+    EXPECT_EQ(CpusOfCpuMax(no_limit), std::nullopt) << "'" << no_limit << "'";
+
+  // /proc/self/cgroup: the v2 line of a unified host, of a hybrid one among v1 lines, none (v1
+  // only), and a path outside the namespace's root.
+  EXPECT_EQ(CgroupV2Path("0::/user.slice/user-1000.slice/session-2.scope\n"),
+            "/user.slice/user-1000.slice/session-2.scope");
+  EXPECT_EQ(CgroupV2Path("4:memory:/job\n1:cpu:/\n0::/\n"), "/");
+  EXPECT_EQ(CgroupV2Path("4:memory:/job\n1:cpu:/\n"), std::nullopt);
+  EXPECT_EQ(CgroupV2Path("0::/../../system.slice\n"), std::nullopt);
+  EXPECT_EQ(CgroupV2Path(""), std::nullopt);
+
+  // /proc/self/mountinfo (proc(5)'s layout): the cgroup2 mount, found after the cgroup (v1) ones.
+  EXPECT_EQ(CgroupV2Mount("24 30 0:21 / /proc rw,nosuid shared:13 - proc proc rw\n"
+                          "30 25 0:26 / /sys/fs/cgroup/cpu rw,relatime - cgroup cgroup rw,cpu\n"
+                          "35 25 0:31 / /sys/fs/cgroup/unified rw,relatime shared:9 - cgroup2 "
+                          "cgroup2 rw\n"),
+            fs::path("/sys/fs/cgroup/unified"));
+  EXPECT_EQ(CgroupV2Mount("24 30 0:21 / /proc rw - proc proc rw\n"), std::nullopt);
+
+  // The hierarchy: the least quota of the cgroup and its ancestors; a folder with no cpu.max (the
+  // root) or an unlimited one leaves it; nothing anywhere gives no limit.
+  const fs::path mount = TestTempPath("cgroup");
+  WriteFile(mount / "cgroup.controllers", "cpu\n");
+  WriteFile(mount / "slurm" / "cpu.max", "max 100000\n");
+  WriteFile(mount / "slurm" / "job_7" / "cpu.max", "300000 100000\n");
+  WriteFile(mount / "slurm" / "job_7" / "step_0" / "cpu.max", "max 100000\n");
+  WriteFile(mount / "slurm" / "job_7" / "step_0" / "task" / "cpu.max", "max 100000\n");
+  EXPECT_EQ(CgroupCpuLimit(mount, "/slurm/job_7/step_0/task"), 3);
+  EXPECT_EQ(CgroupCpuLimit(mount, "/slurm/job_7"), 3);
+  EXPECT_EQ(CgroupCpuLimit(mount, "/slurm"), std::nullopt);
+  EXPECT_EQ(CgroupCpuLimit(mount, "/"), std::nullopt);
+  WriteFile(mount / "slurm" / "job_7" / "step_0" / "task" / "cpu.max", "50000 100000\n");
+  EXPECT_EQ(CgroupCpuLimit(mount, "/slurm/job_7/step_0/task"), 1);  // tighter below the job's
+  WriteFile(mount / "slurm" / "cpu.max", "200000 100000\n");
+  EXPECT_EQ(CgroupCpuLimit(mount, "/slurm/job_7"), 2);  // tighter above
+  EXPECT_EQ(CgroupCpuLimit(mount, "/not/there"), std::nullopt);
 }
 
 SweepOptions Options(const fs::path& out, Shard shard = {}, int threads = 2) {
