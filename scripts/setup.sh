@@ -32,6 +32,9 @@ packages=(
   # pluginlib, which needs rcpputils' and ament_index_cpp's headers) and the test's recorder
   # (librosbag-dev: rosbag::Recorder, the library `rosbag record` runs)
   librosbag-storage-dev librcpputils-dev libament-index-cpp-dev librosbag-dev
+  # The Slurm test (tests/slurm_sweep.sh): a single-node Slurm of its own runs the example sweep
+  # scripts (slurmctld, slurmd, sbatch; munged authenticates them)
+  slurm-wlm munge
 )
 
 missing=()

@@ -111,6 +111,17 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
   endif()
 endif()
 
+# The example Slurm scripts (examples/sweeps/slurm_array.sh, slurm_submit.sh) under a real
+# single-node Slurm that tests/slurm_sweep.sh starts with its own slurm.conf, MUNGE key and ports
+# (tests/slurm_cluster.sh): an array with a part scancelled and one requeued, one index resubmitted,
+# merged by hand and by the chained merge job, each byte for byte the whole sweep. Needs root and
+# Debian's slurm-wlm and munge (scripts/setup.sh); skipped, saying why, without them.
+add_test(NAME slurm_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep.sh $<TARGET_FILE:rigidcal>
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_sweep)
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # The output policy and the strict readers: a table of careless and hostile inputs, each
 # with its exit code, its message and every file left as it was.
 rigidcal_test(cli_safety_test
