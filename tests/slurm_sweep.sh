@@ -13,7 +13,8 @@
 #   2. examples/sweeps/slurm_submit.sh with a RIGIDCAL relative to the folder it is run in (it must
 #      make it absolute): its chained merge job must complete after the array and write the same
 #      bytes, and the figures.
-#   3. slurm_submit.sh again with one task scancelled: the merge job must be cancelled
+#   3. slurm_submit.sh again with `--export=NONE` (which must not take RIGIDCAL from the tasks)
+#      and one task scancelled: the other tasks must complete, the merge job must be cancelled
 #      (--kill-on-invalid-dep) and nothing merged.
 # Each job asks for one CPU (the script's 2 are more than a 2-core machine runs side by side).
 # Skipped (exit 77) when Slurm cannot start here (not root, slurm-wlm or munge not installed).
@@ -163,9 +164,11 @@ echo "by hand: scancel, requeue, one index again, merge: rows.csv and sweep.yaml
 
 # 2. slurm_submit.sh: the array and its chained merge job, RIGIDCAL relative to here.
 submit() {
-  RIGIDCAL=$(realpath --relative-to=. "$rigidcal") "$sweeps_dir/slurm_submit.sh" sweep.yaml "$1" 3 \
-    "$2" --cpus-per-task=1 | tee "submit-$1.log" >&2
-  sed -E 's/^array job ([0-9]+) .*merge job ([0-9]+) .*/\1 \2/' "submit-$1.log"
+  local parts_dir=$1 out=$2
+  shift 2
+  RIGIDCAL=$(realpath --relative-to=. "$rigidcal") "$sweeps_dir/slurm_submit.sh" sweep.yaml \
+    "$parts_dir" 3 "$out" --cpus-per-task=1 "$@" | tee "submit-$parts_dir.log" >&2
+  sed -E 's/^array job ([0-9]+) .*merge job ([0-9]+) .*/\1 \2/' "submit-$parts_dir.log"
 }
 read -r array_b merge_b < <(submit parts_b merged_b | tail -n 1)
 [[ $array_b =~ ^[0-9]+$ && $merge_b =~ ^[0-9]+$ ]] || fail "slurm_submit.sh printed no job ids"
@@ -180,11 +183,14 @@ cmp whole/sweep.yaml merged_b/sweep.yaml || fail "slurm_submit.sh's sweep.yaml d
 [ -f merged_b/plots/report.md ] || fail "the merge job drew no figures"
 echo "slurm_submit.sh: array, then its merge job: rows.csv and sweep.yaml equal the whole sweep's"
 
-# 3. A task of slurm_submit.sh's array cancelled: the merge job must not run.
-read -r array_c merge_c < <(submit parts_c merged_c | tail -n 1)
+# 3. --export=NONE, and a task of the array cancelled: the merge job must not run.
+read -r array_c merge_c < <(submit parts_c merged_c --export=NONE | tail -n 1)
 stop_part_way "${array_c}_0" parts_c/part-000-of-003.csv scancel
 wait_jobs "$array_c" "$merge_c"
+for index in 1 2; do
+  expect_completed "${array_c}_$index" "rigidcal-sweep-${array_c}_$index.log"
+done
 state=$(job_state "$merge_c")
 [[ $state == CANCELLED* ]] || fail "the merge job after a cancelled task: $state, not CANCELLED"
 [ ! -e merged_c ] || fail "the merge job after a cancelled task left merged_c/ behind"
-echo "slurm_submit.sh: a task cancelled, the merge job cancelled ($state), nothing merged"
+echo "slurm_submit.sh --export=NONE: the tasks ran; one cancelled, the merge job cancelled ($state), nothing merged"
