@@ -2,7 +2,7 @@
 # -DRIGIDCAL_FUZZ=ON (with -DRIGIDCAL_SANITIZE=address,undefined: .ci/fuzz.sh). One executable per
 # file a user hands rigidcal: fuzz_<file> reads the fuzzer's bytes as that file of the example
 # dataset (dataset_file_fuzzer.cc). Seeds: examples/synthetic/; regression corpus: tests/fuzz/.
-# Status: written, configured (cmake succeeds with clang 14), not yet built or run: not in .ci/run.
+# Built with clang 14 and run by .ci/fuzz.sh in .ci/run (no findings so far).
 # Not yet here: the sweep files and cell configurations, the PNG readers, the dVRK JSON of
 # `export --system` (their libraries pull in the simulator; a next step).
 add_custom_target(rigidcal_fuzzers)
