@@ -116,7 +116,8 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   std::unique_ptr<AnalyticMeasurements> analytic_measurements;
   if (analytic) {
     analytic_measurements = std::make_unique<AnalyticMeasurements>(
-        analytic->model, sim::MakeRandom(options.seed, sim::RandomStream::kAnalyticCamera, 1));
+        analytic->model, sim::MakeRandom(options.seed, sim::RandomStream::kAnalyticCamera, 1),
+        sim::MakeRandom(options.seed, sim::RandomStream::kDepthDrift, 1));
   }
   CameraMeasurements& measurements =
       analytic_measurements ? static_cast<CameraMeasurements&>(*analytic_measurements) : images;

@@ -64,8 +64,9 @@ TipMarkerMeasurement ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
 
 rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
 
-AnalyticMeasurements::AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng)
-    : model_(std::move(model)), rng_(std::move(rng)) {}
+AnalyticMeasurements::AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng,
+                                           std::mt19937_64 drift_rng)
+    : model_(std::move(model)), rng_(std::move(rng)), drift_rng_(std::move(drift_rng)) {}
 
 vision::RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
   const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
@@ -74,7 +75,8 @@ vision::RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
   Eigen::Vector3d n_C = X_CW.linear() * Eigen::Vector3d::UnitZ();
   if (n_C.dot(p_C) > 0) n_C = -n_C;
   // Drawn whatever the outcome, so that every capture takes the same share of the stream.
-  const sim::AnalyticPoint point = sim::ObserveRingCentre(model_, p_C, n_C, rng_);
+  const double drift_m = sim::DrawDepthDrift(model_.depth_drift_sigma_m, drift_rng_);
+  const sim::AnalyticPoint point = sim::ObserveRingCentre(model_, p_C, n_C, rng_, drift_m);
   vision::RingDetection detection;
   if (p_W.z() < 0) {
     detection.reason = "no ring in view (it is under the table)";
@@ -90,8 +92,9 @@ vision::RingDetection AnalyticMeasurements::MeasureRing(BenchCell& cell) {
 
 TipMarkerMeasurement AnalyticMeasurements::MeasureTipMarker(BenchCell& cell) {
   const Eigen::Isometry3d X_CW = cell.TrueCameraInW().inverse();
+  const double drift_m = sim::DrawDepthDrift(model_.depth_drift_sigma_m, drift_rng_);
   const sim::AnalyticPoint point =
-      sim::ObserveSphereCentre(model_, X_CW * cell.TrueTipInW("PSM1"), rng_);
+      sim::ObserveSphereCentre(model_, X_CW * cell.TrueTipInW("PSM1"), rng_, drift_m);
   vision::TipMarkerDetection detection;
   detection.found = point.found;
   detection.reason = point.reason;

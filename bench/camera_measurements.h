@@ -67,14 +67,16 @@ class ImageMeasurements : public CameraMeasurements {
 /// pixel's depth reading and the sphere's image, which the model leaves out).
 class AnalyticMeasurements : public CameraMeasurements {
  public:
-  AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng);
+  /// `drift_rng`: the depth drift's stream (sim::DrawDepthDrift, one draw per capture).
+  AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng,
+                       std::mt19937_64 drift_rng = std::mt19937_64());
   vision::RingDetection MeasureRing(BenchCell& cell) override;
   TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
   const sim::AnalyticSensorModel& model() const { return model_; }
 
  private:
   sim::AnalyticSensorModel model_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, drift_rng_;
 };
 
 /// The calibration's inputs, by either mode.

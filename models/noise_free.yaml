@@ -16,3 +16,11 @@ noise:
   grazing_margin_deg: 0
   depth_edge_jump_mm: 0
   color_noise_sigma: 0
+  depth_ripple_mm: 0
+  depth_edge_window_px: 0
+  depth_drift_mm: 0
+  color_depth_extrinsic_mm: 0
+  color_depth_extrinsic_deg: 0
+  intrinsics_focal_px: 0
+  intrinsics_principal_px: 0
+  intrinsics_k1: 0

@@ -235,14 +235,19 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
                                       dataset::FormatNumber(out.model.corner_turn_amplitude_px));
   out.dataset.provenance.emplace_back("analytic.corner_tangential_sd_px",
                                       dataset::FormatNumber(out.model.corner_tangential_sd_px));
+  // The camera unit's systematic errors are the true cell's (sim/camera_error.h); the depth drift
+  // per capture comes from its own stream, run 0 as the rendered dataset's.
+  out.model.camera_error = simulator.cell().camera_error();
   std::mt19937_64 rng = MakeRandom(seed, RandomStream::kAnalyticCamera);
+  std::mt19937_64 drift_rng = MakeRandom(seed, RandomStream::kDepthDrift);
   for (size_t j = 0; j < record.captures.size(); ++j) {
     AnalyticCapture capture;
     capture.id = record.captures[j].id;
     capture.X_WC_true = rig.X_WC_at_capture().at(j);
     // The board's marker frame M is W (calib/board.h: on a well-made board they coincide; the MJCF
     // prints the marker so).
-    capture.marker = ObserveMarker(out.model, capture.X_WC_true.inverse(), rng);
+    const double drift_m = sim::DrawDepthDrift(out.model.depth_drift_sigma_m, drift_rng);
+    capture.marker = ObserveMarker(out.model, capture.X_WC_true.inverse(), rng, drift_m);
     if (capture.marker.depth_plane.usable) {
       out.dataset.captures[j].X_CM = capture.marker.depth_plane.X_CM;
     }
@@ -268,8 +273,12 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
     for (Eigen::Index q = 0; q < p_TQ.cols(); ++q) {
       const Eigen::Vector3d p_CQ = X_CT * Eigen::Vector3d(p_TQ.col(q));
       const Eigen::Vector2d noise(gauss(charuco_rng), gauss(charuco_rng));
-      const Eigen::Vector2d uv =
-          ProjectToPixel(out.model.camera, p_CQ) + out.model.corner_sigma_px * noise;
+      // The true camera makes the pixels (sim/camera_error.h).
+      const Eigen::Vector2d projected =
+          out.model.camera_error.intrinsics_error
+              ? sim::ProjectWithTrueCamera(out.model.camera_error, p_CQ)
+              : ProjectToPixel(out.model.camera, p_CQ);
+      const Eigen::Vector2d uv = projected + out.model.corner_sigma_px * noise;
       if (p_CQ.z() <= 0 || uv.x() < 0 || uv.y() < 0 || uv.x() > out.model.camera.width - 1 ||
           uv.y() > out.model.camera.height - 1) {
         continue;

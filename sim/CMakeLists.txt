@@ -7,7 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
-    rgbd_noise.cc true_cell.cc cell_state.cc simulator.cc analytic_sensor.cc
+    rgbd_noise.cc camera_error.cc true_cell.cc cell_state.cc simulator.cc analytic_sensor.cc
   PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig mujoco::mujoco
     Eigen3::Eigen
   PRIVATE_DEPENDS rigidcal::dataset rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
@@ -34,8 +34,13 @@ if(RIGIDCAL_BUILD_TESTS)
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing
       LABELS unit)
   endforeach()
+  # The camera unit's errors in the fast mode's model: the marker's corners from vision/.
+  rigidcal_test(sim_camera_error_test
+    SOURCES test/camera_error_test.cc
+    DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_core
+    LABELS unit)
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered)
+  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered camera_error_rendered)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco

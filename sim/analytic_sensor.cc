@@ -1,5 +1,6 @@
 #include "sim/analytic_sensor.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -137,6 +138,7 @@ AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config) {
                           std::sqrt(2 * std::sqrt(std::numbers::pi) * kBlurPx / kEdgePx) /
                           kContrastLevels;
   model.depth_scale_bias = noise.depth_scale_bias;
+  model.depth_drift_sigma_m = noise.depth_drift_mm * 1e-3;
   model.depth_stereo_rms_per_m2 = DepthNoiseRms(noise, 1.0);
   // The dataset's 16UC1 images round to 1 mm whatever the quantisation knob (sim/rgbd_noise.h
   // DepthToMillimetres); a coarser knob rounds first. The benchmark's in-memory frames keep the
@@ -159,11 +161,15 @@ std::vector<std::string> KnobsWithoutEffectInAnalyticMode() {
   // grazing_margin_deg: the only surfaces the model measures are the flat board around the marker,
   // the ring and the sphere, and it invalidates no pixel by incidence. depth_edge_jump_mm: it has
   // no depth edges (the rendered mode loses the ring's and sphere's outline pixels to it).
-  return {"grazing_margin_deg", "depth_edge_jump_mm"};
+  // depth_edge_window_px: the same edges; what fattening moves there is the board round the ring
+  // and behind the sphere (foreground depth spread onto it), which the finders, fitting the
+  // object's own pixels, do not read.
+  return {"grazing_margin_deg", "depth_edge_jump_mm", "depth_edge_window_px"};
 }
 
 AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
-                                        const Eigen::Isometry3d& X_CM_true, std::mt19937_64& rng) {
+                                        const Eigen::Isometry3d& X_CM_true, std::mt19937_64& rng,
+                                        double drift_m) {
   const std::array<double, 8> corner_noise = Draw<8>(rng);
   const std::array<double, 3> plane_noise = Draw<3>(rng);
   const std::array<double, 8> corner_residual = Draw<8>(rng);
@@ -182,7 +188,11 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
   std::array<Eigen::Vector2d, 4> true_px, corners_px;
   for (int k = 0; k < 4; ++k) {
     if (!(p_CCorner(2, k) > 0)) return not_found("the marker is behind the camera");
-    true_px[static_cast<size_t>(k)] = ProjectToPixel(camera, p_CCorner.col(k));
+    // The true camera makes the pixels (camera_error.h); the pose is solved with the nominal one.
+    true_px[static_cast<size_t>(k)] =
+        model.camera_error.intrinsics_error
+            ? ProjectWithTrueCamera(model.camera_error, p_CCorner.col(k))
+            : ProjectToPixel(camera, p_CCorner.col(k));
   }
   for (int k = 0; k < 4; ++k) {
     corners_px[static_cast<size_t>(k)] =
@@ -216,6 +226,9 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
   const double R = model.region_radius_m;
   constexpr int kRings = 10, kSpokes = 24, kOutline = 72;
   int inside = 0, valid = 0;
+  // With the camera unit's errors or a drift, the valid points as the pipeline back-projects them.
+  const bool systematic = model.camera_error.any() || drift_m != 0;
+  std::vector<Eigen::Vector3d> pipeline_points;
   for (int i = 0; i < kRings; ++i) {
     const double r = R * std::sqrt((i + 0.5) / kRings);
     for (int j = 0; j < kSpokes; ++j) {
@@ -224,7 +237,13 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
       const Eigen::Vector3d p_C = X_CM_colour * p_M;
       if (!(p_C.z() > 0) || !InImage(camera, ProjectToPixel(camera, p_C))) continue;
       ++inside;
-      if ((X_CM_true * p_M).z() >= model.min_range_m) ++valid;
+      if ((X_CM_true * p_M).z() >= model.min_range_m) {
+        ++valid;
+        if (systematic) {
+          pipeline_points.push_back(
+              PipelinePoint(model.camera_error, X_CM_true * p_M, model.depth_scale_bias, drift_m));
+        }
+      }
     }
   }
   double area_px = 0;
@@ -267,11 +286,26 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
   const double sigma_n = observation.expected_rms_m * std::abs(n_C.dot(ray)) / ray.z();
   const double sqrt_n = std::sqrt(static_cast<double>(valid_points));
   const double tilt_sigma = sigma_n / (sqrt_n * R / 2);
-  const Eigen::Vector3d n_fit = (n_C + tilt_sigma * plane_noise[1] * X_CM_true.linear().col(0) +
+  // The plane without the white noise: the true one scaled by the bias, or, with systematic
+  // errors, the least-squares plane through the pipeline's points (centroid, and the direction
+  // of least spread, turned to face the camera).
+  Eigen::Vector3d n_plane = n_C, p_plane_exact = (1 + model.depth_scale_bias) * p_CM;
+  if (systematic && pipeline_points.size() >= 3) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : pipeline_points) centroid += p;
+    centroid /= static_cast<double>(pipeline_points.size());
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (const Eigen::Vector3d& p : pipeline_points) {
+      scatter += (p - centroid) * (p - centroid).transpose();
+    }
+    n_plane = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+    if (n_plane.dot(n_C) < 0) n_plane = -n_plane;
+    p_plane_exact = centroid;
+  }
+  const Eigen::Vector3d n_fit = (n_plane + tilt_sigma * plane_noise[1] * X_CM_true.linear().col(0) +
                                  tilt_sigma * plane_noise[2] * X_CM_true.linear().col(1))
                                     .normalized();
-  const Eigen::Vector3d p_plane =
-      (1 + model.depth_scale_bias) * p_CM + sigma_n / sqrt_n * plane_noise[0] * n_C;
+  const Eigen::Vector3d p_plane = p_plane_exact + sigma_n / sqrt_n * plane_noise[0] * n_C;
   const double range_m = X_CM_colour.translation().norm();
   auto aligned = [&](const Eigen::Vector3d& p_CP) {
     const Eigen::Isometry3d X_CM = vision::AlignPoseOnPlane(X_CM_colour, p_CP, n_fit);
@@ -294,7 +328,7 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
 }
 
 AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::Vector3d& p_C_true,
-                                const Eigen::Vector3d& n_C, std::mt19937_64& rng) {
+                                const Eigen::Vector3d& n_C, std::mt19937_64& rng, double drift_m) {
   const std::array<double, 3> noise = Draw<3>(rng);
   AnalyticPoint point;
   const CameraIntrinsics& camera = model.camera;
@@ -302,7 +336,9 @@ AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::V
     point.reason = "no ring in view (it is behind the camera)";
     return point;
   }
-  point.pixel = ProjectToPixel(camera, p_C_true);
+  point.pixel = model.camera_error.intrinsics_error
+                    ? ProjectWithTrueCamera(model.camera_error, p_C_true)
+                    : ProjectToPixel(camera, p_C_true);
   if (!InImage(camera, point.pixel)) {
     point.reason = "no ring in view (its centre projects to " + Px(point.pixel) +
                    ", outside the colour image)";
@@ -329,14 +365,18 @@ AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::V
   // centre half a tube above that plane.
   const double sigma =
       model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
-  point.p_C = (1 + model.depth_scale_bias) * (p_C_true - tube * n) + tube * n +
-              sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
+  // With the camera unit's errors, the board under the ring as the pipeline back-projects it.
+  const Eigen::Vector3d surface =
+      model.camera_error.any() || drift_m != 0
+          ? PipelinePoint(model.camera_error, p_C_true - tube * n, model.depth_scale_bias, drift_m)
+          : Eigen::Vector3d((1 + model.depth_scale_bias) * (p_C_true - tube * n));
+  point.p_C = surface + tube * n + sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;
   return point;
 }
 
 AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen::Vector3d& p_C_true,
-                                  std::mt19937_64& rng) {
+                                  std::mt19937_64& rng, double drift_m) {
   const std::array<double, 3> noise = Draw<3>(rng);
   AnalyticPoint point;
   const CameraIntrinsics& camera = model.camera;
@@ -344,7 +384,9 @@ AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen:
     point.reason = "the marker is not in view (behind the camera)";
     return point;
   }
-  point.pixel = ProjectToPixel(camera, p_C_true);
+  point.pixel = model.camera_error.intrinsics_error
+                    ? ProjectWithTrueCamera(model.camera_error, p_C_true)
+                    : ProjectToPixel(camera, p_C_true);
   if (!InImage(camera, point.pixel)) {
     point.reason = "the marker is not in view (its centre projects to " + Px(point.pixel) +
                    ", outside the colour image)";
@@ -366,8 +408,11 @@ AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen:
   const Eigen::Vector3d ray = p_C_true.normalized();
   const double sigma =
       model.FinderDepthReadingRms_m(p_C_true.z()) / std::sqrt(double(point.points));
-  point.p_C = (1 + model.depth_scale_bias) * (p_C_true - r * ray) + r * ray +
-              sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
+  const Eigen::Vector3d surface =
+      model.camera_error.any() || drift_m != 0
+          ? PipelinePoint(model.camera_error, p_C_true - r * ray, model.depth_scale_bias, drift_m)
+          : Eigen::Vector3d((1 + model.depth_scale_bias) * (p_C_true - r * ray));
+  point.p_C = surface + r * ray + sigma * Eigen::Vector3d(noise[0], noise[1], noise[2]);
   point.found = true;
   return point;
 }

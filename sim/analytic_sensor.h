@@ -29,9 +29,12 @@
 // What it leaves out (docs/fast-mode.md measures it): the renderer's own depth floor (MuJoCo's
 // multisampled depth read off the pixel centre, the print's thickness), the corner error's finer
 // dependence on the sub-pixel phase and the apparent size (drawn as a residual instead),
-// per-pixel invalidation at grazing incidence and at depth edges
-// (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial correlation of a real
-// sensor's noise.
+// per-pixel invalidation at grazing incidence and at depth edges and the matching window's
+// foreground fattening (KnobsWithoutEffectInAnalyticMode), occlusion by the arms, and the spatial
+// correlation of the white noise. The camera unit's systematic errors (sim/camera_error.h: the
+// depth ripple, the drift, the colour-to-depth extrinsic, the true intrinsics) it does model: the
+// corners through the true camera, every depth point through sim::PipelinePoint, the board plane
+// a least-squares fit to the region's points so moved.
 //
 // Frames (calib/frames.h): C the camera's optical frame (OpenCV axes), M the marker, W the board.
 // Metres, radians, pixels.
@@ -44,6 +47,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "sim/camera_error.h"
 #include "sim/config.h"
 
 namespace rigidcal::sim {
@@ -88,6 +92,12 @@ struct AnalyticSensorModel {
   /// The ring (outer and tube diameters) and PSM1's tip sphere radius, as the finders know them.
   double ring_outer_diameter_m = 0.015, ring_tube_diameter_m = 0.003;
   double tip_sphere_radius_m = 0.003;
+  /// The camera unit's systematic errors (sim/camera_error.h): the cell's, which the caller sets
+  /// from TrueCell::camera_error() (AnalyticSensorModelOf leaves none). With any, the corners are
+  /// projected with the true camera and every depth point goes through PipelinePoint.
+  CameraUnitError camera_error;
+  /// The depth drift per capture, 1 sigma (NoiseConfig::depth_drift_mm), metres.
+  double depth_drift_sigma_m = 0;
 
   /// The RMS of one depth reading at depth z_m: stereo noise and the step's uniform rounding
   /// (q / sqrt(12)), independent, in quadrature.
@@ -152,8 +162,10 @@ struct AnalyticMarkerObservation {
 /// Draws the marker's measurements at a capture where the marker truly is at X_CM_true (its frame
 /// M; the board plane is M's x-y plane). Draws a fixed number of values from `rng` whatever the
 /// outcome, so that one capture's visibility does not shift the next capture's noise.
+/// `drift_m` is the capture's depth drift (sim::DrawDepthDrift, from its own stream).
 AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
-                                        const Eigen::Isometry3d& X_CM_true, std::mt19937_64& rng);
+                                        const Eigen::Isometry3d& X_CM_true, std::mt19937_64& rng,
+                                        double drift_m = 0);
 
 /// A centre measured by a finder.
 struct AnalyticPoint {
@@ -169,11 +181,12 @@ struct AnalyticPoint {
 /// ring's surface about the camera; the fit keeps the known half-tube offset from the plane.
 /// Draws a fixed number of values from `rng`.
 AnalyticPoint ObserveRingCentre(const AnalyticSensorModel& model, const Eigen::Vector3d& p_C_true,
-                                const Eigen::Vector3d& n_C, std::mt19937_64& rng);
+                                const Eigen::Vector3d& n_C, std::mt19937_64& rng,
+                                double drift_m = 0);
 
 /// The tip-marker finder (FindTipMarker): the sphere's near surface as the biased depth sees it and
 /// its centre one radius behind it, along the ray. Draws a fixed number of values from `rng`.
 AnalyticPoint ObserveSphereCentre(const AnalyticSensorModel& model, const Eigen::Vector3d& p_C_true,
-                                  std::mt19937_64& rng);
+                                  std::mt19937_64& rng, double drift_m = 0);
 
 }  // namespace rigidcal::sim

@@ -14,7 +14,8 @@ CellState::CellState(const TrueCell& cell)
       data_(MakeData(cell.model())),
       joint_rng_(MakeRandom(cell.seed(), RandomStream::kJointReading)),
       depth_rng_(MakeRandom(cell.seed(), RandomStream::kDepth)),
-      color_rng_(MakeRandom(cell.seed(), RandomStream::kColor)) {
+      color_rng_(MakeRandom(cell.seed(), RandomStream::kColor)),
+      drift_rng_(MakeRandom(cell.seed(), RandomStream::kDepthDrift)) {
   const ProcedureConfig& procedure = cell.config().procedure;
   for (const auto& [arm, q] : procedure.park_jp) SetTrueJoints(arm, q);
   if (procedure.ecm_calibration_jp.size() == 4) {
@@ -88,6 +89,7 @@ void CellState::SeedReadingNoise(std::uint32_t run) {
   joint_rng_ = MakeRandom(cell_.seed(), RandomStream::kJointReading, run);
   depth_rng_ = MakeRandom(cell_.seed(), RandomStream::kDepth, run);
   color_rng_ = MakeRandom(cell_.seed(), RandomStream::kColor, run);
+  drift_rng_ = MakeRandom(cell_.seed(), RandomStream::kDepthDrift, run);
 }
 
 void CellState::Forward() {

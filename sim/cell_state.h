@@ -50,6 +50,8 @@ class CellState {
   std::mt19937_64& joint_rng() { return joint_rng_; }
   std::mt19937_64& depth_rng() { return depth_rng_; }
   std::mt19937_64& color_rng() { return color_rng_; }
+  /// The depth drift's (sim/camera_error.h): one draw per capture.
+  std::mt19937_64& drift_rng() { return drift_rng_; }
 
  private:
   void Forward();
@@ -57,7 +59,7 @@ class CellState {
   const TrueCell& cell_;
   DataPtr data_;
   double time_s_ = 0;
-  std::mt19937_64 joint_rng_, depth_rng_, color_rng_;
+  std::mt19937_64 joint_rng_, depth_rng_, color_rng_, drift_rng_;
 };
 
 }  // namespace rigidcal::sim

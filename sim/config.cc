@@ -156,6 +156,23 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        &N::depth_edge_jump_mm},
       {"color_noise_sigma", "colour noise, 8-bit levels, 1 sigma per channel",
        &N::color_noise_sigma},
+      // The camera's systematic errors (sim/camera_error.h).
+      {"depth_ripple_mm", "correlated depth error field, RMS, fixed per unit", &N::depth_ripple_mm},
+      {"depth_ripple_length_px", "the depth field's correlation length, colour pixels",
+       &N::depth_ripple_length_px, false, true},
+      {"depth_edge_window_px", "stereo matching window: foreground fattening, 0 = off",
+       &N::depth_edge_window_px},
+      {"depth_drift_mm", "depth offset drawn per capture, 1 sigma", &N::depth_drift_mm},
+      {"color_depth_extrinsic_mm", "depth-to-colour extrinsic translation error, 1 sigma per axis",
+       &N::color_depth_extrinsic_mm},
+      {"color_depth_extrinsic_deg", "depth-to-colour extrinsic rotation error, 1 sigma per axis",
+       &N::color_depth_extrinsic_deg},
+      {"intrinsics_focal_px", "true fx, fy off camera.yaml's, 1 sigma each",
+       &N::intrinsics_focal_px},
+      {"intrinsics_principal_px", "true cx, cy off camera.yaml's, 1 sigma each",
+       &N::intrinsics_principal_px},
+      {"intrinsics_k1", "true radial distortion k1 (camera.yaml has none), 1 sigma",
+       &N::intrinsics_k1},
   };
   return knobs;
 }

@@ -121,6 +121,37 @@ Renderer::~Renderer() {
   mjv_freeScene(&scene_);
 }
 
+void Renderer::SetDepthViewOffset(const Eigen::Isometry3d& X_CD) {
+  X_CD_ = X_CD;
+  depth_view_offset_ = !X_CD.isApprox(Eigen::Isometry3d::Identity(), 0.0);
+}
+
+namespace {
+
+// Moves an OpenGL camera (pos, forward, up in W: MuJoCo's frame G looks along -z with y up) from
+// the optical frame's pose X_WC to X_WC X_CD^-1.
+void MoveGlCamera(const Eigen::Isometry3d& X_CD, mjvGLCamera& camera) {
+  const Eigen::Vector3d pos(camera.pos[0], camera.pos[1], camera.pos[2]);
+  const Eigen::Vector3d forward =
+      Eigen::Vector3d(camera.forward[0], camera.forward[1], camera.forward[2]).normalized();
+  Eigen::Vector3d up(camera.up[0], camera.up[1], camera.up[2]);
+  up = (up - up.dot(forward) * forward).normalized();
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  // C: z forward, y down, x = y cross z.
+  X_WC.linear().col(2) = forward;
+  X_WC.linear().col(1) = -up;
+  X_WC.linear().col(0) = (-up).cross(forward);
+  X_WC.translation() = pos;
+  const Eigen::Isometry3d X_WV = X_WC * X_CD.inverse();
+  for (int i = 0; i < 3; ++i) {
+    camera.pos[i] = static_cast<float>(X_WV.translation()[i]);
+    camera.forward[i] = static_cast<float>(X_WV.linear()(i, 2));
+    camera.up[i] = static_cast<float>(-X_WV.linear()(i, 1));
+  }
+}
+
+}  // namespace
+
 void Renderer::RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* depth) {
   // This renderer's context, current in the calling thread (another simulator may have made its
   // own current here since, or this one may render from another thread than the one that made it).
@@ -131,6 +162,18 @@ void Renderer::RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* 
   camera.fixedcamid = camera_id;
   mjv_updateScene(&model_, &data, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
   const mjrRect viewport = {0, 0, width_, height_};
+  if (depth_view_offset_) {
+    // The colour pass from the camera, the depth pass from the offset view.
+    mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
+    mjr_render(viewport, &scene_, &gl_);
+    mjr_readPixels(rgb, nullptr, viewport, &gl_);
+    for (mjvGLCamera& eye : scene_.camera) MoveGlCamera(X_CD_, eye);
+    mjrContext& depth_gl = depth_model_ ? depth_gl_ : gl_;
+    mjr_setBuffer(mjFB_OFFSCREEN, &depth_gl);
+    mjr_render(viewport, &scene_, &depth_gl);
+    mjr_readPixels(nullptr, depth, viewport, &depth_gl);
+    return;
+  }
   if (!depth_model_) {
     mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
     mjr_render(viewport, &scene_, &gl_);

@@ -77,6 +77,12 @@ class Renderer {
   /// buffers of width x height (x 3 for rgb). For the benchmark.
   void RenderRaw(mjData& data, int camera_id, std::uint8_t* rgb, float* depth);
 
+  /// Renders the depth pass from the view X_WC X_CD^-1 instead of the camera's own (X_WC), so that
+  /// the depth image sees every point p_C at X_CD p_C: the aligned depth of a colour-to-depth
+  /// extrinsic that is off by X_CD (sim/camera_error.h). The identity (the default) leaves both
+  /// passes as they were.
+  void SetDepthViewOffset(const Eigen::Isometry3d& X_CD);
+
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -91,6 +97,8 @@ class Renderer {
   /// itself is single-sampled (then gl_ gives both).
   std::unique_ptr<mjModel, void (*)(mjModel*)> depth_model_{nullptr, mj_deleteModel};
   mjrContext depth_gl_;
+  bool depth_view_offset_ = false;
+  Eigen::Isometry3d X_CD_ = Eigen::Isometry3d::Identity();
   std::vector<std::uint8_t> raw_rgb_;
   std::vector<float> raw_depth_;
 };

@@ -124,6 +124,13 @@ class Simulator::SimCamera : public rig::Camera {
     drawn.get();
     const CameraIntrinsics camera = sim_.intrinsics();
     const int threads = PixelPassThreads();
+    // The unit's systematic errors (camera_error.h), each skipped at zero: the true camera's
+    // pixels, the matching window's fattening, the ripple and this capture's drift.
+    const CameraUnitError& unit = sim_.cell().camera_error();
+    const double drift_m = DrawDepthDrift(noise.depth_drift_mm * 1e-3, sim_.state_.drift_rng());
+    RemapToTrueCamera(unit, frame);
+    FattenDepthEdges(noise.depth_edge_window_px, frame);
+    AddDepthErrors(unit, drift_m, frame);
     ApplyDepthNoise(noise, camera, frame, draws_, threads);
     ApplyColorNoise(noise, frame, draws_, threads);
     rig::RgbdFrame out;
@@ -172,6 +179,7 @@ Renderer& Simulator::renderer() {
   if (!renderer_) {
     renderer_ = std::make_unique<Renderer>(cell_.model(), gl_context(), config().camera.width,
                                            config().camera.height);
+    renderer_->SetDepthViewOffset(cell_.camera_error().X_CD);
   }
   return *renderer_;
 }

@@ -66,6 +66,8 @@ TrueCell::TrueCell(const SimulationConfig& config, std::uint64_t seed)
   camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA, kCameraName);
   ring_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kRingBody)];
   charuco_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kCharucoBody)];
+  std::mt19937_64 camera_rng = MakeRandom(seed, RandomStream::kCameraUnit);
+  camera_error_ = DrawCameraUnitError(noise, intrinsics(), camera_rng);
 }
 
 std::vector<std::string> TrueCell::arm_names() const {

@@ -23,6 +23,7 @@
 #include "calib/camera_model.h"
 #include "kinematics/dvrk_kinematics.h"
 #include "sim/arm_error.h"
+#include "sim/camera_error.h"
 #include "sim/config.h"
 #include "sim/mujoco_support.h"
 
@@ -39,6 +40,11 @@ enum class RandomStream : std::uint32_t {
   kColor,
   /// The fast mode's camera measurements (sim/analytic_sensor.h), instead of kDepth and kColor.
   kAnalyticCamera,
+  /// The camera unit's systematic errors (sim/camera_error.h), drawn once per cell; and the depth
+  /// drift, drawn per capture (index: the run, as kDepth's). Numbered apart from the streams
+  /// above so that streams added there do not renumber these.
+  kCameraUnit = 20,
+  kDepthDrift = 21,
 };
 
 /// A generator for one stream of a seed.
@@ -67,7 +73,11 @@ class TrueCell {
   Eigen::Isometry3d true_X_WT() const { return config_.cell.X_WT; }
   /// The camera's true pose were the ECM's joints at `q_ecm` (true kinematics, X_KC).
   Eigen::Isometry3d TrueCameraPoseAt(const Eigen::VectorXd& q_ecm) const;
+  /// camera.yaml's intrinsics: the nominal pinhole MuJoCo renders.
   CameraIntrinsics intrinsics() const;
+  /// The camera unit's systematic errors (sim/camera_error.h): the true intrinsics, the
+  /// colour-to-depth extrinsic's error, the depth ripple.
+  const CameraUnitError& camera_error() const { return camera_error_; }
 
   const mjModel& model() const { return *model_; }
   const std::string& mjcf() const { return mjcf_; }
@@ -91,6 +101,7 @@ class TrueCell {
   std::map<std::string, std::vector<int>> qpos_address_;
   std::map<std::string, int> tip_site_;
   int camera_id_ = -1, ring_mocap_ = -1, charuco_mocap_ = -1;
+  CameraUnitError camera_error_;
 };
 
 }  // namespace rigidcal::sim
