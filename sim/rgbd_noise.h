@@ -4,7 +4,9 @@
 // data). In order: pixels the D435 would not measure are invalidated on the exact depth (grazing
 // incidence, depth edges, nearer than the minimum range); then the scale bias, the white depth
 // noise with RMS_z = Z^2 s / (f B) (not squared), the quantisation; colour noise is independent
-// Gaussian per channel. Every knob at zero leaves the data exact.
+// Gaussian per channel. Every knob at zero leaves the data exact. The camera unit's systematic
+// errors (camera_error.h: the true intrinsics' remap, edge fattening, the ripple and the drift)
+// act on the frame before this model, so that its masks and its quantisation see them.
 //
 // The draws are counter-based (counter_random.h): a frame's noise is a pure function of one 64-bit
 // key per frame and the pixel's index, so the passes are whole-image loops with no per-pixel branch

@@ -3,8 +3,10 @@
 // (true_cell.h: the arms as they truly are, MuJoCo's model; drawn once from a configuration and a
 // seed) and its state (cell_state.h: MuJoCo's data, the clock, the reading-noise streams). A move
 // sets the true joints and waits; the arms report the nominal forward kinematics of noisy joint
-// readings (facts.md, "dVRK accuracy"); the camera renders the D435 and applies its noise
-// (rgbd_noise.h).
+// readings (facts.md, "dVRK accuracy"); the camera renders the D435 (the depth pass from the view
+// the unit's colour-to-depth extrinsic error gives), applies the unit's systematic errors
+// (camera_error.h) and then its noise (rgbd_noise.h). Its intrinsics() are camera.yaml's, the
+// nominal camera, whatever the true one.
 //
 // Ground truth is reachable only through cell(), state() and the shorthands below, never through
 // rig::Rig.

@@ -89,10 +89,11 @@ TEST_F(CameraErrorRenderedTest, ExtrinsicErrorMovesTheDepthPlaneAgainstTheColour
     std::cout << "seed " << seed << ": n.t " << n.dot(t) * 1e3 << " mm, rendered " << rendered * 1e3
               << " mm, fast mode " << analytic * 1e3 << " mm\n";
     // The depth is read as 16UC1 millimetres: each pixel's rounding (RMS 0.29 mm) averages over
-    // the region's ~9000 pixels to about 3 um if independent; the board's slant makes it
-    // structured, and 0.1 mm (5 % of the 2 mm sigma) is what is allowed.
-    EXPECT_NEAR(rendered, n.dot(t), 0.1e-3);
-    EXPECT_NEAR(analytic, n.dot(t), 0.1e-3);
+    // the region's ~9000 pixels to about 3 um if independent (measured: at most 3 um over seeds
+    // 1 to 3); 20 um is 1 % of the 2 mm sigma. The fast mode's plane moves by n . t exactly, to
+    // the fit's rounding and the float depth's (measured 0.5 um).
+    EXPECT_NEAR(rendered, n.dot(t), 20e-6);
+    EXPECT_NEAR(analytic, n.dot(t), 5e-6);
   }
 }
 
@@ -112,7 +113,8 @@ TEST_F(CameraErrorRenderedTest, IntrinsicsErrorMovesTheCornersAgainstTheNominalP
     const Eigen::Matrix<double, 3, 4> corners =
         plain.X_CM_true *
         vision::MarkerCornersInMarker(DefaultSimulationConfig().cell.board.marker_size_m);
-    double worst = 0;
+    double worst = 0, smallest = 1e9;
+    Eigen::Vector2d mean_off = Eigen::Vector2d::Zero();
     for (int k = 0; k < 4; ++k) {
       // The fast mode's shift of corner k: the true camera's projection minus the nominal one.
       const Eigen::Vector2d expected = ProjectWithTrueCamera(moved.unit, corners.col(k)) -
@@ -120,13 +122,21 @@ TEST_F(CameraErrorRenderedTest, IntrinsicsErrorMovesTheCornersAgainstTheNominalP
       const Eigen::Vector2d shift =
           b.corners_px[static_cast<size_t>(k)] - a.corners_px[static_cast<size_t>(k)];
       worst = std::max(worst, (shift - expected).norm());
-      EXPECT_GT(expected.norm(), 0.3);
+      smallest = std::min(smallest, expected.norm());
+      mean_off += (shift - expected) / 4;
     }
-    std::cout << "seed " << seed << ": corner shift off the model's by at most " << worst
-              << " px\n";
-    // The bilinear remap resamples the anti-aliased edges, which changes cornerSubPix's own error
-    // (0.12 px inward, 0.2 px with the turn; docs/fast-mode.md) by a fraction of it.
-    EXPECT_LT(worst, 0.1);
+    std::cout << "seed " << seed << ": corners moved " << smallest
+              << " px or more; off the model's shift by at most " << worst << " px, their mean by "
+              << mean_off.norm() << " px\n";
+    // Every corner moves by more than twice the tolerance below (measured: 0.54, 5.1 and 2.1 px,
+    // the least-moved corner of seeds 1 to 3), so the test sees the shift and its direction.
+    EXPECT_GT(smallest, 0.4);
+    // cornerSubPix's own error depends on the corner's sub-pixel phase (inward 0.16 px near a
+    // pixel centre to 0.09 px half a pixel off, docs/fast-mode.md), which the shift changes, and
+    // the bilinear remap blurs the edges a little: per corner 0.2 px, the 4-corner mean (the
+    // marker's position in the image) 0.1 px. Measured: at most 0.12 px and 0.05 px, seeds 1 to 3.
+    EXPECT_LT(worst, 0.2);
+    EXPECT_LT(mean_off.norm(), 0.1);
   }
 }
 
@@ -161,8 +171,9 @@ TEST_F(CameraErrorRenderedTest, RippleAndDriftMoveDepthAloneAsTheFastModeDoes) {
               << " mm fast mode, apart " << (rendered - analytic).norm() * 1e3 << " mm\n";
     // The fast mode fits 240 points spread evenly over the region, the pipeline its ~9000 pixels
     // (denser where the board is nearer) by RANSAC and least squares, both from 16UC1 millimetres
-    // (see the extrinsic test): 0.15 mm against a 1 mm field and 1 mm drift.
-    EXPECT_LT((rendered - analytic).norm(), 0.15e-3);
+    // (see the extrinsic test). Measured at most 5 um apart on seeds 1 to 3, against shifts of
+    // 1.4 to 1.6 mm; 30 um allowed (2 % of the shift).
+    EXPECT_LT((rendered - analytic).norm(), 30e-6);
   }
 }
 
