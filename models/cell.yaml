@@ -64,6 +64,24 @@ noise:
   base_rotation_jitter_deg: 1     # true base rotation off its design, 1 sigma (modelling choice)
   touch_placement_mm: 0.25        # operator's tip placement on a dot, 1 sigma per in-plane axis (modelling choice)
   adapter_tolerance_mm: 0.1       # true ECM adapter tip off its design, 1 sigma per axis (modelling choice: 3-D print)
+  # The cable-driven arms and the person touching (facts.md, "dVRK accuracy"; sim/simulator.h)
+  hysteresis_touch_mm: 0.3        # backlash of a clutched move (the touches: the joint moved by hand, the
+                                  # motor dragged), as tip mm at a 0.1 m lever: each revolute joint's
+                                  # encoder lags the joint by this / 0.1 m rad, the insertion's by this,
+                                  # against the direction of the joint's last motion (a play operator)
+                                  # (stated assumption: Hwang 2020 report 2.96 mm mean tip tracking error
+                                  # uncompensated, while moving; an arm at rest keeps a fraction of it)
+  hysteresis_reach_mm: 0.5        # backlash of a servoed move (move_jp / move_cp: the benchmarks' reaches,
+                                  # the ECM's poses; the motor servoed onto the goal, the joint trailing),
+                                  # in the same units (stated assumption, as above; larger than a touch's:
+                                  # the servo stops the motor on the goal and the joint settles short)
+  servo_repeatability_mm: 0.1     # true tip off a servoed move's goal, 1 sigma per axis, drawn per move
+                                  # (facts.md: about 0.1 mm between repeated reaches)
+  touch_bias_mm: 0.3              # a person's touch lands this far past the dot, along the in-plane
+                                  # direction the tip moved in to reach it (stated assumption: 0.2-0.5 mm)
+  board_print_scale: 0.001        # relative scale error of the printed board: dots and marker (1 + this)
+                                  # times the nominal geometry the calibration uses; may be negative
+                                  # (stated assumption: 0.1 % for a laser print)
   # The D435 (facts.md, "RealSense D435")
   depth_subpixel: 0.08            # s in RMS_z = Z^2 s / (f B) (Intel's tuning guide: 0.03 to 0.1)
   depth_focal_px: 640             # f of the depth imager at 1280 x 720

@@ -10,6 +10,11 @@ noise:
   base_rotation_jitter_deg: 0
   touch_placement_mm: 0
   adapter_tolerance_mm: 0
+  hysteresis_touch_mm: 0
+  hysteresis_reach_mm: 0
+  servo_repeatability_mm: 0
+  touch_bias_mm: 0
+  board_print_scale: 0
   depth_subpixel: 0
   depth_scale_bias: 0
   depth_quantisation_mm: 0

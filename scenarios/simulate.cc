@@ -105,9 +105,16 @@ DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator)
 // The truth, and the camera's predictable error (scenarios/evaluate.h): aligned on the depth plane,
 // the marker centre moves along its ray by the depth scale bias times the ray's length; the depth
 // image's white noise averages out over the tens of thousands of board points (under 0.02 mm).
-void AddTruth(const Simulator& simulator, dataset::Dataset* dataset) {
+// `true_ecm_jp_at_captures`: the ECM's true joints at each capture of the procedure, capture 0
+// first (the servo leaves them off the commanded ecm_calibration_jp by the backlash and the
+// repeatability, sim/simulator.h).
+void AddTruth(const Simulator& simulator,
+              const std::vector<Eigen::VectorXd>& true_ecm_jp_at_captures,
+              dataset::Dataset* dataset) {
   const SimulationConfig& config = simulator.config();
-  dataset->truth = TruthOf(simulator, config.procedure.ecm_calibration_jp);
+  dataset->truth =
+      TruthOf(simulator, true_ecm_jp_at_captures.empty() ? config.procedure.ecm_calibration_jp
+                                                         : true_ecm_jp_at_captures.front());
   const double range_m = (dataset->truth->X_WC->inverse().translation()).norm();
   dataset->provenance.emplace_back(
       "predicted.camera_depth_plane_m",
@@ -127,16 +134,20 @@ class AnalyticCaptureRig : public rig::Rig, rig::Camera {
   CameraIntrinsics intrinsics() const override { return simulator_.intrinsics(); }
   rig::RgbdFrame capture() override {
     X_WC_.push_back(simulator_.true_X_WC());
+    true_ecm_jp_.push_back(simulator_.true_joints(std::string(kEcm)));
     rig::RgbdFrame frame;
     frame.camera = simulator_.intrinsics();
     frame.timestamp_s = simulator_.time_s();
     return frame;
   }
   const std::vector<Eigen::Isometry3d>& X_WC_at_capture() const { return X_WC_; }
+  /// The ECM's true joints at each capture.
+  const std::vector<Eigen::VectorXd>& true_ecm_jp_at_capture() const { return true_ecm_jp_; }
 
  private:
   Simulator& simulator_;
   std::vector<Eigen::Isometry3d> X_WC_;
+  std::vector<Eigen::VectorXd> true_ecm_jp_;
 };
 
 // The ChArUco session on any rig: the target laid on the board, the ECM to each pose, one frame
@@ -206,7 +217,7 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
       DatasetOfRecord(record, HeaderOf(simulator, "rigidcal simulate"), image_dir);
   AddCharucoSession(config.cell.charuco, RunCharucoSession(simulator, simulator), image_dir,
                     &dataset);
-  AddTruth(simulator, &dataset);
+  AddTruth(simulator, simulator.true_ecm_joints_at_captures(), &dataset);
   return dataset;
 }
 
@@ -290,7 +301,7 @@ AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uin
     out.dataset.charuco_captures.push_back(row);
     out.charuco.push_back(std::move(capture));
   }
-  AddTruth(simulator, &out.dataset);
+  AddTruth(simulator, rig.true_ecm_jp_at_capture(), &out.dataset);
   return out;
 }
 

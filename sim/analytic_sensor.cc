@@ -133,6 +133,7 @@ AnalyticSensorModel AnalyticSensorModelOf(const SimulationConfig& config) {
   model.camera = PinholeIntrinsicsFromFovy(kCameraName, config.camera.width, config.camera.height,
                                            config.camera.fovy_deg);
   model.board = config.cell.board;
+  model.true_marker_size_m = TrueBoardOf(config.cell.board, noise.board_print_scale).marker_size_m;
   model.corner_sigma_px = kEfficiency * kGreyWeight * noise.color_noise_sigma *
                           std::sqrt(2 * std::sqrt(std::numbers::pi) * kBlurPx / kEdgePx) /
                           kContrastLevels;
@@ -173,7 +174,7 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
 
   // Step 2.1: the corners, projected with their noise, and the pose from them as vision/ solves it.
   const Eigen::Matrix<double, 3, 4> p_CCorner =
-      X_CM_true * vision::MarkerCornersInMarker(model.board.marker_size_m);
+      X_CM_true * vision::MarkerCornersInMarker(model.true_marker_size_m);
   auto not_found = [&](const std::string& why) {
     observation.colour_only = observation.depth_plane = observation.colour_range =
         Unusable("marker not found: " + why, Eigen::Isometry3d::Identity());

@@ -52,7 +52,10 @@ namespace rigidcal::sim {
 /// (AnalyticSensorModelOf says how).
 struct AnalyticSensorModel {
   CameraIntrinsics camera;  ///< The colour camera (depth aligned to it): pinhole, no distortion.
-  Board board;
+  Board board;              ///< The nominal board, as the pipeline knows it.
+  /// The marker's side as printed (TrueBoardOf with NoiseConfig::board_print_scale): the true
+  /// corners are this square's, the pose is solved with board.marker_size_m. Metres.
+  double true_marker_size_m = 0.03;
   /// ArUco corner localisation noise from the colour noise, 1 sigma per image coordinate, pixels.
   double corner_sigma_px = 0;
   /// The rendered pipeline's corner localisation error (RenderedCornerError): OpenCV's

@@ -14,7 +14,8 @@ CellState::CellState(const TrueCell& cell)
       data_(MakeData(cell.model())),
       joint_rng_(MakeRandom(cell.seed(), RandomStream::kJointReading)),
       depth_rng_(MakeRandom(cell.seed(), RandomStream::kDepth)),
-      color_rng_(MakeRandom(cell.seed(), RandomStream::kColor)) {
+      color_rng_(MakeRandom(cell.seed(), RandomStream::kColor)),
+      servo_rng_(MakeRandom(cell.seed(), RandomStream::kServoRepeatability)) {
   const ProcedureConfig& procedure = cell.config().procedure;
   for (const auto& [arm, q] : procedure.park_jp) SetTrueJoints(arm, q);
   if (procedure.ecm_calibration_jp.size() == 4) {
@@ -31,10 +32,29 @@ Eigen::VectorXd CellState::true_joints(const std::string& arm) const {
   return q;
 }
 
+Eigen::VectorXd CellState::motor_joints(const std::string& arm) const {
+  const auto found = motor_.find(arm);
+  return found != motor_.end() ? found->second : true_joints(arm);
+}
+
 void CellState::SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q) {
+  SetJoints(arm, q, q);
+}
+
+Eigen::VectorXd CellState::joints_without_servo_error(const std::string& arm) const {
+  const auto found = servo_error_.find(arm);
+  return found != servo_error_.end() ? Eigen::VectorXd(true_joints(arm) - found->second)
+                                     : true_joints(arm);
+}
+
+void CellState::SetJoints(const std::string& arm, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& q_motor, const Eigen::VectorXd& servo_error) {
   const kinematics::ArmModel& model = cell_.nominal_arm(arm);
   if (q.size() != model.dof()) {
     throw std::invalid_argument("SetTrueJoints(" + arm + "): wrong number of joints");
+  }
+  if (q_motor.size() != model.dof()) {
+    throw std::invalid_argument("SetJoints(" + arm + "): wrong number of motor joints");
   }
   if (const std::string why = kinematics::WhyOutOfLimits(model, q); !why.empty()) {
     throw rig::UnreachableError(arm, "joint goal", 0.0, 0.0, why);
@@ -42,6 +62,19 @@ void CellState::SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q) 
   const std::vector<int>& address = cell_.qpos_address(arm);
   for (size_t i = 0; i < address.size(); ++i)
     data_->qpos[address[i]] = q[static_cast<Eigen::Index>(i)];
+  if (q_motor == q) {
+    motor_.erase(arm);
+  } else {
+    motor_[arm] = q_motor;
+  }
+  if (servo_error.size() == 0) {
+    servo_error_.erase(arm);
+  } else {
+    if (servo_error.size() != model.dof()) {
+      throw std::invalid_argument("SetJoints(" + arm + "): wrong number of servo errors");
+    }
+    servo_error_[arm] = servo_error;
+  }
   Forward();
 }
 
@@ -88,6 +121,7 @@ void CellState::SeedReadingNoise(std::uint32_t run) {
   joint_rng_ = MakeRandom(cell_.seed(), RandomStream::kJointReading, run);
   depth_rng_ = MakeRandom(cell_.seed(), RandomStream::kDepth, run);
   color_rng_ = MakeRandom(cell_.seed(), RandomStream::kColor, run);
+  servo_rng_ = MakeRandom(cell_.seed(), RandomStream::kServoRepeatability, run);
 }
 
 void CellState::Forward() {

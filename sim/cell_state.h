@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 
@@ -30,8 +31,22 @@ class CellState {
 
   /// The arm's true joint positions (MuJoCo's qpos; the encoders' coordinates).
   Eigen::VectorXd true_joints(const std::string& arm) const;
-  /// Puts an arm's joints at q exactly. Throws rig::UnreachableError outside the limits.
+  /// Where the arm's motors (and their encoders) are, in the joints' coordinates: the true joints
+  /// plus the backlash that the last moves left between them (sim/simulator.h). The joint readings
+  /// are these plus the per-reading noise.
+  Eigen::VectorXd motor_joints(const std::string& arm) const;
+  /// Puts an arm's joints at q exactly, with its motors on them (no backlash: the harness placing
+  /// the arm). Throws rig::UnreachableError outside the limits.
   void SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q);
+  /// Puts an arm's joints at q_true exactly and its motors at q_motor (a move with backlash);
+  /// `servo_error` is the part of q_true that a servoed move's repeatability added (empty: none),
+  /// which the next move's backlash does not carry. Throws rig::UnreachableError when q_true is
+  /// outside the limits.
+  void SetJoints(const std::string& arm, const Eigen::VectorXd& q_true,
+                 const Eigen::VectorXd& q_motor, const Eigen::VectorXd& servo_error = {});
+  /// The true joints less the last servoed move's repeatability error: where the backlash alone
+  /// left the joints.
+  Eigen::VectorXd joints_without_servo_error(const std::string& arm) const;
   /// Where the tip frame truly is, in W, from MuJoCo's model of the true arm.
   Eigen::Isometry3d true_X_WTip(const std::string& arm) const;
   /// Where the camera's optical frame truly is, in W, from MuJoCo's camera.
@@ -50,6 +65,8 @@ class CellState {
   std::mt19937_64& joint_rng() { return joint_rng_; }
   std::mt19937_64& depth_rng() { return depth_rng_; }
   std::mt19937_64& color_rng() { return color_rng_; }
+  /// Where servoed moves truly leave the tip (RandomStream::kServoRepeatability).
+  std::mt19937_64& servo_rng() { return servo_rng_; }
 
  private:
   void Forward();
@@ -57,7 +74,9 @@ class CellState {
   const TrueCell& cell_;
   DataPtr data_;
   double time_s_ = 0;
-  std::mt19937_64 joint_rng_, depth_rng_, color_rng_;
+  std::mt19937_64 joint_rng_, depth_rng_, color_rng_, servo_rng_;
+  std::map<std::string, Eigen::VectorXd> motor_;        ///< Arms whose motors are off their joints.
+  std::map<std::string, Eigen::VectorXd> servo_error_;  ///< Arms a servo left off, joint space.
 };
 
 }  // namespace rigidcal::sim

@@ -144,6 +144,20 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        &N::touch_placement_mm},
       {"adapter_tolerance_mm", "true ECM adapter tip off its design, 1 sigma per axis",
        &N::adapter_tolerance_mm},
+      {"hysteresis_touch_mm",
+       "backlash of a clutched move (touches), tip mm at a 0.1 m lever: joint lag this / 0.1 m "
+       "(rad) or this (m)",
+       &N::hysteresis_touch_mm},
+      {"hysteresis_reach_mm",
+       "backlash of a servoed move (reaches), tip mm at a 0.1 m lever: joint lag this / 0.1 m "
+       "(rad) or this (m)",
+       &N::hysteresis_reach_mm},
+      {"servo_repeatability_mm", "true tip off a servoed move's goal, 1 sigma per axis per move",
+       &N::servo_repeatability_mm},
+      {"touch_bias_mm", "a touch lands this far past the dot along the motion's in-plane direction",
+       &N::touch_bias_mm},
+      {"board_print_scale", "relative scale error of the printed board (dots and marker)",
+       &N::board_print_scale, true},
       {"depth_subpixel", "s in RMS_z = Z^2 s / (f B), 0 = no depth noise", &N::depth_subpixel},
       {"depth_focal_px", "f of the depth imager", &N::depth_focal_px, false, true},
       {"depth_baseline_m", "B of the depth imager", &N::depth_baseline_m, false, true},
@@ -158,6 +172,20 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        &N::color_noise_sigma},
   };
   return knobs;
+}
+
+std::string WhyInvalidPrintScale(double board_print_scale) {
+  if (std::abs(board_print_scale) < kMaxBoardPrintScale) return "";
+  return "must lie in (-" + Number(kMaxBoardPrintScale) + ", " + Number(kMaxBoardPrintScale) +
+         "), got " + Number(board_print_scale) +
+         " (a relative scale error; a print off by this much is not the board)";
+}
+
+Board TrueBoardOf(const Board& nominal, double board_print_scale) {
+  Board printed = nominal;
+  printed.dot_radius_m *= 1 + board_print_scale;
+  printed.marker_size_m *= 1 + board_print_scale;
+  return printed;
 }
 
 const NoiseKnob* FindNoiseKnob(std::string_view name) {
@@ -335,6 +363,9 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
         noise.Fail(noise.Key(knob.name),
                    knob.may_be_negative ? "must be finite" : "must be a finite value >= 0");
       }
+    }
+    if (const std::string why = WhyInvalidPrintScale(n.board_print_scale); !why.empty()) {
+      noise.Fail(noise.Key("board_print_scale"), why);
     }
   }
 

@@ -75,6 +75,21 @@ struct NoiseConfig {
   double touch_placement_mm =
       0.25;  ///< Operator's tip placement on a dot, 1 sigma per axis in-plane.
   double adapter_tolerance_mm = 0.1;  ///< True adapter tip off its design, 1 sigma per axis.
+  // The cable-driven arms and the person touching (facts.md, "dVRK accuracy"; sim/simulator.h).
+  /// Backlash of a clutched move (the touches: the joint moved by hand, the motor and its encoder
+  /// dragged behind), as a tip displacement at a 0.1 m lever: each revolute joint's encoder lags
+  /// by this / 0.1 m (rad), the insertion's by this (m), against the direction of the motion.
+  double hysteresis_touch_mm = 0.3;
+  /// Backlash of a servoed move (move_jp, move_cp: the motor servoed onto the goal, the joint
+  /// trailing behind it), in the same units: each joint lags its goal by this / 0.1 m or this.
+  double hysteresis_reach_mm = 0.5;
+  /// The true tip off where a servoed move puts it, 1 sigma per axis, drawn per move.
+  double servo_repeatability_mm = 0.1;
+  /// The person's touch lands this far past the dot along the in-plane direction of the motion.
+  double touch_bias_mm = 0.3;
+  /// Relative scale error of the printed board: its dots and marker are (1 + this) times the
+  /// nominal geometry that the calibration uses.
+  double board_print_scale = 0.001;
   // The D435 (facts.md, "RealSense D435").
   double depth_subpixel = 0.08;    ///< s in RMS_z = Z^2 s / (f B); 0 = no depth noise.
   double depth_focal_px = 640;     ///< f of the depth imager at 1280 x 720.
@@ -114,12 +129,23 @@ struct NoiseKnob {
   const char* name;         ///< "touch_placement_mm"
   const char* description;  ///< "operator's tip placement on a dot, 1 sigma per in-plane axis"
   double NoiseConfig::*member;
-  bool may_be_negative = false;   ///< depth_scale_bias only.
+  bool may_be_negative = false;   ///< depth_scale_bias, board_print_scale.
   bool must_be_positive = false;  ///< depth_focal_px, depth_baseline_m: parameters, not noise.
 };
 const std::vector<NoiseKnob>& NoiseKnobs();
 /// The knob called `name`, or nullptr.
 const NoiseKnob* FindNoiseKnob(std::string_view name);
+
+/// The largest |board_print_scale| a configuration may have: 10 %, far beyond any print (a laser
+/// print is off by about 0.1 %), and small enough that the scaled dots stay apart.
+inline constexpr double kMaxBoardPrintScale = 0.1;
+/// Empty when |board_print_scale| < kMaxBoardPrintScale, else why not.
+std::string WhyInvalidPrintScale(double board_print_scale);
+
+/// The board as printed with a relative scale error (NoiseConfig::board_print_scale): the
+/// nominal board with its dot radius and marker side times (1 + board_print_scale); the same
+/// board, bit for bit, at 0. What is not printed (the point above, the dictionary) is unchanged.
+Board TrueBoardOf(const Board& nominal, double board_print_scale);
 
 /// The defaults (facts.md's figures; the layout of models/cell.yaml).
 SimulationConfig DefaultSimulationConfig();

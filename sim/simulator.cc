@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <future>
 #include <numbers>
@@ -23,6 +24,35 @@ std::string Millimetres(const Eigen::Vector3d& p) {
   text.precision(4);
   text << "(" << p.x() * 1e3 << ", " << p.y() * 1e3 << ", " << p.z() * 1e3 << ") mm";
   return text.str();
+}
+
+// The lever that turns the hysteresis knobs' tip millimetres into a revolute joint's lag: a PSM's
+// tip sits about 0.1 m from its RCM over the board (the insertion's mid-range).
+constexpr double kHysteresisLever_m = 0.1;
+
+// Each joint's backlash lag for a knob in tip millimetres: revolute joints tip / lever (rad),
+// prismatic joints tip (m).
+Eigen::VectorXd JointLag(const kinematics::ArmModel& arm, double tip_mm) {
+  Eigen::VectorXd lag(arm.dof());
+  for (int i = 0; i < arm.dof(); ++i) {
+    const bool revolute =
+        arm.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+    lag[i] = revolute ? tip_mm * 1e-3 / kHysteresisLever_m : tip_mm * 1e-3;
+  }
+  return lag;
+}
+
+// The play (backlash) operator, joint by joint: the follower stays where it is while the driver
+// moves within `lag` of it, and trails it by `lag` once the driver has moved farther, so that it
+// ends behind the driver by up to `lag` against the direction of the driver's last motion. At
+// lag 0 the follower is the driver, exactly.
+Eigen::VectorXd Play(const Eigen::VectorXd& follower, const Eigen::VectorXd& driver,
+                     const Eigen::VectorXd& lag) {
+  Eigen::VectorXd out(driver.size());
+  for (Eigen::Index i = 0; i < driver.size(); ++i) {
+    out[i] = std::min(std::max(follower[i], driver[i] - lag[i]), driver[i] + lag[i]);
+  }
+  return out;
 }
 
 kinematics::IkTask TaskOf(rig::GoalConstraint constraint) {
@@ -49,7 +79,7 @@ class Simulator::SimArm : public rig::Arm {
 
   rig::JointState measured_js() override {
     const kinematics::ArmModel& arm = sim_.nominal_arm(name_);
-    Eigen::VectorXd q = sim_.true_joints(name_);
+    Eigen::VectorXd q = sim_.state_.motor_joints(name_);  // the encoders sit on the motors
     const NoiseConfig& noise = sim_.config().noise;
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (int i = 0; i < arm.dof(); ++i) {
@@ -74,7 +104,35 @@ class Simulator::SimArm : public rig::Arm {
                                   std::to_string(goal.size()) + " joints, the arm " +
                                   std::to_string(dof()));
     }
-    sim_.SetTrueJoints(name_, goal);  // the controller servos the encoders onto the goal
+    // The controller servos the motors (the encoders) onto the goal; the cable-driven joints
+    // trail them by the servo's backlash, and the tip lands off by the servo's repeatability.
+    const kinematics::ArmModel& nominal = sim_.nominal_arm(name_);
+    if (const std::string why = kinematics::WhyOutOfLimits(nominal, goal); !why.empty()) {
+      throw rig::UnreachableError(name_, "joint goal", 0.0, 0.0, why);
+    }
+    const NoiseConfig& noise = sim_.config().noise;
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    Eigen::Vector3d draw;
+    for (int i = 0; i < 3; ++i) draw[i] = gauss(sim_.state_.servo_rng());  // drawn always
+    if (noise.hysteresis_reach_mm == 0 && noise.servo_repeatability_mm == 0) {
+      sim_.SetTrueJoints(name_, goal);
+      sim_.state_.AdvanceTime(kMoveDuration_s);
+      return;
+    }
+    const Eigen::VectorXd backlash =
+        kinematics::ClampToLimits(nominal, Play(sim_.state_.joints_without_servo_error(name_), goal,
+                                                JointLag(nominal, noise.hysteresis_reach_mm)));
+    Eigen::VectorXd servo_error = Eigen::VectorXd::Zero(nominal.dof());
+    if (noise.servo_repeatability_mm > 0) {
+      // The tip off by the draw (1 sigma per axis, in B): the outer joints (yaw, pitch,
+      // insertion: what places a tip about an RCM) moved by the true arm's position Jacobian.
+      const Eigen::Matrix3d J =
+          kinematics::TipJacobian(sim_.true_arm(name_).model, backlash).topLeftCorner<3, 3>();
+      servo_error.head<3>() =
+          J.completeOrthogonalDecomposition().solve(noise.servo_repeatability_mm * 1e-3 * draw);
+    }
+    const Eigen::VectorXd q_true = kinematics::ClampToLimits(nominal, backlash + servo_error);
+    sim_.state_.SetJoints(name_, q_true, goal, q_true - backlash);
     sim_.state_.AdvanceTime(kMoveDuration_s);
   }
 
@@ -107,6 +165,7 @@ class Simulator::SimCamera : public rig::Camera {
     // One key per capture from each stream (rgbd_noise.h): the noise of capture n of a run is the
     // same whatever the threads that draw it. The draws depend on the keys alone, so a second
     // thread makes them while this one renders (llvmpipe leaves a core idle for part of a frame).
+    sim_.true_ecm_joints_at_captures_.push_back(sim_.true_joints(std::string(kEcm)));
     const NoiseConfig& noise = sim_.config().noise;
     const std::uint64_t depth_key = sim_.state_.depth_rng()(),
                         colour_key = sim_.state_.color_rng()();
@@ -153,6 +212,17 @@ Simulator::Simulator(const SimulationConfig& config, std::uint64_t seed,
 
 Simulator::~Simulator() = default;
 
+void Simulator::MoveByHand(const std::string& arm, const Eigen::VectorXd& q) {
+  const double lag_mm = config().noise.hysteresis_touch_mm;
+  if (lag_mm == 0) {
+    state_.SetTrueJoints(arm, q);
+    return;
+  }
+  // The hand drives the joints; the motors (and the encoders on them) are dragged behind.
+  const kinematics::ArmModel& nominal = nominal_arm(arm);
+  state_.SetJoints(arm, q, Play(state_.motor_joints(arm), q, JointLag(nominal, lag_mm)));
+}
+
 rig::Arm& Simulator::arm(std::string_view name) {
   const auto found = arms_.find(std::string(name));
   if (found == arms_.end()) {
@@ -187,15 +257,26 @@ SimulatedOperator::SimulatedOperator(Simulator& simulator)
 
 void SimulatedOperator::PlaceTip(rig::Arm& arm, const rig::TouchTarget& target) {
   const std::string name = arm.name();
-  const Board& board = simulator_.config().cell.board;
+  const NoiseConfig& noise = simulator_.config().noise;
+  const Board& board = simulator_.cell().true_board();  // the dots as printed
   Eigen::Vector3d p_WTarget = target.is_above()
                                   ? board.AboveInBoard()
                                   : Eigen::Vector3d(board.DotsInBoard().col(target.dot - 1));
+  // Where the touching tip is before this touch (the ECM's is its adapter's tip).
+  Eigen::Isometry3d X_WFrom = simulator_.true_X_WTip(name);
+  if (name == kEcm) X_WFrom = X_WFrom * simulator_.true_X_KA();
   std::normal_distribution<double> gauss(0.0, 1.0);
   const double dx = gauss(rng_), dy = gauss(rng_);  // drawn always: the stream keeps its pace
   if (!target.is_above()) {
-    const double sigma_m = simulator_.config().noise.touch_placement_mm * 1e-3;
+    const double sigma_m = noise.touch_placement_mm * 1e-3;
+    // The person's bias: past the dot along the direction the tip moves in to reach it, in the
+    // board's plane (the board stops the tip along its normal).
+    Eigen::Vector3d approach_W = p_WTarget - X_WFrom.translation();
+    approach_W.z() = 0;
     p_WTarget += Eigen::Vector3d(sigma_m * dx, sigma_m * dy, 0.0);
+    if (noise.touch_bias_mm > 0 && approach_W.norm() > 1e-6) {
+      p_WTarget += noise.touch_bias_mm * 1e-3 * approach_W.normalized();
+    }
   }
   const Eigen::Isometry3d X_WB = simulator_.true_X_WB(name);
   kinematics::ArmModel true_model = simulator_.true_arm(name).model;
@@ -217,7 +298,7 @@ void SimulatedOperator::PlaceTip(rig::Arm& arm, const rig::TouchTarget& target) 
                                 result.position_residual_m, result.orientation_residual_rad,
                                 result.why);
   }
-  simulator_.SetTrueJoints(name, result.q);
+  simulator_.MoveByHand(name, result.q);
 }
 
 }  // namespace rigidcal::sim

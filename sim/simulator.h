@@ -6,6 +6,22 @@
 // readings (facts.md, "dVRK accuracy"); the camera renders the D435 and applies its noise
 // (rgbd_noise.h).
 //
+// The cable-driven arms (facts.md, "dVRK accuracy": hysteresis and backlash differ between an arm
+// moved by hand and one servoed, and so do not cancel between calibration and use):
+//   clutched move  (SimulatedOperator's touches, MoveByHand) the hand drives the joints exactly
+//                  where the operator puts them; each motor, and the encoder on it, follows through
+//                  a play operator of half-width lag = hysteresis_touch_mm / 0.1 m (revolute, rad)
+//                  or hysteresis_touch_mm (insertion, m): it ends up to `lag` short of its joint,
+//                  against the direction that joint moved in.
+//   servoed move   (move_jp, move_cp: the benchmarks' reaches, the ECM's poses) the controller
+//                  puts the motors exactly on the goal; each joint follows through a play operator
+//                  of hysteresis_reach_mm's lag, so it stops up to `lag` short of the goal; then
+//                  the tip lands off by servo_repeatability_mm (1 sigma per axis, one draw per move
+//                  from RandomStream::kServoRepeatability) through the true arm's Jacobian of its
+//                  three outer joints. Neither shows in the readings: the encoders are on the goal.
+// The directions are those of each joint's actual motion, move by move. The readings are the
+// motors' positions plus the per-reading encoder noise.
+//
 // Ground truth is reachable only through cell(), state() and the shorthands below, never through
 // rig::Rig.
 
@@ -69,10 +85,16 @@ class Simulator : public rig::Rig {
   Eigen::VectorXd true_joints(const std::string& arm) const { return state_.true_joints(arm); }
   Eigen::Isometry3d true_X_WTip(const std::string& arm) const { return state_.true_X_WTip(arm); }
   Eigen::Isometry3d true_X_WC() const { return state_.true_X_WC(); }
-  /// An operator's hands: no command, no noise. Throws rig::UnreachableError outside the limits.
+  /// The harness placing an arm: the joints at q, the motors on them (no backlash), no noise.
+  /// Throws rig::UnreachableError outside the limits.
   void SetTrueJoints(const std::string& arm, const Eigen::VectorXd& q) {
     state_.SetTrueJoints(arm, q);
   }
+  /// An operator's hands with the clutch pressed: the joints at q exactly, the motors dragged
+  /// behind them by the clutched backlash (NoiseConfig::hysteresis_touch_mm), so that the
+  /// encoders read them short of q against the direction each joint moved in. Throws
+  /// rig::UnreachableError outside the limits.
+  void MoveByHand(const std::string& arm, const Eigen::VectorXd& q);
   /// Fresh reading noise for the same true cell, as run `run` of the seed (CellState): a second
   /// simulator of the same seed (a benchmark after the dataset) asks for run 1 to draw noise that
   /// is independent of the first one's.
@@ -81,6 +103,12 @@ class Simulator : public rig::Rig {
   void PlaceCharucoTarget(bool visible) { state_.PlaceCharucoTarget(visible); }
   const mjData& data() const { return state_.data(); }
   double time_s() const { return state_.time_s(); }
+
+  /// The ECM's true joints at each capture of this simulator's camera, in order (the truth of
+  /// where the camera was: a servoed ECM stops off its goal by the backlash and repeatability).
+  const std::vector<Eigen::VectorXd>& true_ecm_joints_at_captures() const {
+    return true_ecm_joints_at_captures_;
+  }
 
   /// The D435's frame of the current state without noise (exact colour and linear depth, metres).
   RenderedFrame RenderExact();
@@ -98,12 +126,15 @@ class Simulator : public rig::Rig {
   std::unique_ptr<SimCamera> camera_;
   std::shared_ptr<EglContext> context_;
   std::unique_ptr<Renderer> renderer_;
+  std::vector<Eigen::VectorXd> true_ecm_joints_at_captures_;
 };
 
-/// The simulated operator of the touching procedure: aims at the true targets (the board's dots in
-/// W, the point above) with the true arm, off by the configured placement error in the board's
-/// plane, and moves the arm there by hand (Simulator::SetTrueJoints). What gets recorded is what
-/// the arm then reports. Throws rig::UnreachableError when the true arm cannot reach a target.
+/// The simulated operator of the touching procedure: aims at the true targets (the printed board's
+/// dots in W, TrueCell::true_board; the point above) with the true arm, off by the configured
+/// placement error in the board's plane and, for a dot, by the person's bias (touch_bias_mm past
+/// the dot along the in-plane direction from where the tip was to the dot), and moves the arm
+/// there by hand (Simulator::MoveByHand). What gets recorded is what the arm then reports. Throws
+/// rig::UnreachableError when the true arm cannot reach a target.
 class SimulatedOperator : public rig::Operator {
  public:
   explicit SimulatedOperator(Simulator& simulator);

@@ -51,7 +51,16 @@ TrueCell::TrueCell(const SimulationConfig& config, std::uint64_t seed)
   X_KA_true_.translation() += noise.adapter_tolerance_mm * 1e-3 * adapter_error;
   geometry.X_KA = X_KA_true_;
 
-  mjcf_ = CellMjcf(config_.cell, config_.camera, geometry);
+  // The print's scale error: the board's dots and marker as printed, about the board's centre
+  // (W's origin stays the dots' centroid, and the marker's x axis still points at dot 1).
+  if (const std::string why = WhyInvalidPrintScale(noise.board_print_scale); !why.empty()) {
+    throw ConfigError("noise.board_print_scale: " + why);
+  }
+  true_board_ = TrueBoardOf(config_.cell.board, noise.board_print_scale);
+  CellConfig printed = config_.cell;
+  printed.board = true_board_;
+  printed.dot_diameter_m *= 1 + noise.board_print_scale;
+  mjcf_ = CellMjcf(printed, config_.camera, geometry);
   model_ =
       LoadModelFromXml(mjcf_, {{kMarkerTextureFile, MarkerTexturePng(config_.cell.board)},
                                {kCharucoTextureFile, CharucoTexturePng(config_.cell.charuco)}});

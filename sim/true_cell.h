@@ -39,6 +39,8 @@ enum class RandomStream : std::uint32_t {
   kColor,
   /// The fast mode's camera measurements (sim/analytic_sensor.h), instead of kDepth and kColor.
   kAnalyticCamera,
+  /// Where each servoed move truly leaves the tip (NoiseConfig::servo_repeatability_mm).
+  kServoRepeatability,
 };
 
 /// A generator for one stream of a seed.
@@ -61,6 +63,10 @@ class TrueCell {
   Eigen::Isometry3d true_X_WB(const std::string& arm) const;
   /// The true adapter tip on the ECM tip (design X_KA plus its manufacturing error).
   Eigen::Isometry3d true_X_KA() const { return X_KA_true_; }
+  /// The board as printed: the configured (nominal) board, which the calibration is given, with
+  /// its dot radius and marker side scaled by (1 + board_print_scale). The dots and the marker
+  /// of the model, the operator's targets and the fast mode's marker are this board's.
+  const Board& true_board() const { return true_board_; }
   /// The camera on the ECM tip (the mount's design).
   Eigen::Isometry3d true_X_KC() const { return config_.cell.X_KC; }
   /// Where the ChArUco target's frame T truly is in W while placed (the configured X_WT).
@@ -86,6 +92,7 @@ class TrueCell {
   std::map<std::string, TrueArm> true_;
   std::map<std::string, Eigen::Isometry3d> X_WB_true_;
   Eigen::Isometry3d X_KA_true_ = Eigen::Isometry3d::Identity();
+  Board true_board_;
   std::string mjcf_;
   ModelPtr model_;
   std::map<std::string, std::vector<int>> qpos_address_;

@@ -91,6 +91,27 @@ TEST(AnalyticSensorTest, TheDepthBiasMovesTheMarkerAlongItsRayAndLeavesItsOrient
   EXPECT_TRUE(testing::CompareMatrices(sphere.p_C, (1 + b) * (p_C - r * u) + r * u, 1e-12));
 }
 
+TEST(AnalyticSensorTest, ThePrintScaleMovesTheColourPoseAlongItsRayAndNotTheDepthPlanes) {
+  SimulationConfig config = NoiseFree();
+  config.noise.board_print_scale = 0.01;
+  AnalyticSensorModel model = WithoutRenderedCornerError(AnalyticSensorModelOf(config));
+  model.depth_step_m = 0;
+  EXPECT_DOUBLE_EQ(model.true_marker_size_m, 1.01 * config.cell.board.marker_size_m);
+  EXPECT_EQ(model.board.marker_size_m, config.cell.board.marker_size_m) << "solved as nominal";
+  std::mt19937_64 rng(3);
+  const Eigen::Isometry3d X_CM = MarkerSeenFromAbove();
+  const AnalyticMarkerObservation o = ObserveMarker(model, X_CM, rng);
+  ASSERT_TRUE(o.colour_only.usable) << o.colour_only.reason;
+  ASSERT_TRUE(o.depth_plane.usable) << o.depth_plane.reason;
+  // A printed marker 1 % larger looks like the nominal one 1 % nearer: the same image, so the
+  // colour pose is the truth scaled about the camera by 1 / (1 + s), its orientation unchanged.
+  EXPECT_TRUE(
+      testing::CompareMatrices(o.colour_only.X_CM.translation(), X_CM.translation() / 1.01, 1e-9));
+  EXPECT_TRUE(testing::CompareMatrices(o.colour_only.X_CM.linear(), X_CM.linear(), 1e-9));
+  // The depth plane puts the centre where that ray meets the true board: the truth.
+  EXPECT_TRUE(testing::CompareTransforms(o.depth_plane.X_CM, X_CM, 1e-7, 1e-9));
+}
+
 TEST(AnalyticSensorTest, NoiseStatisticsFollowTheModel) {
   // The colour pose's corner noise and the finders' white noise, over 2000 draws, against the
   // model's sigmas: the sample standard deviation of 2000 Gaussian draws is within 5 % of sigma

@@ -227,6 +227,273 @@ TEST_F(SimulatorTest, TheOperatorPutsTheTrueTipOnTheTrueDot) {
   }
 }
 
+// --- the arm-side error sources (sim/simulator.h) ---------------------------------------------
+
+// A config with every knob at zero but the one named.
+SimulationConfig OnlyKnob(const char* knob, double value) {
+  SimulationConfig config = ExactConfig();
+  config.noise.*FindNoiseKnob(knob)->member = value;
+  return config;
+}
+
+Eigen::VectorXd PsmJoints(double yaw, double pitch, double insertion) {
+  Eigen::VectorXd q(6);
+  q << yaw, pitch, insertion, 0.3, -0.2, 0.1;
+  return q;
+}
+
+TEST_F(SimulatorTest, AServoedMoveLeavesEachJointShortOfItsGoalAgainstTheMotion) {
+  // 0.5 mm at the 0.1 m lever: revolute joints lag 5 mrad, the insertion 0.5 mm.
+  Simulator simulator(OnlyKnob("hysteresis_reach_mm", 0.5), 3);
+  rig::Arm& psm = simulator.arm("PSM1");
+  const Eigen::VectorXd q_low = PsmJoints(0.0, 0.1, 0.12), q_high = PsmJoints(0.1, 0.2, 0.15);
+  Eigen::VectorXd lag(6);
+  lag << 5e-3, 5e-3, 0.5e-3, 5e-3, 5e-3, 5e-3;
+  psm.move_jp(q_low);
+  psm.move_jp(q_high);  // every joint moves up (the wrist joints by 0, so they keep their place)
+  Eigen::VectorXd up = q_high;
+  up.head(3) -= lag.head(3);
+  // The play operator's arithmetic: min(max(q, goal - lag), goal + lag), exact to round-off.
+  // (The wrist joints' goals do not change, so they keep whatever side the first move left.)
+  EXPECT_EQ(simulator.true_joints("PSM1").head(3), up.head(3))
+      << simulator.true_joints("PSM1").transpose();
+  EXPECT_EQ(psm.measured_js().position, q_high) << "the encoders sit on the goal";
+  const Eigen::Vector3d p_W_from_below = simulator.true_X_WTip("PSM1").translation();
+  // The same goal from above: the joints stop on the other side of it.
+  psm.move_jp(PsmJoints(0.2, 0.3, 0.2));
+  psm.move_jp(q_high);
+  Eigen::VectorXd down = q_high;
+  down.head(3) += lag.head(3);
+  EXPECT_EQ(simulator.true_joints("PSM1").head(3), down.head(3));
+  EXPECT_EQ(psm.measured_js().position, q_high);
+  // The tip differs between the two approaches by about 2 lag at the tip's ~0.13 m from the RCM
+  // in yaw and pitch and 1 mm in insertion: between 1 and 3 mm.
+  const double apart_m = (simulator.true_X_WTip("PSM1").translation() - p_W_from_below).norm();
+  EXPECT_GT(apart_m, 1e-3);
+  EXPECT_LT(apart_m, 3e-3);
+  // A move within the band does not move the joint.
+  const Eigen::VectorXd before = simulator.true_joints("PSM1");
+  Eigen::VectorXd nudge = q_high;
+  nudge[0] += 0.5 * lag[0];
+  psm.move_jp(nudge);
+  EXPECT_EQ(simulator.true_joints("PSM1"), before);
+}
+
+TEST_F(SimulatorTest, AClutchedMoveDragsTheEncodersBehindTheHand) {
+  Simulator simulator(OnlyKnob("hysteresis_touch_mm", 0.3), 3);
+  const Eigen::VectorXd q_low = PsmJoints(0.0, 0.1, 0.12), q_high = PsmJoints(0.1, 0.2, 0.15);
+  Eigen::VectorXd lag(6);
+  lag << 3e-3, 3e-3, 0.3e-3, 3e-3, 3e-3, 3e-3;
+  simulator.MoveByHand("PSM1", q_low);
+  simulator.MoveByHand("PSM1", q_high);
+  EXPECT_EQ(simulator.true_joints("PSM1"), q_high) << "the hand puts the joints where it wants";
+  Eigen::VectorXd up = q_high;
+  up.head(3) -= lag.head(3);
+  EXPECT_EQ(simulator.arm("PSM1").measured_js().position.head(3), up.head(3))
+      << "the encoders lag the joints against the motion (joint noise is off)";
+  simulator.MoveByHand("PSM1", PsmJoints(0.2, 0.3, 0.2));
+  simulator.MoveByHand("PSM1", q_high);
+  Eigen::VectorXd down = q_high;
+  down.head(3) += lag.head(3);
+  EXPECT_EQ(simulator.arm("PSM1").measured_js().position.head(3), down.head(3));
+  // A servoed move puts the motors back on the goal: the servo knob is 0, so the joints too.
+  simulator.arm("PSM1").move_jp(q_low);
+  EXPECT_EQ(simulator.true_joints("PSM1"), q_low);
+  EXPECT_EQ(simulator.arm("PSM1").measured_js().position, q_low);
+}
+
+// The touch records where the arm reports the dot; a reach to that report (from a ready pose
+// `side` radians / 0.4 side metres off the touched joints in yaw, pitch and insertion) lands on
+// the dot only when the two motions' backlash cancels (or there is none). Returns the miss in W
+// and, through `joint_miss`, the true joints' miss (yaw, pitch, insertion).
+double TouchThenReachMiss_m(const SimulationConfig& config, double side,
+                            Eigen::Vector3d* joint_miss = nullptr) {
+  Simulator simulator(config, 4);
+  SimulatedOperator touch_operator(simulator);
+  rig::Arm& psm = simulator.arm("PSM2");
+  touch_operator.PlaceTip(psm, rig::TouchTarget{2});  // from the park pose, all joints 0
+  const Eigen::Vector3d p_WTouched = simulator.true_X_WTip("PSM2").translation();
+  const Eigen::VectorXd q_touched = simulator.true_joints("PSM2");
+  const rig::CartesianState reported = psm.measured_cp();
+  Eigen::VectorXd q_ready = q_touched;
+  q_ready.head(3) += Eigen::Vector3d(side, side, 0.4 * side);
+  psm.move_jp(q_ready);
+  rig::CartesianGoal goal;
+  goal.X_BTip = reported.X_BTip;
+  goal.constraint = rig::GoalConstraint::kPose;
+  psm.move_cp(goal);
+  if (joint_miss) *joint_miss = (simulator.true_joints("PSM2") - q_touched).head(3);
+  return (simulator.true_X_WTip("PSM2").translation() - p_WTouched).norm();
+}
+
+TEST_F(SimulatorTest, HysteresisMakesTheTouchAndTheReachOfTheSameTargetDiffer) {
+  // Without backlash the reach lands where the touch was, to the solvers' tolerance.
+  EXPECT_LT(TouchThenReachMiss_m(ExactConfig(), 0.05), 1e-6);
+  SimulationConfig config = ExactConfig();
+  config.noise.hysteresis_touch_mm = 0.3;  // 3 mrad, 0.3 mm
+  config.noise.hysteresis_reach_mm = 0.5;  // 5 mrad, 0.5 mm
+  const Eigen::Vector3d lag_touch(3e-3, 3e-3, 0.3e-3), lag_reach(5e-3, 5e-3, 0.5e-3);
+  // The touch's joints moved from the park pose (all 0) to q_touched: the encoders read them short
+  // by lag_touch against that motion; the reach servos onto that reading and the joints stop
+  // short of it by lag_reach against the reach's own motion, from the ready pose's side.
+  Simulator probe(ExactConfig(), 4);
+  SimulatedOperator probe_operator(probe);
+  probe_operator.PlaceTip(probe.arm("PSM2"), rig::TouchTarget{2});
+  const Eigen::Vector3d touch_direction =
+      probe.true_joints("PSM2").head(3).unaryExpr([](double q) { return q > 0 ? 1.0 : -1.0; });
+  // (Dot 2, at 45 degrees, is off the base's plane of symmetry: every joint moves to touch it.)
+  ASSERT_GT(probe.true_joints("PSM2").head(3).cwiseAbs().minCoeff(), 0.01);
+  for (const double side : {0.05, -0.05}) {
+    Eigen::Vector3d joint_miss;
+    const double miss_m = TouchThenReachMiss_m(config, side, &joint_miss);
+    const Eigen::Vector3d reach_direction = Eigen::Vector3d::Constant(side > 0 ? -1.0 : 1.0);
+    const Eigen::Vector3d expected =
+        -lag_touch.cwiseProduct(touch_direction) - lag_reach.cwiseProduct(reach_direction);
+    // The solvers' tolerance (1e-9 m at the tip) in joint space, well under the 0.2 mrad and
+    // 0.2 mm that separate the cases.
+    EXPECT_LT((joint_miss - expected).cwiseAbs().maxCoeff(), 1e-6)
+        << "side " << side << ": " << joint_miss.transpose() << " against " << expected.transpose();
+    RecordProperty(side > 0 ? "miss_from_above_mm" : "miss_from_below_mm",
+                   std::to_string(miss_m * 1e3));
+    // At least one joint's 0.2 or 0.8 mm-equivalent at the tip's 0.1-0.2 m from the RCM, at most
+    // all three joints' 0.8 mm-equivalent at 0.2 m: 0.2 to 3 mm.
+    EXPECT_GT(miss_m, 0.2e-3) << side;
+    EXPECT_LT(miss_m, 3e-3) << side;
+  }
+}
+
+TEST_F(SimulatorTest, ServoRepeatabilityScattersRepeatedReachesByItsSigma) {
+  Simulator simulator(OnlyKnob("servo_repeatability_mm", 0.1), 3);
+  rig::Arm& psm = simulator.arm("PSM1");
+  const Eigen::VectorXd q_goal = PsmJoints(0.05, 0.15, 0.13), q_away = PsmJoints(0.2, 0.3, 0.1);
+  psm.move_jp(q_goal);
+  simulator.SetTrueJoints("PSM1", q_goal);
+  const Eigen::Vector3d p_WExact = simulator.true_X_WTip("PSM1").translation();
+  constexpr int kReaches = 300;
+  Eigen::Matrix3Xd offsets(3, kReaches);
+  for (int k = 0; k < kReaches; ++k) {
+    psm.move_jp(q_away);
+    psm.move_jp(q_goal);
+    offsets.col(k) = simulator.true_X_WTip("PSM1").translation() - p_WExact;
+    ASSERT_EQ(psm.measured_js().position, q_goal) << "the readings show none of it";
+  }
+  const Eigen::Vector3d mean = offsets.rowwise().mean();
+  const double sd_m = std::sqrt((offsets.colwise() - mean).squaredNorm() / (3.0 * kReaches - 3));
+  RecordProperty("repeatability_sd_mm", std::to_string(sd_m * 1e3));
+  // 900 deviates: the sd's own sd is 1/sqrt(2 * 900) = 2.4 %, so +-10 % is 4 sigma; the mean's is
+  // 0.1 mm / sqrt(300) = 5.8 um per axis, so 25 um is 4.3 sigma.
+  EXPECT_NEAR(sd_m, 0.1e-3, 0.01e-3);
+  EXPECT_LT(mean.cwiseAbs().maxCoeff(), 25e-6);
+}
+
+TEST_F(SimulatorTest, TheTouchBiasMovesTheTouchPastTheDotAlongTheApproach) {
+  Simulator simulator(OnlyKnob("touch_bias_mm", 0.4), 5);
+  SimulatedOperator touch_operator(simulator);
+  const Board& board = simulator.config().cell.board;
+  for (const std::string arm : {"PSM1", "ECM"}) {
+    for (int dot = 1; dot <= board.dot_count(); ++dot) {
+      auto tip_in_W = [&] {
+        Eigen::Isometry3d X_WTip = simulator.true_X_WTip(arm);
+        if (arm == "ECM") X_WTip = X_WTip * simulator.true_X_KA();
+        return Eigen::Vector3d(X_WTip.translation());
+      };
+      const Eigen::Vector3d p_WDot = board.DotsInBoard().col(dot - 1), p_WFrom = tip_in_W();
+      touch_operator.PlaceTip(simulator.arm(arm), rig::TouchTarget{dot});
+      Eigen::Vector3d approach = p_WDot - p_WFrom;
+      approach.z() = 0;
+      const Eigen::Vector3d expected = p_WDot + 0.4e-3 * approach.normalized();
+      // The operator's solver puts the tip on its target to well under a micrometre.
+      EXPECT_LT((tip_in_W() - expected).norm(), 1e-6) << arm << " dot " << dot;
+    }
+    // The point above carries no bias (the board does not stop the tip there).
+    touch_operator.PlaceTip(simulator.arm(arm), rig::TouchTarget{0});
+  }
+}
+
+TEST_F(SimulatorTest, ThePrintScaleMovesTheTrueDotsAndNothingOfTheArms) {
+  Simulator exact(ExactConfig(), 6), scaled(OnlyKnob("board_print_scale", -0.01), 6);
+  const Board& nominal = exact.config().cell.board;
+  EXPECT_DOUBLE_EQ(scaled.cell().true_board().dot_radius_m, 0.99 * nominal.dot_radius_m);
+  EXPECT_DOUBLE_EQ(scaled.cell().true_board().marker_size_m, 0.99 * nominal.marker_size_m);
+  EXPECT_EQ(scaled.config().cell.board.dot_radius_m, nominal.dot_radius_m)
+      << "the configured board, the calibration's, stays nominal";
+  SimulatedOperator exact_operator(exact), scaled_operator(scaled);
+  for (const std::string arm : {"PSM1", "PSM2", "ECM"}) {
+    EXPECT_EQ(scaled.true_X_WB(arm).matrix(), exact.true_X_WB(arm).matrix()) << arm;
+    exact_operator.PlaceTip(exact.arm(arm), rig::TouchTarget{2});
+    scaled_operator.PlaceTip(scaled.arm(arm), rig::TouchTarget{2});
+    Eigen::Vector3d p_W[2] = {exact.true_X_WTip(arm).translation(),
+                              scaled.true_X_WTip(arm).translation()};
+    if (arm == "ECM") {
+      p_W[0] = exact.true_X_WTip(arm) * exact.true_X_KA().translation();
+      p_W[1] = scaled.true_X_WTip(arm) * scaled.true_X_KA().translation();
+    }
+    // Dot 2 at 45 degrees on the 50 mm circle: 0.5 mm nearer the centre, to the solver's
+    // tolerance.
+    EXPECT_LT((p_W[1] - 0.99 * p_W[0]).norm(), 1e-6) << arm;
+  }
+  TrueArm scaled_arm = scaled.true_arm("PSM1"), exact_arm = exact.true_arm("PSM1");
+  EXPECT_EQ(kinematics::ForwardKinematics(scaled_arm.model, PsmJoints(0.1, 0.1, 0.1)).matrix(),
+            kinematics::ForwardKinematics(exact_arm.model, PsmJoints(0.1, 0.1, 0.1)).matrix());
+}
+
+TEST_F(SimulatorTest, ThePrintScaleDrawsTheMarkerAtItsTrueSize) {
+  // 5 %: the marker's corners 0.75 mm farther out at 0.37 m, about 1.9 px, beyond the detector's
+  // 0.5 px agreement with the projected corners (CalibrationView above).
+  Simulator simulator(OnlyKnob("board_print_scale", 0.05), 7, Context());
+  RenderedFrame frame = simulator.RenderExact();
+  const CameraIntrinsics camera = simulator.intrinsics();
+  const Eigen::Isometry3d X_CW = simulator.true_X_WC().inverse();
+  cv::Mat rgb(camera.height, camera.width, CV_8UC3, frame.rgb.data());
+  cv::Mat gray;
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  std::vector<int> ids;
+  std::vector<std::vector<cv::Point2f>> corners;
+  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
+                           corners, ids, parameters);
+  ASSERT_EQ(ids.size(), 1u);
+  for (const double size_m :
+       {simulator.cell().true_board().marker_size_m, simulator.config().cell.board.marker_size_m}) {
+    const double s = size_m / 2;
+    const Eigen::Vector3d p_WCorner[4] = {{-s, s, 0}, {s, s, 0}, {s, -s, 0}, {-s, -s, 0}};
+    double worst_px = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d detected(corners[0][static_cast<size_t>(k)].x,
+                                     corners[0][static_cast<size_t>(k)].y);
+      worst_px =
+          std::max(worst_px, (ProjectToPixel(camera, X_CW * p_WCorner[k]) - detected).norm());
+    }
+    if (size_m == simulator.cell().true_board().marker_size_m) {
+      EXPECT_LT(worst_px, 0.5) << "the printed (scaled) marker is what the camera sees";
+    } else {
+      EXPECT_GT(worst_px, 1.0) << "and not the nominal one";
+    }
+  }
+}
+
+TEST_F(SimulatorTest, TheArmKnobsAtZeroLeaveTheReadingsAndTheTruthAsWithout) {
+  // Each knob at 0 takes the path the simulator took before the knob existed: the servo puts the
+  // joints on the goal, the hand leaves the motors on the joints, the printed board is the
+  // configured one, bit for bit.
+  SimulationConfig config = DefaultSimulationConfig();
+  for (const char* knob : {"hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm",
+                           "touch_bias_mm", "board_print_scale"}) {
+    config.noise.*FindNoiseKnob(knob)->member = 0;
+  }
+  Simulator simulator(config, 8);
+  SimulatedOperator touch_operator(simulator);
+  const Eigen::VectorXd q = PsmJoints(0.05, 0.15, 0.13);
+  simulator.arm("PSM1").move_jp(q);
+  EXPECT_EQ(simulator.true_joints("PSM1"), q);
+  touch_operator.PlaceTip(simulator.arm("PSM1"), rig::TouchTarget{1});
+  EXPECT_EQ(simulator.state().motor_joints("PSM1"), simulator.true_joints("PSM1"));
+  const Board& printed = simulator.cell().true_board();
+  EXPECT_EQ(printed.DotsInBoard(), config.cell.board.DotsInBoard());
+  EXPECT_EQ(printed.marker_size_m, config.cell.board.marker_size_m);
+}
+
 // The sweeps run trials in several threads at once, each with its own simulator: model loading is
 // serialised (mujoco_support.cc), and each simulator creates its own OpenGL context in its own
 // thread at its first capture (Mesa's llvmpipe through EGL here). Two simulators capturing in two
