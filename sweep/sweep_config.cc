@@ -27,6 +27,11 @@ void CheckLevel(const sim::NoiseKnob& knob, double level, const YAML::Node& node
                 const dataset::YamlContext& context) {
   if (knob.must_be_positive && !(level > 0)) context.Fail(node, "levels must be > 0");
   if (!knob.may_be_negative && level < 0) context.Fail(node, "levels must be >= 0 (a noise level)");
+  if (&knob == sim::FindNoiseKnob("board_print_scale")) {
+    if (const std::string why = sim::WhyInvalidPrintScale(level); !why.empty()) {
+      context.Fail(node, "levels " + why);
+    }
+  }
   // A subnormal level (below 2.2e-308) means nothing physical and does not survive the tables'
   // text round trip on every reader.
   if (level != 0 && std::abs(level) < std::numeric_limits<double>::min()) {

@@ -133,5 +133,60 @@ TEST_F(SimulateTest, TheAnalyticModeHasTheRenderedModesTouchesEcmReadingsAndTrut
   std::filesystem::remove_all(staging);
 }
 
+// The arm-side knobs act in the fast mode through the same simulated arms and operator, each on
+// what it should move and on nothing else: against the same seed with every knob at zero, which
+// of the touches, the ECM's readings at the captures, the camera's true pose at capture 0 and the
+// colour-only marker pose change.
+TEST_F(SimulateTest, EachArmKnobMovesInTheFastModeWhatItShouldAndNothingElse) {
+  SimulationConfig zero = SmallConfig();
+  zero.noise = NoiseConfig::Zero();
+  zero.procedure.charuco_captures = 0;  // the paper's captures are what is compared
+  const AnalyticDataset reference = SimulateDatasetAnalytic(zero, 15);
+  struct Case {
+    const char* knob;
+    double value;
+    bool touches, camera_truth, colour_pose;
+  };
+  // The ECM's readings never change: the encoders sit on the goal whatever the joints do. The
+  // servoed knobs leave the touches where they were to the operator's solver tolerance (the arms
+  // start each touch from a slightly different pose), so "changed" means by more than 1 um.
+  for (const Case& c : {Case{"hysteresis_touch_mm", 0.3, true, false, false},
+                        Case{"hysteresis_reach_mm", 0.5, false, true, true},
+                        Case{"servo_repeatability_mm", 0.1, false, true, true},
+                        Case{"touch_bias_mm", 0.3, true, false, false},
+                        Case{"board_print_scale", 0.001, true, false, true}}) {
+    SimulationConfig config = zero;
+    config.noise.*FindNoiseKnob(c.knob)->member = c.value;
+    const AnalyticDataset fast = SimulateDatasetAnalytic(config, 15);
+    double touch_change_m = 0;
+    for (size_t i = 0; i < fast.dataset.touches.size(); ++i) {
+      touch_change_m = std::max(touch_change_m, (fast.dataset.touches[i].X_BTip.translation() -
+                                                 reference.dataset.touches[i].X_BTip.translation())
+                                                    .norm());
+    }
+    // Each knob at its level moves a touch by at least 0.05 mm (a 0.001 print scale: 0.05 mm at
+    // the 50 mm dot circle).
+    if (c.touches) {
+      EXPECT_GT(touch_change_m, 0.04e-3) << c.knob;
+    } else {
+      EXPECT_LT(touch_change_m, 1e-6) << c.knob;
+    }
+    for (size_t j = 0; j < fast.dataset.captures.size(); ++j) {
+      EXPECT_TRUE(fast.dataset.captures[j].X_BkK.isApprox(reference.dataset.captures[j].X_BkK, 0))
+          << c.knob << " capture " << j;
+    }
+    const double camera_change_m =
+        (fast.captures[0].X_WC_true.translation() - reference.captures[0].X_WC_true.translation())
+            .norm();
+    EXPECT_EQ(camera_change_m > 1e-6, c.camera_truth) << c.knob << ": " << camera_change_m;
+    EXPECT_TRUE(fast.dataset.truth->X_WC->isApprox(fast.captures[0].X_WC_true, 1e-12))
+        << c.knob << ": the truth is where the camera was at capture 0";
+    const double colour_change_m = (fast.captures[0].marker.colour_only.X_CM.translation() -
+                                    reference.captures[0].marker.colour_only.X_CM.translation())
+                                       .norm();
+    EXPECT_EQ(colour_change_m > 1e-6, c.colour_pose) << c.knob << ": " << colour_change_m;
+  }
+}
+
 }  // namespace
 }  // namespace rigidcal::scenarios

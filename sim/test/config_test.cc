@@ -49,6 +49,20 @@ TEST(ConfigTest, UnknownKeysAndBadValuesAreRefusedWithFileAndKey) {
                                               "procedure: {ecm_calibration_jp: [0, 0]}\n")),
                ConfigError);
   EXPECT_THROW(LoadSimulationConfig("/nonexistent/cell.yaml"), ConfigError);
+  // The print scale may be negative (a shrunk print), but not so large that it is no board.
+  EXPECT_EQ(LoadSimulationConfig(
+                WriteFile("rigidcal_config_print.yaml", "noise: {board_print_scale: -0.003}\n"))
+                .noise.board_print_scale,
+            -0.003);
+  try {
+    LoadSimulationConfig(
+        WriteFile("rigidcal_config_print.yaml", "noise: {board_print_scale: 0.5}\n"));
+    FAIL() << "a 50 % print scale was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("noise.board_print_scale: must lie in (-0.1, 0.1)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ConfigTest, ZeroNoiseHasEveryKnobAtZero) {
@@ -57,6 +71,11 @@ TEST(ConfigTest, ZeroNoiseHasEveryKnobAtZero) {
   EXPECT_EQ(zero.depth_subpixel, 0);
   EXPECT_EQ(zero.color_noise_sigma, 0);
   EXPECT_EQ(zero.disparity_search_px, 0);
+  EXPECT_EQ(zero.hysteresis_touch_mm, 0);
+  EXPECT_EQ(zero.hysteresis_reach_mm, 0);
+  EXPECT_EQ(zero.servo_repeatability_mm, 0);
+  EXPECT_EQ(zero.touch_bias_mm, 0);
+  EXPECT_EQ(zero.board_print_scale, 0);
   // The physical constants of the D435 stay: they are not noise.
   EXPECT_EQ(zero.depth_focal_px, 640);
 }

@@ -94,6 +94,7 @@ TEST(SweepConfigTest, ReadsTheFileAndRefusesWhatItCannotRun) {
   refuses("sources: {touch_mm: [1]}\n", "unknown noise knob 'touch_mm'");
   refuses("sources: {touch_placement_mm: [-1]}\n", "levels must be >= 0");
   refuses("sources: {depth_focal_px: [0]}\n", "levels must be > 0");
+  refuses("sources: {board_print_scale: [0.001, -0.2]}\n", "levels must lie in (-0.1, 0.1)");
   refuses("sources: {touch_placement_mm: [1, 1]}\n", "a level given twice");
   refuses("sources: {touch_placement_mm: []}\n", "no level");
   refuses("trials: 0\nsources: {touch_placement_mm: [1]}\n", "trials: must be >= 1");
