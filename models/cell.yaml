@@ -75,8 +75,9 @@ noise:
                                   # the ECM's poses; the motor servoed onto the goal, the joint trailing),
                                   # in the same units (stated assumption, as above; larger than a touch's:
                                   # the servo stops the motor on the goal and the joint settles short)
-  servo_repeatability_mm: 0.1     # true tip off a servoed move's goal, 1 sigma per axis, drawn per move
-                                  # (facts.md: about 0.1 mm between repeated reaches)
+  servo_repeatability_mm: 0.1     # each servoed move's outer joints (yaw, pitch, insertion) off by this /
+                                  # 0.1 m rad or this m, 1 sigma, drawn per move: about this per axis at a
+                                  # tip 0.1 m from the RCM (facts.md: about 0.1 mm between repeated reaches)
   touch_bias_mm: 0.3              # a person's touch lands this far past the dot, along the in-plane
                                   # direction the tip moved in to reach it (stated assumption: 0.2-0.5 mm)
   board_print_scale: 0.001        # relative scale error of the printed board: dots and marker (1 + this)

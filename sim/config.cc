@@ -152,7 +152,8 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        "backlash of a servoed move (reaches), tip mm at a 0.1 m lever: joint lag this / 0.1 m "
        "(rad) or this (m)",
        &N::hysteresis_reach_mm},
-      {"servo_repeatability_mm", "true tip off a servoed move's goal, 1 sigma per axis per move",
+      {"servo_repeatability_mm",
+       "each servoed move's outer joints off by this / 0.1 m (rad) or this (m), 1 sigma",
        &N::servo_repeatability_mm},
       {"touch_bias_mm", "a touch lands this far past the dot along the motion's in-plane direction",
        &N::touch_bias_mm},

@@ -83,7 +83,9 @@ struct NoiseConfig {
   /// Backlash of a servoed move (move_jp, move_cp: the motor servoed onto the goal, the joint
   /// trailing behind it), in the same units: each joint lags its goal by this / 0.1 m or this.
   double hysteresis_reach_mm = 0.5;
-  /// The true tip off where a servoed move puts it, 1 sigma per axis, drawn per move.
+  /// Where a servoed move truly leaves the arm, drawn per move: each outer joint (yaw, pitch,
+  /// insertion) off by this / 0.1 m (rad) or this (m), 1 sigma, i.e. about this per axis at a tip
+  /// 0.1 m from the RCM.
   double servo_repeatability_mm = 0.1;
   /// The person's touch lands this far past the dot along the in-plane direction of the motion.
   double touch_bias_mm = 0.3;

@@ -124,12 +124,12 @@ class Simulator::SimArm : public rig::Arm {
                                                 JointLag(nominal, noise.hysteresis_reach_mm)));
     Eigen::VectorXd servo_error = Eigen::VectorXd::Zero(nominal.dof());
     if (noise.servo_repeatability_mm > 0) {
-      // The tip off by the draw (1 sigma per axis, in B): the outer joints (yaw, pitch,
-      // insertion: what places a tip about an RCM) moved by the true arm's position Jacobian.
-      const Eigen::Matrix3d J =
-          kinematics::TipJacobian(sim_.true_arm(name_).model, backlash).topLeftCorner<3, 3>();
+      // The outer joints (yaw, pitch, insertion: what places a tip about an RCM) off by the draw,
+      // in the hysteresis knobs' units: sigma / 0.1 m (rad) or sigma (m) each. In joint space,
+      // not through the tip's Jacobian, which is singular where the tip nears the RCM (the ECM's
+      // calibration pose has its tip 0.7 mm from it).
       servo_error.head<3>() =
-          J.completeOrthogonalDecomposition().solve(noise.servo_repeatability_mm * 1e-3 * draw);
+          JointLag(nominal, noise.servo_repeatability_mm).head<3>().cwiseProduct(draw);
     }
     const Eigen::VectorXd q_true = kinematics::ClampToLimits(nominal, backlash + servo_error);
     sim_.state_.SetJoints(name_, q_true, goal, q_true - backlash);

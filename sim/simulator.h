@@ -16,9 +16,11 @@
 //   servoed move   (move_jp, move_cp: the benchmarks' reaches, the ECM's poses) the controller
 //                  puts the motors exactly on the goal; each joint follows through a play operator
 //                  of hysteresis_reach_mm's lag, so it stops up to `lag` short of the goal; then
-//                  the tip lands off by servo_repeatability_mm (1 sigma per axis, one draw per move
-//                  from RandomStream::kServoRepeatability) through the true arm's Jacobian of its
-//                  three outer joints. Neither shows in the readings: the encoders are on the goal.
+//                  its three outer joints (yaw, pitch, insertion) land off by a Gaussian draw of
+//                  servo_repeatability_mm / 0.1 m (rad) or servo_repeatability_mm (m), 1 sigma,
+//                  one draw per move from RandomStream::kServoRepeatability: about that much per
+//                  axis at a PSM's tip 0.1 m from its RCM. Neither shows in the readings: the
+//                  encoders are on the goal.
 // The directions are those of each joint's actual motion, move by move. The readings are the
 // motors' positions plus the per-reading encoder noise.
 //

@@ -366,24 +366,54 @@ TEST_F(SimulatorTest, ServoRepeatabilityScattersRepeatedReachesByItsSigma) {
   Simulator simulator(OnlyKnob("servo_repeatability_mm", 0.1), 3);
   rig::Arm& psm = simulator.arm("PSM1");
   const Eigen::VectorXd q_goal = PsmJoints(0.05, 0.15, 0.13), q_away = PsmJoints(0.2, 0.3, 0.1);
-  psm.move_jp(q_goal);
   simulator.SetTrueJoints("PSM1", q_goal);
   const Eigen::Vector3d p_WExact = simulator.true_X_WTip("PSM1").translation();
-  constexpr int kReaches = 300;
-  Eigen::Matrix3Xd offsets(3, kReaches);
+  const Eigen::Matrix3d R_BW = simulator.true_X_WB("PSM1").linear().transpose();
+  // The outer joints' draws (1 mrad, 1 mrad, 0.1 mm; 1 sigma) through the true arm's position
+  // Jacobian at the goal: the tip's predicted covariance in B, about 0.1 mm per axis with the tip
+  // 0.13 m from the RCM.
+  const Eigen::Matrix3d J =
+      kinematics::TipJacobian(simulator.true_arm("PSM1").model, q_goal).topLeftCorner<3, 3>();
+  const Eigen::Vector3d sigma_q(1e-3, 1e-3, 0.1e-3);
+  const Eigen::Matrix3d predicted = J * sigma_q.cwiseAbs2().asDiagonal() * J.transpose();
+  constexpr int kReaches = 400;
+  Eigen::Matrix3Xd offsets_B(3, kReaches);
   for (int k = 0; k < kReaches; ++k) {
     psm.move_jp(q_away);
     psm.move_jp(q_goal);
-    offsets.col(k) = simulator.true_X_WTip("PSM1").translation() - p_WExact;
+    offsets_B.col(k) = R_BW * (simulator.true_X_WTip("PSM1").translation() - p_WExact);
     ASSERT_EQ(psm.measured_js().position, q_goal) << "the readings show none of it";
   }
-  const Eigen::Vector3d mean = offsets.rowwise().mean();
-  const double sd_m = std::sqrt((offsets.colwise() - mean).squaredNorm() / (3.0 * kReaches - 3));
-  RecordProperty("repeatability_sd_mm", std::to_string(sd_m * 1e3));
-  // 900 deviates: the sd's own sd is 1/sqrt(2 * 900) = 2.4 %, so +-10 % is 4 sigma; the mean's is
-  // 0.1 mm / sqrt(300) = 5.8 um per axis, so 25 um is 4.3 sigma.
-  EXPECT_NEAR(sd_m, 0.1e-3, 0.01e-3);
-  EXPECT_LT(mean.cwiseAbs().maxCoeff(), 25e-6);
+  const Eigen::Vector3d mean = offsets_B.rowwise().mean();
+  const Eigen::Matrix3Xd centred = offsets_B.colwise() - mean;
+  const Eigen::Matrix3d measured = centred * centred.transpose() / (kReaches - 1);
+  RecordProperty("repeatability_rms_mm", std::to_string(std::sqrt(measured.trace() / 3) * 1e3));
+  RecordProperty("predicted_rms_mm", std::to_string(std::sqrt(predicted.trace() / 3) * 1e3));
+  EXPECT_GT(std::sqrt(predicted.trace() / 3), 0.08e-3);
+  EXPECT_LT(std::sqrt(predicted.trace() / 3), 0.15e-3);
+  // 400 reaches: a variance's relative sd is sqrt(2 / 400) = 7 % per axis, so an sd's is 3.5 %;
+  // +-15 % per axis is over 4 sigma, and the mean's sd is sigma / 20, so 4 sigma_i / 20.
+  for (int i = 0; i < 3; ++i) {
+    const double sd_predicted = std::sqrt(predicted(i, i));
+    EXPECT_NEAR(std::sqrt(measured(i, i)), sd_predicted, 0.15 * sd_predicted) << "axis " << i;
+    EXPECT_LT(std::abs(mean[i]), 4 * sd_predicted / std::sqrt(kReaches)) << "axis " << i;
+  }
+}
+
+TEST_F(SimulatorTest, ServoRepeatabilityStaysSmallWhereTheTipNearsTheRcm) {
+  // The ECM at its calibration pose has its tip 0.7 mm from the RCM: the camera 0.37 m above the
+  // board must still turn by only about 1 mrad per joint (sigma 0.1 mm / 0.1 m).
+  Simulator simulator(OnlyKnob("servo_repeatability_mm", 0.1), 3);
+  const Eigen::VectorXd q = simulator.config().procedure.ecm_calibration_jp;
+  double worst_rad = 0;
+  for (int k = 0; k < 50; ++k) {
+    simulator.arm("ECM").move_jp(q);
+    worst_rad =
+        std::max(worst_rad, (simulator.true_joints("ECM") - q).head(2).cwiseAbs().maxCoeff());
+  }
+  // 100 draws of 1 mrad: the largest is about 2.5 mrad, below 5 mrad (5 sigma) always here.
+  EXPECT_LT(worst_rad, 5e-3);
+  EXPECT_GT(worst_rad, 1e-3);
 }
 
 TEST_F(SimulatorTest, TheTouchBiasMovesTheTouchPastTheDotAlongTheApproach) {
