@@ -129,7 +129,13 @@ class AccuracyRegressionTest : public ::testing::Test {
  protected:
   static constexpr int kSeeds = 8;
   static void SetUpTestSuite() {
-    const sim::SimulationConfig config = sim::DefaultSimulationConfig();
+    // The arm-side sources that the predictions do not model yet (backlash, servo repeatability,
+    // the touch bias, the print scale: sim/simulator.h) at zero; the rest at their defaults.
+    sim::SimulationConfig config = sim::DefaultSimulationConfig();
+    for (const char* knob : {"hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm",
+                             "touch_bias_mm", "board_print_scale"}) {
+      config.noise.*sim::FindNoiseKnob(knob)->member = 0;
+    }
     for (int k = 0; k < kSeeds; ++k)
       runs_.push_back(SimulateAndCalibrate(config, 100 + static_cast<std::uint64_t>(k)));
   }
