@@ -79,6 +79,12 @@ void AddSimNodeCommand(CLI::App& app) {
                                    dataset::TruthYamlText(scenarios::TruthOf(
                                        simulator, config.procedure.ecm_calibration_jp)));
       std::cout << "wrote the truth to " << options->truth_out << std::endl;
+      if (config.noise.hysteresis_reach_mm > 0 || config.noise.servo_repeatability_mm > 0) {
+        std::cerr << "sim-node: warning: the truth's X_WC is the camera at the configured "
+                     "calibration pose; with hysteresis_reach_mm or servo_repeatability_mm above 0 "
+                     "the ECM truly stops off that pose by the path it took, so X_WC's truth is "
+                     "off by that much (zero them in --config for an exact truth)\n";
+      }
     }
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);

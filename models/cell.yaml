@@ -64,6 +64,25 @@ noise:
   base_rotation_jitter_deg: 1     # true base rotation off its design, 1 sigma (modelling choice)
   touch_placement_mm: 0.25        # operator's tip placement on a dot, 1 sigma per in-plane axis (modelling choice)
   adapter_tolerance_mm: 0.1       # true ECM adapter tip off its design, 1 sigma per axis (modelling choice: 3-D print)
+  # The cable-driven arms and the person touching (facts.md, "dVRK accuracy"; sim/simulator.h)
+  hysteresis_touch_mm: 0.3        # backlash of a clutched move (the touches: the joint moved by hand, the
+                                  # motor dragged), as tip mm at a 0.1 m lever: each revolute joint's
+                                  # encoder lags the joint by this / 0.1 m rad, the insertion's by this,
+                                  # against the direction of the joint's last motion (a play operator)
+                                  # (stated assumption: Hwang 2020 report 2.96 mm mean tip tracking error
+                                  # uncompensated, while moving; an arm at rest keeps a fraction of it)
+  hysteresis_reach_mm: 0.5        # backlash of a servoed move (move_jp / move_cp: the benchmarks' reaches,
+                                  # the ECM's poses; the motor servoed onto the goal, the joint trailing),
+                                  # in the same units (stated assumption, as above; larger than a touch's:
+                                  # the servo stops the motor on the goal and the joint settles short)
+  servo_repeatability_mm: 0.1     # each servoed move's outer joints (yaw, pitch, insertion) off by this /
+                                  # 0.1 m rad or this m, 1 sigma, drawn per move: about this per axis at a
+                                  # tip 0.1 m from the RCM (facts.md: about 0.1 mm between repeated reaches)
+  touch_bias_mm: 0.3              # a person's touch lands this far past the dot, along the in-plane
+                                  # direction the tip moved in to reach it (stated assumption: 0.2-0.5 mm)
+  board_print_scale: 0.001        # relative scale error of the printed board: dots and marker (1 + this)
+                                  # times the nominal geometry the calibration uses; may be negative
+                                  # (stated assumption: 0.1 % for a laser print)
   # The D435 (facts.md, "RealSense D435")
   depth_subpixel: 0.08            # s in RMS_z = Z^2 s / (f B) (Intel's tuning guide: 0.03 to 0.1)
   depth_focal_px: 640             # f of the depth imager at 1280 x 720
@@ -78,31 +97,30 @@ noise:
   grazing_margin_deg: 5           # invalid where the incidence angle exceeds 90 - 5 deg (modelling choice)
   depth_edge_jump_mm: 10          # invalid where a 4-neighbour's depth jumps by more (modelling choice)
   color_noise_sigma: 2            # colour noise, 8-bit levels, 1 sigma per channel (modelling choice)
-  # The camera's systematic errors (sim/camera_error.h). 0 here, so that the default cell is the
-  # one of the committed results; the comment of each gives a real unit's level and where it is from
-  # (examples/sweeps/ sweeps each from 0 to a worst case).
-  depth_ripple_mm: 0              # correlated depth error field (low-frequency ripple), RMS in mm,
+  # The camera's systematic errors (sim/camera_error.h), each at the level of a typical unit given
+  # in its comment (examples/sweeps/ sweeps each from 0 to a worst case).
+  depth_ripple_mm: 0.5            # correlated depth error field (low-frequency ripple), RMS in mm,
                                   # fixed per unit (a stereo pair's calibration residual does not
                                   # change between captures), drawn from the seed (facts.md: real
                                   # depth noise is spatially correlated; no figure published: a
                                   # stated assumption of 0.5 mm at 0.37 m, about twice the white RMS)
   depth_ripple_length_px: 200     # its correlation length, colour pixels (Gaussian covariance
                                   # exp(-r^2 / 2 L^2); assumption: a few ripples across the image)
-  depth_edge_window_px: 0         # stereo matching window width, colour pixels: a pixel within half
+  depth_edge_window_px: 10        # stereo matching window width, colour pixels: a pixel within half
                                   # of it from a nearer depth step takes the nearer depth (foreground
                                   # fattening; facts.md: the window spans about 4 mm at 0.37 m, 10 px
                                   # at 920 px); 0 = off. depth_edge_jump_mm's invalidation follows it
-  depth_drift_mm: 0               # depth offset drawn per capture, 1 sigma, mm (assumption: thermal
+  depth_drift_mm: 0.3             # depth offset drawn per capture, 1 sigma, mm (assumption: thermal
                                   # drift of an uncooled unit between captures, about 0.3 mm)
-  color_depth_extrinsic_mm: 0     # the factory depth-to-colour extrinsic's translation error, 1 sigma
+  color_depth_extrinsic_mm: 0.5   # the factory depth-to-colour extrinsic's translation error, 1 sigma
                                   # per axis, mm, fixed per unit (facts.md: it has its own factory
                                   # error; no figure published: assumption 0.5 mm)
-  color_depth_extrinsic_deg: 0    # its rotation error, 1 sigma per axis, degrees (assumption 0.1)
-  intrinsics_focal_px: 0          # the true colour camera's fx, fy off camera.yaml's, 1 sigma each,
+  color_depth_extrinsic_deg: 0.1  # its rotation error, 1 sigma per axis, degrees (assumption 0.1)
+  intrinsics_focal_px: 5          # the true colour camera's fx, fy off camera.yaml's, 1 sigma each,
                                   # px, fixed per unit (assumption: a factory or checkerboard
                                   # calibration to about 0.5 % of 920 px, 5 px)
-  intrinsics_principal_px: 0      # its cx, cy off camera.yaml's, 1 sigma each, px (assumption 3 px)
-  intrinsics_k1: 0                # its radial distortion k1 (camera.yaml gives none), 1 sigma
+  intrinsics_principal_px: 3      # its cx, cy off camera.yaml's, 1 sigma each, px (assumption 3 px)
+  intrinsics_k1: 0.02             # its radial distortion k1 (camera.yaml gives none), 1 sigma
                                   # (assumption: a D435's colour lens, |k1| up to about 0.05)
 
 procedure:

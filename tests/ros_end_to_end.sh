@@ -29,6 +29,7 @@ rigidcal=$(realpath "$2")
 work=$3
 tests_dir=$(dirname "$(realpath "$0")")
 config=$tests_dir/ros_record_fast.yaml
+cell=$tests_dir/ros_sim_cell.yaml   # the simulated cell, without path-dependent ECM stops
 charuco_config=$tests_dir/ros_record_charuco.yaml
 rm -rf "$work"
 mkdir -p "$work"
@@ -39,7 +40,7 @@ source "$tests_dir/ros_graph.sh"
 
 start_node() {
   mkdir -p node_truth
-  setsid "$rigidcal" sim-node --seed 7 --truth-out node_truth/truth.yaml > "sim-node-$1.log" 2>&1 &
+  setsid "$rigidcal" sim-node --seed 7 --config "$cell" --truth-out node_truth/truth.yaml > "sim-node-$1.log" 2>&1 &
   node_pid=$!
   pids+=($node_pid)
 }
@@ -49,7 +50,7 @@ if [ "$mode" = calibrates ]; then
   # Both with the ChArUco session (the practitioner's AX = XB baseline, README): the in-process
   # one with models/cell.yaml's 15 poses, record with the same cell's target and mount.
   cat "$config" "$charuco_config" > with_charuco.yaml
-  "$rigidcal" simulate --seed 7 --out inproc > /dev/null
+  "$rigidcal" simulate --seed 7 --config "$cell" --out inproc > /dev/null
   "$rigidcal" calibrate inproc -o inproc_calibration.yaml > inproc_calibrate.log
   "$rigidcal" evaluate inproc_calibration.yaml --truth inproc/truth.yaml --json inproc_evaluation.json > /dev/null
   t1=$(date +%s.%N)
