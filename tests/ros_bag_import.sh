@@ -51,7 +51,8 @@ cd "$work"
 source "$tests_dir/ros_graph.sh"
 
 mkdir -p node_truth
-setsid "$rigidcal" sim-node --seed 7 --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
+# The cell of ros_end_to_end.sh (tests/ros_sim_cell.yaml: no path-dependent ECM stops).
+setsid "$rigidcal" sim-node --seed 7 --config "$tests_dir/ros_sim_cell.yaml" --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
 pids+=($!)
 topics=()
 for arm in PSM1 PSM2 ECM; do topics+=("/$arm/local/measured_cp" "/$arm/measured_js"); done
