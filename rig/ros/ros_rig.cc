@@ -549,11 +549,13 @@ class RosCamera : public Camera {
     sensor_msgs::CameraInfoConstPtr info;
     {
       std::unique_lock lock(mutex_);
+      // The first pair stamped after the request, not the newest: which frames have arrived
+      // when this thread wakes must not decide the frame (a bag's import takes the first too).
       auto matched = [&] {
-        for (auto c = color_.rbegin(); c != color_.rend(); ++c) {
-          if ((*c)->header.stamp < request) break;
-          for (auto d = depth_.rbegin(); d != depth_.rend(); ++d) {
-            if ((*d)->header.stamp < request) break;
+        for (auto c = color_.begin(); c != color_.end(); ++c) {
+          if ((*c)->header.stamp < request) continue;
+          for (auto d = depth_.begin(); d != depth_.end(); ++d) {
+            if ((*d)->header.stamp < request) continue;
             if (std::abs(((*c)->header.stamp - (*d)->header.stamp).toSec()) <=
                 camera_.sync_tolerance_s) {
               color = *c;
