@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -16,14 +15,6 @@
 
 namespace rigidcal::budget {
 namespace {
-
-double ParseOrNan(const std::string& text) {
-  if (text.empty()) return NAN;
-  double value = NAN;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return NAN;
-  return value;
-}
 
 bool InAnalyticModeWithoutEffect(const std::string& knob) {
   const std::vector<std::string> ignored = sim::KnobsWithoutEffectInAnalyticMode();
@@ -265,7 +256,7 @@ Budget Summarise(const BudgetConfig& config, const std::vector<TrialOutcome>& ou
         BySeed& by_seed = values[key_of(outcome.trial)][benchmark][method];
         by_seed.resize(static_cast<size_t>(config.seeds), NAN);
         by_seed[static_cast<size_t>(outcome.trial.seed_index)] =
-            ParseOrNan(row[static_cast<size_t>(sweep::ColumnIndex(benchmark + ".mean_mm"))]);
+            sweep::RowNumber(row[static_cast<size_t>(sweep::ColumnIndex(benchmark + ".mean_mm"))]);
       }
     }
   }

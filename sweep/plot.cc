@@ -1,7 +1,6 @@
 #include "sweep/plot.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -28,14 +27,6 @@ struct Stat {
 Stat StatOf(const std::vector<double>& values, int trials) {
   const report::SampleStats s = report::SampleStatsOf(values);
   return {s.count, trials, s.mean, s.sd};
-}
-
-double ParseOrNan(const std::string& text) {
-  if (text.empty()) return NAN;
-  double value = NAN;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return NAN;
-  return value;
 }
 
 // The table by source, then level, then method.
@@ -100,7 +91,7 @@ namespace {
 // A row's level; a table whose level is not a number is refused (a corrupt or foreign table).
 double LevelOf(const std::filesystem::path& table, const Row& row) {
   const std::string& text = row[ColumnIndex("level")];
-  const double value = ParseOrNan(text);
+  const double value = RowNumber(text);
   if (!std::isfinite(value)) {
     throw dataset::InputError(table, 0,
                               "a row's level '" + text + "' is not a number: the table is corrupt");
@@ -228,7 +219,7 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
           std::vector<double> values;
           const auto it = level.by_method.find(method);
           if (it != level.by_method.end()) {
-            for (const Row* row : it->second) values.push_back(ParseOrNan((*row)[column]));
+            for (const Row* row : it->second) values.push_back(RowNumber((*row)[column]));
           }
           const Stat stat = StatOf(values, level.trials);
           any = any || stat.n > 0;
@@ -256,7 +247,7 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
           const auto it = level.by_method.find(method);
           if (it != level.by_method.end()) {
             for (const Row* row : it->second) {
-              values.push_back(ParseOrNan((*row)[ColumnIndex(metric.predicted_column)]));
+              values.push_back(RowNumber((*row)[ColumnIndex(metric.predicted_column)]));
             }
           }
           const Stat stat = StatOf(values, level.trials);

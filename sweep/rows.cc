@@ -1,6 +1,7 @@
 #include "sweep/rows.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -150,6 +151,14 @@ int ColumnIndex(const std::string& name) {
   const auto it = index.find(name);
   if (it == index.end()) throw std::out_of_range("no sweep column '" + name + "'");
   return it->second;
+}
+
+double RowNumber(const std::string& field) {
+  if (field.empty()) return NAN;
+  double value = NAN;
+  const auto result = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (result.ec != std::errc() || result.ptr != field.data() + field.size()) return NAN;
+  return value;
 }
 
 std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,

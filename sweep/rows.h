@@ -23,6 +23,10 @@ const std::vector<std::string>& RowColumns();
 /// The column index of `name` in RowColumns(); throws std::out_of_range for an unknown one.
 int ColumnIndex(const std::string& name);
 
+/// A numeric field's value: NaN for an empty field (a value that does not exist) or one that is not
+/// a number in full.
+double RowNumber(const std::string& field);
+
 /// The rows of a trial that ran: one per method of the calibration (bench::MethodsOf), in its order.
 std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
                            const bench::BenchResult& result);

@@ -38,10 +38,12 @@ TEST(BudgetSources, EveryNonzeroErrorSourceOfTheCellAndNoImagerParameter) {
 
   // The fast mode leaves out what it does not model (it would measure a flat zero).
   const std::vector<std::string> analytic = DefaultSources(cell, bench::SensorMode::kAnalytic);
+  size_t rendered_only = 0;
   for (const std::string& knob : sim::KnobsWithoutEffectInAnalyticMode()) {
     EXPECT_FALSE(Contains(analytic, knob)) << knob;
+    rendered_only += Contains(rendered, knob);
   }
-  EXPECT_EQ(analytic.size() + sim::KnobsWithoutEffectInAnalyticMode().size(), rendered.size());
+  EXPECT_EQ(analytic.size() + rendered_only, rendered.size());
 
   // A knob at zero in the cell has nothing to remove.
   sim::SimulationConfig quiet = cell;
@@ -135,10 +137,14 @@ TEST(BudgetConfigCheck, RefusesWhatCannotGiveAnInterval) {
   zero.cell.noise.touch_placement_mm = 0;
   zero.sources = {"touch_placement_mm"};
   refused(zero, "zero in this cell");
-  const std::vector<std::string> rendered_only = sim::KnobsWithoutEffectInAnalyticMode();
+  // A knob only the rendered mode models, and that the cell has.
+  std::string rendered_only;
+  for (const std::string& knob : sim::KnobsWithoutEffectInAnalyticMode()) {
+    if (config.cell.noise.*sim::FindNoiseKnob(knob)->member != 0) rendered_only = knob;
+  }
   if (!rendered_only.empty()) {
     BudgetConfig fast = config;
-    fast.sources = {rendered_only.front()};
+    fast.sources = {rendered_only};
     refused(fast, "rendered depth image only");
     fast.sensor = bench::SensorMode::kRendered;
     EXPECT_NO_THROW(CheckBudgetConfig(fast));
