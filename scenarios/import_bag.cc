@@ -186,8 +186,17 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
       }
     }
     const int count = end - first;
-    const double span_s = poses[end - 1].stamp_s - poses[first].stamp_s;
-    if (count >= timing.still_min_samples && span_s + median_interval_s >= timing.still_window_s) {
+    // How long the tip was seen nowhere else: from the reading before the run (the tip was last
+    // seen elsewhere then) to the run's last. `record` starts its window when it asks (after the
+    // tip arrived, so after that reading) and ends it at the first reading 0.5 s later: a
+    // publisher that stalls just after the tip arrived (sim-node renders a frame in its publishing
+    // loop; a loaded robot computer) leaves record's window with readings over less than 0.5 s.
+    // The run's first reading alone would miss such a touch; a stall at the run's end is no such
+    // case (record's window ended at a reading).
+    const double since_s =
+        first > 0 ? poses[first].stamp_s - poses[first - 1].stamp_s : median_interval_s;
+    const double span_s = poses[end - 1].stamp_s - poses[first].stamp_s + since_s;
+    if (count >= timing.still_min_samples && span_s >= timing.still_window_s) {
       std::vector<Eigen::Isometry3d> readings;
       for (int i = first; i < end; ++i) readings.push_back(poses[i].X);
       const rb::StillWindow summary = rb::SummariseStillWindow(readings);

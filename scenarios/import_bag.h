@@ -5,8 +5,10 @@
 // in the arms' pose streams:
 //   - a still window is a run of an arm's measured_cp readings none farther than
 //     timing.still_position_m nor turned more than timing.still_rotation_rad from the run's mean,
-//     of at least timing.still_min_samples readings covering timing.still_window_s: the same
-//     thresholds as `record`'s still window (rig/ros/record_config.h);
+//     of at least timing.still_min_samples readings covering timing.still_window_s from the
+//     reading before the run (where the tip was last seen elsewhere) to the run's last: the same
+//     thresholds as `record`'s still window (rig/ros/record_config.h), whose window starts when it
+//     asks, which may be in a stall of the publisher just after the tip arrived;
 //   - the procedure's order: PSM1's touches (dots 1..n, then the point above), then PSM2's, then
 //     the ECM's (its adapter), then the ECM's m + 1 capture poses (capture 0 the calibration
 //     pose). Each arm's windows are taken after the previous arm's last touch; the window in which

@@ -175,6 +175,32 @@ TEST_F(ImportBagTest, ADwellShorterThanTheStillWindowIsNone) {
   EXPECT_EQ(windows.size(), 2u);  // the rest and the parked rest
 }
 
+// A publisher that stalls just after the tip arrived (sim-node renders a frame in its publishing
+// loop; the CI run where an import missed a touch had 63 ms of no reading there): `record` started
+// its window when it asked, inside the stall, and ended it 0.5 s later at a reading, so its window
+// holds readings over less than 0.5 s. The import credits the stall, the time since the tip was
+// last seen elsewhere; a stall at a dwell's end it does not (record's window ended at a reading).
+TEST_F(ImportBagTest, AStallOfThePublisherAsTheTipArrivesIsCreditedNotOneAsItLeaves) {
+  Build();
+  config_.timing.still_window_s = 0.55;  // the touches dwell 0.6 s
+  std::vector<bag::StampedPose> poses = bag_.recording.poses.at("/PSM1/local/measured_cp");
+  const Dwell& third = dwells_["PSM1"][3];
+  auto stall = [&](double from_s, double to_s) {
+    std::vector<bag::StampedPose> kept;
+    for (const bag::StampedPose& p : poses) {
+      if (p.stamp_s - 1000 < from_s || p.stamp_s - 1000 >= to_s) kept.push_back(p);
+    }
+    return kept;
+  };
+  // 90 ms with no reading from the tip's arrival: the readings span 0.51 s, the dwell 0.6 s.
+  const auto arrival = FindStillWindows(stall(third.from_s, third.from_s + 0.09), config_.timing);
+  ASSERT_EQ(arrival.size(), 11u);
+  EXPECT_NEAR(arrival[3].start_s - 1000, third.from_s + 0.09, kArmPeriodS + 1e-9);
+  // The same stall before the tip leaves: the readings the tip was seen at span 0.51 s.
+  const auto departure = FindStillWindows(stall(third.to_s - 0.09, third.to_s), config_.timing);
+  EXPECT_EQ(departure.size(), 10u);
+}
+
 TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTheStillWindow) {
   Build();
   std::vector<std::string> log;
