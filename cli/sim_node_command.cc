@@ -53,7 +53,8 @@ void AddSimNodeCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_option(
       "--truth-out", options->truth_out,
-      "write the cell's truth here (truth.yaml format; X_WC at the configured calibration pose)");
+      "write the cell's truth here (truth.yaml format): at start with X_WC at the configured "
+      "calibration pose, again when the ECM first arrives there with X_WC where it truly stopped");
   command
       ->add_option("--cp-type", options->cp_type,
                    "measured_cp as PoseStamped (dVRK >= 2.2) or TransformStamped")
@@ -79,12 +80,6 @@ void AddSimNodeCommand(CLI::App& app) {
                                    dataset::TruthYamlText(scenarios::TruthOf(
                                        simulator, config.procedure.ecm_calibration_jp)));
       std::cout << "wrote the truth to " << options->truth_out << std::endl;
-      if (config.noise.hysteresis_reach_mm > 0 || config.noise.servo_repeatability_mm > 0) {
-        std::cerr << "sim-node: warning: the truth's X_WC is the camera at the configured "
-                     "calibration pose; with hysteresis_reach_mm or servo_repeatability_mm above 0 "
-                     "the ECM truly stops off that pose by the path it took, so X_WC's truth is "
-                     "off by that much (zero them in --config for an exact truth)\n";
-      }
     }
     std::signal(SIGINT, OnSignal);
     std::signal(SIGTERM, OnSignal);
@@ -94,6 +89,17 @@ void AddSimNodeCommand(CLI::App& app) {
     node_options.camera_rate_hz = options->camera_rate_hz;
     node_options.cp_type = options->cp_type;
     node_options.stop_after_s = options->stop_after_s;
+    if (!options->truth_out.empty()) {
+      // Under backlash or servo error the ECM stops off the calibration pose by the path it took:
+      // capture 0's camera is where it truly stopped, so the truth is written again from there.
+      node_options.on_ecm_at_calibration_pose = [&simulator, options](const Eigen::VectorXd& q) {
+        dataset::WriteFileAtomically(options->truth_out,
+                                     dataset::TruthYamlText(scenarios::TruthOf(simulator, q)));
+        std::cout << "the ECM arrived at the calibration pose: wrote the truth again, X_WC at its "
+                     "true joints there (the first capture's camera)"
+                  << std::endl;
+      };
+    }
     try {
       scenarios::RunSimNode(simulator, node_options, g_stop, std::cout);
     } catch (...) {

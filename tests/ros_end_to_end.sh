@@ -59,6 +59,19 @@ if [ "$mode" = calibrates ]; then
   t2=$(date +%s.%N)
   "$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
   "$rigidcal" evaluate recorded_calibration.yaml --truth node_truth/truth.yaml --json recorded_evaluation.json
+  # The node wrote its truth again when the ECM arrived at the calibration pose, from its true
+  # joints there; in this cell (no servoed backlash or repeatability) those are the goal, so its
+  # X_WC is the in-process truth's (the camera at capture 0) to rounding.
+  grep -q "arrived at the calibration pose: wrote the truth again" "sim-node-1.log" \
+    || { echo "sim-node did not write the truth at the calibration pose"; cat sim-node-1.log; exit 1; }
+  python3 - <<'EOF_PY'
+import sys, yaml
+a = yaml.safe_load(open("inproc/truth.yaml"))["camera"]["X_WC"]["matrix"]
+b = yaml.safe_load(open("node_truth/truth.yaml"))["camera"]["X_WC"]["matrix"]
+d = max(abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb))
+print(f"truth X_WC: sim-node's against the in-process one, largest element difference {d:.3g}")
+sys.exit(0 if d < 1e-12 else 1)
+EOF_PY
   grep -q "generator: \"rigidcal record\"\|generator: rigidcal record" recorded/dataset.yaml \
     || { echo "provenance lacks the generator"; exit 1; }
   grep -q "^ecm_endoscope: straight" recorded/dataset.yaml || { echo "the endoscope type is not recorded"; exit 1; }

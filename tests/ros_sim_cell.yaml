@@ -3,8 +3,7 @@
 # motions' backlash and repeatability at zero. With them, where the ECM truly stops depends on the
 # path it took there, and record over ROS steps the ECM in many small moves where the in-process
 # simulator makes one, so the two would differ by the physics (about 1 mm at the camera), not by the
-# transport that the test checks; and sim-node's --truth-out gives the camera at the configured
-# pose, not where the ECM truly stopped.
+# transport that the test checks.
 noise:
   hysteresis_touch_mm: 0
   hysteresis_reach_mm: 0

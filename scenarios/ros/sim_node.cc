@@ -47,13 +47,16 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
   // A command is executed in the simulator at once (its kinematic model has no dynamics): the
   // stepped, speed-limited commands of the backend make the motion.
   int executed = 0, refused = 0;
+  bool at_calibration_pose = false;  // on_ecm_at_calibration_pose was called
   auto execute = [&](const std::string& arm, auto&& move, const std::string& what) {
     try {
       move();
       ++executed;
+      return true;
     } catch (const std::exception& e) {
       ++refused;
       log << "sim-node: " << arm << " " << what << " refused: " << e.what() << std::endl;
+      return false;
     }
   };
   for (std::string_view name_view : kArmNames) {
@@ -75,8 +78,15 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         "/" + name + "/operating_state", 1, /*latch=*/true);
     topics.move_jp = node.subscribe<sensor_msgs::JointState>(
         "/" + name + "/move_jp", 100, [&, name](const sensor_msgs::JointState::ConstPtr& msg) {
-          execute(
-              name, [&] { simulator.arm(name).move_jp(JointPositionsFromMsg(*msg)); }, "move_jp");
+          const Eigen::VectorXd goal = JointPositionsFromMsg(*msg);
+          const bool moved = execute(
+              name, [&] { simulator.arm(name).move_jp(goal); }, "move_jp");
+          const Eigen::VectorXd& q_calibration = simulator.config().procedure.ecm_calibration_jp;
+          if (moved && name == kEcm && !at_calibration_pose && options.on_ecm_at_calibration_pose &&
+              goal.size() == q_calibration.size() && goal == q_calibration) {
+            at_calibration_pose = true;
+            options.on_ecm_at_calibration_pose(simulator.true_joints(name));
+          }
         });
     topics.move_cp_pose = node.subscribe<geometry_msgs::PoseStamped>(
         "/" + name + "/move_cp", 100, [&, name](const geometry_msgs::PoseStamped::ConstPtr& msg) {

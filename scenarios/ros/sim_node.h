@@ -22,8 +22,10 @@
 //                            ("remove"), for the session of `rigidcal record`.
 // Every message is stamped with the ROS time at which its state was read or rendered.
 
+#include <Eigen/Core>
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -39,6 +41,11 @@ struct SimNodeOptions {
   std::string operator_prefix = "/rigidcal_sim";
   /// Stops the node after this many seconds of running (0: until interrupted); for tests.
   double stop_after_s = 0;
+  /// Called once, when a move_jp first brings the ECM to the cell's calibration pose
+  /// (procedure.ecm_calibration_jp, the goal exactly: a stepped command ends on it), with the
+  /// ECM's true joints there. Under backlash or servo error they are off the goal by the path the
+  /// ECM took; the camera pose of capture 0 is the camera at these joints.
+  std::function<void(const Eigen::VectorXd& q_ecm_true)> on_ecm_at_calibration_pose;
 };
 
 /// Runs the node until `stop` is set (or stop_after_s). ros::init must have been called. Logs to
