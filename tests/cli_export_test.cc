@@ -12,27 +12,17 @@
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "scenarios/test/dvrk_loader_rules.h"
+#include "tests/run_rigidcal.h"
 
 namespace rigidcal {
 namespace {
 
 namespace fs = std::filesystem;
 using scenarios::testing::LoadedArm;
+using testing::ProgramRun;
+using testing::RunRigidcal;
 
 const fs::path kData = "scenarios/test/data";
-
-struct ProgramRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-ProgramRun RunRigidcal(const std::string& arguments) {
-  const fs::path log = testing::TestTempPath("rigidcal_export.log");
-  const std::string command =
-      std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
-}
 
 // Each test calibrates the example dataset into a folder of its own (ctest runs the tests of one
 // suite as separate processes, in parallel).

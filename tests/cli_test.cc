@@ -10,24 +10,14 @@
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "scenarios/synthetic_cell.h"
+#include "tests/run_rigidcal.h"
 
 namespace rigidcal {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ProgramRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-ProgramRun RunRigidcal(const std::string& arguments) {
-  const fs::path log = testing::TestTempPath("rigidcal.log");
-  const std::string command =
-      std::string(RIGIDCAL_BINARY) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
-}
+using testing::ProgramRun;
+using testing::RunRigidcal;
 
 class CliTest : public ::testing::Test {
  protected:

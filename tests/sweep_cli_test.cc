@@ -19,24 +19,14 @@
 #include "dataset/files.h"
 #include "sweep/run.h"
 #include "sweep/sweep_config.h"
+#include "tests/run_rigidcal.h"
 
 namespace rigidcal {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct ProgramRun {
-  int exit_code;
-  std::string output;
-};
-
-ProgramRun RunRigidcal(const std::string& arguments, const std::string& environment = "") {
-  const fs::path log = testing::TestTempPath("rigidcal.log");
-  const std::string command = environment + " " + std::string(RIGIDCAL_BINARY) + " " + arguments +
-                              " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), dataset::ReadTextFile(log)};
-}
+using testing::ProgramRun;
+using testing::RunRigidcal;
 
 // examples/sweeps/slurm_array.sh as a Slurm task runs it: bash, the array variables
 // (`assignments`), RIGIDCAL (`rigidcal`, an assignment or empty), and the variables named in `unset`
