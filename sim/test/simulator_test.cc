@@ -23,6 +23,26 @@ SimulationConfig ExactConfig() {
   return config;
 }
 
+// The board's marker as OpenCV's ArUco detector finds it in a rendered image (directly, not through
+// vision/, so the simulator is checked against the detector itself): each marker's id and its
+// sub-pixel corners, and the grey image it searched.
+struct DetectedMarkers {
+  std::vector<int> ids;
+  std::vector<std::vector<cv::Point2f>> corners;
+  cv::Mat gray;
+};
+
+DetectedMarkers DetectWithOpenCv(std::vector<uint8_t>& rgb8, const CameraIntrinsics& camera) {
+  cv::Mat rgb(camera.height, camera.width, CV_8UC3, rgb8.data());
+  DetectedMarkers found;
+  cv::cvtColor(rgb, found.gray, cv::COLOR_RGB2GRAY);
+  cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  cv::aruco::detectMarkers(found.gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
+                           found.corners, found.ids, parameters);
+  return found;
+}
+
 // One exact rendering of the calibration pose, shared by the image tests (rendering is the slow
 // part).
 class CalibrationView : public testing::MujocoTest {
@@ -85,15 +105,7 @@ TEST_F(CalibrationView, BoardDepthMatchesTheAnalyticDepthFromTheTrueCameraPose) 
 TEST_F(CalibrationView, MarkerCornersAndDotsProjectWhereOpenCvDetectsThem) {
   const CameraIntrinsics camera = simulator_->intrinsics();
   const Eigen::Isometry3d X_CW = simulator_->true_X_WC().inverse();
-  cv::Mat rgb(camera.height, camera.width, CV_8UC3, frame_->rgb.data());
-  cv::Mat gray;
-  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-  cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
-  std::vector<int> ids;
-  std::vector<std::vector<cv::Point2f>> corners;
-  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
-                           corners, ids, parameters);
+  const auto [ids, corners, gray] = DetectWithOpenCv(frame_->rgb, camera);
   ASSERT_EQ(ids.size(), 1u)
       << "the marker is seen, once, and decodes (so the texture is not mirrored)";
   EXPECT_EQ(ids[0], 0);
@@ -474,15 +486,7 @@ TEST_F(SimulatorTest, ThePrintScaleDrawsTheMarkerAtItsTrueSize) {
   RenderedFrame frame = simulator.RenderExact();
   const CameraIntrinsics camera = simulator.intrinsics();
   const Eigen::Isometry3d X_CW = simulator.true_X_WC().inverse();
-  cv::Mat rgb(camera.height, camera.width, CV_8UC3, frame.rgb.data());
-  cv::Mat gray;
-  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
-  cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
-  std::vector<int> ids;
-  std::vector<std::vector<cv::Point2f>> corners;
-  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50),
-                           corners, ids, parameters);
+  const auto [ids, corners, gray] = DetectWithOpenCv(frame.rgb, camera);
   ASSERT_EQ(ids.size(), 1u);
   for (const double size_m :
        {simulator.cell().true_board().marker_size_m, simulator.config().cell.board.marker_size_m}) {
