@@ -22,6 +22,12 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYP
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DRIGIDCAL_SANITIZE=address,undefined \
   -DRIGIDCAL_FUZZ=ON -DRIGIDCAL_BUILD_TESTS=OFF -DRIGIDCAL_WITH_ROS=OFF "${launcher[@]}" > /dev/null
 cmake --build build-fuzz -j"$(nproc)" --target rigidcal_fuzzers
+# Each fuzzer copies the example dataset into a folder of its own under TMPDIR
+# (rigidcal-fuzz-PID): here a temporary folder of this run, removed when the step ends, whether it
+# passes, fails or is interrupted.
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/rigidcal-fuzz-step.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+export TMPDIR=$scratch
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Each target and its seeds: the files of the repository that are that kind of input.
