@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <sstream>
 
+#include "calib/error_theory.h"
 #include "calib/frames.h"
 #include "calib/version.h"
 #include "dataset/files.h"
@@ -16,6 +18,7 @@
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
 #include "vision/charuco_detection.h"
+#include "vision/depth_alignment.h"
 #include "vision/images.h"
 
 namespace rigidcal::scenarios {
@@ -102,9 +105,25 @@ DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator)
   return header;
 }
 
-// The truth, and the camera's predictable error (scenarios/evaluate.h): aligned on the depth plane,
-// the marker centre moves along its ray by the depth scale bias times the ray's length; the depth
-// image's white noise averages out over the tens of thousands of board points (under 0.02 mm).
+// The camera unit's error levels in the theory's units (calib/error_theory.h).
+CameraErrorLevels CameraErrorLevelsOf(const NoiseConfig& noise) {
+  CameraErrorLevels levels;
+  levels.depth_scale_bias = noise.depth_scale_bias;
+  levels.depth_drift_m = noise.depth_drift_mm * 1e-3;
+  levels.depth_ripple_m = noise.depth_ripple_mm * 1e-3;
+  levels.depth_ripple_length_px = noise.depth_ripple_length_px;
+  levels.extrinsic_m = noise.color_depth_extrinsic_mm * 1e-3;
+  levels.extrinsic_rad = noise.color_depth_extrinsic_deg * std::numbers::pi / 180;
+  levels.focal_px = noise.intrinsics_focal_px;
+  levels.principal_px = noise.intrinsics_principal_px;
+  levels.k1 = noise.intrinsics_k1;
+  return levels;
+}
+
+// The truth, and the camera's predictable error (scenarios/evaluate.h): that of the paper's
+// depth-plane registration from the depth scale bias and the camera unit's systematic errors at
+// the capture's true pose (calib/error_theory.h derives each term); the depth image's white noise
+// averages out over the tens of thousands of board points (under 0.02 mm).
 // `true_ecm_jp_at_captures`: the ECM's true joints at each capture of the procedure, capture 0
 // first (the servo leaves them off the commanded ecm_calibration_jp by the backlash and the
 // repeatability, sim/simulator.h).
@@ -115,10 +134,14 @@ void AddTruth(const Simulator& simulator,
   dataset->truth =
       TruthOf(simulator, true_ecm_jp_at_captures.empty() ? config.procedure.ecm_calibration_jp
                                                          : true_ecm_jp_at_captures.front());
-  const double range_m = (dataset->truth->X_WC->inverse().translation()).norm();
   dataset->provenance.emplace_back(
       "predicted.camera_depth_plane_m",
-      dataset::FormatNumber(std::abs(config.noise.depth_scale_bias) * range_m));
+      dataset::FormatNumber(
+          PredictedDepthPlaneCameraError(
+              config.cell.board, simulator.intrinsics(), dataset->truth->X_WC->inverse(),
+              config.cell.board.dot_radius_m + vision::AlignmentOptions{}.region_margin_m,
+              CameraErrorLevelsOf(config.noise))
+              .rms_m));
 }
 
 // The simulator's rig for the fast mode: the same arms, and a camera that renders nothing. A

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <random>
+#include <vector>
 
+#include "calib/error_theory.h"
 #include "sim/analytic_sensor.h"
 #include "sim/renderer.h"
 #include "sim/true_cell.h"
@@ -311,8 +315,136 @@ TEST_F(AnalyticCameraErrorTest, IntrinsicsErrorMovesTheCornersAgainstTheNominalP
       1e-4);
 }
 
+// The error theory of the depth-plane registration (calib/error_theory.h,
+// PredictedDepthPlaneCameraError) against the fast mode's sensor model, source by source: over
+// many drawn units (and drifts), the mean over the board points of the squared error of the
+// aligned marker pose must be the term the theory predicts. The model's own error without any
+// camera error (the corner error's in-plane turn) is measured on the same draws and added.
+class CameraErrorTheoryTest : public AnalyticCameraErrorTest {
+ protected:
+  static constexpr int kDraws = 2000;
+  struct Measured {
+    double mean_m2 = 0, standard_error_m2 = 0;
+  };
+  // The mean-square board-point error over kDraws units drawn at `noise`'s camera knobs.
+  Measured Measure(const NoiseConfig& noise, const Eigen::Isometry3d& X_CM, std::uint64_t seed,
+                   int draws = kDraws) {
+    std::mt19937_64 unit_rng(seed), drift_rng(seed + 1), sensor_rng(seed + 2);
+    AnalyticSensorModel model = AnalyticSensorModelOf(config_);
+    model.depth_scale_bias = noise.depth_scale_bias;
+    Eigen::Matrix3Xd q(3, config_.cell.board.dot_count() + 1);
+    q << Eigen::Vector3d::Zero(), config_.cell.board.DotsInBoard();
+    std::vector<double> squares;
+    for (int k = 0; k < draws; ++k) {
+      model.camera_error = DrawCameraUnitError(noise, model.camera, unit_rng);
+      const double drift_m = DrawDepthDrift(noise.depth_drift_mm * 1e-3, drift_rng);
+      const AnalyticMarkerObservation o = ObserveMarker(model, X_CM, sensor_rng, drift_m);
+      EXPECT_TRUE(o.depth_plane.usable) << o.depth_plane.reason;
+      squares.push_back((o.depth_plane.X_CM * q - X_CM * q).colwise().squaredNorm().mean());
+    }
+    Measured m;
+    for (double s : squares) m.mean_m2 += s / draws;
+    double var = 0;
+    for (double s : squares) var += (s - m.mean_m2) * (s - m.mean_m2) / (draws - 1);
+    m.standard_error_m2 = std::sqrt(var / draws);
+    return m;
+  }
+  CameraPlaneErrorPrediction Predict(const NoiseConfig& noise, const Eigen::Isometry3d& X_CM) {
+    CameraErrorLevels levels;
+    levels.depth_scale_bias = noise.depth_scale_bias;
+    levels.depth_drift_m = noise.depth_drift_mm * 1e-3;
+    levels.depth_ripple_m = noise.depth_ripple_mm * 1e-3;
+    levels.depth_ripple_length_px = noise.depth_ripple_length_px;
+    levels.extrinsic_m = noise.color_depth_extrinsic_mm * 1e-3;
+    levels.extrinsic_rad = noise.color_depth_extrinsic_deg * std::numbers::pi / 180;
+    levels.focal_px = noise.intrinsics_focal_px;
+    levels.principal_px = noise.intrinsics_principal_px;
+    levels.k1 = noise.intrinsics_k1;
+    const AnalyticSensorModel model = AnalyticSensorModelOf(config_);
+    return PredictedDepthPlaneCameraError(config_.cell.board, model.camera, X_CM,
+                                          model.region_radius_m, levels);
+  }
+  // Off the optical axis (about 12 and 8 degrees), where the focal length and k1 move the centre.
+  Eigen::Isometry3d OffAxis() const {
+    Eigen::Isometry3d X = X_CM_;
+    X.translation() = Eigen::Vector3d(0.08, -0.05, 0.37);
+    return X;
+  }
+};
+
+TEST_F(CameraErrorTheoryTest, EachSourcesTermMatchesTheSensorModelOverManyUnits) {
+  // Each knob alone at its default level (the untared bias, for a term well clear of the floor;
+  // k1 at 0.05, the D435's worst, to be clear of it too), on the axis and off it. The bound: 4
+  // standard errors of the measured mean over the draws (about 3 % of it at 2000 draws, so 12 %
+  // in mean square, 6 % in RMS: a term wrong by a factor, or a source the model carries
+  // differently, fails), and for the intrinsics 10 % of the term more: their colour-pose turn
+  // comes from a weak-perspective model of the pose solver (calib/error_theory.h), first order in
+  // the marker's angular size (0.08 rad); measured when written, the on-axis focal term is 11 %
+  // over (4.2 standard errors: the theory errs on the cautious side), every other term within
+  // 2 standard errors.
+  struct Case {
+    const char* knob;
+    double level;
+    double CameraPlaneErrorPrediction::*term;
+  };
+  const Case cases[] = {
+      {"depth_scale_bias", -0.0193, &CameraPlaneErrorPrediction::bias_m2},
+      {"depth_drift_mm", 0.3, &CameraPlaneErrorPrediction::drift_m2},
+      {"depth_ripple_mm", 0.5, &CameraPlaneErrorPrediction::ripple_m2},
+      {"color_depth_extrinsic_mm", 0.5, &CameraPlaneErrorPrediction::extrinsic_m2},
+      {"color_depth_extrinsic_deg", 0.1, &CameraPlaneErrorPrediction::extrinsic_m2},
+      {"intrinsics_focal_px", 5, &CameraPlaneErrorPrediction::intrinsics_m2},
+      {"intrinsics_principal_px", 3, &CameraPlaneErrorPrediction::intrinsics_m2},
+      {"intrinsics_k1", 0.05, &CameraPlaneErrorPrediction::intrinsics_m2},
+  };
+  for (const Eigen::Isometry3d& X_CM : {X_CM_, OffAxis()}) {
+    // The model's own error with no camera error (the corner error's in-plane turn and the white
+    // depth noise's fit, about 0.06 mm RMS), on the same sensor draws: it adds to each term.
+    const Measured floor = Measure(NoiseConfig::Zero(), X_CM, 40);
+    for (const Case& c : cases) {
+      NoiseConfig noise = NoiseConfig::Zero();
+      noise.*FindNoiseKnob(c.knob)->member = c.level;
+      const Measured measured = Measure(noise, X_CM, 40);
+      const double predicted_m2 = Predict(noise, X_CM).*c.term + floor.mean_m2;
+      std::printf("%-26s at %5.3f %5.3f: measured %.5f +- %.5f mm^2, predicted %.5f mm^2\n", c.knob,
+                  X_CM.translation().x(), X_CM.translation().y(), measured.mean_m2 * 1e6,
+                  measured.standard_error_m2 * 1e6, predicted_m2 * 1e6);
+      const bool intrinsics = c.term == &CameraPlaneErrorPrediction::intrinsics_m2;
+      const double model_allowance_m2 = intrinsics ? 0.1 * (predicted_m2 - floor.mean_m2) : 0.0;
+      EXPECT_NEAR(measured.mean_m2, predicted_m2,
+                  4 * measured.standard_error_m2 + model_allowance_m2)
+          << c.knob << " at " << X_CM.translation().transpose();
+    }
+  }
+}
+
+TEST_F(CameraErrorTheoryTest, EverySourceAtOnceAddsAsTheTheorySays) {
+  // The default cell's camera knobs together (and its tared bias): the terms add (independent
+  // draws, and the bias a fixed offset whose cross terms with them average out). Measured when
+  // written: 4.49 mm^2 against 4.46 predicted (1.4 standard errors). Over groups of 8 units (as
+  // AccuracyRegressionTest's 8 seeds), the mean of e^2 / p^2 fell between 0.29 and 2.32 in 5000
+  // groups (40 000 units; 1 % and 99 % quantiles 0.46 and 1.80): the principal point's two
+  // components dominate, so a mean over 8 units has about 16 degrees of freedom.
+  NoiseConfig noise = NoiseConfig::Zero();
+  const NoiseConfig defaults = DefaultSimulationConfig().noise;
+  for (const char* knob :
+       {"depth_scale_bias", "depth_ripple_mm", "depth_ripple_length_px", "depth_drift_mm",
+        "color_depth_extrinsic_mm", "color_depth_extrinsic_deg", "intrinsics_focal_px",
+        "intrinsics_principal_px", "intrinsics_k1"})
+    noise.*FindNoiseKnob(knob)->member = defaults.*FindNoiseKnob(knob)->member;
+  const Measured floor = Measure(NoiseConfig::Zero(), OffAxis(), 50);
+  const Measured measured = Measure(noise, OffAxis(), 50);
+  const double predicted_m2 = std::pow(Predict(noise, OffAxis()).rms_m, 2) + floor.mean_m2;
+  EXPECT_NEAR(measured.mean_m2, predicted_m2, 4 * measured.standard_error_m2);
+}
+
 TEST(CameraErrorTrueCellTest, TheUnitIsTheSeedsAndDrawsNoOtherStream) {
+  // A cell without camera unit errors, then with two of them.
   SimulationConfig config = DefaultSimulationConfig();
+  for (const char* knob : {"depth_ripple_mm", "depth_drift_mm", "color_depth_extrinsic_mm",
+                           "color_depth_extrinsic_deg", "intrinsics_focal_px",
+                           "intrinsics_principal_px", "intrinsics_k1"})
+    config.noise.*FindNoiseKnob(knob)->member = 0;
   const TrueCell plain(config, 3);
   config.noise.color_depth_extrinsic_mm = 1;
   config.noise.intrinsics_k1 = 0.05;
