@@ -97,33 +97,31 @@ noise:
   grazing_margin_deg: 5           # invalid where the incidence angle exceeds 90 - 5 deg (modelling choice)
   depth_edge_jump_mm: 10          # invalid where a 4-neighbour's depth jumps by more (modelling choice)
   color_noise_sigma: 2            # colour noise, 8-bit levels, 1 sigma per channel (modelling choice)
-  # The camera's systematic errors (sim/camera_error.h). 0 here for now: the accuracy tests' error
-  # theory (scenarios/evaluate.h's predictions) does not model them yet. Each comment gives a
-  # typical unit's level and where it is from; models/camera_unit_errors.yaml is this cell with
-  # them at those levels (the canonical budget's cell), and examples/sweeps/ sweeps each from 0 to
-  # a worst case.
-  depth_ripple_mm: 0              # correlated depth error field (low-frequency ripple), RMS in mm,
+  # The camera's systematic errors (sim/camera_error.h), each at the level of a typical unit given
+  # in its comment (examples/sweeps/ sweeps each from 0 to a worst case). The accuracy tests' error
+  # theory predicts what they do to the paper's camera registration (calib/error_theory.h).
+  depth_ripple_mm: 0.5            # correlated depth error field (low-frequency ripple), RMS in mm,
                                   # fixed per unit (a stereo pair's calibration residual does not
                                   # change between captures), drawn from the seed (facts.md: real
                                   # depth noise is spatially correlated; no figure published: a
                                   # stated assumption of 0.5 mm at 0.37 m, about twice the white RMS)
   depth_ripple_length_px: 200     # its correlation length, colour pixels (Gaussian covariance
                                   # exp(-r^2 / 2 L^2); assumption: a few ripples across the image)
-  depth_edge_window_px: 0         # stereo matching window width, colour pixels: a pixel within half
+  depth_edge_window_px: 10        # stereo matching window width, colour pixels: a pixel within half
                                   # of it from a nearer depth step takes the nearer depth (foreground
                                   # fattening; facts.md: the window spans about 4 mm at 0.37 m, 10 px
                                   # at 920 px); 0 = off. depth_edge_jump_mm's invalidation follows it
-  depth_drift_mm: 0               # depth offset drawn per capture, 1 sigma, mm (assumption: thermal
+  depth_drift_mm: 0.3             # depth offset drawn per capture, 1 sigma, mm (assumption: thermal
                                   # drift of an uncooled unit between captures, about 0.3 mm)
-  color_depth_extrinsic_mm: 0     # the factory depth-to-colour extrinsic's translation error, 1 sigma
+  color_depth_extrinsic_mm: 0.5   # the factory depth-to-colour extrinsic's translation error, 1 sigma
                                   # per axis, mm, fixed per unit (facts.md: it has its own factory
                                   # error; no figure published: assumption 0.5 mm)
-  color_depth_extrinsic_deg: 0    # its rotation error, 1 sigma per axis, degrees (assumption 0.1)
-  intrinsics_focal_px: 0          # the true colour camera's fx, fy off camera.yaml's, 1 sigma each,
+  color_depth_extrinsic_deg: 0.1  # its rotation error, 1 sigma per axis, degrees (assumption 0.1)
+  intrinsics_focal_px: 5          # the true colour camera's fx, fy off camera.yaml's, 1 sigma each,
                                   # px, fixed per unit (assumption: a factory or checkerboard
                                   # calibration to about 0.5 % of 920 px, 5 px)
-  intrinsics_principal_px: 0      # its cx, cy off camera.yaml's, 1 sigma each, px (assumption 3 px)
-  intrinsics_k1: 0                # its radial distortion k1 (camera.yaml gives none), 1 sigma
+  intrinsics_principal_px: 3      # its cx, cy off camera.yaml's, 1 sigma each, px (assumption 3 px)
+  intrinsics_k1: 0.02             # its radial distortion k1 (camera.yaml gives none), 1 sigma
                                   # (assumption: a D435's colour lens, |k1| up to about 0.05)
 
 procedure:

@@ -6,8 +6,8 @@
 #                         paired differences); its per-trial CSVs (40 MB) are not kept
 #   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
-#   results/budget/       rigidcal budget --seeds 20 on models/camera_unit_errors.yaml (every error
-#                         source on: which one limits each method, fast
+#   results/budget/       rigidcal budget --seeds 20 on models/cell.yaml (every error source on
+#                         at its default: which one limits each method, fast
 #                         mode; budget/README.md); `--only-budget` runs only it
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
 # the configuration in each result's meta data regenerate it byte for byte.
@@ -51,7 +51,7 @@ if [ $sweeps = yes ]; then
 fi
 if [ $budget = yes ]; then
   rm -rf results/budget
-  "$rigidcal" budget --config models/camera_unit_errors.yaml --seeds 20 --threads 2 --out results/budget
+  "$rigidcal" budget --config models/cell.yaml --seeds 20 --threads 2 --out results/budget
   # Every trial's rows compressed; `gunzip -k` it to read them.
   gzip -9 -n -f results/budget/trials.csv
   sed -i 's/^trials.csv$/trials.csv.gz/' results/budget/.rigidcal-output

@@ -105,16 +105,18 @@ struct NoiseConfig {
   double depth_edge_jump_mm = 10;  ///< Invalid where a 4-neighbour's depth jumps by more; 0 = off.
   double color_noise_sigma = 2;    ///< Colour noise, 8-bit levels, 1 sigma per channel.
   // The camera's systematic errors (sim/camera_error.h; facts.md, "RealSense D435", or a stated
-  // assumption). Zero by default: models/cell.yaml gives a real unit's level for each.
-  double depth_ripple_mm = 0;            ///< Correlated depth error field, RMS, fixed per unit.
-  double depth_ripple_length_px = 200;   ///< Its correlation length (Gaussian), colour pixels.
-  double depth_edge_window_px = 0;       ///< Stereo window: foreground fattening; 0 = off.
-  double depth_drift_mm = 0;             ///< Depth offset drawn per capture, 1 sigma.
-  double color_depth_extrinsic_mm = 0;   ///< Factory depth-to-colour translation error, per axis.
-  double color_depth_extrinsic_deg = 0;  ///< Its rotation error, 1 sigma per axis.
-  double intrinsics_focal_px = 0;        ///< True fx, fy off camera.yaml's, 1 sigma each.
-  double intrinsics_principal_px = 0;    ///< True cx, cy off camera.yaml's, 1 sigma each.
-  double intrinsics_k1 = 0;              ///< True radial k1 (camera.yaml has none), 1 sigma.
+  // assumption), at a typical unit's level, as models/cell.yaml gives them with their sources
+  // (calib/error_theory.h's PredictedDepthPlaneCameraError predicts what they do to the paper's
+  // camera registration).
+  double depth_ripple_mm = 0.5;            ///< Correlated depth error field, RMS, fixed per unit.
+  double depth_ripple_length_px = 200;     ///< Its correlation length (Gaussian), colour pixels.
+  double depth_edge_window_px = 10;        ///< Stereo window: foreground fattening; 0 = off.
+  double depth_drift_mm = 0.3;             ///< Depth offset drawn per capture, 1 sigma.
+  double color_depth_extrinsic_mm = 0.5;   ///< Factory depth-to-colour translation error, per axis.
+  double color_depth_extrinsic_deg = 0.1;  ///< Its rotation error, 1 sigma per axis.
+  double intrinsics_focal_px = 5;          ///< True fx, fy off camera.yaml's, 1 sigma each.
+  double intrinsics_principal_px = 3;      ///< True cx, cy off camera.yaml's, 1 sigma each.
+  double intrinsics_k1 = 0.02;             ///< True radial k1 (camera.yaml has none), 1 sigma.
 
   /// Every knob at zero: exact data.
   static NoiseConfig Zero();

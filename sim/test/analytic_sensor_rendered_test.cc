@@ -82,8 +82,13 @@ TEST_F(AnalyticSensorRenderedTest, RenderedCornerErrorMatchesTheModelsTerms) {
   // sim/tools/corner_error.cc on 1260 corners) against a fresh rendering of 4 seeds x the
   // procedure's 5 ECM poses (80 corners), colour noise off: a guard that the renderer and OpenCV
   // still make the error the constants describe.
+  // The constants describe the detector on the renderer's pinhole image, against the nominal
+  // projection: the true camera's intrinsics errors (which move every true pixel and resample the
+  // image, sim/camera_error.h) are 0 here, as when they were measured.
   SimulationConfig config = DefaultSimulationConfig();
   config.noise.color_noise_sigma = 0;
+  config.noise.intrinsics_focal_px = config.noise.intrinsics_principal_px =
+      config.noise.intrinsics_k1 = 0;
   const AnalyticSensorModel model = AnalyticSensorModelOf(config);
   std::vector<double> inward, tangential_residual, sin4;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {

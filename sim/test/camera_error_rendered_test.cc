@@ -60,8 +60,11 @@ class CameraErrorRenderedTest : public testing::MujocoTest {
 };
 
 TEST_F(CameraErrorRenderedTest, AtZeroTheKnobsChangeNothing) {
-  // The correlation length is a parameter: with the ripple at 0 it changes no byte.
-  NoiseConfig a = DefaultSimulationConfig().noise, b = a;
+  // The correlation length is a parameter: with the ripple at 0 it changes no byte (the default
+  // cell's other knobs as they are).
+  NoiseConfig a = DefaultSimulationConfig().noise;
+  a.depth_ripple_mm = 0;
+  NoiseConfig b = a;
   b.depth_ripple_length_px = 37;
   const Shot first = Capture(a, 4), second = Capture(b, 4);
   EXPECT_EQ(first.frame.rgb, second.frame.rgb);
