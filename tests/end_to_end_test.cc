@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "calib/metrics.h"
@@ -183,29 +184,40 @@ TEST_F(AccuracyRegressionTest, ArmRegistrationsStayWithinTheTheorysBounds) {
   }
 }
 
-TEST_F(AccuracyRegressionTest, PapersCameraIsOffByTheDepthBiasAndNoMore) {
-  // The paper's camera registration is off by the depth scale bias times the range (the simulator
-  // states it); everything else (the in-plane rotation from four corners, up to 0.3 degrees, 0.3 mm
-  // at the dots; depth white noise over 60 000 points, under 0.02 mm) adds to those 7 mm in
-  // quadrature, well under 0.1 mm. Each seed within 0.5 mm of the prediction, the mean within
-  // 0.25 mm: a regression of the alignment (a tilt, a wrong ray) moves it by millimetres.
-  double sum = 0, sum_predicted = 0;
+TEST_F(AccuracyRegressionTest, PapersCameraIsOffByItsPredictedError) {
+  // The paper's camera registration is off by what the depth scale bias and the camera unit's
+  // systematic errors (ripple, drift, colour-to-depth extrinsic, intrinsics) predict
+  // (calib/error_theory.h; the simulator states p, the RMS over units at the seed's geometry).
+  // Each seed is one unit's draw, so its error e scatters about p: over 8 seeds the mean of
+  // e^2 / p^2 fell between 0.29 and 2.32 in 5000 groups of 8 units of the fast mode's model
+  // (CameraErrorTheoryTest, which also checks each term; FastModeAgreementTest pairs the two
+  // modes seed by seed). Everything else (the in-plane rotation from four corners, 0.01 mm at the
+  // dots; the depth white noise over 60 000 points, under 0.02 mm) adds to p's 1.5-2 mm well
+  // under 1 % in mean square. A regression of the alignment (a tilt, a wrong ray) moves e by
+  // millimetres; a source no longer applied takes the ratio below the bound.
+  double ratio = 0;
   const auto errors = Errors("camera.X_WC", "rigidcal");
+  ASSERT_EQ(errors.size(), static_cast<size_t>(kSeeds));
   for (const auto& [e, p] : errors) {
     ASSERT_TRUE(std::isfinite(p));
-    EXPECT_NEAR(e, p, 0.5);
-    sum += e;
-    sum_predicted += p;
+    std::cout << "camera error " << e << " mm, predicted RMS " << p << " mm\n";
+    ratio += e * e / (p * p) / static_cast<double>(errors.size());
   }
-  EXPECT_NEAR(sum / errors.size(), sum_predicted / errors.size(), 0.25);
+  EXPECT_GT(ratio, 0.29);
+  EXPECT_LT(ratio, 2.32);
 }
 
 TEST_F(AccuracyRegressionTest, PapersHandEyeStaysWithinItsPredictedBound) {
   // The chain X_KC = inverse(X_WK) inverse(X_CW) adds the ECM registration's and the camera's
   // errors; their predictions in quadrature are an upper estimate (the two may partly cancel).
-  // 1.3 leaves room for the first-order model; a worse chain fails.
+  // Each is an RMS over draws, so the bound is on the mean of e^2 / p^2 over the 8 seeds: the
+  // camera's upper bound above (2.32), which the ECM's share, with more degrees of freedom
+  // (ArmRegistrationsStayWithinTheTheorysBounds: 1.6), only lowers. A worse chain fails.
   for (const char* method : {"rigidcal", "rigidcal_procrustes"}) {
-    for (const auto& [e, p] : Errors("hand_eye.X_KC", method)) EXPECT_LT(e, 1.3 * p) << method;
+    double ratio = 0;
+    const auto errors = Errors("hand_eye.X_KC", method);
+    for (const auto& [e, p] : errors) ratio += e * e / (p * p) / static_cast<double>(errors.size());
+    EXPECT_LT(ratio, 2.32) << method;
   }
 }
 
