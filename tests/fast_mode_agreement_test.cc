@@ -45,6 +45,13 @@ namespace fs = std::filesystem;
 // errors), so their means must agree within the Monte-Carlo spread. Before the model had it, the
 // rendered floors they needed were 0.43 mm (colour range), 7.15 mm (Tsai), 4.0 to 8.6 mm
 // (OpenCV's), 1.40 mm (tsai_depth).
+// And seed by seed, for the paper's camera: the rendered mode remaps each frame onto the true
+// camera's pixel grid when the intrinsics are off (sim/camera_error.h, RemapToTrueCamera: the
+// colour bilinearly resampled, which the corner detector sees as a slight blur, the depth
+// bilinearly in 1/z); the fast mode projects the corners with the true camera and has no
+// resampling. Measured on seeds 300-311 at the default cell: the paired difference at most 0.031
+// mm (sd 0.013) with the intrinsics knobs at 0, 0.049 mm with them at their defaults.
+constexpr double FLOOR_CAMERA_REMAP = 0.02;
 constexpr double FLOOR_CAMERA_RIGIDCAL = 0.008;
 constexpr double FLOOR_HAND_EYE_RIGIDCAL = 0.008;
 constexpr double FLOOR_GRASPING_RING_FINDER = 0.097;
@@ -189,16 +196,19 @@ TEST_F(FastModeAgreementTest, ErrorStatisticsAgreeWithTheRenderedModes) {
     ExpectAgreement("camera.X_WC rigidcal", FLOOR_CAMERA_RIGIDCAL);
     ExpectAgreement("hand_eye.X_KC rigidcal", FLOOR_HAND_EYE_RIGIDCAL);
     ExpectAgreement("hand_eye.X_KC rigidcal_procrustes", FLOOR_HAND_EYE_RIGIDCAL);
-    // Paired, seed by seed: the paper's camera error is the depth bias times the range in both
-    // modes, so they differ by the floor alone (measured -0.001 +- 0.010 mm at default noise);
-    // the bound is the floor and 0.03 mm (3 sd) for the shares of the white depth noise and the
-    // corner residuals, which the analytic model draws independently of the rendered frames.
+    // Paired, seed by seed: the paper's camera error comes from the same depth bias and the same
+    // drawn camera unit in both modes, so they differ by the floors alone; the bound is the
+    // floor, the remap's (FLOOR_CAMERA_REMAP) and 0.03 mm (3 sd, sd measured 0.010 mm without the
+    // unit's errors, 0.013 mm with them but the intrinsics) for the shares of the white depth
+    // noise, the ripple's sampling (the fast mode fits 240 points of the region, the rendered
+    // mode all its pixels) and the corner residuals, which the analytic model draws
+    // independently of the rendered frames.
     for (int k = 0; k < kSeeds; ++k) {
       const std::string key = "camera.X_WC rigidcal";
       if (!rendered_[k].board_points_mm.count(key) || !analytic_[k].board_points_mm.count(key))
         continue;
       EXPECT_NEAR(rendered_[k].board_points_mm.at(key), analytic_[k].board_points_mm.at(key),
-                  FLOOR_CAMERA_RIGIDCAL + 0.03)
+                  FLOOR_CAMERA_RIGIDCAL + FLOOR_CAMERA_REMAP + 0.03)
           << "seed " << kFirstSeed + k;
     }
   }
