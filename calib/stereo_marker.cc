@@ -1,0 +1,187 @@
+#include "calib/stereo_marker.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "calib/camera_registration.h"
+#include "calib/plane_fit.h"
+
+namespace rigidcal {
+
+std::string RectifiedStereo::WhyInvalid() const {
+  if (const std::string why = left.WhyInvalid(); !why.empty()) return "left eye: " + why;
+  for (double k : left.distortion) {
+    if (k != 0) return "left eye: distortion left in a rectified pair";
+  }
+  if (!std::isfinite(right_cx_px)) return "right eye: cx is not finite";
+  if (!(baseline_m > 0) || !std::isfinite(baseline_m)) {
+    std::ostringstream why;
+    why << "baseline " << baseline_m << " m is not finite and > 0";
+    return why.str();
+  }
+  return {};
+}
+
+namespace {
+
+void CheckStereo(const RectifiedStereo& stereo, const char* function) {
+  if (const std::string why = stereo.WhyInvalid(); !why.empty())
+    throw std::invalid_argument(std::string(function) + ": " + why);
+}
+
+double Disparity(const RectifiedStereo& stereo, const Eigen::Vector2d& left_px,
+                 const Eigen::Vector2d& right_px) {
+  return (left_px.x() - stereo.left.cx) - (right_px.x() - stereo.right_cx_px);
+}
+
+Eigen::Vector3d Triangulate(const RectifiedStereo& stereo, const Eigen::Vector2d& left_px,
+                            const Eigen::Vector2d& right_px) {
+  const CameraIntrinsics& c = stereo.left;
+  const double z = c.fx * stereo.baseline_m / Disparity(stereo, left_px, right_px);
+  const double v = 0.5 * (left_px.y() + right_px.y());
+  return {(left_px.x() - c.cx) * z / c.fx, (v - c.cy) * z / c.fy, z};
+}
+
+// The rotation vector of R (angle times axis).
+Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+Eigen::Vector3d TriangulateRectified(const RectifiedStereo& stereo, const Eigen::Vector2d& left_px,
+                                     const Eigen::Vector2d& right_px) {
+  CheckStereo(stereo, "TriangulateRectified");
+  const double d = Disparity(stereo, left_px, right_px);
+  if (!(d > 0)) {
+    std::ostringstream why;
+    why << "TriangulateRectified: disparity " << d << " px is not > 0 (left " << left_px.transpose()
+        << ", right " << right_px.transpose() << ")";
+    throw std::invalid_argument(why.str());
+  }
+  return Triangulate(stereo, left_px, right_px);
+}
+
+double StereoDepthSigma(double z_m, double focal_px, double baseline_m, double sigma_d_px) {
+  return z_m * z_m * sigma_d_px / (focal_px * baseline_m);
+}
+
+StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
+                                              const RectifiedStereo& stereo, const Board& board,
+                                              const StereoMarkerOptions& options) {
+  CheckStereo(stereo, "EstimateMarkerFromStereo");
+  if (const std::string why = board.WhyInvalid(); !why.empty())
+    throw std::invalid_argument("EstimateMarkerFromStereo: board: " + why);
+  for (int k = 0; k < 4; ++k) {
+    if (!corners.left_px[k].allFinite() || !corners.right_px[k].allFinite())
+      throw std::invalid_argument("EstimateMarkerFromStereo: corner " + std::to_string(k) +
+                                  " is not finite");
+  }
+  StereoMarkerEstimate out;
+  double epipolar = 0;
+  out.min_disparity_px = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const double d = Disparity(stereo, corners.left_px[k], corners.right_px[k]);
+    out.min_disparity_px = std::min(out.min_disparity_px, d);
+    const double dv = corners.left_px[k].y() - corners.right_px[k].y();
+    epipolar += dv * dv;
+  }
+  out.epipolar_rms_px = std::sqrt(epipolar / 4);
+  if (!(out.min_disparity_px > 0)) {
+    std::ostringstream why;
+    why << "a marker corner has disparity " << out.min_disparity_px
+        << " px (not > 0): the eyes are swapped, or the right eye's corner is another's";
+    out.reason = why.str();
+    return out;
+  }
+  for (int k = 0; k < 4; ++k)
+    out.p_CQ.col(k) = Triangulate(stereo, corners.left_px[k], corners.right_px[k]);
+  const PlaneFit plane = FitPlane(out.p_CQ);
+  out.plane_rms_m = plane.rms_m;
+  const Eigen::Vector3d centre = plane.centroid;
+  // M's z points out of the marker towards the viewer: against the ray to the centre.
+  const Eigen::Vector3d z =
+      plane.normal.dot(centre) < 0 ? plane.normal : Eigen::Vector3d(-plane.normal);
+  const Eigen::Vector3d x_dir =
+      0.5 * (out.p_CQ.col(1) + out.p_CQ.col(2) - out.p_CQ.col(0) - out.p_CQ.col(3));
+  const Eigen::Vector3d x = (x_dir - x_dir.dot(z) * z).normalized();
+  out.X_CM.linear().col(0) = x;
+  out.X_CM.linear().col(1) = z.cross(x);
+  out.X_CM.linear().col(2) = z;
+  out.X_CM.translation() = centre;
+  out.depth_m = centre.z();
+  out.depth_sigma_per_px_m = StereoDepthSigma(centre.z(), stereo.left.fx, stereo.baseline_m, 1.0);
+  double side = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double e = (out.p_CQ.col((k + 1) % 4) - out.p_CQ.col(k)).norm() - board.marker_size_m;
+    side += e * e;
+  }
+  out.side_rms_m = std::sqrt(side / 4);
+  if (out.epipolar_rms_px > options.max_epipolar_rms_px) {
+    std::ostringstream why;
+    why << "the corners' rows differ between the eyes by " << out.epipolar_rms_px
+        << " px RMS (at most " << options.max_epipolar_rms_px
+        << "): the pair is not rectified, or the right eye's marker is another";
+    out.reason = why.str();
+    return out;
+  }
+  if (out.side_rms_m > options.max_side_error_fraction * board.marker_size_m) {
+    std::ostringstream why;
+    why << "the triangulated marker's sides are off its " << board.marker_size_m * 1e3 << " mm by "
+        << out.side_rms_m * 1e3 << " mm RMS (at most " << options.max_side_error_fraction * 100
+        << " %): a wrong baseline, focal length or marker size";
+    out.reason = why.str();
+    return out;
+  }
+  out.usable = true;
+  return out;
+}
+
+StereoMarkerPrediction PredictStereoMarkerError(const StereoCorners& corners,
+                                                const RectifiedStereo& stereo, const Board& board,
+                                                double sigma_px) {
+  StereoMarkerOptions lenient;
+  lenient.max_epipolar_rms_px = lenient.max_side_error_fraction =
+      std::numeric_limits<double>::infinity();
+  const StereoMarkerEstimate at = EstimateMarkerFromStereo(corners, stereo, board, lenient);
+  if (!at.usable) throw std::invalid_argument("PredictStereoMarkerError: " + at.reason);
+  const int dots = board.dot_count();
+  const int outputs = 6 + 3 * (dots + 1);
+  // The estimate's outputs: the centre, the rotation off the nominal estimate, the generated points.
+  auto evaluate = [&](const StereoCorners& c) {
+    const StereoMarkerEstimate e = EstimateMarkerFromStereo(c, stereo, board, lenient);
+    Eigen::VectorXd y(outputs);
+    y.head<3>() = e.X_CM.translation();
+    y.segment<3>(3) = RotationVector(e.X_CM.linear() * at.X_CM.linear().transpose());
+    const BoardPoints points = BoardPointsInCamera(e.X_CM, board);
+    for (int i = 0; i < dots; ++i) y.segment<3>(6 + 3 * i) = points.p_FD.col(i);
+    y.segment<3>(6 + 3 * dots) = points.p_FAbove;
+    return y;
+  };
+  // Central differences: the estimator is smooth in the corners; 1e-4 px leaves truncation
+  // (h^2 times the third derivative) and round-off (1e-16 / 1e-4 of the 0.1 m outputs) far below
+  // the digits a prediction needs.
+  constexpr double h = 1e-4;
+  Eigen::MatrixXd J(outputs, 16);
+  for (int k = 0; k < 16; ++k) {
+    StereoCorners plus = corners, minus = corners;
+    auto& p = k < 8 ? plus.left_px[k / 2] : plus.right_px[(k - 8) / 2];
+    auto& m = k < 8 ? minus.left_px[k / 2] : minus.right_px[(k - 8) / 2];
+    p[k % 2] += h;
+    m[k % 2] -= h;
+    J.col(k) = (evaluate(plus) - evaluate(minus)) / (2 * h);
+  }
+  const Eigen::MatrixXd covariance = sigma_px * sigma_px * J * J.transpose();
+  StereoMarkerPrediction prediction;
+  prediction.centre_m = std::sqrt(covariance.block<3, 3>(0, 0).trace());
+  prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(3, 3).trace());
+  double points = 0;
+  for (int i = 0; i <= dots; ++i) points += covariance.block<3, 3>(6 + 3 * i, 6 + 3 * i).trace();
+  prediction.dots_m = std::sqrt(points / (dots + 1));
+  return prediction;
+}
+
+}  // namespace rigidcal
