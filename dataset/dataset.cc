@@ -164,8 +164,17 @@ void CheckImageInFolder(const Dataset& ds, const CsvTable& table, const CsvRow& 
   }
 }
 
+// A stereo dataset's captures.csv: the RGB-D header and the right eye's column.
+std::vector<std::string> StereoCapturesHeader() {
+  std::vector<std::string> header = kCapturesHeader;
+  header.emplace_back("right");
+  return header;
+}
+
 void ReadCaptures(Dataset* dataset) {
-  const CsvTable table = ReadCsv(dataset->folder / "captures.csv", kCapturesHeader);
+  const bool stereo = dataset->camera_right.has_value();
+  const CsvTable table =
+      ReadCsv(dataset->folder / "captures.csv", stereo ? StereoCapturesHeader() : kCapturesHeader);
   for (const CsvRow& row : table.rows) {
     Capture capture;
     capture.line = row.line;
@@ -184,6 +193,16 @@ void ReadCaptures(Dataset* dataset) {
     }
     if (!capture.depth_file.empty() && capture.color_file.empty()) {
       throw InputError(table.file, row.line, "a depth image without its colour image");
+    }
+    if (stereo) {
+      capture.right_file = row.fields[17];
+      CheckImageInFolder(*dataset, table, row, capture.right_file);
+      if (!capture.depth_file.empty())
+        throw InputError(table.file, row.line, "a stereo capture has no depth image");
+      if (capture.right_file.empty() != capture.color_file.empty()) {
+        throw InputError(table.file, row.line,
+                         "a stereo capture needs both eyes' images (color: left, right), or none");
+      }
     }
     int present = 0;
     for (int k = 10; k < 17; ++k) present += row.fields[static_cast<size_t>(k)].empty() ? 0 : 1;
@@ -419,7 +438,7 @@ Dataset ReadDataset(const fs::path& folder) {
   const YamlContext context{file, ""};
   RejectUnknownKeys(root,
                     {"format", "version", "arms", "board", "ecm_adapter", "ecm_endoscope", "camera",
-                     "charuco_target", "provenance"},
+                     "camera_right", "charuco_target", "provenance"},
                     context);
   if (ReadString(Require(root, "format", context), context.Child("format")) != kFormatName) {
     context.Child("format").Fail(root["format"], std::string("expected '") + kFormatName + "'");
@@ -471,6 +490,14 @@ Dataset ReadDataset(const fs::path& folder) {
     dataset.camera_file = ReadString(camera, context.Child("camera"));
     dataset.camera = ReadCameraYaml(folder / dataset.camera_file);
   }
+  if (const YAML::Node right = root["camera_right"]) {
+    dataset.camera_right_file = ReadString(right, context.Child("camera_right"));
+    if (!dataset.camera) {
+      context.Child("camera_right")
+          .Fail(right, "the right eye needs the left's: dataset.yaml has no 'camera: camera.yaml'");
+    }
+    dataset.camera_right = ReadStereoRightYaml(folder / dataset.camera_right_file, *dataset.camera);
+  }
   if (const YAML::Node provenance = root["provenance"])
     Flatten(provenance, "", &dataset.provenance);
   ReadTouches(&dataset);
@@ -503,10 +530,13 @@ std::vector<fs::path> DatasetFiles(const Dataset& dataset) {
                                  dataset.folder / "captures.csv"};
   if (!dataset.board_file.empty()) files.push_back(dataset.folder / dataset.board_file);
   if (!dataset.camera_file.empty()) files.push_back(dataset.folder / dataset.camera_file);
+  if (!dataset.camera_right_file.empty())
+    files.push_back(dataset.folder / dataset.camera_right_file);
   if (dataset.truth) files.push_back(dataset.folder / "truth.yaml");
   for (const Capture& capture : dataset.captures) {
     if (!capture.color_file.empty()) files.push_back(dataset.folder / capture.color_file);
     if (!capture.depth_file.empty()) files.push_back(dataset.folder / capture.depth_file);
+    if (!capture.right_file.empty()) files.push_back(dataset.folder / capture.right_file);
   }
   if (dataset.charuco_target) files.push_back(dataset.folder / "charuco_captures.csv");
   for (const CharucoCapture& capture : dataset.charuco_captures) {
@@ -530,6 +560,8 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
   if (dataset.ecm_endoscope)
     out << YAML::Key << "ecm_endoscope" << YAML::Value << *dataset.ecm_endoscope;
   if (dataset.camera) out << YAML::Key << "camera" << YAML::Value << "camera.yaml";
+  if (dataset.camera_right)
+    out << YAML::Key << "camera_right" << YAML::Value << "camera_right.yaml";
   if (dataset.charuco_target) {
     const CharucoTarget& target = *dataset.charuco_target;
     out << YAML::Key << "charuco_target" << YAML::Value << YAML::BeginMap;
@@ -556,13 +588,19 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
   }
   WriteFileAtomically(folder / "touches.csv", touches);
 
-  std::string captures = CsvLine(kCapturesHeader);
+  const bool stereo = dataset.camera_right.has_value();
+  if (stereo && !dataset.camera)
+    throw std::invalid_argument("WriteDatasetFiles: a right eye without the left's camera");
+  std::string captures = CsvLine(stereo ? StereoCapturesHeader() : kCapturesHeader);
   for (const Capture& capture : dataset.captures) {
+    if (!stereo && !capture.right_file.empty())
+      throw std::invalid_argument("WriteDatasetFiles: a right image without camera_right");
     std::vector<std::string> fields = {std::to_string(capture.id)};
     AppendPoseFields(fields, capture.X_BkK);
     fields.push_back(capture.color_file);
     fields.push_back(capture.depth_file);
     AppendPoseFields(fields, capture.X_CM);
+    if (stereo) fields.push_back(capture.right_file);
     captures += CsvLine(fields);
   }
   WriteFileAtomically(folder / "captures.csv", captures);
@@ -578,6 +616,9 @@ void WriteDatasetFiles(const Dataset& dataset, const fs::path& folder) {
     WriteFileAtomically(folder / "charuco_captures.csv", charuco);
   }
   if (dataset.camera) WriteFileAtomically(folder / "camera.yaml", CameraYamlText(*dataset.camera));
+  if (dataset.camera_right) {
+    WriteFileAtomically(folder / "camera_right.yaml", StereoRightYamlText(*dataset.camera_right));
+  }
   if (dataset.truth) WriteFileAtomically(folder / "truth.yaml", TruthYamlText(*dataset.truth));
 }
 

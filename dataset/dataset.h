@@ -20,6 +20,7 @@
 #include "calib/camera_model.h"
 #include "calib/charuco_target.h"
 #include "dataset/outputs.h"
+#include "dataset/stereo_camera.h"
 
 namespace rigidcal::dataset {
 
@@ -53,6 +54,9 @@ struct Capture {
   Eigen::Isometry3d X_BkK = Eigen::Isometry3d::Identity();  ///< ECM measured_cp at the capture.
   std::string color_file;  ///< Relative to the dataset folder; empty when absent.
   std::string depth_file;
+  /// A stereo dataset's right eye (captures.csv's `right` column), rectified with color_file,
+  /// the left eye; empty when absent (an RGB-D dataset: color_file and depth_file).
+  std::string right_file;
   std::optional<Eigen::Isometry3d> X_CM;  ///< An externally measured marker pose, when given.
   int line = 0;
 };
@@ -91,6 +95,11 @@ struct Dataset {
   std::string board_file;   ///< The board's own file, relative; empty when dataset.yaml holds it.
   std::string camera_file;  ///< Relative; empty when absent.
   std::optional<CameraIntrinsics> camera;
+  /// A stereo camera's right eye (dataset.yaml's `camera_right: camera_right.yaml`,
+  /// dataset/stereo_camera.h): its presence makes the dataset a stereo one, whose captures.csv
+  /// has the `right` column and no depth images; `camera` is then the left eye, the frame C.
+  std::string camera_right_file;
+  std::optional<StereoRight> camera_right;
   Provenance provenance;
   std::vector<Touch> touches;     ///< In file order.
   std::vector<Capture> captures;  ///< Row 0 is the calibration pose.
