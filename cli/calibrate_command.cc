@@ -106,9 +106,11 @@ void AddCalibrateCommand(CLI::App& app) {
           "camera registration whose X_WC is selected: rigidcal (method.md Step 2.2, the marker\n"
           "centre on the depth plane) or rigidcal_colour_range (orientation from depth, range "
           "from\n"
-          "colour: for a depth camera with an uncalibrated scale bias; needs images)")
-      ->check(
-          CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange}))
+          "colour: for a depth camera with an uncalibrated scale bias; needs images); a stereo\n"
+          "dataset's only method, and its default: stereo_aruco (the marker's corners\n"
+          "triangulated from the rectified pair)")
+      ->check(CLI::IsMember({scenarios::kCameraMethodDepthPlane,
+                             scenarios::kCameraMethodColourRange, scenarios::kCameraMethodStereo}))
       ->capture_default_str();
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and "
@@ -121,11 +123,14 @@ void AddCalibrateCommand(CLI::App& app) {
                       "values, compiled in)");
   command->add_flag("-q,--quiet", options->quiet, "print nothing on success");
   AddOutputFlags(command, &options->writing);
-  command->callback([options] {
+  command->callback([options, command] {
     if (!options->plausibility.empty()) {
       options->calibrate.plausibility = scenarios::ReadPlausibilityBounds(options->plausibility);
     }
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
+    // A stereo dataset has no depth: its camera method is the stereo one unless one is named.
+    if (data.camera_right && command->count("--camera-method") == 0)
+      options->calibrate.camera_method = scenarios::kCameraMethodStereo;
     const bool has_images =
         std::any_of(data.captures.begin(), data.captures.end(),
                     [](const dataset::Capture& capture) { return !capture.color_file.empty(); });

@@ -89,6 +89,10 @@ struct RgbdFrame {
   /// has not (a real camera's stream, a replayed dataset, whose files are the 16UC1 images).
   /// Consumers of in-memory frames (vision/object_finders.h) prefer it when present.
   std::vector<float> depth_m;
+  /// A stereo camera's right eye (rgb8, height x width x 3, top row first), rectified with `rgb`,
+  /// the left eye, which is the camera frame C; empty for an RGB-D camera. A stereo frame has no
+  /// depth (depth_mm and depth_m empty).
+  std::vector<std::uint8_t> right_rgb;
   double timestamp_s = 0;
 };
 

@@ -6,6 +6,7 @@ rigidcal_library(scenarios
   SOURCES
     calibrate.cc dvrk_config.cc evaluate.cc export.cc jsonc.cc plausibility.cc synthetic_cell.cc
     record_dataset.cc recording_header.cc simulate.cc import_bag.cc procedure_events.cc
+    stereo_calibrate.cc
   PUBLIC_DEPENDS rigidcal::dataset rigidcal::rig rigidcal::sim nlohmann_json::nlohmann_json rigidcal::bag
     rigidcal::rig_ros_common
   PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics rigidcal::vision

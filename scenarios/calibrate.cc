@@ -17,6 +17,7 @@
 #include "calib/units.h"
 #include "calib/version.h"
 #include "scenarios/evaluate.h"
+#include "scenarios/stereo_calibrate.h"
 #include "vision/camera_pipeline.h"
 #include "vision/charuco_detection.h"
 #include "vision/images.h"
@@ -269,6 +270,13 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
     const dataset::Capture& capture = dataset.captures[j];
     poses.X_CM_depth_per_capture.push_back(capture.X_CM);
     if (capture.color_file.empty()) continue;
+    if (!capture.right_file.empty()) {
+      // A stereo capture: the pair gives Step 2 (capture 0), the left eye the colour-only pose.
+      const CameraMeasurement stereo =
+          MeasureStereoCapture(dataset, capture, &poses.X_CM_per_capture[j]);
+      if (j == 0) poses.calibration = {stereo};
+      continue;
+    }
     const vision::RgbdImages frame =
         capture.depth_file.empty()
             ? vision::RgbdImages{vision::ReadColorPng(dataset.folder / capture.color_file,
@@ -540,6 +548,12 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     const Estimate* selected = result.Selected();
     if (selected == nullptr) {
+      if (dataset.camera_right) {
+        throw std::invalid_argument("camera method '" + options.camera_method +
+                                    "' needs depth images: this is a stereo dataset, whose "
+                                    "camera method is " +
+                                    kCameraMethodStereo);
+      }
       throw std::invalid_argument("camera method '" + options.camera_method +
                                   "' needs images in the captures");
     }
@@ -572,10 +586,15 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       refused_chains.insert(arm_method + "/" + camera_method);
     return estimate;
   };
-  file.hand_eye.emplace_back(kArmMethodDotOne,
-                             paper_hand_eye(kArmMethodDotOne, kCameraMethodDepthPlane));
+  // The paper's camera registration: the depth-aligned one, or a stereo dataset's triangulated one.
+  const std::string paper_camera =
+      !marker_poses.calibration.empty() &&
+              marker_poses.calibration.front().method == kCameraMethodStereo
+          ? kCameraMethodStereo
+          : kCameraMethodDepthPlane;
+  file.hand_eye.emplace_back(kArmMethodDotOne, paper_hand_eye(kArmMethodDotOne, paper_camera));
   file.hand_eye.emplace_back(kArmMethodProcrustes,
-                             paper_hand_eye(kArmMethodProcrustes, kCameraMethodDepthPlane));
+                             paper_hand_eye(kArmMethodProcrustes, paper_camera));
 
   // The AX = XB baselines, on every capture's colour-only marker pose.
   HandEyeMotions motions;
@@ -627,7 +646,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   const std::string selected_chain =
       options.camera_method == kCameraMethodColourRange
           ? std::string(kArmMethodDotOne) + "/" + kCameraMethodColourRange
-          : options.arm_method + "/" + kCameraMethodDepthPlane;
+          : options.arm_method + "/" + paper_camera;
   if (refused_chains.count(selected_chain) > 0) {
     outcome.failures.push_back("hand-eye (" + selected_hand_eye +
                                "): " + dataset::Find(file.hand_eye, selected_hand_eye)->reason);

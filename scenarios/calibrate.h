@@ -40,8 +40,12 @@ const std::vector<std::string>& HandEyeMethods();
 ///                          the marker pose given in captures.csv)
 ///   rigidcal_colour_range  the depth plane's orientation, the colour pose's range: immune to a
 ///                          depth scale bias (the D435's absolute accuracy is 2 % of range)
+///   stereo_aruco           a stereo dataset's (no depth): the marker's corners triangulated from
+///                          the rectified pair, the plane fitted to them (scenarios/stereo_calibrate.h);
+///                          the only method of such a dataset, and the paper's chain goes through it
 inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
 inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
+inline constexpr const char* kCameraMethodStereo = "stereo_aruco";
 
 /// One measurement of the marker pose at the calibration capture.
 struct CameraMeasurement {

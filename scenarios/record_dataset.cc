@@ -17,6 +17,8 @@ dataset::Dataset DatasetOfRecord(const rig::TouchingRecord& record, const Datase
   dataset.ecm_endoscope = header.ecm_endoscope;
   dataset.camera_file = "camera.yaml";
   dataset.camera = header.camera;
+  dataset.camera_right = header.camera_right;
+  if (header.camera_right) dataset.camera_right_file = "camera_right.yaml";
   dataset.provenance = header.provenance;
   for (const rig::RecordedTouch& touch : record.touches) {
     dataset::Touch row;
@@ -30,7 +32,11 @@ dataset::Dataset DatasetOfRecord(const rig::TouchingRecord& record, const Datase
     dataset::Capture row;
     row.id = capture.id;
     row.X_BkK = capture.ecm_measured_cp.X_BTip;
-    if (!image_dir.empty()) {
+    if (!image_dir.empty() && header.camera_right) {
+      row.color_file = ImageName("color", capture.id);
+      row.right_file = ImageName("right", capture.id);
+      WriteStereoFrame(capture.frame, image_dir / row.color_file, image_dir / row.right_file);
+    } else if (!image_dir.empty()) {
       row.color_file = ImageName("color", capture.id);
       row.depth_file = ImageName("depth", capture.id);
       WriteRgbdFrame(capture.frame, image_dir / row.color_file, image_dir / row.depth_file);
@@ -88,6 +94,19 @@ void WriteRgbdFrame(const rig::RgbdFrame& frame, const std::filesystem::path& co
   const vision::RgbdImages images = ImagesOf(frame);
   vision::WriteColorPng(color_file, images.color_rgb8);
   vision::WriteDepthPng(depth_file, images.depth_mm);
+}
+
+void WriteStereoFrame(const rig::RgbdFrame& frame, const std::filesystem::path& left_file,
+                      const std::filesystem::path& right_file) {
+  const int W = frame.camera.width, H = frame.camera.height;
+  const size_t bytes = static_cast<size_t>(W) * static_cast<size_t>(H) * 3;
+  // A frame without its right eye gives an empty image, which the writer names.
+  const cv::Mat right =
+      frame.right_rgb.size() == bytes
+          ? cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.right_rgb.data()))
+          : cv::Mat();
+  vision::WriteColorPng(left_file, ImagesOf(frame).color_rgb8);
+  vision::WriteColorPng(right_file, right);
 }
 
 void WriteColorFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file) {

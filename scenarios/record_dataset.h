@@ -36,13 +36,17 @@ struct DatasetHeader {
   /// where the source does not say (the simulator's straight ECM).
   std::optional<std::string> ecm_endoscope;
   CameraIntrinsics camera;
+  /// A stereo camera's right eye (dataset/stereo_camera.h; `camera` is then the left): the
+  /// captures' frames carry both eyes (rig::RgbdFrame::right_rgb) and no depth.
+  std::optional<dataset::StereoRight> camera_right;
   dataset::Provenance provenance;
 };
 
 /// The dataset of `record`: the header's fields, a touch row per recorded touch (arm, dot, the
 /// arm's measured_cp) and a capture row per recorded capture (id, the ECM's measured_cp). With a
 /// non-empty `image_dir`, each capture's frame is written to image_dir/ImageName("color", id) and
-/// image_dir/ImageName("depth", id), and its row names them (relative to image_dir); with an empty
+/// image_dir/ImageName("depth", id) (a stereo frame: its eyes to ImageName("color", id) and
+/// ImageName("right", id)), and its row names them (relative to image_dir); with an empty
 /// one (a source whose captures hold no pixels) no file is written and no image named.
 dataset::Dataset DatasetOfRecord(const rig::TouchingRecord& record, const DatasetHeader& header,
                                  const std::filesystem::path& image_dir);
@@ -73,6 +77,9 @@ vision::RgbdImages ImagesOf(const rig::RgbdFrame& frame);
 /// (vision/images.h's writers, the one place that encodes the project's images).
 void WriteRgbdFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,
                     const std::filesystem::path& depth_file);
+/// A stereo frame's two eyes: the left (`rgb`) and the right (`right_rgb`), each rgb8 as a PNG.
+void WriteStereoFrame(const rig::RgbdFrame& frame, const std::filesystem::path& left_file,
+                      const std::filesystem::path& right_file);
 /// The colour image alone (the ChArUco session's captures).
 void WriteColorFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file);
 

@@ -13,6 +13,7 @@
 #include "rig/touching.h"
 #include "scenarios/record_dataset.h"
 #include "sim/analytic_sensor.h"
+#include "sim/mjcf.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
 #include "vision/charuco_detection.h"
@@ -98,6 +99,14 @@ DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator)
   header.board = config.cell.board;
   header.X_KA = config.cell.X_KA;
   header.camera = simulator.intrinsics();
+  if (config.camera.stereo()) {
+    // The stereo endoscope's right eye: the same pinhole, B along the left's x (sim/stereo_camera.h).
+    dataset::StereoRight right;
+    right.camera = simulator.intrinsics();
+    right.camera.camera_name = sim::kStereoRightCameraName;
+    right.baseline_m = config.camera.baseline_m;
+    header.camera_right = right;
+  }
   header.provenance = MakeProvenance(config, simulator.seed(), generator);
   return header;
 }

@@ -8,6 +8,7 @@ rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
     rgbd_noise.cc camera_error.cc true_cell.cc cell_state.cc simulator.cc analytic_sensor.cc
+    stereo_camera.cc
   PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig mujoco::mujoco
     Eigen3::Eigen
   PRIVATE_DEPENDS rigidcal::dataset rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp

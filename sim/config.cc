@@ -353,7 +353,18 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
   camera.Read("width_px", config.camera.width);
   camera.Read("height_px", config.camera.height);
   camera.Read("fovy_deg", config.camera.fovy_deg);
+  camera.Read("model", config.camera.model);
+  camera.Read("baseline_m", config.camera.baseline_m);
   camera.RefuseUnknown();
+  if (config.camera.model != kCameraModelRgbd && config.camera.model != kCameraModelStereo) {
+    camera.Fail(camera.Key("model"), "'" + config.camera.model + "' is not a camera model (" +
+                                         kCameraModelRgbd + " or " + kCameraModelStereo + ")");
+  }
+  // A baseline of a few millimetres (the Xi's 4.14-4.36 mm, simulators' 4-6 mm; facts.md) and at
+  // most a RealSense's 50 mm.
+  if (!(config.camera.baseline_m > 0 && config.camera.baseline_m <= 0.05)) {
+    camera.Fail(camera.Key("baseline_m"), "must be in (0, 0.05] metres");
+  }
   if (config.camera.width <= 0 || config.camera.height <= 0 || config.camera.fovy_deg <= 0 ||
       config.camera.fovy_deg >= 180) {
     camera.Fail("camera", "width_px, height_px must be positive and fovy_deg in (0, 180)");
@@ -384,6 +395,20 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     }
     if (const std::string why = WhyInvalidPrintScale(n.board_print_scale); !why.empty()) {
       noise.Fail(noise.Key("board_print_scale"), why);
+    }
+    // The stereo endoscope takes the colour noise; the D435's systematic errors (its depth, its
+    // colour-to-depth extrinsic, its colour camera's intrinsics) are not modelled for it yet: a
+    // knob set for it would be silently ignored, so it is refused.
+    if (config.camera.stereo()) {
+      for (const char* knob : {"depth_ripple_mm", "depth_edge_window_px", "depth_drift_mm",
+                               "color_depth_extrinsic_mm", "color_depth_extrinsic_deg",
+                               "intrinsics_focal_px", "intrinsics_principal_px", "intrinsics_k1"}) {
+        if (n.*FindNoiseKnob(knob)->member != 0) {
+          noise.Fail(noise.Key(knob), "must be 0 with camera.model " +
+                                          std::string(kCameraModelStereo) +
+                                          " (not modelled for the stereo endoscope)");
+        }
+      }
     }
   }
 
@@ -470,7 +495,13 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
     << "    yaw_deg: "
     << Number(std::atan2(c.X_WT.linear()(1, 0), c.X_WT.linear()(0, 0)) / kRadPerDeg) << "\n";
   y << "camera: {width_px: " << config.camera.width << ", height_px: " << config.camera.height
-    << ", fovy_deg: " << Number(config.camera.fovy_deg) << "}\n";
+    << ", fovy_deg: " << Number(config.camera.fovy_deg);
+  // The stereo endoscope's keys only where it is the camera: an RGB-D cell's text (every
+  // recorded result's provenance) stays as it was.
+  if (config.camera.stereo()) {
+    y << ", model: " << config.camera.model << ", baseline_m: " << Number(config.camera.baseline_m);
+  }
+  y << "}\n";
   const NoiseConfig& n = config.noise;
   y << "noise:\n";
   for (const NoiseKnob& knob : NoiseKnobs()) {

@@ -59,9 +59,23 @@ struct CellConfig {
   Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
 };
 
+/// The camera models the simulated cell can carry.
+///   rgbd_d435         an Intel RealSense D435 on a mount beside the endoscope: colour and depth
+///                     aligned to it (facts.md, "RealSense D435")
+///   stereo_endoscope  the da Vinci's stereo endoscope at the ECM's tip: two rectified colour
+///                     eyes, the left the camera frame C, the right at +baseline_m along C's x; no
+///                     depth image (facts.md, "Stereo endoscopes"; sim/stereo_camera.h)
+inline constexpr const char* kCameraModelRgbd = "rgbd_d435";
+inline constexpr const char* kCameraModelStereo = "stereo_endoscope";
+
 struct CameraConfig {
-  int width = 1280, height = 720;  ///< Colour (and aligned depth) resolution, pixels.
+  std::string model = kCameraModelRgbd;  ///< kCameraModelRgbd or kCameraModelStereo.
+  int width = 1280, height = 720;        ///< Colour (and aligned depth) resolution, pixels.
   double fovy_deg = 42.76;  ///< Vertical field of view: fy = (H/2)/tan(fovy/2) = 920 px at 720.
+  /// The stereo endoscope's baseline (the right eye's optical centre at +this along the left's
+  /// x), metres; unused by the RGB-D camera.
+  double baseline_m = 0.0043;
+  bool stereo() const { return model == kCameraModelStereo; }
 };
 
 struct NoiseConfig {

@@ -48,6 +48,25 @@ void WriteTipAttachments(std::ostringstream& x, const std::string& arm, const Ce
       << MjcfNumbers({cell.psm1_marker_diameter_m / 2}) << "\" rgba=\"0.1 0.85 0.2 1\"/>\n";
   }
   if (arm == "ECM") {
+    const Eigen::Isometry3d X_CG(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+    if (camera.stereo()) {
+      // The stereo endoscope's eyes at its tip, both looking along the shaft (sim/config.h): the
+      // left is C, the right at +baseline along C's x, parallel to it (a rectified pair). The
+      // touching adapter, which would sit in their view, is taken off the scope before the
+      // captures: only its tip's site is modelled, unrendered.
+      x << indent << "<camera name=\"" << kStereoLeftCameraName << "\" "
+        << MjcfPoseAttributes(cell.X_KC * X_CG) << " fovy=\"" << MjcfNumbers({camera.fovy_deg})
+        << "\"/>\n";
+      const Eigen::Isometry3d X_CR(Eigen::Translation3d(camera.baseline_m, 0.0, 0.0));
+      x << indent << "<camera name=\"" << kStereoRightCameraName << "\" "
+        << MjcfPoseAttributes(cell.X_KC * X_CR * X_CG) << " fovy=\""
+        << MjcfNumbers({camera.fovy_deg}) << "\"/>\n";
+      // In site group 4, which MuJoCo does not render by default: 30 mm in front of the eyes, the
+      // site's 1 mm sphere would cover 34 px of the view's centre.
+      x << indent << "<site name=\"ECM/adapter_tip\" " << MjcfPoseAttributes(truth.X_KA)
+        << " size=\"0.0005\" group=\"4\"/>\n";
+      return;
+    }
     // The adapter: a thin rod along the endoscope's axis ending at its tip A.
     const Eigen::Vector3d p_KA = truth.X_KA.translation();
     const double r = 0.0015;
@@ -59,7 +78,6 @@ void WriteTipAttachments(std::ostringstream& x, const std::string& arm, const Ce
     x << indent << "<site name=\"ECM/adapter_tip\" " << MjcfPoseAttributes(X_KA)
       << " size=\"0.0005\"/>\n";
     // The D435 on its mount: the camera frame G is the optical frame C turned by pi about x.
-    const Eigen::Isometry3d X_CG(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
     const Eigen::Isometry3d X_KG = cell.X_KC * X_CG;
     x << indent << "<camera name=\"" << kCameraName << "\" " << MjcfPoseAttributes(X_KG)
       << " fovy=\"" << MjcfNumbers({camera.fovy_deg}) << "\"/>\n";

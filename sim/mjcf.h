@@ -7,7 +7,8 @@
 // W.
 //
 // Names in the model: joints "<ARM>/<joint>_joint", sites "<ARM>/tip" (the tip frame E or K),
-// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x), the mocap bodies
+// "ECM/adapter_tip" (A), the camera "d435" (frame G = C rotated by pi about x; or the stereo
+// endoscope's two eyes, kStereoLeftCameraName and kStereoRightCameraName), the mocap bodies
 // "ring" and "charuco_target" (the ChArUco target of the practitioner's AX = XB baseline).
 
 #include <Eigen/Geometry>
@@ -22,6 +23,10 @@
 namespace rigidcal::sim {
 
 inline constexpr const char* kCameraName = "d435";
+/// The stereo endoscope's eyes (camera.model stereo_endoscope), in place of "d435": the left is
+/// the camera frame C (G = C rotated by pi about x), the right at +camera.baseline_m along C's x.
+inline constexpr const char* kStereoLeftCameraName = "endoscope_left";
+inline constexpr const char* kStereoRightCameraName = "endoscope_right";
 inline constexpr const char* kRingBody = "ring";
 inline constexpr const char* kMarkerTextureFile = "aruco_marker.png";
 /// The ChArUco target: a mocap body, a plate kCharucoThickness_m thick whose top face

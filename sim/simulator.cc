@@ -11,6 +11,7 @@
 #include "kinematics/inverse_kinematics.h"
 #include "rig/reach.h"
 #include "sim/rgbd_noise.h"
+#include "sim/stereo_camera.h"
 #include "sim/urdf_arm.h"
 
 namespace rigidcal::sim {
@@ -166,6 +167,7 @@ class Simulator::SimCamera : public rig::Camera {
     // same whatever the threads that draw it. The draws depend on the keys alone, so a second
     // thread makes them while this one renders (llvmpipe leaves a core idle for part of a frame).
     sim_.true_ecm_joints_at_captures_.push_back(sim_.true_joints(std::string(kEcm)));
+    if (sim_.config().camera.stereo()) return CaptureStereo();
     const NoiseConfig& noise = sim_.config().noise;
     const std::uint64_t depth_key = sim_.state_.depth_rng()(),
                         colour_key = sim_.state_.color_rng()();
@@ -203,6 +205,21 @@ class Simulator::SimCamera : public rig::Camera {
   }
 
  private:
+  // The stereo endoscope (stereo_camera.h): both eyes, each with its colour noise drawn from the
+  // colour stream (the left's key, then the right's), no depth.
+  rig::RgbdFrame CaptureStereo() {
+    const std::uint64_t left_key = sim_.state_.color_rng()(), right_key = sim_.state_.color_rng()();
+    StereoFrame pair = RenderStereoPair(sim_.renderer(), sim_.state_.data_for_rendering(),
+                                        sim_.cell_, left_key, right_key);
+    rig::RgbdFrame out;
+    out.camera = sim_.intrinsics();
+    out.rgb = std::move(pair.left_rgb);
+    out.right_rgb = std::move(pair.right_rgb);
+    out.timestamp_s = sim_.state_.time_s();
+    sim_.state_.AdvanceTime(kCaptureDuration_s);
+    return out;
+  }
+
   Simulator& sim_;
   FrameDraws draws_;  ///< The last capture's, its buffers reused.
 };

@@ -72,7 +72,10 @@ TrueCell::TrueCell(const SimulationConfig& config, std::uint64_t seed)
     }
     tip_site_[arm] = mj_name2id(model_.get(), mjOBJ_SITE, (arm + "/tip").c_str());
   }
-  camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA, kCameraName);
+  camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA,
+                          config_.camera.stereo() ? kStereoLeftCameraName : kCameraName);
+  if (config_.camera.stereo())
+    right_camera_id_ = mj_name2id(model_.get(), mjOBJ_CAMERA, kStereoRightCameraName);
   ring_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kRingBody)];
   charuco_mocap_ = model_->body_mocapid[mj_name2id(model_.get(), mjOBJ_BODY, kCharucoBody)];
   std::mt19937_64 camera_rng = MakeRandom(seed, RandomStream::kCameraUnit);

@@ -92,6 +92,9 @@ class TrueCell {
   const std::vector<int>& qpos_address(const std::string& arm) const;
   int tip_site(const std::string& arm) const;
   int camera_id() const { return camera_id_; }
+  /// The stereo endoscope's right eye (camera.model stereo_endoscope; camera_id() is its left,
+  /// C); -1 for the RGB-D camera.
+  int right_camera_id() const { return right_camera_id_; }
   int ring_mocap() const { return ring_mocap_; }
   int charuco_mocap() const { return charuco_mocap_; }
 
@@ -107,7 +110,7 @@ class TrueCell {
   ModelPtr model_;
   std::map<std::string, std::vector<int>> qpos_address_;
   std::map<std::string, int> tip_site_;
-  int camera_id_ = -1, ring_mocap_ = -1, charuco_mocap_ = -1;
+  int camera_id_ = -1, right_camera_id_ = -1, ring_mocap_ = -1, charuco_mocap_ = -1;
   CameraUnitError camera_error_;
 };
 

@@ -145,3 +145,11 @@ rigidcal_test(cli_safety_test
   LABELS cli)
 target_compile_definitions(cli_safety_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")
 add_dependencies(cli_safety_test rigidcal)
+
+# The stereo endoscope's cell (models/cell_endoscope.yaml) simulated and calibrated by the stereo
+# camera method, against the truth: noise-free to the renderer's floor, and with the default noise
+# within the method's predicted error.
+rigidcal_test(stereo_end_to_end_test
+  SOURCES stereo_end_to_end_test.cc
+  DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::dataset rigidcal::calib_testing
+  LABELS accuracy)

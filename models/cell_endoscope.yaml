@@ -1,0 +1,98 @@
+# The simulated dVRK cell with the da Vinci stereo endoscope as its camera, in place of the
+# RealSense D435 (models/cell.yaml): `rigidcal simulate --config models/cell_endoscope.yaml`. The
+# keys and units are cell.yaml's (sim/config.h); a key absent here takes the compiled default,
+# which is cell.yaml's. Frames as in calib/frames.h. Every noise knob at 0 gives exact data.
+#
+# The endoscope works at 100-200 mm from the tissue (facts.md, "Stereo endoscopes": the PSMs'
+# remote centres sit 0.13-0.18 m from the camera in dvrk_camera_registration's samples), where its
+# view is small: about 149 x 119 mm at the calibration pose's 120 mm (1280 x 1024 px, fx 1035 px).
+# The board is scaled to that view: the dot circle and the marker shrink to fit it.
+
+cell:
+  board:
+    aruco_dictionary: DICT_4X4_50 # as the RealSense board's (and dvrk_camera_registration's marker)
+    marker_id: 0
+    marker_size_m: 0.015          # 129 px wide at 120 mm (fx 1035): dvrk_camera_registration's
+                                  # markers are 10-25 mm (facts.md)
+    dot_radius_m: 0.035           # R: the dots 35 mm from the centre, 302 px at 120 mm, inside
+                                  # the view's 59 mm half-height
+    above_height_m: 0.02          # the point above the board
+    dot_angles_deg: [0, 45, 90, 135, 180, 225, 270, 315]
+  board_size_m: 0.15              # side of the square white board (wider than the view)
+  dot_diameter_m: 0.003           # printed dots (26 px at 120 mm)
+  ring_outer_diameter_m: 0.015    # the ring of benchmark 1 (not yet run with this camera)
+  ring_tube_diameter_m: 0.003
+  psm1_marker_diameter_m: 0.006
+  # The ring locations: a 3 x 3 grid in the view (benchmark 1 is not yet run with this camera).
+  ring_locations_m: [[-0.035, 0.035], [0, 0.035], [0.035, 0.035], [-0.035, 0], [0, 0], [0.035, 0], [-0.035, -0.035], [0, -0.035], [0.035, -0.035]]
+  arms:
+    PSM1: {rcm_m: [0, -0.1, 0.09], vertical: false, yaw_deg: 0}
+    PSM2: {rcm_m: [0, 0.1, 0.09], vertical: false, yaw_deg: 0}
+    # The ECM's RCM 0.22 m above the board: at the calibration pose's insertion of 0.10 m its tip
+    # (and the eyes) look down at the board from 0.12 m.
+    ECM: {rcm_m: [0, 0, 0.22], vertical: true, yaw_deg: 0}
+  # The left eye (the camera frame C) on the ECM tip K: at the endoscope's tip, half the baseline
+  # to the left of its axis, looking along it (the right eye is at +baseline_m along C's x, so
+  # the two straddle the axis).
+  camera_mount: {p_KC_m: [-0.00215, 0, 0], rpy_KC_deg: [0, 0, 0]}
+  adapter: {p_KA_m: [0, 0, 0.03]}   # the touching adapter's tip A on K (taken off before the
+                                    # captures: the simulated endoscope does not render it)
+
+camera:
+  # The Xi's scope as the SCARED dataset gives it (facts.md, "Stereo endoscopes"; no published
+  # figures for the Classic or Si scopes): 1280 x 1024 per eye (the DeckLink's crop of the
+  # HD sensors), fx 1035 px (published 1035-1087): fovy = 2 atan(512 / 1035) = 52.641915 deg,
+  # horizontal FOV 63.5 deg; baseline 4.3 mm (published 4.14-4.36 mm).
+  model: stereo_endoscope
+  width_px: 1280
+  height_px: 1024
+  fovy_deg: 52.641915
+  baseline_m: 0.0043
+
+noise:
+  # Arms: as models/cell.yaml (facts.md, "dVRK accuracy"; the modelling choices stated there).
+  kinematic_error_mean_mm: 1.02
+  joint_noise_rad: 7.7e-06
+  joint_noise_m: 1.3e-06
+  base_position_jitter_mm: 10
+  base_rotation_jitter_deg: 1
+  touch_placement_mm: 0.25
+  adapter_tolerance_mm: 0.1
+  hysteresis_touch_mm: 0.3
+  hysteresis_reach_mm: 0.5
+  servo_repeatability_mm: 0.1
+  touch_bias_mm: 0.3
+  board_print_scale: 0.001
+  # The D435's depth knobs: unused by the stereo endoscope, which has no depth image (its stereo
+  # depth is computed from the two eyes by the calibration, calib/stereo_marker.h).
+  depth_subpixel: 0.08
+  depth_focal_px: 640
+  depth_baseline_m: 0.05
+  depth_scale_bias: -0.002
+  depth_quantisation_mm: 1
+  disparity_search_px: 126
+  grazing_margin_deg: 5
+  depth_edge_jump_mm: 10
+  # Each eye's colour noise, 8-bit levels, 1 sigma per channel (as the D435's: a modelling choice)
+  color_noise_sigma: 2
+  # The camera's systematic errors: not modelled for the stereo endoscope yet (must be 0).
+  depth_ripple_mm: 0
+  depth_ripple_length_px: 200
+  depth_edge_window_px: 0
+  depth_drift_mm: 0
+  color_depth_extrinsic_mm: 0
+  color_depth_extrinsic_deg: 0
+  intrinsics_focal_px: 0
+  intrinsics_principal_px: 0
+  intrinsics_k1: 0
+
+procedure:
+  # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 looks down at the board from
+  # 0.12 m; the further poses turn about non-parallel axes (AX = XB), the marker staying in view.
+  ecm_calibration_jp: [0, 0, 0.1, 0]
+  ecm_further_jp: [[0.12, 0, 0.1, 0.2], [0, 0.12, 0.1, -0.2], [-0.1, -0.08, 0.12, 0.3], [0.08, -0.12, 0.1, -0.3]]
+  # No ChArUco session yet with this camera (its target is sized for the D435's view).
+  charuco_captures: 0
+  park_jp:
+    PSM1: [0, 0, 0, 0, 0, 0]
+    PSM2: [0, 0, 0, 0, 0, 0]

@@ -1,0 +1,36 @@
+#pragma once
+// The stereo endoscope's camera registration in the calibration job (scenarios/calibrate.h):
+// method (a), the marker's corners triangulated from the rectified pair (vision/stereo_marker.h,
+// calib/stereo_marker.h), as the camera method kCameraMethodStereo. A stereo dataset
+// (dataset.yaml's camera_right) has no depth image: this method takes the place of the RGB-D
+// methods for Step 2, and the paper's hand-eye chain (rigidcal, rigidcal_procrustes) goes through
+// it.
+
+#include <optional>
+
+#include "calib/stereo_marker.h"
+#include "dataset/dataset.h"
+#include "scenarios/calibrate.h"
+
+namespace rigidcal::scenarios {
+
+/// The corner error, 1 sigma per image coordinate, that the stereo method's predicted error
+/// assumes: facts.md's upper figure for sub-pixel ArUco corners (0.05-0.1 px). The measured
+/// counterpart is each result's `stereo_corner_sigma_from_rows_px` (the corners' row
+/// disagreement between the rectified eyes over sqrt(2)).
+inline constexpr double kStereoCornerSigmaPx = 0.1;
+
+/// The rectified pair of a stereo dataset (its camera and camera_right). Throws
+/// std::invalid_argument for a dataset that is not a stereo one.
+RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
+
+/// Capture `capture`'s marker measured from its two eyes: the Step 2 measurement (method
+/// kCameraMethodStereo, with its diagnostics and predicted errors) and, through
+/// `colour_only_X_CM`, the left eye's colour-only pose for the AX = XB baselines (absent when
+/// the left eye's detection is unusable). Throws vision::ImageError for a missing, unreadable or
+/// mis-sized image.
+CameraMeasurement MeasureStereoCapture(const dataset::Dataset& dataset,
+                                       const dataset::Capture& capture,
+                                       std::optional<Eigen::Isometry3d>* colour_only_X_CM);
+
+}  // namespace rigidcal::scenarios

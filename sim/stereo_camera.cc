@@ -1,0 +1,29 @@
+#include "sim/stereo_camera.h"
+
+#include <stdexcept>
+
+#include "sim/rgbd_noise.h"
+
+namespace rigidcal::sim {
+
+StereoFrame RenderStereoPair(Renderer& renderer, mjData& data, const TrueCell& cell,
+                             std::uint64_t left_key, std::uint64_t right_key) {
+  if (!cell.config().camera.stereo() || cell.right_camera_id() < 0) {
+    throw std::invalid_argument("RenderStereoPair: the cell's camera is " +
+                                cell.config().camera.model + ", not " + kCameraModelStereo);
+  }
+  const NoiseConfig& noise = cell.config().noise;
+  const int threads = PixelPassThreads();
+  StereoFrame out;
+  out.width = renderer.width();
+  out.height = renderer.height();
+  RenderedFrame left = renderer.Render(data, cell.camera_id());
+  ApplyColorNoise(noise, left, left_key, threads);
+  out.left_rgb = std::move(left.rgb);
+  RenderedFrame right = renderer.Render(data, cell.right_camera_id());
+  ApplyColorNoise(noise, right, right_key, threads);
+  out.right_rgb = std::move(right.rgb);
+  return out;
+}
+
+}  // namespace rigidcal::sim

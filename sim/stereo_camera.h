@@ -1,0 +1,31 @@
+#pragma once
+// The simulated stereo endoscope (camera.model stereo_endoscope, sim/config.h; facts.md, "Stereo
+// endoscopes"): two MuJoCo cameras at the ECM's tip (sim/mjcf.h's kStereoLeftCameraName and
+// kStereoRightCameraName), the left the camera frame C, the right at +B along C's x with the same
+// orientation and the same pinhole (fx = fy = (H/2)/tan(fovy/2), principal point at the image
+// centre): a pair that is rectified as rendered. A ray through pixel (u, v) of the left eye meets
+// the point p_C = (X, Y, Z), which the right eye sees at (u - fx B / Z, v): the disparity
+// d = fx B / Z. Colour only: a stereo endoscope has no depth sensor. Each eye gets the colour
+// noise of rgbd_noise.h (NoiseConfig::color_noise_sigma), drawn from its own key.
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/renderer.h"
+#include "sim/true_cell.h"
+
+namespace rigidcal::sim {
+
+/// One stereo capture, rows top-first, rgb8, each eye width x height x 3.
+struct StereoFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> left_rgb, right_rgb;
+};
+
+/// Renders both eyes of `cell`'s stereo endoscope in state `data` (positions computed) and adds
+/// each its colour noise, the left's from `left_key`, the right's from `right_key` (rgbd_noise.h's
+/// keys). Throws std::invalid_argument when the cell's camera is not the stereo endoscope.
+StereoFrame RenderStereoPair(Renderer& renderer, mjData& data, const TrueCell& cell,
+                             std::uint64_t left_key, std::uint64_t right_key);
+
+}  // namespace rigidcal::sim

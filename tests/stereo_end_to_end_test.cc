@@ -1,0 +1,170 @@
+// The stereo endoscope end to end: `rigidcal simulate --config models/cell_endoscope.yaml` (the
+// rendered rectified pair, no depth), then calibrate with the stereo camera method (the marker's
+// corners triangulated, calib/stereo_marker.h), against the simulator's ground truth.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "calib/metrics.h"
+#include "calib/test/testing.h"
+#include "calib/units.h"
+#include "dataset/dataset.h"
+#include "scenarios/calibrate.h"
+#include "scenarios/simulate.h"
+#include "sim/config.h"
+
+namespace rigidcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+sim::SimulationConfig EndoscopeCell() {
+  return sim::LoadSimulationConfig(sim::DefaultConfigPath().parent_path() / "cell_endoscope.yaml");
+}
+
+struct StereoRun {
+  dataset::Dataset data;
+  scenarios::CalibrationOutcome outcome;
+};
+
+StereoRun SimulateAndCalibrate(const sim::SimulationConfig& config, std::uint64_t seed) {
+  const std::string unique = std::to_string(::getpid()) + "_" + std::to_string(seed);
+  const fs::path staging = testing::TestTempPath("stereo_staging_" + unique);
+  const fs::path folder = testing::TestTempPath("stereo_dataset_" + unique);
+  fs::remove_all(staging);
+  fs::remove_all(folder);
+  dataset::WriteDataset(scenarios::SimulateDataset(config, seed, staging), folder, staging);
+  StereoRun run;
+  run.data = dataset::ReadDataset(folder);
+  scenarios::CalibrateOptions options;
+  options.camera_method = scenarios::kCameraMethodStereo;
+  run.outcome = scenarios::Calibrate(run.data, scenarios::MarkerPosesFromImages(run.data), options);
+  fs::remove_all(staging);
+  fs::remove_all(folder);
+  return run;
+}
+
+double Diagnostic(const dataset::Estimate& estimate, const std::string& key) {
+  for (const auto& [name, value] : estimate.diagnostics) {
+    if (name == key) return std::get<double>(value);
+  }
+  throw std::runtime_error("no diagnostic " + key);
+}
+
+// The RMS over the board's dots and the point above of the distance between where the estimate
+// X_WC and the truth put a point the true camera sees there: the camera registration's error at
+// what Step 1 uses.
+double DotsError(const Eigen::Isometry3d& X_WC, const Eigen::Isometry3d& X_WC_true,
+                 const Board& board) {
+  double sum = 0;
+  const Eigen::Matrix3Xd dots = board.DotsInBoard();
+  for (int i = 0; i <= board.dot_count(); ++i) {
+    const Eigen::Vector3d p_W =
+        i < board.dot_count() ? Eigen::Vector3d(dots.col(i)) : board.AboveInBoard();
+    sum += (X_WC * (X_WC_true.inverse() * p_W) - p_W).squaredNorm();
+  }
+  return std::sqrt(sum / (board.dot_count() + 1));
+}
+
+// The stereo camera registration's error at the dots, what it predicted, and the chain's X_KC.
+struct StereoErrors {
+  double dots_m = 0, predicted_dots_m = 0, predicted_centre_m = 0, corner_sigma_from_rows_px = 0;
+  Eigen::Vector3d centre_error_C =
+      Eigen::Vector3d::Zero();  ///< The estimated camera in the true C.
+  TransformError camera, hand_eye;
+};
+
+StereoErrors ErrorsOf(const StereoRun& run) {
+  const dataset::Truth& truth = *run.data.truth;
+  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method,
+                                                  std::string(scenarios::kCameraMethodStereo));
+  if (camera == nullptr || !camera->usable)
+    throw std::runtime_error("stereo camera not usable: " + (camera ? camera->reason : ""));
+  const dataset::Estimate* chain =
+      dataset::Find(run.outcome.file.hand_eye, std::string("rigidcal"));
+  if (chain == nullptr || !chain->usable) throw std::runtime_error("the paper's chain not usable");
+  StereoErrors e;
+  e.dots_m = DotsError(*camera->X, *truth.X_WC, run.data.board);
+  e.predicted_dots_m = Diagnostic(*camera, "predicted_dots_mm") * 1e-3;
+  e.predicted_centre_m = Diagnostic(*camera, "predicted_centre_mm") * 1e-3;
+  e.corner_sigma_from_rows_px = Diagnostic(*camera, "stereo_corner_sigma_from_rows_px");
+  e.camera = CompareTransforms(*camera->X, *truth.X_WC);
+  e.centre_error_C = truth.X_WC->inverse() * camera->X->translation();
+  e.hand_eye = CompareTransforms(*chain->X, *truth.X_KC);
+  std::printf(
+      "camera: dots %.3f mm (predicted %.3f), X_WC %.3f mm %.3f deg; corner sigma from rows "
+      "%.3f px; X_KC %.3f mm %.3f deg\n",
+      e.dots_m * 1e3, e.predicted_dots_m * 1e3, e.camera.translation_m * 1e3,
+      e.camera.rotation_rad * kDegPerRad, e.corner_sigma_from_rows_px,
+      e.hand_eye.translation_m * 1e3, e.hand_eye.rotation_rad * kDegPerRad);
+  return e;
+}
+
+// With every noise knob at 0 the stereo registration is exact but for the renderer's and the
+// detector's sub-pixel floor. Measured over ECM insertions 0.090-0.110 m (seed 7, depth 109-129 mm):
+// the estimated camera is off only along its optical axis (C's z), by -0.31 to +0.88 mm, exact
+// across it to 3 um, and its orientation to 0.00-0.10 degrees. A depth error of 0.88 mm at 117 mm is a disparity
+// error of 0.29 px (Z^2 / (f B) = 3.07 mm per px): OpenCV's cornerSubPix on MuJoCo's multisampled
+// edges finds each corner off by an amount that depends on its sub-pixel phase
+// (docs/fast-mode.md, "The rendered corner error"), and the two eyes see every corner at phases
+// 37.4 px apart, so the errors do not cancel in the disparity. A misplaced right eye (another
+// baseline, a vertical offset, a turn) would show as a scale of the depth at every pose, a
+// lateral offset or a tilt: the bounds are the measured floor with about 15 % margin.
+TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
+  sim::SimulationConfig config = EndoscopeCell();
+  config.noise = sim::NoiseConfig::Zero();
+  for (double insertion_m : {0.1, 0.103, 0.107}) {
+    config.procedure.ecm_calibration_jp[2] = insertion_m;
+    const StereoRun run = SimulateAndCalibrate(config, 7);
+    ASSERT_TRUE(run.outcome.failures.empty()) << run.outcome.failures.front();
+    const StereoErrors e = ErrorsOf(run);
+    const Eigen::Vector3d p_C = e.centre_error_C;
+    EXPECT_LT(std::hypot(p_C.x(), p_C.y()), 5e-6) << "insertion " << insertion_m;
+    EXPECT_LT(std::abs(p_C.z()), 1.0e-3) << "insertion " << insertion_m;
+    EXPECT_LT(e.camera.rotation_rad, 0.12 * kRadPerDeg) << "insertion " << insertion_m;
+    // The arms' touches are exact: the chain's X_KC carries the camera's error alone.
+    EXPECT_NEAR(e.hand_eye.translation_m, e.camera.translation_m, 1e-5);
+  }
+}
+
+// With the default noise (models/cell_endoscope.yaml: the arms' and the colour noise of
+// cell.yaml) the camera's error at the dots over seeds against the method's predicted error
+// (predicted_dots_mm: 0.1 px per corner coordinate, propagated to first order,
+// calib/stereo_marker.h). That error is the tilt's: two nearly independent Gaussian components,
+// so the mean square over 4 seeds is about chi^2 with 8 degrees of freedom over 8 times the
+// predicted one: below 1/16 or above 4 with probability under 1e-4 each, were the prediction
+// right. The bounds [0.25, 2] on the RMS ratio fail on a prediction off by a factor of 4 or more,
+// or on an error the corners' noise does not explain (a misplaced eye, a wrong baseline).
+TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
+  double error = 0, predicted = 0;
+  constexpr int kSeeds = 4;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const StereoRun run = SimulateAndCalibrate(EndoscopeCell(), static_cast<std::uint64_t>(seed));
+    ASSERT_TRUE(run.outcome.failures.empty()) << run.outcome.failures.front();
+    const StereoErrors e = ErrorsOf(run);
+    error += e.dots_m * e.dots_m;
+    predicted += e.predicted_dots_m * e.predicted_dots_m;
+  }
+  const double ratio = std::sqrt(error / predicted);
+  std::printf("RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n", kSeeds,
+              std::sqrt(error / kSeeds) * 1e3, std::sqrt(predicted / kSeeds) * 1e3);
+  EXPECT_GT(ratio, 0.25);
+  EXPECT_LT(ratio, 2.0);
+}
+
+TEST(StereoEndToEndTest, DatasetIsAStereoOne) {
+  sim::SimulationConfig config = EndoscopeCell();
+  const StereoRun run = SimulateAndCalibrate(config, 7);
+  ASSERT_TRUE(run.data.camera_right);
+  EXPECT_EQ(run.data.camera_right->baseline_m, 0.0043);
+  EXPECT_NEAR(run.data.camera->fx, 1035, 1e-3);  // fovy 52.641915 deg at 1024 rows
+  for (const dataset::Capture& capture : run.data.captures) {
+    EXPECT_FALSE(capture.right_file.empty());
+    EXPECT_TRUE(capture.depth_file.empty());
+  }
+}
+
+}  // namespace
+}  // namespace rigidcal

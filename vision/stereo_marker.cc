@@ -1,0 +1,41 @@
+#include "vision/stereo_marker.h"
+
+#include <stdexcept>
+
+namespace rigidcal::vision {
+
+StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
+                                                  const cv::Mat& right_rgb8,
+                                                  const RectifiedStereo& stereo, const Board& board,
+                                                  double corner_sigma_px) {
+  if (const std::string why = stereo.WhyInvalid(); !why.empty())
+    throw std::invalid_argument("EstimateMarkerFromStereoImages: " + why);
+  CameraIntrinsics right_camera = stereo.left;
+  right_camera.cx = stereo.right_cx_px;
+  StereoMarkerResult result;
+  result.left = DetectMarker(left_rgb8, stereo.left, board);
+  result.right = DetectMarker(right_rgb8, right_camera, board);
+  // The corners must be found; the colour-only checks (side, viewing angle, reprojection) apply
+  // to each eye as to the RGB-D camera's colour image.
+  if (!result.left.usable) {
+    result.reason = "left eye: " + result.left.reason;
+    return result;
+  }
+  if (!result.right.usable) {
+    result.reason = "right eye: " + result.right.reason;
+    return result;
+  }
+  StereoCorners corners;
+  corners.left_px = result.left.corners_px;
+  corners.right_px = result.right.corners_px;
+  result.stereo = EstimateMarkerFromStereo(corners, stereo, board);
+  if (!result.stereo.usable) {
+    result.reason = result.stereo.reason;
+    return result;
+  }
+  result.predicted = PredictStereoMarkerError(corners, stereo, board, corner_sigma_px);
+  result.usable = true;
+  return result;
+}
+
+}  // namespace rigidcal::vision
