@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <variant>
 
 #include "calib/error_theory.h"
 #include "calib/frames.h"
@@ -264,12 +265,25 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   const double camera_m = stated_noise && stated_noise->camera_depth_plane_m
                               ? *stated_noise->camera_depth_plane_m
                               : std::numeric_limits<double>::quiet_NaN();
+  // The stereo registration predicts its own error from its corners (predicted_dots_mm,
+  // scenarios/stereo_calibrate.h: the generated dots and the point above, first order).
+  double stereo_m = std::numeric_limits<double>::quiet_NaN();
+  if (calibration.camera) {
+    if (const dataset::Estimate* stereo =
+            dataset::Find(calibration.camera->by_method, std::string(kCameraMethodStereo))) {
+      for (const auto& [key, value] : stereo->diagnostics) {
+        if (key == "predicted_dots_mm" && std::holds_alternative<double>(value))
+          stereo_m = std::get<double>(value) * 1e-3;
+      }
+    }
+  }
   if (calibration.camera && truth.X_WC) {
     for (const auto& [method, estimate] : calibration.camera->by_method) {
       ErrorRow row = Compare("camera.X_WC", method, estimate, *truth.X_WC);
       if (row.usable) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_WC * *p_C);
       if (std::isfinite(camera_m) && method == "rigidcal")
         row.predicted_board_points_rms_mm = camera_m * 1e3;
+      if (method == kCameraMethodStereo) row.predicted_board_points_rms_mm = stereo_m * 1e3;
       rows.push_back(row);
     }
   }
@@ -278,11 +292,14 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       ErrorRow row = Compare("hand_eye.X_KC", method, estimate, *truth.X_KC);
       if (row.usable && p_C)
         row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
-      if (std::isfinite(camera_m) && (method == "rigidcal" || method == "rigidcal_procrustes")) {
+      // A stereo dataset's paper chains go through the stereo registration.
+      const double chain_camera_m = std::isfinite(stereo_m) ? stereo_m : camera_m;
+      if (stated_noise && std::isfinite(chain_camera_m) &&
+          (method == "rigidcal" || method == "rigidcal_procrustes")) {
         const double ecm_m =
             std::hypot(PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m),
                        stated_noise->touch_systematic_m);
-        row.predicted_board_points_rms_mm = std::hypot(ecm_m, camera_m) * 1e3;
+        row.predicted_board_points_rms_mm = std::hypot(ecm_m, chain_camera_m) * 1e3;
       }
       rows.push_back(row);
     }

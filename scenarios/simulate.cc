@@ -124,6 +124,8 @@ void AddTruth(const Simulator& simulator,
   dataset->truth =
       TruthOf(simulator, true_ecm_jp_at_captures.empty() ? config.procedure.ecm_calibration_jp
                                                          : true_ecm_jp_at_captures.front());
+  // The stereo endoscope has no depth image: its registration states its own prediction.
+  if (config.camera.stereo()) return;
   const double range_m = (dataset->truth->X_WC->inverse().translation()).norm();
   dataset->provenance.emplace_back(
       "predicted.camera_depth_plane_m",

@@ -41,7 +41,8 @@ if(RIGIDCAL_BUILD_TESTS)
     DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_core
     LABELS unit)
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered camera_error_rendered)
+  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered camera_error_rendered
+      stereo_camera)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco

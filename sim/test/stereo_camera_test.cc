@@ -1,0 +1,109 @@
+#include "sim/stereo_camera.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "calib/test/testing.h"
+#include "sim/config.h"
+#include "sim/mjcf.h"
+#include "sim/renderer.h"
+#include "sim/simulator.h"
+#include "sim/true_cell.h"
+
+namespace rigidcal::sim {
+namespace {
+
+std::filesystem::path EndoscopeConfigPath() {
+  return DefaultConfigPath().parent_path() / "cell_endoscope.yaml";
+}
+
+std::filesystem::path WriteFile(const std::string& name, const std::string& text) {
+  const std::filesystem::path file = testing::TestTempPath(name);
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string LoadError(const std::filesystem::path& file) {
+  try {
+    LoadSimulationConfig(file);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(StereoCameraTest, EndoscopeCellLoadsWithTheXisFigures) {
+  const SimulationConfig config = LoadSimulationConfig(EndoscopeConfigPath());
+  EXPECT_TRUE(config.camera.stereo());
+  EXPECT_EQ(config.camera.baseline_m, 0.0043);
+  EXPECT_EQ(config.camera.width, 1280);
+  EXPECT_EQ(config.camera.height, 1024);
+  // fovy 52.641915 deg at 1024 rows: fy = 512 / tan(fovy / 2) = 1035.0000 px (facts.md: 1035).
+  EXPECT_NEAR(PinholeIntrinsicsFromFovy("left", 1280, 1024, config.camera.fovy_deg).fy, 1035, 1e-3);
+  // Its text (a dataset's provenance) reads back to the same configuration.
+  const std::filesystem::path file = WriteFile("endoscope.yaml", SimulationConfigYaml(config));
+  EXPECT_EQ(SimulationConfigYaml(LoadSimulationConfig(file)), SimulationConfigYaml(config));
+  // An RGB-D cell's text has no stereo key (every recorded result's provenance as it was).
+  EXPECT_EQ(SimulationConfigYaml(DefaultSimulationConfig()).find(", model:"), std::string::npos);
+  EXPECT_NE(SimulationConfigYaml(config).find(", model: stereo_endoscope, baseline_m: 0.0043}"),
+            std::string::npos);
+}
+
+TEST(StereoCameraTest, BadStereoSettingsAreRefusedWithFileAndKey) {
+  const std::filesystem::path model =
+      WriteFile("model.yaml", "camera: {model: stereo_endoskope}\n");
+  EXPECT_NE(LoadError(model).find(model.string() + ": camera.model: 'stereo_endoskope' is not"),
+            std::string::npos)
+      << LoadError(model);
+  const std::filesystem::path baseline =
+      WriteFile("baseline.yaml", "camera: {model: stereo_endoscope, baseline_m: 0}\n");
+  EXPECT_NE(LoadError(baseline).find("camera.baseline_m: must be in (0, 0.05]"), std::string::npos)
+      << LoadError(baseline);
+  // A D435 error knob the endoscope does not model is refused rather than ignored.
+  const std::filesystem::path knob = WriteFile(
+      "knob.yaml", "camera: {model: stereo_endoscope}\nnoise: {intrinsics_focal_px: 5}\n");
+  EXPECT_NE(LoadError(knob).find("noise.intrinsics_focal_px: must be 0 with camera.model "
+                                 "stereo_endoscope"),
+            std::string::npos)
+      << LoadError(knob);
+}
+
+// The two eyes in the model: the right is the left moved by +B along the left's x, with the same
+// orientation and field of view (a rectified pair). 1e-9 m: the MJCF's printed poses and
+// MuJoCo's forward kinematics in double.
+TEST(StereoCameraTest, TheRightEyeIsTheLeftMovedByTheBaseline) {
+  SimulationConfig config = LoadSimulationConfig(EndoscopeConfigPath());
+  config.noise = NoiseConfig::Zero();
+  const TrueCell cell(config, 7);
+  ASSERT_GE(cell.right_camera_id(), 0);
+  const mjModel& model = cell.model();
+  DataPtr data = MakeData(model);
+  mj_forward(&model, data.get());
+  const Eigen::Isometry3d X_WL = CameraPoseInWorld(model, *data, cell.camera_id());
+  const Eigen::Isometry3d X_WR = CameraPoseInWorld(model, *data, cell.right_camera_id());
+  const Eigen::Isometry3d X_LR(Eigen::Translation3d(0.0043, 0, 0));
+  EXPECT_TRUE(testing::CompareTransforms(X_WR, X_WL * X_LR, 1e-9, 1e-9));
+  EXPECT_EQ(model.cam_fovy[cell.camera_id()], model.cam_fovy[cell.right_camera_id()]);
+  // The left eye is the camera frame C on the ECM tip (camera_mount), as the truth has it.
+  EXPECT_TRUE(testing::CompareTransforms(X_WL, cell.TrueCameraPoseAt(Eigen::Vector4d(0, 0, 0, 0)),
+                                         1e-9, 1e-9));
+  EXPECT_EQ(TrueCell(DefaultSimulationConfig(), 7).right_camera_id(), -1);
+}
+
+// A capture holds both eyes and no depth; the eyes differ (the board shifted by the disparity).
+TEST(StereoCameraTest, ACaptureHoldsBothEyesAndNoDepth) {
+  SimulationConfig config = LoadSimulationConfig(EndoscopeConfigPath());
+  Simulator simulator(config, 7);
+  simulator.SetTrueJoints("ECM", config.procedure.ecm_calibration_jp);
+  const rig::RgbdFrame frame = simulator.camera().capture();
+  const size_t bytes = 1280u * 1024u * 3u;
+  ASSERT_EQ(frame.rgb.size(), bytes);
+  ASSERT_EQ(frame.right_rgb.size(), bytes);
+  EXPECT_TRUE(frame.depth_mm.empty());
+  EXPECT_TRUE(frame.depth_m.empty());
+  EXPECT_NE(frame.rgb, frame.right_rgb);
+}
+
+}  // namespace
+}  // namespace rigidcal::sim
