@@ -62,6 +62,7 @@ StereoRight ReadStereoRightYaml(const std::filesystem::path& file, const CameraI
   right.camera.fy = P[5];
   right.camera.cy = P[6];
   right.camera.distortion.clear();
+  if (const std::string why = right.camera.WhyInvalid(); !why.empty()) data_context.Fail(data, why);
   right.baseline_m = -Tx / P[0];
   return right;
 }

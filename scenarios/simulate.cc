@@ -233,6 +233,10 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
 }
 
 AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uint64_t seed) {
+  if (config.camera.stereo()) {
+    throw ConfigError(std::string("camera.model: ") + sim::kCameraModelStereo +
+                      ": the fast mode's analytic sensor models the D435 only (render instead)");
+  }
   Simulator simulator(config, seed);
   SimulatedOperator touch_operator(simulator);
   AnalyticCaptureRig rig(simulator);
@@ -332,7 +336,14 @@ void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,
   simulator.arm(kEcm).move_jp(config.procedure.ecm_calibration_jp);
   const rig::RgbdFrame frame = simulator.camera().capture();
   std::filesystem::create_directories(out_dir);
-  WriteRgbdFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  if (config.camera.stereo()) {
+    // The stereo endoscope: both eyes and the right eye's calibration, no depth.
+    WriteStereoFrame(frame, out_dir / "color.png", out_dir / "right.png");
+    WriteText(out_dir / "camera_right.yaml",
+              dataset::StereoRightYamlText(*HeaderOf(simulator, "").camera_right));
+  } else {
+    WriteRgbdFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  }
   WriteText(out_dir / "camera.yaml", dataset::CameraYamlText(frame.camera));
   WriteText(out_dir / "truth.yaml",
             dataset::TruthYamlText(TruthOf(simulator, config.procedure.ecm_calibration_jp)));

@@ -85,7 +85,8 @@ AnalyticDataset SimulateDatasetAnalytic(const sim::SimulationConfig& config, std
 
 /// Renders the calibration pose (PSMs parked, ECM at procedure.ecm_calibration_jp) into out_dir:
 /// color.png (rgb8 as PNG), depth.png (16-bit millimetres, 0 = no data), camera.yaml (ROS
-/// camera_calibration), truth.yaml (camera.X_WC, camera.X_KC, arms.*.X_WB). Creates out_dir.
+/// camera_calibration), truth.yaml (camera.X_WC, camera.X_KC, arms.*.X_WB); for the stereo
+/// endoscope right.png and camera_right.yaml (the right eye) instead of depth.png. Creates out_dir.
 void RenderCalibrationView(const sim::SimulationConfig& config, std::uint64_t seed,
                            const std::filesystem::path& out_dir);
 

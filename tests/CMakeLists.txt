@@ -153,3 +153,5 @@ rigidcal_test(stereo_end_to_end_test
   SOURCES stereo_end_to_end_test.cc
   DEPENDS rigidcal::scenarios rigidcal::sim rigidcal::dataset rigidcal::calib_testing
   LABELS accuracy)
+add_dependencies(stereo_end_to_end_test rigidcal)
+target_compile_definitions(stereo_end_to_end_test PRIVATE RIGIDCAL_BINARY="$<TARGET_FILE:rigidcal>")

@@ -2,10 +2,14 @@
 // rendered rectified pair, no depth), then calibrate with the stereo camera method (the marker's
 // corners triangulated, calib/stereo_marker.h), against the simulator's ground truth.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "calib/metrics.h"
 #include "calib/test/testing.h"
@@ -164,6 +168,41 @@ TEST(StereoEndToEndTest, DatasetIsAStereoOne) {
     EXPECT_FALSE(capture.right_file.empty());
     EXPECT_TRUE(capture.depth_file.empty());
   }
+}
+
+// The program: `simulate --config models/cell_endoscope.yaml`, then `calibrate`, whose camera
+// method for a stereo dataset is stereo_aruco unless one is named; naming a depth method is bad
+// usage (exit 2) that says why.
+TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
+  const fs::path folder = testing::TestTempPath("program");
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const std::string program = RIGIDCAL_BINARY;
+  const std::string config =
+      (sim::DefaultConfigPath().parent_path() / "cell_endoscope.yaml").string();
+  const std::string dataset = (folder / "dataset").string();
+  ASSERT_EQ(std::system((program + " simulate --config " + config + " --out " + dataset +
+                         " --seed 3 > /dev/null")
+                            .c_str()),
+            0);
+  const std::string calibration = (folder / "calibration.yaml").string();
+  ASSERT_EQ(std::system((program + " calibrate " + dataset + " -o " + calibration + " -q").c_str()),
+            0);
+  std::stringstream text;
+  text << std::ifstream(calibration).rdbuf();
+  EXPECT_NE(text.str().find("method: stereo_aruco"), std::string::npos);
+  const std::string log = (folder / "refused.txt").string();
+  const int status =
+      std::system((program + " calibrate " + dataset + " -o " + (folder / "other.yaml").string() +
+                   " --camera-method rigidcal 2> " + log)
+                      .c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
+  std::stringstream refused;
+  refused << std::ifstream(log).rdbuf();
+  EXPECT_NE(refused.str().find("needs depth images: this is a stereo dataset"), std::string::npos)
+      << refused.str();
+  EXPECT_FALSE(fs::exists(folder / "other.yaml"));
+  fs::remove_all(folder);
 }
 
 }  // namespace
