@@ -271,9 +271,17 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   if (calibration.camera) {
     if (const dataset::Estimate* stereo =
             dataset::Find(calibration.camera->by_method, std::string(kCameraMethodStereo))) {
+      // In memory a number; read back from a calibration file, its text.
       for (const auto& [key, value] : stereo->diagnostics) {
-        if (key == "predicted_dots_mm" && std::holds_alternative<double>(value))
+        if (key != "predicted_dots_mm") continue;
+        if (std::holds_alternative<double>(value)) {
           stereo_m = std::get<double>(value) * 1e-3;
+        } else if (std::holds_alternative<std::string>(value)) {
+          const std::string& text = std::get<std::string>(value);
+          double mm = 0;
+          const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), mm);
+          if (error == std::errc() && end == text.data() + text.size()) stereo_m = mm * 1e-3;
+        }
       }
     }
   }

@@ -191,6 +191,20 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
   std::stringstream text;
   text << std::ifstream(calibration).rdbuf();
   EXPECT_NE(text.str().find("method: stereo_aruco"), std::string::npos);
+  // evaluate shows the stereo registration's own predicted error beside its measured one.
+  const std::string table = (folder / "evaluate.txt").string();
+  ASSERT_EQ(
+      std::system((program + " evaluate " + calibration + " --truth " + dataset +
+                   "/truth.yaml --json " + (folder / "evaluation.json").string() + " > " + table)
+                      .c_str()),
+      0);
+  std::stringstream rows;
+  rows << std::ifstream(table).rdbuf();
+  const std::string all = rows.str();
+  const size_t row = all.find("camera.X_WC     stereo_aruco");
+  ASSERT_NE(row, std::string::npos) << all;
+  const std::string line = all.substr(row, all.find('\n', row) - row);
+  EXPECT_NE(line.back(), '-') << line;
   const std::string log = (folder / "refused.txt").string();
   const int status =
       std::system((program + " calibrate " + dataset + " -o " + (folder / "other.yaml").string() +
