@@ -15,6 +15,7 @@
 #include "rig/touching.h"
 #include "scenarios/record_dataset.h"
 #include "sim/analytic_sensor.h"
+#include "sim/mjcf.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
 #include "vision/charuco_detection.h"
@@ -101,6 +102,14 @@ DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator)
   header.board = config.cell.board;
   header.X_KA = config.cell.X_KA;
   header.camera = simulator.intrinsics();
+  if (config.camera.stereo()) {
+    // The stereo endoscope's right eye: the same pinhole, B along the left's x (sim/stereo_camera.h).
+    dataset::StereoRight right;
+    right.camera = simulator.intrinsics();
+    right.camera.camera_name = sim::kStereoRightCameraName;
+    right.baseline_m = config.camera.baseline_m;
+    header.camera_right = right;
+  }
   header.provenance = MakeProvenance(config, simulator.seed(), generator);
   return header;
 }
@@ -134,6 +143,8 @@ void AddTruth(const Simulator& simulator,
   dataset->truth =
       TruthOf(simulator, true_ecm_jp_at_captures.empty() ? config.procedure.ecm_calibration_jp
                                                          : true_ecm_jp_at_captures.front());
+  // The stereo endoscope has no depth image: its registration states its own prediction.
+  if (config.camera.stereo()) return;
   dataset->provenance.emplace_back(
       "predicted.camera_depth_plane_m",
       dataset::FormatNumber(
@@ -245,6 +256,10 @@ dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t s
 }
 
 AnalyticDataset SimulateDatasetAnalytic(const SimulationConfig& config, std::uint64_t seed) {
+  if (config.camera.stereo()) {
+    throw ConfigError(std::string("camera.model: ") + sim::kCameraModelStereo +
+                      ": the fast mode's analytic sensor models the D435 only (render instead)");
+  }
   Simulator simulator(config, seed);
   SimulatedOperator touch_operator(simulator);
   AnalyticCaptureRig rig(simulator);
@@ -344,7 +359,14 @@ void RenderCalibrationView(const SimulationConfig& config, std::uint64_t seed,
   simulator.arm(kEcm).move_jp(config.procedure.ecm_calibration_jp);
   const rig::RgbdFrame frame = simulator.camera().capture();
   std::filesystem::create_directories(out_dir);
-  WriteRgbdFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  if (config.camera.stereo()) {
+    // The stereo endoscope: both eyes and the right eye's calibration, no depth.
+    WriteStereoFrame(frame, out_dir / "color.png", out_dir / "right.png");
+    WriteText(out_dir / "camera_right.yaml",
+              dataset::StereoRightYamlText(*HeaderOf(simulator, "").camera_right));
+  } else {
+    WriteRgbdFrame(frame, out_dir / "color.png", out_dir / "depth.png");
+  }
   WriteText(out_dir / "camera.yaml", dataset::CameraYamlText(frame.camera));
   WriteText(out_dir / "truth.yaml",
             dataset::TruthYamlText(TruthOf(simulator, config.procedure.ecm_calibration_jp)));

@@ -8,6 +8,7 @@ rigidcal_library(sim
   SOURCES
     mujoco_support.cc egl_context.cc config.cc urdf_arm.cc arm_error.cc mjcf.cc renderer.cc
     rgbd_noise.cc camera_error.cc true_cell.cc cell_state.cc simulator.cc analytic_sensor.cc
+    stereo_camera.cc
   PUBLIC_DEPENDS rigidcal::calib rigidcal::kinematics rigidcal::rig mujoco::mujoco
     Eigen3::Eigen
   PRIVATE_DEPENDS rigidcal::dataset rigidcal::vision urdfdom::urdfdom_model OpenGL::EGL OpenGL::OpenGL yaml-cpp
@@ -40,7 +41,8 @@ if(RIGIDCAL_BUILD_TESTS)
     DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_core
     LABELS unit)
   # These render (EGL, llvmpipe on CI): a handful of frames each.
-  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered camera_error_rendered)
+  foreach(name egl_context mjcf renderer simulator analytic_sensor_rendered camera_error_rendered
+      stereo_camera)
     rigidcal_test(sim_${name}_test
       SOURCES test/${name}_test.cc
       DEPENDS rigidcal::sim rigidcal_sim_testing rigidcal::calib_testing rigidcal::vision opencv_aruco
