@@ -1,7 +1,8 @@
 // The plausibility gates (scenarios/plausibility.h, docs/plausibility.md) against the cells they
 // must accept: every level of every fast-mode noise sweep in examples/sweeps/ (the default cell
 // with one knob moved, up to its worst level) calibrates with no gate firing, and `evaluate`'s
-// disagreement check flags nothing. A gate that fires here is a wrong bound. The test prints, per
+// disagreement check flags nothing, except on AX = XB estimates that are truly far off (below). A
+// gate that fires otherwise is a wrong bound. The test prints, per
 // sweep, the largest value of each gated quantity as a fraction of its bound (the margin that
 // docs/plausibility.md reports); DISABLED_EveryTrialOfEverySweep runs all 100 trials per level
 // (run it with --gtest_also_run_disabled_tests to reproduce the documented figures).
@@ -46,8 +47,16 @@ struct Margins {
   }
 };
 
+// Where the AX = XB methods truly fail, their gates are right to fire: with the camera unit's
+// intrinsics error a single marker's colour-only pose is several degrees off on some captures, and
+// the ECM's small RCM rotations (about 7 degrees) then leave AX = XB far off. A gate or flag on an
+// AX = XB estimate is a wrong bound only where that method is within half the disagreement bound
+// (50 mm) of the truth; where one is farther, the residual gate (which says "a marker pose of the
+// captures is wrong") is right for all of them.
+constexpr double kAxXbTrulyWrong_m = 0.05;
+
 // Runs `trials_per_level` trials of every level of every fast-mode sweep file; expects no gate to
-// fire, and returns the margins per sweep.
+// fire except on AX = XB estimates truly far off (above), and returns the margins per sweep.
 void CheckSweeps(int trials_per_level) {
   const scenarios::PlausibilityBounds bounds;
   int sweeps = 0;
@@ -65,7 +74,7 @@ void CheckSweeps(int trials_per_level) {
     ++sweeps;
     config.trials = trials_per_level;
     Margins margins;
-    int unreachable = 0;
+    int unreachable = 0, ax_xb_wrong = 0;
     for (const sweep::Trial& trial : sweep::EnumerateTrials(config)) {
       const sim::SimulationConfig cell = sweep::TrialCell(config, trial.source, trial.level);
       // A cell whose true arm cannot touch a dot (a base jittered out of reach) makes no dataset:
@@ -92,10 +101,28 @@ void CheckSweeps(int trials_per_level) {
               << where << ": " << arm << " " << method << ": " << estimate.reason;
         }
       }
+      // Each hand-eye estimate's error against the truth (board points, as evaluate reports it).
+      std::map<std::string, double> true_error_m;
+      double worst_ax_xb_m = 0;
+      for (const scenarios::ErrorRow& row :
+           scenarios::EvaluateCalibration(outcome.file, *data.truth, data.board)) {
+        if (row.transform != "hand_eye.X_KC" || !row.usable) continue;
+        true_error_m[row.method] = row.board_points_rms_mm * 1e-3;
+        if (row.method.rfind("rigidcal", 0) != 0)
+          worst_ax_xb_m = std::max(worst_ax_xb_m, row.board_points_rms_mm * 1e-3);
+      }
+      if (worst_ax_xb_m > kAxXbTrulyWrong_m) {
+        ++ax_xb_wrong;
+        std::printf("%s: an AX = XB estimate %.0f mm off the truth\n", where.c_str(),
+                    worst_ax_xb_m * 1e3);
+      }
       for (const auto& [method, estimate] : outcome.file.hand_eye) {
         const bool gated = estimate.reason.find("plausibility") != std::string::npos ||
                            estimate.reason.find("X_KC") != std::string::npos;
-        EXPECT_FALSE(gated) << where << ": hand-eye " << method << ": " << estimate.reason;
+        const bool ax_xb = method.rfind("rigidcal", 0) != 0;
+        EXPECT_FALSE(gated && !(ax_xb && worst_ax_xb_m > kAxXbTrulyWrong_m))
+            << where << ": hand-eye " << method << ": " << estimate.reason
+            << " (the AX = XB estimates at most " << worst_ax_xb_m * 1e3 << " mm off the truth)";
         if (!estimate.usable) continue;
         margins.Add("camera offset |p_KC|",
                     estimate.X->translation().norm() / bounds.max_camera_offset_m);
@@ -135,7 +162,17 @@ void CheckSweeps(int trials_per_level) {
           scenarios::CompareWithSelected(outcome.file, data.board);
       const std::vector<std::string> flags =
           scenarios::FlagDisagreements(outcome.file, rows, bounds);
-      EXPECT_TRUE(flags.empty()) << where << ": " << flags.front();
+      for (const std::string& flag : flags) {
+        // "hand_eye.X_KC METHOD disagrees ...": right when METHOD itself is that far off.
+        bool right = false;
+        for (const auto& [method, error_m] : true_error_m) {
+          const bool ax_xb = method.rfind("rigidcal", 0) != 0;
+          if (ax_xb && error_m > kAxXbTrulyWrong_m &&
+              flag.rfind("hand_eye.X_KC " + method + " ", 0) == 0)
+            right = true;
+        }
+        EXPECT_TRUE(right) << where << ": " << flag;
+      }
       for (const scenarios::ErrorRow& row : rows) {
         if (!row.usable) continue;
         const std::string kind =
@@ -154,9 +191,9 @@ void CheckSweeps(int trials_per_level) {
       }
     }
     std::printf(
-        "%s (%d trials per level, %d not simulated: a dot out of the true arm's reach): largest "
-        "fraction of each bound\n",
-        file.filename().c_str(), trials_per_level, unreachable);
+        "%s (%d trials per level, %d not simulated: a dot out of the true arm's reach, %d with an "
+        "AX = XB estimate over 50 mm off the truth): largest fraction of each bound\n",
+        file.filename().c_str(), trials_per_level, unreachable, ax_xb_wrong);
     for (const auto& [quantity, ratio] : margins.largest)
       std::printf("  %-30s %.3f\n", quantity.c_str(), ratio);
   }
