@@ -60,9 +60,14 @@ TEST(StereoCameraTest, BadStereoSettingsAreRefusedWithFileAndKey) {
       WriteFile("baseline.yaml", "camera: {model: stereo_endoscope, baseline_m: 0}\n");
   EXPECT_NE(LoadError(baseline).find("camera.baseline_m: must be in (0, 0.05]"), std::string::npos)
       << LoadError(baseline);
-  // A D435 error knob the endoscope does not model is refused rather than ignored.
+  // A D435 error knob the endoscope does not model is refused rather than ignored (the others at
+  // 0, as models/cell_endoscope.yaml has them: the default cell has them all on).
   const std::filesystem::path knob = WriteFile(
-      "knob.yaml", "camera: {model: stereo_endoscope}\nnoise: {intrinsics_focal_px: 5}\n");
+      "knob.yaml",
+      "camera: {model: stereo_endoscope}\n"
+      "noise: {depth_ripple_mm: 0, depth_edge_window_px: 0, depth_drift_mm: 0,\n"
+      "        color_depth_extrinsic_mm: 0, color_depth_extrinsic_deg: 0, intrinsics_focal_px: 5,\n"
+      "        intrinsics_principal_px: 0, intrinsics_k1: 0}\n");
   EXPECT_NE(LoadError(knob).find("noise.intrinsics_focal_px: must be 0 with camera.model "
                                  "stereo_endoscope"),
             std::string::npos)
