@@ -15,6 +15,7 @@
 #include "rig/touching.h"
 #include "scenarios/record_dataset.h"
 #include "sim/analytic_sensor.h"
+#include "sim/camera_error.h"
 #include "sim/mjcf.h"
 #include "sim/simulator.h"
 #include "sim/urdf_arm.h"
@@ -25,6 +26,7 @@
 namespace rigidcal::scenarios {
 
 using sim::AnalyticSensorModelOf;
+using sim::CameraErrorLevelsOf;
 using sim::ConfigError;
 using sim::DesignedBasePose;
 using sim::MakeRandom;
@@ -112,21 +114,6 @@ DatasetHeader HeaderOf(const Simulator& simulator, const std::string& generator)
   }
   header.provenance = MakeProvenance(config, simulator.seed(), generator);
   return header;
-}
-
-// The camera unit's error levels in the theory's units (calib/error_theory.h).
-CameraErrorLevels CameraErrorLevelsOf(const NoiseConfig& noise) {
-  CameraErrorLevels levels;
-  levels.depth_scale_bias = noise.depth_scale_bias;
-  levels.depth_drift_m = noise.depth_drift_mm * 1e-3;
-  levels.depth_ripple_m = noise.depth_ripple_mm * 1e-3;
-  levels.depth_ripple_length_px = noise.depth_ripple_length_px;
-  levels.extrinsic_m = noise.color_depth_extrinsic_mm * 1e-3;
-  levels.extrinsic_rad = noise.color_depth_extrinsic_deg * std::numbers::pi / 180;
-  levels.focal_px = noise.intrinsics_focal_px;
-  levels.principal_px = noise.intrinsics_principal_px;
-  levels.k1 = noise.intrinsics_k1;
-  return levels;
 }
 
 // The truth, and the camera's predictable error (scenarios/evaluate.h): that of the paper's

@@ -194,4 +194,18 @@ void AddDepthErrors(const CameraUnitError& unit, double drift_m, RenderedFrame& 
   }
 }
 
+CameraErrorLevels CameraErrorLevelsOf(const NoiseConfig& noise) {
+  CameraErrorLevels levels;
+  levels.depth_scale_bias = noise.depth_scale_bias;
+  levels.depth_drift_m = noise.depth_drift_mm * 1e-3;
+  levels.depth_ripple_m = noise.depth_ripple_mm * 1e-3;
+  levels.depth_ripple_length_px = noise.depth_ripple_length_px;
+  levels.extrinsic_m = noise.color_depth_extrinsic_mm * 1e-3;
+  levels.extrinsic_rad = noise.color_depth_extrinsic_deg * std::numbers::pi / 180;
+  levels.focal_px = noise.intrinsics_focal_px;
+  levels.principal_px = noise.intrinsics_principal_px;
+  levels.k1 = noise.intrinsics_k1;
+  return levels;
+}
+
 }  // namespace rigidcal::sim

@@ -39,6 +39,7 @@
 #include <random>
 
 #include "calib/camera_model.h"
+#include "calib/error_theory.h"
 #include "sim/config.h"
 #include "sim/renderer.h"
 
@@ -98,5 +99,9 @@ Eigen::Vector3d PipelinePoint(const CameraUnitError& unit, const Eigen::Vector3d
 
 /// The true colour camera's pixel of p_C (z > 0).
 Eigen::Vector2d ProjectWithTrueCamera(const CameraUnitError& unit, const Eigen::Vector3d& p_C);
+
+/// The cell's camera error knobs in the error theory's units (calib/error_theory.h: metres,
+/// radians, pixels), for its prediction of the paper's camera registration.
+CameraErrorLevels CameraErrorLevelsOf(const NoiseConfig& noise);
 
 }  // namespace rigidcal::sim
