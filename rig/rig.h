@@ -102,6 +102,14 @@ class Camera {
   virtual CameraIntrinsics intrinsics() const = 0;
   /// Captures one frame now.
   virtual RgbdFrame capture() = 0;
+  /// The first frame exposed at or after `stamp_s` (on the arms' clock: the stamp of the reading
+  /// that completed the ECM's still window). A streaming camera picks it by the stamps alone, so
+  /// that a bag of the same messages gives the same frame (scenarios/import_bag.h); a camera that
+  /// captures on demand captures now, which is after.
+  virtual RgbdFrame capture_after(double stamp_s) {
+    static_cast<void>(stamp_s);
+    return capture();
+  }
 };
 
 /// The whole rig: the arms by their dVRK names ("PSM1", "PSM2", "ECM") and the camera.

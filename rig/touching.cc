@@ -69,7 +69,7 @@ TouchingRecord RunTouchingProcedure(Rig& rig, Operator& touch_operator, const To
     capture.id = static_cast<int>(j);
     capture.ecm_measured_cp = ecm.measured_cp();
     capture.ecm_measured_js = ecm.measured_js();
-    capture.frame = rig.camera().capture();
+    capture.frame = rig.camera().capture_after(capture.ecm_measured_cp.timestamp_s);
     record.captures.push_back(std::move(capture));
   }
   return record;

@@ -209,12 +209,10 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
         window.end_s = poses[end - 1].stamp_s;
         window.complete_count = count;
         window.complete_s = window.end_s;
-        window.complete_receipt_s = poses[end - 1].receipt_s;
         for (int i = first; i < end; ++i) {
           if (poses[i].stamp_s >= poses[first].receipt_s + timing.still_window_s) {
             window.complete_count = i - first + 1;
             window.complete_s = poses[i].stamp_s;
-            window.complete_receipt_s = poses[i].receipt_s;
             break;
           }
         }
@@ -437,45 +435,68 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
   const std::vector<bag::StampedPose>& ecm_poses = recording.poses.at(cp_topic[std::string(kEcm)]);
   const std::vector<bag::StampedJoints>& ecm_joints =
       recording.joints.at(js_topic[std::string(kEcm)]);
-  // A commanded ECM (its move_jp in the bag) has arrived, as `record` counts it, at its first
-  // reading one command period after its last command (record's motion loop sleeps one period
-  // after the last step, then waits for a reading at the goal): the window starts there.
+  // A commanded ECM (its move_jp in the bag) has arrived, as `record` counts it (rig/ros's
+  // WaitArrived), at its first measured_js reading at the last command's goal (every joint within
+  // the tolerances) stamped one command period or more after that command; its still window is
+  // the readings stamped after that one, up to the first stamped still_window_s or more later
+  // with still_min_samples readings (measured_cp). By the stamps alone, as record chooses them.
   if (const auto commands = recording.joints.find(ecm_move_jp);
       commands != recording.joints.end() && !commands->second.empty()) {
+    const kinematics::ArmModel ecm_model = rb::NominalModelOf(
+        std::string(kEcm), config.endoscope.value_or(kinematics::EndoscopeType::kStraight));
+    auto at_goal = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& goal) {
+      if (q.size() != goal.size() || q.size() != ecm_model.dof()) return false;
+      for (int i = 0; i < goal.size(); ++i) {
+        const bool revolute =
+            ecm_model.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+        if (std::abs(q[i] - goal[i]) >
+            (revolute ? timing.revolute_tolerance_rad : timing.prismatic_tolerance_m))
+          return false;
+      }
+      return true;
+    };
     for (StillWindow& w : capture_windows) {
-      double last_command_s = -1e300;
+      const bag::StampedJoints* last_command = nullptr;
       for (const bag::StampedJoints& c : commands->second) {
         if (c.stamp_s > w.end_s) break;
-        last_command_s = c.stamp_s;
+        last_command = &c;
       }
-      const double arrived_after_s = last_command_s + 1 / timing.command_rate_hz;
-      if (arrived_after_s <= w.start_s) continue;
-      int first = w.first;
-      while (first < w.first + w.count &&
-             ecm_poses[static_cast<size_t>(first)].stamp_s < arrived_after_s)
-        ++first;
-      if (first + timing.still_min_samples >= w.first + w.count)
-        continue;  // too little left: keep it whole
-      w.count -= first - w.first;
-      w.first = first;
-      w.start_s = ecm_poses[static_cast<size_t>(first)].stamp_s;
-      w.complete_count = w.count;
-      w.complete_s = w.end_s;
-      w.complete_receipt_s = ecm_poses[static_cast<size_t>(w.first + w.count - 1)].receipt_s;
-      for (int i = w.first; i < w.first + w.count; ++i) {
-        const bag::StampedPose& reading = ecm_poses[static_cast<size_t>(i)];
-        if (reading.stamp_s >=
-            ecm_poses[static_cast<size_t>(w.first)].receipt_s + timing.still_window_s) {
-          w.complete_count = i - w.first + 1;
-          w.complete_s = reading.stamp_s;
-          w.complete_receipt_s = reading.receipt_s;
+      if (!last_command) continue;
+      const double not_before_s = last_command->stamp_s + 1 / timing.command_rate_hz;
+      double arrived_s = -1;
+      for (const bag::StampedJoints& js : ecm_joints) {
+        if (js.stamp_s > w.end_s) break;
+        if (js.stamp_s >= not_before_s && at_goal(js.position, last_command->position)) {
+          arrived_s = js.stamp_s;
           break;
         }
       }
+      if (arrived_s < 0) continue;  // not seen at the goal in this window: keep it whole
+      int first = 0;
+      while (first < static_cast<int>(ecm_poses.size()) &&
+             ecm_poses[static_cast<size_t>(first)].stamp_s <= arrived_s)
+        ++first;
+      const int end = w.first + w.count;
+      if (first < w.first || first + timing.still_min_samples > end)
+        continue;  // the arrival outside the window, or too little left: keep it whole
+      int complete = -1;
+      for (int i = first; i < end; ++i) {
+        if (ecm_poses[static_cast<size_t>(i)].stamp_s >= arrived_s + timing.still_window_s &&
+            i - first + 1 >= timing.still_min_samples) {
+          complete = i;
+          break;
+        }
+      }
+      if (complete < 0) continue;
+      w.count = end - first;
+      w.first = first;
+      w.start_s = ecm_poses[static_cast<size_t>(first)].stamp_s;
+      w.complete_count = complete - first + 1;
+      w.complete_s = ecm_poses[static_cast<size_t>(complete)].stamp_s;
     }
     say(ecm_move_jp +
-        ": the ECM's commands are in the bag: each capture counted from one command period after "
-        "the last command before it");
+        ": the ECM's commands are in the bag: each capture's window counted from the ECM's "
+        "arrival at its last command's goal");
   }
   std::vector<std::pair<bag::StampedImage*, bag::StampedImage*>> frames;
   for (size_t j = 0; j < capture_windows.size(); ++j) {
@@ -483,11 +504,11 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     bag::StampedImage *color = nullptr, *depth = nullptr;
     int in_window = 0;
     for (bag::StampedImage& c : colors) {
-      if (c.stamp_s <= w.complete_receipt_s) continue;
+      if (c.stamp_s < w.complete_s) continue;
       if (c.stamp_s > w.end_s) break;
       ++in_window;
       for (bag::StampedImage& d : depths) {
-        if (d.stamp_s > w.complete_receipt_s && d.stamp_s <= w.end_s &&
+        if (d.stamp_s >= w.complete_s && d.stamp_s <= w.end_s &&
             std::abs(d.stamp_s - c.stamp_s) <= camera.sync_tolerance_s) {
           depth = &d;
           break;

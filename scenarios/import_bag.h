@@ -7,8 +7,9 @@
 //     timing.still_position_m nor turned more than timing.still_rotation_rad from the run's mean,
 //     of at least timing.still_min_samples readings covering timing.still_window_s from the
 //     reading before the run (where the tip was last seen elsewhere) to the run's last: the same
-//     thresholds as `record`'s still window (rig/ros/record_config.h), whose window starts when it
-//     asks, which may be in a stall of the publisher just after the tip arrived;
+//     thresholds as `record`'s still window (rig/ros/record_config.h), whose window for a tip
+//     placed by hand starts when it asks, which may be in a stall of the publisher just after the
+//     tip arrived;
 //   - the procedure's order: PSM1's touches (dots 1..n, then the point above), then PSM2's, then
 //     the ECM's (its adapter), then the ECM's m + 1 capture poses (capture 0 the calibration
 //     pose). Each arm's windows are taken after the previous arm's last touch; the window in which
@@ -16,12 +17,15 @@
 //     Windows after the last ones needed (a PSM parked out of the camera's view) are not used;
 //   - a touch is the mean pose over its whole window; a capture's ECM pose the mean over its
 //     first still_window_s (what `record` averages after the ECM arrives), and its frame the first
-//     colour and depth pair stamped within camera.sync_tolerance_s of each other after that
-//     window was complete as the recording computer heard it (the bag's receipt time of the
-//     completing reading), and inside the window, as `record` takes it. When the bag holds the ECM's move_jp commands (a
-//     commanded procedure, `rosbag record -a`), a capture's window starts, as `record` counts
-//     the arrival, at the first reading one command period (timing.command_rate_hz) after the
-//     last command; without them, at the first still reading.
+//     colour and depth pair stamped within camera.sync_tolerance_s of each other, both at or after
+//     the reading that completed that window and inside the window, as `record` takes it
+//     (Camera::capture_after). When the bag holds the ECM's move_jp commands (a commanded
+//     procedure, `rosbag record -a`), a capture's window is `record`'s exactly, by the stamps
+//     alone: it starts after the first measured_js reading at the last command's goal stamped one
+//     command period (timing.command_rate_hz) or more after that command, and is complete at the
+//     first measured_cp reading still_window_s or more after it; the same messages give the same
+//     frame, byte for byte. Without them (an ECM moved by hand), the window starts at the first
+//     still reading and is complete at the first reading still_window_s after it was received.
 // Refused, with every reason (ImportRefused), and nothing written: a topic missing from the bag or
 // silent (no message for longer than timing.topic_timeout_s while the procedure runs), readings
 // all stamped 0 or all older than timing.arm_max_age_s / camera_max_age_s when recorded (the
@@ -62,11 +66,9 @@ class ImportRefused : public std::runtime_error {
 struct StillWindow {
   double start_s = 0, end_s = 0;  ///< Header stamps of its first and last readings.
   int first = 0, count = 0;       ///< Its readings: poses[first .. first + count - 1].
-  /// The stamp of the first reading stamped still_window_s or more after the first reading was
-  /// received (the reading that completes `record`'s window, which starts when the arrival is
-  /// heard; the last reading if the window is shorter by one interval), and when it was received.
+  /// The stamp of the reading that completes `record`'s window (see the top of this file; the
+  /// last reading if the window is shorter by one interval).
   double complete_s = 0;
-  double complete_receipt_s = 0;
   int complete_count = 0;  ///< Readings from start_s to complete_s.
   Eigen::Isometry3d X_BTip_mean = Eigen::Isometry3d::Identity();  ///< Over the whole window.
   double max_position_spread_m = 0, max_rotation_spread_rad = 0;

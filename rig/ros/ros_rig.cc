@@ -173,18 +173,30 @@ class RosArm : public Arm {
     return {js_->q, js_->stamp.toSec()};
   }
 
-  /// The mean of measured_cp over a still window that starts now (at least still_window_s and
-  /// still_min_samples readings); throws ArmMovingError when the readings spread more than the
-  /// configured still tolerances.
+  /// The mean of measured_cp over a still window: at least still_window_s and still_min_samples
+  /// readings, stamped after the reading that showed a commanded arm at its goal (move_jp,
+  /// move_cp) or, for an arm moved by hand, after now; throws ArmMovingError when the readings
+  /// spread more than the configured still tolerances. The window's readings are chosen by their
+  /// stamps alone, up to the first that completes it, however late this thread wakes: a bag of the
+  /// same messages gives the same window (scenarios/import_bag.h).
   CartesianState measured_cp() override {
-    const ros::Time start = ros::Time::now();
-    const ros::Time end = start + ros::Duration(timing_.still_window_s);
     std::unique_lock lock(mutex_);
+    const ros::Time start = arrived_stamp_.value_or(ros::Time::now());
+    arrived_stamp_.reset();
+    const ros::Time end = start + ros::Duration(timing_.still_window_s);
+    std::vector<Eigen::Isometry3d> readings;
+    ros::Time last = start;
+    // Whether the readings so far complete the window; fills `readings` when they do.
     auto window_complete = [&] {
-      if (cp_.empty() || cp_.back().stamp < end) return false;
-      int count = 0;
-      for (const CpSample& s : cp_) count += s.stamp > start ? 1 : 0;
-      return count >= timing_.still_min_samples;
+      readings.clear();
+      for (const CpSample& s : cp_) {
+        if (s.stamp <= start) continue;
+        readings.push_back(s.X_BTip);
+        last = s.stamp;
+        if (s.stamp >= end && static_cast<int>(readings.size()) >= timing_.still_min_samples)
+          return true;
+      }
+      return false;
     };
     if (!WaitFor(lock, cv_, timing_.still_window_s + timing_.topic_timeout_s, options_.interrupt,
                  window_complete)) {
@@ -199,14 +211,6 @@ class RosArm : public Arm {
     }
     // The window is at least still_window_s and at least still_min_samples readings: when the
     // publisher stalls (a loaded machine), it lasts until enough readings came.
-    std::vector<Eigen::Isometry3d> readings;
-    ros::Time last = start;
-    for (const CpSample& s : cp_) {
-      if (s.stamp > start) {
-        readings.push_back(s.X_BTip);
-        last = s.stamp;
-      }
-    }
     if (static_cast<int>(readings.size()) < timing_.still_min_samples) {
       throw TopicTimeout(cp_topic_, cp_topic_ + ": only " + std::to_string(readings.size()) +
                                         " readings in the still window");
@@ -250,12 +254,14 @@ class RosArm : public Arm {
     log_ << "commanding " << plan.Describe() << std::endl;
     try {
       ros::WallRate rate(timing_.command_rate_hz);
+      ros::Time last_command = ros::Time::now();
       for (const Eigen::VectorXd& step : plan.steps) {
         ThrowIfInterrupted(options_.interrupt);
-        move_jp_pub_.publish(JointStateMsg(step, ros::Time::now()));
+        last_command = ros::Time::now();
+        move_jp_pub_.publish(JointStateMsg(step, last_command));
         rate.sleep();
       }
-      WaitArrived(goal);
+      WaitArrived(goal, last_command);
     } catch (const Interrupted&) {
       Hold();
       throw Interrupted(arm_.name + ": interrupted (Ctrl-C) during " + plan.Describe() +
@@ -313,22 +319,24 @@ class RosArm : public Arm {
     log_ << "commanding " << arm_.name << " move_cp in " << steps << " steps" << std::endl;
     try {
       ros::WallRate rate(timing_.command_rate_hz);
+      ros::Time last_command = ros::Time::now();
       for (const Eigen::Isometry3d& X : poses) {
         ThrowIfInterrupted(options_.interrupt);
+        last_command = ros::Time::now();
         if (arm_.move_cp_type == "TransformStamped") {
           geometry_msgs::TransformStamped msg;
-          msg.header.stamp = ros::Time::now();
+          msg.header.stamp = last_command;
           msg.transform = TransformMsgFromTransform(X);
           move_cp_pub_.publish(msg);
         } else {
           geometry_msgs::PoseStamped msg;
-          msg.header.stamp = ros::Time::now();
+          msg.header.stamp = last_command;
           msg.pose = PoseMsgFromTransform(X);
           move_cp_pub_.publish(msg);
         }
         rate.sleep();
       }
-      WaitArrived(result.q);
+      WaitArrived(result.q, last_command);
     } catch (const Interrupted&) {
       Hold();
       throw Interrupted(arm_.name + ": interrupted (Ctrl-C) during move_cp; told the arm to hold");
@@ -418,22 +426,37 @@ class RosArm : public Arm {
     }
   }
 
-  void WaitArrived(const Eigen::VectorXd& goal) {
+  /// Waits for the first measured_js reading at `goal` (every joint within the tolerances) stamped
+  /// one command period or more after the last command's stamp, and keeps its stamp, where the
+  /// next still window starts (measured_cp). By the stamps alone, however late this thread wakes,
+  /// as a bag of the same messages counts the arrival (scenarios/import_bag.h).
+  void WaitArrived(const Eigen::VectorXd& goal, const ros::Time& last_command) {
     std::unique_lock lock(mutex_);
-    const ros::Time after = ros::Time::now();
+    const ros::Time after = last_command + ros::Duration(1.0 / timing_.command_rate_hz);
+    const ros::Time waiting_since = ros::Time::now();
+    arrived_stamp_.reset();
     bool silent = false;  // measured_js stopped: no point waiting out the motion timeout
-    auto arrived = [&] {
-      const ros::Time heard = js_ ? std::max(js_->stamp, after) : after;
-      if ((ros::Time::now() - heard).toSec() > timing_.topic_timeout_s) return silent = true;
-      if (!js_ || js_->stamp < after || js_->q.size() != goal.size()) return false;
+    auto at_goal = [&](const JsSample& s) {
+      if (s.q.size() != goal.size()) return false;
       for (int i = 0; i < goal.size(); ++i) {
         const bool revolute =
             model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-        if (std::abs(js_->q[i] - goal[i]) >
+        if (std::abs(s.q[i] - goal[i]) >
             (revolute ? timing_.revolute_tolerance_rad : timing_.prismatic_tolerance_m))
           return false;
       }
       return true;
+    };
+    auto arrived = [&] {
+      const ros::Time heard = js_ ? std::max(js_->stamp, waiting_since) : waiting_since;
+      if ((ros::Time::now() - heard).toSec() > timing_.topic_timeout_s) return silent = true;
+      for (const JsSample& s : js_history_) {
+        if (s.stamp >= after && at_goal(s)) {
+          arrived_stamp_ = s.stamp;
+          return true;
+        }
+      }
+      return false;
     };
     const bool done = WaitFor(lock, cv_, timing_.motion_timeout_s, options_.interrupt, arrived);
     if (silent) {
@@ -465,6 +488,8 @@ class RosArm : public Arm {
       return;
     }
     js_ = JsSample{JointPositionsFromMsg(*msg), msg->header.stamp};
+    js_history_.push_back(*js_);
+    while (js_history_.size() > 2000) js_history_.pop_front();
     cv_.notify_all();
   }
 
@@ -515,7 +540,11 @@ class RosArm : public Arm {
   ros::Publisher move_jp_pub_, move_cp_pub_, hold_pub_;
   std::mutex mutex_;
   std::condition_variable cv_;
-  std::optional<JsSample> js_;
+  std::optional<JsSample> js_;  ///< The newest reading; js_history_ the last 2000.
+  std::deque<JsSample> js_history_;
+  /// The stamp of the reading at which the last commanded motion arrived (WaitArrived), until the
+  /// still window that starts there (measured_cp).
+  std::optional<ros::Time> arrived_stamp_;
   std::deque<CpSample> cp_;
   std::optional<crtk_msgs::operating_state> state_;
   int js_zero_stamps_ = 0, cp_zero_stamps_ = 0;
@@ -527,8 +556,10 @@ class RosCamera : public Camera {
  public:
   RosCamera(const RecordConfig& config, const RosRigOptions& options, ros::NodeHandle& node)
       : camera_(config.camera), timing_(config.timing), options_(options) {
-    color_sub_ = node.subscribe(camera_.color_topic, 2, &RosCamera::OnColor, this);
-    depth_sub_ = node.subscribe(camera_.depth_topic, 2, &RosCamera::OnDepth, this);
+    // Queues as long as the frames kept (Add): a frame dropped under load would be a frame that
+    // a bag's import takes and record does not.
+    color_sub_ = node.subscribe(camera_.color_topic, kFramesKept, &RosCamera::OnColor, this);
+    depth_sub_ = node.subscribe(camera_.depth_topic, kFramesKept, &RosCamera::OnDepth, this);
     info_sub_ = node.subscribe(camera_.camera_info_topic, 2, &RosCamera::OnInfo, this);
   }
 
@@ -543,14 +574,18 @@ class RosCamera : public Camera {
     return IntrinsicsFromCameraInfo(*info_);
   }
 
-  RgbdFrame capture() override {
-    const ros::Time request = ros::Time::now();
+  RgbdFrame capture() override { return Capture(ros::Time::now()); }
+  RgbdFrame capture_after(double stamp_s) override { return Capture(ros::Time(stamp_s)); }
+
+ private:
+  /// The first colour and depth pair both stamped at or after `request` and within
+  /// sync_tolerance_s of each other: the first, not the newest, so that which frames have arrived
+  /// when this thread wakes does not decide the frame (a bag's import takes the first too).
+  RgbdFrame Capture(const ros::Time& request) {
     sensor_msgs::ImageConstPtr color, depth;
     sensor_msgs::CameraInfoConstPtr info;
     {
       std::unique_lock lock(mutex_);
-      // The first pair stamped after the request, not the newest: which frames have arrived
-      // when this thread wakes must not decide the frame (a bag's import takes the first too).
       auto matched = [&] {
         for (auto c = color_.begin(); c != color_.end(); ++c) {
           if ((*c)->header.stamp < request) continue;
@@ -612,7 +647,6 @@ class RosCamera : public Camera {
     return frame;
   }
 
- private:
   static std::string Age(const std::deque<sensor_msgs::ImageConstPtr>& images) {
     if (images.empty()) return "none received";
     if (images.back()->header.stamp.isZero()) return "stamped 0 (refused)";
@@ -625,7 +659,7 @@ class RosCamera : public Camera {
     std::lock_guard lock(mutex_);
     if (msg->header.stamp.isZero()) return;  // invalid: refused
     images.push_back(msg);
-    while (images.size() > 4) images.pop_front();
+    while (images.size() > kFramesKept) images.pop_front();
     cv_.notify_all();
   }
   void OnColor(const sensor_msgs::ImageConstPtr& msg) { Add(color_, msg); }
@@ -636,6 +670,8 @@ class RosCamera : public Camera {
     cv_.notify_all();
   }
 
+  /// Frames kept per stream for capture_after: 0.27 s at 30 Hz, after the stamp it asks for.
+  static constexpr size_t kFramesKept = 8;
   RosCameraConfig camera_;
   RosTiming timing_;
   const RosRigOptions& options_;

@@ -229,6 +229,75 @@ TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTh
   EXPECT_EQ(log.size(), 33u);  // the bag's first stamp, a line per touch and per capture
 }
 
+// With the ECM's move_jp in the bag, each capture is record's by the stamps alone (rig/ros's
+// WaitArrived, measured_cp, capture_after): the window starts after the first measured_js reading
+// at the last command's goal one command period after it (not at the first still reading), is
+// complete at the first reading 0.5 s after that, and the frame is the first stamped at or after
+// that reading's stamp, however late the recorder received it. Each capture gets two frames of
+// its own: one stamped exactly at the completing reading (taken), one just before (not).
+TEST_F(ImportBagTest, WithTheEcmsCommandsTakesRecordsWindowAndFrameByTheirStamps) {
+  Build();
+  const std::string commands = "/ECM/move_jp", js = "/ECM/measured_js";
+  bag_.recording.topic_types[commands] = "sensor_msgs/JointState";
+  std::vector<bag::StampedJoints>& ecm_js = bag_.recording.joints[js];
+  std::vector<bag::StampedPose>& ecm_cp = bag_.recording.poses["/ECM/local/measured_cp"];
+  const Eigen::Vector4d goal(0.1, -0.1, 0.05, 0.2);
+  std::vector<double> expected_frame_s;
+  for (size_t j = 0; j < 5; ++j) {
+    const Dwell& dwell = dwells_["ECM"][10 + j];
+    // The last command 0.135 s into the dwell (the commanded motion's steps stamped before it);
+    // the arm reads its goal from 0.2 s into the dwell, off it by 2 mrad before.
+    const double last_command_s = 1000 + dwell.from_s + 0.135;
+    for (int k = 10; k >= 0; --k) {
+      bag_.recording.joints[commands].push_back(
+          {last_command_s - k * 0.02, last_command_s - k * 0.02 + 0.001, goal});
+    }
+    double arrived_s = 0;
+    for (bag::StampedJoints& reading : ecm_js) {
+      if (reading.stamp_s < 1000 + dwell.from_s || reading.stamp_s > 1000 + dwell.to_s) continue;
+      const bool at_goal = reading.stamp_s >= 1000 + dwell.from_s + 0.2 - 1e-9;
+      reading.position = goal + Eigen::Vector4d::Constant(at_goal ? 0 : 2e-3);
+      if (at_goal && arrived_s == 0) arrived_s = reading.stamp_s;
+    }
+    ASSERT_GT(arrived_s, 0);
+    // The completing reading, received 40 ms late (a loaded recorder).
+    int count = 0;
+    for (bag::StampedPose& reading : ecm_cp) {
+      if (reading.stamp_s <= arrived_s) continue;
+      if (++count >= 5 && reading.stamp_s >= arrived_s + config_.timing.still_window_s) {
+        reading.receipt_s = reading.stamp_s + 0.04;
+        expected_frame_s.push_back(reading.stamp_s);
+        break;
+      }
+    }
+    ASSERT_EQ(expected_frame_s.size(), j + 1);
+  }
+  bag_.recording.joints[commands].back().position = goal;
+  std::sort(bag_.recording.joints[commands].begin(), bag_.recording.joints[commands].end(),
+            [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
+  for (const std::string& topic : {config_.camera.color_topic, config_.camera.depth_topic}) {
+    std::vector<bag::StampedImage>& images = bag_.recording.images[topic];
+    const bag::StampedImage model = images.front();
+    for (const double stamp_s : expected_frame_s) {
+      for (const double at_s : {stamp_s - 1e-4, stamp_s}) {
+        bag::StampedImage image = model;
+        image.stamp_s = at_s;
+        image.receipt_s = at_s + 0.1;
+        images.push_back(image);
+      }
+    }
+    std::sort(images.begin(), images.end(),
+              [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
+  }
+  const rig::TouchingRecord record = TouchingRecordOfBag(bag_, config_);
+  ASSERT_EQ(record.captures.size(), 5u);
+  for (size_t j = 0; j < 5; ++j) {
+    EXPECT_EQ(record.captures[j].ecm_measured_cp.timestamp_s, expected_frame_s[j])
+        << "capture " << j;
+    EXPECT_EQ(record.captures[j].frame.timestamp_s, expected_frame_s[j]) << "capture " << j;
+  }
+}
+
 TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
   Build();
   bag_.recording.topic_types.erase("/PSM2/measured_js");
