@@ -361,7 +361,7 @@ CameraIntrinsics ReadCameraYaml(const fs::path& file) {
   return camera;
 }
 
-std::string CameraYamlText(const CameraIntrinsics& camera) {
+std::string CameraYamlText(const CameraIntrinsics& camera, double projection_tx) {
   YAML::Emitter out;
   auto matrix = [&out](const char* name, int rows, int cols, const std::vector<double>& data) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value
@@ -379,7 +379,7 @@ std::string CameraYamlText(const CameraIntrinsics& camera) {
          camera.distortion.empty() ? std::vector<double>(5, 0.0) : camera.distortion);
   matrix("rectification_matrix", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1});
   matrix("projection_matrix", 3, 4,
-         {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0});
+         {camera.fx, 0, camera.cx, projection_tx, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0});
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -140,8 +140,9 @@ void WriteDataset(const Dataset& dataset, const std::filesystem::path& folder,
 CameraIntrinsics ReadCameraYaml(const std::filesystem::path& file);
 
 /// Writes camera.yaml text (ROS camera_calibration format, with projection_matrix and an identity
-/// rectification_matrix).
-std::string CameraYamlText(const CameraIntrinsics& camera);
+/// rectification_matrix). `projection_tx` is the projection matrix's Tx, P(0, 3): 0 for a
+/// monocular camera or a stereo pair's left eye, -fx B for its right eye (baseline B in metres).
+std::string CameraYamlText(const CameraIntrinsics& camera, double projection_tx = 0);
 
 /// Reads truth.yaml. Throws InputError.
 Truth ReadTruth(const std::filesystem::path& file);

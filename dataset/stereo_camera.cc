@@ -73,26 +73,10 @@ std::string StereoRightYamlText(const StereoRight& right) {
   if (!(right.baseline_m > 0) || !std::isfinite(right.baseline_m))
     throw std::invalid_argument("StereoRightYamlText: baseline_m = " + Number(right.baseline_m) +
                                 " must be finite and > 0");
-  const CameraIntrinsics& c = right.camera;
-  YAML::Emitter out;
-  auto matrix = [&out](const char* name, int rows, int cols, const std::vector<double>& data) {
-    out << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value
-        << rows << YAML::Key << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value;
-    EmitNumbers(out, data);
-    out << YAML::EndMap;
-  };
-  out << YAML::BeginMap;
-  out << YAML::Key << "image_width" << YAML::Value << c.width;
-  out << YAML::Key << "image_height" << YAML::Value << c.height;
-  out << YAML::Key << "camera_name" << YAML::Value << YamlSafeText(c.camera_name);
-  matrix("camera_matrix", 3, 3, {c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1});
-  out << YAML::Key << "distortion_model" << YAML::Value << "plumb_bob";
-  matrix("distortion_coefficients", 1, 5, std::vector<double>(5, 0.0));
-  matrix("rectification_matrix", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1});
-  matrix("projection_matrix", 3, 4,
-         {c.fx, 0, c.cx, -c.fx * right.baseline_m, 0, c.fy, c.cy, 0, 0, 0, 1, 0});
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  // The right eye's image is rectified with the left's: no distortion of its own.
+  CameraIntrinsics rectified = right.camera;
+  rectified.distortion.clear();
+  return CameraYamlText(rectified, -rectified.fx * right.baseline_m);
 }
 
 }  // namespace rigidcal::dataset
