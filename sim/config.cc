@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -381,6 +382,22 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
   MapReader noise = top.Child("noise");
   {
     NoiseConfig& n = config.noise;
+    // The stereo endoscope takes the colour noise; the D435's systematic errors (its depth, its
+    // colour-to-depth extrinsic, its colour camera's intrinsics) are not modelled for it yet. Their
+    // defaults are a typical D435's, so a stereo cell starts them at 0 (`camera: {model:
+    // stereo_endoscope}` alone is a valid cell); one set for it would be silently ignored, so it
+    // is refused below.
+    static constexpr std::array<const char*, 8> kD435Only = {"depth_ripple_mm",
+                                                             "depth_edge_window_px",
+                                                             "depth_drift_mm",
+                                                             "color_depth_extrinsic_mm",
+                                                             "color_depth_extrinsic_deg",
+                                                             "intrinsics_focal_px",
+                                                             "intrinsics_principal_px",
+                                                             "intrinsics_k1"};
+    if (config.camera.stereo()) {
+      for (const char* knob : kD435Only) n.*FindNoiseKnob(knob)->member = 0;
+    }
     for (const NoiseKnob& knob : NoiseKnobs()) noise.Read(knob.name, n.*knob.member);
     noise.RefuseUnknown();
     for (const NoiseKnob& knob : NoiseKnobs()) {
@@ -396,13 +413,8 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     if (const std::string why = WhyInvalidPrintScale(n.board_print_scale); !why.empty()) {
       noise.Fail(noise.Key("board_print_scale"), why);
     }
-    // The stereo endoscope takes the colour noise; the D435's systematic errors (its depth, its
-    // colour-to-depth extrinsic, its colour camera's intrinsics) are not modelled for it yet: a
-    // knob set for it would be silently ignored, so it is refused.
     if (config.camera.stereo()) {
-      for (const char* knob : {"depth_ripple_mm", "depth_edge_window_px", "depth_drift_mm",
-                               "color_depth_extrinsic_mm", "color_depth_extrinsic_deg",
-                               "intrinsics_focal_px", "intrinsics_principal_px", "intrinsics_k1"}) {
+      for (const char* knob : kD435Only) {
         if (n.*FindNoiseKnob(knob)->member != 0) {
           noise.Fail(noise.Key(knob), "must be 0 with camera.model " +
                                           std::string(kCameraModelStereo) +

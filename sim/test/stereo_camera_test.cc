@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include "calib/test/testing.h"
 #include "sim/config.h"
@@ -50,6 +51,28 @@ TEST(StereoCameraTest, EndoscopeCellLoadsWithTheXisFigures) {
             std::string::npos);
 }
 
+// `camera: {model: stereo_endoscope}` alone is a cell: the D435's error knobs, which the endoscope
+// does not model, start at 0 for it, and every other knob keeps the default cell's level.
+TEST(StereoCameraTest, TheModelAloneIsACellWithoutTheD435sErrors) {
+  const SimulationConfig config =
+      LoadSimulationConfig(WriteFile("alone.yaml", "camera: {model: stereo_endoscope}\n"));
+  const NoiseConfig defaults = DefaultSimulationConfig().noise;
+  for (const NoiseKnob& knob : NoiseKnobs()) {
+    const std::string name = knob.name;
+    const bool d435_only = std::set<std::string>{"depth_ripple_mm",
+                                                 "depth_edge_window_px",
+                                                 "depth_drift_mm",
+                                                 "color_depth_extrinsic_mm",
+                                                 "color_depth_extrinsic_deg",
+                                                 "intrinsics_focal_px",
+                                                 "intrinsics_principal_px",
+                                                 "intrinsics_k1"}
+                               .count(name) > 0;
+    EXPECT_EQ(config.noise.*knob.member, d435_only ? 0.0 : defaults.*knob.member) << name;
+  }
+  EXPECT_GT(defaults.depth_ripple_mm, 0);  // the default cell has them on: the test can fail
+}
+
 TEST(StereoCameraTest, BadStereoSettingsAreRefusedWithFileAndKey) {
   const std::filesystem::path model =
       WriteFile("model.yaml", "camera: {model: stereo_endoskope}\n");
@@ -60,14 +83,10 @@ TEST(StereoCameraTest, BadStereoSettingsAreRefusedWithFileAndKey) {
       WriteFile("baseline.yaml", "camera: {model: stereo_endoscope, baseline_m: 0}\n");
   EXPECT_NE(LoadError(baseline).find("camera.baseline_m: must be in (0, 0.05]"), std::string::npos)
       << LoadError(baseline);
-  // A D435 error knob the endoscope does not model is refused rather than ignored (the others at
-  // 0, as models/cell_endoscope.yaml has them: the default cell has them all on).
+  // A D435 error knob the endoscope does not model is refused rather than ignored; those not set
+  // start at 0 for it (the default cell has them all on at a typical D435's levels).
   const std::filesystem::path knob = WriteFile(
-      "knob.yaml",
-      "camera: {model: stereo_endoscope}\n"
-      "noise: {depth_ripple_mm: 0, depth_edge_window_px: 0, depth_drift_mm: 0,\n"
-      "        color_depth_extrinsic_mm: 0, color_depth_extrinsic_deg: 0, intrinsics_focal_px: 5,\n"
-      "        intrinsics_principal_px: 0, intrinsics_k1: 0}\n");
+      "knob.yaml", "camera: {model: stereo_endoscope}\nnoise: {intrinsics_focal_px: 5}\n");
   EXPECT_NE(LoadError(knob).find("noise.intrinsics_focal_px: must be 0 with camera.model "
                                  "stereo_endoscope"),
             std::string::npos)
