@@ -455,11 +455,19 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       }
       return true;
     };
+    // A motion's commands are a run less than still_window_s apart (one every command period):
+    // record sends the next motion's only after the capture, a whole still window after the last
+    // one arrived. The motion into a window is the last run that ended inside it or before it;
+    // the next motion's first commands may already fall inside it, before the tip has moved
+    // beyond the still tolerance.
+    const std::vector<bag::StampedJoints>& all_commands = commands->second;
     for (StillWindow& w : capture_windows) {
       const bag::StampedJoints* last_command = nullptr;
-      for (const bag::StampedJoints& c : commands->second) {
-        if (c.stamp_s > w.end_s) break;
-        last_command = &c;
+      for (size_t k = 0; k < all_commands.size() && all_commands[k].stamp_s <= w.end_s; ++k) {
+        const bool ends_run =
+            k + 1 == all_commands.size() ||
+            all_commands[k + 1].stamp_s - all_commands[k].stamp_s >= timing.still_window_s;
+        if (ends_run) last_command = &all_commands[k];
       }
       if (!last_command) continue;
       const double not_before_s = last_command->stamp_s + 1 / timing.command_rate_hz;
@@ -476,9 +484,11 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       while (first < static_cast<int>(ecm_poses.size()) &&
              ecm_poses[static_cast<size_t>(first)].stamp_s <= arrived_s)
         ++first;
+      // The arrival may come before the still window's first reading: the joints within their
+      // tolerances of the goal while the tip still settles beyond the still tolerance. record's
+      // window starts at the arrival all the same (and would have refused a tip that moved).
       const int end = w.first + w.count;
-      if (first < w.first || first + timing.still_min_samples > end)
-        continue;  // the arrival outside the window, or too little left: keep it whole
+      if (first + timing.still_min_samples > end) continue;  // too little left: keep it whole
       int complete = -1;
       for (int i = first; i < end; ++i) {
         if (ecm_poses[static_cast<size_t>(i)].stamp_s >= arrived_s + timing.still_window_s &&

@@ -21,8 +21,10 @@
 //     the reading that completed that window and inside the window, as `record` takes it
 //     (Camera::capture_after). When the bag holds the ECM's move_jp commands (a commanded
 //     procedure, `rosbag record -a`), a capture's window is `record`'s exactly, by the stamps
-//     alone: it starts after the first measured_js reading at the last command's goal stamped one
-//     command period (timing.command_rate_hz) or more after that command, and is complete at the
+//     alone: it starts after the first measured_js reading at the goal of the motion's last
+//     command (a motion: a run of commands less than still_window_s apart, the last run to end
+//     inside or before the window) stamped one command period (timing.command_rate_hz) or more
+//     after that command, and is complete at the
 //     first measured_cp reading still_window_s or more after it; the same messages give the same
 //     frame, byte for byte. Without them (an ECM moved by hand), the window starts at the first
 //     still reading and is complete at the first reading still_window_s after it was received.

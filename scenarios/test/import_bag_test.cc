@@ -234,7 +234,8 @@ TEST_F(ImportBagTest, TakesTheTouchesInTheProceduresOrderAndTheFirstFrameAfterTh
 // at the last command's goal one command period after it (not at the first still reading), is
 // complete at the first reading 0.5 s after that, and the frame is the first stamped at or after
 // that reading's stamp, however late the recorder received it. Each capture gets two frames of
-// its own: one stamped exactly at the completing reading (taken), one just before (not).
+// its own: one stamped exactly at the completing reading (taken), one just before (not). The next
+// motion's first command falls inside the window, as it does when record sends it.
 TEST_F(ImportBagTest, WithTheEcmsCommandsTakesRecordsWindowAndFrameByTheirStamps) {
   Build();
   const std::string commands = "/ECM/move_jp", js = "/ECM/measured_js";
@@ -251,6 +252,11 @@ TEST_F(ImportBagTest, WithTheEcmsCommandsTakesRecordsWindowAndFrameByTheirStamps
     for (int k = 10; k >= 0; --k) {
       bag_.recording.joints[commands].push_back(
           {last_command_s - k * 0.02, last_command_s - k * 0.02 + 0.001, goal});
+    }
+    // The next motion's first command 10 ms before the tip leaves (still inside this window).
+    for (int k = 0; j < 4 && k < 5; ++k) {
+      const double at_s = 1000 + dwell.to_s - 0.01 + k * 0.02;
+      bag_.recording.joints[commands].push_back({at_s, at_s + 0.001, goal * 1.01});
     }
     double arrived_s = 0;
     for (bag::StampedJoints& reading : ecm_js) {
@@ -272,7 +278,6 @@ TEST_F(ImportBagTest, WithTheEcmsCommandsTakesRecordsWindowAndFrameByTheirStamps
     }
     ASSERT_EQ(expected_frame_s.size(), j + 1);
   }
-  bag_.recording.joints[commands].back().position = goal;
   std::sort(bag_.recording.joints[commands].begin(), bag_.recording.joints[commands].end(),
             [](const auto& a, const auto& b) { return a.stamp_s < b.stamp_s; });
   for (const std::string& topic : {config_.camera.color_topic, config_.camera.depth_topic}) {
