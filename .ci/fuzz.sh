@@ -11,7 +11,10 @@
 #   FUZZ_SECONDS=0 .ci/fuzz.sh  build and regression corpora only
 # .ci/run calls it after the tests. The six dataset-file targets took about 10 min on a busy 2-core
 # machine with a cold ccache (7 to build, 3 to fuzz); the seven others add the simulator's library
-# to the build and 3.5 min of fuzzing. None has found anything in its corpora or in 30 s.
+# to the build and 3.5 min of fuzzing. Until session 8, five of them (no tests/fuzz/NAME/ folder)
+# never fuzzed: libFuzzer given a path that is not a folder only runs its inputs. This step now
+# refuses that. fuzz_mcap
+# then found two bugs in 30 s (tests/fuzz/mcap/).
 set -euo pipefail
 shopt -s nullglob  # a seed pattern that matches nothing is no input
 cd "$(dirname "$0")/.."
@@ -56,9 +59,18 @@ for name in dataset_yaml touches_csv captures_csv camera_yaml truth_yaml calibra
   if ((seconds > 0)); then
     corpus=build-fuzz/corpus/$name
     mkdir -p "$corpus"
+    # Folders only: given a path that is not a folder (a target without tests/fuzz/NAME/),
+    # libFuzzer runs its arguments once as inputs and does not fuzz at all.
+    dirs=("$corpus" "$seed_dir")
+    [ -d tests/fuzz/"$name" ] && dirs+=(tests/fuzz/"$name")
+    log=$scratch/$name.log
     "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
-      -artifact_prefix="$findings/" "$corpus" tests/fuzz/"$name" "$seed_dir" 2>&1 |
-      grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY|Done)" || true
+      -artifact_prefix="$findings/" "${dirs[@]}" > "$log" 2>&1 || true
+    grep -E "^(stat::number_of_executed_units|stat::new_units_added|==|SUMMARY|Done)" "$log" || true
+    if grep -q "fuzzing was not performed" "$log"; then
+      echo "fuzz $name: libFuzzer only ran its inputs, it did not fuzz" >&2
+      exit 1
+    fi
     [ -z "$(ls -A "$findings")" ] || { echo "fuzz $name: findings in $findings" >&2; exit 1; }
   fi
 done

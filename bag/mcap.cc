@@ -365,11 +365,20 @@ class McapFiles : public BagReader {
                                               std::uint64_t uncompressed_size) {
     if (uncompressed_size > (std::uint64_t{1} << 34))
       throw BagError(file + ": a chunk claims " + std::to_string(uncompressed_size) + " bytes");
+    // Checked before the buffer is allocated (a corrupt size would allocate and clear gigabytes):
+    // an uncompressed chunk is its own size; no codec expands beyond its largest ratio (lz4 about
+    // 255 : 1; zstd's RLE blocks 128 KiB from 4 bytes, 32768 : 1), plus a block of slack.
+    if (compression.empty() && size != uncompressed_size)
+      throw BagError(file + ": an uncompressed chunk's sizes differ");
+    const std::uint64_t max_ratio = compression == "lz4" ? 256 : 32768;
+    if (uncompressed_size > max_ratio * size + (std::uint64_t{1} << 17))
+      throw BagError(file + ": a " + compression + " chunk of " + std::to_string(size) +
+                     " bytes claims " + std::to_string(uncompressed_size) +
+                     " bytes uncompressed, more than the codec can expand to");
     std::vector<std::uint8_t> out(uncompressed_size);
     if (compression.empty()) {
-      if (size != uncompressed_size)
-        throw BagError(file + ": an uncompressed chunk's sizes differ");
-      std::memcpy(out.data(), data, size);
+      // An empty chunk: out.data() may be null, which memcpy must not be given even for 0 bytes.
+      if (size > 0) std::memcpy(out.data(), data, size);
     } else if (compression == "zstd") {
       const size_t n = ZSTD_decompress(out.data(), out.size(), data, size);
       if (ZSTD_isError(n) || n != uncompressed_size) {
