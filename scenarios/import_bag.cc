@@ -445,15 +445,8 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     const kinematics::ArmModel ecm_model = rb::NominalModelOf(
         std::string(kEcm), config.endoscope.value_or(kinematics::EndoscopeType::kStraight));
     auto at_goal = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& goal) {
-      if (q.size() != goal.size() || q.size() != ecm_model.dof()) return false;
-      for (int i = 0; i < goal.size(); ++i) {
-        const bool revolute =
-            ecm_model.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-        if (std::abs(q[i] - goal[i]) >
-            (revolute ? timing.revolute_tolerance_rad : timing.prismatic_tolerance_m))
-          return false;
-      }
-      return true;
+      return rb::AtJointGoal(ecm_model, q, goal, timing.revolute_tolerance_rad,
+                             timing.prismatic_tolerance_m);
     };
     // A motion's commands are a run less than still_window_s apart (one every command period):
     // record sends the next motion's only after the capture, a whole still window after the last

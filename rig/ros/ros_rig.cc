@@ -437,15 +437,8 @@ class RosArm : public Arm {
     arrived_stamp_.reset();
     bool silent = false;  // measured_js stopped: no point waiting out the motion timeout
     auto at_goal = [&](const JsSample& s) {
-      if (s.q.size() != goal.size()) return false;
-      for (int i = 0; i < goal.size(); ++i) {
-        const bool revolute =
-            model_.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
-        if (std::abs(s.q[i] - goal[i]) >
-            (revolute ? timing_.revolute_tolerance_rad : timing_.prismatic_tolerance_m))
-          return false;
-      }
-      return true;
+      return AtJointGoal(model_, s.q, goal, timing_.revolute_tolerance_rad,
+                         timing_.prismatic_tolerance_m);
     };
     auto arrived = [&] {
       const ros::Time heard = js_ ? std::max(js_->stamp, waiting_since) : waiting_since;

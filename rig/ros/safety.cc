@@ -255,4 +255,17 @@ StillWindow SummariseStillWindow(const std::vector<Eigen::Isometry3d>& X_BTip_re
   return window;
 }
 
+bool AtJointGoal(const kinematics::ArmModel& model, const Eigen::VectorXd& q,
+                 const Eigen::VectorXd& goal, double revolute_tolerance_rad,
+                 double prismatic_tolerance_m) {
+  if (q.size() != goal.size() || q.size() != model.dof()) return false;
+  for (int i = 0; i < goal.size(); ++i) {
+    const bool revolute =
+        model.joints[static_cast<size_t>(i)].type == kinematics::JointType::kRevolute;
+    if (std::abs(q[i] - goal[i]) > (revolute ? revolute_tolerance_rad : prismatic_tolerance_m))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace rigidcal::rig::ros_backend

@@ -89,4 +89,11 @@ struct StillWindow {
 /// spread. Throws std::invalid_argument for no readings.
 StillWindow SummariseStillWindow(const std::vector<Eigen::Isometry3d>& X_BTip_readings);
 
+/// Whether joint positions `q` have arrived at `goal`: the sizes agree with the model's joints and
+/// every joint is within its tolerance (revolute in rad, prismatic in m). One rule for `record`'s
+/// arrival (rig/ros/ros_rig.cc) and a bag's import of it (scenarios/import_bag.cc).
+bool AtJointGoal(const kinematics::ArmModel& model, const Eigen::VectorXd& q,
+                 const Eigen::VectorXd& goal, double revolute_tolerance_rad,
+                 double prismatic_tolerance_m);
+
 }  // namespace rigidcal::rig::ros_backend
