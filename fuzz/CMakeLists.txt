@@ -1,8 +1,10 @@
-# libFuzzer targets for the parsers of outside input, built with clang when
-# -DRIGIDCAL_FUZZ=ON (with -DRIGIDCAL_SANITIZE=address,undefined: .ci/fuzz.sh). One executable per
-# file a user hands rigidcal: fuzz_<file> reads the fuzzer's bytes as that file of the example
-# dataset (dataset_file_fuzzer.cc). Seeds: examples/synthetic/; regression corpus: tests/fuzz/.
-# Built with clang 14 and run by .ci/fuzz.sh in .ci/run (no findings so far).
+# libFuzzer targets for the parsers of outside input, built with clang when -DRIGIDCAL_FUZZ=ON
+# (with -DRIGIDCAL_SANITIZE=address,undefined: the tree of .ci/asan-tree.sh, run by .ci/fuzz.sh).
+# One executable per file a user hands rigidcal: fuzz_<file> reads the fuzzer's bytes as that
+# file of the example dataset (dataset_file_fuzzer.cc). Seeds: examples/synthetic/; regression
+# corpus: tests/fuzz/.
+# Built with clang 14 in build-asan and run by .ci/fuzz.sh in .ci/run; what they found is in
+# tests/fuzz/mcap/ and tests/fuzz/dvrk_json/ (each fixed, kept as a regression input).
 # input_fuzzer.cc has the other readers of a user's files: cell and sweep configurations, record's
 # and import's configuration, the PNG readers, the dVRK JSON of `export --system` and the MCAP reader.
 # Each links only the library (or the sources) its reader needs, to keep the sanitized build short.

@@ -19,8 +19,8 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libzstd-dev liblz4-dev                     # bag/: MCAP's chunk compressions (rigidcal import)
-  # CI's fuzzing step (.ci/fuzz.sh): clang with libFuzzer and its sanitizer runtimes; ccache keeps
-  # CI's second and third trees (build-asan, build-fuzz) from compiling everything from nothing
+  # CI's sanitizer and fuzzing steps (.ci/sanitize.sh, .ci/fuzz.sh): clang with libFuzzer and its
+  # sanitizer runtimes; ccache spares a rerun of the second tree (build-asan) a full compile
   clang libclang-rt-14-dev ccache
   clang-format-14 clang-tidy-14              # CI's format check (scripts/check-format.sh), .clang-tidy
   # The ROS 1 backend (rig/ros/: rigidcal record --backend ros, rigidcal sim-node) and its test's
