@@ -20,9 +20,45 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void Fail(std::size_t at, const std::string& message) const {
-    throw ParseError(file_, LineOf(text_, std::min(at, text_.size())), message);
+  // Deeper nesting is refused rather than recursed into (each level is a C++ stack frame; a file
+  // of 10,000 '[' overflowed the stack, found by fuzz_dvrk_json). The dVRK's configurations nest
+  // fewer than 10 levels.
+  static constexpr int kMaxDepth = 100;
+
+  [[noreturn]] void Fail(std::size_t at, const std::string& message) {
+    throw ParseError(file_, Line(std::min(at, text_.size())), message);
   }
+
+  // The line of `offset`, counted on from the last one asked for (values are parsed in order, so
+  // the whole file is counted about once; LineOf from the start for each value was quadratic).
+  int Line(std::size_t offset) {
+    if (offset < line_offset_) {
+      line_offset_ = 0;
+      line_ = 1;
+    }
+    line_ +=
+        static_cast<int>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(line_offset_),
+                                    text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+    line_offset_ = offset;
+    return line_;
+  }
+
+  // One more level of arrays and objects for the lifetime of the guard.
+  class DepthGuard {
+   public:
+    explicit DepthGuard(Parser& parser) : parser_(parser) {
+      if (++parser_.depth_ > kMaxDepth) {
+        parser_.Fail(parser_.pos_,
+                     "arrays and objects nested more than " + std::to_string(kMaxDepth) + " deep");
+      }
+    }
+    ~DepthGuard() { --parser_.depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+
+   private:
+    Parser& parser_;
+  };
 
   bool AtEnd() const { return pos_ >= text_.size(); }
   char Peek() const { return AtEnd() ? '\0' : text_[pos_]; }
@@ -59,7 +95,7 @@ class Parser {
         v.kind = word == "null" ? Kind::kNull : Kind::kBool;
         v.boolean = word == "true";
         v.begin = pos_;
-        v.line = LineOf(text_, pos_);
+        v.line = Line(pos_);
         v.text = word;
         pos_ += word.size();
         v.end = pos_;
@@ -70,10 +106,11 @@ class Parser {
   }
 
   Value ParseObject() {
+    const DepthGuard level(*this);
     Value v;
     v.kind = Kind::kObject;
     v.begin = pos_;
-    v.line = LineOf(text_, pos_);
+    v.line = Line(pos_);
     ++pos_;  // {
     SkipSpaceAndComments();
     while (true) {
@@ -105,10 +142,11 @@ class Parser {
   }
 
   Value ParseArray() {
+    const DepthGuard level(*this);
     Value v;
     v.kind = Kind::kArray;
     v.begin = pos_;
-    v.line = LineOf(text_, pos_);
+    v.line = Line(pos_);
     ++pos_;  // [
     SkipSpaceAndComments();
     while (true) {
@@ -132,7 +170,7 @@ class Parser {
     Value v;
     v.kind = Kind::kString;
     v.begin = pos_;
-    v.line = LineOf(text_, pos_);
+    v.line = Line(pos_);
     ++pos_;  // "
     while (true) {
       if (AtEnd() || text_[pos_] == '\n') Fail(v.begin, "unterminated string");
@@ -205,7 +243,7 @@ class Parser {
     Value v;
     v.kind = Kind::kNumber;
     v.begin = pos_;
-    v.line = LineOf(text_, pos_);
+    v.line = Line(pos_);
     if (Peek() == '-') ++pos_;
     const std::size_t digits = pos_;
     while (!AtEnd() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) ++pos_;
@@ -231,6 +269,9 @@ class Parser {
   const std::string& text_;
   const std::filesystem::path& file_;
   std::size_t pos_ = 0;
+  int depth_ = 0;                // arrays and objects open at pos_
+  std::size_t line_offset_ = 0;  // Line(): the offset last asked for and its line
+  int line_ = 1;
 };
 
 }  // namespace

@@ -41,14 +41,17 @@ TEST(JsoncTest, RefusesWhatJsoncppRefusesWithTheLine) {
     int line;
     std::string message;
   };
-  for (const Case& c : std::vector<Case>{{"{\n  name: 1\n}", 2, "expected a quoted key"},
-                                         {"{\n  \"a\": 'x'\n}", 2, "unexpected character"},
-                                         {"{\n  \"a\": \"x\n}", 2, "unterminated string"},
-                                         {"{\n  /* open\n}", 2, "unterminated /* comment"},
-                                         {"{\"a\": 1 \"b\": 2}", 1, "expected ',' or '}'"},
-                                         {"{\"a\": [1 2]}", 1, "expected ',' or ']'"},
-                                         {"{} {}", 1, "after the top-level value"},
-                                         {"{\"a\": 01.}", 1, "digits after '.'"}}) {
+  for (const Case& c :
+       std::vector<Case>{{"{\n  name: 1\n}", 2, "expected a quoted key"},
+                         {"{\n  \"a\": 'x'\n}", 2, "unexpected character"},
+                         {"{\n  \"a\": \"x\n}", 2, "unterminated string"},
+                         {"{\n  /* open\n}", 2, "unterminated /* comment"},
+                         {"{\"a\": 1 \"b\": 2}", 1, "expected ',' or '}'"},
+                         {"{\"a\": [1 2]}", 1, "expected ',' or ']'"},
+                         {"{} {}", 1, "after the top-level value"},
+                         {"{\"a\": 01.}", 1, "digits after '.'"},
+                         // 10,000 levels overflowed the stack (fuzz_dvrk_json)
+                         {"{\"a\":\n" + std::string(10000, '['), 2, "nested more than 100 deep"}}) {
     try {
       Parse(c.text, "lab.json");
       ADD_FAILURE() << "accepted: " << c.text;

@@ -1,0 +1,2 @@
+camera:
+  model: "rgbd\u0000d435"
