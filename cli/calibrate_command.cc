@@ -107,10 +107,12 @@ void AddCalibrateCommand(CLI::App& app) {
           "centre on the depth plane) or rigidcal_colour_range (orientation from depth, range "
           "from\n"
           "colour: for a depth camera with an uncalibrated scale bias; needs images); a stereo\n"
-          "dataset's only method, and its default: stereo_aruco (the marker's corners\n"
-          "triangulated from the rectified pair)")
-      ->check(CLI::IsMember({scenarios::kCameraMethodDepthPlane,
-                             scenarios::kCameraMethodColourRange, scenarios::kCameraMethodStereo}))
+          "dataset's methods: stereo_aruco, its default (the marker's corners triangulated from\n"
+          "the rectified pair), and stereo_sgbm (the depth alignment on the pair's dense\n"
+          "matching)")
+      ->check(
+          CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange,
+                         scenarios::kCameraMethodStereo, scenarios::kCameraMethodStereoDense}))
       ->capture_default_str();
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and "

@@ -22,8 +22,15 @@
 #include "vision/charuco_detection.h"
 #include "vision/images.h"
 #include "vision/report_image.h"
+#include "vision/stereo_depth.h"
 
 namespace rigidcal::scenarios {
+
+std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method) {
+  return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense
+             ? camera_method
+             : arm_method;
+}
 namespace {
 
 using dataset::Diagnostics;
@@ -197,21 +204,35 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset) {
 
 namespace {
 
-// The marker pose of one capture by one camera method, with the pipeline's diagnostics.
+// The marker pose of one capture by one camera method, with the pipeline's diagnostics: the RGB-D
+// methods on the camera's depth image, stereo_sgbm on the depth of the rectified pair (`frame`'s
+// depth, from DepthFromRectifiedPair) with the noise model of stereo matching.
 CameraMeasurement MeasureCapture(const vision::RgbdImages& frame, const dataset::Dataset& dataset,
                                  const dataset::Capture& capture, const std::string& method,
                                  vision::CameraEstimate* estimate) {
   vision::CameraPipelineOptions options;
-  options.alignment.centre = method == kCameraMethodDepthPlane ? vision::MarkerCentre::kOnDepthPlane
-                                                               : vision::MarkerCentre::kColourRange;
+  options.alignment.centre = method == kCameraMethodColourRange
+                                 ? vision::MarkerCentre::kColourRange
+                                 : vision::MarkerCentre::kOnDepthPlane;
+  if (method == kCameraMethodStereoDense) {
+    options.alignment.noise = vision::StereoDepthNoise(RectifiedStereoOf(dataset));
+    // Dense matching drops the textureless white's ambiguous matches (uniqueness, speckles): on
+    // the simulated board 60 % of the dot circle kept depth, where a D435 keeps nearly all
+    // (AlignmentOptions' 0.5). A quarter of the region is still over 50,000 points at 120 mm.
+    options.alignment.min_valid_fraction = 0.25;
+  }
   *estimate = vision::EstimateCameraFromRgbd(frame, *dataset.camera, dataset.board, options);
   const vision::MarkerDetection& d = estimate->marker.detection;
   const vision::DepthAlignment& a = estimate->marker.alignment;
   CameraMeasurement measurement;
   measurement.method = method;
-  measurement.source = method == kCameraMethodDepthPlane
-                           ? "images: marker aligned on the depth plane (method.md Step 2.2)"
-                           : "images: orientation from the depth plane, range from the colour pose";
+  measurement.source =
+      method == kCameraMethodDepthPlane
+          ? "images: marker aligned on the depth plane (method.md Step 2.2)"
+      : method == kCameraMethodStereoDense
+          ? "images: marker aligned on the depth plane of the rectified pair's dense matching "
+            "(StereoSGBM)"
+          : "images: orientation from the depth plane, range from the colour pose";
   measurement.diagnostics = {{"marker_found", d.found},
                              {"corner_reprojection_rms_px", d.reprojection_rms_px},
                              {"marker_side_px", d.min_side_px},
@@ -274,7 +295,17 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
       // A stereo capture: the pair gives Step 2 (capture 0), the left eye the colour-only pose.
       const CameraMeasurement stereo =
           MeasureStereoCapture(dataset, capture, &poses.X_CM_per_capture[j]);
-      if (j == 0) poses.calibration = {stereo};
+      if (j != 0) continue;
+      // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth.
+      vision::RgbdImages frame;
+      frame.color_rgb8 = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
+      frame.depth_mm = vision::DepthFromRectifiedPair(
+          frame.color_rgb8,
+          vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera),
+          RectifiedStereoOf(dataset));
+      vision::CameraEstimate dense;
+      poses.calibration = {
+          stereo, MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense)};
       continue;
     }
     const vision::RgbdImages frame =
@@ -551,8 +582,14 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       if (dataset.camera_right) {
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs depth images: this is a stereo dataset, whose "
-                                    "camera method is " +
-                                    kCameraMethodStereo);
+                                    "camera methods are " +
+                                    kCameraMethodStereo + " and " + kCameraMethodStereoDense);
+      }
+      if (options.camera_method == kCameraMethodStereo ||
+          options.camera_method == kCameraMethodStereoDense) {
+        throw std::invalid_argument("camera method '" + options.camera_method +
+                                    "' needs a stereo dataset (camera_right.yaml and each "
+                                    "capture's right image)");
       }
       throw std::invalid_argument("camera method '" + options.camera_method +
                                   "' needs images in the captures");
@@ -620,9 +657,11 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
                                  GatedAxXb(SolveHandEyeOpenCv(motions, method), bounds));
     }
   }
-  if (marker_poses.calibration.size() > 1) {
-    file.hand_eye.emplace_back(kCameraMethodColourRange,
-                               paper_hand_eye(kArmMethodDotOne, kCameraMethodColourRange));
+  // The chains through the other camera methods measured (rigidcal_colour_range, stereo_sgbm),
+  // each named by its camera method.
+  for (size_t k = 1; k < marker_poses.calibration.size(); ++k) {
+    const std::string& camera_method = marker_poses.calibration[k].method;
+    file.hand_eye.emplace_back(camera_method, paper_hand_eye(kArmMethodDotOne, camera_method));
   }
   // The extra row: Tsai-Lenz on the depth-aligned marker poses (method.md, Step 2.2 applied to the
   // baseline's input), when the captures have depth.
@@ -639,13 +678,13 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   if (dataset.charuco_target) AddCharucoHandEye(dataset, marker_poses, bounds, &file);
   // The selected hand-eye (the paper's chain through the selected arm and camera methods) refused
   // by its gate is a failure; its other causes (the ECM, the camera, capture 0) are listed already.
-  const std::string selected_hand_eye = options.camera_method == kCameraMethodColourRange
-                                            ? options.camera_method
-                                            : options.arm_method;
-  // (The colour-range chain goes through the paper's ECM registration whatever the arm method.)
+  const std::string selected_hand_eye =
+      SelectedHandEyeName(options.arm_method, options.camera_method);
+  // (The other camera methods' chains go through the paper's ECM registration whatever the arm
+  // method.)
   const std::string selected_chain =
-      options.camera_method == kCameraMethodColourRange
-          ? std::string(kArmMethodDotOne) + "/" + kCameraMethodColourRange
+      selected_hand_eye == options.camera_method
+          ? std::string(kArmMethodDotOne) + "/" + options.camera_method
           : options.arm_method + "/" + paper_camera;
   if (refused_chains.count(selected_chain) > 0) {
     outcome.failures.push_back("hand-eye (" + selected_hand_eye +

@@ -42,14 +42,23 @@ const std::vector<std::string>& HandEyeMethods();
 ///                          depth scale bias (the D435's absolute accuracy is 2 % of range)
 ///   stereo_aruco           a stereo dataset's (no depth): the marker's corners triangulated from
 ///                          the rectified pair, the plane fitted to them (scenarios/stereo_calibrate.h);
-///                          the only method of such a dataset, and the paper's chain goes through it
+///                          its default method, and the paper's chain goes through it
+///   stereo_sgbm            a stereo dataset's other: the paper's depth alignment on the depth of
+///                          the rectified pair's dense matching (vision/stereo_depth.h)
 inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
 inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
 inline constexpr const char* kCameraMethodStereo = "stereo_aruco";
+inline constexpr const char* kCameraMethodStereoDense = "stereo_sgbm";
+
+/// The hand-eye estimate that a calibration with these arm and camera methods selects: the
+/// paper's chain through the arm method and the dataset's first camera method (rigidcal, or
+/// stereo_aruco for a stereo dataset), named by the arm method; through another camera method
+/// (rigidcal_colour_range, stereo_sgbm), the chain named by that camera method.
+std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method);
 
 /// One measurement of the marker pose at the calibration capture.
 struct CameraMeasurement {
-  std::string method;                     ///< kCameraMethodDepthPlane or kCameraMethodColourRange.
+  std::string method;                     ///< One of the kCameraMethod names.
   std::optional<Eigen::Isometry3d> X_CM;  ///< Absent when it could not be measured.
   std::string source;                     ///< In words, for the result's meta data.
   dataset::Diagnostics diagnostics;

@@ -98,7 +98,7 @@ std::string SelectedHandEyeMethod(const dataset::CalibrationFile& calibration) {
     if (key == "arm_method") arm_method = value;
     if (key == "camera_method") camera_method = value;
   }
-  return camera_method == kCameraMethodColourRange ? camera_method : arm_method;
+  return SelectedHandEyeName(arm_method, camera_method);
 }
 
 namespace {

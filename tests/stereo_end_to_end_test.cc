@@ -158,6 +158,73 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
   EXPECT_LT(ratio, 2.0);
 }
 
+// The dense method, stereo_sgbm (vision/stereo_depth.h), from the same runs: the camera's error
+// at the dots and in orientation, and its depth image's plane residual against the noise model
+// the alignment's thresholds assume (1 px of disparity).
+struct DenseErrors {
+  double dots_m = 0, plane_rms_m = 0, expected_rms_m = 0, valid_fraction = 0;
+  TransformError camera;
+};
+
+DenseErrors DenseErrorsOf(const StereoRun& run) {
+  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method,
+                                                  std::string(scenarios::kCameraMethodStereoDense));
+  if (camera == nullptr || !camera->usable)
+    throw std::runtime_error("stereo_sgbm not usable: " + (camera ? camera->reason : ""));
+  DenseErrors e;
+  e.dots_m = DotsError(*camera->X, *run.data.truth->X_WC, run.data.board);
+  e.camera = CompareTransforms(*camera->X, *run.data.truth->X_WC);
+  e.plane_rms_m = Diagnostic(*camera, "depth_plane_rms_mm") * 1e-3;
+  e.expected_rms_m = Diagnostic(*camera, "expected_depth_rms_mm") * 1e-3;
+  e.valid_fraction = Diagnostic(*camera, "depth_valid_fraction");
+  std::printf(
+      "stereo_sgbm: dots %.3f mm, X_WC %.3f mm %.3f deg; depth valid %.2f, plane RMS %.3f mm "
+      "(noise model %.3f mm)\n",
+      e.dots_m * 1e3, e.camera.translation_m * 1e3, e.camera.rotation_rad * kDegPerRad,
+      e.valid_fraction, e.plane_rms_m * 1e3, e.expected_rms_m * 1e3);
+  return e;
+}
+
+// Noise-free, the dense method's floor is the matching's on a textureless board: the white's
+// depth comes from SGBM's smoothness terms between the dots' and the marker's edges. Measured
+// over the insertions of NoiseFreeCellIsExactToTheRenderersFloor (seed 7): 0.53-1.12 mm at the
+// dots, 0.06-0.12 degrees, 94 % of the region with depth. The bounds are that floor with about
+// 15 % margin; a wrong disparity offset or baseline would scale the depth by percents (mm at
+// 120 mm), a wrong row or a turned eye would tilt the plane.
+TEST(StereoEndToEndTest, DenseMethodNoiseFreeIsWithinTheMatchingsFloor) {
+  sim::SimulationConfig config = EndoscopeCell();
+  config.noise = sim::NoiseConfig::Zero();
+  for (double insertion_m : {0.1, 0.103, 0.107}) {
+    config.procedure.ecm_calibration_jp[2] = insertion_m;
+    const DenseErrors e = DenseErrorsOf(SimulateAndCalibrate(config, 7));
+    EXPECT_LT(e.dots_m, 1.3e-3) << "insertion " << insertion_m;
+    EXPECT_LT(e.camera.rotation_rad, 0.14 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_GT(e.valid_fraction, 0.9) << "insertion " << insertion_m;
+  }
+}
+
+// With the default noise (2 levels of colour noise per eye), seeds 1-4: the dense matching's
+// residual about the fitted plane stays below the noise model's 1 px of disparity (measured
+// 2.3-2.8 mm against 2.6-3.6 mm), so the alignment's thresholds, scaled by that model, hold; and
+// the camera's RMS error at the dots over the seeds is bounded. That bound is measured, not a
+// prediction (the matches' errors are spatially correlated, so a plane fit's first-order error
+// from independent readings would be far too small): 0.71 mm over seeds 1-4 (stereo_aruco's on
+// the same runs: 1.07 mm), bounded at 1.5 mm to allow for another platform's OpenCV.
+TEST(StereoEndToEndTest, DenseMethodDefaultNoiseWithinItsNoiseModel) {
+  double error = 0;
+  constexpr int kSeeds = 4;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const DenseErrors e =
+        DenseErrorsOf(SimulateAndCalibrate(EndoscopeCell(), static_cast<std::uint64_t>(seed)));
+    EXPECT_LT(e.plane_rms_m, e.expected_rms_m) << "seed " << seed;
+    EXPECT_GT(e.valid_fraction, 0.25) << "seed " << seed;
+    error += e.dots_m * e.dots_m;
+  }
+  const double rms = std::sqrt(error / kSeeds);
+  std::printf("stereo_sgbm: RMS error at the dots over %d seeds: %.3f mm\n", kSeeds, rms * 1e3);
+  EXPECT_LT(rms, 1.5e-3);
+}
+
 TEST(StereoEndToEndTest, DatasetIsAStereoOne) {
   sim::SimulationConfig config = EndoscopeCell();
   const StereoRun run = SimulateAndCalibrate(config, 7);
