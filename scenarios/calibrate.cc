@@ -26,11 +26,20 @@
 
 namespace rigidcal::scenarios {
 
-std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method) {
-  return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense
-             ? camera_method
-             : arm_method;
+namespace {
+
+// A camera method other than the dataset's first (rigidcal, stereo_aruco): its chain is named by
+// it and goes through the paper's ECM registration whatever the arm method.
+bool IsOtherCameraMethod(const std::string& camera_method) {
+  return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense;
 }
+
+}  // namespace
+
+std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method) {
+  return IsOtherCameraMethod(camera_method) ? camera_method : arm_method;
+}
+
 namespace {
 
 using dataset::Diagnostics;
@@ -293,16 +302,16 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
     if (capture.color_file.empty()) continue;
     if (!capture.right_file.empty()) {
       // A stereo capture: the pair gives Step 2 (capture 0), the left eye the colour-only pose.
-      const CameraMeasurement stereo =
-          MeasureStereoCapture(dataset, capture, &poses.X_CM_per_capture[j]);
-      if (j != 0) continue;
-      // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth.
       vision::RgbdImages frame;
       frame.color_rgb8 = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
-      frame.depth_mm = vision::DepthFromRectifiedPair(
-          frame.color_rgb8,
-          vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera),
-          RectifiedStereoOf(dataset));
+      const cv::Mat right =
+          vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera);
+      const CameraMeasurement stereo = MeasureStereoCapture(dataset, capture, frame.color_rgb8,
+                                                            right, &poses.X_CM_per_capture[j]);
+      if (j != 0) continue;
+      // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth.
+      frame.depth_mm =
+          vision::DepthFromRectifiedPair(frame.color_rgb8, right, RectifiedStereoOf(dataset));
       vision::CameraEstimate dense;
       poses.calibration = {
           stereo, MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense)};
@@ -683,7 +692,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
   // (The other camera methods' chains go through the paper's ECM registration whatever the arm
   // method.)
   const std::string selected_chain =
-      selected_hand_eye == options.camera_method
+      IsOtherCameraMethod(options.camera_method)
           ? std::string(kArmMethodDotOne) + "/" + options.camera_method
           : options.arm_method + "/" + paper_camera;
   if (refused_chains.count(selected_chain) > 0) {

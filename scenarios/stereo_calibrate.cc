@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "calib/units.h"
-#include "vision/images.h"
 #include "vision/stereo_marker.h"
 
 namespace rigidcal::scenarios {
@@ -20,14 +19,11 @@ RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset) {
 }
 
 CameraMeasurement MeasureStereoCapture(const dataset::Dataset& dataset,
-                                       const dataset::Capture& capture,
+                                       const dataset::Capture& capture, const cv::Mat& left_rgb8,
+                                       const cv::Mat& right_rgb8,
                                        std::optional<Eigen::Isometry3d>* colour_only_X_CM) {
-  const RectifiedStereo stereo = RectifiedStereoOf(dataset);
-  const cv::Mat left = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
-  const cv::Mat right =
-      vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera);
   const vision::StereoMarkerResult result = vision::EstimateMarkerFromStereoImages(
-      left, right, stereo, dataset.board, kStereoCornerSigmaPx);
+      left_rgb8, right_rgb8, RectifiedStereoOf(dataset), dataset.board, kStereoCornerSigmaPx);
   *colour_only_X_CM = result.left.usable ? std::optional(result.left.X_CM) : std::nullopt;
   CameraMeasurement measurement;
   measurement.method = kCameraMethodStereo;

@@ -6,6 +6,7 @@
 // methods for Step 2, and the paper's hand-eye chain (rigidcal, rigidcal_procrustes) goes through
 // it.
 
+#include <opencv2/core.hpp>
 #include <optional>
 
 #include "calib/stereo_marker.h"
@@ -24,13 +25,14 @@ inline constexpr double kStereoCornerSigmaPx = 0.1;
 /// std::invalid_argument for a dataset that is not a stereo one.
 RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
 
-/// Capture `capture`'s marker measured from its two eyes: the Step 2 measurement (method
+/// Capture `capture`'s marker measured from its two eyes' images `left_rgb8` and `right_rgb8`
+/// (read by vision::ReadColorPng with each eye's intrinsics): the Step 2 measurement (method
 /// kCameraMethodStereo, with its diagnostics and predicted errors) and, through
 /// `colour_only_X_CM`, the left eye's colour-only pose for the AX = XB baselines (absent when
-/// the left eye's detection is unusable). Throws vision::ImageError for a missing, unreadable or
-/// mis-sized image.
+/// the left eye's detection is unusable).
 CameraMeasurement MeasureStereoCapture(const dataset::Dataset& dataset,
-                                       const dataset::Capture& capture,
+                                       const dataset::Capture& capture, const cv::Mat& left_rgb8,
+                                       const cv::Mat& right_rgb8,
                                        std::optional<Eigen::Isometry3d>* colour_only_X_CM);
 
 }  // namespace rigidcal::scenarios
