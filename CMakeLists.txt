@@ -22,13 +22,11 @@ if(RIGIDCAL_SANITIZE)
   add_link_options(-fsanitize=${RIGIDCAL_SANITIZE})
   message(STATUS "rigidcal: sanitizers ${RIGIDCAL_SANITIZE}")
 endif()
-# libFuzzer targets (fuzz/, clang only): every target gets libFuzzer's coverage instrumentation.
+# libFuzzer targets (fuzz/, clang only). libFuzzer's coverage instrumentation goes on the parsers'
+# libraries only (fuzz/CMakeLists.txt), so the tests of the same tree run at plain ASan speed.
 option(RIGIDCAL_FUZZ "Build the libFuzzer targets of fuzz/ (clang; with RIGIDCAL_SANITIZE)" OFF)
-if(RIGIDCAL_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "rigidcal: RIGIDCAL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++; scripts/setup.sh installs it)")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+if(RIGIDCAL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "rigidcal: RIGIDCAL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++; scripts/setup.sh installs it)")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Configures build-asan, the one sanitized tree of CI's last two steps (.ci/sanitize.sh runs the
 # unit, cli and sim tests in it, .ci/fuzz.sh the libFuzzer targets): clang 14 with
-# AddressSanitizer (and its LeakSanitizer) and UndefinedBehaviorSanitizer, -O1 -g1, and libFuzzer's
-# coverage instrumentation on every target (-DRIGIDCAL_FUZZ=ON), so that the fuzzers and the tests
-# share one build. Until session 9 they were two trees (gcc for the tests, clang for the fuzzers)
-# that compiled the libraries twice; CI then took 4774 s of its 90 min (5400 s).
+# AddressSanitizer (and its LeakSanitizer) and UndefinedBehaviorSanitizer, -O1 -g1, and the fuzz
+# targets (-DRIGIDCAL_FUZZ=ON; libFuzzer's coverage instrumentation on the parsers' code only,
+# fuzz/CMakeLists.txt), so that the fuzzers and the tests share one build: two trees (gcc for the
+# tests, clang for the fuzzers) compiled the libraries twice and took CI to 4774 s of its 5400 s.
 # Sourced: the caller then runs cmake --build build-asan with the targets it needs.
 asan_tree=build-asan
 launcher=()

@@ -10,6 +10,16 @@
 # Each links only the library (or the sources) its reader needs, to keep the sanitized build short.
 # Not fuzzed: the ROS 1 bag reader (ROS's own librosbag_storage; the fuzz build is without ROS).
 add_custom_target(rigidcal_fuzzers)
+
+# libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) on the code that reads outside
+# input: the libraries below, which are parsers through and through, and each fuzzer's own sources
+# (-fsanitize=fuzzer). The readers that live in a larger library (sim/config.cc in rigidcal_sim,
+# sweep/sweep_config.cc, vision/images.cc, scenarios' JSON) are compiled into their fuzzer. The
+# rest of the tree is not instrumented, so that the tests of this tree (.ci/sanitize.sh) run at
+# plain ASan speed rather than with coverage counters in every function.
+foreach(parsers rigidcal_dataset rigidcal_bag rigidcal_rig_ros_common)
+  target_compile_options(${parsers} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
 foreach(file dataset.yaml touches.csv captures.csv camera.yaml truth.yaml calibration.yaml)
   string(REPLACE "." "_" name ${file})
   add_executable(fuzz_${name} dataset_file_fuzzer.cc)
@@ -34,7 +44,9 @@ function(rigidcal_input_fuzzer name kind file_name)
   target_link_libraries(fuzz_${name} PRIVATE ${FUZZ_LIBRARIES} rigidcal_warnings)
   add_dependencies(rigidcal_fuzzers fuzz_${name})
 endfunction()
-rigidcal_input_fuzzer(cell_yaml CELL_YAML cell.yaml LIBRARIES rigidcal::sim)
+rigidcal_input_fuzzer(cell_yaml CELL_YAML cell.yaml
+  SOURCES ${PROJECT_SOURCE_DIR}/sim/config.cc
+  LIBRARIES rigidcal::sim)
 rigidcal_input_fuzzer(sweep_yaml SWEEP_YAML sweep.yaml
   SOURCES ${PROJECT_SOURCE_DIR}/sweep/sweep_config.cc
   LIBRARIES rigidcal::bench rigidcal::sim rigidcal::dataset)
