@@ -140,9 +140,9 @@ StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
   return out;
 }
 
-StereoMarkerPrediction PredictStereoMarkerError(const StereoCorners& corners,
-                                                const RectifiedStereo& stereo, const Board& board,
-                                                double sigma_px) {
+MarkerPosePrediction PredictStereoMarkerError(const StereoCorners& corners,
+                                              const RectifiedStereo& stereo, const Board& board,
+                                              double sigma_px) {
   StereoMarkerOptions lenient;
   lenient.max_epipolar_rms_px = lenient.max_side_error_fraction =
       std::numeric_limits<double>::infinity();
@@ -175,7 +175,7 @@ StereoMarkerPrediction PredictStereoMarkerError(const StereoCorners& corners,
     J.col(k) = (evaluate(plus) - evaluate(minus)) / (2 * h);
   }
   const Eigen::MatrixXd covariance = sigma_px * sigma_px * J * J.transpose();
-  StereoMarkerPrediction prediction;
+  MarkerPosePrediction prediction;
   prediction.centre_m = std::sqrt(covariance.block<3, 3>(0, 0).trace());
   prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(3, 3).trace());
   double points = 0;

@@ -22,6 +22,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "calib/marker_pose_error.h"
 
 namespace rigidcal {
 
@@ -92,18 +93,10 @@ StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
 /// The predicted error of the board frame in the camera that EstimateMarkerFromStereo and Step 1
 /// give, for independent Gaussian errors of sigma_px on each of the 16 corner coordinates: the
 /// first-order propagation (the estimator's Jacobian by central differences, J sigma^2 J^T) at
-/// `corners`. Each is the RMS of the error's norm.
-struct StereoMarkerPrediction {
-  double centre_m = std::numeric_limits<double>::quiet_NaN();  ///< Of the marker centre (X_CM's).
-  double rotation_rad = std::numeric_limits<double>::quiet_NaN();  ///< Of R_CM (angle).
-  /// Of the dots and the point above generated from X_CM (the RMS over them): what Step 1 and
-  /// the hand-eye inherit.
-  double dots_m = std::numeric_limits<double>::quiet_NaN();
-};
-/// Throws std::invalid_argument as EstimateMarkerFromStereo, or when `corners` give no usable
-/// estimate.
-StereoMarkerPrediction PredictStereoMarkerError(const StereoCorners& corners,
-                                                const RectifiedStereo& stereo, const Board& board,
-                                                double sigma_px);
+/// `corners`. Throws std::invalid_argument as EstimateMarkerFromStereo, or when `corners` give no
+/// usable estimate.
+MarkerPosePrediction PredictStereoMarkerError(const StereoCorners& corners,
+                                              const RectifiedStereo& stereo, const Board& board,
+                                              double sigma_px);
 
 }  // namespace rigidcal

@@ -21,6 +21,8 @@ StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
     result.reason = "left eye: " + result.left.reason;
     return result;
   }
+  result.left_predicted =
+      PredictMonocularMarkerError(result.left.X_CM, stereo.left, board, corner_sigma_px);
   if (!result.right.usable) {
     result.reason = "right eye: " + result.right.reason;
     return result;

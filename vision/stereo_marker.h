@@ -16,10 +16,13 @@ struct StereoMarkerResult {
   bool usable = false;
   std::string reason;  ///< Why not usable ("left eye: ...", "right eye: ...", or the stereo's).
   MarkerDetection left, right;  ///< Each eye's detection (its colour-only pose and checks).
+  /// The predicted error of the left eye's pose alone (calib/marker_pose_error.h), for the same
+  /// corner sigma; when the left eye's detection is usable, whatever the right's.
+  MarkerPosePrediction left_predicted;
   StereoMarkerEstimate stereo;  ///< The triangulated marker (when both eyes found it).
   /// The predicted error of the result (calib/stereo_marker.h's first-order propagation) for the
   /// corner sigma given to EstimateMarkerFromStereoImages.
-  StereoMarkerPrediction predicted;
+  MarkerPosePrediction predicted;
 };
 
 /// The marker pose X_CM (in the left eye, C) from the rectified pair `left_rgb8`, `right_rgb8`

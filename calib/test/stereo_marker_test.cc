@@ -10,27 +10,6 @@
 namespace rigidcal {
 namespace {
 
-// The Xi's scope (facts.md, "Stereo endoscopes"): 1280 x 1024, fx 1035 px, B 4.3 mm.
-RectifiedStereo XiScope() {
-  RectifiedStereo stereo;
-  stereo.left.width = 1280;
-  stereo.left.height = 1024;
-  stereo.left.fx = stereo.left.fy = 1035;
-  stereo.left.cx = 639.5;
-  stereo.left.cy = 511.5;
-  stereo.right_cx_px = 641.25;
-  stereo.baseline_m = 0.0043;
-  return stereo;
-}
-
-Board EndoscopeBoard() {
-  Board board;
-  board.marker_size_m = 0.015;
-  board.dot_radius_m = 0.035;
-  board.above_height_m = 0.02;
-  return board;
-}
-
 // The marker at X_CM seen by both eyes: the corners projected exactly.
 StereoCorners Project(const RectifiedStereo& stereo, const Board& board,
                       const Eigen::Isometry3d& X_CM) {
@@ -47,18 +26,6 @@ StereoCorners Project(const RectifiedStereo& stereo, const Board& board,
   return corners;
 }
 
-// A marker 120 mm away, facing the camera (M's z towards it, so R_CM turns z around), tilted
-// 15 degrees and turned 20 degrees about its normal.
-Eigen::Isometry3d MarkerAt120mm() {
-  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
-  X_CM.linear() = (Eigen::AngleAxisd(0.26, Eigen::Vector3d::UnitX()) *
-                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) *
-                   Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()))
-                      .toRotationMatrix();
-  X_CM.translation() = Eigen::Vector3d(0.004, -0.003, 0.12);
-  return X_CM;
-}
-
 TEST(StereoMarkerTest, DepthSigmaMatchesFactsFigures) {
   // facts.md: sigma_d = 1 px, f = 1035 px, B = 4.3 mm: Z^2 / 4.4505 m px -> 0.56 mm at 50 mm,
   // 2.25 mm at 100 mm, 5.06 mm at 150 mm (facts.md rounds them to about 0.6, 2.3 and 5.2).
@@ -68,7 +35,7 @@ TEST(StereoMarkerTest, DepthSigmaMatchesFactsFigures) {
 }
 
 TEST(StereoMarkerTest, TriangulationInvertsProjection) {
-  const RectifiedStereo stereo = XiScope();
+  const RectifiedStereo stereo = testing::XiScope();
   const Eigen::Vector3d p_CQ(0.021, -0.017, 0.135);
   const CameraIntrinsics& c = stereo.left;
   const Eigen::Vector2d left(c.fx * p_CQ.x() / p_CQ.z() + c.cx, c.fy * p_CQ.y() / p_CQ.z() + c.cy);
@@ -84,9 +51,9 @@ TEST(StereoMarkerTest, TriangulationInvertsProjection) {
 // Exact corners give the exact pose (1e-12: round-off of the triangulation and the plane's SVD at
 // 0.1 m).
 TEST(StereoMarkerTest, ExactCornersRecoverThePose) {
-  const RectifiedStereo stereo = XiScope();
-  const Board board = EndoscopeBoard();
-  const Eigen::Isometry3d X_CM = MarkerAt120mm();
+  const RectifiedStereo stereo = testing::XiScope();
+  const Board board = testing::EndoscopeBoard();
+  const Eigen::Isometry3d X_CM = testing::EndoscopeMarkerAt120mm();
   const StereoMarkerEstimate e =
       EstimateMarkerFromStereo(Project(stereo, board, X_CM), stereo, board);
   ASSERT_TRUE(e.usable) << e.reason;
@@ -99,9 +66,9 @@ TEST(StereoMarkerTest, ExactCornersRecoverThePose) {
 }
 
 TEST(StereoMarkerTest, BadCornersAreRefusedWithTheReason) {
-  const RectifiedStereo stereo = XiScope();
-  const Board board = EndoscopeBoard();
-  StereoCorners corners = Project(stereo, board, MarkerAt120mm());
+  const RectifiedStereo stereo = testing::XiScope();
+  const Board board = testing::EndoscopeBoard();
+  StereoCorners corners = Project(stereo, board, testing::EndoscopeMarkerAt120mm());
   StereoCorners swapped{corners.right_px, corners.left_px};
   EXPECT_NE(EstimateMarkerFromStereo(swapped, stereo, board).reason.find("swapped"),
             std::string::npos);
@@ -123,12 +90,12 @@ TEST(StereoMarkerTest, BadCornersAreRefusedWithTheReason) {
 // the estimator's curvature at 0.1 px adds well under 1 %: 5 % is a bound that a wrong Jacobian
 // (a missing eye, a factor of 2 in the disparity) far exceeds.
 TEST(StereoMarkerTest, PredictedErrorMatchesMonteCarlo) {
-  const RectifiedStereo stereo = XiScope();
-  const Board board = EndoscopeBoard();
-  const Eigen::Isometry3d X_CM = MarkerAt120mm();
+  const RectifiedStereo stereo = testing::XiScope();
+  const Board board = testing::EndoscopeBoard();
+  const Eigen::Isometry3d X_CM = testing::EndoscopeMarkerAt120mm();
   const StereoCorners exact = Project(stereo, board, X_CM);
   constexpr double sigma_px = 0.1;
-  const StereoMarkerPrediction predicted = PredictStereoMarkerError(exact, stereo, board, sigma_px);
+  const MarkerPosePrediction predicted = PredictStereoMarkerError(exact, stereo, board, sigma_px);
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, sigma_px);
   double centre = 0, rotation = 0, dots = 0;

@@ -4,6 +4,7 @@
 
 #include "calib/metrics.h"
 #include "calib/transform.h"
+#include "calib/units.h"
 
 namespace rigidcal::testing {
 
@@ -82,6 +83,36 @@ HandEyeMotions MakeHandEyeMotions(std::mt19937& rng, int m, const Eigen::Isometr
     motions.X_CM.push_back((X_BkK * X_KC).inverse() * X_BkM);
   }
   return motions;
+}
+
+RectifiedStereo XiScope() {
+  RectifiedStereo stereo;
+  stereo.left.width = 1280;
+  stereo.left.height = 1024;
+  stereo.left.fx = stereo.left.fy = 1035;
+  stereo.left.cx = 639.5;
+  stereo.left.cy = 511.5;
+  stereo.right_cx_px = 641.25;
+  stereo.baseline_m = 0.0043;
+  return stereo;
+}
+
+Board EndoscopeBoard() {
+  Board board;
+  board.marker_size_m = 0.015;
+  board.dot_radius_m = 0.035;
+  board.above_height_m = 0.02;
+  return board;
+}
+
+Eigen::Isometry3d EndoscopeMarkerAt120mm() {
+  Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
+  X_CM.linear() = (Eigen::AngleAxisd(0.26, Eigen::Vector3d::UnitX()) *
+                   Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()) *
+                   Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()))
+                      .toRotationMatrix();
+  X_CM.translation() = Eigen::Vector3d(0.004, -0.003, 0.12);
+  return X_CM;
 }
 
 }  // namespace rigidcal::testing

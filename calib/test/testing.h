@@ -9,7 +9,9 @@
 #include <random>
 #include <string>
 
+#include "calib/board.h"
 #include "calib/hand_eye.h"
+#include "calib/stereo_marker.h"
 
 namespace rigidcal::testing {
 
@@ -41,5 +43,15 @@ Eigen::Isometry3d RandomTransform(std::mt19937& rng, double extent_m);
 /// marker fixed at X_BkM.
 HandEyeMotions MakeHandEyeMotions(std::mt19937& rng, int m, const Eigen::Isometry3d& X_KC,
                                   const Eigen::Isometry3d& X_BkM, double max_angle_rad);
+
+/// The Xi's scope (facts.md, "Stereo endoscopes"), rectified: 1280 x 1024, fx 1035 px, B 4.3 mm.
+RectifiedStereo XiScope();
+
+/// The endoscope cell's board (models/cell_endoscope.yaml): a 15 mm marker, dots at 35 mm.
+Board EndoscopeBoard();
+
+/// A marker 120 mm away, facing the camera (M's z towards it, so R_CM turns z around), tilted
+/// 15 degrees and turned 20 degrees about its normal.
+Eigen::Isometry3d EndoscopeMarkerAt120mm();
 
 }  // namespace rigidcal::testing

@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "calib/camera_registration.h"
+#include "calib/marker_pose_error.h"
 #include "calib/test/testing.h"
 #include "calib/units.h"
 #include "vision/test/synthetic_rgbd.h"
@@ -250,6 +252,56 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
               inward_px, amplitude_px);
   EXPECT_NEAR(inward_px, 0.122, 0.03);
   EXPECT_NEAR(amplitude_px, 0.204, 0.03);
+}
+
+// The one-image pose's first-order error (calib/marker_pose_error.h) against a seeded Monte Carlo
+// of this estimator (IPPE, then Levenberg-Marquardt) under Gaussian corner noise: 0.1 px on every
+// coordinate (facts.md: sub-pixel corners at 0.05-0.1 px), 4000 trials, the endoscope's left eye
+// and board at 120 mm, tilted 15 degrees. The RMS of a 3-D error over 4000 trials has a relative
+// spread of at most 1 / sqrt(2 * 4000) = 1.1 % (one dominant component), and the estimator's
+// curvature at 0.1 px adds about 1 %: 5 % is a bound that a wrong Jacobian (a parameter dropped, a
+// lever arm off) far exceeds. Every trial must keep IPPE's right solution: 15 degrees of tilt is
+// many times the tilt's error.
+TEST(MarkerPoseErrorTest, PredictionMatchesTheEstimatorsMonteCarlo) {
+  const CameraIntrinsics camera = rigidcal::testing::XiScope().left;
+  const Board board = rigidcal::testing::EndoscopeBoard();
+  const Eigen::Isometry3d X_CM = rigidcal::testing::EndoscopeMarkerAt120mm();
+  constexpr double sigma_px = 0.1;
+  const MarkerPosePrediction predicted = PredictMonocularMarkerError(X_CM, camera, board, sigma_px);
+  const Eigen::Matrix<double, 3, 4> p_MQ = MarkerCornersInMarker(board.marker_size_m);
+  std::array<Eigen::Vector2d, 4> exact;
+  for (int k = 0; k < 4; ++k)
+    exact[static_cast<size_t>(k)] = ProjectToPixel(camera, X_CM * p_MQ.col(k));
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  double centre = 0, rotation = 0, dots = 0;
+  constexpr int kTrials = 4000;
+  const BoardPoints truth = BoardPointsInCamera(X_CM, board);
+  for (int t = 0; t < kTrials; ++t) {
+    std::array<Eigen::Vector2d, 4> noisy = exact;
+    for (Eigen::Vector2d& corner : noisy) corner += Eigen::Vector2d(noise(rng), noise(rng));
+    MarkerDetection e;
+    EstimateMarkerPoseFromCorners(noisy, camera, board, MarkerDetectionOptions{}, &e);
+    ASSERT_TRUE(e.usable) << e.reason;
+    centre += (e.X_CM.translation() - X_CM.translation()).squaredNorm();
+    const double angle = Eigen::AngleAxisd(e.X_CM.linear() * X_CM.linear().transpose()).angle();
+    ASSERT_LT(angle, 5 * kRadPerDeg) << "trial " << t << ": IPPE's other solution";
+    rotation += angle * angle;
+    const BoardPoints points = BoardPointsInCamera(e.X_CM, board);
+    dots +=
+        (points.p_FD - truth.p_FD).squaredNorm() + (points.p_FAbove - truth.p_FAbove).squaredNorm();
+  }
+  centre = std::sqrt(centre / kTrials);
+  rotation = std::sqrt(rotation / kTrials);
+  dots = std::sqrt(dots / (kTrials * (board.dot_count() + 1)));
+  std::printf(
+      "one image at 120 mm, 0.1 px: centre %.3f mm (predicted %.3f), rotation %.3f deg "
+      "(%.3f), dots %.3f mm (%.3f)\n",
+      centre * 1e3, predicted.centre_m * 1e3, rotation * kDegPerRad,
+      predicted.rotation_rad * kDegPerRad, dots * 1e3, predicted.dots_m * 1e3);
+  EXPECT_NEAR(centre / predicted.centre_m, 1.0, 0.05);
+  EXPECT_NEAR(rotation / predicted.rotation_rad, 1.0, 0.05);
+  EXPECT_NEAR(dots / predicted.dots_m, 1.0, 0.05);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#pragma once
+// The predicted error of a marker pose measured by a camera, for Gaussian errors of its corners:
+// what the camera registration (Step 2) hands to Step 1 and the hand-eye. Two estimators have one:
+// the marker's corners triangulated from a rectified stereo pair (calib/stereo_marker.h) and the
+// pose from one image's four corners (the perspective-n-point pose, below).
+//
+// The one-image pose, X_CM = (R, t), is the maximum-likelihood fit of the square's four corners
+// to their projections u_k = pi(R p_Mk + t) (vision/aruco_detection.h: IPPE refined by
+// Levenberg-Marquardt on the reprojection error). For independent errors of sigma per image
+// coordinate its first-order covariance is sigma^2 (J^T J)^-1, J the 8 x 6 Jacobian of the
+// projections in the pose's parameters (a turn dtheta, R' = exp([dtheta]x) R, and a shift dt,
+// t' = t + dt). A point p_M moves by dtheta x (R p_M) + dt. The range is fixed by the square's
+// apparent size (Z = f s / s_px), well; its tilt by the perspective difference between near and
+// far sides, poorly for a small marker far away: a tilt error sigma_theta moves the dots at
+// distance r from the marker centre by r sigma_theta, and that is what limits the method.
+#include <Eigen/Geometry>
+#include <limits>
+
+#include "calib/board.h"
+#include "calib/camera_model.h"
+
+namespace rigidcal {
+
+/// The predicted error of a measured marker pose X_CM and of the board frame Step 1 builds on it.
+/// Each is the RMS of the error's norm.
+struct MarkerPosePrediction {
+  double centre_m = std::numeric_limits<double>::quiet_NaN();      ///< Of the marker centre.
+  double rotation_rad = std::numeric_limits<double>::quiet_NaN();  ///< Of R_CM (angle).
+  /// Of the dots and the point above generated from X_CM (the RMS over them): what Step 1 and
+  /// the hand-eye inherit.
+  double dots_m = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// The first-order error (the header's sigma^2 (J^T J)^-1) of the one-image pose X_CM of the
+/// board's marker for independent Gaussian errors of sigma_px on each of its 8 corner coordinates,
+/// the projection with the camera's distortion. Throws std::invalid_argument for invalid
+/// intrinsics or board, a sigma that is not finite and >= 0, a corner behind the camera, or a
+/// pose whose corners do not determine it (J^T J numerically singular: the marker too far away for
+/// its size).
+MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
+                                                 const CameraIntrinsics& camera, const Board& board,
+                                                 double sigma_px);
+
+}  // namespace rigidcal
