@@ -31,7 +31,8 @@ namespace {
 // A camera method other than the dataset's first (rigidcal, stereo_aruco): its chain is named by
 // it and goes through the paper's ECM registration whatever the arm method.
 bool IsOtherCameraMethod(const std::string& camera_method) {
-  return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense;
+  return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense ||
+         camera_method == kCameraMethodStereoLeft;
 }
 
 }  // namespace
@@ -306,15 +307,19 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
       frame.color_rgb8 = vision::ReadColorPng(dataset.folder / capture.color_file, *dataset.camera);
       const cv::Mat right =
           vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera);
-      const CameraMeasurement stereo = MeasureStereoCapture(dataset, capture, frame.color_rgb8,
-                                                            right, &poses.X_CM_per_capture[j]);
+      StereoCaptureMeasurements stereo =
+          MeasureStereoCapture(dataset, capture, frame.color_rgb8, right);
+      poses.X_CM_per_capture[j] = stereo.left.X_CM;
       if (j != 0) continue;
-      // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth.
+      // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth,
+      // and the left eye's pose alone is a camera method of its own.
       frame.depth_mm =
           vision::DepthFromRectifiedPair(frame.color_rgb8, right, RectifiedStereoOf(dataset));
       vision::CameraEstimate dense;
       poses.calibration = {
-          stereo, MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense)};
+          std::move(stereo.pair),
+          MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense),
+          std::move(stereo.left)};
       continue;
     }
     const vision::RgbdImages frame =
@@ -592,10 +597,12 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs depth images: this is a stereo dataset, whose "
                                     "camera methods are " +
-                                    kCameraMethodStereo + " and " + kCameraMethodStereoDense);
+                                    kCameraMethodStereo + ", " + kCameraMethodStereoDense +
+                                    " and " + kCameraMethodStereoLeft);
       }
       if (options.camera_method == kCameraMethodStereo ||
-          options.camera_method == kCameraMethodStereoDense) {
+          options.camera_method == kCameraMethodStereoDense ||
+          options.camera_method == kCameraMethodStereoLeft) {
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs a stereo dataset (camera_right.yaml and each "
                                     "capture's right image)");
@@ -666,8 +673,8 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
                                  GatedAxXb(SolveHandEyeOpenCv(motions, method), bounds));
     }
   }
-  // The chains through the other camera methods measured (rigidcal_colour_range, stereo_sgbm),
-  // each named by its camera method.
+  // The chains through the other camera methods measured (rigidcal_colour_range, stereo_sgbm,
+  // stereo_left), each named by its camera method.
   for (size_t k = 1; k < marker_poses.calibration.size(); ++k) {
     const std::string& camera_method = marker_poses.calibration[k].method;
     file.hand_eye.emplace_back(camera_method, paper_hand_eye(kArmMethodDotOne, camera_method));

@@ -43,17 +43,21 @@ const std::vector<std::string>& HandEyeMethods();
 ///   stereo_aruco           a stereo dataset's (no depth): the marker's corners triangulated from
 ///                          the rectified pair, the plane fitted to them (scenarios/stereo_calibrate.h);
 ///                          its default method, and the paper's chain goes through it
-///   stereo_sgbm            a stereo dataset's other: the paper's depth alignment on the depth of
+///   stereo_sgbm            a stereo dataset's second: the paper's depth alignment on the depth of
 ///                          the rectified pair's dense matching (vision/stereo_depth.h)
+///   stereo_left            a stereo dataset's third: the left eye alone, the marker's pose from
+///                          its four corners (what a monocular camera has; its predicted error
+///                          in calib/marker_pose_error.h)
 inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
 inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
 inline constexpr const char* kCameraMethodStereo = "stereo_aruco";
 inline constexpr const char* kCameraMethodStereoDense = "stereo_sgbm";
+inline constexpr const char* kCameraMethodStereoLeft = "stereo_left";
 
 /// The hand-eye estimate that a calibration with these arm and camera methods selects: the
 /// paper's chain through the arm method and the dataset's first camera method (rigidcal, or
 /// stereo_aruco for a stereo dataset), named by the arm method; through another camera method
-/// (rigidcal_colour_range, stereo_sgbm), the chain named by that camera method.
+/// (rigidcal_colour_range, stereo_sgbm, stereo_left), the chain named by that camera method.
 std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method);
 
 /// One measurement of the marker pose at the calibration capture.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 #include <variant>
@@ -265,33 +266,39 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
   const double camera_m = stated_noise && stated_noise->camera_depth_plane_m
                               ? *stated_noise->camera_depth_plane_m
                               : std::numeric_limits<double>::quiet_NaN();
-  // The stereo registration predicts its own error from its corners (predicted_dots_mm,
-  // scenarios/stereo_calibrate.h: the generated dots and the point above, first order).
-  double stereo_m = std::numeric_limits<double>::quiet_NaN();
+  // The stereo camera methods predict their own error from their corners (predicted_dots_mm,
+  // scenarios/stereo_calibrate.h: the generated dots and the point above, first order), by method.
+  std::map<std::string, double> own_prediction_m;
   if (calibration.camera) {
-    if (const dataset::Estimate* stereo =
-            dataset::Find(calibration.camera->by_method, std::string(kCameraMethodStereo))) {
+    for (const auto& [method, estimate] : calibration.camera->by_method) {
       // In memory a number; read back from a calibration file, its text.
-      for (const auto& [key, value] : stereo->diagnostics) {
+      for (const auto& [key, value] : estimate.diagnostics) {
         if (key != "predicted_dots_mm") continue;
+        double mm = std::numeric_limits<double>::quiet_NaN();
         if (std::holds_alternative<double>(value)) {
-          stereo_m = std::get<double>(value) * 1e-3;
+          mm = std::get<double>(value);
         } else if (std::holds_alternative<std::string>(value)) {
           const std::string& text = std::get<std::string>(value);
-          double mm = 0;
           const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), mm);
-          if (error == std::errc() && end == text.data() + text.size()) stereo_m = mm * 1e-3;
+          if (error != std::errc() || end != text.data() + text.size())
+            mm = std::numeric_limits<double>::quiet_NaN();
         }
+        if (std::isfinite(mm)) own_prediction_m[method] = mm * 1e-3;
       }
     }
   }
+  auto predicted_camera_m = [&](const std::string& method) {
+    const auto own = own_prediction_m.find(method);
+    if (own != own_prediction_m.end()) return own->second;
+    return method == "rigidcal" ? camera_m : std::numeric_limits<double>::quiet_NaN();
+  };
+  const double stereo_m = predicted_camera_m(kCameraMethodStereo);
   if (calibration.camera && truth.X_WC) {
     for (const auto& [method, estimate] : calibration.camera->by_method) {
       ErrorRow row = Compare("camera.X_WC", method, estimate, *truth.X_WC);
       if (row.usable) row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_WC * *p_C);
-      if (std::isfinite(camera_m) && method == "rigidcal")
-        row.predicted_board_points_rms_mm = camera_m * 1e3;
-      if (method == kCameraMethodStereo) row.predicted_board_points_rms_mm = stereo_m * 1e3;
+      const double predicted_m = predicted_camera_m(method);
+      if (std::isfinite(predicted_m)) row.predicted_board_points_rms_mm = predicted_m * 1e3;
       rows.push_back(row);
     }
   }
@@ -300,12 +307,19 @@ std::vector<ErrorRow> EvaluateCalibration(const dataset::CalibrationFile& calibr
       ErrorRow row = Compare("hand_eye.X_KC", method, estimate, *truth.X_KC);
       if (row.usable && p_C)
         row.board_points_rms_mm = rms_mm(*estimate.X * *p_C - *truth.X_KC * *p_C);
-      // A stereo dataset's paper chains go through the stereo registration.
-      const double chain_camera_m = std::isfinite(stereo_m) ? stereo_m : camera_m;
-      if (stated_noise && std::isfinite(chain_camera_m) &&
-          (method == "rigidcal" || method == "rigidcal_procrustes")) {
+      // A stereo dataset's paper chains go through the stereo registration; the chain named by
+      // a stereo camera method through that method and the paper's ECM registration.
+      const bool paper_chain = method == "rigidcal" || method == "rigidcal_procrustes";
+      double chain_camera_m = std::numeric_limits<double>::quiet_NaN();
+      if (paper_chain) {
+        chain_camera_m = std::isfinite(stereo_m) ? stereo_m : camera_m;
+      } else if (const auto own = own_prediction_m.find(method); own != own_prediction_m.end()) {
+        chain_camera_m = own->second;
+      }
+      if (stated_noise && std::isfinite(chain_camera_m)) {
+        const std::string ecm_method = paper_chain ? method : "rigidcal";
         const double ecm_m =
-            std::hypot(PredictedBoardPointsRms(board, method, stated_noise->touch_fle_m),
+            std::hypot(PredictedBoardPointsRms(board, ecm_method, stated_noise->touch_fle_m),
                        stated_noise->touch_systematic_m);
         row.predicted_board_points_rms_mm = std::hypot(ecm_m, chain_camera_m) * 1e3;
       }

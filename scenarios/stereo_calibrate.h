@@ -4,7 +4,8 @@
 // calib/stereo_marker.h), as the camera method kCameraMethodStereo. A stereo dataset
 // (dataset.yaml's camera_right) has no depth image: this method takes the place of the RGB-D
 // methods for Step 2, and the paper's hand-eye chain (rigidcal, rigidcal_procrustes) goes through
-// it.
+// it. Method (c), the left eye alone (the marker's pose from its four corners), is measured beside
+// it as kCameraMethodStereoLeft.
 
 #include <opencv2/core.hpp>
 #include <optional>
@@ -26,13 +27,15 @@ inline constexpr double kStereoCornerSigmaPx = 0.1;
 RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
 
 /// Capture `capture`'s marker measured from its two eyes' images `left_rgb8` and `right_rgb8`
-/// (read by vision::ReadColorPng with each eye's intrinsics): the Step 2 measurement (method
-/// kCameraMethodStereo, with its diagnostics and predicted errors) and, through
-/// `colour_only_X_CM`, the left eye's colour-only pose for the AX = XB baselines (absent when
-/// the left eye's detection is unusable).
-CameraMeasurement MeasureStereoCapture(const dataset::Dataset& dataset,
-                                       const dataset::Capture& capture, const cv::Mat& left_rgb8,
-                                       const cv::Mat& right_rgb8,
-                                       std::optional<Eigen::Isometry3d>* colour_only_X_CM);
+/// (read by vision::ReadColorPng with each eye's intrinsics), each measurement with its
+/// diagnostics and predicted errors (for kStereoCornerSigmaPx): by the pair (kCameraMethodStereo)
+/// and by the left eye alone (kCameraMethodStereoLeft; its pose is also the colour-only pose of
+/// the AX = XB baselines).
+struct StereoCaptureMeasurements {
+  CameraMeasurement pair, left;
+};
+StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
+                                               const dataset::Capture& capture,
+                                               const cv::Mat& left_rgb8, const cv::Mat& right_rgb8);
 
 }  // namespace rigidcal::scenarios

@@ -106,6 +106,32 @@ StereoErrors ErrorsOf(const StereoRun& run) {
   return e;
 }
 
+// The left eye alone, stereo_left (calib/marker_pose_error.h), from the same runs: the camera's
+// error at the dots and in orientation, what it predicted for its corners, and its chain's X_KC.
+struct LeftErrors {
+  double dots_m = 0, predicted_dots_m = 0;
+  TransformError camera, hand_eye;
+};
+
+LeftErrors LeftErrorsOf(const StereoRun& run) {
+  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method,
+                                                  std::string(scenarios::kCameraMethodStereoLeft));
+  if (camera == nullptr || !camera->usable)
+    throw std::runtime_error("stereo_left not usable: " + (camera ? camera->reason : ""));
+  const dataset::Estimate* chain =
+      dataset::Find(run.outcome.file.hand_eye, std::string(scenarios::kCameraMethodStereoLeft));
+  if (chain == nullptr || !chain->usable) throw std::runtime_error("stereo_left's chain unusable");
+  LeftErrors e;
+  e.dots_m = DotsError(*camera->X, *run.data.truth->X_WC, run.data.board);
+  e.predicted_dots_m = Diagnostic(*camera, "predicted_dots_mm") * 1e-3;
+  e.camera = CompareTransforms(*camera->X, *run.data.truth->X_WC);
+  e.hand_eye = CompareTransforms(*chain->X, *run.data.truth->X_KC);
+  std::printf("stereo_left: dots %.3f mm (predicted %.3f), X_WC %.3f mm %.3f deg; X_KC %.3f mm\n",
+              e.dots_m * 1e3, e.predicted_dots_m * 1e3, e.camera.translation_m * 1e3,
+              e.camera.rotation_rad * kDegPerRad, e.hand_eye.translation_m * 1e3);
+  return e;
+}
+
 // With every noise knob at 0 the stereo registration is exact but for the renderer's and the
 // detector's sub-pixel floor. Measured over ECM insertions 0.090-0.110 m (seed 7, depth 109-129 mm):
 // the estimated camera is off only along its optical axis (C's z), by -0.31 to +0.88 mm, exact
@@ -130,6 +156,15 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
     EXPECT_LT(e.camera.rotation_rad, 0.12 * kRadPerDeg) << "insertion " << insertion_m;
     // The arms' touches are exact: the chain's X_KC carries the camera's error alone.
     EXPECT_NEAR(e.hand_eye.translation_m, e.camera.translation_m, 1e-5);
+    // The left eye alone (stereo_left) on the same images: the rendered corners' error (an inward
+    // bias of 0.12 px and a tangential one of up to 0.2 px that depends on the edge's turn
+    // against the pixel grid, vision/test/aruco_detection_test.cc) is not noise that averages
+    // out. Measured: 0.13-0.23 mm at the dots, 0.09-0.37 degrees (the camera frame's orientation;
+    // at the dots its lever arm is 35 mm); the bounds are that floor with about 15 % margin.
+    const LeftErrors left = LeftErrorsOf(run);
+    EXPECT_LT(left.dots_m, 0.27e-3) << "insertion " << insertion_m;
+    EXPECT_LT(left.camera.rotation_rad, 0.43 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
   }
 }
 
@@ -142,7 +177,7 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
 // right. The bounds [0.25, 2] on the RMS ratio fail on a prediction off by a factor of 4 or more,
 // or on an error the corners' noise does not explain (a misplaced eye, a wrong baseline).
 TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
-  double error = 0, predicted = 0;
+  double error = 0, predicted = 0, left_error = 0, left_predicted = 0;
   constexpr int kSeeds = 4;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const StereoRun run = SimulateAndCalibrate(EndoscopeCell(), static_cast<std::uint64_t>(seed));
@@ -150,12 +185,25 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
     const StereoErrors e = ErrorsOf(run);
     error += e.dots_m * e.dots_m;
     predicted += e.predicted_dots_m * e.predicted_dots_m;
+    const LeftErrors left = LeftErrorsOf(run);
+    left_error += left.dots_m * left.dots_m;
+    left_predicted += left.predicted_dots_m * left.predicted_dots_m;
   }
   const double ratio = std::sqrt(error / predicted);
   std::printf("RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n", kSeeds,
               std::sqrt(error / kSeeds) * 1e3, std::sqrt(predicted / kSeeds) * 1e3);
   EXPECT_GT(ratio, 0.25);
   EXPECT_LT(ratio, 2.0);
+  // The left eye alone (stereo_left) on the same runs, against its own prediction (the pose's
+  // first-order covariance for the same 0.1 px, calib/marker_pose_error.h), with the same bounds:
+  // its error at the dots is its tilt's too. Measured: 0.288 mm RMS against 0.307 predicted, a
+  // quarter of stereo_aruco's on the same images (1.107 mm).
+  const double left_ratio = std::sqrt(left_error / left_predicted);
+  std::printf("stereo_left: RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n",
+              kSeeds, std::sqrt(left_error / kSeeds) * 1e3,
+              std::sqrt(left_predicted / kSeeds) * 1e3);
+  EXPECT_GT(left_ratio, 0.25);
+  EXPECT_LT(left_ratio, 2.0);
 }
 
 // The dense method, stereo_sgbm (vision/stereo_depth.h), from the same runs: the camera's error
@@ -258,7 +306,8 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
   std::stringstream text;
   text << std::ifstream(calibration).rdbuf();
   EXPECT_NE(text.str().find("method: stereo_aruco"), std::string::npos);
-  // evaluate shows the stereo registration's own predicted error beside its measured one.
+  // evaluate shows the stereo registrations' own predicted errors beside their measured ones, and
+  // the left eye's chain its prediction through the paper's ECM registration.
   const std::string table = (folder / "evaluate.txt").string();
   ASSERT_EQ(
       std::system((program + " evaluate " + calibration + " --truth " + dataset +
@@ -268,10 +317,13 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
   std::stringstream rows;
   rows << std::ifstream(table).rdbuf();
   const std::string all = rows.str();
-  const size_t row = all.find("camera.X_WC     stereo_aruco");
-  ASSERT_NE(row, std::string::npos) << all;
-  const std::string line = all.substr(row, all.find('\n', row) - row);
-  EXPECT_NE(line.back(), '-') << line;
+  for (const std::string method : {"camera.X_WC     stereo_aruco", "camera.X_WC     stereo_left",
+                                   "hand_eye.X_KC   stereo_left"}) {
+    const size_t row = all.find(method);
+    ASSERT_NE(row, std::string::npos) << method << "\n" << all;
+    const std::string line = all.substr(row, all.find('\n', row) - row);
+    EXPECT_NE(line.back(), '-') << line;
+  }
   const std::string log = (folder / "refused.txt").string();
   const int status =
       std::system((program + " calibrate " + dataset + " -o " + (folder / "other.yaml").string() +

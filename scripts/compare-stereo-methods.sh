@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The stereo endoscope's three camera registrations side by side over seeds: for each seed,
+# `rigidcal simulate --config models/cell_endoscope.yaml`, `calibrate` and `evaluate` with
+# build/cli/rigidcal; then each method's RMS error at the board points (evaluate's board_mm of the
+# camera.X_WC rows) and the paired difference of every other method from stereo_left, its mean and
+# 95 % interval (Student's t over the seeds). Until the stereo sweeps exist, this is how README's
+# comparison of the stereo methods was measured (seeds 1-20).
+#
+#   scripts/compare-stereo-methods.sh [FIRST_SEED LAST_SEED]     default 1 20
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rigidcal=build/cli/rigidcal
+first=${1:-1}
+last=${2:-20}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for seed in $(seq "$first" "$last"); do
+  "$rigidcal" simulate --config models/cell_endoscope.yaml --out "$work/dataset" --seed "$seed" \
+    > /dev/null
+  "$rigidcal" calibrate "$work/dataset" -o "$work/calibration.yaml" -q
+  "$rigidcal" evaluate "$work/calibration.yaml" --truth "$work/dataset/truth.yaml" |
+    awk -v seed="$seed" '$1 == "camera.X_WC" && $2 ~ /^stereo_/ { print seed, $2, $5 }'
+  rm -rf "$work/dataset" "$work/calibration.yaml"
+done | awk '
+  { error[$1, $2] = $3; seeds[$1] = 1; methods[$2] = 1 }
+  END {
+    n = 0; for (s in seeds) n++
+    # Student t quantile 0.975 for n - 1 degrees of freedom (n >= 2), table to 30, then 1.96.
+    split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228 2.201 2.179 2.160 2.145 " \
+          "2.131 2.120 2.110 2.101 2.093 2.086 2.080 2.074 2.069 2.064 2.060 2.056 2.052 2.048 " \
+          "2.045 2.042", t, " ")
+    q = (n - 1 <= 30) ? t[n - 1] : 1.96
+    printf "%d seeds: RMS error at the board points (mm)\n", n
+    for (m in methods) {
+      sum = 0; for (s in seeds) sum += error[s, m] ^ 2
+      printf "  %-14s %.3f\n", m, sqrt(sum / n)
+    }
+    printf "paired difference from stereo_left (mm): mean [95 %% interval]\n"
+    for (m in methods) {
+      if (m == "stereo_left") continue
+      mean = 0; for (s in seeds) mean += error[s, m] - error[s, "stereo_left"]
+      mean /= n
+      var = 0; for (s in seeds) var += (error[s, m] - error[s, "stereo_left"] - mean) ^ 2
+      half = q * sqrt(var / (n - 1) / n)
+      printf "  %-14s %+.3f [%+.3f, %+.3f]\n", m, mean, mean - half, mean + half
+    }
+  }'
