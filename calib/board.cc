@@ -65,4 +65,13 @@ std::string Board::WhyInvalid() const {
   return why.str();
 }
 
+Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m) {
+  const double h = marker_size_m / 2;
+  Eigen::Matrix<double, 3, 4> p_MQ;
+  p_MQ << -h, h, h, -h,  //
+      h, h, -h, -h,      //
+      0, 0, 0, 0;
+  return p_MQ;
+}
+
 }  // namespace rigidcal

@@ -42,4 +42,11 @@ struct Board {
 /// "DICT_4X4_50", 1024 for "DICT_ARUCO_ORIGINAL"), or 0 when there is no such dictionary.
 int ArucoDictionarySize(const std::string& name);
 
+/// The corners of a marker of side `marker_size_m` in M (metres, 3 x 4), in OpenCV's order: M's
+/// origin at the marker centre, x to the right of the printed marker, y up, z out of it towards
+/// the viewer, and corner k at
+///   0 (-s/2, +s/2, 0)  1 (+s/2, +s/2, 0)  2 (+s/2, -s/2, 0)  3 (-s/2, -s/2, 0),
+/// top-left, top-right, bottom-right, bottom-left as printed.
+Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m);
+
 }  // namespace rigidcal

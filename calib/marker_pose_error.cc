@@ -10,32 +10,63 @@
 
 namespace rigidcal {
 
+MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
+                                                 const Eigen::Isometry3d& X_CM, const Board& board,
+                                                 double sigma_px, const std::string& who) {
+  if (!(std::isfinite(sigma_px) && sigma_px >= 0))
+    throw std::invalid_argument(who + ": sigma_px must be finite and >= 0");
+  if (!J.allFinite())
+    throw std::invalid_argument(who + ": the projections' Jacobian is not finite");
+  // The weakest direction is the tilt, whose information against the shift's falls as s^4 / Z^2
+  // (radians and metres): 5e-7 for a 15 mm square face-on at 0.12 m (f = 1035 px). Below 1e-12,
+  // beyond about 80 m for that square, the corners do not determine the pose.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> information(J.transpose() * J);
+  const Eigen::Matrix<double, 6, 1>& lambda = information.eigenvalues();
+  if (!(lambda(0) > 1e-12 * lambda(5)))
+    throw std::invalid_argument(who +
+                                ": the corners do not determine the pose (the marker too far "
+                                "for its size)");
+  const Eigen::Matrix<double, 6, 6> covariance = sigma_px * sigma_px * information.eigenvectors() *
+                                                 lambda.cwiseInverse().asDiagonal() *
+                                                 information.eigenvectors().transpose();
+  MarkerPosePrediction prediction;
+  prediction.centre_m = std::sqrt(covariance.block<3, 3>(3, 3).trace());
+  prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(0, 0).trace());
+  // The generated points move with the pose: dp = dtheta x (R p_M) + dt = A (dtheta; dt).
+  const Eigen::Vector3d t = X_CM.translation();
+  const BoardPoints points = BoardPointsInCamera(X_CM, board);
+  const int dots = board.dot_count();
+  double squared = 0;
+  for (int i = 0; i <= dots; ++i) {
+    const Eigen::Vector3d p_C = i < dots ? Eigen::Vector3d(points.p_FD.col(i)) : points.p_FAbove;
+    Eigen::Matrix<double, 3, 6> A;
+    A << -Skew(p_C - t), Eigen::Matrix3d::Identity();
+    squared += (A * covariance * A.transpose()).trace();
+  }
+  prediction.dots_m = std::sqrt(squared / (dots + 1));
+  return prediction;
+}
+
 MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
                                                  const CameraIntrinsics& camera, const Board& board,
                                                  double sigma_px) {
+  const std::string who = "PredictMonocularMarkerError";
   const std::string why_camera = camera.WhyInvalid();
-  if (!why_camera.empty())
-    throw std::invalid_argument("PredictMonocularMarkerError: camera: " + why_camera);
+  if (!why_camera.empty()) throw std::invalid_argument(who + ": camera: " + why_camera);
   const std::string why_board = board.WhyInvalid();
-  if (!why_board.empty())
-    throw std::invalid_argument("PredictMonocularMarkerError: board: " + why_board);
-  if (!(std::isfinite(sigma_px) && sigma_px >= 0))
-    throw std::invalid_argument("PredictMonocularMarkerError: sigma_px must be finite and >= 0");
-  // The square's corners in M (any order: J^T J sums over them).
-  const double half = board.marker_size_m / 2;
-  Eigen::Matrix<double, 3, 4> p_MQ;
-  p_MQ << -half, half, half, -half, half, half, -half, -half, 0, 0, 0, 0;
+  if (!why_board.empty()) throw std::invalid_argument(who + ": board: " + why_board);
+  const Eigen::Matrix<double, 3, 4> p_MQ = MarkerCornersInMarker(board.marker_size_m);
   const Eigen::Matrix3d R = X_CM.linear();
   const Eigen::Vector3d t = X_CM.translation();
   for (int k = 0; k < 4; ++k) {
     if (!((R * p_MQ.col(k) + t).z() > 0))
-      throw std::invalid_argument(
-          "PredictMonocularMarkerError: a marker corner is behind the camera");
+      throw std::invalid_argument(who + ": a marker corner is behind the camera");
   }
   // The projections' Jacobian in (dtheta, dt) by central differences: the projection is smooth
-  // and closed-form. A step of 1e-5 (radians, metres; 0.1 px at f = 1000 px and 0.1 m) leaves a
-  // truncation of (1e-5 / 0.1 m)^2 = 1e-8 relative and a round-off of 1e-16 x 1000 px / 1e-5:
-  // both far below what the weakly determined tilt (below) needs of J.
+  // and closed-form, the camera's distortion included. A step of 1e-5 (radians, metres; 0.1 px at
+  // f = 1000 px and 0.1 m) leaves a truncation of (1e-5 / 0.1 m)^2 = 1e-8 relative and a
+  // round-off of 1e-16 x 1000 px / 1e-5: both far below what the weakly determined tilt needs of
+  // J.
   auto project = [&](const Eigen::Matrix<double, 6, 1>& xi) {
     const double angle = xi.head<3>().norm();
     const Eigen::Matrix3d turn =
@@ -53,33 +84,7 @@ MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
     step(j) = h;
     J.col(j) = (project(step) - project(-step)) / (2 * h);
   }
-  // The weakest direction is the tilt, whose information against the shift's falls as s^4 / Z^2
-  // (radians and metres): 5e-7 for a 15 mm square face-on at 0.12 m (f = 1035 px). Below 1e-12,
-  // beyond about 80 m for that square, the corners do not determine the pose.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> information(J.transpose() * J);
-  const Eigen::Matrix<double, 6, 1>& lambda = information.eigenvalues();
-  if (!(lambda(0) > 1e-12 * lambda(5)))
-    throw std::invalid_argument(
-        "PredictMonocularMarkerError: the corners do not determine the pose (the marker too far "
-        "for its size)");
-  const Eigen::Matrix<double, 6, 6> covariance = sigma_px * sigma_px * information.eigenvectors() *
-                                                 lambda.cwiseInverse().asDiagonal() *
-                                                 information.eigenvectors().transpose();
-  MarkerPosePrediction prediction;
-  prediction.centre_m = std::sqrt(covariance.block<3, 3>(3, 3).trace());
-  prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(0, 0).trace());
-  // The generated points move with the pose: dp = dtheta x (R p_M) + dt = A (dtheta; dt).
-  const BoardPoints points = BoardPointsInCamera(X_CM, board);
-  const int dots = board.dot_count();
-  double squared = 0;
-  for (int i = 0; i <= dots; ++i) {
-    const Eigen::Vector3d p_C = i < dots ? Eigen::Vector3d(points.p_FD.col(i)) : points.p_FAbove;
-    Eigen::Matrix<double, 3, 6> A;
-    A << -Skew(p_C - t), Eigen::Matrix3d::Identity();
-    squared += (A * covariance * A.transpose()).trace();
-  }
-  prediction.dots_m = std::sqrt(squared / (dots + 1));
-  return prediction;
+  return MarkerPoseErrorFromJacobian(J, X_CM, board, sigma_px, who);
 }
 
 }  // namespace rigidcal

@@ -1,8 +1,10 @@
 #pragma once
 // The predicted error of a marker pose measured by a camera, for Gaussian errors of its corners:
-// what the camera registration (Step 2) hands to Step 1 and the hand-eye. Two estimators have one:
-// the marker's corners triangulated from a rectified stereo pair (calib/stereo_marker.h) and the
-// pose from one image's four corners (the perspective-n-point pose, below).
+// what the camera registration (Step 2) hands to Step 1 and the hand-eye. Three estimators have
+// one: the marker's corners triangulated from a rectified stereo pair (calib/stereo_marker.h), the
+// pose from one image's four corners (the perspective-n-point pose, below) and the pose fitted to
+// both eyes' corners at once (calib/stereo_pose.h), whose covariance has the same form with both
+// eyes' projections in J.
 //
 // The one-image pose, X_CM = (R, t), is the maximum-likelihood fit of the square's four corners
 // to their projections u_k = pi(R p_Mk + t) (vision/aruco_detection.h: IPPE refined by
@@ -15,6 +17,7 @@
 // distance r from the marker centre by r sigma_theta, and that is what limits the method.
 #include <Eigen/Geometry>
 #include <limits>
+#include <string>
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
@@ -40,5 +43,15 @@ struct MarkerPosePrediction {
 MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
                                                  const CameraIntrinsics& camera, const Board& board,
                                                  double sigma_px);
+
+/// The covariance sigma^2 (J^T J)^-1 of a pose X_CM fitted to image coordinates whose Jacobian in
+/// the pose's parameters (a turn dtheta, R' = exp([dtheta]x) R, then a shift dt, t' = t + dt: the
+/// columns) is J, mapped to the marker centre, the rotation and the board points Step 1 generates
+/// from X_CM. `who` names the caller in the errors. Throws std::invalid_argument for a sigma that
+/// is not finite and >= 0, or a J^T J whose smallest eigenvalue is below 1e-12 of its largest
+/// (the coordinates do not determine the pose).
+MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
+                                                 const Eigen::Isometry3d& X_CM, const Board& board,
+                                                 double sigma_px, const std::string& who);
 
 }  // namespace rigidcal

@@ -69,6 +69,13 @@ double StereoDepthSigma(double z_m, double focal_px, double baseline_m, double s
   return z_m * z_m * sigma_d_px / (focal_px * baseline_m);
 }
 
+double EpipolarRmsPx(const StereoCorners& corners) {
+  double squared = 0;
+  for (int k = 0; k < 4; ++k)
+    squared += std::pow(corners.left_px[k].y() - corners.right_px[k].y(), 2);
+  return std::sqrt(squared / 4);
+}
+
 StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
                                               const RectifiedStereo& stereo, const Board& board,
                                               const StereoMarkerOptions& options) {
@@ -81,15 +88,12 @@ StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
                                   " is not finite");
   }
   StereoMarkerEstimate out;
-  double epipolar = 0;
   out.min_disparity_px = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 4; ++k) {
-    const double d = Disparity(stereo, corners.left_px[k], corners.right_px[k]);
-    out.min_disparity_px = std::min(out.min_disparity_px, d);
-    const double dv = corners.left_px[k].y() - corners.right_px[k].y();
-    epipolar += dv * dv;
+    out.min_disparity_px =
+        std::min(out.min_disparity_px, Disparity(stereo, corners.left_px[k], corners.right_px[k]));
   }
-  out.epipolar_rms_px = std::sqrt(epipolar / 4);
+  out.epipolar_rms_px = EpipolarRmsPx(corners);
   if (!(out.min_disparity_px > 0)) {
     std::ostringstream why;
     why << "a marker corner has disparity " << out.min_disparity_px

@@ -53,6 +53,10 @@ struct StereoCorners {
   std::array<Eigen::Vector2d, 4> left_px{}, right_px{};
 };
 
+/// The RMS over the four corners of v_L - v_R, the rows' disagreement between the eyes: 0 for a
+/// rectified pair and exact corners, sqrt(2) sigma for corners with sigma per coordinate.
+double EpipolarRmsPx(const StereoCorners& corners);
+
 struct StereoMarkerEstimate {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   bool usable = false;

@@ -180,7 +180,7 @@ AnalyticMarkerObservation ObserveMarker(const AnalyticSensorModel& model,
 
   // Step 2.1: the corners, projected with their noise, and the pose from them as vision/ solves it.
   const Eigen::Matrix<double, 3, 4> p_CCorner =
-      X_CM_true * vision::MarkerCornersInMarker(model.true_marker_size_m);
+      X_CM_true * MarkerCornersInMarker(model.true_marker_size_m);
   auto not_found = [&](const std::string& why) {
     observation.colour_only = observation.depth_plane = observation.colour_range =
         Unusable("marker not found: " + why, Eigen::Isometry3d::Identity());

@@ -97,15 +97,6 @@ int ArucoDictionaryId(const std::string& name) {
   return static_cast<int>(it - names.begin());
 }
 
-Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m) {
-  const double h = marker_size_m / 2;
-  Eigen::Matrix<double, 3, 4> p_MCorner;
-  p_MCorner << -h, h, h, -h,  //
-      h, h, -h, -h,           //
-      0, 0, 0, 0;
-  return p_MCorner;
-}
-
 MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
                              const Board& board, const MarkerDetectionOptions& options) {
   if (const std::string why = camera.WhyInvalid(); !why.empty()) {

@@ -100,7 +100,4 @@ int ArucoDictionaryId(const std::string& name);
 /// The names of OpenCV 4.6's predefined dictionaries, in enum order.
 const std::vector<std::string>& ArucoDictionaryNames();
 
-/// The corners of a marker of side `marker_size_m` in M, in OpenCV's order (3 x 4, metres).
-Eigen::Matrix<double, 3, 4> MarkerCornersInMarker(double marker_size_m);
-
 }  // namespace rigidcal::vision

@@ -98,9 +98,8 @@ TEST(StereoMarkerTest, PredictedErrorMatchesMonteCarlo) {
   const MarkerPosePrediction predicted = PredictStereoMarkerError(exact, stereo, board, sigma_px);
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, sigma_px);
-  double centre = 0, rotation = 0, dots = 0;
+  testing::MarkerPoseErrors errors(X_CM, board);
   constexpr int kTrials = 4000;
-  const BoardPoints truth = BoardPointsInCamera(X_CM, board);
   for (int t = 0; t < kTrials; ++t) {
     StereoCorners noisy = exact;
     for (int k = 0; k < 4; ++k) {
@@ -109,19 +108,11 @@ TEST(StereoMarkerTest, PredictedErrorMatchesMonteCarlo) {
     }
     const StereoMarkerEstimate e = EstimateMarkerFromStereo(noisy, stereo, board);
     ASSERT_TRUE(e.usable) << e.reason;
-    centre += (e.X_CM.translation() - X_CM.translation()).squaredNorm();
-    rotation += std::pow(Eigen::AngleAxisd(e.X_CM.linear() * X_CM.linear().transpose()).angle(), 2);
-    const BoardPoints points = BoardPointsInCamera(e.X_CM, board);
-    dots +=
-        (points.p_FD - truth.p_FD).squaredNorm() + (points.p_FAbove - truth.p_FAbove).squaredNorm();
+    errors.Add(e.X_CM);
   }
-  centre = std::sqrt(centre / kTrials);
-  rotation = std::sqrt(rotation / kTrials);
-  dots = std::sqrt(dots / (kTrials * (board.dot_count() + 1)));
-  EXPECT_NEAR(centre / predicted.centre_m, 1.0, 0.05) << centre << " vs " << predicted.centre_m;
-  EXPECT_NEAR(rotation / predicted.rotation_rad, 1.0, 0.05)
-      << rotation << " vs " << predicted.rotation_rad;
-  EXPECT_NEAR(dots / predicted.dots_m, 1.0, 0.05) << dots << " vs " << predicted.dots_m;
+  const ::testing::AssertionResult match = errors.Match(predicted, 0.05, "triangulated");
+  std::printf("%s\n", match.message());
+  EXPECT_TRUE(match);
   // The scale of it (printed for the record): the centre's error is its depth's, the four corners'
   // Z^2 sigma_d / (f B) averaged, sigma_d = sqrt(2) 0.1 px: 3.24 mm/px * 0.141 px / 2 = 0.23 mm.
   std::printf("predicted at 120 mm, 0.1 px: centre %.3f mm, rotation %.3f deg, dots %.3f mm\n",

@@ -1,7 +1,10 @@
 #include "calib/test/testing.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "calib/camera_registration.h"
 #include "calib/metrics.h"
 #include "calib/transform.h"
 #include "calib/units.h"
@@ -113,6 +116,58 @@ Eigen::Isometry3d EndoscopeMarkerAt120mm() {
                       .toRotationMatrix();
   X_CM.translation() = Eigen::Vector3d(0.004, -0.003, 0.12);
   return X_CM;
+}
+
+namespace {
+
+Eigen::Matrix3Xd GeneratedPoints(const Eigen::Isometry3d& X_CM, const Board& board) {
+  const BoardPoints points = BoardPointsInCamera(X_CM, board);
+  Eigen::Matrix3Xd p_C(3, board.dot_count() + 1);
+  p_C << points.p_FD, points.p_FAbove;
+  return p_C;
+}
+
+}  // namespace
+
+MarkerPoseErrors::MarkerPoseErrors(const Eigen::Isometry3d& X_CM_true, const Board& board)
+    : X_CM_true_(X_CM_true), board_(board), p_C_true_(GeneratedPoints(X_CM_true, board)) {}
+
+void MarkerPoseErrors::Add(const Eigen::Isometry3d& X_CM) {
+  centre_ += (X_CM.translation() - X_CM_true_.translation()).squaredNorm();
+  rotation_ +=
+      std::pow(Eigen::AngleAxisd(X_CM.linear() * X_CM_true_.linear().transpose()).angle(), 2);
+  points_ += (GeneratedPoints(X_CM, board_) - p_C_true_).squaredNorm();
+  ++trials_;
+}
+
+MarkerPosePrediction MarkerPoseErrors::Rms() const {
+  MarkerPosePrediction rms;
+  if (trials_ == 0) return rms;
+  rms.centre_m = std::sqrt(centre_ / trials_);
+  rms.rotation_rad = std::sqrt(rotation_ / trials_);
+  rms.dots_m = std::sqrt(points_ / (trials_ * static_cast<double>(p_C_true_.cols())));
+  return rms;
+}
+
+::testing::AssertionResult MarkerPoseErrors::Match(const MarkerPosePrediction& predicted,
+                                                   double relative_tolerance,
+                                                   const std::string& label) const {
+  const MarkerPosePrediction measured = Rms();
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%s over %d trials: centre %.4f mm (predicted %.4f), rotation %.4f deg (%.4f), "
+                "dots %.4f mm (%.4f)",
+                label.c_str(), trials_, measured.centre_m * kMmPerM, predicted.centre_m * kMmPerM,
+                measured.rotation_rad * kDegPerRad, predicted.rotation_rad * kDegPerRad,
+                measured.dots_m * kMmPerM, predicted.dots_m * kMmPerM);
+  auto within = [&](double a, double b) { return std::abs(a / b - 1) <= relative_tolerance; };
+  if (within(measured.centre_m, predicted.centre_m) &&
+      within(measured.rotation_rad, predicted.rotation_rad) &&
+      within(measured.dots_m, predicted.dots_m)) {
+    return ::testing::AssertionSuccess() << text;
+  }
+  return ::testing::AssertionFailure()
+         << text << ": not within " << relative_tolerance * 100 << " % of each";
 }
 
 }  // namespace rigidcal::testing

@@ -11,6 +11,7 @@
 
 #include "calib/board.h"
 #include "calib/hand_eye.h"
+#include "calib/marker_pose_error.h"
 #include "calib/stereo_marker.h"
 
 namespace rigidcal::testing {
@@ -53,5 +54,28 @@ Board EndoscopeBoard();
 /// A marker 120 mm away, facing the camera (M's z towards it, so R_CM turns z around), tilted
 /// 15 degrees and turned 20 degrees about its normal.
 Eigen::Isometry3d EndoscopeMarkerAt120mm();
+
+/// The measured counterpart of a MarkerPosePrediction: a Monte Carlo's RMS errors of a marker pose
+/// estimator against the true X_CM, of the marker centre, of the rotation (angle) and of the board
+/// points Step 1 generates from it (the dots and the point above).
+class MarkerPoseErrors {
+ public:
+  MarkerPoseErrors(const Eigen::Isometry3d& X_CM_true, const Board& board);
+  /// One trial's estimate.
+  void Add(const Eigen::Isometry3d& X_CM);
+  /// The RMS errors over the trials added (NaN before the first).
+  MarkerPosePrediction Rms() const;
+  /// Succeeds when each RMS error is within `relative_tolerance` of the predicted one; the
+  /// message prints all three pairs (mm and degrees), `label` first.
+  ::testing::AssertionResult Match(const MarkerPosePrediction& predicted, double relative_tolerance,
+                                   const std::string& label) const;
+
+ private:
+  Eigen::Isometry3d X_CM_true_;
+  Board board_;
+  Eigen::Matrix3Xd p_C_true_;  // The generated points of the truth, dots then the point above.
+  double centre_ = 0, rotation_ = 0, points_ = 0;
+  int trials_ = 0;
+};
 
 }  // namespace rigidcal::testing

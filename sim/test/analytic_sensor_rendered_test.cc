@@ -106,8 +106,7 @@ TEST_F(AnalyticSensorRenderedTest, RenderedCornerErrorMatchesTheModelsTerms) {
       ASSERT_TRUE(detection.usable) << detection.reason;
       // The marker frame M is W; its corners through the camera's true pose.
       const Eigen::Matrix<double, 3, 4> p_CCorner =
-          simulator.true_X_WC().inverse() *
-          vision::MarkerCornersInMarker(config.cell.board.marker_size_m);
+          simulator.true_X_WC().inverse() * MarkerCornersInMarker(config.cell.board.marker_size_m);
       std::array<Eigen::Vector2d, 4> true_px;
       for (int k = 0; k < 4; ++k) true_px[k] = ProjectToPixel(frame.camera, p_CCorner.col(k));
       for (int k = 0; k < 4; ++k) {

@@ -114,8 +114,7 @@ TEST_F(CameraErrorRenderedTest, IntrinsicsErrorMovesTheCornersAgainstTheNominalP
     const vision::MarkerDetection a = Detect(plain.frame), b = Detect(moved.frame);
     ASSERT_TRUE(a.usable && b.usable) << a.reason << b.reason;
     const Eigen::Matrix<double, 3, 4> corners =
-        plain.X_CM_true *
-        vision::MarkerCornersInMarker(DefaultSimulationConfig().cell.board.marker_size_m);
+        plain.X_CM_true * MarkerCornersInMarker(DefaultSimulationConfig().cell.board.marker_size_m);
     double worst = 0, smallest = 1e9;
     Eigen::Vector2d mean_off = Eigen::Vector2d::Zero();
     for (int k = 0; k < 4; ++k) {

@@ -301,7 +301,7 @@ TEST_F(AnalyticCameraErrorTest, IntrinsicsErrorMovesTheCornersAgainstTheNominalP
   // Each corner moves by the true camera's projection minus the nominal one (the corner error's
   // draws are the same; its dependence on the turn changes by far under 0.01 px).
   const Eigen::Matrix<double, 3, 4> corners =
-      X_CM_ * vision::MarkerCornersInMarker(config_.cell.board.marker_size_m);
+      X_CM_ * MarkerCornersInMarker(config_.cell.board.marker_size_m);
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d expected = ProjectToPixel(intrinsic.true_camera, corners.col(k)) -
                                      ProjectToPixel(intrinsic.nominal, corners.col(k));

@@ -123,8 +123,7 @@ std::vector<Corner> Measure(const rig::RgbdFrame& frame, const Eigen::Isometry3d
   }
   // The marker frame M is W (calib/board.h; the MJCF prints the marker's top at W's z = 0).
   const Eigen::Isometry3d X_CM = X_WC.inverse();
-  const Eigen::Matrix<double, 3, 4> p_CCorner =
-      X_CM * vision::MarkerCornersInMarker(board.marker_size_m);
+  const Eigen::Matrix<double, 3, 4> p_CCorner = X_CM * MarkerCornersInMarker(board.marker_size_m);
   std::array<Eigen::Vector2d, 4> truth;
   for (int k = 0; k < 4; ++k) truth[k] = ProjectToPixel(frame.camera, p_CCorner.col(k));
   const Eigen::Vector3d n_C = X_CM.linear().col(2);

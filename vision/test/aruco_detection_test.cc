@@ -274,34 +274,22 @@ TEST(MarkerPoseErrorTest, PredictionMatchesTheEstimatorsMonteCarlo) {
     exact[static_cast<size_t>(k)] = ProjectToPixel(camera, X_CM * p_MQ.col(k));
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, sigma_px);
-  double centre = 0, rotation = 0, dots = 0;
+  rigidcal::testing::MarkerPoseErrors errors(X_CM, board);
   constexpr int kTrials = 4000;
-  const BoardPoints truth = BoardPointsInCamera(X_CM, board);
   for (int t = 0; t < kTrials; ++t) {
     std::array<Eigen::Vector2d, 4> noisy = exact;
     for (Eigen::Vector2d& corner : noisy) corner += Eigen::Vector2d(noise(rng), noise(rng));
     MarkerDetection e;
     EstimateMarkerPoseFromCorners(noisy, camera, board, MarkerDetectionOptions{}, &e);
     ASSERT_TRUE(e.usable) << e.reason;
-    centre += (e.X_CM.translation() - X_CM.translation()).squaredNorm();
     const double angle = Eigen::AngleAxisd(e.X_CM.linear() * X_CM.linear().transpose()).angle();
     ASSERT_LT(angle, 5 * kRadPerDeg) << "trial " << t << ": IPPE's other solution";
-    rotation += angle * angle;
-    const BoardPoints points = BoardPointsInCamera(e.X_CM, board);
-    dots +=
-        (points.p_FD - truth.p_FD).squaredNorm() + (points.p_FAbove - truth.p_FAbove).squaredNorm();
+    errors.Add(e.X_CM);
   }
-  centre = std::sqrt(centre / kTrials);
-  rotation = std::sqrt(rotation / kTrials);
-  dots = std::sqrt(dots / (kTrials * (board.dot_count() + 1)));
-  std::printf(
-      "one image at 120 mm, 0.1 px: centre %.3f mm (predicted %.3f), rotation %.3f deg "
-      "(%.3f), dots %.3f mm (%.3f)\n",
-      centre * 1e3, predicted.centre_m * 1e3, rotation * kDegPerRad,
-      predicted.rotation_rad * kDegPerRad, dots * 1e3, predicted.dots_m * 1e3);
-  EXPECT_NEAR(centre / predicted.centre_m, 1.0, 0.05);
-  EXPECT_NEAR(rotation / predicted.rotation_rad, 1.0, 0.05);
-  EXPECT_NEAR(dots / predicted.dots_m, 1.0, 0.05);
+  const ::testing::AssertionResult match =
+      errors.Match(predicted, 0.05, "one image at 120 mm, 0.1 px");
+  std::printf("%s\n", match.message());
+  EXPECT_TRUE(match);
 }
 
 }  // namespace
