@@ -109,11 +109,12 @@ void AddCalibrateCommand(CLI::App& app) {
           "colour: for a depth camera with an uncalibrated scale bias; needs images); a stereo\n"
           "dataset's methods: stereo_aruco, its default (the marker's corners triangulated from\n"
           "the rectified pair), stereo_sgbm (the depth alignment on the pair's dense matching)\n"
-          "and stereo_left (the left eye's marker pose alone)")
+          "stereo_left (the left eye's marker pose alone) and stereo_joint (the pose fitted to\n"
+          "both eyes' corners at once)")
       ->check(
           CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange,
                          scenarios::kCameraMethodStereo, scenarios::kCameraMethodStereoDense,
-                         scenarios::kCameraMethodStereoLeft}))
+                         scenarios::kCameraMethodStereoLeft, scenarios::kCameraMethodStereoJoint}))
       ->capture_default_str();
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and "

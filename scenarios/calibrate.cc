@@ -32,7 +32,7 @@ namespace {
 // it and goes through the paper's ECM registration whatever the arm method.
 bool IsOtherCameraMethod(const std::string& camera_method) {
   return camera_method == kCameraMethodColourRange || camera_method == kCameraMethodStereoDense ||
-         camera_method == kCameraMethodStereoLeft;
+         camera_method == kCameraMethodStereoLeft || camera_method == kCameraMethodStereoJoint;
 }
 
 }  // namespace
@@ -312,14 +312,14 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
       poses.X_CM_per_capture[j] = stereo.left.X_CM;
       if (j != 0) continue;
       // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth,
-      // and the left eye's pose alone is a camera method of its own.
+      // and the left eye's pose alone and the joint fit are camera methods of their own.
       frame.depth_mm =
           vision::DepthFromRectifiedPair(frame.color_rgb8, right, RectifiedStereoOf(dataset));
       vision::CameraEstimate dense;
       poses.calibration = {
           std::move(stereo.pair),
           MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense),
-          std::move(stereo.left)};
+          std::move(stereo.left), std::move(stereo.joint)};
       continue;
     }
     const vision::RgbdImages frame =
@@ -597,12 +597,13 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs depth images: this is a stereo dataset, whose "
                                     "camera methods are " +
-                                    kCameraMethodStereo + ", " + kCameraMethodStereoDense +
-                                    " and " + kCameraMethodStereoLeft);
+                                    kCameraMethodStereo + ", " + kCameraMethodStereoDense + ", " +
+                                    kCameraMethodStereoLeft + " and " + kCameraMethodStereoJoint);
       }
       if (options.camera_method == kCameraMethodStereo ||
           options.camera_method == kCameraMethodStereoDense ||
-          options.camera_method == kCameraMethodStereoLeft) {
+          options.camera_method == kCameraMethodStereoLeft ||
+          options.camera_method == kCameraMethodStereoJoint) {
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs a stereo dataset (camera_right.yaml and each "
                                     "capture's right image)");
@@ -674,7 +675,7 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
   }
   // The chains through the other camera methods measured (rigidcal_colour_range, stereo_sgbm,
-  // stereo_left), each named by its camera method.
+  // stereo_left, stereo_joint), each named by its camera method.
   for (size_t k = 1; k < marker_poses.calibration.size(); ++k) {
     const std::string& camera_method = marker_poses.calibration[k].method;
     file.hand_eye.emplace_back(camera_method, paper_hand_eye(kArmMethodDotOne, camera_method));

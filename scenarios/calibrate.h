@@ -48,16 +48,20 @@ const std::vector<std::string>& HandEyeMethods();
 ///   stereo_left            a stereo dataset's third: the left eye alone, the marker's pose from
 ///                          its four corners (what a monocular camera has; its predicted error
 ///                          in calib/marker_pose_error.h)
+///   stereo_joint           a stereo dataset's fourth: the marker's pose fitted to both eyes'
+///                          corners at once (calib/stereo_pose.h)
 inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
 inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
 inline constexpr const char* kCameraMethodStereo = "stereo_aruco";
 inline constexpr const char* kCameraMethodStereoDense = "stereo_sgbm";
 inline constexpr const char* kCameraMethodStereoLeft = "stereo_left";
+inline constexpr const char* kCameraMethodStereoJoint = "stereo_joint";
 
 /// The hand-eye estimate that a calibration with these arm and camera methods selects: the
 /// paper's chain through the arm method and the dataset's first camera method (rigidcal, or
 /// stereo_aruco for a stereo dataset), named by the arm method; through another camera method
-/// (rigidcal_colour_range, stereo_sgbm, stereo_left), the chain named by that camera method.
+/// (rigidcal_colour_range, stereo_sgbm, stereo_left, stereo_joint), the chain named by that camera
+/// method.
 std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method);
 
 /// One measurement of the marker pose at the calibration capture.

@@ -73,6 +73,36 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
   } else {
     pair.reason = where + ", " + capture.right_file + "): " + result.reason;
   }
+
+  CameraMeasurement& joint = out.joint;
+  joint.method = kCameraMethodStereoJoint;
+  joint.source =
+      "images: the marker's pose fitted to both eyes' corners at once (Levenberg-Marquardt on "
+      "their 16 reprojection errors, from the left eye's pose and the triangulated one)";
+  const StereoPoseFit& j = result.joint;
+  joint.diagnostics = {{"marker_found_left", result.left.found},
+                       {"marker_found_right", result.right.found},
+                       {"stereo_reprojection_rms_px", j.reprojection_rms_px},
+                       {"stereo_reprojection_left_rms_px", j.left_rms_px},
+                       {"stereo_reprojection_right_rms_px", j.right_rms_px},
+                       {"stereo_epipolar_rms_px", j.epipolar_rms_px},
+                       {"fit_iterations", j.iterations},
+                       {"fit_start", std::string(j.start == 0   ? "left eye's pose"
+                                                 : j.start == 1 ? "triangulated pose"
+                                                                : "none")},
+                       {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
+                       {"predicted_centre_mm", result.joint_predicted.centre_m * kMmPerM},
+                       {"predicted_rotation_deg", result.joint_predicted.rotation_rad * kDegPerRad},
+                       {"predicted_dots_mm", result.joint_predicted.dots_m * kMmPerM}};
+  if (j.usable) {
+    joint.X_CM = j.X_CM;
+  } else {
+    // The eye that did not find the marker, or the fit's own reason.
+    const std::string why = !result.left.usable    ? "left eye: " + result.left.reason
+                            : !result.right.usable ? "right eye: " + result.right.reason
+                                                   : j.reason;
+    joint.reason = where + ", " + capture.right_file + "): " + why;
+  }
   return out;
 }
 

@@ -5,10 +5,10 @@
 // (dataset.yaml's camera_right) has no depth image: this method takes the place of the RGB-D
 // methods for Step 2, and the paper's hand-eye chain (rigidcal, rigidcal_procrustes) goes through
 // it. Method (c), the left eye alone (the marker's pose from its four corners), is measured beside
-// it as kCameraMethodStereoLeft.
+// it as kCameraMethodStereoLeft, and the pose fitted to both eyes' corners at once
+// (calib/stereo_pose.h) as kCameraMethodStereoJoint.
 
 #include <opencv2/core.hpp>
-#include <optional>
 
 #include "calib/stereo_marker.h"
 #include "dataset/dataset.h"
@@ -29,10 +29,10 @@ RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
 /// Capture `capture`'s marker measured from its two eyes' images `left_rgb8` and `right_rgb8`
 /// (read by vision::ReadColorPng with each eye's intrinsics), each measurement with its
 /// diagnostics and predicted errors (for kStereoCornerSigmaPx): by the pair (kCameraMethodStereo)
-/// and by the left eye alone (kCameraMethodStereoLeft; its pose is also the colour-only pose of
-/// the AX = XB baselines).
+/// by the left eye alone (kCameraMethodStereoLeft; its pose is also the colour-only pose of
+/// the AX = XB baselines) and by the joint fit (kCameraMethodStereoJoint).
 struct StereoCaptureMeasurements {
-  CameraMeasurement pair, left;
+  CameraMeasurement pair, left, joint;
 };
 StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                                                const dataset::Capture& capture,

@@ -1,27 +1,32 @@
 #!/usr/bin/env bash
-# The stereo endoscope's three camera registrations side by side over seeds: for each seed,
+# The stereo endoscope's camera registrations side by side over seeds: for each seed,
 # `rigidcal simulate --config models/cell_endoscope.yaml`, `calibrate` and `evaluate` with
 # build/cli/rigidcal; then each method's RMS error at the board points (evaluate's board_mm of the
-# camera.X_WC rows) and the paired difference of every other method from stereo_left, its mean and
-# 95 % interval (Student's t over the seeds). Until the stereo sweeps exist, this is how README's
-# comparison of the stereo methods was measured (seeds 1-20).
+# camera.X_WC rows) and the paired difference of every other method from the reference method, its
+# mean and 95 % interval (Student's t over the seeds). Until the stereo sweeps exist, this is how
+# README's comparison of the stereo methods was measured (seeds 1-20).
 #
-#   scripts/compare-stereo-methods.sh [FIRST_SEED LAST_SEED]     default 1 20
+#   scripts/compare-stereo-methods.sh [FIRST_SEED LAST_SEED [REFERENCE]]   default 1 20 stereo_joint
+#
+# CONFIG=FILE compares on another stereo cell (default models/cell_endoscope.yaml), e.g. one whose
+# colour noise is a sweep level.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rigidcal=build/cli/rigidcal
 first=${1:-1}
 last=${2:-20}
+reference=${3:-stereo_joint}
+config=${CONFIG:-models/cell_endoscope.yaml}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for seed in $(seq "$first" "$last"); do
-  "$rigidcal" simulate --config models/cell_endoscope.yaml --out "$work/dataset" --seed "$seed" \
+  "$rigidcal" simulate --config "$config" --out "$work/dataset" --seed "$seed" \
     > /dev/null
   "$rigidcal" calibrate "$work/dataset" -o "$work/calibration.yaml" -q
   "$rigidcal" evaluate "$work/calibration.yaml" --truth "$work/dataset/truth.yaml" |
     awk -v seed="$seed" '$1 == "camera.X_WC" && $2 ~ /^stereo_/ { print seed, $2, $5 }'
   rm -rf "$work/dataset" "$work/calibration.yaml"
-done | awk '
+done | awk -v reference="$reference" '
   { error[$1, $2] = $3; seeds[$1] = 1; methods[$2] = 1 }
   END {
     n = 0; for (s in seeds) n++
@@ -35,12 +40,13 @@ done | awk '
       sum = 0; for (s in seeds) sum += error[s, m] ^ 2
       printf "  %-14s %.3f\n", m, sqrt(sum / n)
     }
-    printf "paired difference from stereo_left (mm): mean [95 %% interval]\n"
+    if (!(reference in methods)) { print "no method " reference " in the evaluations"; exit 1 }
+    printf "paired difference from %s (mm): mean [95 %% interval]\n", reference
     for (m in methods) {
-      if (m == "stereo_left") continue
-      mean = 0; for (s in seeds) mean += error[s, m] - error[s, "stereo_left"]
+      if (m == reference) continue
+      mean = 0; for (s in seeds) mean += error[s, m] - error[s, reference]
       mean /= n
-      var = 0; for (s in seeds) var += (error[s, m] - error[s, "stereo_left"] - mean) ^ 2
+      var = 0; for (s in seeds) var += (error[s, m] - error[s, reference] - mean) ^ 2
       half = q * sqrt(var / (n - 1) / n)
       printf "  %-14s %+.3f [%+.3f, %+.3f]\n", m, mean, mean - half, mean + half
     }

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "calib/metrics.h"
@@ -106,31 +107,35 @@ StereoErrors ErrorsOf(const StereoRun& run) {
   return e;
 }
 
-// The left eye alone, stereo_left (calib/marker_pose_error.h), from the same runs: the camera's
-// error at the dots and in orientation, what it predicted for its corners, and its chain's X_KC.
-struct LeftErrors {
+// A camera method with a chain of its own and a predicted error, from the same runs: the left eye
+// alone (stereo_left, calib/marker_pose_error.h) or the joint fit to both eyes' corners
+// (stereo_joint, calib/stereo_pose.h). The camera's error at the dots and in orientation, what it
+// predicted for its corners, and its chain's X_KC.
+struct PoseMethodErrors {
   double dots_m = 0, predicted_dots_m = 0;
   TransformError camera, hand_eye;
 };
 
-LeftErrors LeftErrorsOf(const StereoRun& run) {
-  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method,
-                                                  std::string(scenarios::kCameraMethodStereoLeft));
+PoseMethodErrors PoseMethodErrorsOf(const StereoRun& run, const std::string& method) {
+  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method, method);
   if (camera == nullptr || !camera->usable)
-    throw std::runtime_error("stereo_left not usable: " + (camera ? camera->reason : ""));
-  const dataset::Estimate* chain =
-      dataset::Find(run.outcome.file.hand_eye, std::string(scenarios::kCameraMethodStereoLeft));
-  if (chain == nullptr || !chain->usable) throw std::runtime_error("stereo_left's chain unusable");
-  LeftErrors e;
+    throw std::runtime_error(method + " not usable: " + (camera ? camera->reason : ""));
+  const dataset::Estimate* chain = dataset::Find(run.outcome.file.hand_eye, method);
+  if (chain == nullptr || !chain->usable) throw std::runtime_error(method + "'s chain unusable");
+  PoseMethodErrors e;
   e.dots_m = DotsError(*camera->X, *run.data.truth->X_WC, run.data.board);
   e.predicted_dots_m = Diagnostic(*camera, "predicted_dots_mm") * 1e-3;
   e.camera = CompareTransforms(*camera->X, *run.data.truth->X_WC);
   e.hand_eye = CompareTransforms(*chain->X, *run.data.truth->X_KC);
-  std::printf("stereo_left: dots %.3f mm (predicted %.3f), X_WC %.3f mm %.3f deg; X_KC %.3f mm\n",
-              e.dots_m * 1e3, e.predicted_dots_m * 1e3, e.camera.translation_m * 1e3,
-              e.camera.rotation_rad * kDegPerRad, e.hand_eye.translation_m * 1e3);
+  std::printf("%s: dots %.3f mm (predicted %.3f), X_WC %.3f mm %.3f deg; X_KC %.3f mm\n",
+              method.c_str(), e.dots_m * 1e3, e.predicted_dots_m * 1e3,
+              e.camera.translation_m * 1e3, e.camera.rotation_rad * kDegPerRad,
+              e.hand_eye.translation_m * 1e3);
   return e;
 }
+
+const std::string kLeft = scenarios::kCameraMethodStereoLeft;
+const std::string kJoint = scenarios::kCameraMethodStereoJoint;
 
 // With every noise knob at 0 the stereo registration is exact but for the renderer's and the
 // detector's sub-pixel floor. Measured over ECM insertions 0.090-0.110 m (seed 7, depth 109-129 mm):
@@ -161,23 +166,36 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
     // against the pixel grid, vision/test/aruco_detection_test.cc) is not noise that averages
     // out. Measured: 0.13-0.23 mm at the dots, 0.09-0.37 degrees (the camera frame's orientation;
     // at the dots its lever arm is 35 mm); the bounds are that floor with about 15 % margin.
-    const LeftErrors left = LeftErrorsOf(run);
+    const PoseMethodErrors left = PoseMethodErrorsOf(run, kLeft);
     EXPECT_LT(left.dots_m, 0.27e-3) << "insertion " << insertion_m;
     EXPECT_LT(left.camera.rotation_rad, 0.43 * kRadPerDeg) << "insertion " << insertion_m;
     EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
+    // The joint fit to both eyes' corners (stereo_joint) on the same images: the same corners'
+    // bias, partly averaged between the eyes (they see each corner at other sub-pixel phases).
+    // Measured: 0.04-0.20 mm at the dots, 0.000-0.009 degrees (the tangential biases, which turn
+    // one eye's pose about the marker's normal, cancel in the fit to both); the bounds are that
+    // floor with about 15 % margin.
+    const PoseMethodErrors joint = PoseMethodErrorsOf(run, kJoint);
+    EXPECT_LT(joint.dots_m, 0.23e-3) << "insertion " << insertion_m;
+    EXPECT_LT(joint.camera.rotation_rad, 0.011 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_NEAR(joint.hand_eye.translation_m, joint.camera.translation_m, 1e-5);
   }
 }
 
 // With the default noise (models/cell_endoscope.yaml: the arms' and the colour noise of
 // cell.yaml) the camera's error at the dots over seeds against the method's predicted error
-// (predicted_dots_mm: 0.1 px per corner coordinate, propagated to first order,
-// calib/stereo_marker.h). That error is the tilt's: two nearly independent Gaussian components,
-// so the mean square over 4 seeds is about chi^2 with 8 degrees of freedom over 8 times the
-// predicted one: below 1/16 or above 4 with probability under 1e-4 each, were the prediction
-// right. The bounds [0.25, 2] on the RMS ratio fail on a prediction off by a factor of 4 or more,
-// or on an error the corners' noise does not explain (a misplaced eye, a wrong baseline).
+// (predicted_dots_mm: 0.1 px per corner coordinate, facts.md's figure for real sub-pixel corners,
+// propagated to first order, calib/stereo_marker.h). That error is the tilt's: were the corners'
+// errors Gaussian at 0.1 px, the mean square over 4 seeds would be about chi^2 with 8 degrees of
+// freedom over 8 times the predicted one, below 1/16 or above 4 with probability under 1e-4 each.
+// On this rendered cell they are not: the error is the rendered corners' bias, which changes with
+// each seed's pose (colour noise 0 gives the same errors over seeds 1-20: 0.964 mm against the
+// default's 0.967), at about the predicted scale. The bounds [0.25, 2] on the RMS ratio fail on a
+// prediction off by a factor of 4 or more, or on an error the corners do not explain (a misplaced
+// eye, a wrong baseline).
 TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
-  double error = 0, predicted = 0, left_error = 0, left_predicted = 0;
+  double error = 0, predicted = 0;
+  std::map<std::string, double> own_error, own_predicted;  // By method: sums of squares.
   constexpr int kSeeds = 4;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const StereoRun run = SimulateAndCalibrate(EndoscopeCell(), static_cast<std::uint64_t>(seed));
@@ -185,25 +203,35 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
     const StereoErrors e = ErrorsOf(run);
     error += e.dots_m * e.dots_m;
     predicted += e.predicted_dots_m * e.predicted_dots_m;
-    const LeftErrors left = LeftErrorsOf(run);
-    left_error += left.dots_m * left.dots_m;
-    left_predicted += left.predicted_dots_m * left.predicted_dots_m;
+    for (const std::string& method : {kLeft, kJoint}) {
+      const PoseMethodErrors own = PoseMethodErrorsOf(run, method);
+      own_error[method] += own.dots_m * own.dots_m;
+      own_predicted[method] += own.predicted_dots_m * own.predicted_dots_m;
+    }
   }
   const double ratio = std::sqrt(error / predicted);
   std::printf("RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n", kSeeds,
               std::sqrt(error / kSeeds) * 1e3, std::sqrt(predicted / kSeeds) * 1e3);
   EXPECT_GT(ratio, 0.25);
   EXPECT_LT(ratio, 2.0);
-  // The left eye alone (stereo_left) on the same runs, against its own prediction (the pose's
-  // first-order covariance for the same 0.1 px, calib/marker_pose_error.h), with the same bounds:
-  // its error at the dots is its tilt's too. Measured: 0.288 mm RMS against 0.307 predicted, a
-  // quarter of stereo_aruco's on the same images (1.107 mm).
-  const double left_ratio = std::sqrt(left_error / left_predicted);
-  std::printf("stereo_left: RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n",
-              kSeeds, std::sqrt(left_error / kSeeds) * 1e3,
-              std::sqrt(left_predicted / kSeeds) * 1e3);
-  EXPECT_GT(left_ratio, 0.25);
-  EXPECT_LT(left_ratio, 2.0);
+  // The left eye alone (stereo_left) and the joint fit (stereo_joint) on the same runs, each
+  // against its own prediction (the pose's first-order covariance for the same 0.1 px,
+  // calib/marker_pose_error.h, calib/stereo_pose.h), with the same bounds. Measured: stereo_left
+  // 0.288 mm RMS against 0.307 predicted, a quarter of stereo_aruco's on the same images
+  // (1.107 mm); stereo_joint 0.246 mm against 0.211. Beware what agrees here: these two methods'
+  // errors are the rendered corners' bias, not the colour noise (over seeds 1-20 the same cell
+  // with colour noise 0, 2 or 8 levels gives 0.285, 0.286, 0.286 mm for stereo_left and 0.257,
+  // 0.259, 0.265 mm for stereo_joint; the corners' row disagreement says 0.004-0.04 px of noise),
+  // so the bounds guard against a gross error (a wrong eye, baseline or Jacobian), not the
+  // predictions' noise model.
+  for (const std::string& method : {kLeft, kJoint}) {
+    const double own_ratio = std::sqrt(own_error[method] / own_predicted[method]);
+    std::printf("%s: RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n",
+                method.c_str(), kSeeds, std::sqrt(own_error[method] / kSeeds) * 1e3,
+                std::sqrt(own_predicted[method] / kSeeds) * 1e3);
+    EXPECT_GT(own_ratio, 0.25) << method;
+    EXPECT_LT(own_ratio, 2.0) << method;
+  }
 }
 
 // The dense method, stereo_sgbm (vision/stereo_depth.h), from the same runs: the camera's error
@@ -318,7 +346,8 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
   rows << std::ifstream(table).rdbuf();
   const std::string all = rows.str();
   for (const std::string method : {"camera.X_WC     stereo_aruco", "camera.X_WC     stereo_left",
-                                   "hand_eye.X_KC   stereo_left"}) {
+                                   "hand_eye.X_KC   stereo_left", "camera.X_WC     stereo_joint",
+                                   "hand_eye.X_KC   stereo_joint"}) {
     const size_t row = all.find(method);
     ASSERT_NE(row, std::string::npos) << method << "\n" << all;
     const std::string line = all.substr(row, all.find('\n', row) - row);

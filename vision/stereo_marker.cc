@@ -1,6 +1,7 @@
 #include "vision/stereo_marker.h"
 
 #include <stdexcept>
+#include <vector>
 
 namespace rigidcal::vision {
 
@@ -31,6 +32,14 @@ StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
   corners.left_px = result.left.corners_px;
   corners.right_px = result.right.corners_px;
   result.stereo = EstimateMarkerFromStereo(corners, stereo, board);
+  // The joint fit from both poses the eyes gave: the left's one-image pose (IPPE's pick between
+  // two tilts, refined) and the triangulated one (no such ambiguity, a coarser tilt).
+  std::vector<Eigen::Isometry3d> starts = {result.left.X_CM};
+  if (result.stereo.usable) starts.push_back(result.stereo.X_CM);
+  result.joint = FitMarkerPoseToStereoCorners(corners, stereo, board, starts);
+  if (result.joint.usable)
+    result.joint_predicted =
+        PredictStereoPoseError(result.joint.X_CM, stereo, board, corner_sigma_px);
   if (!result.stereo.usable) {
     result.reason = result.stereo.reason;
     return result;

@@ -1,13 +1,16 @@
 #pragma once
 // Camera registration from the stereo endoscope's rectified pair, method (a) (calib/stereo_marker.h):
 // the board's marker detected in each eye (vision/aruco_detection.h, sub-pixel corners), its
-// corners triangulated, the board plane fitted to them and the marker pose built from it.
+// corners triangulated, the board plane fitted to them and the marker pose built from it; and the
+// joint fit of the pose to both eyes' corners (calib/stereo_pose.h) from the left eye's pose and
+// the triangulated one.
 
 #include <opencv2/core.hpp>
 #include <string>
 
 #include "calib/board.h"
 #include "calib/stereo_marker.h"
+#include "calib/stereo_pose.h"
 #include "vision/aruco_detection.h"
 
 namespace rigidcal::vision {
@@ -23,13 +26,18 @@ struct StereoMarkerResult {
   /// The predicted error of the result (calib/stereo_marker.h's first-order propagation) for the
   /// corner sigma given to EstimateMarkerFromStereoImages.
   MarkerPosePrediction predicted;
+  /// The pose fitted to both eyes' corners (when both eyes found the marker; usable or not, with
+  /// its reason) and its predicted error for the same corner sigma (when usable).
+  StereoPoseFit joint;
+  MarkerPosePrediction joint_predicted;
 };
 
 /// The marker pose X_CM (in the left eye, C) from the rectified pair `left_rgb8`, `right_rgb8`
 /// (CV_8UC3, RGB order, the left's size). Each eye is detected with its own intrinsics (the left's,
 /// the right's cx). `corner_sigma_px` is the corner error (1 sigma per coordinate) the prediction
 /// assumes. A marker not found in an eye, or a stereo estimate that fails its checks, is a result
-/// with usable = false and the reason. Throws std::invalid_argument for images of the wrong type or
+/// with usable = false and the reason; `usable` and `reason` are the triangulation's, `joint`
+/// says its own. Throws std::invalid_argument for images of the wrong type or
 /// size, an invalid pair or board.
 StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
                                                   const cv::Mat& right_rgb8,
