@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "calib/units.h"
+#include "vision/corner_edge_fit.h"
 #include "vision/cv_conversions.h"
 #include "vision/images.h"
 
@@ -25,6 +26,7 @@ std::string IdList(const std::vector<int>& ids) {
 
 cv::Ptr<cv::aruco::DetectorParameters> RefiningParameters(CornerRefinement refinement) {
   cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
+  // kEdgeFit starts from cornerSubPix's corners.
   parameters->cornerRefinementMethod = refinement == CornerRefinement::kContour
                                            ? cv::aruco::CORNER_REFINE_CONTOUR
                                            : cv::aruco::CORNER_REFINE_SUBPIX;
@@ -110,6 +112,14 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
                                 std::to_string(board.marker_size_m) + " is not positive");
   }
   const int dictionary_id = ArucoDictionaryId(board.aruco_dictionary);
+  if (options.corner_refinement == CornerRefinement::kEdgeFit) {
+    for (double k : camera.distortion) {
+      if (k != 0)
+        throw std::invalid_argument(
+            "DetectMarker: the edge fit needs an undistorted image (camera '" + camera.camera_name +
+            "' has distortion): rectify it first");
+    }
+  }
 
   cv::Mat gray;
   cv::cvtColor(color_rgb8, gray, cv::COLOR_RGB2GRAY);
@@ -141,6 +151,19 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
   for (int k = 0; k < 4; ++k) {
     const cv::Point2f& corner = raw.corners[index][static_cast<size_t>(k)];
     corners_px[static_cast<size_t>(k)] = Eigen::Vector2d(corner.x, corner.y);
+  }
+  if (options.corner_refinement == CornerRefinement::kEdgeFit) {
+    const EdgeFitResult fit = FitMarkerOutline(gray, corners_px);
+    if (!fit.converged) {
+      detection.corners_px = corners_px;
+      detection.reason = "the marker's outline fit failed: " + fit.reason;
+      return detection;
+    }
+    double shift = 0;
+    for (int k = 0; k < 4; ++k) shift = std::max(shift, (fit.corners_px[k] - corners_px[k]).norm());
+    corners_px = fit.corners_px;
+    detection.edge_fit_residual_rms = fit.residual_rms;
+    detection.edge_fit_shift_px = shift;
   }
   EstimateMarkerPoseFromCorners(corners_px, camera, board, options, &detection);
   return detection;

@@ -26,8 +26,12 @@ namespace rigidcal::vision {
 /// in the same sense at all four corners, which turns the pose by up to 0.33 degrees about its
 /// normal. kContour (line fits to the outline) has a 0.6 to 1 px inward bias (colour range up to
 /// 8 mm off) but turns the pose by at most 0.16 degrees: worse for the colour-only pose, better
-/// once the depth has replaced the range.
-enum class CornerRefinement { kSubpix, kContour };
+/// once the depth has replaced the range. kEdgeFit refines kSubpix's corners by fitting the
+/// marker's outline to the intensities near its four edges (vision/corner_edge_fit.h): on an
+/// ideal pixel-integrating camera it leaves 0.001 px of kSubpix's 0.12 px inward and 0.22 px
+/// tangential error; it needs an undistorted image (a rectified pair's, or intrinsics without
+/// distortion), as its edges are straight.
+enum class CornerRefinement { kSubpix, kContour, kEdgeFit };
 
 struct MarkerDetectionOptions {
   /// Sub-pixel refinement by cornerSubPix, as the classic AX = XB methods use ArUco in practice.
@@ -71,15 +75,19 @@ struct MarkerDetection {
   /// The reprojection RMS of IPPE's other solution (the mirror pose tilted the other way) over
   /// that of the chosen one: near 1 the colour image cannot tell the two tilts apart.
   double ambiguity_ratio = kNaN;
+  /// kEdgeFit's: the RMS of the outline fit's residuals (grey levels), and how far it moved the
+  /// corners from cornerSubPix's (the largest, px). NaN for the other refinements.
+  double edge_fit_residual_rms = kNaN;
+  double edge_fit_shift_px = kNaN;
   double min_side_px = kNaN;        ///< The shortest of the four sides in the image.
   double viewing_angle_rad = kNaN;  ///< Between the marker normal and the ray to its centre.
 };
 
 /// Detects the board's marker in `color_rgb8` (CV_8UC3, RGB order, the camera's size) and estimates
 /// X_CM from its corners. Degenerate but valid images (no marker, another id or dictionary, a marker
-/// too small or too oblique) come back with usable = false and the reason. Throws
-/// std::invalid_argument for an image of the wrong type or size, invalid intrinsics, or a board
-/// whose dictionary OpenCV does not know.
+/// too small or too oblique, an edge fit that fails) come back with usable = false and the reason.
+/// Throws std::invalid_argument for an image of the wrong type or size, invalid intrinsics, a
+/// board whose dictionary OpenCV does not know, or kEdgeFit with intrinsics that have distortion.
 MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& camera,
                              const Board& board, const MarkerDetectionOptions& options = {});
 

@@ -23,6 +23,8 @@
 // procedure's). colour-noise-free: every knob as configured but color_noise_sigma = 0 (the
 // renderer's own corner error, on the same geometry); noise-free: every knob at zero (one cell for
 // every seed). CSV: one row per corner. Prints the summary tables that docs/fast-mode.md quotes.
+// RIGIDCAL_CORNER_REFINEMENT=edge_fit in the environment measures the outline fit's corners
+// (vision::CornerRefinement::kEdgeFit) instead of cornerSubPix's.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -110,12 +112,21 @@ double Correlation(const std::vector<double>& a, const std::vector<double>& b) {
 
 Eigen::Vector2d Perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
 
+vision::MarkerDetectionOptions DetectionOptions() {
+  vision::MarkerDetectionOptions options;
+  const char* refinement = std::getenv("RIGIDCAL_CORNER_REFINEMENT");
+  if (refinement != nullptr && std::string(refinement) == "edge_fit")
+    options.corner_refinement = vision::CornerRefinement::kEdgeFit;
+  return options;
+}
+
 // The corners of one view, measured.
 std::vector<Corner> Measure(const rig::RgbdFrame& frame, const Eigen::Isometry3d& X_WC,
                             const Board& board, std::uint64_t seed, int view) {
   const cv::Mat rgb(frame.camera.height, frame.camera.width, CV_8UC3,
                     const_cast<std::uint8_t*>(frame.rgb.data()));
-  const vision::MarkerDetection detection = vision::DetectMarker(rgb, frame.camera, board);
+  const vision::MarkerDetection detection =
+      vision::DetectMarker(rgb, frame.camera, board, DetectionOptions());
   if (!detection.usable) {
     std::fprintf(stderr, "seed %llu view %d: %s\n", static_cast<unsigned long long>(seed), view,
                  detection.reason.c_str());

@@ -12,6 +12,7 @@
 #include "calib/marker_pose_error.h"
 #include "calib/test/testing.h"
 #include "calib/units.h"
+#include "vision/corner_edge_fit.h"
 #include "vision/test/synthetic_rgbd.h"
 
 namespace rigidcal::vision {
@@ -174,7 +175,8 @@ TEST(MarkerCornersTest, OpenCvOrderAndCentre) {
 // the two measurements' difference (0.014 and 0.008 px) plus 3 standard errors of the means here
 // (0.044 px sd over 240 corners: 0.009 px), rounded up; a renderer artefact of the size of the
 // error itself would fail it.
-TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamera) {
+// An ideal camera: 640 x 480, f = 920 px, no distortion.
+CameraIntrinsics IdealCamera() {
   CameraIntrinsics camera;
   camera.camera_name = "ideal";
   camera.width = 640;
@@ -183,75 +185,150 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
   camera.cx = 319.5;
   camera.cy = 239.5;
   camera.distortion = {0, 0, 0, 0, 0};
-  Board board;
+  return camera;
+}
+
+// One view of the board's marker on the ideal camera: the marker turned by theta against the
+// pixel grid, its side side_px, its centre at `centre`, drawn by an exact pixel-area integral
+// (16 x 16 samples per pixel, no texture filtering, no multisampling pattern, no gamma: what an
+// ideal sensor without lens blur records) at the rendered frames' levels; and its true corners in
+// OpenCV's order.
+struct IdealView {
+  cv::Mat rgb;
+  std::array<Eigen::Vector2d, 4> truth;
+  Eigen::Vector2d centre;
+};
+
+IdealView RenderIdealView(const CameraIntrinsics& camera, const Board& board, double theta,
+                          double side_px, const Eigen::Vector2d& centre) {
   cv::Mat bits;  // 6 x 6 cells, the black border included; row 0 is the marker's top (+y in M)
   cv::aruco::drawMarker(
       cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.aruco_dictionary)),
       board.marker_id, 6, bits, 1);
   constexpr int kSamples = 16;
   constexpr double kWhite = 245, kBlack = 11;  // the rendered frames' levels
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  double inward_sum = 0, sin_tangential = 0, sin_sin = 0;
-  int corners = 0;
-  for (int view = 0; view < 60; ++view) {
-    const double theta = (-45 + 90 * uniform(rng)) * kRadPerDeg, side_px = 60 + 35 * uniform(rng);
-    const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
-    const Eigen::Rotation2Dd turn(theta);
-    // Marker coordinates (x right, y up, in cells from its centre) of an image point.
-    auto cell_of = [&](const Eigen::Vector2d& p_px) {
-      const Eigen::Vector2d m = turn.inverse() * (p_px - centre) / (side_px / 6);
-      return Eigen::Vector2d(m.x(), -m.y());
-    };
-    cv::Mat grey(camera.height, camera.width, CV_8UC1, cv::Scalar(kWhite));
-    const int reach = static_cast<int>(side_px * 0.75) + 2;
-    for (int v = static_cast<int>(centre.y()) - reach; v <= centre.y() + reach; ++v) {
-      for (int u = static_cast<int>(centre.x()) - reach; u <= centre.x() + reach; ++u) {
-        double sum = 0;
-        for (int a = 0; a < kSamples; ++a) {
-          for (int b = 0; b < kSamples; ++b) {
-            // Pixel (u, v) covers [u - 1/2, u + 1/2] x [v - 1/2, v + 1/2] (OpenCV's centres).
-            const Eigen::Vector2d m = cell_of(
-                Eigen::Vector2d(u - 0.5 + (a + 0.5) / kSamples, v - 0.5 + (b + 0.5) / kSamples));
-            const int column = static_cast<int>(std::floor(m.x() + 3)),
-                      row = static_cast<int>(std::floor(3 - m.y()));
-            const bool black = column >= 0 && column < 6 && row >= 0 && row < 6 &&
-                               bits.at<std::uint8_t>(row, column) == 0;
-            sum += black ? kBlack : kWhite;
-          }
+  const Eigen::Rotation2Dd turn(theta);
+  // Marker coordinates (x right, y up, in cells from its centre) of an image point.
+  auto cell_of = [&](const Eigen::Vector2d& p_px) {
+    const Eigen::Vector2d m = turn.inverse() * (p_px - centre) / (side_px / 6);
+    return Eigen::Vector2d(m.x(), -m.y());
+  };
+  cv::Mat grey(camera.height, camera.width, CV_8UC1, cv::Scalar(kWhite));
+  const int reach = static_cast<int>(side_px * 0.75) + 2;
+  for (int v = static_cast<int>(centre.y()) - reach; v <= centre.y() + reach; ++v) {
+    for (int u = static_cast<int>(centre.x()) - reach; u <= centre.x() + reach; ++u) {
+      double sum = 0;
+      for (int a = 0; a < kSamples; ++a) {
+        for (int b = 0; b < kSamples; ++b) {
+          // Pixel (u, v) covers [u - 1/2, u + 1/2] x [v - 1/2, v + 1/2] (OpenCV's centres).
+          const Eigen::Vector2d m = cell_of(
+              Eigen::Vector2d(u - 0.5 + (a + 0.5) / kSamples, v - 0.5 + (b + 0.5) / kSamples));
+          const int column = static_cast<int>(std::floor(m.x() + 3)),
+                    row = static_cast<int>(std::floor(3 - m.y()));
+          const bool black = column >= 0 && column < 6 && row >= 0 && row < 6 &&
+                             bits.at<std::uint8_t>(row, column) == 0;
+          sum += black ? kBlack : kWhite;
         }
-        grey.at<std::uint8_t>(v, u) = cv::saturate_cast<std::uint8_t>(sum / (kSamples * kSamples));
       }
+      grey.at<std::uint8_t>(v, u) = cv::saturate_cast<std::uint8_t>(sum / (kSamples * kSamples));
     }
-    cv::Mat rgb;
-    cv::cvtColor(grey, rgb, cv::COLOR_GRAY2RGB);
-    const MarkerDetection detection = DetectMarker(rgb, camera, board);
-    ASSERT_TRUE(detection.found) << detection.reason;
-    // The true corners in OpenCV's order: (-h, h), (h, h), (h, -h), (-h, -h) in M.
-    std::array<Eigen::Vector2d, 4> truth;
-    const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(1.0);
+  }
+  IdealView view;
+  cv::cvtColor(grey, view.rgb, cv::COLOR_GRAY2RGB);
+  view.centre = centre;
+  const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(1.0);
+  for (int k = 0; k < 4; ++k) {
+    view.truth[k] = centre + turn * (side_px * Eigen::Vector2d(p_MCorner(0, k), -p_MCorner(1, k)));
+  }
+  return view;
+}
+
+// The corner errors of a set of views: the mean inward error, the amplitude of the tangential
+// error's -sin(4 theta) dependence on the marker's turn, the RMS of the error's norm.
+class CornerErrors {
+ public:
+  void Add(const IdealView& view, const std::array<Eigen::Vector2d, 4>& found) {
     for (int k = 0; k < 4; ++k) {
-      truth[k] = centre + turn * (side_px * Eigen::Vector2d(p_MCorner(0, k), -p_MCorner(1, k)));
-    }
-    for (int k = 0; k < 4; ++k) {
-      const Eigen::Vector2d error = detection.corners_px[k] - truth[k];
-      const Eigen::Vector2d inward = (centre - truth[k]).normalized();
+      const Eigen::Vector2d& truth = view.truth[k];
+      const Eigen::Vector2d error = found[k] - truth;
+      const Eigen::Vector2d inward = (view.centre - truth).normalized();
       const Eigen::Vector2d tangential(-inward.y(), inward.x());  // +90 deg, x right, y down
-      const Eigen::Vector2d edge = truth[(k + 1) % 4] - truth[k];
+      const Eigen::Vector2d edge = view.truth[(k + 1) % 4] - truth;
       double grid_turn = std::atan2(edge.y(), edge.x());
       while (grid_turn > std::numbers::pi / 4) grid_turn -= std::numbers::pi / 2;
       while (grid_turn <= -std::numbers::pi / 4) grid_turn += std::numbers::pi / 2;
-      inward_sum += error.dot(inward);
-      sin_tangential += -std::sin(4 * grid_turn) * error.dot(tangential);
-      sin_sin += std::sin(4 * grid_turn) * std::sin(4 * grid_turn);
-      ++corners;
+      inward_sum_ += error.dot(inward);
+      sin_tangential_ += -std::sin(4 * grid_turn) * error.dot(tangential);
+      sin_sin_ += std::sin(4 * grid_turn) * std::sin(4 * grid_turn);
+      squared_ += error.squaredNorm();
+      ++corners_;
     }
   }
-  const double inward_px = inward_sum / corners, amplitude_px = sin_tangential / sin_sin;
-  std::printf("ideal camera, %d corners: inward %.3f px, tangential amplitude %.3f px\n", corners,
-              inward_px, amplitude_px);
-  EXPECT_NEAR(inward_px, 0.122, 0.03);
-  EXPECT_NEAR(amplitude_px, 0.204, 0.03);
+  int corners() const { return corners_; }
+  double inward_px() const { return inward_sum_ / corners_; }
+  double amplitude_px() const { return sin_tangential_ / sin_sin_; }
+  double rms_px() const { return std::sqrt(squared_ / corners_); }
+
+ private:
+  double inward_sum_ = 0, sin_tangential_ = 0, sin_sin_ = 0, squared_ = 0;
+  int corners_ = 0;
+};
+
+TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamera) {
+  const CameraIntrinsics camera = IdealCamera();
+  const Board board;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  CornerErrors errors;
+  for (int view = 0; view < 60; ++view) {
+    const double theta = (-45 + 90 * uniform(rng)) * kRadPerDeg, side_px = 60 + 35 * uniform(rng);
+    const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
+    const IdealView ideal = RenderIdealView(camera, board, theta, side_px, centre);
+    const MarkerDetection detection = DetectMarker(ideal.rgb, camera, board);
+    ASSERT_TRUE(detection.found) << detection.reason;
+    errors.Add(ideal, detection.corners_px);
+  }
+  std::printf("ideal camera, %d corners: inward %.3f px, tangential amplitude %.3f px\n",
+              errors.corners(), errors.inward_px(), errors.amplitude_px());
+  EXPECT_NEAR(errors.inward_px(), 0.122, 0.03);
+  EXPECT_NEAR(errors.amplitude_px(), 0.204, 0.03);
+}
+
+// The outline fit (vision/corner_edge_fit.h) on the same views, from cornerSubPix's corners. The
+// ideal camera records exactly what the fit models, so all that is left is the image's 8-bit
+// rounding (half a level in 234 of contrast per pixel, averaged over some 2000 pixels per edge):
+// measured inward 0.0000 px, amplitude 0.0000 px, RMS 0.0011 px, against cornerSubPix's 0.119,
+// 0.218 and 0.220 px. The bounds, 0.002 px on the biases and 0.003 px RMS, are that with margin; a
+// fit that ignored the pixel's box or the corners' exclusion would leave tenths. On MuJoCo's frames
+// (multisampling, texture filtering) it leaves 0.00 +- 0.03 px (`RIGIDCAL_CORNER_REFINEMENT=edge_fit
+// build/sim/rigidcal_corner_error 4 1 noise-free 10`).
+TEST(CornerRefinementTest, TheEdgeFitRemovesTheDetectorsCornerError) {
+  const CameraIntrinsics camera = IdealCamera();
+  const Board board;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  CornerErrors subpix, fitted;
+  for (int view = 0; view < 60; ++view) {
+    const double theta = (-45 + 90 * uniform(rng)) * kRadPerDeg, side_px = 60 + 35 * uniform(rng);
+    const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
+    const IdealView ideal = RenderIdealView(camera, board, theta, side_px, centre);
+    const MarkerDetection detection = DetectMarker(ideal.rgb, camera, board);
+    ASSERT_TRUE(detection.found) << detection.reason;
+    cv::Mat gray;
+    cv::cvtColor(ideal.rgb, gray, cv::COLOR_RGB2GRAY);
+    const EdgeFitResult fit = FitMarkerOutline(gray, detection.corners_px);
+    ASSERT_TRUE(fit.converged) << fit.reason;
+    subpix.Add(ideal, detection.corners_px);
+    fitted.Add(ideal, fit.corners_px);
+  }
+  std::printf(
+      "ideal camera, %d corners: cornerSubPix inward %.4f px, amplitude %.4f px, RMS %.4f "
+      "px; edge fit inward %.4f px, amplitude %.4f px, RMS %.4f px\n",
+      subpix.corners(), subpix.inward_px(), subpix.amplitude_px(), subpix.rms_px(),
+      fitted.inward_px(), fitted.amplitude_px(), fitted.rms_px());
+  EXPECT_LT(std::abs(fitted.inward_px()), 0.002);
+  EXPECT_LT(std::abs(fitted.amplitude_px()), 0.002);
+  EXPECT_LT(fitted.rms_px(), 0.003);
 }
 
 // The one-image pose's first-order error (calib/marker_pose_error.h) against a seeded Monte Carlo
