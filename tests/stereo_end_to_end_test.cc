@@ -113,6 +113,7 @@ StereoErrors ErrorsOf(const StereoRun& run) {
 // predicted for its corners, and its chain's X_KC.
 struct PoseMethodErrors {
   double dots_m = 0, predicted_dots_m = 0;
+  double ambiguity_ratio = 0;  ///< stereo_left's: IPPE's mirror solution's residual over its own.
   TransformError camera, hand_eye;
 };
 
@@ -125,6 +126,8 @@ PoseMethodErrors PoseMethodErrorsOf(const StereoRun& run, const std::string& met
   PoseMethodErrors e;
   e.dots_m = DotsError(*camera->X, *run.data.truth->X_WC, run.data.board);
   e.predicted_dots_m = Diagnostic(*camera, "predicted_dots_mm") * 1e-3;
+  if (method == scenarios::kCameraMethodStereoLeft)
+    e.ambiguity_ratio = Diagnostic(*camera, "ambiguity_ratio");
   e.camera = CompareTransforms(*camera->X, *run.data.truth->X_WC);
   e.hand_eye = CompareTransforms(*chain->X, *run.data.truth->X_KC);
   std::printf("%s: dots %.3f mm (predicted %.3f), X_WC %.3f mm %.3f deg; X_KC %.3f mm\n",
@@ -138,18 +141,20 @@ const std::string kLeft = scenarios::kCameraMethodStereoLeft;
 const std::string kJoint = scenarios::kCameraMethodStereoJoint;
 
 // With every noise knob at 0 the stereo registration is exact but for the renderer's and the
-// detector's sub-pixel floor. Measured over ECM insertions 0.090-0.110 m (seed 7, depth 109-129 mm):
-// the estimated camera is off only along its optical axis (C's z), by -0.31 to +0.88 mm, exact
-// across it to 3 um, and its orientation to 0.00-0.10 degrees. A depth error of 0.88 mm at 117 mm is a disparity
-// error of 0.29 px (Z^2 / (f B) = 3.07 mm per px): OpenCV's cornerSubPix on MuJoCo's multisampled
-// edges finds each corner off by an amount that depends on its sub-pixel phase
-// (docs/fast-mode.md, "The rendered corner error"), and the two eyes see every corner at phases
-// 37.4 px apart, so the errors do not cancel in the disparity. A misplaced right eye (another
-// baseline, a vertical offset, a turn) would show as a scale of the depth at every pose, a
-// lateral offset or a tilt: the bounds are the measured floor with about 15 % margin.
+// detector's sub-pixel floor. The stereo methods' corners are the outline fit's
+// (vision/corner_edge_fit.h: 0.00 +- 0.03 px on MuJoCo's frames, where cornerSubPix leaves
+// 0.12 +- 0.09 px inward and 0.18 px sd along the outline). Measured at ECM insertions 0.100,
+// 0.103, 0.107 m (seed 7, depth 117-124 mm): the triangulated camera is off only along its
+// optical axis (C's z), by 0.17, 0.71 and 0.34 mm, exact across it to 3 um and in orientation to
+// 0.001 degrees. Those depth errors are disparity errors of 0.06-0.23 px (Z^2 / (f B) =
+// 3.07 mm per px), several times what four corners of 0.03 px explain; their cause is not known
+// (with cornerSubPix's corners they were 0.20-0.88 mm). A misplaced right eye (another baseline, a
+// vertical offset, a turn) would show as a scale of the depth at every pose, a lateral offset or
+// a tilt: the bounds are the measured floor with about 15 % margin.
 TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
   sim::SimulationConfig config = EndoscopeCell();
   config.noise = sim::NoiseConfig::Zero();
+  int mirrored = 0;  // views where the left eye alone took IPPE's mirror tilt
   for (double insertion_m : {0.1, 0.103, 0.107}) {
     config.procedure.ecm_calibration_jp[2] = insertion_m;
     const StereoRun run = SimulateAndCalibrate(config, 7);
@@ -157,29 +162,35 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
     const StereoErrors e = ErrorsOf(run);
     const Eigen::Vector3d p_C = e.centre_error_C;
     EXPECT_LT(std::hypot(p_C.x(), p_C.y()), 5e-6) << "insertion " << insertion_m;
-    EXPECT_LT(std::abs(p_C.z()), 1.0e-3) << "insertion " << insertion_m;
-    EXPECT_LT(e.camera.rotation_rad, 0.12 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_LT(std::abs(p_C.z()), 0.82e-3) << "insertion " << insertion_m;
+    EXPECT_LT(e.camera.rotation_rad, 0.01 * kRadPerDeg) << "insertion " << insertion_m;
     // The arms' touches are exact: the chain's X_KC carries the camera's error alone.
     EXPECT_NEAR(e.hand_eye.translation_m, e.camera.translation_m, 1e-5);
-    // The left eye alone (stereo_left) on the same images: the rendered corners' error (an inward
-    // bias of 0.12 px and a tangential one of up to 0.2 px that depends on the edge's turn
-    // against the pixel grid, vision/test/aruco_detection_test.cc) is not noise that averages
-    // out. Measured: 0.13-0.23 mm at the dots, 0.09-0.37 degrees (the camera frame's orientation;
-    // at the dots its lever arm is 35 mm); the bounds are that floor with about 15 % margin.
+    // The left eye alone (stereo_left) and the joint fit to both eyes' corners (stereo_joint) on
+    // the same images. The joint fit, started from the left eye's pose and the triangulated one:
+    // 0.016, 0.034, 0.081 mm at the dots and under 0.001 degrees; bounded with about 15 % margin.
     const PoseMethodErrors left = PoseMethodErrorsOf(run, kLeft);
-    EXPECT_LT(left.dots_m, 0.27e-3) << "insertion " << insertion_m;
-    EXPECT_LT(left.camera.rotation_rad, 0.43 * kRadPerDeg) << "insertion " << insertion_m;
-    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
-    // The joint fit to both eyes' corners (stereo_joint) on the same images: the same corners'
-    // bias, partly averaged between the eyes (they see each corner at other sub-pixel phases).
-    // Measured: 0.04-0.20 mm at the dots, 0.000-0.009 degrees (the tangential biases, which turn
-    // one eye's pose about the marker's normal, cancel in the fit to both); the bounds are that
-    // floor with about 15 % margin.
     const PoseMethodErrors joint = PoseMethodErrorsOf(run, kJoint);
-    EXPECT_LT(joint.dots_m, 0.23e-3) << "insertion " << insertion_m;
-    EXPECT_LT(joint.camera.rotation_rad, 0.011 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_LT(joint.dots_m, 0.095e-3) << "insertion " << insertion_m;
+    EXPECT_LT(joint.camera.rotation_rad, 0.01 * kRadPerDeg) << "insertion " << insertion_m;
     EXPECT_NEAR(joint.hand_eye.translation_m, joint.camera.translation_m, 1e-5);
+    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
+    if (left.dots_m > 1e-3) {
+      // Nearly face-on (0.8-3.9 degrees here, ambiguity ratios 1.000-1.003) one image cannot tell
+      // IPPE's two tilts apart: at 0.103 m the left eye took the mirror one, 2.1 mm at the dots
+      // and 4.9 degrees. Its diagnostics must say so; the joint fit, whose second eye and
+      // disparity tell the tilts apart, must not take it.
+      ++mirrored;
+      EXPECT_LT(left.ambiguity_ratio, 1.05) << "insertion " << insertion_m;
+      EXPECT_LT(joint.dots_m, left.dots_m / 10) << "insertion " << insertion_m;
+    } else {
+      // Otherwise: 0.084 and 0.127 mm at the dots, 0.195 and 0.181 degrees (the camera frame's
+      // orientation; at the dots its lever arm is 35 mm); bounded with about 15 % margin.
+      EXPECT_LT(left.dots_m, 0.15e-3) << "insertion " << insertion_m;
+      EXPECT_LT(left.camera.rotation_rad, 0.23 * kRadPerDeg) << "insertion " << insertion_m;
+    }
   }
+  EXPECT_LE(mirrored, 1);
 }
 
 // With the default noise (models/cell_endoscope.yaml: the arms' and the colour noise of
@@ -188,11 +199,11 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
 // propagated to first order, calib/stereo_marker.h). That error is the tilt's: were the corners'
 // errors Gaussian at 0.1 px, the mean square over 4 seeds would be about chi^2 with 8 degrees of
 // freedom over 8 times the predicted one, below 1/16 or above 4 with probability under 1e-4 each.
-// On this rendered cell they are not: the error is the rendered corners' bias, which changes with
-// each seed's pose (colour noise 0 gives the same errors over seeds 1-20: 0.964 mm against the
-// default's 0.967), at about the predicted scale. The bounds [0.25, 2] on the RMS ratio fail on a
-// prediction off by a factor of 4 or more, or on an error the corners do not explain (a misplaced
-// eye, a wrong baseline).
+// On this rendered cell they are not: the outline fit's corners are far better than 0.1 px, and
+// what error remains changes with each seed's view, not with the colour noise (colour noise 0
+// gives the same errors over seeds 1-20: 0.358 mm against the default's 0.360), below the
+// predicted scale. The bounds [0.25, 2] on the RMS ratio fail on a prediction off by a factor of
+// 4 or more, or on an error the corners do not explain (a misplaced eye, a wrong baseline).
 TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
   double error = 0, predicted = 0;
   std::map<std::string, double> own_error, own_predicted;  // By method: sums of squares.
@@ -217,13 +228,12 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
   // The left eye alone (stereo_left) and the joint fit (stereo_joint) on the same runs, each
   // against its own prediction (the pose's first-order covariance for the same 0.1 px,
   // calib/marker_pose_error.h, calib/stereo_pose.h), with the same bounds. Measured: stereo_left
-  // 0.288 mm RMS against 0.307 predicted, a quarter of stereo_aruco's on the same images
-  // (1.107 mm); stereo_joint 0.246 mm against 0.211. Beware what agrees here: these two methods'
-  // errors are the rendered corners' bias, not the colour noise (over seeds 1-20 the same cell
-  // with colour noise 0, 2 or 8 levels gives 0.285, 0.286, 0.286 mm for stereo_left and 0.257,
-  // 0.259, 0.265 mm for stereo_joint; the corners' row disagreement says 0.004-0.04 px of noise),
-  // so the bounds guard against a gross error (a wrong eye, baseline or Jacobian), not the
-  // predictions' noise model.
+  // 0.186 mm RMS against 0.306 predicted, stereo_joint 0.132 mm against 0.213, stereo_aruco on the
+  // same images 0.605 mm against 1.039. The outline fit's corners are better than the predictions'
+  // 0.1 px (facts.md's figure for cornerSubPix on real images): the corners' row disagreement
+  // between the eyes says about 0.002 px of noise, and colour noise 0 or 8 levels leaves these
+  // errors as they are. So the bounds guard against a gross error (a wrong eye, baseline or
+  // Jacobian), not the predictions' noise model.
   for (const std::string& method : {kLeft, kJoint}) {
     const double own_ratio = std::sqrt(own_error[method] / own_predicted[method]);
     std::printf("%s: RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n",

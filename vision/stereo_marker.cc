@@ -8,14 +8,15 @@ namespace rigidcal::vision {
 StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
                                                   const cv::Mat& right_rgb8,
                                                   const RectifiedStereo& stereo, const Board& board,
-                                                  double corner_sigma_px) {
+                                                  double corner_sigma_px,
+                                                  const MarkerDetectionOptions& detection) {
   if (const std::string why = stereo.WhyInvalid(); !why.empty())
     throw std::invalid_argument("EstimateMarkerFromStereoImages: " + why);
   CameraIntrinsics right_camera = stereo.left;
   right_camera.cx = stereo.right_cx_px;
   StereoMarkerResult result;
-  result.left = DetectMarker(left_rgb8, stereo.left, board);
-  result.right = DetectMarker(right_rgb8, right_camera, board);
+  result.left = DetectMarker(left_rgb8, stereo.left, board, detection);
+  result.right = DetectMarker(right_rgb8, right_camera, board, detection);
   // The corners must be found; the colour-only checks (side, viewing angle, reprojection) apply
   // to each eye as to the RGB-D camera's colour image.
   if (!result.left.usable) {

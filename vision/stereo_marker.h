@@ -34,14 +34,15 @@ struct StereoMarkerResult {
 
 /// The marker pose X_CM (in the left eye, C) from the rectified pair `left_rgb8`, `right_rgb8`
 /// (CV_8UC3, RGB order, the left's size). Each eye is detected with its own intrinsics (the left's,
-/// the right's cx). `corner_sigma_px` is the corner error (1 sigma per coordinate) the prediction
+/// the right's cx) and `detection`'s options: a rectified pair has no distortion, so the outline
+/// fit (CornerRefinement::kEdgeFit, the default here) applies. `corner_sigma_px` is the corner error (1 sigma per coordinate) the prediction
 /// assumes. A marker not found in an eye, or a stereo estimate that fails its checks, is a result
 /// with usable = false and the reason; `usable` and `reason` are the triangulation's, `joint`
 /// says its own. Throws std::invalid_argument for images of the wrong type or
 /// size, an invalid pair or board.
-StereoMarkerResult EstimateMarkerFromStereoImages(const cv::Mat& left_rgb8,
-                                                  const cv::Mat& right_rgb8,
-                                                  const RectifiedStereo& stereo, const Board& board,
-                                                  double corner_sigma_px);
+StereoMarkerResult EstimateMarkerFromStereoImages(
+    const cv::Mat& left_rgb8, const cv::Mat& right_rgb8, const RectifiedStereo& stereo,
+    const Board& board, double corner_sigma_px,
+    const MarkerDetectionOptions& detection = {.corner_refinement = CornerRefinement::kEdgeFit});
 
 }  // namespace rigidcal::vision
