@@ -76,6 +76,14 @@ double EpipolarRmsPx(const StereoCorners& corners) {
   return std::sqrt(squared / 4);
 }
 
+std::string WhyRowsDisagree(double epipolar_rms_px, double max_px) {
+  if (epipolar_rms_px <= max_px) return {};
+  std::ostringstream why;
+  why << "the corners' rows differ between the eyes by " << epipolar_rms_px << " px RMS (at most "
+      << max_px << "): the pair is not rectified, or the right eye's marker is another";
+  return why.str();
+}
+
 StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
                                               const RectifiedStereo& stereo, const Board& board,
                                               const StereoMarkerOptions& options) {
@@ -124,14 +132,8 @@ StereoMarkerEstimate EstimateMarkerFromStereo(const StereoCorners& corners,
     side += e * e;
   }
   out.side_rms_m = std::sqrt(side / 4);
-  if (out.epipolar_rms_px > options.max_epipolar_rms_px) {
-    std::ostringstream why;
-    why << "the corners' rows differ between the eyes by " << out.epipolar_rms_px
-        << " px RMS (at most " << options.max_epipolar_rms_px
-        << "): the pair is not rectified, or the right eye's marker is another";
-    out.reason = why.str();
-    return out;
-  }
+  out.reason = WhyRowsDisagree(out.epipolar_rms_px, options.max_epipolar_rms_px);
+  if (!out.reason.empty()) return out;
   if (out.side_rms_m > options.max_side_error_fraction * board.marker_size_m) {
     std::ostringstream why;
     why << "the triangulated marker's sides are off its " << board.marker_size_m * 1e3 << " mm by "

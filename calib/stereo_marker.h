@@ -57,6 +57,9 @@ struct StereoCorners {
 /// rectified pair and exact corners, sqrt(2) sigma for corners with sigma per coordinate.
 double EpipolarRmsPx(const StereoCorners& corners);
 
+/// Why corners whose rows disagree by epipolar_rms_px cannot be used (more than max_px), or empty.
+std::string WhyRowsDisagree(double epipolar_rms_px, double max_px);
+
 struct StereoMarkerEstimate {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   bool usable = false;

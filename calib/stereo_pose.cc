@@ -143,14 +143,8 @@ StereoPoseFit FitMarkerPoseToStereoCorners(const StereoCorners& corners,
   const Eigen::Matrix<double, 3, 4> p_MQ = MarkerCornersInMarker(board.marker_size_m);
   StereoPoseFit out;
   out.epipolar_rms_px = EpipolarRmsPx(corners);
-  if (out.epipolar_rms_px > options.max_epipolar_rms_px) {
-    std::ostringstream why;
-    why << "the corners' rows differ between the eyes by " << out.epipolar_rms_px
-        << " px RMS (at most " << options.max_epipolar_rms_px
-        << "): the pair is not rectified, or the right eye's marker is another";
-    out.reason = why.str();
-    return out;
-  }
+  out.reason = WhyRowsDisagree(out.epipolar_rms_px, options.max_epipolar_rms_px);
+  if (!out.reason.empty()) return out;
   Converged best;
   for (size_t s = 0; s < starts.size(); ++s) {
     const Converged fit = Minimise(observed, stereo, p_MQ, starts[s], options.max_iterations);

@@ -162,19 +162,6 @@ TEST(MarkerCornersTest, OpenCvOrderAndCentre) {
       rigidcal::testing::CompareMatrices(p_MCorner.rowwise().mean(), Eigen::Vector3d::Zero(), 0));
 }
 
-// Where the rendered cell's corner error comes from (docs/fast-mode.md: on MuJoCo's frames every
-// corner cornerSubPix refines lies 0.122 px inside the true one on average, and along the outline
-// by -0.204 sin(4 theta) px, theta the marker's turn against the pixel grid). Here the marker is
-// drawn by an exact pixel-area integral (16 x 16 samples per pixel, no texture filtering, no
-// multisampling pattern, no gamma: what an ideal sensor without lens blur records), at the
-// rendered sides (60 to 95 px), turns and sub-pixel phases. The detector finds the same errors
-// (measured: inward 0.108 px, amplitude 0.212 px; with 2 x 2 samples, as 4x multisampling, 0.130
-// and 0.222 px): they are cornerSubPix's own on any pixel-integrating camera (its gradient
-// condition on a corner rounded by the pixel's box, and its square window, which cuts the two
-// edges unequally when the marker is turned), not the renderer's. The bound, 0.03 px on both, is
-// the two measurements' difference (0.014 and 0.008 px) plus 3 standard errors of the means here
-// (0.044 px sd over 240 corners: 0.009 px), rounded up; a renderer artefact of the size of the
-// error itself would fail it.
 // An ideal camera: 640 x 480, f = 920 px, no distortion.
 CameraIntrinsics IdealCamera() {
   CameraIntrinsics camera;
@@ -274,27 +261,21 @@ class CornerErrors {
   int corners_ = 0;
 };
 
-TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamera) {
-  const CameraIntrinsics camera = IdealCamera();
-  const Board board;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  CornerErrors errors;
-  for (int view = 0; view < 60; ++view) {
-    const double theta = (-45 + 90 * uniform(rng)) * kRadPerDeg, side_px = 60 + 35 * uniform(rng);
-    const Eigen::Vector2d centre(camera.cx + uniform(rng) - 0.5, camera.cy + uniform(rng) - 0.5);
-    const IdealView ideal = RenderIdealView(camera, board, theta, side_px, centre);
-    const MarkerDetection detection = DetectMarker(ideal.rgb, camera, board);
-    ASSERT_TRUE(detection.found) << detection.reason;
-    errors.Add(ideal, detection.corners_px);
-  }
-  std::printf("ideal camera, %d corners: inward %.3f px, tangential amplitude %.3f px\n",
-              errors.corners(), errors.inward_px(), errors.amplitude_px());
-  EXPECT_NEAR(errors.inward_px(), 0.122, 0.03);
-  EXPECT_NEAR(errors.amplitude_px(), 0.204, 0.03);
-}
-
-// The outline fit (vision/corner_edge_fit.h) on the same views, from cornerSubPix's corners. The
+// Where the rendered cell's corner error comes from (docs/fast-mode.md: on MuJoCo's frames every
+// corner cornerSubPix refines lies 0.122 px inside the true one on average, and along the outline
+// by -0.204 sin(4 theta) px, theta the marker's turn against the pixel grid). Here the marker is
+// drawn by an exact pixel-area integral (16 x 16 samples per pixel, no texture filtering, no
+// multisampling pattern, no gamma: what an ideal sensor without lens blur records), at the
+// rendered sides (60 to 95 px), turns and sub-pixel phases. The detector finds the same errors
+// (measured: inward 0.119 px, amplitude 0.218 px; with 2 x 2 samples, as 4x multisampling, 0.130
+// and 0.222 px): they are cornerSubPix's own on any pixel-integrating camera (its gradient
+// condition on a corner rounded by the pixel's box, and its square window, which cuts the two
+// edges unequally when the marker is turned), not the renderer's. The bound, 0.03 px on both, is
+// the two measurements' difference (0.003 and 0.014 px) plus 3 standard errors of the means here
+// (0.044 px sd over 240 corners: 0.009 px), rounded up; a renderer artefact of the size of the
+// error itself would fail it.
+//
+// And the outline fit (vision/corner_edge_fit.h) on the same views, from cornerSubPix's corners. The
 // ideal camera records exactly what the fit models, so all that is left is the image's 8-bit
 // rounding (half a level in 234 of contrast per pixel, averaged over some 2000 pixels per edge):
 // measured inward 0.0000 px, amplitude 0.0000 px, RMS 0.0011 px, against cornerSubPix's 0.119,
@@ -302,7 +283,7 @@ TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnOnAnIdealCamer
 // fit that ignored the pixel's box or the corners' exclusion would leave tenths. On MuJoCo's frames
 // (multisampling, texture filtering) it leaves 0.00 +- 0.03 px (`RIGIDCAL_CORNER_REFINEMENT=edge_fit
 // build/sim/rigidcal_corner_error 4 1 noise-free 10`).
-TEST(CornerRefinementTest, TheEdgeFitRemovesTheDetectorsCornerError) {
+TEST(CornerRefinementTest, TheRenderedCornerErrorIsTheDetectorsOwnAndTheEdgeFitRemovesIt) {
   const CameraIntrinsics camera = IdealCamera();
   const Board board;
   std::mt19937 rng(3);
@@ -326,6 +307,8 @@ TEST(CornerRefinementTest, TheEdgeFitRemovesTheDetectorsCornerError) {
       "px; edge fit inward %.4f px, amplitude %.4f px, RMS %.4f px\n",
       subpix.corners(), subpix.inward_px(), subpix.amplitude_px(), subpix.rms_px(),
       fitted.inward_px(), fitted.amplitude_px(), fitted.rms_px());
+  EXPECT_NEAR(subpix.inward_px(), 0.122, 0.03);
+  EXPECT_NEAR(subpix.amplitude_px(), 0.204, 0.03);
   EXPECT_LT(std::abs(fitted.inward_px()), 0.002);
   EXPECT_LT(std::abs(fitted.amplitude_px()), 0.002);
   EXPECT_LT(fitted.rms_px(), 0.003);
