@@ -132,9 +132,8 @@ void AddCalibrateCommand(CLI::App& app) {
       options->calibrate.plausibility = scenarios::ReadPlausibilityBounds(options->plausibility);
     }
     const dataset::Dataset data = dataset::ReadDataset(options->dataset);
-    // A stereo dataset has no depth: its camera method is the stereo one unless one is named.
-    if (data.camera_right && command->count("--camera-method") == 0)
-      options->calibrate.camera_method = scenarios::kCameraMethodStereo;
+    if (command->count("--camera-method") == 0)
+      options->calibrate.camera_method = scenarios::DefaultCameraMethod(data);
     const bool has_images =
         std::any_of(data.captures.begin(), data.captures.end(),
                     [](const dataset::Capture& capture) { return !capture.color_file.empty(); });

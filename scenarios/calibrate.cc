@@ -37,6 +37,10 @@ bool IsOtherCameraMethod(const std::string& camera_method) {
 
 }  // namespace
 
+std::string DefaultCameraMethod(const dataset::Dataset& dataset) {
+  return dataset.camera_right ? kCameraMethodStereo : kCameraMethodDepthPlane;
+}
+
 std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method) {
   return IsOtherCameraMethod(camera_method) ? camera_method : arm_method;
 }

@@ -105,6 +105,11 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset);
 MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
                                   const std::filesystem::path& report_image = {});
 
+/// The camera method a calibration of `dataset` uses unless one is named: the paper's depth plane
+/// (kCameraMethodDepthPlane), or kCameraMethodStereo for a stereo dataset (one with camera_right),
+/// which has no depth.
+std::string DefaultCameraMethod(const dataset::Dataset& dataset);
+
 struct CalibrateOptions {
   std::string arm_method = kArmMethodDotOne;  ///< Whose estimate becomes each arm's X_WB.
   std::string camera_method =
