@@ -9,6 +9,7 @@
 #include "calib/version.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/simulate.h"
+#include "scenarios/stereo_calibrate.h"
 #include "sim/simulator.h"
 
 namespace rigidcal::bench {
@@ -91,8 +92,9 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   if (progress) progress("calibrate", 0, 1);
   const scenarios::MarkerPoses poses = analytic ? MarkerPosesFromAnalytic(*analytic)
                                                 : scenarios::MarkerPosesFromImages(result.dataset);
-  scenarios::CalibrationOutcome outcome =
-      scenarios::Calibrate(result.dataset, poses, scenarios::CalibrateOptions{});
+  scenarios::CalibrateOptions calibrate;
+  calibrate.camera_method = scenarios::DefaultCameraMethod(result.dataset);
+  scenarios::CalibrationOutcome outcome = scenarios::Calibrate(result.dataset, poses, calibrate);
   result.calibration = std::move(outcome.file);
   result.calibration_failures = std::move(outcome.failures);
   result.calibration_errors = scenarios::EvaluateCalibration(
@@ -112,15 +114,18 @@ BenchResult RunBench(const BenchOptions& options, const std::filesystem::path& w
   simulator.SeedReadingNoise(1);
   SimulatedCell cell(simulator);
   result.camera = simulator.intrinsics();
-  ImageMeasurements images;
-  std::unique_ptr<AnalyticMeasurements> analytic_measurements;
+  std::unique_ptr<CameraMeasurements> measured;
   if (analytic) {
-    analytic_measurements = std::make_unique<AnalyticMeasurements>(
+    measured = std::make_unique<AnalyticMeasurements>(
         analytic->model, sim::MakeRandom(options.seed, sim::RandomStream::kAnalyticCamera, 1),
         sim::MakeRandom(options.seed, sim::RandomStream::kDepthDrift, 1));
+  } else if (result.dataset.camera_right) {
+    measured =
+        std::make_unique<StereoImageMeasurements>(scenarios::RectifiedStereoOf(result.dataset));
+  } else {
+    measured = std::make_unique<ImageMeasurements>();
   }
-  CameraMeasurements& measurements =
-      analytic_measurements ? static_cast<CameraMeasurements&>(*analytic_measurements) : images;
+  CameraMeasurements& measurements = *measured;
   int captures_before = 0;
   double seconds_before = 0;
   const auto note_captures = [&](const std::string& stage) {

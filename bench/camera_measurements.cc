@@ -6,6 +6,7 @@
 #include "calib/units.h"
 #include "scenarios/record_dataset.h"
 #include "scenarios/simulate.h"
+#include "vision/stereo_object_finders.h"
 
 namespace rigidcal::bench {
 namespace {
@@ -42,6 +43,13 @@ scenarios::CameraMeasurement CalibrationMeasurement(const scenarios::AnalyticCap
   return measurement;
 }
 
+// A view of one eye's rgb8 pixels of `frame` (read only: cv::Mat's constructor takes a non-const
+// pointer).
+cv::Mat EyeOf(const rig::RgbdFrame& frame, const std::vector<std::uint8_t>& rgb) {
+  return cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
+                 const_cast<std::uint8_t*>(rgb.data()));
+}
+
 }  // namespace
 
 std::string SensorModeName(SensorMode mode) {
@@ -63,6 +71,33 @@ TipMarkerMeasurement ImageMeasurements::MeasureTipMarker(BenchCell& cell) {
 }
 
 rig::RgbdFrame ImageMeasurements::TakeLastFrame() { return std::move(last_); }
+
+StereoImageMeasurements::StereoImageMeasurements(RectifiedStereo stereo)
+    : stereo_(std::move(stereo)) {}
+
+void StereoImageMeasurements::Capture(BenchCell& cell) {
+  last_ = cell.rig().camera().capture();
+  if (last_.right_rgb.size() != last_.rgb.size()) {
+    throw std::runtime_error("StereoImageMeasurements: the camera's frame has no right eye");
+  }
+}
+
+vision::RingDetection StereoImageMeasurements::MeasureRing(BenchCell& cell) {
+  Capture(cell);
+  return vision::FindRingStereo(EyeOf(last_, last_.rgb), EyeOf(last_, last_.right_rgb), stereo_);
+}
+
+TipMarkerMeasurement StereoImageMeasurements::MeasureTipMarker(BenchCell& cell) {
+  Capture(cell);
+  TipMarkerMeasurement measurement;
+  measurement.sphere_fit = vision::FindTipMarkerStereo(
+      EyeOf(last_, last_.rgb), EyeOf(last_, last_.right_rgb), stereo_, cell.tip_marker_radius_m());
+  measurement.centroid.reason =
+      "the paper's centroid observable reads a depth image, which a stereo pair does not have";
+  return measurement;
+}
+
+rig::RgbdFrame StereoImageMeasurements::TakeLastFrame() { return std::move(last_); }
 
 AnalyticMeasurements::AnalyticMeasurements(sim::AnalyticSensorModel model, std::mt19937_64 rng,
                                            std::mt19937_64 drift_rng)

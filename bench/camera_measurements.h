@@ -15,6 +15,7 @@
 #include <string>
 
 #include "bench/cell.h"
+#include "calib/stereo_marker.h"
 #include "dataset/dataset.h"
 #include "rig/rig.h"
 #include "scenarios/calibrate.h"
@@ -58,6 +59,24 @@ class ImageMeasurements : public CameraMeasurements {
   rig::RgbdFrame TakeLastFrame() override;
 
  private:
+  rig::RgbdFrame last_;
+};
+
+/// The stereo endoscope's: a frame captured through cell.rig().camera() (the rectified pair, no
+/// depth), and FindRingStereo or FindTipMarkerStereo on its two eyes (vision/
+/// stereo_object_finders.h), through `stereo`, the pair as the dataset's calibration gives it. The
+/// paper's centroid observable needs a depth image: its measurement is not found, with that reason.
+class StereoImageMeasurements : public CameraMeasurements {
+ public:
+  explicit StereoImageMeasurements(RectifiedStereo stereo);
+  vision::RingDetection MeasureRing(BenchCell& cell) override;
+  TipMarkerMeasurement MeasureTipMarker(BenchCell& cell) override;
+  rig::RgbdFrame TakeLastFrame() override;
+
+ private:
+  /// Captures a frame into last_; throws std::runtime_error when it has no right eye.
+  void Capture(BenchCell& cell);
+  RectifiedStereo stereo_;
   rig::RgbdFrame last_;
 };
 

@@ -128,6 +128,24 @@ std::vector<int> PlaneInliers(const Eigen::Matrix3Xd& p, double threshold_m) {
 
 }  // namespace
 
+MaskComponent LargestComponent(const cv::Mat& mask) {
+  cv::Mat labels, stats, centroids;
+  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  MaskComponent out;
+  for (int label = 1; label < count; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area > out.area) best = label, out.area = area;
+  }
+  if (best == 0) return out;
+  out.mask = labels == best;
+  out.centroid = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+  out.box =
+      cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+               stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+  return out;
+}
+
 ColourRange RingColour() { return {175, 13, 140, 60}; }
 ColourRange MarkerColour() { return {45, 85, 120, 50}; }
 
@@ -299,28 +317,11 @@ RingDetection FindRing(const RgbdImages& images, const CameraIntrinsics& camera,
 
 namespace {
 
-/// The largest connected component of the marker's colour: its mask (CV_8UC1), its pixel
-/// centroid and its area; area 0 when the frame has none.
-struct MarkerPixels {
-  cv::Mat mask;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  int area = 0;
-};
+using MarkerPixels = MaskComponent;
 
+/// The largest connected component of the marker's colour.
 MarkerPixels LargestMarkerComponent(const RgbdImages& images) {
-  const cv::Mat mask = SegmentColour(images.color_rgb8, MarkerColour());
-  cv::Mat labels, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  int best = 0;
-  MarkerPixels out;
-  for (int label = 1; label < count; ++label) {
-    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
-    if (area > out.area) best = label, out.area = area;
-  }
-  if (best == 0) return out;
-  out.mask = labels == best;
-  out.centroid = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
-  return out;
+  return LargestComponent(SegmentColour(images.color_rgb8, MarkerColour()));
 }
 
 constexpr int kMinMarkerPixels = 12;

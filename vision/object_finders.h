@@ -49,6 +49,16 @@ ColourRange MarkerColour();
 /// so that edge pixels blended by anti-aliasing are left out.
 cv::Mat SegmentColour(const cv::Mat& color_rgb8, const ColourRange& range);
 
+/// The largest 8-connected component of a CV_8UC1 mask: its own mask, the centroid of its pixels,
+/// its area (0 when the mask is empty) and its bounding box.
+struct MaskComponent {
+  cv::Mat mask;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  int area = 0;
+  cv::Rect box;
+};
+MaskComponent LargestComponent(const cv::Mat& mask);
+
 struct RingDetection {
   bool found = false;
   std::string reason;                              ///< Why not found; empty when found.

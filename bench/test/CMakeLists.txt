@@ -9,7 +9,7 @@ foreach(name methods grasping dual_arm spiral figures report seeds)
     DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc
     LABELS unit)
 endforeach()
-foreach(name simulated_cell bench)
+foreach(name simulated_cell bench stereo_measurements)
   rigidcal_test(bench_${name}_test
     SOURCES ${name}_test.cc
     DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc
