@@ -55,6 +55,9 @@ BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint6
   options.moving_ecm.reaches_per_location = 3;
   options.grasping.ready_jp = options.moving_ecm.ready_jp = options.dual_arm.ready_jp =
       DefaultReadyJp();
+  // The stereo endoscope sees 149 x 119 mm from its calibration pose's 120 mm: the D435's spiral
+  // (10-50 mm out and up) leaves that view by its last turn, so it is drawn at half the scale.
+  if (config.camera.stereo()) options.spiral.k_m = 0.005;
   if (quick) {
     options.grasping.locations = {1, 5, 9};
     options.grasping.reaches_per_location = 2;

@@ -53,7 +53,8 @@ struct BenchOptions {
 /// every 10 degrees, waypoints every 15 degrees; an 80-frame spiral; 3 new ECM poses x 9
 /// locations x 3 reaches. `quick` (for tests and a first look): 3 locations x 2 reaches, planes
 /// every 30 degrees and waypoints every 30 degrees, 12 spiral frames, 1 new ECM pose x 3 locations
-/// x 1 reach.
+/// x 1 reach. With the stereo endoscope (camera.model stereo_endoscope) the spiral is at half the
+/// scale (k = 5 mm: 5-25 mm out and up), inside its close view.
 BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint64_t seed,
                                  bool quick);
 

@@ -5,6 +5,7 @@
 
 #include "calib/frames.h"
 #include "rig/reach.h"
+#include "scenarios/calibrate.h"
 
 namespace rigidcal::bench {
 
@@ -56,10 +57,7 @@ std::string SetupOf(const std::string& hand_eye_method, const dataset::Estimate&
     if (key == "captures_used" && std::holds_alternative<int>(value))
       captures = std::get<int>(value);
   }
-  if (hand_eye_method == "rigidcal" || hand_eye_method == "rigidcal_procrustes" ||
-      hand_eye_method == "rigidcal_colour_range") {
-    return "chain: touches + capture 0";
-  }
+  if (scenarios::IsChainHandEye(hand_eye_method)) return "chain: touches + capture 0";
   return "paper: " + (captures > 0 ? std::to_string(captures) : std::string("the")) +
          " captures of the board's marker";
 }

@@ -58,7 +58,7 @@ void MoveTipTo(rig::Arm& arm, const Method& method, const Eigen::Vector3d& p_W);
 
 /// The setup a hand-eye estimate used, in words: its diagnostics' "setup" where it has one (the
 /// ChArUco methods: "ChArUco: N captures of the 8 x 6 target"), "chain: touches + capture 0" for the
-/// paper's chain (rigidcal, rigidcal_procrustes, rigidcal_colour_range), else "paper: N captures of
+/// paper's chain (scenarios::IsChainHandEye), else "paper: N captures of
 /// the board's marker" (the AX = XB methods on captures.csv, N their captures_used).
 std::string SetupOf(const std::string& hand_eye_method, const dataset::Estimate& estimate);
 

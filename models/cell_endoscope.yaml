@@ -20,10 +20,10 @@ cell:
     dot_angles_deg: [0, 45, 90, 135, 180, 225, 270, 315]
   board_size_m: 0.15              # side of the square white board (wider than the view)
   dot_diameter_m: 0.003           # printed dots (26 px at 120 mm)
-  ring_outer_diameter_m: 0.015    # the ring of benchmark 1 (not yet run with this camera)
+  ring_outer_diameter_m: 0.015    # the ring of benchmark 1 (found by stereo: bench/bench.h)
   ring_tube_diameter_m: 0.003
   psm1_marker_diameter_m: 0.006
-  # The ring locations: a 3 x 3 grid in the view (benchmark 1 is not yet run with this camera).
+  # The ring locations: a 3 x 3 grid in the view from the calibration pose.
   ring_locations_m: [[-0.035, 0.035], [0, 0.035], [0.035, 0.035], [-0.035, 0], [0, 0], [0.035, 0], [-0.035, -0.035], [0, -0.035], [0.035, -0.035]]
   arms:
     PSM1: {rcm_m: [0, -0.1, 0.09], vertical: false, yaw_deg: 0}

@@ -37,6 +37,11 @@ bool IsOtherCameraMethod(const std::string& camera_method) {
 
 }  // namespace
 
+bool IsChainHandEye(const std::string& hand_eye_method) {
+  return hand_eye_method == kArmMethodDotOne || hand_eye_method == kArmMethodProcrustes ||
+         IsOtherCameraMethod(hand_eye_method);
+}
+
 std::string DefaultCameraMethod(const dataset::Dataset& dataset) {
   return dataset.camera_right ? kCameraMethodStereo : kCameraMethodDepthPlane;
 }

@@ -105,6 +105,12 @@ MarkerPoses MarkerPosesFromCaptures(const dataset::Dataset& dataset);
 MarkerPoses MarkerPosesFromImages(const dataset::Dataset& dataset,
                                   const std::filesystem::path& report_image = {});
 
+/// Whether a hand-eye estimate of that name is the paper's chain (Step 3: X_KC from the ECM's and
+/// the camera's registrations on the board): the arm methods' (rigidcal, rigidcal_procrustes) and
+/// those named by a camera method other than the dataset's first (rigidcal_colour_range,
+/// stereo_sgbm, stereo_left, stereo_joint); not the AX = XB methods.
+bool IsChainHandEye(const std::string& hand_eye_method);
+
 /// The camera method a calibration of `dataset` uses unless one is named: the paper's depth plane
 /// (kCameraMethodDepthPlane), or kCameraMethodStereo for a stereo dataset (one with camera_right),
 /// which has no depth.

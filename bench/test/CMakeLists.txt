@@ -15,3 +15,4 @@ foreach(name simulated_cell bench stereo_measurements)
     DEPENDS rigidcal::bench rigidcal::calib_testing opencv_imgproc
     LABELS sim)
 endforeach()
+

@@ -69,8 +69,11 @@ TEST(StereoMeasurements, TheRingIsFoundAtEveryLocationAndDistanceNearItsTrueCent
 }
 
 // The benchmarks on the stereo cell (noise-free, quick): every ring found, within the bound
-// above; the spiral's sphere, where it is found (wholly in view: in most frames the instrument
-// hides a part of it, or it leaves the close view), within the same bound.
+// above, and the spiral's sphere in every frame. The instrument hides a part of the sphere in
+// most frames and its limb is fitted where it shows: measured within 0.47 mm (across the line of
+// sight 0.08 mm, along it -0.47 to +0.05 mm, nearer the camera as the ring); the bound, 0.65 mm,
+// leaves a third over that, and the silhouette's centroid (0.8-1.2 mm off) or the limb fit that
+// kept the pixels next to the hidden part (0.75 mm) would fail it.
 TEST(StereoMeasurements, TheBenchmarksFindTheRingAndTheSphereInEveryFrame) {
   BenchOptions options = DefaultBenchOptions(NoiseFreeEndoscopeCell(), 7, /*quick=*/true);
   options.run_dual_arm = false;
@@ -91,13 +94,13 @@ TEST(StereoMeasurements, TheBenchmarksFindTheRingAndTheSphereInEveryFrame) {
   ASSERT_FALSE(result.spiral.frames.empty());
   for (const SpiralFrame& frame : result.spiral.frames) {
     if (!frame.reached) continue;
-    if (!frame.marker.found) {
-      std::printf("spiral frame %d: not found: %s\n", frame.index, frame.marker.reason.c_str());
-      continue;
-    }
-    std::printf("spiral frame %d: sphere finder error %.3f mm\n", frame.index,
-                frame.finder_error_m() * 1e3);
-    EXPECT_LT(frame.finder_error_m(), 0.6e-3) << "frame " << frame.index;
+    EXPECT_TRUE(frame.marker.found) << "frame " << frame.index << ": " << frame.marker.reason;
+    if (!frame.marker.found) continue;
+    const Eigen::Vector3d truth_C = frame.X_WC_true.inverse() * frame.p_W_true;
+    const Eigen::Vector3d error_C = (frame.marker.p_C - truth_C) * 1e3;
+    std::printf("spiral frame %d at z %.1f mm: sphere finder error in C (%+.3f, %+.3f, %+.3f) mm\n",
+                frame.index, truth_C.z() * 1e3, error_C.x(), error_C.y(), error_C.z());
+    EXPECT_LT(frame.finder_error_m(), 0.65e-3) << "frame " << frame.index;
   }
 }
 

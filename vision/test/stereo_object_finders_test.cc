@@ -48,12 +48,29 @@ TEST(StereoObjectFinders, ADiscAtAKnownDisparityIsTriangulatedWhereItIs) {
   ASSERT_TRUE(ring.found) << ring.reason;
   // 16 x supersampling leaves each centroid within about 0.005 px: 0.02 px of disparity is
   // 0.064 mm at 80 mm (Z^2 / (f B) = 3.2 mm per px).
-  EXPECT_LT((ring.p_C - p_C).norm(), 0.07e-3);
+  EXPECT_LT((ring.p_C - p_C).norm(), 0.07e-3) << (ring.p_C - p_C).transpose() * 1e3;
   // The sphere: a disc of the radius a 1.5 mm sphere has at 80 mm (7.5 px; the area check).
   const TipMarkerDetection sphere =
       FindTipMarkerStereo(Disc(u_L, v, 7.5, kGreen), Disc(u_R, v, 7.5, kGreen), stereo, 1.5e-3);
   ASSERT_TRUE(sphere.found) << sphere.reason;
   EXPECT_LT((sphere.p_C - p_C).norm(), 0.07e-3);
+}
+
+// The instrument in front of the sphere: a grey bar over the disc's upper part in both eyes. The
+// limb that shows is fitted; the silhouette's centroid would be 0.4 of the radius off.
+TEST(StereoObjectFinders, APartlyHiddenSphereIsFittedByTheLimbThatShows) {
+  const RectifiedStereo stereo = Pair();
+  const Eigen::Vector3d p_C(0.004, -0.003, 0.04);  // disparity 50 px, 1.5 mm: 15 px
+  const double u_L = 400 * p_C.x() / p_C.z() + 159.5, v = 400 * p_C.y() / p_C.z() + 119.5;
+  cv::Mat left = Disc(u_L, v, 15, kGreen), right = Disc(u_L - 50, v, 15, kGreen);
+  for (cv::Mat* eye : {&left, &right}) {
+    cv::rectangle(*eye, cv::Rect(0, 0, kWidth, static_cast<int>(v) - 3), cv::Scalar(90, 90, 90),
+                  cv::FILLED);
+  }
+  const TipMarkerDetection sphere = FindTipMarkerStereo(left, right, stereo, 1.5e-3);
+  ASSERT_TRUE(sphere.found) << sphere.reason;
+  // 0.05 px of disparity is 0.04 mm at 40 mm (Z^2 / (f B) = 0.8 mm per px).
+  EXPECT_LT((sphere.p_C - p_C).norm(), 0.05e-3) << (sphere.p_C - p_C).transpose() * 1e3;
 }
 
 TEST(StereoObjectFinders, WhatWouldNotBeTheCentresImageIsRefusedWithItsReason) {
@@ -76,7 +93,7 @@ TEST(StereoObjectFinders, WhatWouldNotBeTheCentresImageIsRefusedWithItsReason) {
   const TipMarkerDetection sphere =
       FindTipMarkerStereo(Disc(160, 120, 15, kGreen), Disc(135, 120, 15, kGreen), stereo, 1.5e-3);
   EXPECT_FALSE(sphere.found);
-  EXPECT_NE(sphere.reason.find("not a whole 1.5 mm sphere's"), std::string::npos) << sphere.reason;
+  EXPECT_NE(sphere.reason.find("is not a 1.5 mm sphere's"), std::string::npos) << sphere.reason;
   RectifiedStereo no_baseline = stereo;
   no_baseline.baseline_m = 0;
   EXPECT_THROW(FindRingStereo(left, left, no_baseline), std::invalid_argument);
