@@ -85,6 +85,12 @@ noise:
   intrinsics_focal_px: 0
   intrinsics_principal_px: 0
   intrinsics_k1: 0
+  # The stereo calibration's error: the right eye's rows this many px below the left's at the image
+  # centre (the true right eye turned about its x axis). facts.md: below 0.1 px is ideal, about
+  # 1.3 px was reported on an old scope; no typical figure is published, so the default is a
+  # calibration at the ideal bound (assumption), and examples/sweeps/stereo_epipolar_px.yaml sweeps
+  # it to the old scope's 1.3 px.
+  stereo_epipolar_px: 0.1
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 looks down at the board from

@@ -29,3 +29,4 @@ noise:
   intrinsics_focal_px: 0
   intrinsics_principal_px: 0
   intrinsics_k1: 0
+  stereo_epipolar_px: 0

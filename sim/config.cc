@@ -189,6 +189,11 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        &N::intrinsics_principal_px},
       {"intrinsics_k1", "true radial distortion k1 (camera.yaml has none), 1 sigma",
        &N::intrinsics_k1},
+      // The stereo endoscope's (sim/stereo_camera.h).
+      {"stereo_epipolar_px",
+       "the right eye's rows this far below the left's at the image centre (stereo calibration "
+       "error)",
+       &N::stereo_epipolar_px},
   };
   return knobs;
 }
@@ -412,6 +417,12 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     }
     if (const std::string why = WhyInvalidPrintScale(n.board_print_scale); !why.empty()) {
       noise.Fail(noise.Key("board_print_scale"), why);
+    }
+    if (!config.camera.stereo() && n.stereo_epipolar_px != 0) {
+      noise.Fail(noise.Key("stereo_epipolar_px"),
+                 "must be 0 with camera.model " + config.camera.model +
+                     " (an error of the stereo endoscope's pair: camera.model " +
+                     kCameraModelStereo + ")");
     }
     if (config.camera.stereo()) {
       for (const char* knob : kD435Only) {

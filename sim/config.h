@@ -131,6 +131,12 @@ struct NoiseConfig {
   double intrinsics_focal_px = 5;          ///< True fx, fy off camera.yaml's, 1 sigma each.
   double intrinsics_principal_px = 3;      ///< True cx, cy off camera.yaml's, 1 sigma each.
   double intrinsics_k1 = 0.02;             ///< True radial k1 (camera.yaml has none), 1 sigma.
+  // The stereo endoscope's (camera.model stereo_endoscope; 0 for the D435).
+  /// The stereo calibration's error: the right eye's rows this many pixels below the left's at
+  /// the image centre, against the rectified pair that camera_right.yaml states (the true right
+  /// eye turned about its x axis by atan(this / fy)). facts.md: below 0.1 px is ideal, about
+  /// 1.3 px was reported on an old scope.
+  double stereo_epipolar_px = 0;
 
   /// Every knob at zero: exact data.
   static NoiseConfig Zero();

@@ -51,15 +51,15 @@ void WriteTipAttachments(std::ostringstream& x, const std::string& arm, const Ce
     const Eigen::Isometry3d X_CG(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
     if (camera.stereo()) {
       // The stereo endoscope's eyes at its tip, both looking along the shaft (sim/config.h): the
-      // left is C, the right at +baseline along C's x, parallel to it (a rectified pair). The
+      // left is C, the right where it truly is (truth.X_CR: at +baseline along C's x, parallel
+      // to it, a rectified pair, but for the stereo calibration's error). The
       // touching adapter, which would sit in their view, is taken off the scope before the
       // captures: only its tip's site is modelled, unrendered.
       x << indent << "<camera name=\"" << kStereoLeftCameraName << "\" "
         << MjcfPoseAttributes(cell.X_KC * X_CG) << " fovy=\"" << MjcfNumbers({camera.fovy_deg})
         << "\"/>\n";
-      const Eigen::Isometry3d X_CR(Eigen::Translation3d(camera.baseline_m, 0.0, 0.0));
       x << indent << "<camera name=\"" << kStereoRightCameraName << "\" "
-        << MjcfPoseAttributes(cell.X_KC * X_CR * X_CG) << " fovy=\""
+        << MjcfPoseAttributes(cell.X_KC * truth.X_CR * X_CG) << " fovy=\""
         << MjcfNumbers({camera.fovy_deg}) << "\"/>\n";
       // In site group 4, which MuJoCo does not render by default: 30 mm in front of the eyes, the
       // site's 1 mm sphere would cover 34 px of the view's centre.

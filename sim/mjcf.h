@@ -56,6 +56,9 @@ struct CellTruthGeometry {
   std::map<std::string, UrdfArm> arms;            ///< The true arms (perturbed), from URDF.
   std::map<std::string, Eigen::Isometry3d> X_WB;  ///< Their true base placements.
   Eigen::Isometry3d X_KA = Eigen::Isometry3d::Identity();  ///< The true adapter tip.
+  /// The stereo endoscope's true right eye in the left's frame C (sim/stereo_camera.h's
+  /// TrueRightEyeInLeft); unused for the D435.
+  Eigen::Isometry3d X_CR = Eigen::Isometry3d::Identity();
 };
 
 /// The MJCF text of the cell. It names kMarkerTextureFile, to be given to LoadModelFromXml with the

@@ -1,10 +1,18 @@
 #include "sim/stereo_camera.h"
 
+#include <cmath>
 #include <stdexcept>
 
+#include "calib/units.h"
 #include "sim/rgbd_noise.h"
 
 namespace rigidcal::sim {
+
+Eigen::Isometry3d TrueRightEyeInLeft(const CameraConfig& camera, const NoiseConfig& noise) {
+  const double fy_px = camera.height / 2.0 / std::tan(camera.fovy_deg * kRadPerDeg / 2);
+  return Eigen::Translation3d(camera.baseline_m, 0.0, 0.0) *
+         Eigen::AngleAxisd(std::atan(noise.stereo_epipolar_px / fy_px), Eigen::Vector3d::UnitX());
+}
 
 StereoFrame RenderStereoPair(Renderer& renderer, mjData& data, const TrueCell& cell,
                              std::uint64_t left_key, std::uint64_t right_key) {

@@ -16,6 +16,12 @@
 
 namespace rigidcal::sim {
 
+/// Where the right eye truly is in the left's frame C: +baseline along C's x, parallel to C (the
+/// rectified pair that camera_right.yaml states), turned about its x axis by
+/// atan(noise.stereo_epipolar_px / fy), so that a point straight ahead shows that many rows lower
+/// in it than the pair says; fy = (height / 2) / tan(fovy / 2). Exactly the translation at 0.
+Eigen::Isometry3d TrueRightEyeInLeft(const CameraConfig& camera, const NoiseConfig& noise);
+
 /// One stereo capture, rows top-first, rgb8, each eye width x height x 3.
 struct StereoFrame {
   int width = 0, height = 0;

@@ -6,6 +6,7 @@
 #include "calib/frames.h"
 #include "sim/mjcf.h"
 #include "sim/renderer.h"
+#include "sim/stereo_camera.h"
 #include "sim/urdf_arm.h"
 
 namespace rigidcal::sim {
@@ -50,6 +51,7 @@ TrueCell::TrueCell(const SimulationConfig& config, std::uint64_t seed)
   X_KA_true_ = config_.cell.X_KA;
   X_KA_true_.translation() += noise.adapter_tolerance_mm * 1e-3 * adapter_error;
   geometry.X_KA = X_KA_true_;
+  geometry.X_CR = TrueRightEyeInLeft(config_.camera, noise);
 
   // The print's scale error: the board's dots and marker as printed, about the board's centre
   // (W's origin stays the dots' centroid, and the marker's x axis still points at dot 1).

@@ -68,7 +68,8 @@ std::vector<SweepMetric> ReportMetrics(const std::vector<std::string>& benchmark
        "PSM1.X_WB.predicted_board_points_mm"},
       {"camera.X_WC.board_points_mm",
        "camera in W at the calibration pose (X_WC): board points RMS, mm",
-       {kArmMethodDotOne, kCameraMethodColourRange},
+       {kArmMethodDotOne, kCameraMethodColourRange, kCameraMethodStereoDense,
+        kCameraMethodStereoLeft, kCameraMethodStereoJoint},
        "camera.X_WC.predicted_board_points_mm"},
       {"hand_eye.X_KC.board_points_mm",
        "camera on the ECM tip (X_KC): board points RMS, mm",
@@ -193,8 +194,13 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
     }
     std::vector<cv::Mat> panels;
     for (const SweepMetric& metric : metrics) {
-      const std::vector<std::string>& metric_methods =
-          metric.methods.empty() ? methods : metric.methods;
+      // The metric's methods that the table has (a stereo cell has no rigidcal_colour_range, a
+      // D435 cell no stereo method).
+      std::vector<std::string> metric_methods;
+      for (const std::string& method : metric.methods.empty() ? methods : metric.methods) {
+        if (std::find(methods.begin(), methods.end(), method) != methods.end())
+          metric_methods.push_back(method);
+      }
       const int column = ColumnIndex(metric.column);
       report::chart::Axes axes;
       axes.title = metric.title;

@@ -100,15 +100,16 @@ void SetTrial(RowBuilder& row, const SweepConfig& config, const Trial& trial, in
   }
 }
 
-// The camera registration whose X_WC a method's chain uses (the AX = XB methods have none of their
-// own: they estimate X_KC only).
-std::string CameraMethodOf(const bench::Method& method) {
+// The camera registration whose X_WC a method's chain uses: the dataset's first camera method
+// (the depth plane, or stereo_aruco for a stereo cell) for the arm methods' chains, the named one
+// for the other camera methods' chains; the AX = XB methods have none of their own (they estimate
+// X_KC only).
+std::string CameraMethodOf(const bench::Method& method, const std::string& first_camera_method) {
   if (method.name == scenarios::kArmMethodDotOne ||
       method.name == scenarios::kArmMethodProcrustes) {
-    return scenarios::kCameraMethodDepthPlane;
+    return first_camera_method;
   }
-  if (method.name == scenarios::kCameraMethodColourRange)
-    return scenarios::kCameraMethodColourRange;
+  if (scenarios::IsChainHandEye(method.name)) return method.name;
   return "";
 }
 
@@ -177,7 +178,8 @@ std::vector<Row> TrialRows(const SweepConfig& config, const Trial& trial,
     row.Set("hand_eye_method", method.hand_eye_method);
     row.Set("usable", method.usable ? "true" : "false");
     row.Set("reason", Sanitised(method.reason));
-    const std::string camera_method = CameraMethodOf(method);
+    const std::string camera_method =
+        CameraMethodOf(method, scenarios::DefaultCameraMethod(result.dataset));
     for (const std::string& transform : Transforms()) {
       const std::string estimator = transform == "hand_eye.X_KC" ? method.hand_eye_method
                                     : transform == "camera.X_WC" ? camera_method

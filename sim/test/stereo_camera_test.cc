@@ -2,15 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 
 #include "calib/test/testing.h"
+#include "calib/units.h"
 #include "sim/config.h"
 #include "sim/mjcf.h"
 #include "sim/renderer.h"
 #include "sim/simulator.h"
 #include "sim/true_cell.h"
+#include "vision/aruco_detection.h"
 
 namespace rigidcal::sim {
 namespace {
@@ -113,6 +116,56 @@ TEST(StereoCameraTest, TheRightEyeIsTheLeftMovedByTheBaseline) {
   EXPECT_TRUE(testing::CompareTransforms(X_WL, cell.TrueCameraPoseAt(Eigen::Vector4d(0, 0, 0, 0)),
                                          1e-9, 1e-9));
   EXPECT_EQ(TrueCell(DefaultSimulationConfig(), 7).right_camera_id(), -1);
+}
+
+// The stereo calibration's error (noise.stereo_epipolar_px): the true right eye turned about its
+// x axis, so that its rows sit that much lower than the left's; the left eye is untouched, and at
+// 0 the pair is the rectified one bit for bit. Measured on the rendered marker's corners (the
+// outline fit: good to about 0.03 px): 0.6 px asked, 0.6 px between the rows at the corners, 60
+// px from the centre (the rotation gives e (1 + (v / fy)^2): 0.2 % more there).
+TEST(StereoCameraTest, TheStereoCalibrationsErrorLowersTheRightEyesRows) {
+  SimulationConfig config = LoadSimulationConfig(EndoscopeConfigPath());
+  config.noise = NoiseConfig::Zero();
+  const auto rows_and_frame = [&](double epipolar_px) {
+    config.noise.stereo_epipolar_px = epipolar_px;
+    Simulator simulator(config, 7);
+    simulator.SetTrueJoints("ECM", config.procedure.ecm_calibration_jp);
+    rig::RgbdFrame frame = simulator.camera().capture();
+    const CameraIntrinsics camera = simulator.intrinsics();
+    vision::MarkerDetectionOptions options;
+    options.corner_refinement = vision::CornerRefinement::kEdgeFit;
+    const auto detect = [&](std::vector<std::uint8_t>& rgb) {
+      return vision::DetectMarker(cv::Mat(camera.height, camera.width, CV_8UC3, rgb.data()), camera,
+                                  config.cell.board, options);
+    };
+    const vision::MarkerDetection left = detect(frame.rgb), right = detect(frame.right_rgb);
+    EXPECT_TRUE(left.usable && right.usable) << left.reason << right.reason;
+    double rows = 0;
+    for (int k = 0; k < 4; ++k) rows += (right.corners_px[k].y() - left.corners_px[k].y()) / 4;
+    return std::pair(rows, std::move(frame));
+  };
+  const auto [rows_0, frame_0] = rows_and_frame(0);
+  const auto [rows_6, frame_6] = rows_and_frame(0.6);
+  EXPECT_NEAR(rows_0, 0.0, 0.02);
+  EXPECT_NEAR(rows_6, 0.6, 0.03);
+  EXPECT_EQ(frame_0.rgb, frame_6.rgb);  // the left eye is C, untouched
+  EXPECT_NE(frame_0.right_rgb, frame_6.right_rgb);
+  // The right eye's pose: the baseline, then the turn about x.
+  const double fy = config.camera.height / 2.0 / std::tan(config.camera.fovy_deg * kRadPerDeg / 2);
+  config.noise.stereo_epipolar_px = 0.6;
+  const Eigen::Isometry3d X_CR = TrueRightEyeInLeft(config.camera, config.noise);
+  const Eigen::Vector3d ahead = X_CR.inverse() * Eigen::Vector3d(0.0043, 0, 0.12);
+  EXPECT_NEAR(fy * ahead.y() / ahead.z(), 0.6, 1e-9);
+  config.noise.stereo_epipolar_px = 0;
+  EXPECT_TRUE(TrueRightEyeInLeft(config.camera, config.noise)
+                  .isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.0043, 0, 0)), 0));
+  // A D435 cell has no right eye to be off: the knob is refused there.
+  const std::filesystem::path d435 =
+      WriteFile("epipolar.yaml", "noise: {stereo_epipolar_px: 0.5}\n");
+  EXPECT_NE(LoadError(d435).find("noise.stereo_epipolar_px: must be 0 with camera.model "
+                                 "rgbd_d435"),
+            std::string::npos)
+      << LoadError(d435);
 }
 
 // A capture holds both eyes and no depth; the eyes differ (the board shifted by the disparity).
