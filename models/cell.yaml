@@ -123,10 +123,12 @@ noise:
   intrinsics_principal_px: 3      # its cx, cy off camera.yaml's, 1 sigma each, px (assumption 3 px)
   intrinsics_k1: 0.02             # its radial distortion k1 (camera.yaml gives none), 1 sigma
                                   # (assumption: a D435's colour lens, |k1| up to about 0.05)
-  # The stereo endoscope's error (models/cell_endoscope.yaml); must be 0 with this camera.
+  # The stereo endoscope's (models/cell_endoscope.yaml); must be 0 with this camera.
   stereo_epipolar_px: 0           # the right eye's rows this many px below the left's at the image
                                   # centre (the stereo calibration's error; facts.md: below 0.1 px
                                   # ideal, about 1.3 px reported on an old scope)
+  lens_blur_px: 0                 # each eye's image blurred by a Gaussian of this sigma, px (the
+                                  # endoscope's optics; no figure published)
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 is the calibration pose; the

@@ -91,6 +91,10 @@ noise:
   # calibration at the ideal bound (assumption), and examples/sweeps/stereo_epipolar_px.yaml sweeps
   # it to the old scope's 1.3 px.
   stereo_epipolar_px: 0.1
+  # The optics' blur: each eye's image blurred by a Gaussian of this sigma, px, before its colour
+  # noise. No figure is published for the da Vinci scopes: 0, and examples/sweeps/lens_blur_px.yaml
+  # sweeps it to 2 px.
+  lens_blur_px: 0
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 looks down at the board from

@@ -30,3 +30,4 @@ noise:
   intrinsics_principal_px: 0
   intrinsics_k1: 0
   stereo_epipolar_px: 0
+  lens_blur_px: 0

@@ -194,6 +194,8 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        "the right eye's rows this far below the left's at the image centre (stereo calibration "
        "error)",
        &N::stereo_epipolar_px},
+      {"lens_blur_px", "each eye's image blurred by a Gaussian of this sigma, px",
+       &N::lens_blur_px},
   };
   return knobs;
 }
@@ -418,11 +420,13 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     if (const std::string why = WhyInvalidPrintScale(n.board_print_scale); !why.empty()) {
       noise.Fail(noise.Key("board_print_scale"), why);
     }
-    if (!config.camera.stereo() && n.stereo_epipolar_px != 0) {
-      noise.Fail(noise.Key("stereo_epipolar_px"),
-                 "must be 0 with camera.model " + config.camera.model +
-                     " (an error of the stereo endoscope's pair: camera.model " +
-                     kCameraModelStereo + ")");
+    // The stereo endoscope's knobs, modelled for it only.
+    for (const char* knob : {"stereo_epipolar_px", "lens_blur_px"}) {
+      if (!config.camera.stereo() && n.*FindNoiseKnob(knob)->member != 0) {
+        noise.Fail(noise.Key(knob), "must be 0 with camera.model " + config.camera.model +
+                                        " (modelled for the stereo endoscope only: camera.model " +
+                                        kCameraModelStereo + ")");
+      }
     }
     if (config.camera.stereo()) {
       for (const char* knob : kD435Only) {

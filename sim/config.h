@@ -137,6 +137,9 @@ struct NoiseConfig {
   /// eye turned about its x axis by atan(this / fy)). facts.md: below 0.1 px is ideal, about
   /// 1.3 px was reported on an old scope.
   double stereo_epipolar_px = 0;
+  /// The endoscope's optics: each eye's image blurred by a Gaussian of this sigma, px, before its
+  /// colour noise (no figure is published: 0, and swept).
+  double lens_blur_px = 0;
 
   /// Every knob at zero: exact data.
   static NoiseConfig Zero();

@@ -5,8 +5,9 @@
 // orientation and the same pinhole (fx = fy = (H/2)/tan(fovy/2), principal point at the image
 // centre): a pair that is rectified as rendered. A ray through pixel (u, v) of the left eye meets
 // the point p_C = (X, Y, Z), which the right eye sees at (u - fx B / Z, v): the disparity
-// d = fx B / Z. Colour only: a stereo endoscope has no depth sensor. Each eye gets the colour
-// noise of rgbd_noise.h (NoiseConfig::color_noise_sigma), drawn from its own key.
+// d = fx B / Z. Colour only: a stereo endoscope has no depth sensor. Each eye gets the lens's
+// blur (NoiseConfig::lens_blur_px) and then the colour noise of rgbd_noise.h
+// (NoiseConfig::color_noise_sigma), drawn from its own key.
 
 #include <cstdint>
 #include <vector>
@@ -27,6 +28,10 @@ struct StereoFrame {
   int width = 0, height = 0;
   std::vector<std::uint8_t> left_rgb, right_rgb;
 };
+
+/// Blurs `frame`'s colour image by a Gaussian of sigma_px (NoiseConfig::lens_blur_px), rounded to
+/// 8 bits; nothing at 0.
+void ApplyLensBlur(double sigma_px, RenderedFrame& frame);
 
 /// Renders both eyes of `cell`'s stereo endoscope in state `data` (positions computed) and adds
 /// each its colour noise, the left's from `left_key`, the right's from `right_key` (rgbd_noise.h's

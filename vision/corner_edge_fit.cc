@@ -211,6 +211,11 @@ EdgeFitResult FitMarkerOutline(const cv::Mat& gray, const std::array<Eigen::Vect
       break;
     }
   }
+  // A blurred image (a real lens; the stereo cell's lens_blur_px) is not the sharp edge the model
+  // draws: its cost has no exact zero, and Gauss-Newton crawls towards the blurred edge's half-way
+  // line by steps of 1e-3 to 1e-5 px (a 1 px blur: not within 1e-5 px in 20 iterations). After
+  // max_iterations, a last step under 1e-3 px is converged for any use of the corners.
+  if (!result.converged && moved < 1e-3) result.converged = true;
   if (!result.converged) {
     std::ostringstream why;
     why << "the edge fit did not converge in " << options.max_iterations

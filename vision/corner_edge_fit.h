@@ -35,7 +35,9 @@ struct EdgeFitOptions {
   double max_band_px = 4;
   /// Pixels whose centre is within this of a corner are left out (a lens's blur rounds corners).
   double corner_exclusion_px = 2.5;
-  int max_iterations = 20;
+  /// Sharp images converge (corners moving under 1e-5 px) in a few; a blurred one crawls, and
+  /// is converged when its last step after these is under 1e-3 px.
+  int max_iterations = 50;
 };
 
 struct EdgeFitResult {

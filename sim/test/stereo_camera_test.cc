@@ -159,13 +159,46 @@ TEST(StereoCameraTest, TheStereoCalibrationsErrorLowersTheRightEyesRows) {
   config.noise.stereo_epipolar_px = 0;
   EXPECT_TRUE(TrueRightEyeInLeft(config.camera, config.noise)
                   .isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.0043, 0, 0)), 0));
-  // A D435 cell has no right eye to be off: the knob is refused there.
-  const std::filesystem::path d435 =
-      WriteFile("epipolar.yaml", "noise: {stereo_epipolar_px: 0.5}\n");
-  EXPECT_NE(LoadError(d435).find("noise.stereo_epipolar_px: must be 0 with camera.model "
-                                 "rgbd_d435"),
-            std::string::npos)
-      << LoadError(d435);
+  // A D435 cell has no right eye to be off, and its blur is not modelled: both are refused there.
+  for (const char* knob : {"stereo_epipolar_px", "lens_blur_px"}) {
+    const std::filesystem::path d435 =
+        WriteFile("d435.yaml", "noise: {" + std::string(knob) + ": 0.5}\n");
+    EXPECT_NE(LoadError(d435).find("noise." + std::string(knob) +
+                                   ": must be 0 with camera.model rgbd_d435"),
+              std::string::npos)
+        << LoadError(d435);
+  }
+}
+
+// The lens's blur (noise.lens_blur_px): a step edge convolved with the sampled Gaussian (weights
+// exp(-k^2 / 2 sigma^2) out to 4 sigma, normalised), to a level (OpenCV blurs 8-bit images with
+// fixed-point weights: 0.8 levels off the exact sum here); nothing changes at 0.
+TEST(StereoCameraTest, TheLensBlursAStepEdgeByItsGaussian) {
+  RenderedFrame frame;
+  frame.width = 64, frame.height = 8;
+  frame.rgb.assign(64 * 8 * 3, 0);
+  for (int v = 0; v < 8; ++v) {
+    for (int u = 32; u < 64; ++u) {
+      for (int c = 0; c < 3; ++c) frame.rgb[(v * 64 + u) * 3 + c] = 200;
+    }
+  }
+  RenderedFrame unblurred = frame;
+  ApplyLensBlur(0, unblurred);
+  EXPECT_EQ(unblurred.rgb, frame.rgb);
+  const double sigma = 1.5;
+  ApplyLensBlur(sigma, frame);
+  const int half = static_cast<int>(std::ceil(4 * sigma));
+  double total = 0;
+  for (int k = -half; k <= half; ++k) total += std::exp(-k * k / (2 * sigma * sigma));
+  for (int u = 24; u < 40; ++u) {
+    double expected = 0;  // the share of the kernel on the bright side (pixels 32 and on)
+    for (int k = -half; k <= half; ++k) {
+      if (u - k >= 32) expected += 200 * std::exp(-k * k / (2 * sigma * sigma)) / total;
+    }
+    EXPECT_NEAR(frame.rgb[(4 * 64 + u) * 3], expected, 1.0) << "pixel " << u;
+  }
+  EXPECT_LT(frame.rgb[(4 * 64 + 30) * 3], 60);  // blurred, not a step: the test can fail
+  EXPECT_GT(frame.rgb[(4 * 64 + 30) * 3], 20);
 }
 
 // A capture holds both eyes and no depth; the eyes differ (the board shifted by the disparity).
