@@ -43,13 +43,6 @@ scenarios::CameraMeasurement CalibrationMeasurement(const scenarios::AnalyticCap
   return measurement;
 }
 
-// A view of one eye's rgb8 pixels of `frame` (read only: cv::Mat's constructor takes a non-const
-// pointer).
-cv::Mat EyeOf(const rig::RgbdFrame& frame, const std::vector<std::uint8_t>& rgb) {
-  return cv::Mat(frame.camera.height, frame.camera.width, CV_8UC3,
-                 const_cast<std::uint8_t*>(rgb.data()));
-}
-
 }  // namespace
 
 std::string SensorModeName(SensorMode mode) {
@@ -77,21 +70,23 @@ StereoImageMeasurements::StereoImageMeasurements(RectifiedStereo stereo)
 
 void StereoImageMeasurements::Capture(BenchCell& cell) {
   last_ = cell.rig().camera().capture();
-  if (last_.right_rgb.size() != last_.rgb.size()) {
+  if (scenarios::RightEyeOf(last_).empty() || scenarios::ImagesOf(last_).color_rgb8.empty()) {
     throw std::runtime_error("StereoImageMeasurements: the camera's frame has no right eye");
   }
 }
 
 vision::RingDetection StereoImageMeasurements::MeasureRing(BenchCell& cell) {
   Capture(cell);
-  return vision::FindRingStereo(EyeOf(last_, last_.rgb), EyeOf(last_, last_.right_rgb), stereo_);
+  return vision::FindRingStereo(scenarios::ImagesOf(last_).color_rgb8, scenarios::RightEyeOf(last_),
+                                stereo_);
 }
 
 TipMarkerMeasurement StereoImageMeasurements::MeasureTipMarker(BenchCell& cell) {
   Capture(cell);
   TipMarkerMeasurement measurement;
-  measurement.sphere_fit = vision::FindTipMarkerStereo(
-      EyeOf(last_, last_.rgb), EyeOf(last_, last_.right_rgb), stereo_, cell.tip_marker_radius_m());
+  measurement.sphere_fit = vision::FindTipMarkerStereo(scenarios::ImagesOf(last_).color_rgb8,
+                                                       scenarios::RightEyeOf(last_), stereo_,
+                                                       cell.tip_marker_radius_m());
   measurement.centroid.reason =
       "the paper's centroid observable reads a depth image, which a stereo pair does not have";
   return measurement;

@@ -74,7 +74,7 @@ class StereoImageMeasurements : public CameraMeasurements {
   rig::RgbdFrame TakeLastFrame() override;
 
  private:
-  /// Captures a frame into last_; throws std::runtime_error when it has no right eye.
+  /// Captures a frame into last_; throws std::runtime_error when it lacks an eye.
   void Capture(BenchCell& cell);
   RectifiedStereo stereo_;
   rig::RgbdFrame last_;

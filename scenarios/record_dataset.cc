@@ -96,17 +96,19 @@ void WriteRgbdFrame(const rig::RgbdFrame& frame, const std::filesystem::path& co
   vision::WriteDepthPng(depth_file, images.depth_mm);
 }
 
+cv::Mat RightEyeOf(const rig::RgbdFrame& frame) {
+  const int W = frame.camera.width, H = frame.camera.height;
+  const size_t bytes = W > 0 && H > 0 ? static_cast<size_t>(W) * static_cast<size_t>(H) * 3 : 0;
+  if (bytes == 0 || frame.right_rgb.size() != bytes) return {};
+  // cv::Mat's view constructor takes a non-const pointer; the view is only read.
+  return cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.right_rgb.data()));
+}
+
 void WriteStereoFrame(const rig::RgbdFrame& frame, const std::filesystem::path& left_file,
                       const std::filesystem::path& right_file) {
-  const int W = frame.camera.width, H = frame.camera.height;
-  const size_t bytes = static_cast<size_t>(W) * static_cast<size_t>(H) * 3;
-  // A frame without its right eye gives an empty image, which the writer names.
-  const cv::Mat right =
-      frame.right_rgb.size() == bytes
-          ? cv::Mat(H, W, CV_8UC3, const_cast<std::uint8_t*>(frame.right_rgb.data()))
-          : cv::Mat();
   vision::WriteColorPng(left_file, ImagesOf(frame).color_rgb8);
-  vision::WriteColorPng(right_file, right);
+  // A frame without its right eye gives an empty image, which the writer names.
+  vision::WriteColorPng(right_file, RightEyeOf(frame));
 }
 
 void WriteColorFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file) {

@@ -73,6 +73,9 @@ std::string ImageName(std::string_view kind, int id);
 /// vision's checks name.
 vision::RgbdImages ImagesOf(const rig::RgbdFrame& frame);
 
+/// A view (no copy) of a stereo frame's right eye, rgb8 CV_8UC3; empty when the frame has none.
+cv::Mat RightEyeOf(const rig::RgbdFrame& frame);
+
 /// A frame in the dataset's image conventions: rgb8 as a PNG, depth as a 16-bit PNG in millimetres
 /// (vision/images.h's writers, the one place that encodes the project's images).
 void WriteRgbdFrame(const rig::RgbdFrame& frame, const std::filesystem::path& color_file,

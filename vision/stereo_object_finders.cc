@@ -206,26 +206,6 @@ std::string FindComponents(const cv::Mat& left_rgb8, const cv::Mat& right_rgb8,
   return "";
 }
 
-std::string Triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
-                        const RectifiedStereo& stereo, const char* object, Eigen::Vector3d& p_C);
-
-/// The point seen at the two eyes' coverage centroids of `blob`, or the reason: areas that differ
-/// between the eyes (partly hidden in one), and Triangulate's.
-std::string TriangulateCentroids(const cv::Mat& left_rgb8, const cv::Mat& right_rgb8,
-                                 const RectifiedStereo& stereo, const StereoBlob& blob,
-                                 Strength strength, const char* object, Eigen::Vector3d& p_C) {
-  const double larger = std::max(blob.left.area, blob.right.area);
-  if (std::abs(blob.left.area - blob.right.area) > kMaxAreaMismatch * larger) {
-    std::ostringstream why;
-    why << "the " << object << "'s areas differ between the eyes (" << blob.left.area << " and "
-        << blob.right.area << " px, by more than " << kMaxAreaMismatch * 100
-        << " %): it is partly hidden in one eye";
-    return why.str();
-  }
-  return Triangulate(CentroidOf(Coverage(left_rgb8, blob.left, strength)),
-                     CentroidOf(Coverage(right_rgb8, blob.right, strength)), stereo, object, p_C);
-}
-
 /// The point seen at the centres `left_px` and `right_px`, or the reason: rows that disagree, no
 /// positive disparity.
 std::string Triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
@@ -245,6 +225,23 @@ std::string Triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& r
   }
   p_C = TriangulateRectified(stereo, left_px, right_px);
   return "";
+}
+
+/// The point seen at the two eyes' coverage centroids of `blob`, or the reason: areas that differ
+/// between the eyes (partly hidden in one), and Triangulate's.
+std::string TriangulateCentroids(const cv::Mat& left_rgb8, const cv::Mat& right_rgb8,
+                                 const RectifiedStereo& stereo, const StereoBlob& blob,
+                                 Strength strength, const char* object, Eigen::Vector3d& p_C) {
+  const double larger = std::max(blob.left.area, blob.right.area);
+  if (std::abs(blob.left.area - blob.right.area) > kMaxAreaMismatch * larger) {
+    std::ostringstream why;
+    why << "the " << object << "'s areas differ between the eyes (" << blob.left.area << " and "
+        << blob.right.area << " px, by more than " << kMaxAreaMismatch * 100
+        << " %): it is partly hidden in one eye";
+    return why.str();
+  }
+  return Triangulate(CentroidOf(Coverage(left_rgb8, blob.left, strength)),
+                     CentroidOf(Coverage(right_rgb8, blob.right, strength)), stereo, object, p_C);
 }
 
 }  // namespace

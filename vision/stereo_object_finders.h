@@ -42,7 +42,7 @@ namespace rigidcal::vision {
 /// eyes differs by its slightly different distance from each (under 1 % at the endoscope's 4 mm
 /// baseline); a quarter means a part of it is hidden in one eye.
 inline constexpr double kMaxAreaMismatch = 0.25;
-/// The centroids' rows may differ by this (px): a rectified pair's epipolar error is below 0.1 px
+/// The two eyes' centres' rows may differ by this (px): a rectified pair's epipolar error is below 0.1 px
 /// when ideal and about 1.3 px on an old scope (facts.md), as for the marker's corners.
 inline constexpr double kMaxRowsPx = 2.0;
 
