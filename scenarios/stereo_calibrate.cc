@@ -62,7 +62,7 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                       {"edge_fit_shift_left_px", result.left.edge_fit_shift_px},
                       {"edge_fit_shift_right_px", result.right.edge_fit_shift_px},
                       {"marker_side_px", result.left.min_side_px},
-                      {"viewing_angle_deg", result.left.viewing_angle_rad * kDegPerRad},
+                      {"viewing_angle_deg", result.stereo_viewing_angle_rad * kDegPerRad},
                       {"stereo_depth_mm", s.depth_m * kMmPerM},
                       {"stereo_min_disparity_px", s.min_disparity_px},
                       {"stereo_epipolar_rms_px", s.epipolar_rms_px},
@@ -92,10 +92,9 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                        {"stereo_reprojection_left_rms_px", j.left_rms_px},
                        {"stereo_reprojection_right_rms_px", j.right_rms_px},
                        {"stereo_epipolar_rms_px", j.epipolar_rms_px},
+                       {"viewing_angle_deg", result.joint_viewing_angle_rad * kDegPerRad},
                        {"fit_iterations", j.iterations},
-                       {"fit_start", std::string(j.start == 0   ? "left eye's pose"
-                                                 : j.start == 1 ? "triangulated pose"
-                                                                : "none")},
+                       {"fit_start", result.joint_start},
                        {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
                        {"predicted_centre_mm", result.joint_predicted.centre_m * kMmPerM},
                        {"predicted_rotation_deg", result.joint_predicted.rotation_rad * kDegPerRad},
@@ -103,10 +102,8 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
   if (j.usable) {
     joint.X_CM = j.X_CM;
   } else {
-    // The eye that did not find the marker, or the fit's own reason.
-    const std::string why = !result.left.usable    ? "left eye: " + result.left.reason
-                            : !result.right.usable ? "right eye: " + result.right.reason
-                                                   : j.reason;
+    // The eye without usable corners, or the fit's own reason.
+    const std::string why = result.eyes_reason.empty() ? j.reason : result.eyes_reason;
     joint.reason = where + ", " + capture.right_file + "): " + why;
   }
   return out;

@@ -169,6 +169,31 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
   return detection;
 }
 
+double ViewingAngleRad(const Eigen::Isometry3d& X_CM) {
+  const Eigen::Vector3d towards_camera = -X_CM.translation().normalized();
+  const Eigen::Vector3d z_M = X_CM.linear().col(2);
+  return std::acos(std::clamp(z_M.dot(towards_camera), -1.0, 1.0));
+}
+
+std::string WhyTooOblique(double viewing_angle_rad, const MarkerDetectionOptions& options) {
+  if (viewing_angle_rad <= options.max_viewing_angle_rad) return {};
+  std::ostringstream why;
+  why.precision(3);
+  why << "marker seen too obliquely: " << viewing_angle_rad * kDegPerRad
+      << " degrees between its normal and the viewing ray (limit "
+      << options.max_viewing_angle_rad * kDegPerRad << ")";
+  return why.str();
+}
+
+std::string WhyTooSmall(double min_side_px, const MarkerDetectionOptions& options) {
+  if (min_side_px >= options.min_side_px) return {};
+  std::ostringstream why;
+  why.precision(3);
+  why << "marker too small to trust: its shortest side is " << min_side_px << " px (limit "
+      << options.min_side_px << " px)";
+  return why.str();
+}
+
 void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners_px,
                                    const CameraIntrinsics& camera, const Board& board,
                                    const MarkerDetectionOptions& options,
@@ -179,6 +204,13 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
     const Eigen::Vector2d& corner = corners_px[static_cast<size_t>(k)];
     detection.corners_px[static_cast<size_t>(k)] = corner;
     image_points.emplace_back(corner.x(), corner.y());
+  }
+  detection.has_corners = true;
+  detection.min_side_px = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < 4; ++k) {
+    detection.min_side_px =
+        std::min(detection.min_side_px,
+                 (detection.corners_px[k] - detection.corners_px[(k + 1) % 4]).norm());
   }
 
   // Pose: IPPE for a square (Collins and Bartoli, "Infinitesimal plane-based pose estimation",
@@ -216,25 +248,14 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
     squared += (predicted - detection.corners_px[static_cast<size_t>(k)]).squaredNorm();
   }
   detection.reprojection_rms_px = std::sqrt(squared / 8);
-  detection.min_side_px = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < 4; ++k) {
-    detection.min_side_px =
-        std::min(detection.min_side_px,
-                 (detection.corners_px[k] - detection.corners_px[(k + 1) % 4]).norm());
-  }
-  const Eigen::Vector3d towards_camera = -detection.X_CM.translation().normalized();
-  const Eigen::Vector3d z_M = detection.X_CM.linear().col(2);
-  detection.viewing_angle_rad = std::acos(std::clamp(z_M.dot(towards_camera), -1.0, 1.0));
+  detection.viewing_angle_rad = ViewingAngleRad(detection.X_CM);
 
   std::ostringstream why;
   why.precision(3);
-  if (detection.viewing_angle_rad > options.max_viewing_angle_rad) {
-    why << "marker seen too obliquely: " << detection.viewing_angle_rad * kDegPerRad
-        << " degrees between its normal and the viewing ray (limit "
-        << options.max_viewing_angle_rad * kDegPerRad << ")";
-  } else if (detection.min_side_px < options.min_side_px) {
-    why << "marker too small to trust: its shortest side is " << detection.min_side_px
-        << " px (limit " << options.min_side_px << " px)";
+  if (std::string oblique = WhyTooOblique(detection.viewing_angle_rad, options); !oblique.empty()) {
+    why << oblique;
+  } else if (std::string small = WhyTooSmall(detection.min_side_px, options); !small.empty()) {
+    why << small;
   } else if (detection.reprojection_rms_px > options.max_reprojection_rms_px) {
     why << "marker corners do not fit a flat square: reprojection RMS "
         << detection.reprojection_rms_px << " px (limit " << options.max_reprojection_rms_px

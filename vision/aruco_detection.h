@@ -63,7 +63,10 @@ struct MarkerDetectionOptions {
 /// reported (with usable = false).
 struct MarkerDetection {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  bool found = false;         ///< The board's marker (dictionary and id) was detected exactly once.
+  bool found = false;  ///< The board's marker (dictionary and id) was detected exactly once.
+  /// corners_px holds the refined corners: found and, for kEdgeFit, its outline fit converged.
+  /// The one-image pose's checks (viewing angle, reprojection) may still have failed.
+  bool has_corners = false;
   bool usable = false;        ///< Found and within every limit of MarkerDetectionOptions.
   std::string reason;         ///< Why it is not usable; empty when it is.
   std::vector<int> ids_seen;  ///< All ids of the board's dictionary in the image, ascending.
@@ -100,6 +103,17 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
                                    const CameraIntrinsics& camera, const Board& board,
                                    const MarkerDetectionOptions& options,
                                    MarkerDetection* detection);
+
+/// The angle between the marker's normal (M's z) and the ray from the marker centre to the camera.
+double ViewingAngleRad(const Eigen::Isometry3d& X_CM);
+
+/// Why a pose seen at `viewing_angle_rad` is refused by `options` ("marker seen too obliquely:
+/// ..."), or empty when it is not.
+std::string WhyTooOblique(double viewing_angle_rad, const MarkerDetectionOptions& options);
+
+/// Why a marker whose shortest side in the image is `min_side_px` is refused by `options`
+/// ("marker too small to trust: ..."), or empty when it is not.
+std::string WhyTooSmall(double min_side_px, const MarkerDetectionOptions& options);
 
 /// OpenCV's predefined dictionary id (cv::aruco::PREDEFINED_DICTIONARY_NAME) for a name such as
 /// "DICT_4X4_50". Throws std::invalid_argument for an unknown name, listing the known ones.
