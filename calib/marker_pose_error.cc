@@ -10,9 +10,11 @@
 
 namespace rigidcal {
 
-MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
-                                                 const Eigen::Isometry3d& X_CM, const Board& board,
-                                                 double sigma_px, const std::string& who) {
+namespace {
+
+// sigma^2 (J^T J)^-1, checked (see MarkerPoseErrorFromJacobian).
+Eigen::Matrix<double, 6, 6> PoseCovariance(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
+                                           double sigma_px, const std::string& who) {
   if (!(std::isfinite(sigma_px) && sigma_px >= 0))
     throw std::invalid_argument(who + ": sigma_px must be finite and >= 0");
   if (!J.allFinite())
@@ -26,9 +28,16 @@ MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eig
     throw std::invalid_argument(who +
                                 ": the corners do not determine the pose (the marker too far "
                                 "for its size)");
-  const Eigen::Matrix<double, 6, 6> covariance = sigma_px * sigma_px * information.eigenvectors() *
-                                                 lambda.cwiseInverse().asDiagonal() *
-                                                 information.eigenvectors().transpose();
+  return sigma_px * sigma_px * information.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
+         information.eigenvectors().transpose();
+}
+
+}  // namespace
+
+MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
+                                                 const Eigen::Isometry3d& X_CM, const Board& board,
+                                                 double sigma_px, const std::string& who) {
+  const Eigen::Matrix<double, 6, 6> covariance = PoseCovariance(J, sigma_px, who);
   MarkerPosePrediction prediction;
   prediction.centre_m = std::sqrt(covariance.block<3, 3>(3, 3).trace());
   prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(0, 0).trace());
@@ -47,10 +56,12 @@ MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eig
   return prediction;
 }
 
-MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
-                                                 const CameraIntrinsics& camera, const Board& board,
-                                                 double sigma_px) {
-  const std::string who = "PredictMonocularMarkerError";
+namespace {
+
+// The 8 x 6 Jacobian of the four corners' projections in the pose's parameters (the header's).
+Eigen::Matrix<double, 8, 6> MonocularPoseJacobian(const Eigen::Isometry3d& X_CM,
+                                                  const CameraIntrinsics& camera,
+                                                  const Board& board, const std::string& who) {
   const std::string why_camera = camera.WhyInvalid();
   if (!why_camera.empty()) throw std::invalid_argument(who + ": camera: " + why_camera);
   const std::string why_board = board.WhyInvalid();
@@ -84,7 +95,35 @@ MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
     step(j) = h;
     J.col(j) = (project(step) - project(-step)) / (2 * h);
   }
-  return MarkerPoseErrorFromJacobian(J, X_CM, board, sigma_px, who);
+  return J;
+}
+
+}  // namespace
+
+MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
+                                                 const CameraIntrinsics& camera, const Board& board,
+                                                 double sigma_px) {
+  const std::string who = "PredictMonocularMarkerError";
+  return MarkerPoseErrorFromJacobian(MonocularPoseJacobian(X_CM, camera, board, who), X_CM, board,
+                                     sigma_px, who);
+}
+
+double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrinsics& camera,
+                               const Board& board, double sigma_px) {
+  const std::string who = "PredictMirrorTiltChance";
+  if (!(std::isfinite(sigma_px) && sigma_px > 0))
+    throw std::invalid_argument(who + ": sigma_px must be finite and > 0");
+  const Eigen::Matrix<double, 6, 6> covariance =
+      PoseCovariance(MonocularPoseJacobian(X_CM, camera, board, who), sigma_px, who);
+  const Eigen::Vector3d v = -X_CM.translation().normalized();  // marker centre to camera
+  const Eigen::Vector3d n = X_CM.linear().col(2);
+  const Eigen::Vector3d axis = n.cross(v);  // a turn about it brings n towards v
+  const double angle = std::atan2(axis.norm(), n.dot(v));
+  if (!(axis.norm() > 1e-12)) return 0.5;  // face-on: either tilt
+  const Eigen::Vector3d u = axis.normalized();
+  const double sigma_rad = std::sqrt(u.dot(covariance.block<3, 3>(0, 0) * u));
+  // Phi(-x) = erfc(x / sqrt(2)) / 2.
+  return 0.5 * std::erfc(angle / sigma_rad / std::sqrt(2.0));
 }
 
 }  // namespace rigidcal

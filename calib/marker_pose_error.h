@@ -44,6 +44,17 @@ MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
                                                  const CameraIntrinsics& camera, const Board& board,
                                                  double sigma_px);
 
+/// The chance that independent Gaussian errors of sigma_px on the 8 corner coordinates turn the
+/// one-image pose X_CM past face-on, to the mirror side of the planar ambiguity (the tilt the other
+/// way, the two that weak perspective cannot tell apart): Phi(-a / sigma_a), a the angle between
+/// the marker's normal and the ray from its centre to the camera, sigma_a the first-order
+/// sigma of the pose's turn about n x v (the turn that changes a; from sigma^2 (J^T J)^-1). The
+/// shift's effect on the ray is left out: 0.1 mm at 120 mm turns it by 0.05 degrees, a fourteenth
+/// of the endoscope board's tilt sigma (0.7 degrees near face-on at 120 mm for 0.1 px corners). A pose seen exactly face-on has chance 1/2. Throws
+/// std::invalid_argument as PredictMonocularMarkerError, or for a sigma that is not > 0.
+double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrinsics& camera,
+                               const Board& board, double sigma_px);
+
 /// The covariance sigma^2 (J^T J)^-1 of a pose X_CM fitted to image coordinates whose Jacobian in
 /// the pose's parameters (a turn dtheta, R' = exp([dtheta]x) R, then a shift dt, t' = t + dt: the
 /// columns) is J, mapped to the marker centre, the rotation and the board points Step 1 generates

@@ -8,9 +8,9 @@ rigidcal_library(scenarios
     record_dataset.cc recording_header.cc simulate.cc import_bag.cc procedure_events.cc
     stereo_calibrate.cc
   PUBLIC_DEPENDS rigidcal::dataset rigidcal::rig rigidcal::sim nlohmann_json::nlohmann_json rigidcal::bag
-    rigidcal::rig_ros_common
+    rigidcal::rig_ros_common opencv_core  # stereo_calibrate.h takes cv::Mat images
   PRIVATE_DEPENDS rigidcal::calib rigidcal::calib_opencv rigidcal::kinematics rigidcal::vision
-    opencv_core yaml-cpp)
+    yaml-cpp)
 
 if(RIGIDCAL_BUILD_TESTS)
   foreach(name calibrate dvrk_config evaluate export jsonc plausibility synthetic_cell import_bag procedure_events)
@@ -19,6 +19,11 @@ if(RIGIDCAL_BUILD_TESTS)
       DEPENDS rigidcal::scenarios rigidcal::calib_testing
       LABELS unit)
   endforeach()
+  # On pairs drawn by vision's stand-in renderer (no MuJoCo).
+  rigidcal_test(scenarios_stereo_calibrate_test
+    SOURCES test/stereo_calibrate_test.cc
+    DEPENDS rigidcal::scenarios rigidcal::calib_testing rigidcal::vision_testing
+    LABELS unit)
   # It reads the documented defaults file, models/plausibility.yaml.
   target_compile_definitions(scenarios_plausibility_test PRIVATE RIGIDCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # These render (EGL, llvmpipe on CI).

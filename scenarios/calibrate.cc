@@ -318,7 +318,7 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
           vision::ReadColorPng(dataset.folder / capture.right_file, dataset.camera_right->camera);
       StereoCaptureMeasurements stereo =
           MeasureStereoCapture(dataset, capture, frame.color_rgb8, right);
-      poses.X_CM_per_capture[j] = stereo.left.X_CM;
+      poses.X_CM_per_capture[j] = stereo.colour_only_X_CM;
       if (j != 0) continue;
       // Capture 0 is the calibration pose: the dense method measures it too, on the pair's depth,
       // and the left eye's pose alone and the joint fit are camera methods of their own.

@@ -1,8 +1,11 @@
 #include "scenarios/stereo_calibrate.h"
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
+#include "calib/marker_pose_error.h"
 #include "calib/units.h"
 #include "vision/stereo_marker.h"
 
@@ -27,6 +30,10 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
   const std::string where = "capture " + std::to_string(capture.id) + " (" + capture.color_file;
   StereoCaptureMeasurements out;
   const vision::MarkerDetection& l = result.left;
+  const double mirror_chance =
+      l.usable
+          ? PredictMirrorTiltChance(l.X_CM, *dataset.camera, dataset.board, kStereoCornerSigmaPx)
+          : std::numeric_limits<double>::quiet_NaN();
   CameraMeasurement& left = out.left;
   left.method = kCameraMethodStereoLeft;
   left.source =
@@ -36,6 +43,7 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                       {"marker_side_px", l.min_side_px},
                       {"viewing_angle_deg", l.viewing_angle_rad * kDegPerRad},
                       {"ambiguity_ratio", l.ambiguity_ratio},
+                      {"mirror_tilt_chance", mirror_chance},
                       {"corner_refinement", std::string("edge_fit")},
                       {"edge_fit_residual_rms", l.edge_fit_residual_rms},
                       {"edge_fit_shift_px", l.edge_fit_shift_px},
@@ -43,10 +51,20 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                       {"predicted_centre_mm", result.left_predicted.centre_m * kMmPerM},
                       {"predicted_rotation_deg", result.left_predicted.rotation_rad * kDegPerRad},
                       {"predicted_dots_mm", result.left_predicted.dots_m * kMmPerM}};
-  if (l.usable) {
-    left.X_CM = l.X_CM;
-  } else {
+  if (l.usable) out.colour_only_X_CM = l.X_CM;
+  if (!l.usable) {
     left.reason = where + "): " + l.reason;
+  } else if (mirror_chance > kMaxMirrorTiltChance) {
+    std::ostringstream why;
+    why.precision(3);
+    why << where << "): the left eye alone cannot tell the marker's tilt from its mirror's: "
+        << "seen " << l.viewing_angle_rad * kDegPerRad << " degrees from face-on, "
+        << kStereoCornerSigmaPx << " px corners would give the mirror tilt with a "
+        << mirror_chance * 100 << " % chance (at most " << kMaxMirrorTiltChance * 100
+        << " %): tilt the board or the endoscope, or use " << kCameraMethodStereoJoint;
+    left.reason = why.str();
+  } else {
+    left.X_CM = l.X_CM;
   }
 
   CameraMeasurement& pair = out.pair;

@@ -9,6 +9,7 @@
 // (calib/stereo_pose.h) as kCameraMethodStereoJoint.
 
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "calib/stereo_marker.h"
 #include "dataset/dataset.h"
@@ -22,6 +23,14 @@ namespace rigidcal::scenarios {
 /// disagreement between the rectified eyes over sqrt(2)).
 inline constexpr double kStereoCornerSigmaPx = 0.1;
 
+/// The left eye's method (kCameraMethodStereoLeft) refuses a pose whose tilt one image cannot
+/// tell from its mirror's: when corners of kStereoCornerSigmaPx would turn it past face-on with
+/// more than this chance (PredictMirrorTiltChance, calib/marker_pose_error.h). A wrong tilt turns
+/// the board by twice its angle from face-on (6 degrees at 3, 3.7 mm at the endoscope board's
+/// 35 mm dots). For the endoscope board at 120 mm (tilt sigma 0.7 degrees near face-on at 0.1 px) 1 %
+/// refuses views within 1.6 degrees of face-on.
+inline constexpr double kMaxMirrorTiltChance = 0.01;
+
 /// The rectified pair of a stereo dataset (its camera and camera_right). Throws
 /// std::invalid_argument for a dataset that is not a stereo one.
 RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
@@ -29,10 +38,12 @@ RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
 /// Capture `capture`'s marker measured from its two eyes' images `left_rgb8` and `right_rgb8`
 /// (read by vision::ReadColorPng with each eye's intrinsics), each measurement with its
 /// diagnostics and predicted errors (for kStereoCornerSigmaPx): by the pair (kCameraMethodStereo)
-/// by the left eye alone (kCameraMethodStereoLeft; its pose is also the colour-only pose of
-/// the AX = XB baselines) and by the joint fit (kCameraMethodStereoJoint).
+/// by the left eye alone (kCameraMethodStereoLeft) and by the joint fit (kCameraMethodStereoJoint).
+/// `colour_only_X_CM` is the left eye's one-image pose under the checks the RGB-D camera's
+/// colour-only pose has (not the mirror-tilt one), which the AX = XB baselines use on both cameras.
 struct StereoCaptureMeasurements {
   CameraMeasurement pair, left, joint;
+  std::optional<Eigen::Isometry3d> colour_only_X_CM;
 };
 StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                                                const dataset::Capture& capture,

@@ -18,6 +18,7 @@
 #include "dataset/dataset.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/simulate.h"
+#include "scenarios/stereo_calibrate.h"
 #include "sim/config.h"
 
 namespace rigidcal {
@@ -154,7 +155,7 @@ const std::string kJoint = scenarios::kCameraMethodStereoJoint;
 TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
   sim::SimulationConfig config = EndoscopeCell();
   config.noise = sim::NoiseConfig::Zero();
-  int mirrored = 0;  // views where the left eye alone took IPPE's mirror tilt
+  int refused = 0;  // views where the left eye alone refused the pose as a coin flip of tilts
   for (double insertion_m : {0.1, 0.103, 0.107}) {
     config.procedure.ecm_calibration_jp[2] = insertion_m;
     const StereoRun run = SimulateAndCalibrate(config, 7);
@@ -169,28 +170,36 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
     // The left eye alone (stereo_left) and the joint fit to both eyes' corners (stereo_joint) on
     // the same images. The joint fit, started from the left eye's pose and the triangulated one:
     // 0.016, 0.034, 0.081 mm at the dots and under 0.001 degrees; bounded with about 15 % margin.
-    const PoseMethodErrors left = PoseMethodErrorsOf(run, kLeft);
     const PoseMethodErrors joint = PoseMethodErrorsOf(run, kJoint);
     EXPECT_LT(joint.dots_m, 0.095e-3) << "insertion " << insertion_m;
     EXPECT_LT(joint.camera.rotation_rad, 0.01 * kRadPerDeg) << "insertion " << insertion_m;
     EXPECT_NEAR(joint.hand_eye.translation_m, joint.camera.translation_m, 1e-5);
-    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
-    if (left.dots_m > 1e-3) {
-      // Nearly face-on (0.8-3.9 degrees here, ambiguity ratios 1.000-1.003) one image cannot tell
-      // IPPE's two tilts apart: at 0.103 m the left eye took the mirror one, 2.1 mm at the dots
-      // and 4.9 degrees. Its diagnostics must say so; the joint fit, whose second eye and
-      // disparity tell the tilts apart, must not take it.
-      ++mirrored;
-      EXPECT_LT(left.ambiguity_ratio, 1.05) << "insertion " << insertion_m;
-      EXPECT_LT(joint.dots_m, left.dots_m / 10) << "insertion " << insertion_m;
-    } else {
-      // Otherwise: 0.084 and 0.127 mm at the dots, 0.195 and 0.181 degrees (the camera frame's
-      // orientation; at the dots its lever arm is 35 mm); bounded with about 15 % margin.
-      EXPECT_LT(left.dots_m, 0.15e-3) << "insertion " << insertion_m;
-      EXPECT_LT(left.camera.rotation_rad, 0.23 * kRadPerDeg) << "insertion " << insertion_m;
+    // The left eye alone: nearly face-on one image hardly tells the tilt from its mirror's. These
+    // three views are 0.84-1.07 degrees from face-on, where 0.1 px corners would turn the pose
+    // past face-on with a 5-11 % chance (calib/marker_pose_error.h): stereo_left must refuse
+    // them, saying so (before it did, at 0.103 m it took the mirror tilt, 2.1 mm at the dots and
+    // 4.9 degrees, from a bad IPPE start). The joint fit, whose second eye and disparity tell the
+    // tilts apart, measures them all (above). Any pose stereo_left does give must be right.
+    const dataset::Estimate* left_camera = dataset::Find(run.outcome.file.camera->by_method, kLeft);
+    ASSERT_NE(left_camera, nullptr);
+    if (!left_camera->usable) {
+      ++refused;
+      EXPECT_NE(left_camera->reason.find("cannot tell the marker's tilt from its mirror's"),
+                std::string::npos)
+          << left_camera->reason;
+      EXPECT_GT(Diagnostic(*left_camera, "mirror_tilt_chance"), scenarios::kMaxMirrorTiltChance);
+      continue;
     }
+    const PoseMethodErrors left = PoseMethodErrorsOf(run, kLeft);
+    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
+    // 0.084 and 0.127 mm at the dots, 0.195 and 0.181 degrees (the camera frame's orientation;
+    // at the dots its lever arm is 35 mm) where it took the right tilt; bounded with about 15 %
+    // margin.
+    EXPECT_LT(left.dots_m, 0.15e-3) << "insertion " << insertion_m;
+    EXPECT_LT(left.camera.rotation_rad, 0.23 * kRadPerDeg) << "insertion " << insertion_m;
   }
-  EXPECT_LE(mirrored, 1);
+  std::printf("stereo_left refused %d of 3 views\n", refused);
+  EXPECT_EQ(refused, 3);
 }
 
 // With the default noise (models/cell_endoscope.yaml: the arms' and the colour noise of

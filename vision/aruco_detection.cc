@@ -169,6 +169,16 @@ MarkerDetection DetectMarker(const cv::Mat& color_rgb8, const CameraIntrinsics& 
   return detection;
 }
 
+Eigen::Isometry3d MirrorTilt(const Eigen::Isometry3d& X_CM) {
+  const Eigen::Vector3d v = -X_CM.translation().normalized();  // marker centre to camera
+  const Eigen::Vector3d n = X_CM.linear().col(2);
+  const Eigen::Vector3d n_mirror = 2 * n.dot(v) * v - n;
+  Eigen::Isometry3d X_CM_mirror = X_CM;
+  X_CM_mirror.linear() =
+      Eigen::Quaterniond::FromTwoVectors(n, n_mirror).toRotationMatrix() * X_CM.linear();
+  return X_CM_mirror;
+}
+
 double ViewingAngleRad(const Eigen::Isometry3d& X_CM) {
   const Eigen::Vector3d towards_camera = -X_CM.translation().normalized();
   const Eigen::Vector3d z_M = X_CM.linear().col(2);
@@ -214,9 +224,13 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
   }
 
   // Pose: IPPE for a square (Collins and Bartoli, "Infinitesimal plane-based pose estimation",
-  // IJCV 2014) gives both solutions of the planar ambiguity; the better is refined by
+  // IJCV 2014) gives both solutions of the planar ambiguity; each is refined by
   // Levenberg-Marquardt on the reprojection error (the maximum-likelihood pose for Gaussian corner
-  // noise).
+  // noise) and the better refined one is the pose. IPPE's own order is not trusted: on nearly
+  // face-on views OpenCV 4.6's IPPE_SQUARE can return two poses 90 px off the corners, from which
+  // LM reaches either tilt. The mirror tilt of the better (its normal reflected about the
+  // viewing ray, refined) is a candidate too: where the two tilts are distinct minima it is the
+  // other one, and otherwise LM brings it back.
   const Eigen::Matrix<double, 3, 4> p_MCorner = MarkerCornersInMarker(board.marker_size_m);
   std::vector<cv::Point3d> object_points;
   for (int k = 0; k < 4; ++k) {
@@ -233,21 +247,41 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
     detection.usable = false;
     return;
   }
-  cv::Mat rvec = rvecs[0].clone(), tvec = tvecs[0].clone();
   if (solutions > 1) {
     const double best = reprojection_errors.at<double>(0),
                  other = reprojection_errors.at<double>(1);
     detection.ambiguity_ratio = best > 0 ? other / best : std::numeric_limits<double>::infinity();
   }
-  cv::solvePnPRefineLM(object_points, image_points, K, distortion, rvec, tvec);
-  detection.X_CM = TransformFromRvecTvec(cv::Vec3d(rvec), cv::Vec3d(tvec));
-
-  double squared = 0;
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d predicted = ProjectToPixel(camera, detection.X_CM * p_MCorner.col(k));
-    squared += (predicted - detection.corners_px[static_cast<size_t>(k)]).squaredNorm();
+  const auto rms_of = [&](const Eigen::Isometry3d& X_CM) {
+    double squared = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d predicted = ProjectToPixel(camera, X_CM * p_MCorner.col(k));
+      squared += (predicted - corners_px[static_cast<size_t>(k)]).squaredNorm();
+    }
+    return std::sqrt(squared / 8);
+  };
+  const auto refined = [&](const Eigen::Isometry3d& X_CM_start) {
+    cv::Vec3d rvec, tvec;
+    RvecTvecFromTransform(X_CM_start, rvec, tvec);
+    cv::Mat r(rvec), t(tvec);
+    cv::solvePnPRefineLM(object_points, image_points, K, distortion, r, t);
+    return TransformFromRvecTvec(cv::Vec3d(r), cv::Vec3d(t));
+  };
+  double best_rms = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < solutions; ++s) {
+    const Eigen::Isometry3d X_CM = refined(TransformFromRvecTvec(
+        cv::Vec3d(rvecs[static_cast<size_t>(s)]), cv::Vec3d(tvecs[static_cast<size_t>(s)])));
+    if (const double rms = rms_of(X_CM); rms < best_rms) {
+      best_rms = rms;
+      detection.X_CM = X_CM;
+    }
   }
-  detection.reprojection_rms_px = std::sqrt(squared / 8);
+  const Eigen::Isometry3d X_CM_mirror = refined(MirrorTilt(detection.X_CM));
+  if (const double rms = rms_of(X_CM_mirror); rms < best_rms) {
+    best_rms = rms;
+    detection.X_CM = X_CM_mirror;
+  }
+  detection.reprojection_rms_px = best_rms;
   detection.viewing_angle_rad = ViewingAngleRad(detection.X_CM);
 
   std::ostringstream why;

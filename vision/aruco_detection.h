@@ -76,7 +76,9 @@ struct MarkerDetection {
   Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
   double reprojection_rms_px = kNaN;  ///< RMS over the 8 corner coordinates of the pose above.
   /// The reprojection RMS of IPPE's other solution (the mirror pose tilted the other way) over
-  /// that of the chosen one: near 1 the colour image cannot tell the two tilts apart.
+  /// that of its chosen one, both as IPPE gives them (unrefined): near 1 the colour image cannot
+  /// tell the two tilts apart. calib/marker_pose_error.h's PredictMirrorTiltChance says how
+  /// likely the wrong tilt is for a corner error.
   double ambiguity_ratio = kNaN;
   /// kEdgeFit's: the RMS of the outline fit's residuals (grey levels), and how far it moved the
   /// corners from cornerSubPix's (the largest, px). NaN for the other refinements.
@@ -103,6 +105,11 @@ void EstimateMarkerPoseFromCorners(const std::array<Eigen::Vector2d, 4>& corners
                                    const CameraIntrinsics& camera, const Board& board,
                                    const MarkerDetectionOptions& options,
                                    MarkerDetection* detection);
+
+/// The planar pose ambiguity's other tilt of X_CM: the marker's normal reflected about the ray
+/// from its centre to the camera, the centre kept. A square seen face-on is its own mirror; seen
+/// at angle a from face-on its mirror is turned by 2 a.
+Eigen::Isometry3d MirrorTilt(const Eigen::Isometry3d& X_CM);
 
 /// The angle between the marker's normal (M's z) and the ray from the marker centre to the camera.
 double ViewingAngleRad(const Eigen::Isometry3d& X_CM);

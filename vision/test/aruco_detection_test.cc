@@ -352,5 +352,58 @@ TEST(MarkerPoseErrorTest, PredictionMatchesTheEstimatorsMonteCarlo) {
   EXPECT_TRUE(match);
 }
 
+// The chance that corner noise turns the one-image pose past face-on (PredictMirrorTiltChance)
+// against a seeded Monte Carlo of this estimator: the endoscope's left eye and board at 120 mm on
+// the optical axis, tilted by angles whose predicted chances are about 36, 16 and 2 % (the tilt's
+// sigma is 0.7 degrees), 0.1 px Gaussian noise on every corner coordinate, 4000 trials each. A
+// trial is past face-on when its normal lies on the mirror's side of the viewing ray. The count's
+// binomial sd is at most sqrt(4000 * 0.36 * 0.64) = 30 (0.8 % of the trials; measured, the three
+// are within 0.7 % of their predictions); the first-order model's curvature at these
+// angles is not known in advance: the bound, 1.5 % of the trials plus 20 % of the prediction,
+// fails a prediction off by a factor of 1.5, a wrong axis (the turn about v) or a sigma of the
+// whole rotation instead of the tilt's.
+TEST(MarkerPoseErrorTest, MirrorTiltChanceMatchesTheEstimatorsMonteCarlo) {
+  const CameraIntrinsics camera = rigidcal::testing::XiScope().left;
+  const Board board = rigidcal::testing::EndoscopeBoard();
+  const Eigen::Matrix<double, 3, 4> p_MQ = MarkerCornersInMarker(board.marker_size_m);
+  constexpr double sigma_px = 0.1;
+  std::mt19937 rng(13);
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  for (double degrees : {0.25, 0.7, 1.45}) {
+    Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
+    X_CM.linear() = (Eigen::AngleAxisd(degrees * kRadPerDeg, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    X_CM.translation() = Eigen::Vector3d(0, 0, 0.12);
+    const double predicted = PredictMirrorTiltChance(X_CM, camera, board, sigma_px);
+    const Eigen::Vector3d v = -X_CM.translation().normalized();
+    const Eigen::Vector3d u = X_CM.linear().col(2).cross(v).normalized();
+    std::array<Eigen::Vector2d, 4> exact;
+    for (int k = 0; k < 4; ++k)
+      exact[static_cast<size_t>(k)] = ProjectToPixel(camera, X_CM * p_MQ.col(k));
+    constexpr int kTrials = 4000;
+    int past = 0;
+    for (int t = 0; t < kTrials; ++t) {
+      std::array<Eigen::Vector2d, 4> noisy = exact;
+      for (Eigen::Vector2d& corner : noisy) corner += Eigen::Vector2d(noise(rng), noise(rng));
+      MarkerDetection e;
+      EstimateMarkerPoseFromCorners(noisy, camera, board, MarkerDetectionOptions{}, &e);
+      ASSERT_FALSE(e.reason.find("IPPE found no pose") != std::string::npos);
+      const Eigen::Vector3d v_e = -e.X_CM.translation().normalized();
+      if (e.X_CM.linear().col(2).cross(v_e).dot(u) < 0) ++past;
+    }
+    const double measured = static_cast<double>(past) / kTrials;
+    std::printf("%.2f degrees from face-on: past it in %.4f of the trials, predicted %.4f\n",
+                degrees, measured, predicted);
+    EXPECT_NEAR(measured, predicted, 0.015 + 0.2 * predicted) << degrees << " degrees";
+  }
+  // Face-on either tilt is as likely.
+  Eigen::Isometry3d face_on = Eigen::Isometry3d::Identity();
+  face_on.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  face_on.translation() = Eigen::Vector3d(0, 0, 0.12);
+  EXPECT_EQ(PredictMirrorTiltChance(face_on, camera, board, sigma_px), 0.5);
+  EXPECT_THROW(PredictMirrorTiltChance(face_on, camera, board, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rigidcal::vision

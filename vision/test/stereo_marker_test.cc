@@ -17,24 +17,13 @@ using rigidcal::testing::EndoscopeBoard;
 using rigidcal::testing::EndoscopeMarkerAt120mm;
 using rigidcal::testing::XiScope;
 
-struct Pair {
-  cv::Mat left, right;
-};
+using Pair = testing::StereoPairImages;
 
-// Both eyes of the Xi's rectified scope looking at the endoscope board at X_CM (M = the stand-in's
-// W): the right eye is the left moved by the baseline along its x, with the right's cx.
+// The endoscope board seen by the Xi's rectified scope at X_CM (M = the stand-in's W).
 Pair RenderPair(const Eigen::Isometry3d& X_CM) {
-  const RectifiedStereo stereo = XiScope();
   testing::SyntheticBoardOptions options;
   options.board_size_m = 0.1;
-  options.depth_min_m = 0.01;
-  CameraIntrinsics right = stereo.left;
-  right.cx = stereo.right_cx_px;
-  Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
-  X_RC.translation().x() = -stereo.baseline_m;
-  const Board board = EndoscopeBoard();
-  return {testing::RenderBoard(board, stereo.left, X_CM, options).color_rgb8,
-          testing::RenderBoard(board, right, X_RC * X_CM, options).color_rgb8};
+  return testing::RenderStereoBoard(EndoscopeBoard(), XiScope(), X_CM, options);
 }
 
 constexpr double kCornerSigmaPx = 0.1;
@@ -45,8 +34,8 @@ class StereoMarkerImagesTest : public ::testing::Test {
   static void TearDownTestSuite() { delete pair_; }
 
   static StereoMarkerResult Estimate(const MarkerDetectionOptions& options) {
-    return EstimateMarkerFromStereoImages(pair_->left, pair_->right, XiScope(), EndoscopeBoard(),
-                                          kCornerSigmaPx, options);
+    return EstimateMarkerFromStereoImages(pair_->left_rgb8, pair_->right_rgb8, XiScope(),
+                                          EndoscopeBoard(), kCornerSigmaPx, options);
   }
   static MarkerDetectionOptions EdgeFit() {
     return {.corner_refinement = CornerRefinement::kEdgeFit};
@@ -123,14 +112,38 @@ TEST_F(StereoMarkerImagesTest, AnEyeWhoseMarkerIsTooSmallRefusesBothNamingTheEye
 }
 
 TEST_F(StereoMarkerImagesTest, AnEyeWithoutTheMarkerRefusesBothNamingTheEye) {
-  const cv::Mat blank(pair_->right.size(), pair_->right.type(), cv::Scalar(255, 255, 255));
+  const cv::Mat blank(pair_->right_rgb8.size(), pair_->right_rgb8.type(),
+                      cv::Scalar(255, 255, 255));
   const StereoMarkerResult result = EstimateMarkerFromStereoImages(
-      pair_->left, blank, XiScope(), EndoscopeBoard(), kCornerSigmaPx, EdgeFit());
+      pair_->left_rgb8, blank, XiScope(), EndoscopeBoard(), kCornerSigmaPx, EdgeFit());
   EXPECT_FALSE(result.usable);
   EXPECT_FALSE(result.joint.usable);
   EXPECT_TRUE(result.left.usable) << result.left.reason;
   EXPECT_EQ(result.eyes_reason.rfind("right eye: ", 0), 0u) << result.eyes_reason;
   EXPECT_EQ(result.joint_start, "none");
+}
+
+// Nearly face-on, OpenCV 4.6's IPPE_SQUARE can return two poses tens of pixels off the corners,
+// from which Levenberg-Marquardt reached the mirror tilt (the rendered cell's noise-free view at
+// insertion 0.103 m: 4.9 degrees off). The pose is the better of every refined candidate, the
+// mirror tilt among them, so it must be the true tilt at every small angle from face-on: within
+// 0.02 degrees (measured 0.002-0.008 on these images), where the mirror is off by twice the angle.
+TEST_F(StereoMarkerImagesTest, TheOneImagePoseTakesTheTrueTiltNearFaceOn) {
+  for (double degrees : {0.3, 0.6, 1.0, 2.0, 3.0, 5.0, 8.0}) {
+    Eigen::Isometry3d X_CM = Eigen::Isometry3d::Identity();
+    X_CM.linear() = (Eigen::AngleAxisd(degrees / kDegPerRad, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()) *
+                     Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitZ()))
+                        .toRotationMatrix();
+    X_CM.translation() = Eigen::Vector3d(0, 0, 0.12);
+    const Pair pair = RenderPair(X_CM);
+    const MarkerDetection detection =
+        DetectMarker(pair.left_rgb8, XiScope().left, EndoscopeBoard(), EdgeFit());
+    ASSERT_TRUE(detection.usable) << detection.reason;
+    const double error_rad =
+        Eigen::AngleAxisd(X_CM.linear().transpose() * detection.X_CM.linear()).angle();
+    EXPECT_LT(error_rad * kDegPerRad, 0.02) << degrees << " degrees from face-on";
+  }
 }
 
 }  // namespace

@@ -163,4 +163,15 @@ RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
   return frame;
 }
 
+StereoPairImages RenderStereoBoard(const Board& board, const RectifiedStereo& stereo,
+                                   const Eigen::Isometry3d& X_CW,
+                                   const SyntheticBoardOptions& options) {
+  CameraIntrinsics right = stereo.left;
+  right.cx = stereo.right_cx_px;
+  Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+  X_RC.translation().x() = -stereo.baseline_m;
+  return {RenderBoard(board, stereo.left, X_CW, options).color_rgb8,
+          RenderBoard(board, right, X_RC * X_CW, options).color_rgb8};
+}
+
 }  // namespace rigidcal::vision::testing

@@ -19,6 +19,7 @@
 
 #include "calib/board.h"
 #include "calib/camera_model.h"
+#include "calib/stereo_marker.h"
 #include "vision/depth_points.h"
 #include "vision/images.h"
 
@@ -62,5 +63,15 @@ Eigen::Isometry3d CameraLookingAtBoard(double distance_m, double tilt_rad, doubl
 /// Renders the RGB-D pair the camera `camera` at X_CW sees (see the file comment).
 RgbdImages RenderBoard(const Board& board, const CameraIntrinsics& camera,
                        const Eigen::Isometry3d& X_CW, const SyntheticBoardOptions& options = {});
+
+/// The rectified pair `stereo` sees the board at X_CW (C the left eye): each eye rendered as
+/// RenderBoard does, the right eye the left moved by the baseline along its x, with the right's
+/// cx. Colour images only (CV_8UC3, RGB).
+struct StereoPairImages {
+  cv::Mat left_rgb8, right_rgb8;
+};
+StereoPairImages RenderStereoBoard(const Board& board, const RectifiedStereo& stereo,
+                                   const Eigen::Isometry3d& X_CW,
+                                   const SyntheticBoardOptions& options = {});
 
 }  // namespace rigidcal::vision::testing
