@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "bench/simulated_cell.h"
 #include "calib/frames.h"
@@ -37,9 +38,24 @@ Eigen::VectorXd Joints(std::initializer_list<double> values) {
 
 }  // namespace
 
-std::vector<Eigen::VectorXd> DefaultMovingEcmPoses() {
-  return {Joints({0.10, 0.08, 0.01, -0.25}), Joints({-0.12, 0.05, 0.0, 0.35}),
-          Joints({0.05, -0.10, 0.015, 0.10})};
+std::vector<Eigen::VectorXd> DefaultMovingEcmPoses(const sim::SimulationConfig& config) {
+  const Eigen::VectorXd& calibration_jp = config.procedure.ecm_calibration_jp;
+  if (calibration_jp.size() != 4)
+    throw std::invalid_argument("DefaultMovingEcmPoses: the ECM has 4 joints, not " +
+                                std::to_string(calibration_jp.size()));
+  // The stereo endoscope sees 149 x 119 mm from 120 mm: the D435's turns would take the outer
+  // grasping locations (50 mm from the centre) out of its view, so it turns a third as far and
+  // backs out 10-20 mm instead of going in (measured: with half the turns and the D435's rolls,
+  // rings at locations 1 and 7 were cut by an image's border).
+  std::vector<Eigen::VectorXd> poses =
+      config.camera.stereo() ? std::vector<Eigen::VectorXd>{Joints({0.035, 0.025, -0.015, -0.15}),
+                                                            Joints({-0.04, 0.015, -0.02, 0.2}),
+                                                            Joints({0.015, -0.035, -0.01, 0.10})}
+                             : std::vector<Eigen::VectorXd>{Joints({0.10, 0.08, 0.01, -0.25}),
+                                                            Joints({-0.12, 0.05, 0.0, 0.35}),
+                                                            Joints({0.05, -0.10, 0.015, 0.10})};
+  for (Eigen::VectorXd& q : poses) q += calibration_jp;
+  return poses;
 }
 
 BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint64_t seed,
@@ -50,7 +66,7 @@ BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint6
   options.quick = quick;
   options.grasping.ecm_jp = {config.procedure.ecm_calibration_jp};
   options.grasping.park_jp = config.procedure.park_jp;
-  options.moving_ecm.ecm_jp = DefaultMovingEcmPoses();
+  options.moving_ecm.ecm_jp = DefaultMovingEcmPoses(config);
   options.moving_ecm.park_jp = config.procedure.park_jp;
   options.moving_ecm.reaches_per_location = 3;
   options.grasping.ready_jp = options.moving_ecm.ready_jp = options.dual_arm.ready_jp =

@@ -58,9 +58,16 @@ struct BenchOptions {
 BenchOptions DefaultBenchOptions(const sim::SimulationConfig& config, std::uint64_t seed,
                                  bool quick);
 
-/// The ECM poses of benchmark 4 (yaw rad, pitch rad, insertion m, roll rad): within the joint
-/// limits, away from the calibration poses, the board in view.
-std::vector<Eigen::VectorXd> DefaultMovingEcmPoses();
+/// The ECM poses of benchmark 4 (yaw rad, pitch rad, insertion m, roll rad): the cell's
+/// calibration pose (procedure.ecm_calibration_jp) moved so that they stay within the joint
+/// limits, away from it, and at the camera's working distance with every grasping location in
+/// view. The D435 (calibrated at insertion 0, about 0.35 m from the board): yaw and pitch by
+/// 0.05-0.12 rad, insertion 0-15 mm in, roll up to 0.35 rad. The stereo endoscope (insertion
+/// 0.1 m, 120 mm; a view of 149 x 119 mm that the outer locations, 50 mm from the centre, nearly
+/// fill): yaw and pitch by 0.015-0.04 rad, roll 0.1-0.2 rad, and 10-20 mm out (130-140 mm from
+/// the board; the D435's turns put rings across the image's border). Throws
+/// std::invalid_argument for a calibration pose of other than 4 joints.
+std::vector<Eigen::VectorXd> DefaultMovingEcmPoses(const sim::SimulationConfig& config);
 
 struct BenchResult {
   BenchOptions options;
