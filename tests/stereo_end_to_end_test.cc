@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "calib/metrics.h"
@@ -372,6 +373,49 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
     const std::string line = all.substr(row, all.find('\n', row) - row);
     EXPECT_NE(line.back(), '-') << line;
   }
+  // The dVRK export relative to the camera, in the dVRK's ISI camera axes (x left, y up): each
+  // PSM's base frame in the left eye (C, the calibration's camera frame: the selected X_WC),
+  // turned by X_CI = diag(-1, -1, 1), exactly: X_IB = X_CI^-1 X_WC^-1 X_WB of the calibration.
+  // Against the truth it is off by the calibration's own errors, mostly stereo_aruco's tilt
+  // (seed 3: camera 1.7 degrees and 3.7 mm off, the PSMs' bases 0.5 degrees): 3.6 and 3.0 mm,
+  // 2.0 and 1.2 degrees, printed. The exact check fails the OpenCV axes written for the ISI ones
+  // (a half turn about z) or the ISI turn applied on the wrong side.
+  const std::string exported = (folder / "arms_in_camera.json").string();
+  ASSERT_EQ(std::system((program + " export " + calibration +
+                         " --format dvrk-2.4 --relative-to camera -o " + exported)
+                            .c_str()),
+            0);
+  std::stringstream exported_text;
+  exported_text << std::ifstream(exported).rdbuf();
+  const nlohmann::json arms = nlohmann::json::parse(exported_text.str())["arms"];
+  const dataset::CalibrationFile file = dataset::ReadCalibrationFile(calibration);
+  const dataset::Truth truth = dataset::ReadTruth(fs::path(dataset) / "truth.yaml");
+  const Eigen::Isometry3d X_WC = *file.camera->Selected()->X;
+  Eigen::Isometry3d X_CI = Eigen::Isometry3d::Identity();
+  X_CI.linear() = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  int psms = 0;
+  for (const nlohmann::json& arm : arms) {
+    const std::string name = arm["name"].get<std::string>();
+    if (name.rfind("PSM", 0) != 0) continue;
+    ++psms;
+    EXPECT_EQ(arm["base_frame"]["reference_frame"].get<std::string>(), "camera");
+    Eigen::Matrix4d M;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) M(r, c) = arm["base_frame"]["transform"][r][c].get<double>();
+    Eigen::Isometry3d X_IB_exported;
+    X_IB_exported.matrix() = M;
+    const Eigen::Isometry3d X_WB = *dataset::Find(file.arms, name)->Selected()->X;
+    const TransformError exact =
+        CompareTransforms(X_IB_exported, X_CI.inverse() * X_WC.inverse() * X_WB);
+    EXPECT_LT(exact.translation_m, 1e-9) << name;
+    EXPECT_LT(exact.rotation_rad, 1e-9) << name;
+    const TransformError error = CompareTransforms(
+        X_IB_exported, X_CI.inverse() * truth.X_WC->inverse() * truth.X_WB.at(name));
+    std::printf("%s in the camera (ISI axes): %.3f mm, %.3f degrees off the truth\n", name.c_str(),
+                error.translation_m * 1e3, error.rotation_rad * kDegPerRad);
+  }
+  EXPECT_EQ(psms, 2);
+
   const std::string log = (folder / "refused.txt").string();
   const int status =
       std::system((program + " calibrate " + dataset + " -o " + (folder / "other.yaml").string() +
