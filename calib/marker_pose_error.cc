@@ -118,8 +118,8 @@ double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrin
   const Eigen::Vector3d v = -X_CM.translation().normalized();  // marker centre to camera
   const Eigen::Vector3d n = X_CM.linear().col(2);
   const Eigen::Vector3d axis = n.cross(v);  // a turn about it brings n towards v
+  if (!(axis.norm() > 1e-12)) return 0.5;   // face-on: either tilt
   const double angle = std::atan2(axis.norm(), n.dot(v));
-  if (!(axis.norm() > 1e-12)) return 0.5;  // face-on: either tilt
   const Eigen::Vector3d u = axis.normalized();
   const double sigma_rad = std::sqrt(u.dot(covariance.block<3, 3>(0, 0) * u));
   // Phi(-x) = erfc(x / sqrt(2)) / 2.

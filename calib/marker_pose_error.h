@@ -50,8 +50,9 @@ MarkerPosePrediction PredictMonocularMarkerError(const Eigen::Isometry3d& X_CM,
 /// the marker's normal and the ray from its centre to the camera, sigma_a the first-order
 /// sigma of the pose's turn about n x v (the turn that changes a; from sigma^2 (J^T J)^-1). The
 /// shift's effect on the ray is left out: 0.1 mm at 120 mm turns it by 0.05 degrees, a fourteenth
-/// of the endoscope board's tilt sigma (0.7 degrees near face-on at 120 mm for 0.1 px corners). A pose seen exactly face-on has chance 1/2. Throws
-/// std::invalid_argument as PredictMonocularMarkerError, or for a sigma that is not > 0.
+/// of the endoscope board's tilt sigma (0.7 degrees near face-on at 120 mm for 0.1 px corners).
+/// A pose seen exactly face-on has chance 1/2. Throws std::invalid_argument as
+/// PredictMonocularMarkerError, or for a sigma that is not > 0.
 double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrinsics& camera,
                                const Board& board, double sigma_px);
 

@@ -27,8 +27,8 @@ inline constexpr double kStereoCornerSigmaPx = 0.1;
 /// tell from its mirror's: when corners of kStereoCornerSigmaPx would turn it past face-on with
 /// more than this chance (PredictMirrorTiltChance, calib/marker_pose_error.h). A wrong tilt turns
 /// the board by twice its angle from face-on (6 degrees at 3, 3.7 mm at the endoscope board's
-/// 35 mm dots). For the endoscope board at 120 mm (tilt sigma 0.7 degrees near face-on at 0.1 px) 1 %
-/// refuses views within 1.6 degrees of face-on.
+/// 35 mm dots). For the endoscope board at 120 mm (tilt sigma 0.7 degrees near face-on at
+/// 0.1 px) 1 % refuses views within 1.6 degrees of face-on.
 inline constexpr double kMaxMirrorTiltChance = 0.01;
 
 /// The rectified pair of a stereo dataset (its camera and camera_right). Throws
