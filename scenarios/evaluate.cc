@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 #include <variant>
 
@@ -51,6 +52,21 @@ std::string Millimetres(double value) {
 }
 
 }  // namespace
+
+bool PredictionModelsKnob(const std::string& knob) {
+  static const std::set<std::string> kModelled = {"touch_placement_mm",
+                                                  "kinematic_error_mean_mm",
+                                                  "depth_scale_bias",
+                                                  "depth_drift_mm",
+                                                  "depth_ripple_mm",
+                                                  "depth_ripple_length_px",
+                                                  "color_depth_extrinsic_mm",
+                                                  "color_depth_extrinsic_deg",
+                                                  "intrinsics_focal_px",
+                                                  "intrinsics_principal_px",
+                                                  "intrinsics_k1"};
+  return kModelled.count(knob) > 0;
+}
 
 double PredictedBoardPointsRms(const Board& board, const std::string& method, double fle_m) {
   const Eigen::Matrix3Xd p_W = BoardPoints(board);

@@ -95,6 +95,16 @@ std::vector<std::string> FlagDisagreements(const dataset::CalibrationFile& calib
                                            const std::vector<ErrorRow>& rows,
                                            const PlausibilityBounds& bounds = {});
 
+/// Whether the predictions above model the effect of the cell's noise knob `knob` (sim/config.h's
+/// NoiseConfig names): the touches' placement and the arms' kinematic error (the arm
+/// registrations), the depth scale bias and the camera unit's systematic errors (the paper's
+/// camera registration, calib/error_theory.h). Every other knob's effect is left out of them (the
+/// backlash, the servo's repeatability, the touch bias, the board's print scale, the white depth
+/// and colour noise, the depth image's validity masks, the stereo knobs: the stereo methods'
+/// predictions assume 0.1 px corners whatever the cell), so a sweep over it shows the theory at
+/// the other knobs' prediction.
+bool PredictionModelsKnob(const std::string& knob);
+
 /// The touch error model a dataset's provenance states, if it does.
 std::optional<StatedNoiseModel> StatedNoiseModelOf(const dataset::Provenance& provenance);
 

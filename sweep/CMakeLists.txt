@@ -6,5 +6,5 @@ rigidcal_library(sweep
   PRIVATE_DEPENDS rigidcal::scenarios rigidcal::rig rigidcal::calib)
 
 if(RIGIDCAL_BUILD_TESTS)
-  rigidcal_test(sweep_unit_test SOURCES test/sweep_unit_test.cc DEPENDS rigidcal::sweep rigidcal::calib_testing LABELS unit)
+  rigidcal_test(sweep_unit_test SOURCES test/sweep_unit_test.cc DEPENDS rigidcal::sweep rigidcal::scenarios rigidcal::calib_testing LABELS unit)
 endif()

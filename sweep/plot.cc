@@ -11,6 +11,7 @@
 #include "report/chart.h"
 #include "report/statistics.h"
 #include "scenarios/calibrate.h"
+#include "scenarios/evaluate.h"
 #include "sweep/rows.h"
 #include "sweep/run.h"
 
@@ -181,6 +182,10 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
 
   for (const Source& source : sources) {
     md << "\n## " << source.knob << "\n\n";
+    md << (scenarios::PredictionModelsKnob(source.knob)
+               ? "The theory models this source.\n\n"
+               : "The theory leaves this source out: its lines are the prediction from the other "
+                 "sources at their configured levels.\n\n");
     int failed = 0, trials = 0;
     for (const auto& [index, level] : source.levels) failed += level.failed, trials += level.trials;
     if (failed > 0) {

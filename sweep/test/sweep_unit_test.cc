@@ -15,6 +15,8 @@
 #include "dataset/csv.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
+#include "scenarios/evaluate.h"
+#include "sim/config.h"
 #include "sweep/merge.h"
 #include "sweep/plot.h"
 #include "sweep/rows.h"
@@ -526,9 +528,27 @@ TEST(PlotTest, WritesAFigurePerSourceAndAReport) {
   const std::string report = Read(plots.report);
   EXPECT_NE(report.find("## depth_scale_bias"), std::string::npos);
   EXPECT_NE(report.find("| theory (rigidcal) | 5 | 5 | 5 |"), std::string::npos) << report;
+  // Each source says whether the theory models it: both of these it does.
+  EXPECT_NE(report.find("## touch_placement_mm\n\nThe theory models this source."),
+            std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("The theory leaves this source out"), std::string::npos) << report;
   // tsai is unusable in the odd trials: 2 of the 4 trials at each level give it a value; the
   // stand-in gives it no X_KC error at all, so its cells are empty.
   EXPECT_NE(report.find("| tsai | - | - | - |"), std::string::npos) << report;
+}
+
+// The knobs the theory models are the cell's knobs by their names: a misspelt one would be reported
+// as left out (11: the touch placement, the kinematic error and calib/error_theory.h's 9 levels).
+TEST(PlotTest, TheTheorysKnobsAreNoiseKnobs) {
+  int modelled = 0;
+  for (const sim::NoiseKnob& knob : sim::NoiseKnobs())
+    modelled += scenarios::PredictionModelsKnob(knob.name);
+  EXPECT_EQ(modelled, 11);
+  EXPECT_TRUE(scenarios::PredictionModelsKnob("depth_scale_bias"));
+  EXPECT_FALSE(scenarios::PredictionModelsKnob("hysteresis_touch_mm"));
+  EXPECT_FALSE(scenarios::PredictionModelsKnob("touch_bias_mm"));
+  EXPECT_FALSE(scenarios::PredictionModelsKnob("stereo_epipolar_px"));
 }
 
 }  // namespace
