@@ -22,6 +22,7 @@
 #include "calib/version.h"
 #include "dataset/dataset.h"
 #include "dataset/files.h"
+#include "dataset/stereo_camera.h"
 #include "kinematics/dvrk_kinematics.h"
 #include "rig/charuco_poses.h"
 #include "rig/ros/record_config.h"
@@ -87,6 +88,16 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
     provenance.emplace_back("topic." + topic, type);
   scenarios::DatasetHeader data =
       scenarios::RecordingHeader(config, record.captures.at(0).frame.camera, std::move(provenance));
+  if (const std::optional<RectifiedStereo> pair = rig.StereoPair()) {
+    // The stereo endoscope's right eye (dataset/stereo_camera.h): the rectified left's camera with
+    // the right's principal point column, and the baseline from the right camera_info's Tx.
+    dataset::StereoRight right;
+    right.camera = pair->left;
+    right.camera.camera_name = "right";
+    right.camera.cx = pair->right_cx_px;
+    right.baseline_m = pair->baseline_m;
+    data.camera_right = right;
+  }
   const rb::RosCharucoConfig& charuco = config.charuco;
   if (charuco.captures > 0) {
     // What the session's poses were planned from (rig/charuco_poses.h), as configured.
@@ -344,11 +355,13 @@ void AddRecordCommand(CLI::App& app) {
 #endif
   CLI::App* command = app.add_subcommand(
       "record",
-      "Record a calibration dataset on a real dVRK (PSM1, PSM2, ECM and a RealSense) over ROS 1: "
-      "says\n"
-      "which arm and dot to touch, averages the arm's pose over a still window, then captures at "
-      "the\n"
-      "calibration pose and the ECM poses for AX = XB. README.md, \"Calibrating a real dVRK\".");
+      "Record a calibration dataset on a real dVRK (PSM1, PSM2, ECM and a RealSense, or the da "
+      "Vinci\n"
+      "stereo endoscope: camera.type stereo) over ROS 1: says which arm and dot to touch, "
+      "averages\n"
+      "the arm's pose over a still window, then captures at the calibration pose and the ECM "
+      "poses\n"
+      "for AX = XB. README.md, \"Calibrating a real dVRK\".");
   command->add_option("--backend", options->backend, "the hardware backend: ros")
       ->required()
       ->check(CLI::IsMember({"ros"}));

@@ -1,5 +1,6 @@
 // `rigidcal sim-node`: the simulated cell as a ROS node (scenarios/ros/sim_node.h), publishing what a
-// dVRK and a RealSense publish and executing move commands in the simulator.
+// dVRK and a RealSense (or the stereo endoscope) publish and executing move commands in the
+// simulator.
 #include <iostream>
 
 #include "cli/commands.h"
@@ -39,7 +40,8 @@ void AddSimNodeCommand(CLI::App& app) {
       "sim-node",
       "Run the simulated cell as a ROS node: /PSM1, /PSM2, /ECM measured_cp, measured_js, "
       "operating_state\n"
-      "(move_jp, move_cp executed), the RealSense topics under /camera, and the simulation-only\n"
+      "(move_jp, move_cp executed), the RealSense topics under /camera (a stereo endoscope cell:\n"
+      "the eyes under /jhu_daVinci, as dvrk_video), and the simulation-only\n"
       "operator hooks /rigidcal_sim/place_tip and place_charuco. Needs a ROS master "
       "(ROS_MASTER_URI).");
   command->add_option("--config", options->config,

@@ -10,7 +10,7 @@ set(RIGIDCAL_LAYER_USES_dataset    "calib;kinematics")  # kinematics: the endosc
 set(RIGIDCAL_LAYER_USES_bag        "calib")  # recorded bags to typed, stamped messages
 set(RIGIDCAL_LAYER_USES_vision     "calib")
 set(RIGIDCAL_LAYER_USES_report     "calib;dataset")
-set(RIGIDCAL_LAYER_USES_rig        "calib;kinematics;dataset")  # dataset: the replay backend
+set(RIGIDCAL_LAYER_USES_rig        "calib;kinematics;dataset;vision")  # dataset: replay; vision: rig/ros stereo rectification
 set(RIGIDCAL_LAYER_USES_sim        "calib;kinematics;dataset;vision;rig")
 set(RIGIDCAL_LAYER_USES_scenarios  "calib;kinematics;dataset;bag;vision;rig;sim")
 set(RIGIDCAL_LAYER_USES_bench      "calib;kinematics;dataset;vision;report;rig;sim;scenarios")

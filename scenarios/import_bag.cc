@@ -231,6 +231,14 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
 rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::RecordConfig& config,
                                         std::vector<std::string>* log,
                                         const std::vector<ProcedureEvent>* events) {
+  if (config.camera.stereo()) {
+    // The stereo endoscope's recording (rig/ros's stereo camera) is recorded live only: the import
+    // reads an RGB-D camera's colour, depth and camera_info.
+    throw ImportRefused(
+        {"camera.type: stereo: rigidcal import reads RGB-D recordings only (colour, "
+         "depth, camera_info); record the stereo endoscope live with rigidcal "
+         "record"});
+  }
   const std::vector<ProcedureStep> steps = ProcedureSteps(config);
   std::map<std::string, double> event_s;  // step label: its stamp
   if (events) {

@@ -19,9 +19,22 @@ DatasetHeader RecordingHeader(const rig::ros_backend::RecordConfig& config,
   header.camera = camera;
   header.provenance = std::move(provenance);
   dataset::Provenance& p = header.provenance;
-  p.emplace_back("topic." + config.camera.color_topic, "sensor_msgs/Image");
-  p.emplace_back("topic." + config.camera.depth_topic, "sensor_msgs/Image");
-  p.emplace_back("topic." + config.camera.camera_info_topic, "sensor_msgs/CameraInfo");
+  const rig::ros_backend::RosCameraConfig& c = config.camera;
+  if (c.stereo()) {
+    p.emplace_back("topic." + c.left_topic, "sensor_msgs/Image");
+    p.emplace_back("topic." + c.right_topic, "sensor_msgs/Image");
+    p.emplace_back("topic." + c.left_camera_info_topic, "sensor_msgs/CameraInfo");
+    p.emplace_back("topic." + c.right_camera_info_topic, "sensor_msgs/CameraInfo");
+    p.emplace_back("config.camera.type", c.type);
+    p.emplace_back("config.camera.rectified",
+                   c.rectified ? "true (the topics' images as they are; camera_info's P)"
+                               : "false (rectified by rigidcal from camera_info's K, D, R, P: "
+                                 "vision/stereo_rectification.h)");
+  } else {
+    p.emplace_back("topic." + c.color_topic, "sensor_msgs/Image");
+    p.emplace_back("topic." + c.depth_topic, "sensor_msgs/Image");
+    p.emplace_back("topic." + c.camera_info_topic, "sensor_msgs/CameraInfo");
+  }
   const rig::ros_backend::RosTiming& t = config.timing;
   p.emplace_back("config.timing.still_window_s", dataset::FormatNumber(t.still_window_s));
   p.emplace_back("config.timing.still_min_samples", std::to_string(t.still_min_samples));

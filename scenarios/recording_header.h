@@ -14,11 +14,12 @@ namespace rigidcal::scenarios {
 
 /// The header of a recording made with `config`: the arms, the board, the adapter in the
 /// configured endoscope's tip frame (rig::ros_backend::AdapterInEcmTip) and that endoscope's name,
-/// the camera's intrinsics, and as provenance `provenance` (the caller's: generator, version,
-/// date, the topics it read) followed by the camera's topics and every knob of the configuration
-/// that shaped the recording (config.timing.*, config.camera.sync_tolerance_s, config.endoscope,
-/// config.adapter.p_K0A_m). `config` must be valid (WhyRecordConfigInvalid) and name its
-/// endoscope.
+/// the camera's intrinsics (a stereo endoscope's: its rectified left eye; the caller adds the
+/// right, camera_right), and as provenance `provenance` (the caller's: generator, version, date,
+/// the topics it read) followed by the camera's topics and every knob of the configuration that
+/// shaped the recording (config.timing.*, config.camera.sync_tolerance_s, a stereo camera's
+/// config.camera.type and .rectified, config.endoscope, config.adapter.p_K0A_m). `config` must be
+/// valid (WhyRecordConfigInvalid) and name its endoscope.
 DatasetHeader RecordingHeader(const rig::ros_backend::RecordConfig& config,
                               const CameraIntrinsics& camera, dataset::Provenance provenance);
 

@@ -82,9 +82,9 @@ target_compile_definitions(plausibility_sweeps_test PRIVATE RIGIDCAL_SOURCE_DIR=
 # simulator as a ROS node, `rigidcal record --backend ros --auto`, then calibrate and evaluate
 # against the node's truth, compared with the in-process simulator; the node stopped part-way; a
 # dry run, which must command nothing; Ctrl-C during a motion, which must hold and write nothing;
-# the ChArUco target out of view, refused before anything moves.
+# the ChArUco target out of view, refused before anything moves; the stereo endoscope's cell.
 if(RIGIDCAL_ROS_ENABLED)
-  foreach(mode calibrates node-stops dry-run interrupt charuco-refuses)
+  foreach(mode calibrates node-stops dry-run interrupt charuco-refuses stereo)
     add_test(NAME ros_record_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_end_to_end.sh ${mode} $<TARGET_FILE:rigidcal>
                      ${CMAKE_CURRENT_BINARY_DIR}/ros_${mode})

@@ -22,7 +22,13 @@
 #               nothing moved (the node executes no move command) and nothing written.
 #   refuses     rig/ros/test/ros_rig_test.cc (its path is the 4th argument) against the node: a
 #               target outside the envelope is refused before anything is published.
-# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|interrupt|charuco-refuses|refuses RIGIDCAL_BINARY WORK_DIR [TEST]
+#   stereo      the stereo endoscope: sim-node on models/cell_endoscope.yaml (the servoed motions'
+#               backlash and repeatability at zero, as tests/ros_sim_cell.yaml for the D435)
+#               publishing the rectified pair on dvrk_video's topics, `rigidcal record` with
+#               tests/ros_record_stereo.yaml; the recorded stereo dataset (both eyes, camera_right.yaml
+#               with the baseline from the right camera_info's Tx) is calibrated with every stereo
+#               camera method and compared with the in-process simulator's on the same seed.
+# Usage: ros_end_to_end.sh calibrates|node-stops|dry-run|interrupt|charuco-refuses|refuses|stereo RIGIDCAL_BINARY WORK_DIR [TEST]
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -40,7 +46,7 @@ source "$tests_dir/ros_graph.sh"
 
 start_node() {
   mkdir -p node_truth
-  setsid "$rigidcal" sim-node --seed 7 --config "$cell" --truth-out node_truth/truth.yaml > "sim-node-$1.log" 2>&1 &
+  setsid "$rigidcal" sim-node --seed 7 --config "${2:-$cell}" --truth-out node_truth/truth.yaml > "sim-node-$1.log" 2>&1 &
   node_pid=$!
   pids+=($node_pid)
 }
@@ -207,6 +213,87 @@ elif [ "$mode" = charuco-refuses ]; then
   grep -q "charuco.p_BkT_m" record.log || { echo "the refusal does not name the key to check"; exit 1; }
   grep -q "after executing 0 move commands" sim-node-6.log || { echo "something moved before the refusal"; exit 1; }
   [ ! -e refused ] || { echo "a refused recording wrote a dataset"; exit 1; }
+elif [ "$mode" = stereo ]; then
+  # The endoscope cell with the servoed motions' path-dependent stops at zero (tests/ros_sim_cell.yaml
+  # says why), written from models/cell_endoscope.yaml so that the two cannot drift apart.
+  python3 - "$tests_dir/../models/cell_endoscope.yaml" stereo_cell.yaml <<'EOF_PY'
+import sys, yaml
+cell = yaml.safe_load(open(sys.argv[1]))
+for knob in ("hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm"):
+    cell["noise"][knob] = 0
+yaml.safe_dump(cell, open(sys.argv[2], "w"), sort_keys=False)
+EOF_PY
+  "$rigidcal" simulate --seed 7 --config stereo_cell.yaml --out inproc > /dev/null
+  "$rigidcal" calibrate inproc -o inproc_calibration.yaml > inproc_calibrate.log
+  "$rigidcal" evaluate inproc_calibration.yaml --truth inproc/truth.yaml --json inproc_evaluation.json > /dev/null
+  start_node 7 stereo_cell.yaml
+  "$rigidcal" record --backend ros --auto --config "$tests_dir/ros_record_stereo.yaml" --out recorded | tee record.log
+  kill -INT "$node_pid"
+  [ -f recorded/camera_right.yaml ] || { echo "no camera_right.yaml in the recorded dataset"; exit 1; }
+  [ -f recorded/images/right_000.png ] && [ ! -e recorded/images/depth_000.png ] \
+    || { echo "the recorded captures are not a stereo pair's: $(ls recorded/images | head)"; exit 1; }
+  python3 -c "import yaml, sys; p = yaml.safe_load(open('recorded/dataset.yaml'))['provenance']; sys.exit(0 if p['config']['camera']['type'] == 'stereo' else 1)" \
+    || { echo "the camera type is not in the provenance"; exit 1; }
+  grep -q "/jhu_daVinci/right/camera_info" recorded/dataset.yaml || { echo "the right camera_info topic is not in the provenance"; exit 1; }
+  "$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
+  # --dataset: the board points of board_mm are the recorded endoscope board's (the node's truth
+  # folder holds no dataset; the default board is the D435 cell's).
+  "$rigidcal" evaluate recorded_calibration.yaml --truth node_truth/truth.yaml --dataset recorded \
+    --json recorded_evaluation.json
+  # The comparison, as for the D435 (calibrates, above): the same true cell and the same
+  # placements, so the arms agree within 0.05 mm (the joint-reading noise averaged over a still
+  # window against one reading). The camera methods see fresh colour noise (2 levels): it moves
+  # the marker's corners by thousandths of a pixel (0.002 px on this cell, README), under 0.01 mm
+  # of triangulated depth at 120 mm, so the corner methods (stereo_aruco, stereo_joint,
+  # stereo_left) and the paper's chains through them agree within 0.05 mm; stereo_sgbm's dense
+  # matches move with the noise itself (0.1 mm seen): 0.5 mm. Half a pixel of disparity lost in the
+  # transport or the rectification is 1.6 mm of depth there; a frame taken before the ECM arrived,
+  # millimetres; swapped eyes are refused. The right eye's camera from its camera_info must be the
+  # simulated one's exactly: the same fx, cx, baseline.
+  python3 - <<'EOF_PY'
+import json, sys, yaml
+def right(folder):
+    r = yaml.safe_load(open(folder + "/camera_right.yaml"))
+    return r["image_width"], r["image_height"], r["projection_matrix"]["data"]
+a, b = right("inproc"), right("recorded")
+print(f"camera_right: in-process {a}, recorded {b}")
+failures = [] if a[:2] == b[:2] and max(abs(x - y) for x, y in zip(a[2], b[2])) < 1e-9 else ["camera_right.yaml differs"]
+inproc = {(e["transform"], e["method"]): e for e in json.load(open("inproc_evaluation.json"))["errors"]}
+recorded = {(e["transform"], e["method"]): e for e in json.load(open("recorded_evaluation.json"))["errors"]}
+checked, stereo_methods = 0, set()
+for key, x in sorted(inproc.items()):
+    transform, method = key
+    y = recorded.get(key)
+    if y is None:
+        failures.append(f"{key}: missing from the ROS recording's evaluation")
+        continue
+    if not x["usable"]:
+        continue
+    if not y["usable"]:
+        failures.append(f"{key}: usable in process, not from ROS: {y.get('reason')}")
+        continue
+    if "X_WB" in transform:
+        tolerance = 0.05
+    elif method.startswith("rigidcal") or method.startswith("stereo_"):
+        tolerance = 0.5 if method == "stereo_sgbm" else 0.05
+        if transform == "camera.X_WC":
+            stereo_methods.add(method)
+    else:
+        continue  # AX = XB: compared in the D435 test
+    a, b = x["board_points_rms_mm"], y["board_points_rms_mm"]
+    checked += 1
+    status = "ok" if abs(a - b) <= tolerance else "DIFFERS"
+    print(f"{transform:14s} {method:24s} in-process {a:7.3f} mm   ROS {b:7.3f} mm   |diff| {abs(a - b):6.3f} <= {tolerance:.3f}  {status}")
+    if status != "ok":
+        failures.append(f"{key}: {a:.3f} mm in process, {b:.3f} mm from ROS")
+print(f"{checked} estimates compared; camera methods {sorted(stereo_methods)}")
+expected = {"stereo_aruco", "stereo_sgbm", "stereo_joint"}
+if not expected <= stereo_methods:
+    failures.append(f"camera methods compared {sorted(stereo_methods)}: expected at least {sorted(expected)}")
+if failures or checked < 8:
+    print("\n".join(failures) or "too few estimates compared")
+    sys.exit(1)
+EOF_PY
 elif [ "$mode" = refuses ]; then
   start_node 4
   "$4"

@@ -27,13 +27,13 @@ endif()
 rigidcal_library(rig_ros
   SOURCES conversions.cc ros_rig.cc ros_node.cc
   PUBLIC_DEPENDS rigidcal::rig_ros_common rigidcal::rig
-  PRIVATE_DEPENDS PkgConfig::ROS1 rigidcal::kinematics)
+  PRIVATE_DEPENDS PkgConfig::ROS1 rigidcal::kinematics rigidcal::vision)
 set_target_properties(rigidcal_rig_ros PROPERTIES CXX_STANDARD 17)
 
 if(RIGIDCAL_BUILD_TESTS)
   rigidcal_test(rig_ros_conversions_test
     SOURCES test/conversions_test.cc
-    DEPENDS rigidcal::rig_ros PkgConfig::ROS1
+    DEPENDS rigidcal::rig_ros rigidcal::vision PkgConfig::ROS1
     LABELS unit)
   set_target_properties(rig_ros_conversions_test PROPERTIES CXX_STANDARD 17)
   # Needs a ROS graph (a roscore and sim-node): not a discovered gtest, but run by

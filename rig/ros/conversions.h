@@ -4,7 +4,8 @@
 //   - geometry_msgs Pose / Transform (position + quaternion x, y, z, w; metres) <-> X_AB;
 //   - sensor_msgs/Image (rgb8 or bgr8 colour, 16UC1 depth in millimetres, any row step, either
 //     endianness) <-> RgbdFrame's top-row-first rgb8 and depth_mm;
-//   - sensor_msgs/CameraInfo (K, D row-major, plumb_bob) <-> CameraIntrinsics;
+//   - sensor_msgs/CameraInfo (K, D row-major, plumb_bob) <-> CameraIntrinsics, and with R and P
+//     (a stereo eye's calibration) <-> vision::EyeCalibration;
 //   - ros::Time <-> seconds; a zero stamp (CRTK's "invalid") is reported as 0.
 // Header-only ROS types appear only here and in rig/ros/*.cc.
 
@@ -20,6 +21,8 @@
 #include <vector>
 
 #include "calib/camera_model.h"
+#include "calib/stereo_marker.h"
+#include "vision/stereo_rectification.h"
 
 namespace rigidcal::rig::ros_backend {
 
@@ -58,5 +61,18 @@ sensor_msgs::Image ImageMsgFromDepthMm(const std::vector<std::uint16_t>& depth_m
 CameraIntrinsics IntrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info);
 /// camera_info with K, D, an identity R and P = [K | 0].
 sensor_msgs::CameraInfo CameraInfoFromIntrinsics(const CameraIntrinsics& camera);
+
+/// A stereo eye's calibration from its camera_info (row-major K, R: 3 x 3, P: 3 x 4; facts.md,
+/// "Stereo endoscopes"): for raw images (`images_rectified` false) K and D are the raw camera, R
+/// and P the rectification; for rectified images (stereo_image_proc's image_rect_color, which
+/// keeps the raw camera_info) only P applies: the raw camera is P's 3 x 3 part without distortion,
+/// R the identity. Throws std::invalid_argument, as IntrinsicsFromCameraInfo, and for an all-zero
+/// P (an eye without a stereo calibration).
+vision::EyeCalibration EyeCalibrationFromCameraInfo(const sensor_msgs::CameraInfo& info,
+                                                    bool images_rectified);
+/// The camera_info of an eye of a rectified pair (the simulated endoscope's, rigidcal sim-node):
+/// K = P's 3 x 3 part = the eye's rectified camera, no distortion, R = I, and for the right eye
+/// P[0][3] = Tx = -fx B. `right`: the right eye (its cx is the pair's right_cx_px).
+sensor_msgs::CameraInfo CameraInfoOfRectifiedEye(const RectifiedStereo& pair, bool right);
 
 }  // namespace rigidcal::rig::ros_backend

@@ -24,11 +24,20 @@ arms:                    # the arms recorded, in touching order; ECM is required
     move_cp_type: PoseStamped
     require_operating_state: true
 
-camera:                  # the RealSense ROS driver (realsense2_camera with align_depth enabled)
+camera:
+  type: rgbd                      # rgbd (a RealSense) or stereo (the da Vinci stereo endoscope); each reads only its own topics
+  # rgbd: the RealSense ROS driver (realsense2_camera with align_depth enabled)
   color_topic: /camera/color/image_raw                   # rgb8 (bgr8 is converted)
   depth_topic: /camera/aligned_depth_to_color/image_raw  # 16UC1, millimetres, aligned to colour
   camera_info_topic: /camera/color/camera_info           # K, D (plumb_bob) of the colour camera
-  sync_tolerance_s: 0.01          # a frame is a colour and a depth image stamped at most this far apart
+  # stereo: the endoscope's eyes as dvrk_video publishes them (rig name jhu_daVinci), each with the
+  # camera_info of the stereo calibration (camera_calibration: K, D, R, P; the right P's Tx = -fx B)
+  left_topic: /jhu_daVinci/left/image_raw                # rgb8 or bgr8
+  right_topic: /jhu_daVinci/right/image_raw
+  left_camera_info_topic: /jhu_daVinci/left/camera_info
+  right_camera_info_topic: /jhu_daVinci/right/camera_info
+  rectified: false                # false: raw images, rectified here with K, D, R, P; true: stereo_image_proc's image_rect_color (only P applies)
+  sync_tolerance_s: 0.01          # a frame is a colour and a depth image (the two eyes) stamped at most this far apart
 
 timing:
   topic_timeout_s: 5              # longest wait for any topic; the error names the topic

@@ -269,11 +269,23 @@ RecordConfig LoadRecordConfig(const std::filesystem::path& file) {
     const YamlContext c = context.Child("camera");
     if (!camera.IsMap()) c.Fail(camera, "expected a map");
     dataset::RejectUnknownKeys(
-        camera, {"color_topic", "depth_topic", "camera_info_topic", "sync_tolerance_s"}, c);
-    ReadStringInto(camera, "color_topic", &config.camera.color_topic, c);
-    ReadStringInto(camera, "depth_topic", &config.camera.depth_topic, c);
-    ReadStringInto(camera, "camera_info_topic", &config.camera.camera_info_topic, c);
-    ReadNumberInto(camera, "sync_tolerance_s", &config.camera.sync_tolerance_s, c);
+        camera,
+        {"type", "color_topic", "depth_topic", "camera_info_topic", "left_topic", "right_topic",
+         "left_camera_info_topic", "right_camera_info_topic", "rectified", "sync_tolerance_s"},
+        c);
+    RosCameraConfig& cam = config.camera;
+    ReadStringInto(camera, "type", &cam.type, c);
+    if (cam.type != "rgbd" && cam.type != "stereo")
+      c.Child("type").Fail(camera["type"], "'" + cam.type + "': expected rgbd or stereo");
+    ReadStringInto(camera, "color_topic", &cam.color_topic, c);
+    ReadStringInto(camera, "depth_topic", &cam.depth_topic, c);
+    ReadStringInto(camera, "camera_info_topic", &cam.camera_info_topic, c);
+    ReadStringInto(camera, "left_topic", &cam.left_topic, c);
+    ReadStringInto(camera, "right_topic", &cam.right_topic, c);
+    ReadStringInto(camera, "left_camera_info_topic", &cam.left_camera_info_topic, c);
+    ReadStringInto(camera, "right_camera_info_topic", &cam.right_camera_info_topic, c);
+    if (const YAML::Node v = camera["rectified"]) cam.rectified = ReadBool(v, c.Child("rectified"));
+    ReadNumberInto(camera, "sync_tolerance_s", &cam.sync_tolerance_s, c);
   }
   if (const YAML::Node timing = root["timing"]) {
     const YamlContext c = context.Child("timing");

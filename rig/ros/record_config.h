@@ -37,10 +37,25 @@ struct RosArmConfig {
 };
 
 struct RosCameraConfig {
+  /// "rgbd": a RealSense (colour, depth aligned to it, camera_info); "stereo": the da Vinci's
+  /// stereo endoscope (two eyes, each with the stereo calibration's camera_info; facts.md, "Stereo
+  /// endoscopes"). Each type reads only its own topics below.
+  std::string type = "rgbd";
+  bool stereo() const { return type == "stereo"; }
   std::string color_topic = "/camera/color/image_raw";                   ///< rgb8 (bgr8 converted)
   std::string depth_topic = "/camera/aligned_depth_to_color/image_raw";  ///< 16UC1, millimetres
   std::string camera_info_topic = "/camera/color/camera_info";
-  double sync_tolerance_s = 0.01;  ///< Colour and depth stamps must agree within this.
+  /// The stereo eyes as dvrk_video publishes them (rig name jhu_daVinci), rgb8 or bgr8.
+  std::string left_topic = "/jhu_daVinci/left/image_raw";
+  std::string right_topic = "/jhu_daVinci/right/image_raw";
+  std::string left_camera_info_topic = "/jhu_daVinci/left/camera_info";
+  std::string right_camera_info_topic = "/jhu_daVinci/right/camera_info";
+  /// false: the eyes' topics are raw images, rectified here with each camera_info's K, D, R, P
+  /// (vision/stereo_rectification.h); true: they are rectified already (stereo_image_proc's
+  /// image_rect_color), and only P applies.
+  bool rectified = false;
+  /// Colour and depth stamps (the eyes' stamps) must agree within this.
+  double sync_tolerance_s = 0.01;
 };
 
 /// Every wait of the backend, and what counts as fresh and as still.

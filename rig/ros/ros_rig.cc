@@ -547,48 +547,92 @@ class RosArm : public Arm {
 
 class RosCamera : public Camera {
  public:
+  // The RGB-D camera's two streams are colour and depth, the stereo endoscope's the left and the
+  // right eye; each has its camera_info (the RGB-D camera one, the colour's).
   RosCamera(const RecordConfig& config, const RosRigOptions& options, ros::NodeHandle& node)
       : camera_(config.camera), timing_(config.timing), options_(options) {
+    const bool stereo = camera_.stereo();
+    first_topic_ = stereo ? camera_.left_topic : camera_.color_topic;
+    second_topic_ = stereo ? camera_.right_topic : camera_.depth_topic;
+    info_topic_ = stereo ? camera_.left_camera_info_topic : camera_.camera_info_topic;
     // Queues as long as the frames kept (Add): a frame dropped under load would be a frame that
     // a bag's import takes and record does not.
-    color_sub_ = node.subscribe(camera_.color_topic, kFramesKept, &RosCamera::OnColor, this);
-    depth_sub_ = node.subscribe(camera_.depth_topic, kFramesKept, &RosCamera::OnDepth, this);
-    info_sub_ = node.subscribe(camera_.camera_info_topic, 2, &RosCamera::OnInfo, this);
+    first_sub_ = node.subscribe(first_topic_, kFramesKept, &RosCamera::OnFirst, this);
+    second_sub_ = node.subscribe(second_topic_, kFramesKept, &RosCamera::OnSecond, this);
+    info_sub_ = node.subscribe(info_topic_, 2, &RosCamera::OnInfo, this);
+    if (stereo) {
+      right_info_sub_ =
+          node.subscribe(camera_.right_camera_info_topic, 2, &RosCamera::OnRightInfo, this);
+    }
   }
 
   CameraIntrinsics intrinsics() const override {
+    if (camera_.stereo()) return Pair().left;
     std::unique_lock lock(mutex_);
-    if (!WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
-                 [&] { return info_ != nullptr; })) {
-      throw TopicTimeout(camera_.camera_info_topic, "timeout: no message on " +
-                                                        camera_.camera_info_topic + " within " +
-                                                        Seconds(timing_.topic_timeout_s));
-    }
+    WaitForInfos(lock);
     return IntrinsicsFromCameraInfo(*info_);
+  }
+
+  /// The stereo endoscope's rectified pair, from both eyes' camera_info (waiting for them).
+  RectifiedStereo Pair() const {
+    std::unique_lock lock(mutex_);
+    WaitForInfos(lock);
+    return RectifierFor(info_, right_info_)->pair();
   }
 
   RgbdFrame capture() override { return Capture(ros::Time::now()); }
   RgbdFrame capture_after(double stamp_s) override { return Capture(ros::Time(stamp_s)); }
 
  private:
-  /// The first colour and depth pair both stamped at or after `request` and within
-  /// sync_tolerance_s of each other: the first, not the newest, so that which frames have arrived
-  /// when this thread wakes does not decide the frame (a bag's import takes the first too).
+  bool HaveInfos() const { return info_ && (!camera_.stereo() || right_info_); }
+  void WaitForInfos(std::unique_lock<std::mutex>& lock) const {
+    if (WaitFor(lock, cv_, timing_.topic_timeout_s, options_.interrupt,
+                [&] { return HaveInfos(); })) {
+      return;
+    }
+    const std::string topic = info_ ? camera_.right_camera_info_topic : info_topic_;
+    throw TopicTimeout(
+        topic, "timeout: no message on " + topic + " within " + Seconds(timing_.topic_timeout_s));
+  }
+
+  // The rectification of the eyes' camera_info, built once per pair of messages (called with the
+  // lock held). Throws std::runtime_error naming the topics for a pair that is not a rectified one.
+  const vision::StereoRectifier* RectifierFor(const sensor_msgs::CameraInfoConstPtr& left,
+                                              const sensor_msgs::CameraInfoConstPtr& right) const {
+    if (!rectifier_ || rectifier_infos_ != std::pair{left, right}) {
+      try {
+        rectifier_ = std::make_unique<vision::StereoRectifier>(
+            EyeCalibrationFromCameraInfo(*left, camera_.rectified),
+            EyeCalibrationFromCameraInfo(*right, camera_.rectified));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(camera_.left_camera_info_topic + " and " +
+                                 camera_.right_camera_info_topic + ": " + e.what());
+      }
+      rectifier_infos_ = {left, right};
+    }
+    return rectifier_.get();
+  }
+
+  /// The first pair of frames (colour and depth, or the two eyes) both stamped at or after
+  /// `request` and within sync_tolerance_s of each other: the first, not the newest, so that which
+  /// frames have arrived when this thread wakes does not decide the frame (a bag's import takes
+  /// the first too).
   RgbdFrame Capture(const ros::Time& request) {
-    sensor_msgs::ImageConstPtr color, depth;
-    sensor_msgs::CameraInfoConstPtr info;
+    sensor_msgs::ImageConstPtr first, second;
+    sensor_msgs::CameraInfoConstPtr info, right_info;
+    const char* what = camera_.stereo() ? "left and right frame" : "colour and depth frame";
     {
       std::unique_lock lock(mutex_);
       auto matched = [&] {
-        for (auto c = color_.begin(); c != color_.end(); ++c) {
-          if ((*c)->header.stamp < request) continue;
-          for (auto d = depth_.begin(); d != depth_.end(); ++d) {
-            if ((*d)->header.stamp < request) continue;
-            if (std::abs(((*c)->header.stamp - (*d)->header.stamp).toSec()) <=
+        for (auto a = first_.begin(); a != first_.end(); ++a) {
+          if ((*a)->header.stamp < request) continue;
+          for (auto b = second_.begin(); b != second_.end(); ++b) {
+            if ((*b)->header.stamp < request) continue;
+            if (std::abs(((*a)->header.stamp - (*b)->header.stamp).toSec()) <=
                 camera_.sync_tolerance_s) {
-              color = *c;
-              depth = *d;
-              return info_ != nullptr;
+              first = *a;
+              second = *b;
+              return HaveInfos();
             }
           }
         }
@@ -597,49 +641,95 @@ class RosCamera : public Camera {
       const double timeout_s = timing_.topic_timeout_s;
       if (!WaitFor(lock, cv_, timeout_s, options_.interrupt, matched)) {
         std::ostringstream why;
-        why << "timeout: no colour and depth frame stamped within "
-            << camera_.sync_tolerance_s * 1e3 << " ms of each other and newer than the request on "
-            << camera_.color_topic << " and " << camera_.depth_topic << " within "
-            << Seconds(timeout_s) << " (last colour: " << Age(color_)
-            << ", last depth: " << Age(depth_)
-            << (info_ ? "" : "; nothing on " + camera_.camera_info_topic) << ")";
-        const std::string topic = color_.empty() || Stale(color_)   ? camera_.color_topic
-                                  : depth_.empty() || Stale(depth_) ? camera_.depth_topic
-                                                                    : camera_.camera_info_topic;
+        why << "timeout: no " << what << " stamped within " << camera_.sync_tolerance_s * 1e3
+            << " ms of each other and newer than the request on " << first_topic_ << " and "
+            << second_topic_ << " within " << Seconds(timeout_s) << " (last on " << first_topic_
+            << ": " << Age(first_) << ", last on " << second_topic_ << ": " << Age(second_)
+            << (info_ ? "" : "; nothing on " + info_topic_)
+            << (camera_.stereo() && !right_info_ ? "; nothing on " + camera_.right_camera_info_topic
+                                                 : "")
+            << ")";
+        const std::string topic = first_.empty() || Stale(first_)     ? first_topic_
+                                  : second_.empty() || Stale(second_) ? second_topic_
+                                  : !info_                            ? info_topic_
+                                           : camera_.right_camera_info_topic;
         throw TopicTimeout(topic, why.str());
       }
       info = info_;
+      right_info = right_info_;
     }
-    if (color->header.stamp.isZero() ||
-        (ros::Time::now() - color->header.stamp).toSec() > timing_.camera_max_age_s) {
-      throw TopicTimeout(camera_.color_topic, camera_.color_topic + ": the frame is stale");
+    if (first->header.stamp.isZero() ||
+        (ros::Time::now() - first->header.stamp).toSec() > timing_.camera_max_age_s) {
+      throw TopicTimeout(first_topic_, first_topic_ + ": the frame is stale");
     }
+    return camera_.stereo() ? StereoFrame(*first, *second, info, right_info)
+                            : RgbdFrameOf(*first, *second, *info);
+  }
+
+  RgbdFrame RgbdFrameOf(const sensor_msgs::Image& color, const sensor_msgs::Image& depth,
+                        const sensor_msgs::CameraInfo& info) const {
     RgbdFrame frame;
-    frame.camera = IntrinsicsFromCameraInfo(*info);
-    if (static_cast<int>(color->width) != frame.camera.width ||
-        static_cast<int>(color->height) != frame.camera.height || color->width != depth->width ||
-        color->height != depth->height) {
+    frame.camera = IntrinsicsFromCameraInfo(info);
+    if (static_cast<int>(color.width) != frame.camera.width ||
+        static_cast<int>(color.height) != frame.camera.height || color.width != depth.width ||
+        color.height != depth.height) {
       throw std::runtime_error(
-          "camera: colour " + std::to_string(color->width) + " x " + std::to_string(color->height) +
-          ", depth " + std::to_string(depth->width) + " x " + std::to_string(depth->height) +
+          "camera: colour " + std::to_string(color.width) + " x " + std::to_string(color.height) +
+          ", depth " + std::to_string(depth.width) + " x " + std::to_string(depth.height) +
           " and " + camera_.camera_info_topic + " " + std::to_string(frame.camera.width) + " x " +
           std::to_string(frame.camera.height) + " differ: the depth must be aligned to colour (" +
           camera_.depth_topic + ")");
     }
+    frame.rgb = Rgb8Of(color, camera_.color_topic);
     try {
-      frame.rgb = Rgb8FromImageMsg(*color);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(camera_.color_topic + ": " + e.what());
-    }
-    try {
-      frame.depth_mm = DepthMmFromImageMsg(*depth);
+      frame.depth_mm = DepthMmFromImageMsg(depth);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error(camera_.depth_topic + ": " + e.what());
     }
-    frame.timestamp_s = color->header.stamp.toSec();
+    frame.timestamp_s = color.header.stamp.toSec();
     return frame;
   }
 
+  // The two eyes rectified (vision/stereo_rectification.h): the left is the camera frame C, the
+  // frame's camera its rectified intrinsics, and there is no depth.
+  RgbdFrame StereoFrame(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
+                        const sensor_msgs::CameraInfoConstPtr& left_info,
+                        const sensor_msgs::CameraInfoConstPtr& right_info) const {
+    const vision::StereoRectifier* rectifier;
+    {
+      std::lock_guard lock(mutex_);
+      rectifier = RectifierFor(left_info, right_info);
+    }
+    RgbdFrame frame;
+    frame.camera = rectifier->pair().left;
+    const auto rectified = [&](const sensor_msgs::Image& image, const std::string& topic,
+                               bool is_right) {
+      if (static_cast<int>(image.width) != frame.camera.width ||
+          static_cast<int>(image.height) != frame.camera.height) {
+        throw std::runtime_error(topic + ": the image is " + std::to_string(image.width) + " x " +
+                                 std::to_string(image.height) + ", its camera_info says " +
+                                 std::to_string(frame.camera.width) + " x " +
+                                 std::to_string(frame.camera.height));
+      }
+      std::vector<std::uint8_t> rgb = Rgb8Of(image, topic);
+      const cv::Mat raw(frame.camera.height, frame.camera.width, CV_8UC3, rgb.data());
+      const cv::Mat out = is_right ? rectifier->RectifyRight(raw) : rectifier->RectifyLeft(raw);
+      return std::vector<std::uint8_t>(out.datastart, out.dataend);
+    };
+    frame.rgb = rectified(left, camera_.left_topic, false);
+    frame.right_rgb = rectified(right, camera_.right_topic, true);
+    frame.timestamp_s = left.header.stamp.toSec();
+    return frame;
+  }
+
+  static std::vector<std::uint8_t> Rgb8Of(const sensor_msgs::Image& image,
+                                          const std::string& topic) {
+    try {
+      return Rgb8FromImageMsg(image);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(topic + ": " + e.what());
+    }
+  }
   static std::string Age(const std::deque<sensor_msgs::ImageConstPtr>& images) {
     if (images.empty()) return "none received";
     if (images.back()->header.stamp.isZero()) return "stamped 0 (refused)";
@@ -655,11 +745,16 @@ class RosCamera : public Camera {
     while (images.size() > kFramesKept) images.pop_front();
     cv_.notify_all();
   }
-  void OnColor(const sensor_msgs::ImageConstPtr& msg) { Add(color_, msg); }
-  void OnDepth(const sensor_msgs::ImageConstPtr& msg) { Add(depth_, msg); }
+  void OnFirst(const sensor_msgs::ImageConstPtr& msg) { Add(first_, msg); }
+  void OnSecond(const sensor_msgs::ImageConstPtr& msg) { Add(second_, msg); }
   void OnInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
     std::lock_guard lock(mutex_);
     info_ = msg;
+    cv_.notify_all();
+  }
+  void OnRightInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
+    std::lock_guard lock(mutex_);
+    right_info_ = msg;
     cv_.notify_all();
   }
 
@@ -668,11 +763,15 @@ class RosCamera : public Camera {
   RosCameraConfig camera_;
   RosTiming timing_;
   const RosRigOptions& options_;
-  ros::Subscriber color_sub_, depth_sub_, info_sub_;
+  std::string first_topic_, second_topic_, info_topic_;
+  ros::Subscriber first_sub_, second_sub_, info_sub_, right_info_sub_;
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;
-  std::deque<sensor_msgs::ImageConstPtr> color_, depth_;
-  sensor_msgs::CameraInfoConstPtr info_;
+  std::deque<sensor_msgs::ImageConstPtr> first_, second_;
+  sensor_msgs::CameraInfoConstPtr info_, right_info_;
+  mutable std::unique_ptr<vision::StereoRectifier> rectifier_;
+  mutable std::pair<sensor_msgs::CameraInfoConstPtr, sensor_msgs::CameraInfoConstPtr>
+      rectifier_infos_;
 };
 
 // --- the rig ------------------------------------------------------------------------------------
@@ -684,6 +783,7 @@ struct RosRig::Impl {
   std::vector<std::string> names;
   std::map<std::string, std::unique_ptr<RosArm>, std::less<>> arms;
   std::unique_ptr<RosCamera> camera;
+  bool stereo = false;
 };
 
 RosRig::RosRig(const RecordConfig& config, RosRigOptions options) {
@@ -699,6 +799,7 @@ RosRig::RosRig(const RecordConfig& config, RosRigOptions options) {
   impl_->options = std::move(options);
   impl_->spinner.start();
   impl_->camera = std::make_unique<RosCamera>(config, impl_->options, impl_->node);
+  impl_->stereo = config.camera.stereo();
   for (const RosArmConfig& arm : config.arms) {
     impl_->names.push_back(arm.name);
     impl_->arms[arm.name] = std::make_unique<RosArm>(arm, config, impl_->options, impl_->node);
@@ -721,6 +822,11 @@ Camera& RosRig::camera() { return *impl_->camera; }
 
 void RosRig::HoldAll() {
   for (auto& [name, arm] : impl_->arms) arm->Hold();
+}
+
+std::optional<RectifiedStereo> RosRig::StereoPair() const {
+  if (!impl_->stereo) return std::nullopt;
+  return impl_->camera->Pair();
 }
 
 std::vector<std::pair<std::string, std::string>> RosRig::TopicsInUse() const {

@@ -27,9 +27,11 @@
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "calib/stereo_marker.h"
 #include "rig/rig.h"
 #include "rig/ros/record_config.h"
 
@@ -94,7 +96,12 @@ class RosRig : public Rig {
   /// dry-run). Safe to call more than once.
   void HoldAll();
 
-  /// What the backend resolved, for provenance: each topic with its message type.
+  /// A stereo endoscope's rectified pair (its camera_info's, waited for; the frames' `camera` is
+  /// its left eye); nullopt for an RGB-D camera. Throws TopicTimeout naming the camera_info topic
+  /// that did not come, std::runtime_error for camera_info that is not a rectified pair's.
+  std::optional<RectifiedStereo> StereoPair() const;
+
+  /// What the backend resolved, for provenance: each arm topic with its message type.
   std::vector<std::pair<std::string, std::string>> TopicsInUse() const;
 
  private:

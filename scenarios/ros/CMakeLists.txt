@@ -6,5 +6,5 @@ endif()
 rigidcal_library(scenarios_ros_sim_node
   SOURCES sim_node.cc
   PUBLIC_DEPENDS rigidcal::sim
-  PRIVATE_DEPENDS rigidcal::rig_ros PkgConfig::ROS1)
+  PRIVATE_DEPENDS rigidcal::rig_ros rigidcal::vision PkgConfig::ROS1)
 set_target_properties(rigidcal_scenarios_ros_sim_node PROPERTIES CXX_STANDARD 17)

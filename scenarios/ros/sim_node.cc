@@ -148,11 +148,29 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
         }
         charuco_done.publish(reply);
       });
-  ros::Publisher color = node.advertise<sensor_msgs::Image>("/camera/color/image_raw", 2);
-  ros::Publisher depth =
-      node.advertise<sensor_msgs::Image>("/camera/aligned_depth_to_color/image_raw", 2);
-  ros::Publisher info = node.advertise<sensor_msgs::CameraInfo>("/camera/color/camera_info", 2);
-  const sensor_msgs::CameraInfo camera_info = CameraInfoFromIntrinsics(simulator.intrinsics());
+  // The RGB-D camera's colour, depth and camera_info; the stereo endoscope's two eyes and their
+  // camera_info, as dvrk_video publishes them (the pair rendered rectified: K = P, no distortion,
+  // R = I, the right's Tx = -fx B).
+  const bool stereo = simulator.config().camera.stereo();
+  const std::string& eyes = options.stereo_prefix;
+  ros::Publisher first = node.advertise<sensor_msgs::Image>(
+      stereo ? eyes + "/left/image_raw" : "/camera/color/image_raw", 2);
+  ros::Publisher second = node.advertise<sensor_msgs::Image>(
+      stereo ? eyes + "/right/image_raw" : "/camera/aligned_depth_to_color/image_raw", 2);
+  ros::Publisher info = node.advertise<sensor_msgs::CameraInfo>(
+      stereo ? eyes + "/left/camera_info" : "/camera/color/camera_info", 2);
+  ros::Publisher right_info;
+  sensor_msgs::CameraInfo camera_info = CameraInfoFromIntrinsics(simulator.intrinsics());
+  sensor_msgs::CameraInfo right_camera_info;
+  if (stereo) {
+    RectifiedStereo pair;
+    pair.left = simulator.intrinsics();
+    pair.right_cx_px = pair.left.cx;  // the same pinhole (sim/stereo_camera.h)
+    pair.baseline_m = simulator.config().camera.baseline_m;
+    camera_info = CameraInfoOfRectifiedEye(pair, false);
+    right_camera_info = CameraInfoOfRectifiedEye(pair, true);
+    right_info = node.advertise<sensor_msgs::CameraInfo>(eyes + "/right/camera_info", 2);
+  }
 
   log << "sim-node: publishing the simulated cell (seed " << simulator.seed() << ") on "
       << ros::master::getURI() << std::endl;
@@ -207,17 +225,25 @@ void RunSimNode(sim::Simulator& simulator, const SimNodeOptions& options,
       // Stamped when the scene was read: the arms cannot move during the render (one thread).
       const ros::Time stamp = ros::Time::now();
       const rig::RgbdFrame frame = simulator.camera().capture();
-      sensor_msgs::Image color_msg =
-          ImageMsgFromRgb8(frame.rgb, frame.camera.width, frame.camera.height);
-      sensor_msgs::Image depth_msg =
-          ImageMsgFromDepthMm(frame.depth_mm, frame.camera.width, frame.camera.height);
+      const int width = frame.camera.width, height = frame.camera.height;
+      sensor_msgs::Image first_msg = ImageMsgFromRgb8(frame.rgb, width, height);
+      sensor_msgs::Image second_msg = stereo ? ImageMsgFromRgb8(frame.right_rgb, width, height)
+                                             : ImageMsgFromDepthMm(frame.depth_mm, width, height);
       sensor_msgs::CameraInfo info_msg = camera_info;
-      color_msg.header.stamp = depth_msg.header.stamp = info_msg.header.stamp = stamp;
-      color_msg.header.frame_id = depth_msg.header.frame_id = info_msg.header.frame_id =
-          "camera_color_optical_frame";
+      first_msg.header.stamp = second_msg.header.stamp = info_msg.header.stamp = stamp;
+      first_msg.header.frame_id = info_msg.header.frame_id =
+          stereo ? "camera_left_optical_frame" : "camera_color_optical_frame";
+      second_msg.header.frame_id =
+          stereo ? "camera_right_optical_frame" : "camera_color_optical_frame";
       info.publish(info_msg);
-      depth.publish(depth_msg);
-      color.publish(color_msg);
+      if (stereo) {
+        sensor_msgs::CameraInfo right_msg = right_camera_info;
+        right_msg.header.stamp = stamp;
+        right_msg.header.frame_id = second_msg.header.frame_id;
+        right_info.publish(right_msg);
+      }
+      second.publish(second_msg);
+      first.publish(first_msg);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

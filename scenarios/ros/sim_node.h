@@ -15,6 +15,12 @@
 //                            and logged, as the dVRK does)
 //   /camera/color/image_raw, /camera/aligned_depth_to_color/image_raw, /camera/color/camera_info
 //                            rgb8, 16UC1 mm, camera_info; rendered at the camera rate, one stamp
+//                            (a cell with the RGB-D camera)
+//   /jhu_daVinci/left/image_raw, right/image_raw, left/camera_info, right/camera_info
+//                            a cell with the stereo endoscope (camera.model stereo_endoscope), as
+//                            dvrk_video publishes it (prefix SimNodeOptions::stereo_prefix): the
+//                            rendered rectified pair, rgb8, its camera_info K = P, no distortion,
+//                            R = I, the right's P[0][3] = Tx = -fx B; one stamp
 //   /rigidcal_sim/place_tip, place_tip_done   SIMULATION ONLY: the simulated operator's hands
 //                            (sim::SimulatedOperator) put a tip on a true target on request.
 //   /rigidcal_sim/place_charuco, place_charuco_done   SIMULATION ONLY: the person's hands laying
@@ -39,6 +45,8 @@ struct SimNodeOptions {
       2;  ///< Rendered frames per second (each render takes ~0.1 s on llvmpipe).
   std::string cp_type = "PoseStamped";  ///< measured_cp as PoseStamped or TransformStamped.
   std::string operator_prefix = "/rigidcal_sim";
+  /// The stereo endoscope's topics' prefix: dvrk_video's rig name.
+  std::string stereo_prefix = "/jhu_daVinci";
   /// Stops the node after this many seconds of running (0: until interrupted); for tests.
   double stop_after_s = 0;
   /// Called once, when a move_jp first brings the ECM to the cell's calibration pose

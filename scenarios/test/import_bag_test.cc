@@ -312,6 +312,14 @@ TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
       << ::testing::PrintToString(reasons);
 }
 
+// A stereo endoscope's recording configuration: the importer reads RGB-D recordings only, and says
+// so rather than looking for colour and depth topics the bag does not have.
+TEST_F(ImportBagTest, RefusesAStereoRecordingSayingSo) {
+  config_.camera.type = "stereo";
+  EXPECT_TRUE(
+      Mentions(Refusal(), "camera.type: stereo: rigidcal import reads RGB-D recordings only"));
+}
+
 TEST_F(ImportBagTest, RefusesATopicWhoseMessagesAreAllStampedZero) {
   Build();
   bag_.recording.poses.erase("/ECM/local/measured_cp");

@@ -116,6 +116,52 @@ TEST(ConversionsTest, CameraInfoProjectsAKnownPointAlike) {
   EXPECT_THROW(IntrinsicsFromCameraInfo(fisheye), std::invalid_argument);
 }
 
+// A stereo eye's camera_info: the rectified pair's (sim-node's) reads back as the pair, with
+// nothing to rectify; an image_rect_color topic's (the raw camera_info, distortion and all) is
+// read by its P alone; an eye without a stereo calibration is refused.
+TEST(ConversionsTest, StereoEyesCameraInfoGivesTheRectifiedPair) {
+  RectifiedStereo pair;
+  pair.left.width = 1280;
+  pair.left.height = 1024;
+  pair.left.fx = pair.left.fy = 1035;
+  pair.left.cx = 640;
+  pair.left.cy = 512;
+  pair.right_cx_px = 652.5;
+  pair.baseline_m = 0.0043;
+  const sensor_msgs::CameraInfo left = CameraInfoOfRectifiedEye(pair, false);
+  const sensor_msgs::CameraInfo right = CameraInfoOfRectifiedEye(pair, true);
+  EXPECT_DOUBLE_EQ(right.P[3], -1035 * 0.0043);  // Tx = -fx B (facts.md)
+  EXPECT_DOUBLE_EQ(left.P[3], 0);
+  const vision::StereoRectifier rectifier(EyeCalibrationFromCameraInfo(left, false),
+                                          EyeCalibrationFromCameraInfo(right, false));
+  EXPECT_TRUE(rectifier.identity());
+  EXPECT_DOUBLE_EQ(rectifier.pair().baseline_m, 0.0043);
+  EXPECT_DOUBLE_EQ(rectifier.pair().right_cx_px, 652.5);
+  EXPECT_DOUBLE_EQ(rectifier.pair().left.fx, 1035);
+
+  sensor_msgs::CameraInfo raw_left = left;
+  raw_left.K[0] = 1050;
+  raw_left.D = {-0.1, 0.05, 0, 0, 0};
+  raw_left.R = {0.9999995, -0.001, 0, 0.001, 0.9999995, 0, 0, 0, 1};
+  const vision::EyeCalibration as_rectified = EyeCalibrationFromCameraInfo(raw_left, true);
+  EXPECT_DOUBLE_EQ(as_rectified.raw.fx, 1035);
+  EXPECT_TRUE(as_rectified.raw.distortion.empty());
+  EXPECT_TRUE(as_rectified.R.isIdentity());
+  const vision::EyeCalibration as_raw = EyeCalibrationFromCameraInfo(raw_left, false);
+  EXPECT_DOUBLE_EQ(as_raw.raw.fx, 1050);
+  EXPECT_DOUBLE_EQ(as_raw.R(0, 1), -0.001);  // row-major
+  EXPECT_EQ(as_raw.raw.distortion.size(), 5u);
+
+  sensor_msgs::CameraInfo uncalibrated = left;
+  uncalibrated.P.fill(0);
+  try {
+    EyeCalibrationFromCameraInfo(uncalibrated, false);
+    ADD_FAILURE() << "an all-zero P was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no stereo calibration"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ConversionsTest, ZeroStampIsInvalid) {
   EXPECT_EQ(SecondsFromStamp(ros::Time()), 0.0);
   EXPECT_DOUBLE_EQ(SecondsFromStamp(ros::Time(12, 500000000)), 12.5);

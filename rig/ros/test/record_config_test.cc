@@ -49,6 +49,12 @@ TEST(RecordConfigTest, TheDocumentedFileIsTheDefaults) {
   EXPECT_EQ(loaded.camera.depth_topic, defaults.camera.depth_topic);
   EXPECT_EQ(loaded.camera.camera_info_topic, defaults.camera.camera_info_topic);
   EXPECT_DOUBLE_EQ(loaded.camera.sync_tolerance_s, defaults.camera.sync_tolerance_s);
+  EXPECT_EQ(loaded.camera.type, defaults.camera.type);
+  EXPECT_EQ(loaded.camera.left_topic, defaults.camera.left_topic);
+  EXPECT_EQ(loaded.camera.right_topic, defaults.camera.right_topic);
+  EXPECT_EQ(loaded.camera.left_camera_info_topic, defaults.camera.left_camera_info_topic);
+  EXPECT_EQ(loaded.camera.right_camera_info_topic, defaults.camera.right_camera_info_topic);
+  EXPECT_EQ(loaded.camera.rectified, defaults.camera.rectified);
   EXPECT_DOUBLE_EQ(loaded.timing.topic_timeout_s, defaults.timing.topic_timeout_s);
   EXPECT_DOUBLE_EQ(loaded.timing.still_window_s, defaults.timing.still_window_s);
   EXPECT_NEAR(loaded.timing.still_position_m, defaults.timing.still_position_m, 1e-12);
@@ -162,6 +168,24 @@ TEST(RecordConfigTest, TheChArUcoSessionIsOffByDefaultAndReadWithItsUnits) {
             std::string::npos);
   EXPECT_NE(ErrorOf("charuco: {squares_x: 2}\n").find("charuco"), std::string::npos);
   EXPECT_NE(ErrorOf("charuco: {captures: 5, p_BkT: [0, 0, 0]}\n").find("p_BkT"), std::string::npos);
+}
+
+TEST(RecordConfigTest, TheStereoEndoscopeIsReadWithItsTopics) {
+  const RecordConfig config =
+      LoadRecordConfig(Write("camera:\n  type: stereo\n  left_topic: /scope/left/image_rect_color\n"
+                             "  right_topic: /scope/right/image_rect_color\n  rectified: true\n"));
+  EXPECT_TRUE(config.camera.stereo());
+  EXPECT_EQ(config.camera.left_topic, "/scope/left/image_rect_color");
+  EXPECT_EQ(config.camera.right_topic, "/scope/right/image_rect_color");
+  EXPECT_EQ(config.camera.left_camera_info_topic, "/jhu_daVinci/left/camera_info");
+  EXPECT_TRUE(config.camera.rectified);
+  EXPECT_FALSE(DefaultRecordConfig().camera.stereo());
+  EXPECT_NE(ErrorOf("camera: {type: endoscope}\n")
+                .find("camera.type: 'endoscope': expected rgbd or "
+                      "stereo"),
+            std::string::npos)
+      << ErrorOf("camera: {type: endoscope}\n");
+  EXPECT_NE(ErrorOf("camera: {rectified: maybe}\n").find("rectified"), std::string::npos);
 }
 
 TEST(RecordConfigTest, BadValuesNameTheKey) {
