@@ -3,8 +3,8 @@
 # cell's images through the vision pipeline.
 generator: rigidcal sweep
 version: 0.1.0
-source_revision: 17c49832fc70
-config_id: "e09361cc341fb6d4"
+source_revision: 4aa7b5a4b22d
+config_id: "918989de4fc91b20"
 shard: {index: 0, count: 1}
 trials_in_shard: 20
 total_trials: 20
@@ -56,6 +56,11 @@ config: |
       base_rotation_jitter_deg: 1
       touch_placement_mm: 0.25
       adapter_tolerance_mm: 0.1
+      hysteresis_touch_mm: 0.3
+      hysteresis_reach_mm: 0.5
+      servo_repeatability_mm: 0.1
+      touch_bias_mm: 0.3
+      board_print_scale: 0.001
       depth_subpixel: 0.08
       depth_focal_px: 640
       depth_baseline_m: 0.05
@@ -65,6 +70,17 @@ config: |
       grazing_margin_deg: 5
       depth_edge_jump_mm: 10
       color_noise_sigma: 2
+      depth_ripple_mm: 0.5
+      depth_ripple_length_px: 200
+      depth_edge_window_px: 10
+      depth_drift_mm: 0.3
+      color_depth_extrinsic_mm: 0.5
+      color_depth_extrinsic_deg: 0.1
+      intrinsics_focal_px: 5
+      intrinsics_principal_px: 3
+      intrinsics_k1: 0.02
+      stereo_epipolar_px: 0
+      lens_blur_px: 0
     procedure:
       ecm_calibration_jp: [0, 0, 0, 0]
       ecm_further_jp: [[0.12, 0, 0, 0.2], [0, 0.12, 0, -0.2], [-0.1, -0.08, 0.02, 0.3], [0.08, -0.12, 0, -0.3]]

@@ -3,7 +3,7 @@
 # cell's images through the vision pipeline.
 generator: rigidcal sweep
 version: 0.1.0
-source_revision: 414e4bfa5d74
+source_revision: 4aa7b5a4b22d
 config_id: "b87e8d36c8fc74fa"
 shard: {index: 0, count: 1}
 trials_in_shard: 100
