@@ -16,6 +16,7 @@
 #include <deque>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -595,13 +596,24 @@ class RosCamera : public Camera {
         topic, "timeout: no message on " + topic + " within " + Seconds(timing_.topic_timeout_s));
   }
 
-  // The rectification of the eyes' camera_info, built once per pair of messages (called with the
-  // lock held). Throws std::runtime_error naming the topics for a pair that is not a rectified one.
-  const vision::StereoRectifier* RectifierFor(const sensor_msgs::CameraInfoConstPtr& left,
-                                              const sensor_msgs::CameraInfoConstPtr& right) const {
-    if (!rectifier_ || rectifier_infos_ != std::pair{left, right}) {
+  // Whether two camera_info messages state the same calibration (a driver republishes it with
+  // every frame: the rectification maps are not rebuilt for each).
+  static bool SameCalibration(const sensor_msgs::CameraInfo& a, const sensor_msgs::CameraInfo& b) {
+    return a.width == b.width && a.height == b.height && a.distortion_model == b.distortion_model &&
+           a.D == b.D && a.K == b.K && a.R == b.R && a.P == b.P;
+  }
+
+  // The rectification of the eyes' camera_info, built again only when the calibration they state
+  // changes (called with the lock held; the rectifier is shared, so a caller may use it after the
+  // lock is released). Throws std::runtime_error naming the topics for a pair that is not a
+  // rectified one.
+  std::shared_ptr<const vision::StereoRectifier> RectifierFor(
+      const sensor_msgs::CameraInfoConstPtr& left,
+      const sensor_msgs::CameraInfoConstPtr& right) const {
+    if (!rectifier_ || !SameCalibration(*rectifier_infos_.first, *left) ||
+        !SameCalibration(*rectifier_infos_.second, *right)) {
       try {
-        rectifier_ = std::make_unique<vision::StereoRectifier>(
+        rectifier_ = std::make_shared<const vision::StereoRectifier>(
             EyeCalibrationFromCameraInfo(*left, camera_.rectified),
             EyeCalibrationFromCameraInfo(*right, camera_.rectified));
       } catch (const std::invalid_argument& e) {
@@ -610,7 +622,7 @@ class RosCamera : public Camera {
       }
       rectifier_infos_ = {left, right};
     }
-    return rectifier_.get();
+    return rectifier_;
   }
 
   /// The first pair of frames (colour and depth, or the two eyes) both stamped at or after
@@ -695,7 +707,7 @@ class RosCamera : public Camera {
   RgbdFrame StereoFrame(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
                         const sensor_msgs::CameraInfoConstPtr& left_info,
                         const sensor_msgs::CameraInfoConstPtr& right_info) const {
-    const vision::StereoRectifier* rectifier;
+    std::shared_ptr<const vision::StereoRectifier> rectifier;
     {
       std::lock_guard lock(mutex_);
       rectifier = RectifierFor(left_info, right_info);
@@ -769,7 +781,7 @@ class RosCamera : public Camera {
   mutable std::condition_variable cv_;
   std::deque<sensor_msgs::ImageConstPtr> first_, second_;
   sensor_msgs::CameraInfoConstPtr info_, right_info_;
-  mutable std::unique_ptr<vision::StereoRectifier> rectifier_;
+  mutable std::shared_ptr<const vision::StereoRectifier> rectifier_;
   mutable std::pair<sensor_msgs::CameraInfoConstPtr, sensor_msgs::CameraInfoConstPtr>
       rectifier_infos_;
 };
