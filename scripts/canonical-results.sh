@@ -8,7 +8,10 @@
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
 #   results/budget/       rigidcal budget --seeds 20 on models/cell.yaml (every error source on
 #                         at its default: which one limits each method, fast
-#                         mode; budget/README.md); `--only-budget` runs only it
+#                         mode; budget/README.md); `--only-budget` runs only it and the next
+#   results/budget-rendered/  the same for the sources only the rendered mode models (the depth
+#                         image's grazing margin, edge jumps and the matching window's edge
+#                         fattening), rendered, 5 seeds
 # Run after scripts/setup.sh. The simulated dataset itself (images) is not committed: the seed and
 # the configuration in each result's meta data regenerate it byte for byte.
 set -euo pipefail
@@ -55,4 +58,9 @@ if [ $budget = yes ]; then
   # Every trial's rows compressed; `gunzip -k` it to read them.
   gzip -9 -n -f results/budget/trials.csv
   sed -i 's/^trials.csv$/trials.csv.gz/' results/budget/.rigidcal-output
+  rm -rf results/budget-rendered
+  "$rigidcal" budget --config models/cell.yaml --sensor rendered --seeds 5 --threads 2 \
+    --sources grazing_margin_deg depth_edge_jump_mm depth_edge_window_px --out results/budget-rendered
+  gzip -9 -n -f results/budget-rendered/trials.csv
+  sed -i 's/^trials.csv$/trials.csv.gz/' results/budget-rendered/.rigidcal-output
 fi
