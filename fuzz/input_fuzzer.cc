@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,10 @@ void Read(const fs::path& file, const std::uint8_t* data, std::size_t size) {
   }
 #elif defined(RIGIDCAL_FUZZ_MCAP)
   namespace bag = rigidcal::bag;
+  // MCAP files only: OpenBags hands a "#ROSBAG V2.0" file to librosbag_storage, ROS's own reader,
+  // which this target does not fuzz (the fuzzer reached it by mutating the magic, and ROS's reader
+  // overflowed a heap buffer in a memcpy on one such bag, in a run that did not reproduce alone).
+  if (size < 8 || std::memcmp(data, "\x89MCAP0\r\n", 8) != 0) return;
   const std::unique_ptr<bag::BagReader> reader = bag::OpenBags({file});
   bag::TopicSelection selection;
   // The topics of the import's default configuration (rig/ros/record.yaml) and of the fixtures.
