@@ -5,6 +5,7 @@
 #   results/bench-seeds/  rigidcal bench --seeds 20 (every figure over 20 cells, with intervals and
 #                         paired differences); its per-trial CSVs (40 MB) are not kept
 #   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
+#                         (and the cell parameters working_distance_m, baseline_m)
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
 #   results/budget/       rigidcal budget --seeds 20 on models/cell.yaml (every error source on
 #                         at its default: which one limits each method, fast

@@ -12,6 +12,7 @@
 #include "report/statistics.h"
 #include "scenarios/calibrate.h"
 #include "scenarios/evaluate.h"
+#include "sweep/cell_parameters.h"
 #include "sweep/rows.h"
 #include "sweep/run.h"
 
@@ -182,10 +183,16 @@ PlotSummary PlotSweep(const std::filesystem::path& table, const std::filesystem:
 
   for (const Source& source : sources) {
     md << "\n## " << source.knob << "\n\n";
-    md << (scenarios::PredictionModelsKnob(source.knob)
-               ? "The theory models this source.\n\n"
-               : "The theory leaves this source out: its lines are the prediction from the other "
-                 "sources at their configured levels.\n\n");
+    if (const CellParameter* parameter = FindCellParameter(source.knob)) {
+      md << "A parameter of the cell, not a noise source (" << parameter->description
+         << "): the noise sources are as the sweep configured them, and the theory's lines are "
+            "their prediction at each level's geometry.\n\n";
+    } else {
+      md << (scenarios::PredictionModelsKnob(source.knob)
+                 ? "The theory models this source.\n\n"
+                 : "The theory leaves this source out: its lines are the prediction from the other "
+                   "sources at their configured levels.\n\n");
+    }
     int failed = 0, trials = 0;
     for (const auto& [index, level] : source.levels) failed += level.failed, trials += level.trials;
     if (failed > 0) {

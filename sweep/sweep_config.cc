@@ -10,6 +10,7 @@
 #include "dataset/dataset.h"
 #include "dataset/yaml_io.h"
 #include "sim/analytic_sensor.h"
+#include "sweep/cell_parameters.h"
 
 namespace rigidcal::sweep {
 namespace {
@@ -125,16 +126,22 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
   const dataset::YamlContext at = context.Child("sources");
   if (!sources.IsMap() || sources.size() == 0) {
     at.Fail(sources,
-            "expected a map from noise knob (sim/config.h, models/cell.yaml) to its levels");
+            "expected a map from noise knob (sim/config.h, models/cell.yaml) or cell parameter "
+            "(sweep/cell_parameters.h) to its levels");
   }
   for (const auto& entry : sources) {
     const std::string knob_name = entry.first.as<std::string>();
     const sim::NoiseKnob* knob = sim::FindNoiseKnob(knob_name);
-    if (!knob) {
+    const CellParameter* parameter = FindCellParameter(knob_name);
+    if (!knob && !parameter) {
       std::string names;
       for (const sim::NoiseKnob& k : sim::NoiseKnobs())
         names += std::string(names.empty() ? "" : ", ") + k.name;
-      at.Fail(entry.first, "unknown noise knob '" + knob_name + "' (one of: " + names + ")");
+      std::string parameters;
+      for (const CellParameter& p : CellParameters())
+        parameters += std::string(parameters.empty() ? "" : ", ") + p.name;
+      at.Fail(entry.first, "unknown noise knob or cell parameter '" + knob_name +
+                               "' (a knob: " + names + "; a parameter: " + parameters + ")");
     }
     const dataset::YamlContext knob_at = at.Child(knob_name);
     // A sweep of a knob that the fast mode's sensor model leaves out would draw flat lines that
@@ -150,7 +157,17 @@ SweepConfig LoadSweepConfig(const std::filesystem::path& file) {
     NoiseSource source{knob_name, dataset::ReadNumbers(entry.second, knob_at)};
     if (source.levels.empty()) knob_at.Fail(entry.second, "no level");
     for (size_t i = 0; i < source.levels.size(); ++i) {
-      CheckLevel(*knob, source.levels[i], entry.second[i], knob_at);
+      if (knob) {
+        CheckLevel(*knob, source.levels[i], entry.second[i], knob_at);
+      } else {
+        // The level must give a cell: a distance the ECM can reach, a baseline of a stereo cell.
+        sim::SimulationConfig cell = config.cell;
+        try {
+          parameter->set(cell, source.levels[i]);
+        } catch (const std::invalid_argument& e) {
+          knob_at.Fail(entry.second[i], e.what());
+        }
+      }
       for (size_t j = 0; j < i; ++j) {
         if (source.levels[j] == source.levels[i])
           knob_at.Fail(entry.second[i], "a level given twice");
@@ -199,8 +216,12 @@ sim::SimulationConfig TrialCell(const SweepConfig& config, const std::string& kn
       if (!k.must_be_positive) cell.noise.*k.member = 0;  // the imager's f and B stay
     }
   }
+  if (const CellParameter* parameter = FindCellParameter(knob)) {
+    parameter->set(cell, level);
+    return cell;
+  }
   const sim::NoiseKnob* found = sim::FindNoiseKnob(knob);
-  if (!found) throw std::invalid_argument("unknown noise knob '" + knob + "'");
+  if (!found) throw std::invalid_argument("unknown noise knob or cell parameter '" + knob + "'");
   cell.noise.*found->member = level;
   return cell;
 }

@@ -16,8 +16,9 @@
 
 namespace rigidcal::sweep {
 
-/// One noise source: a knob of sim::NoiseConfig (by its configuration-file name, unit in the name)
-/// and its levels, in the knob's own unit.
+/// One swept source: a knob of sim::NoiseConfig (by its configuration-file name, unit in the name)
+/// or a parameter of the cell's geometry (sweep/cell_parameters.h: the working distance, the
+/// stereo baseline), and its levels, in its own unit.
 struct NoiseSource {
   std::string knob;
   std::vector<double> levels;
@@ -46,8 +47,9 @@ struct SweepConfig {
 };
 
 /// Reads a sweep file. Throws dataset::InputError ("FILE:LINE: KEY: message") for a malformed file,
-/// an unknown key, an unknown knob or benchmark, a level the knob cannot take, or a cell file that
-/// does not load.
+/// an unknown key, an unknown knob, parameter or benchmark, a level the knob cannot take (a cell
+/// parameter: a level the cell cannot have, e.g. a working distance beyond the ECM's insertion
+/// range), or a cell file that does not load.
 SweepConfig LoadSweepConfig(const std::filesystem::path& file);
 
 /// Everything that decides the rows, as YAML text in a fixed order (the cell configuration
@@ -57,8 +59,8 @@ std::string CanonicalText(const SweepConfig& config);
 /// 16 hex digits of a 64-bit FNV-1a hash of CanonicalText(): equal for equal configurations.
 std::string ConfigId(const SweepConfig& config);
 
-/// The cell of one trial: the sweep's cell with `knob` at `level` (and the other knobs at zero when
-/// others_zero).
+/// The cell of one trial: the sweep's cell with `knob` (a noise knob or a cell parameter) at
+/// `level` (and the other noise knobs at zero when others_zero).
 sim::SimulationConfig TrialCell(const SweepConfig& config, const std::string& knob, double level);
 
 }  // namespace rigidcal::sweep

@@ -17,6 +17,8 @@
 #include "dataset/files.h"
 #include "scenarios/evaluate.h"
 #include "sim/config.h"
+#include "sim/true_cell.h"
+#include "sweep/cell_parameters.h"
 #include "sweep/merge.h"
 #include "sweep/plot.h"
 #include "sweep/rows.h"
@@ -94,7 +96,11 @@ TEST(SweepConfigTest, ReadsTheFileAndRefusesWhatItCannotRun) {
       EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
     }
   };
-  refuses("sources: {touch_mm: [1]}\n", "unknown noise knob 'touch_mm'");
+  refuses("sources: {touch_mm: [1]}\n", "unknown noise knob or cell parameter 'touch_mm'");
+  // Cell parameters: a level the cell cannot have is refused before any trial runs.
+  refuses("sources: {working_distance_m: [0.37, 0]}\n", "levels must be > 0");
+  refuses("sources: {working_distance_m: [0.9]}\n", "out of its range");
+  refuses("sources: {baseline_m: [0.005]}\n", "the D435's depth baseline is the knob");
   refuses("sources: {touch_placement_mm: [-1]}\n", "levels must be >= 0");
   refuses("sources: {depth_focal_px: [0]}\n", "levels must be > 0");
   refuses("sources: {board_print_scale: [0.001, -0.2]}\n", "levels must lie in (-0.1, 0.1)");
@@ -133,6 +139,68 @@ TEST(SweepConfigTest, TrialCellSetsTheKnobAndOptionallyZeroesTheOthers) {
   EXPECT_EQ(cell.noise.touch_placement_mm, 0.7);
   EXPECT_EQ(cell.noise.kinematic_error_mean_mm, 0);
   EXPECT_EQ(cell.noise.depth_focal_px, config.cell.noise.depth_focal_px);  // a parameter, not noise
+}
+
+SweepConfig EndoscopeConfig(const std::string& sources) {
+  const fs::path cell = sim::DefaultConfigPath().parent_path() / "cell_endoscope.yaml";
+  return LoadSweepConfig(
+      WriteFile(TestTempPath("endoscope.yaml"),
+                "sensor: rendered\ncell: " + cell.string() + "\nsources:\n" + sources));
+}
+
+// The working distance is the simulated camera's: the true cell's camera (its kinematic error and
+// base jitter at 0, so that it is the design) at the calibration pose, along its axis to the board.
+double TrueWorkingDistance(sim::SimulationConfig cell) {
+  cell.noise.kinematic_error_mean_mm = cell.noise.base_position_jitter_mm = 0;
+  cell.noise.base_rotation_jitter_deg = 0;
+  const sim::TrueCell truth(cell, 1);
+  const Eigen::Isometry3d X_WC = truth.TrueCameraPoseAt(cell.procedure.ecm_calibration_jp);
+  return -X_WC.translation().z() / X_WC.linear().col(2).z();
+}
+
+TEST(CellParameterTest, TheWorkingDistanceMovesEveryCaptureAlongTheShaft) {
+  const SweepConfig config = EndoscopeConfig("  working_distance_m: [0.06, 0.2]\n");
+  // models/cell_endoscope.yaml's calibration pose looks straight down at the board: the RCM 0.22 m
+  // above it, the insertion 0.10 m, the ECM's tip 0.7 mm beyond its insertion (0.3829 - 0.3822 m,
+  // facts.md's DH table): 119.3 mm.
+  constexpr double kConfigured_m = 0.22 - 0.10 - (0.3829 - 0.3822);
+  EXPECT_NEAR(CalibrationWorkingDistance(config.cell), kConfigured_m, 1e-12);
+  EXPECT_NEAR(TrueWorkingDistance(config.cell), kConfigured_m, 1e-12);
+  for (const double level : {0.06, 0.2}) {
+    const sim::SimulationConfig cell = TrialCell(config, "working_distance_m", level);
+    EXPECT_NEAR(CalibrationWorkingDistance(cell), level, 1e-12);
+    EXPECT_NEAR(TrueWorkingDistance(cell), level, 1e-12);  // the simulator agrees
+    // Every capture moved along the shaft by the same insertion, nothing else.
+    const double step =
+        cell.procedure.ecm_calibration_jp[2] - config.cell.procedure.ecm_calibration_jp[2];
+    EXPECT_NEAR(step, kConfigured_m - level, 1e-12);  // straight down: metre for metre
+    ASSERT_EQ(cell.procedure.ecm_further_jp.size(), config.cell.procedure.ecm_further_jp.size());
+    for (size_t i = 0; i < cell.procedure.ecm_further_jp.size(); ++i) {
+      Eigen::VectorXd expected = config.cell.procedure.ecm_further_jp[i];
+      expected[2] += step;
+      EXPECT_TRUE(cell.procedure.ecm_further_jp[i].isApprox(expected, 1e-12)) << i;
+    }
+    EXPECT_EQ(cell.noise.touch_placement_mm, config.cell.noise.touch_placement_mm);
+    EXPECT_EQ(FindCellParameter("working_distance_m")->value(cell),
+              CalibrationWorkingDistance(cell));
+  }
+  // Farther than the ECM's insertion allows (it would have to pull out past 0): refused, saying
+  // which pose and joint.
+  try {
+    EndoscopeConfig("  working_distance_m: [0.3]\n");
+    ADD_FAILURE() << "accepted";
+  } catch (const dataset::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("out of its range"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CellParameterTest, TheBaselineIsTheStereoCellsAndNothingElseMoves) {
+  const SweepConfig config = EndoscopeConfig("  baseline_m: [0.003, 0.006]\n");
+  const sim::SimulationConfig cell = TrialCell(config, "baseline_m", 0.006);
+  EXPECT_EQ(cell.camera.baseline_m, 0.006);
+  EXPECT_EQ(
+      sim::SimulationConfigYaml(TrialCell(config, "baseline_m", config.cell.camera.baseline_m)),
+      sim::SimulationConfigYaml(config.cell));
 }
 
 TEST(TrialsTest, SeedsDependOnTheTrialNotOnItsPlace) {
