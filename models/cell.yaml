@@ -129,6 +129,9 @@ noise:
                                   # ideal, about 1.3 px reported on an old scope)
   lens_blur_px: 0                 # each eye's image blurred by a Gaussian of this sigma, px (the
                                   # endoscope's optics; no figure published)
+  image_warp_px: 0                # each eye's image displaced by a smooth random field of this RMS
+                                  # per axis, px (a stand-in for what puts real corners 0.05-0.1 px
+                                  # off, facts.md; sim/stereo_camera.h)
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 is the calibration pose; the

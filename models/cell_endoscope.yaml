@@ -95,6 +95,14 @@ noise:
   # noise. No figure is published for the da Vinci scopes: 0, and examples/sweeps/lens_blur_px.yaml
   # sweeps it to 2 px.
   lens_blur_px: 0
+  # What the rendered eyes lack: their marker corners are about 0.002 px off (the rows' disagreement
+  # between the eyes), a real camera's 0.05-0.1 px (facts.md). Each eye's image displaced by a
+  # smooth random field of this RMS per axis, px (32 px correlation, drawn per capture and eye;
+  # sim/stereo_camera.h) stands in for what does it in a real one (the calibration's residual
+  # distortion, the print's edges, the light). A stand-in, not a measured source: 0, and
+  # examples/sweeps/image_warp_px.yaml sweeps it (README, "The stereo endoscope", gives the corner
+  # error each level makes).
+  image_warp_px: 0
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 looks down at the board from

@@ -31,3 +31,4 @@ noise:
   intrinsics_k1: 0
   stereo_epipolar_px: 0
   lens_blur_px: 0
+  image_warp_px: 0

@@ -196,6 +196,10 @@ const std::vector<NoiseKnob>& NoiseKnobs() {
        &N::stereo_epipolar_px},
       {"lens_blur_px", "each eye's image blurred by a Gaussian of this sigma, px",
        &N::lens_blur_px},
+      {"image_warp_px",
+       "each eye's image displaced by a smooth random field of this RMS per axis, px (a stand-in "
+       "for real corners' error)",
+       &N::image_warp_px},
   };
   return knobs;
 }
@@ -421,7 +425,7 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       noise.Fail(noise.Key("board_print_scale"), why);
     }
     // The stereo endoscope's knobs, modelled for it only.
-    for (const char* knob : {"stereo_epipolar_px", "lens_blur_px"}) {
+    for (const char* knob : {"stereo_epipolar_px", "lens_blur_px", "image_warp_px"}) {
       if (!config.camera.stereo() && n.*FindNoiseKnob(knob)->member != 0) {
         noise.Fail(noise.Key(knob), "must be 0 with camera.model " + config.camera.model +
                                         " (modelled for the stereo endoscope only: camera.model " +

@@ -140,6 +140,12 @@ struct NoiseConfig {
   /// The endoscope's optics: each eye's image blurred by a Gaussian of this sigma, px, before its
   /// colour noise (no figure is published: 0, and swept).
   double lens_blur_px = 0;
+  /// What makes a real image's marker corners 0.05-0.1 px off (facts.md) where the rendered ones
+  /// are about 0.002 px off: each eye's image displaced by a smooth random field (sim/
+  /// stereo_camera.h, ImageWarpField: 32 px correlation, drawn per capture and eye) of this RMS
+  /// per axis, px, before its blur and noise. A stand-in for the residual distortion, the print's
+  /// edges and the light that rendering leaves out; 0, and swept.
+  double image_warp_px = 0;
 
   /// Every knob at zero: exact data.
   static NoiseConfig Zero();

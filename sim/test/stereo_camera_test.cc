@@ -160,7 +160,7 @@ TEST(StereoCameraTest, TheStereoCalibrationsErrorLowersTheRightEyesRows) {
   EXPECT_TRUE(TrueRightEyeInLeft(config.camera, config.noise)
                   .isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.0043, 0, 0)), 0));
   // A D435 cell has no right eye to be off, and its blur is not modelled: both are refused there.
-  for (const char* knob : {"stereo_epipolar_px", "lens_blur_px"}) {
+  for (const char* knob : {"stereo_epipolar_px", "lens_blur_px", "image_warp_px"}) {
     const std::filesystem::path d435 =
         WriteFile("d435.yaml", "noise: {" + std::string(knob) + ": 0.5}\n");
     EXPECT_NE(LoadError(d435).find("noise." + std::string(knob) +
@@ -199,6 +199,129 @@ TEST(StereoCameraTest, TheLensBlursAStepEdgeByItsGaussian) {
   }
   EXPECT_LT(frame.rgb[(4 * 64 + 30) * 3], 60);  // blurred, not a step: the test can fail
   EXPECT_GT(frame.rgb[(4 * 64 + 30) * 3], 20);
+}
+
+double Rms(const std::vector<float>& values) {
+  double squares = 0;
+  for (float v : values) squares += static_cast<double>(v) * v;
+  return std::sqrt(squares / static_cast<double>(values.size()));
+}
+
+// The warp's field (noise.image_warp_px): each axis's RMS is the level (float rounding: 1e-6
+// relative), its draws are the key's alone, and it is smooth at a pixel and about independent
+// four grid spacings (128 px) away.
+TEST(StereoCameraTest, TheImageWarpFieldHasItsRmsAndItsCorrelationLength) {
+  const int w = 1280, h = 1024;
+  const WarpField field = ImageWarpField(w, h, 0.1, 42);
+  EXPECT_NEAR(Rms(field.dx), 0.1, 1e-6);
+  EXPECT_NEAR(Rms(field.dy), 0.1, 1e-6);
+  EXPECT_EQ(ImageWarpField(w, h, 0.1, 42).dx, field.dx);
+  EXPECT_NE(ImageWarpField(w, h, 0.1, 43).dx, field.dx);
+  EXPECT_NE(field.dx, field.dy);
+  const auto correlation = [&](const std::vector<float>& f, int lag) {
+    double product = 0, a2 = 0, b2 = 0;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u + lag < w; ++u) {
+        const double a = f[v * w + u], b = f[v * w + u + lag];
+        product += a * b, a2 += a * a, b2 += b * b;
+      }
+    }
+    return product / std::sqrt(a2 * b2);
+  };
+  EXPECT_GT(correlation(field.dx, 1), 0.99);  // smooth: a bicubic of nodes 32 px apart
+  EXPECT_GT(correlation(field.dx, 8), 0.8);
+  // Four spacings apart: the interpolation's reach is two nodes, so the true correlation is 0; the
+  // estimate over about 40 x 32 independent nodes has a standard error near 1 / sqrt(1280) = 0.03.
+  EXPECT_LT(std::abs(correlation(field.dx, 4 * kImageWarpSpacing_px)), 0.15);
+  const WarpField none = ImageWarpField(w, h, 0, 42);
+  EXPECT_EQ(Rms(none.dx) + Rms(none.dy), 0);
+  EXPECT_THROW(ImageWarpField(w, h, -0.1, 42), std::invalid_argument);
+}
+
+// The warp moves the image by the field: a constant field of (0.3, -0.2) px turns a blob of sigma
+// 3 px into the same blob drawn 0.3 px right and 0.2 px up, to a level (the cubic convolution's
+// error on it is under half a level before the 8-bit rounding), while the unmoved blob differs
+// from it by 12 levels: the sign is ApplyWarpField's. At 0 nothing changes, byte for byte.
+TEST(StereoCameraTest, TheImageWarpMovesTheImageByItsField) {
+  const auto blob = [](double u0, double v0) {
+    RenderedFrame frame;
+    frame.width = frame.height = 64;
+    frame.rgb.assign(64 * 64 * 3, 0);
+    for (int v = 0; v < 64; ++v) {
+      for (int u = 0; u < 64; ++u) {
+        const double r2 = std::pow(u - u0, 2) + std::pow(v - v0, 2);
+        for (int c = 0; c < 3; ++c)
+          frame.rgb[(v * 64 + u) * 3 + c] =
+              static_cast<std::uint8_t>(std::lround(200 * std::exp(-r2 / (2 * 3.0 * 3.0))));
+      }
+    }
+    return frame;
+  };
+  const auto largest_difference = [](const RenderedFrame& a, const RenderedFrame& b) {
+    int largest = 0;
+    for (size_t i = 0; i < a.rgb.size(); ++i)
+      largest = std::max(largest, std::abs(a.rgb[i] - b.rgb[i]));
+    return largest;
+  };
+  RenderedFrame frame = blob(31, 30.5);
+  const RenderedFrame expected = blob(31.3, 30.3);
+  RenderedFrame unwarped = frame;
+  ApplyImageWarp(0, 42, unwarped);
+  EXPECT_EQ(unwarped.rgb, frame.rgb);
+  EXPECT_GE(largest_difference(frame, expected), 10);  // the test can fail
+  WarpField field;
+  field.width = field.height = 64;
+  field.dx.assign(64 * 64, 0.3f);
+  field.dy.assign(64 * 64, -0.2f);
+  ApplyWarpField(field, frame);
+  EXPECT_LE(largest_difference(frame, expected), 1);
+  field.dx.pop_back();
+  EXPECT_THROW(ApplyWarpField(field, frame), std::invalid_argument);
+}
+
+// What the warp is for: it puts the rendered marker corners off by about its level, as a real
+// camera's are (facts.md: 0.05-0.1 px), where the renderer's own are about 0.002 px off. Measured
+// as the rows' disagreement between the eyes (each eye's field is its own draw, the stereo
+// calibration exact): the RMS over the corners of 5 captures' 4, over sqrt(2). With the warp at
+// 0.1 px it was 0.068 px at seed 7 (the outline fit averages the field along each 129 px edge,
+// about four correlation lengths, and the corner, two edges' meeting, brings back most of the
+// level: 0.6-0.8 of it from 0.05 to 0.2 px); the bounds are the level within -50 % / +50 %, about
+// 2.5 times the sampling error of 20 corners' RMS (16 %) about 0.7 of it. Without it the rows
+// agree to 0.01 px (the renderer's floor).
+TEST(StereoCameraTest, TheImageWarpPutsTheCornersOffByAboutItsLevel) {
+  SimulationConfig config = LoadSimulationConfig(EndoscopeConfigPath());
+  config.noise = NoiseConfig::Zero();
+  const auto corner_sigma = [&](double warp_px) {
+    config.noise.image_warp_px = warp_px;
+    Simulator simulator(config, 7);
+    const CameraIntrinsics camera = simulator.intrinsics();
+    vision::MarkerDetectionOptions options;
+    options.corner_refinement = vision::CornerRefinement::kEdgeFit;
+    std::vector<Eigen::VectorXd> poses = config.procedure.ecm_further_jp;
+    poses.push_back(config.procedure.ecm_calibration_jp);
+    double squares = 0;
+    int corners = 0;
+    for (const Eigen::VectorXd& q : poses) {
+      simulator.SetTrueJoints("ECM", q);
+      rig::RgbdFrame frame = simulator.camera().capture();
+      const auto detect = [&](std::vector<std::uint8_t>& rgb) {
+        return vision::DetectMarker(cv::Mat(camera.height, camera.width, CV_8UC3, rgb.data()),
+                                    camera, config.cell.board, options);
+      };
+      const vision::MarkerDetection left = detect(frame.rgb), right = detect(frame.right_rgb);
+      EXPECT_TRUE(left.has_corners && right.has_corners) << left.reason << right.reason;
+      if (!left.has_corners || !right.has_corners) continue;
+      for (int k = 0; k < 4; ++k) {
+        squares += std::pow(right.corners_px[k].y() - left.corners_px[k].y(), 2);
+        ++corners;
+      }
+    }
+    return std::sqrt(squares / std::max(corners, 1) / 2);
+  };
+  EXPECT_LT(corner_sigma(0), 0.01);
+  const double warped = corner_sigma(0.1);
+  EXPECT_GT(warped, 0.05);
+  EXPECT_LT(warped, 0.15);
 }
 
 // A capture holds both eyes and no depth; the eyes differ (the board shifted by the disparity).
