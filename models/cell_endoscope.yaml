@@ -99,10 +99,11 @@ noise:
   # between the eyes), a real camera's 0.05-0.1 px (facts.md). Each eye's image displaced by a
   # smooth random field of this RMS per axis, px (32 px correlation, drawn per capture and eye;
   # sim/stereo_camera.h) stands in for what does it in a real one (the calibration's residual
-  # distortion, the print's edges, the light). A stand-in, not a measured source: 0, and
-  # examples/sweeps/image_warp_px.yaml sweeps it (README, "The stereo endoscope", gives the corner
-  # error each level makes).
-  image_warp_px: 0
+  # distortion, the print's edges, the light). At 0.1 px the corners are about 0.07 px off per
+  # coordinate (0.6-0.8 of the level: sim/test/stereo_camera_test.cc), the middle of facts.md's
+  # band. A stand-in, not a measured source: examples/sweeps/image_warp_px.yaml sweeps it from the
+  # renderer's floor (0) to 0.3 px.
+  image_warp_px: 0.1
 
 procedure:
   # ECM joints (yaw rad, pitch rad, insertion m, roll rad): capture 0 looks down at the board from

@@ -23,7 +23,8 @@
 #   refuses     rig/ros/test/ros_rig_test.cc (its path is the 4th argument) against the node: a
 #               target outside the envelope is refused before anything is published.
 #   stereo      the stereo endoscope: sim-node on models/cell_endoscope.yaml (the servoed motions'
-#               backlash and repeatability at zero, as tests/ros_sim_cell.yaml for the D435)
+#               backlash and repeatability at zero, as tests/ros_sim_cell.yaml for the D435, and the
+#               per-frame image warp at zero)
 #               publishing the rectified pair on dvrk_video's topics, `rigidcal record` with
 #               tests/ros_record_stereo.yaml; the recorded stereo dataset (both eyes, camera_right.yaml
 #               with the baseline from the right camera_info's Tx) is calibrated with every stereo
@@ -215,11 +216,16 @@ elif [ "$mode" = charuco-refuses ]; then
   [ ! -e refused ] || { echo "a refused recording wrote a dataset"; exit 1; }
 elif [ "$mode" = stereo ]; then
   # The endoscope cell with the servoed motions' path-dependent stops at zero (tests/ros_sim_cell.yaml
-  # says why), written from models/cell_endoscope.yaml so that the two cannot drift apart.
+  # says why), written from models/cell_endoscope.yaml so that the two cannot drift apart; and its
+  # image warp at zero: a frame's warp is drawn from that frame's key, and the node publishes frames
+  # at its own rate, so the frame record keeps is not the draw the in-process capture makes (the
+  # colour noise is as well, but it moves the corners by 0.002 px; the warp by 0.07 px, which the
+  # comparison's 0.05 mm bounds are not for).
   python3 - "$tests_dir/../models/cell_endoscope.yaml" stereo_cell.yaml <<'EOF_PY'
 import sys, yaml
 cell = yaml.safe_load(open(sys.argv[1]))
-for knob in ("hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm"):
+for knob in ("hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm",
+             "image_warp_px"):
     cell["noise"][knob] = 0
 yaml.safe_dump(cell, open(sys.argv[2], "w"), sort_keys=False)
 EOF_PY

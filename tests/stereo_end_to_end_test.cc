@@ -204,16 +204,18 @@ TEST(StereoEndToEndTest, NoiseFreeCellIsExactToTheRenderersFloor) {
 }
 
 // With the default noise (models/cell_endoscope.yaml: the arms' and the colour noise of
-// cell.yaml) the camera's error at the dots over seeds against the method's predicted error
-// (predicted_dots_mm: 0.1 px per corner coordinate, facts.md's figure for real sub-pixel corners,
-// propagated to first order, calib/stereo_marker.h). That error is the tilt's: were the corners'
-// errors Gaussian at 0.1 px, the mean square over 4 seeds would be about chi^2 with 8 degrees of
-// freedom over 8 times the predicted one, below 1/16 or above 4 with probability under 1e-4 each.
-// On this rendered cell they are not: the outline fit's corners are far better than 0.1 px, and
-// what error remains changes with each seed's view, not with the colour noise (colour noise 0
-// gives the same errors over seeds 1-20: 0.358 mm against the default's 0.360), below the
-// predicted scale. The bounds [0.25, 2] on the RMS ratio fail on a prediction off by a factor of
-// 4 or more, or on an error the corners do not explain (a misplaced eye, a wrong baseline).
+// cell.yaml, the image warp's corners of about 0.07 px, the stereo calibration's 0.1 px row error,
+// the board's 0.1 % print scale) the camera's error at the dots over seeds against the method's
+// predicted error (predicted_dots_mm: 0.1 px per corner coordinate, facts.md's figure for real
+// sub-pixel corners, propagated to first order, calib/stereo_marker.h). That error is the tilt's:
+// were the corners' errors Gaussian at 0.1 px, the mean square over 4 seeds would be about chi^2
+// with 8 degrees of freedom over 8 times the predicted one, below 1/16 or above 4 with probability
+// under 1e-4 each. The corners here are somewhat better than 0.1 px and the row error and print
+// scale add what the prediction leaves out, so the bounds [0.25, 2] on the RMS ratio guard
+// against a prediction off by a factor of 4 or more, or an error the corners do not explain (a
+// misplaced eye, a wrong baseline); RealSizedCornersGiveThePredictedErrors below is the tight
+// test. Measured over seeds 1-4: stereo_aruco 0.555 mm against 1.039 predicted, stereo_left 0.274
+// against 0.298, stereo_joint 0.265 against 0.206.
 TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
   double error = 0, predicted = 0;
   std::map<std::string, double> own_error, own_predicted;  // By method: sums of squares.
@@ -237,13 +239,7 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
   EXPECT_LT(ratio, 2.0);
   // The left eye alone (stereo_left) and the joint fit (stereo_joint) on the same runs, each
   // against its own prediction (the pose's first-order covariance for the same 0.1 px,
-  // calib/marker_pose_error.h, calib/stereo_pose.h), with the same bounds. Measured: stereo_left
-  // 0.186 mm RMS against 0.306 predicted, stereo_joint 0.132 mm against 0.213, stereo_aruco on the
-  // same images 0.605 mm against 1.039. The outline fit's corners are better than the predictions'
-  // 0.1 px (facts.md's figure for cornerSubPix on real images): the corners' row disagreement
-  // between the eyes says about 0.002 px of noise, and colour noise 0 or 8 levels leaves these
-  // errors as they are. So the bounds guard against a gross error (a wrong eye, baseline or
-  // Jacobian), not the predictions' noise model.
+  // calib/marker_pose_error.h, calib/stereo_pose.h), with the same bounds.
   for (const std::string& method : {kLeft, kJoint}) {
     const double own_ratio = std::sqrt(own_error[method] / own_predicted[method]);
     std::printf("%s: RMS error at the dots over %d seeds: %.3f mm, predicted %.3f mm\n",
@@ -251,6 +247,57 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
                 std::sqrt(own_predicted[method] / kSeeds) * 1e3);
     EXPECT_GT(own_ratio, 0.25) << method;
     EXPECT_LT(own_ratio, 2.0) << method;
+  }
+}
+
+// With corners of a real camera's size (noise.image_warp_px 0.14: 0.09 px per corner coordinate,
+// facts.md's 0.05-0.1 px) each corner method's error at the dots against its prediction at the
+// corner noise the images show (the rows' disagreement between the eyes over sqrt(2), RMS over the
+// seeds: the predictions are for 0.1 px and scale with it). The stereo calibration's row error and
+// the board's print scale are 0 here: neither is in the corners' predictions (the print scale moves
+// a one-marker pose's depth by its share: 0.12 mm at 120 mm, the floor of stereo_left and
+// stereo_joint in the default cell). Measured over seeds 1-8: stereo_aruco 1.16 of its
+// prediction, stereo_left 1.38, stereo_joint 1.18 (all above 1: the predictions take the corners
+// as independent, where the outline fit shares each edge between two corners, and the renderer's
+// own error adds; which it is was not measured). Were the corner errors independent and
+// Gaussian, each mean square over 8 seeds would be at least chi^2 with 8 degrees of freedom over 8
+// times the predicted one, within [0.34, 2.0] with 98 % probability, and the measured corner noise
+// (32 row differences) is itself within 12 % (1 sigma): the bounds [0.5, 1.6] on the RMS ratio
+// allow both. They fail on a prediction off by 1.6 or more: a wrong Jacobian, eye or baseline, or
+// a corner error that the rows do not show.
+TEST(StereoEndToEndTest, RealSizedCornersGiveThePredictedErrors) {
+  sim::SimulationConfig config = EndoscopeCell();
+  config.noise.image_warp_px = 0.14;
+  config.noise.stereo_epipolar_px = 0;
+  config.noise.board_print_scale = 0;
+  constexpr int kSeeds = 8;
+  const std::string triangulated = scenarios::kCameraMethodStereo;
+  double sigma_squares = 0;
+  std::map<std::string, double> error, predicted;  // By method: sums of squares.
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const StereoRun run = SimulateAndCalibrate(config, static_cast<std::uint64_t>(seed));
+    ASSERT_TRUE(run.outcome.failures.empty()) << run.outcome.failures.front();
+    const StereoErrors pair = ErrorsOf(run);
+    sigma_squares += std::pow(pair.corner_sigma_from_rows_px, 2);
+    error[triangulated] += std::pow(pair.dots_m, 2);
+    predicted[triangulated] += std::pow(pair.predicted_dots_m, 2);
+    for (const std::string& method : {kLeft, kJoint}) {
+      const PoseMethodErrors own = PoseMethodErrorsOf(run, method);
+      error[method] += own.dots_m * own.dots_m;
+      predicted[method] += own.predicted_dots_m * own.predicted_dots_m;
+    }
+  }
+  const double sigma_px = std::sqrt(sigma_squares / kSeeds);
+  std::printf("corner noise from the rows: %.3f px (the predictions' 0.1 px)\n", sigma_px);
+  EXPECT_GT(sigma_px, 0.05);  // the warp makes corners of a real camera's size
+  EXPECT_LT(sigma_px, 0.13);
+  for (const auto& [method, squares] : error) {
+    const double ratio = std::sqrt(squares / predicted[method]) / (sigma_px / 0.1);
+    std::printf("%s: RMS error at the dots %.3f mm, predicted at %.3f px %.3f mm: %.2f of it\n",
+                method.c_str(), std::sqrt(squares / kSeeds) * 1e3, sigma_px,
+                std::sqrt(predicted[method] / kSeeds) * 1e3 * sigma_px / 0.1, ratio);
+    EXPECT_GT(ratio, 0.5) << method;
+    EXPECT_LT(ratio, 1.6) << method;
   }
 }
 
