@@ -3,8 +3,8 @@
 # cell's images through the vision pipeline.
 generator: rigidcal sweep
 version: 0.1.0
-source_revision: f8bc6677c562
-config_id: "850fa98bdaaebab8"
+source_revision: a2769d1b1923
+config_id: "1677b1d1abb24442"
 shard: {index: 0, count: 1}
 trials_in_shard: 120
 total_trials: 120
@@ -81,6 +81,7 @@ config: |
       intrinsics_k1: 0
       stereo_epipolar_px: 0.1
       lens_blur_px: 0
+      image_warp_px: 0.1
     procedure:
       ecm_calibration_jp: [0, 0, 0.1, 0]
       ecm_further_jp: [[0.12, 0, 0.1, 0.2], [0, 0.12, 0.1, -0.2], [-0.1, -0.08, 0.12, 0.3], [0.08, -0.12, 0.1, -0.3]]
