@@ -29,7 +29,7 @@ cell:
     PSM1: {rcm_m: [0, -0.1, 0.09], vertical: false, yaw_deg: 0}
     PSM2: {rcm_m: [0, 0.1, 0.09], vertical: false, yaw_deg: 0}
     # The ECM's RCM 0.22 m above the board: at the calibration pose's insertion of 0.10 m its tip
-    # (and the eyes) look down at the board from 0.12 m.
+    # (and the eyes) look down at the board from 119.3 mm (the tip 0.7 mm past the insertion).
     ECM: {rcm_m: [0, 0, 0.22], vertical: true, yaw_deg: 0}
   # The left eye (the camera frame C) on the ECM tip K: at the endoscope's tip, half the baseline
   # to the left of its axis, looking along it (the right eye is at +baseline_m along C's x, so
