@@ -68,6 +68,9 @@ WarpField ImageWarpField(int width, int height, double rms_px, std::uint64_t key
 }
 
 void ApplyWarpField(const WarpField& field, RenderedFrame& frame) {
+  if (frame.width < 2 || frame.height < 2) {
+    throw std::invalid_argument("ApplyWarpField: an image below 2 px");  // nothing to reflect
+  }
   const size_t pixels = static_cast<size_t>(frame.width) * frame.height;
   if (field.width != frame.width || field.height != frame.height || field.dx.size() != pixels ||
       field.dy.size() != pixels) {
@@ -94,8 +97,10 @@ void ApplyWarpField(const WarpField& field, RenderedFrame& frame) {
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u;
-      const double su = u - static_cast<double>(field.dx[i]);
-      const double sv = v - static_cast<double>(field.dy[i]);
+      // Where the output samples the input, kept within 2 px of the image (the border is reflected
+      // there anyway), so that no field, however large, takes an index out of int's range.
+      const double su = std::clamp(u - static_cast<double>(field.dx[i]), -2.0, w + 1.0);
+      const double sv = std::clamp(v - static_cast<double>(field.dy[i]), -2.0, h + 1.0);
       const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
       double wu[4], wv[4];  // the weights sum to 1 at every phase
       for (int k = 0; k < 4; ++k) {

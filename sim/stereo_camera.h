@@ -53,8 +53,7 @@ WarpField ImageWarpField(int width, int height, double rms_px, std::uint64_t key
 /// Moves `frame`'s colour image by `field`: the output at p is the input at p - d(p) (Keys's cubic
 /// convolution over 4 x 4 pixels in double precision, which reproduces linear functions, the
 /// border reflected), so that what was at p appears at p + d(p) to first order in the field's
-/// gradient.
-/// Throws std::invalid_argument when the sizes differ.
+/// gradient. Throws std::invalid_argument when the sizes differ or the image is below 2 px.
 void ApplyWarpField(const WarpField& field, RenderedFrame& frame);
 
 /// ApplyWarpField of ImageWarpField(rms_px, the key derived from `eye_key`); nothing at 0.

@@ -275,8 +275,18 @@ TEST(StereoCameraTest, TheImageWarpMovesTheImageByItsField) {
   field.dy.assign(64 * 64, -0.2f);
   ApplyWarpField(field, frame);
   EXPECT_LE(largest_difference(frame, expected), 1);
+  // A field far beyond any image samples the reflected border, without leaving int's range.
+  field.dx.assign(64 * 64, 1e12f);
+  EXPECT_NO_THROW(ApplyWarpField(field, frame));
   field.dx.pop_back();
   EXPECT_THROW(ApplyWarpField(field, frame), std::invalid_argument);
+  RenderedFrame one_pixel;
+  one_pixel.width = one_pixel.height = 1;
+  one_pixel.rgb.assign(3, 0);
+  WarpField one;
+  one.width = one.height = 1;
+  one.dx = one.dy = {0.5f};
+  EXPECT_THROW(ApplyWarpField(one, one_pixel), std::invalid_argument);
 }
 
 // What the warp is for: it puts the rendered marker corners off by about its level, as a real
