@@ -40,10 +40,10 @@ inline constexpr int kImageWarpSpacing_px = 32;
 
 /// NoiseConfig::image_warp_px's displacement field for one eye's image: where the content at each
 /// pixel moves, (dx, dy) px, row-major, width x height each. Normal deviates of `key`
-/// (counter_random.h) on a grid about kImageWarpSpacing_px apart, one node beyond each border,
+/// (counter_random.h) on a grid about kImageWarpSpacing_px apart, reaching past each border,
 /// interpolated bicubically to every pixel, then scaled so that each axis's RMS over the image is
-/// exactly rms_px. Zero everywhere at rms_px 0. Throws std::invalid_argument for a size below 2 px or
-/// a negative rms.
+/// exactly rms_px. Zero everywhere at rms_px 0. Throws std::invalid_argument for a size below 2 px
+/// or a negative rms.
 struct WarpField {
   int width = 0, height = 0;
   std::vector<float> dx, dy;

@@ -254,17 +254,16 @@ TEST(StereoEndToEndTest, DefaultNoiseWithinThePredictedError) {
 // facts.md's 0.05-0.1 px) each corner method's error at the dots against its prediction at the
 // corner noise the images show (the rows' disagreement between the eyes over sqrt(2), RMS over the
 // seeds: the predictions are for 0.1 px and scale with it). The stereo calibration's row error and
-// the board's print scale are 0 here: neither is in the corners' predictions (the print scale moves
-// a one-marker pose's depth by its share: 0.12 mm at 120 mm, the floor of stereo_left and
-// stereo_joint in the default cell). Measured over seeds 1-8: stereo_aruco 1.16 of its
-// prediction, stereo_left 1.38, stereo_joint 1.18 (all above 1: the predictions take the corners
-// as independent, where the outline fit shares each edge between two corners, and the renderer's
-// own error adds; which it is was not measured). Were the corner errors independent and
-// Gaussian, each mean square over 8 seeds would be at least chi^2 with 8 degrees of freedom over 8
-// times the predicted one, within [0.34, 2.0] with 98 % probability, and the measured corner noise
-// (32 row differences) is itself within 12 % (1 sigma): the bounds [0.5, 1.6] on the RMS ratio
-// allow both. They fail on a prediction off by 1.6 or more: a wrong Jacobian, eye or baseline, or
-// a corner error that the rows do not show.
+// the board's print scale are 0 here: neither is in the corners' predictions (the print scale
+// moves a one-marker pose's depth by its share: 0.12 mm at 120 mm). Measured over seeds 1-8:
+// stereo_aruco 1.16 of its prediction, stereo_left 1.38, stereo_joint 1.18 (all above 1: the
+// predictions take the corners as independent, where the outline fit shares each edge between two
+// corners, and the renderer's own error adds; which it is was not measured). Were the corner
+// errors independent and Gaussian, each mean square over 8 seeds would be at least chi^2 with 8
+// degrees of freedom over 8 times the predicted one, within [0.34, 2.0] with 98 % probability, and
+// the measured corner noise (32 row differences) is itself within 12 % (1 sigma): the bounds
+// [0.5, 1.6] on the RMS ratio allow both. They fail on a prediction off by 1.6 or more: a wrong
+// Jacobian, eye or baseline, or a corner error that the rows do not show.
 TEST(StereoEndToEndTest, RealSizedCornersGiveThePredictedErrors) {
   sim::SimulationConfig config = EndoscopeCell();
   config.noise.image_warp_px = 0.14;
