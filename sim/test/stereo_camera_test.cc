@@ -118,6 +118,19 @@ TEST(StereoCameraTest, TheRightEyeIsTheLeftMovedByTheBaseline) {
   EXPECT_EQ(TrueCell(DefaultSimulationConfig(), 7).right_camera_id(), -1);
 }
 
+// Both eyes' markers in a stereo capture, the corners by the outline fit (the stereo methods'
+// refinement, vision/corner_edge_fit.h).
+std::pair<vision::MarkerDetection, vision::MarkerDetection> DetectInBothEyes(
+    rig::RgbdFrame& frame, const CameraIntrinsics& camera, const Board& board) {
+  vision::MarkerDetectionOptions options;
+  options.corner_refinement = vision::CornerRefinement::kEdgeFit;
+  const auto detect = [&](std::vector<std::uint8_t>& rgb) {
+    return vision::DetectMarker(cv::Mat(camera.height, camera.width, CV_8UC3, rgb.data()), camera,
+                                board, options);
+  };
+  return {detect(frame.rgb), detect(frame.right_rgb)};
+}
+
 // The stereo calibration's error (noise.stereo_epipolar_px): the true right eye turned about its
 // x axis, so that its rows sit that much lower than the left's; the left eye is untouched, and at
 // 0 the pair is the rectified one bit for bit. Measured on the rendered marker's corners (the
@@ -131,14 +144,7 @@ TEST(StereoCameraTest, TheStereoCalibrationsErrorLowersTheRightEyesRows) {
     Simulator simulator(config, 7);
     simulator.SetTrueJoints("ECM", config.procedure.ecm_calibration_jp);
     rig::RgbdFrame frame = simulator.camera().capture();
-    const CameraIntrinsics camera = simulator.intrinsics();
-    vision::MarkerDetectionOptions options;
-    options.corner_refinement = vision::CornerRefinement::kEdgeFit;
-    const auto detect = [&](std::vector<std::uint8_t>& rgb) {
-      return vision::DetectMarker(cv::Mat(camera.height, camera.width, CV_8UC3, rgb.data()), camera,
-                                  config.cell.board, options);
-    };
-    const vision::MarkerDetection left = detect(frame.rgb), right = detect(frame.right_rgb);
+    const auto [left, right] = DetectInBothEyes(frame, simulator.intrinsics(), config.cell.board);
     EXPECT_TRUE(left.usable && right.usable) << left.reason << right.reason;
     double rows = 0;
     for (int k = 0; k < 4; ++k) rows += (right.corners_px[k].y() - left.corners_px[k].y()) / 4;
@@ -304,9 +310,6 @@ TEST(StereoCameraTest, TheImageWarpPutsTheCornersOffByAboutItsLevel) {
   const auto corner_sigma = [&](double warp_px) {
     config.noise.image_warp_px = warp_px;
     Simulator simulator(config, 7);
-    const CameraIntrinsics camera = simulator.intrinsics();
-    vision::MarkerDetectionOptions options;
-    options.corner_refinement = vision::CornerRefinement::kEdgeFit;
     std::vector<Eigen::VectorXd> poses = config.procedure.ecm_further_jp;
     poses.push_back(config.procedure.ecm_calibration_jp);
     double squares = 0;
@@ -314,11 +317,7 @@ TEST(StereoCameraTest, TheImageWarpPutsTheCornersOffByAboutItsLevel) {
     for (const Eigen::VectorXd& q : poses) {
       simulator.SetTrueJoints("ECM", q);
       rig::RgbdFrame frame = simulator.camera().capture();
-      const auto detect = [&](std::vector<std::uint8_t>& rgb) {
-        return vision::DetectMarker(cv::Mat(camera.height, camera.width, CV_8UC3, rgb.data()),
-                                    camera, config.cell.board, options);
-      };
-      const vision::MarkerDetection left = detect(frame.rgb), right = detect(frame.right_rgb);
+      const auto [left, right] = DetectInBothEyes(frame, simulator.intrinsics(), config.cell.board);
       EXPECT_TRUE(left.has_corners && right.has_corners) << left.reason << right.reason;
       if (!left.has_corners || !right.has_corners) continue;
       for (int k = 0; k < 4; ++k) {
