@@ -14,9 +14,10 @@ add_custom_target(rigidcal_fuzzers)
 # libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link) on the code that reads outside
 # input: the libraries below, which are parsers through and through, and each fuzzer's own sources
 # (-fsanitize=fuzzer). The readers that live in a larger library (sim/config.cc in rigidcal_sim,
-# sweep/sweep_config.cc, vision/images.cc, scenarios' JSON) are compiled into their fuzzer. The
-# rest of the tree is not instrumented, so that the tests of this tree (.ci/sanitize.sh) run at
-# plain ASan speed rather than with coverage counters in every function.
+# sweep/sweep_config.cc with the cell parameters it reads, vision/images.cc, scenarios' JSON) are
+# compiled into their fuzzer. The rest of the tree is not instrumented, so that the tests of this
+# tree (.ci/sanitize.sh) run at plain ASan speed rather than with coverage counters in every
+# function.
 foreach(parsers rigidcal_dataset rigidcal_bag rigidcal_rig_ros_common)
   target_compile_options(${parsers} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -49,7 +50,8 @@ rigidcal_input_fuzzer(cell_yaml CELL_YAML cell.yaml
   LIBRARIES rigidcal::sim)
 rigidcal_input_fuzzer(sweep_yaml SWEEP_YAML sweep.yaml
   SOURCES ${PROJECT_SOURCE_DIR}/sweep/sweep_config.cc
-  LIBRARIES rigidcal::bench rigidcal::sim rigidcal::dataset)
+          ${PROJECT_SOURCE_DIR}/sweep/cell_parameters.cc
+  LIBRARIES rigidcal::bench rigidcal::sim rigidcal::dataset rigidcal::kinematics)
 rigidcal_input_fuzzer(record_yaml RECORD_YAML record.yaml LIBRARIES rigidcal::rig_ros_common)
 rigidcal_input_fuzzer(color_png PNG color.png
   SOURCES ${PROJECT_SOURCE_DIR}/vision/images.cc
