@@ -8,6 +8,7 @@
 
 #include "calib/units.h"
 #include "sim/counter_random.h"
+#include "sim/pixel_pass.h"
 #include "sim/rgbd_noise.h"
 
 namespace rigidcal::sim {
@@ -67,7 +68,7 @@ WarpField ImageWarpField(int width, int height, double rms_px, std::uint64_t key
   return field;
 }
 
-void ApplyWarpField(const WarpField& field, RenderedFrame& frame) {
+void ApplyWarpField(const WarpField& field, RenderedFrame& frame, int threads) {
   if (frame.width < 2 || frame.height < 2) {
     throw std::invalid_argument("ApplyWarpField: an image below 2 px");  // nothing to reflect
   }
@@ -94,41 +95,45 @@ void ApplyWarpField(const WarpField& field, RenderedFrame& frame) {
     while (i < 0 || i >= n) i = i < 0 ? -i : 2 * (n - 1) - i;
     return i;
   };
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const size_t i = static_cast<size_t>(v) * w + u;
-      // Where the output samples the input, kept within 2 px of the image (the border is reflected
-      // there anyway), so that no field, however large, takes an index out of int's range.
-      const double su = std::clamp(u - static_cast<double>(field.dx[i]), -2.0, w + 1.0);
-      const double sv = std::clamp(v - static_cast<double>(field.dy[i]), -2.0, h + 1.0);
-      const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
-      double wu[4], wv[4];  // the weights sum to 1 at every phase
-      for (int k = 0; k < 4; ++k) {
-        wu[k] = keys(su - (u0 - 1 + k));
-        wv[k] = keys(sv - (v0 - 1 + k));
-      }
-      double out[3] = {0, 0, 0};
-      for (int j = 0; j < 4; ++j) {
-        const std::uint8_t* row = &in[static_cast<size_t>(reflect(v0 - 1 + j, h)) * w * 3];
+  // Each output pixel from the input alone: the same bytes whatever the number of threads.
+  ForEachBand(h, threads, [&](int first_row, int end_row) {
+    for (int v = first_row; v < end_row; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t i = static_cast<size_t>(v) * w + u;
+        // Where the output samples the input, kept within 2 px of the image (the border is reflected
+        // there anyway), so that no field, however large, takes an index out of int's range.
+        const double su = std::clamp(u - static_cast<double>(field.dx[i]), -2.0, w + 1.0);
+        const double sv = std::clamp(v - static_cast<double>(field.dy[i]), -2.0, h + 1.0);
+        const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+        double wu[4], wv[4];  // the weights sum to 1 at every phase
         for (int k = 0; k < 4; ++k) {
-          const double weight = wv[j] * wu[k];
-          const std::uint8_t* pixel = row + static_cast<size_t>(reflect(u0 - 1 + k, w)) * 3;
-          for (int c = 0; c < 3; ++c) out[c] += weight * pixel[c];
+          wu[k] = keys(su - (u0 - 1 + k));
+          wv[k] = keys(sv - (v0 - 1 + k));
+        }
+        double out[3] = {0, 0, 0};
+        for (int j = 0; j < 4; ++j) {
+          const std::uint8_t* row = &in[static_cast<size_t>(reflect(v0 - 1 + j, h)) * w * 3];
+          for (int k = 0; k < 4; ++k) {
+            const double weight = wv[j] * wu[k];
+            const std::uint8_t* pixel = row + static_cast<size_t>(reflect(u0 - 1 + k, w)) * 3;
+            for (int c = 0; c < 3; ++c) out[c] += weight * pixel[c];
+          }
+        }
+        for (int c = 0; c < 3; ++c) {
+          frame.rgb[i * 3 + c] =
+              static_cast<std::uint8_t>(std::clamp(std::lround(out[c]), 0L, 255L));
         }
       }
-      for (int c = 0; c < 3; ++c) {
-        frame.rgb[i * 3 + c] = static_cast<std::uint8_t>(std::clamp(std::lround(out[c]), 0L, 255L));
-      }
     }
-  }
+  });
 }
 
-void ApplyImageWarp(double rms_px, std::uint64_t eye_key, RenderedFrame& frame) {
+void ApplyImageWarp(double rms_px, std::uint64_t eye_key, RenderedFrame& frame, int threads) {
   if (rms_px <= 0) return;
   // Its own stream of the eye's key: the colour noise's draws (CounterBits(eye_key, i)) unchanged.
   constexpr std::uint64_t kWarpStream = 0x5741525046494c44ULL;  // "WARPFILD"
   ApplyWarpField(ImageWarpField(frame.width, frame.height, rms_px, Mix64(eye_key ^ kWarpStream)),
-                 frame);
+                 frame, threads);
 }
 
 StereoFrame RenderStereoPair(Renderer& renderer, mjData& data, const TrueCell& cell,
@@ -143,12 +148,12 @@ StereoFrame RenderStereoPair(Renderer& renderer, mjData& data, const TrueCell& c
   out.width = renderer.width();
   out.height = renderer.height();
   RenderedFrame left = renderer.Render(data, cell.camera_id());
-  ApplyImageWarp(noise.image_warp_px, left_key, left);
+  ApplyImageWarp(noise.image_warp_px, left_key, left, threads);
   ApplyLensBlur(noise.lens_blur_px, left);
   ApplyColorNoise(noise, left, left_key, threads);
   out.left_rgb = std::move(left.rgb);
   RenderedFrame right = renderer.Render(data, cell.right_camera_id());
-  ApplyImageWarp(noise.image_warp_px, right_key, right);
+  ApplyImageWarp(noise.image_warp_px, right_key, right, threads);
   ApplyLensBlur(noise.lens_blur_px, right);
   ApplyColorNoise(noise, right, right_key, threads);
   out.right_rgb = std::move(right.rgb);

@@ -53,11 +53,12 @@ WarpField ImageWarpField(int width, int height, double rms_px, std::uint64_t key
 /// Moves `frame`'s colour image by `field`: the output at p is the input at p - d(p) (Keys's cubic
 /// convolution over 4 x 4 pixels in double precision, which reproduces linear functions, the
 /// border reflected), so that what was at p appears at p + d(p) to first order in the field's
-/// gradient. Throws std::invalid_argument when the sizes differ or the image is below 2 px.
-void ApplyWarpField(const WarpField& field, RenderedFrame& frame);
+/// gradient. The rows are split over up to `threads` threads (the same bytes for any number).
+/// Throws std::invalid_argument when the sizes differ or the image is below 2 px.
+void ApplyWarpField(const WarpField& field, RenderedFrame& frame, int threads = 1);
 
 /// ApplyWarpField of ImageWarpField(rms_px, the key derived from `eye_key`); nothing at 0.
-void ApplyImageWarp(double rms_px, std::uint64_t eye_key, RenderedFrame& frame);
+void ApplyImageWarp(double rms_px, std::uint64_t eye_key, RenderedFrame& frame, int threads = 1);
 
 /// Renders both eyes of `cell`'s stereo endoscope in state `data` (positions computed) and adds
 /// each its colour noise, the left's from `left_key`, the right's from `right_key` (rgbd_noise.h's

@@ -25,9 +25,13 @@ double WorkingDistanceAt(const sim::SimulationConfig& cell, const Eigen::VectorX
   return distance;
 }
 
-double WorkingDistance(const sim::SimulationConfig& cell) {
-  return CalibrationWorkingDistance(cell);
+}  // namespace
+
+double CalibrationWorkingDistance(const sim::SimulationConfig& cell) {
+  return WorkingDistanceAt(cell, cell.procedure.ecm_calibration_jp);
 }
+
+namespace {
 
 // The camera's position moves along the shaft linearly with the insertion and its orientation does
 // not change, so the distance along its axis to the plane is linear in the insertion: two
@@ -70,16 +74,12 @@ void SetBaseline(sim::SimulationConfig& cell, double level) {
 
 }  // namespace
 
-double CalibrationWorkingDistance(const sim::SimulationConfig& cell) {
-  return WorkingDistanceAt(cell, cell.procedure.ecm_calibration_jp);
-}
-
 const std::vector<CellParameter>& CellParameters() {
   static const std::vector<CellParameter> parameters = {
       {"working_distance_m",
        "the calibration capture's distance from the camera to the board along its axis (the ECM's "
        "insertion), m",
-       WorkingDistance, SetWorkingDistance},
+       CalibrationWorkingDistance, SetWorkingDistance},
       {"baseline_m", "the stereo endoscope's baseline, m", Baseline, SetBaseline},
   };
   return parameters;

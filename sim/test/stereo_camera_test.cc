@@ -281,6 +281,12 @@ TEST(StereoCameraTest, TheImageWarpMovesTheImageByItsField) {
   field.dy.assign(64 * 64, -0.2f);
   ApplyWarpField(field, frame);
   EXPECT_LE(largest_difference(frame, expected), 1);
+  // The rows split over threads give the same bytes.
+  RenderedFrame one_thread = blob(31, 30.5), four_threads = one_thread;
+  const WarpField random_field = ImageWarpField(64, 64, 0.3, 42);
+  ApplyWarpField(random_field, one_thread, 1);
+  ApplyWarpField(random_field, four_threads, 4);
+  EXPECT_EQ(one_thread.rgb, four_threads.rgb);
   // A field far beyond any image samples the reflected border, without leaving int's range.
   field.dx.assign(64 * 64, 1e12f);
   EXPECT_NO_THROW(ApplyWarpField(field, frame));
