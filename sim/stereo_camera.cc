@@ -100,8 +100,9 @@ void ApplyWarpField(const WarpField& field, RenderedFrame& frame, int threads) {
     for (int v = first_row; v < end_row; ++v) {
       for (int u = 0; u < w; ++u) {
         const size_t i = static_cast<size_t>(v) * w + u;
-        // Where the output samples the input, kept within 2 px of the image (the border is reflected
-        // there anyway), so that no field, however large, takes an index out of int's range.
+        // Where the output samples the input, kept within 2 px of the image (the border is
+        // reflected there anyway), so that no field, however large, takes an index out of int's
+        // range.
         const double su = std::clamp(u - static_cast<double>(field.dx[i]), -2.0, w + 1.0);
         const double sv = std::clamp(v - static_cast<double>(field.dy[i]), -2.0, h + 1.0);
         const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
