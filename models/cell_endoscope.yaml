@@ -35,6 +35,19 @@ cell:
   # to the left of its axis, looking along it (the right eye is at +baseline_m along C's x, so
   # the two straddle the axis).
   camera_mount: {p_KC_m: [-0.00215, 0, 0], rpy_KC_deg: [0, 0, 0]}
+  # The practitioner's AX = XB baseline (as models/cell.yaml's), its ChArUco target scaled to this
+  # view as cell.yaml's is to the D435's: 64 x 48 mm (43 x 40 % of the view at 119.3 mm; the D435's
+  # is 39 x 52 %), 35 corners, each square 69 px wide in the left eye, the markers' 5 x 5 cells
+  # 7 px (8 mm squares are an ordinary laser print). On the board, centred on W, only while its
+  # session runs; the left eye takes its frames.
+  charuco:
+    aruco_dictionary: DICT_5X5_100
+    squares_x: 8
+    squares_y: 6
+    square_length_m: 0.008
+    marker_length_m: 0.0059         # 74 % of the square, as cell.yaml's
+    p_WT_m: [-0.032, 0.024, 0.003]  # the chessboard centred on W, on the plate's top
+    yaw_deg: 0
   adapter: {p_KA_m: [0, 0, 0.03]}   # the touching adapter's tip A on K (taken off before the
                                     # captures: the simulated endoscope does not render it)
 
@@ -110,8 +123,9 @@ procedure:
   # 0.12 m; the further poses turn about non-parallel axes (AX = XB), the marker staying in view.
   ecm_calibration_jp: [0, 0, 0.1, 0]
   ecm_further_jp: [[0.12, 0, 0.1, 0.2], [0, 0.12, 0.1, -0.2], [-0.1, -0.08, 0.12, 0.3], [0.08, -0.12, 0.1, -0.3]]
-  # No ChArUco session yet with this camera (its target is sized for the D435's view).
-  charuco_captures: 0
+  # The ChArUco session: 15 poses by rig/charuco_poses.h's rule, the simulated lab's envelope
+  # (rig/ros/record.yaml's) moved along the shaft to this insertion (scenarios/simulate.cc).
+  charuco_captures: 15
   park_jp:
     PSM1: [0, 0, 0, 0, 0, 0]
     PSM2: [0, 0, 0, 0, 0, 0]

@@ -217,9 +217,24 @@ std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
       DesignedBasePose(config.cell.arms.at(ecm)).inverse() * config.cell.X_WT;
   rig::CharucoPoseRule rule;
   rule.count = config.procedure.charuco_captures;
-  const rig::CharucoPosePlan plan = rig::PlanCharucoPoses(
-      simulator.nominal_arm(ecm), config.procedure.ecm_calibration_jp, config.cell.X_KC, X_BkT,
-      config.cell.charuco, simulator.intrinsics(), rule);
+  // The simulated lab's envelope is rig/ros/record.yaml's, which is set about an insertion of 0,
+  // moved along the shaft to the calibration pose's insertion (the endoscope cell works 0.1 m in):
+  // its joint range by the insertion, its tip box by the tip's travel. At insertion 0 it is
+  // record.yaml's as written.
+  const Eigen::VectorXd& q_reference = config.procedure.ecm_calibration_jp;
+  Eigen::VectorXd q_retracted = q_reference;
+  q_retracted[2] = 0;
+  const kinematics::ArmModel& ecm_model = simulator.nominal_arm(ecm);
+  const Eigen::Vector3d tip_travel =
+      kinematics::ForwardKinematics(ecm_model, q_reference).translation() -
+      kinematics::ForwardKinematics(ecm_model, q_retracted).translation();
+  rule.joint_lower[2] += q_reference[2];
+  rule.joint_upper[2] += q_reference[2];
+  rule.p_BkK_min += tip_travel;
+  rule.p_BkK_max += tip_travel;
+  const rig::CharucoPosePlan plan =
+      rig::PlanCharucoPoses(ecm_model, q_reference, config.cell.X_KC, X_BkT, config.cell.charuco,
+                            simulator.intrinsics(), rule);
   if (!plan.reason.empty()) {
     throw ConfigError("procedure.charuco_captures: " + std::to_string(rule.count) +
                       " ChArUco poses cannot be chosen: " + plan.reason +

@@ -227,6 +227,9 @@ cell = yaml.safe_load(open(sys.argv[1]))
 for knob in ("hysteresis_touch_mm", "hysteresis_reach_mm", "servo_repeatability_mm",
              "image_warp_px"):
     cell["noise"][knob] = 0
+# No ChArUco session in process: the recording's configuration has none (the calibrates mode
+# compares the session's AX = XB methods).
+cell["procedure"]["charuco_captures"] = 0
 yaml.safe_dump(cell, open(sys.argv[2], "w"), sort_keys=False)
 EOF_PY
   "$rigidcal" simulate --seed 7 --config stereo_cell.yaml --out inproc > /dev/null

@@ -27,8 +27,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// models/cell_endoscope.yaml without its ChArUco session: the AX = XB baseline's 15 rendered pairs
+// (7 s a simulation here) change none of the camera methods these tests measure (the session runs
+// after the touching procedure, from its own draws). The program's test below keeps it.
 sim::SimulationConfig EndoscopeCell() {
-  return sim::LoadSimulationConfig(sim::DefaultConfigPath().parent_path() / "cell_endoscope.yaml");
+  sim::SimulationConfig config =
+      sim::LoadSimulationConfig(sim::DefaultConfigPath().parent_path() / "cell_endoscope.yaml");
+  config.procedure.charuco_captures = 0;
+  return config;
 }
 
 struct StereoRun {
@@ -419,12 +425,21 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
     const std::string line = all.substr(row, all.find('\n', row) - row);
     EXPECT_NE(line.back(), '-') << line;
   }
+  // The practitioner's ChArUco baseline on the left eye's frames of the cell's session (no theory
+  // here: its rows have no prediction), usable.
+  for (const std::string method :
+       {"hand_eye.X_KC   tsai_charuco", "hand_eye.X_KC   refined_charuco"}) {
+    const size_t row = all.find(method);
+    ASSERT_NE(row, std::string::npos) << method << "\n" << all;
+    const std::string line = all.substr(row, all.find('\n', row) - row);
+    EXPECT_EQ(line.find("unusable"), std::string::npos) << line;
+  }
   // The dVRK export relative to the camera, in the dVRK's ISI camera axes (x left, y up): each
   // PSM's base frame in the left eye (C, the calibration's camera frame: the selected X_WC),
   // turned by X_CI = diag(-1, -1, 1), exactly: X_IB = X_CI^-1 X_WC^-1 X_WB of the calibration.
   // Against the truth it is off by the calibration's own errors, mostly stereo_aruco's tilt
-  // (seed 3: camera 1.7 degrees and 3.7 mm off, the PSMs' bases 0.5 degrees): 3.6 and 3.0 mm,
-  // 2.0 and 1.2 degrees, printed. The exact check fails the OpenCV axes written for the ISI ones
+  // (seed 3, the default cell's image warp on: camera 0.6 degrees and 1.3 mm off): 1.1 and 1.4 mm,
+  // 0.7 and 0.3 degrees, printed. The exact check fails the OpenCV axes written for the ISI ones
   // (a half turn about z) or the ISI turn applied on the wrong side.
   const std::string exported = (folder / "arms_in_camera.json").string();
   ASSERT_EQ(std::system((program + " export " + calibration +
