@@ -231,9 +231,12 @@ class McapFiles : public BagReader {
           const std::vector<double> D = cdr.Doubles();
           double K[9];
           for (double& k : K) k = cdr.Get<double>();
-          recording.camera_infos[topic].push_back(
-              {stamp_s, receipt_s,
-               IntrinsicsOfCameraInfo(topic, frame_id, width, height, K, model, D)});
+          StampedCameraInfo info{
+              stamp_s, receipt_s,
+              IntrinsicsOfCameraInfo(topic, frame_id, width, height, K, model, D)};
+          for (double& r : info.R) r = cdr.Get<double>();
+          for (double& p : info.P) p = cdr.Get<double>();
+          recording.camera_infos[topic].push_back(info);
           break;
         }
       }

@@ -1,8 +1,8 @@
 #pragma once
-// A recorded bag, read into typed, stamped messages: what rigidcal needs of a dVRK's and a
-// RealSense's topics (facts.md, "dVRK software interfaces"), whatever the bag format (ROS 1 bag,
-// bag/ros1_bag.h; MCAP, bag/mcap.h). Format-neutral and ROS-free: the readers turn bytes into these,
-// and scenarios/import_bag.h turns these into a dataset.
+// A recorded bag, read into typed, stamped messages: what rigidcal needs of a dVRK's, a
+// RealSense's and a stereo endoscope's topics (facts.md, "dVRK software interfaces"), whatever the
+// bag format (ROS 1 bag, bag/ros1_bag.h; MCAP, bag/mcap.h). Format-neutral and ROS-free: the
+// readers turn bytes into these, and scenarios/import_bag.h turns these into a dataset.
 //
 // Frames (calib/frames.h): a pose topic is an arm's measured_cp, X_BTip (the tip E or K in the
 // arm's base frame B, at its RCM for local/measured_cp). SI units: metres, radians, seconds.
@@ -10,6 +10,7 @@
 // bag's own receipt time (when the recorder got it) is kept beside it, to tell a stale message.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -56,11 +57,15 @@ struct StampedImage {
   int ordinal = 0;  ///< Index of this message on its topic, in the order the bag stores it.
 };
 
-/// sensor_msgs/CameraInfo, converted (K, plumb_bob D; an all-zero D means none).
+/// sensor_msgs/CameraInfo, converted (K, plumb_bob D; an all-zero D means none), and its
+/// rectification as recorded (row-major R, 3 x 3, and P, 3 x 4: a stereo eye's,
+/// vision::EyeCalibrationOfCameraInfo turns them into its calibration).
 struct StampedCameraInfo {
   double stamp_s = 0;
   double receipt_s = 0;
   CameraIntrinsics intrinsics;
+  std::array<double, 9> R{};
+  std::array<double, 12> P{};
 };
 
 /// What to read, by topic. A topic named here that the bag lacks is left out of the Recording

@@ -137,11 +137,14 @@ class Ros1Bags : public BagReader {
             if (zero(msg->header.stamp)) break;
             double K[9];
             std::copy(msg->K.begin(), msg->K.end(), K);
-            recording.camera_infos[topic].push_back(
-                {msg->header.stamp.toSec(), receipt_s,
-                 IntrinsicsOfCameraInfo(topic, msg->header.frame_id, static_cast<int>(msg->width),
-                                        static_cast<int>(msg->height), K, msg->distortion_model,
-                                        msg->D)});
+            StampedCameraInfo info{
+                msg->header.stamp.toSec(), receipt_s,
+                IntrinsicsOfCameraInfo(topic, msg->header.frame_id, static_cast<int>(msg->width),
+                                       static_cast<int>(msg->height), K, msg->distortion_model,
+                                       msg->D)};
+            std::copy(msg->R.begin(), msg->R.end(), info.R.begin());
+            std::copy(msg->P.begin(), msg->P.end(), info.P.begin());
+            recording.camera_infos[topic].push_back(info);
             break;
           }
         }

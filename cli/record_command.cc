@@ -89,14 +89,9 @@ dataset::Dataset MakeDataset(const rb::RecordConfig& config, const RecordOptions
   scenarios::DatasetHeader data =
       scenarios::RecordingHeader(config, record.captures.at(0).frame.camera, std::move(provenance));
   if (const std::optional<RectifiedStereo> pair = rig.StereoPair()) {
-    // The stereo endoscope's right eye (dataset/stereo_camera.h): the rectified left's camera with
-    // the right's principal point column, and the baseline from the right camera_info's Tx.
-    dataset::StereoRight right;
-    right.camera = pair->left;
-    right.camera.camera_name = "right";
-    right.camera.cx = pair->right_cx_px;
-    right.baseline_m = pair->baseline_m;
-    data.camera_right = right;
+    // The stereo endoscope's right eye (dataset/stereo_camera.h), the baseline from the right
+    // camera_info's Tx.
+    data.camera_right = dataset::StereoRightOf(*pair);
   }
   const rb::RosCharucoConfig& charuco = config.charuco;
   if (charuco.captures > 0) {

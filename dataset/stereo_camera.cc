@@ -16,6 +16,15 @@ std::string Number(double value) { return YamlNumber(value); }
 
 }  // namespace
 
+StereoRight StereoRightOf(const RectifiedStereo& pair) {
+  StereoRight right;
+  right.camera = pair.left;
+  right.camera.camera_name = "right";
+  right.camera.cx = pair.right_cx_px;
+  right.baseline_m = pair.baseline_m;
+  return right;
+}
+
 StereoRight ReadStereoRightYaml(const std::filesystem::path& file, const CameraIntrinsics& left) {
   StereoRight right;
   right.camera = ReadCameraYaml(file);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "calib/camera_model.h"
+#include "calib/stereo_marker.h"
 
 namespace rigidcal::dataset {
 
@@ -20,6 +21,10 @@ struct StereoRight {
   CameraIntrinsics camera;
   double baseline_m = 0;  ///< B = -Tx / fx, metres, > 0.
 };
+
+/// The right eye of a rectified pair: the left's camera named "right" with the right's principal
+/// point column, and the baseline.
+StereoRight StereoRightOf(const RectifiedStereo& pair);
 
 /// Reads the right eye's YAML and checks it against the left eye's intrinsics `left` (camera.yaml):
 /// the ROS keys as ReadCameraYaml reads them, then projection_matrix (3 x 4, row-major) with

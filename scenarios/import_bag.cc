@@ -4,6 +4,8 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <opencv2/core.hpp>
+#include <optional>
 #include <sstream>
 
 #include "calib/frames.h"
@@ -14,6 +16,7 @@
 #include "rig/ros/safety.h"
 #include "scenarios/record_dataset.h"
 #include "scenarios/recording_header.h"
+#include "vision/stereo_rectification.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -117,6 +120,37 @@ const bag::StampedJoints* NearestJoints(const std::vector<bag::StampedJoints>& j
     if (j.stamp_s > stamp_s && best != &j) break;
   }
   return best;
+}
+
+// Why a topic's camera_info messages do not all state its first's calibration (its camera, R and
+// P), or empty: the import takes one calibration for the whole recording, as a lab records one.
+std::string WhyCalibrationChanges(const std::vector<bag::StampedCameraInfo>& infos, double t0) {
+  const bag::StampedCameraInfo& first = infos.front();
+  for (const bag::StampedCameraInfo& info : infos) {
+    const CameraIntrinsics &a = first.intrinsics, &b = info.intrinsics;
+    const bool same = a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+                      a.cx == b.cx && a.cy == b.cy && a.distortion == b.distortion &&
+                      first.R == info.R && first.P == info.P;
+    if (!same) {
+      return "the calibration changes during the recording (at " + Fixed(info.stamp_s - t0) +
+             " s after the bag's first stamp): record one calibration per bag";
+    }
+  }
+  return "";
+}
+
+vision::EyeCalibration EyeCalibrationOf(const bag::StampedCameraInfo& info, bool rectified) {
+  return vision::EyeCalibrationOfCameraInfo(info.intrinsics, info.R, info.P, rectified);
+}
+
+// A stereo eye's image rectified as `record` rectifies it (rig/ros's live camera): rgb8 rows.
+std::vector<std::uint8_t> RectifiedRgb8(const vision::StereoRectifier& rectifier,
+                                        const bag::StampedImage& image, const std::string& topic,
+                                        bool right) {
+  std::vector<std::uint8_t> rgb = bag::Rgb8Of(image, topic);
+  const cv::Mat raw(image.height, image.width, CV_8UC3, rgb.data());
+  const cv::Mat out = right ? rectifier.RectifyRight(raw) : rectifier.RectifyLeft(raw);
+  return std::vector<std::uint8_t>(out.datastart, out.dataend);
 }
 
 }  // namespace
@@ -230,15 +264,8 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
 
 rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::RecordConfig& config,
                                         std::vector<std::string>* log,
-                                        const std::vector<ProcedureEvent>* events) {
-  if (config.camera.stereo()) {
-    // The stereo endoscope's recording (rig/ros's stereo camera) is recorded live only: the import
-    // reads an RGB-D camera's colour, depth and camera_info.
-    throw ImportRefused(
-        {"camera.type: stereo: rigidcal import reads RGB-D recordings only (colour, "
-         "depth, camera_info); record the stereo endoscope live with rigidcal "
-         "record"});
-  }
+                                        const std::vector<ProcedureEvent>* events,
+                                        std::optional<RectifiedStereo>* stereo_pair) {
   const std::vector<ProcedureStep> steps = ProcedureSteps(config);
   std::map<std::string, double> event_s;  // step label: its stamp
   if (events) {
@@ -263,8 +290,16 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
   }
   const std::string ecm_move_jp = JoinTopic(ecm_config ? ecm_config->prefix : "/ECM", "move_jp");
   selection.joints.push_back(ecm_move_jp);
-  selection.images = {camera.color_topic, camera.depth_topic};
-  selection.camera_infos = {camera.camera_info_topic};
+  // A frame is two images: the RGB-D camera's colour and depth, or the stereo endoscope's two eyes
+  // (each with its camera_info), as `record` reads them (rig/ros/ros_rig.h).
+  const bool stereo = camera.stereo();
+  const std::string first_topic = stereo ? camera.left_topic : camera.color_topic;
+  const std::string second_topic = stereo ? camera.right_topic : camera.depth_topic;
+  const std::string first_info_topic =
+      stereo ? camera.left_camera_info_topic : camera.camera_info_topic;
+  selection.images = {first_topic, second_topic};
+  selection.camera_infos = {first_info_topic};
+  if (stereo) selection.camera_infos.push_back(camera.right_camera_info_topic);
   bag::Recording recording = reader.Read(selection);
 
   std::vector<std::string> reasons;
@@ -286,12 +321,12 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
     check.Usable(js_topic[arm.name], find(recording.joints, js_topic[arm.name]),
                  stale[js_topic[arm.name]], timing.arm_max_age_s);
   }
-  check.Usable(camera.color_topic, find(recording.images, camera.color_topic),
-               stale[camera.color_topic], timing.camera_max_age_s);
-  check.Usable(camera.depth_topic, find(recording.images, camera.depth_topic),
-               stale[camera.depth_topic], timing.camera_max_age_s);
-  check.Usable(camera.camera_info_topic, find(recording.camera_infos, camera.camera_info_topic), 0,
-               timing.camera_max_age_s);
+  for (const std::string& topic : selection.images) {
+    check.Usable(topic, find(recording.images, topic), stale[topic], timing.camera_max_age_s);
+  }
+  for (const std::string& topic : selection.camera_infos) {
+    check.Usable(topic, find(recording.camera_infos, topic), 0, timing.camera_max_age_s);
+  }
   if (!reasons.empty()) throw ImportRefused(reasons);
 
   double t0 = 1e300;
@@ -435,11 +470,34 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
                  procedure_end_s, timing.topic_timeout_s, t0, reasons);
   }
 
-  // The captures: the first colour and depth pair after the ECM has been still for the window.
-  std::vector<bag::StampedImage>& colors = recording.images.at(camera.color_topic);
-  std::vector<bag::StampedImage>& depths = recording.images.at(camera.depth_topic);
-  const CameraIntrinsics intrinsics =
-      recording.camera_infos.at(camera.camera_info_topic).front().intrinsics;
+  // The captures: the first pair of frames (colour and depth, or the two eyes) after the ECM has
+  // been still for the window. The camera: the RGB-D camera's camera_info, or the stereo pair
+  // rectified from each eye's (every camera_info of a topic must state its first's calibration).
+  std::vector<bag::StampedImage>& firsts = recording.images.at(first_topic);
+  std::vector<bag::StampedImage>& seconds = recording.images.at(second_topic);
+  const std::string pair_name = stereo ? "left and right frame" : "colour and depth frame";
+  for (const std::string& topic : selection.camera_infos) {
+    if (const std::string why = WhyCalibrationChanges(recording.camera_infos.at(topic), t0);
+        !why.empty())
+      reasons.push_back(topic + ": " + why);
+  }
+  if (!reasons.empty()) throw ImportRefused(reasons);
+  const bag::StampedCameraInfo& first_info = recording.camera_infos.at(first_info_topic).front();
+  std::optional<vision::StereoRectifier> rectifier;
+  if (stereo) {
+    try {
+      rectifier.emplace(
+          vision::EyeCalibrationOfCameraInfo(first_info.intrinsics, first_info.R, first_info.P,
+                                             camera.rectified),
+          EyeCalibrationOf(recording.camera_infos.at(camera.right_camera_info_topic).front(),
+                           camera.rectified));
+    } catch (const std::invalid_argument& e) {
+      throw ImportRefused({camera.left_camera_info_topic + " and " +
+                           camera.right_camera_info_topic + ": " + e.what()});
+    }
+    if (stereo_pair) *stereo_pair = rectifier->pair();
+  }
+  const CameraIntrinsics intrinsics = stereo ? rectifier->pair().left : first_info.intrinsics;
   const std::vector<bag::StampedPose>& ecm_poses = recording.poses.at(cp_topic[std::string(kEcm)]);
   const std::vector<bag::StampedJoints>& ecm_joints =
       recording.joints.at(js_topic[std::string(kEcm)]);
@@ -512,57 +570,62 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
   std::vector<std::pair<bag::StampedImage*, bag::StampedImage*>> frames;
   for (size_t j = 0; j < capture_windows.size(); ++j) {
     const StillWindow& w = capture_windows[j];
-    bag::StampedImage *color = nullptr, *depth = nullptr;
+    bag::StampedImage *first = nullptr, *second = nullptr;
     int in_window = 0;
-    for (bag::StampedImage& c : colors) {
+    for (bag::StampedImage& c : firsts) {
       if (c.stamp_s < w.complete_s) continue;
       if (c.stamp_s > w.end_s) break;
       ++in_window;
-      for (bag::StampedImage& d : depths) {
+      for (bag::StampedImage& d : seconds) {
         if (d.stamp_s >= w.complete_s && d.stamp_s <= w.end_s &&
             std::abs(d.stamp_s - c.stamp_s) <= camera.sync_tolerance_s) {
-          depth = &d;
+          second = &d;
           break;
         }
       }
-      if (depth) {
-        color = &c;
+      if (second) {
+        first = &c;
         break;
       }
     }
-    if (!color) {
+    if (!first) {
       std::ostringstream why;
       why << "capture " << j << " (the ECM still from " << at(w.start_s) << " to " << at(w.end_s)
-          << "): no colour and depth frame stamped within " << camera.sync_tolerance_s * 1e3
+          << "): no " << pair_name << " stamped within " << camera.sync_tolerance_s * 1e3
           << " ms of each other after the ECM had been still for " << timing.still_window_s
-          << " s (" << in_window << " colour frames on " << camera.color_topic << " in that time"
-          << (stale[camera.color_topic] + stale[camera.depth_topic] > 0
+          << " s (" << in_window << " frames on " << first_topic << " in that time"
+          << (stale[first_topic] + stale[second_topic] > 0
                   ? "; frames too old when recorded were left out"
                   : "")
           << ")";
       reasons.push_back(why.str());
       continue;
     }
-    if (color->width != intrinsics.width || color->height != intrinsics.height ||
-        depth->width != color->width || depth->height != color->height) {
+    // The images' size: the camera_info's (a stereo pair's raw eyes: the left camera_info's, as
+    // the rectification's maps have it), the depth the colour's.
+    const int width = stereo ? first_info.intrinsics.width : intrinsics.width;
+    const int height = stereo ? first_info.intrinsics.height : intrinsics.height;
+    if (first->width != width || first->height != height || second->width != width ||
+        second->height != height) {
       reasons.push_back(
-          "capture " + std::to_string(j) + ": colour " + std::to_string(color->width) + " x " +
-          std::to_string(color->height) + ", depth " + std::to_string(depth->width) + " x " +
-          std::to_string(depth->height) + " and " + camera.camera_info_topic + " " +
-          std::to_string(intrinsics.width) + " x " + std::to_string(intrinsics.height) +
-          " differ: the depth must be aligned to colour (" + camera.depth_topic + ")");
+          "capture " + std::to_string(j) + ": " + (stereo ? "left " : "colour ") +
+          std::to_string(first->width) + " x " + std::to_string(first->height) +
+          (stereo ? ", right " : ", depth ") + std::to_string(second->width) + " x " +
+          std::to_string(second->height) + " and " + first_info_topic + " " +
+          std::to_string(width) + " x " + std::to_string(height) + " differ" +
+          (stereo ? "" : ": the depth must be aligned to colour (" + camera.depth_topic + ")"));
       continue;
     }
-    frames.emplace_back(color, depth);
+    frames.emplace_back(first, second);
   }
   if (!reasons.empty()) throw ImportRefused(reasons);
-  std::vector<bag::StampedImage*> wanted_colors, wanted_depths;
+  std::vector<bag::StampedImage*> wanted_firsts, wanted_seconds;
   for (auto& [c, d] : frames) {
-    wanted_colors.push_back(c);
-    wanted_depths.push_back(d);
+    wanted_firsts.push_back(c);
+    wanted_seconds.push_back(d);
   }
-  reader.FetchImages(camera.color_topic, wanted_colors);
-  reader.FetchImages(camera.depth_topic, wanted_depths);
+  reader.FetchImages(first_topic, wanted_firsts);
+  reader.FetchImages(second_topic, wanted_seconds);
   for (size_t j = 0; j < capture_windows.size(); ++j) {
     const StillWindow& w = capture_windows[j];
     // The ECM's pose as `record` averages it: over the first still_window_s after it arrived.
@@ -576,8 +639,13 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
       capture.ecm_measured_js = {js->position, js->stamp_s};
     }
     capture.frame.camera = intrinsics;
-    capture.frame.rgb = bag::Rgb8Of(*frames[j].first, camera.color_topic);
-    capture.frame.depth_mm = bag::DepthMmOf(*frames[j].second, camera.depth_topic);
+    if (stereo) {
+      capture.frame.rgb = RectifiedRgb8(*rectifier, *frames[j].first, first_topic, false);
+      capture.frame.right_rgb = RectifiedRgb8(*rectifier, *frames[j].second, second_topic, true);
+    } else {
+      capture.frame.rgb = bag::Rgb8Of(*frames[j].first, first_topic);
+      capture.frame.depth_mm = bag::DepthMmOf(*frames[j].second, second_topic);
+    }
     capture.frame.timestamp_s = frames[j].first->stamp_s;
     frames[j].first->data.clear();
     frames[j].second->data.clear();
@@ -604,7 +672,9 @@ dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
         (config_file.empty() ? std::string("a --config file") : config_file));
   }
   const std::unique_ptr<bag::BagReader> reader = bag::OpenBags(files);
-  const rig::TouchingRecord record = TouchingRecordOfBag(*reader, config, log, events);
+  std::optional<RectifiedStereo> stereo_pair;
+  const rig::TouchingRecord record =
+      TouchingRecordOfBag(*reader, config, log, events, &stereo_pair);
 
   dataset::Provenance provenance = {
       {"generator", "rigidcal import"},
@@ -625,8 +695,9 @@ dataset::Dataset ImportBags(const std::vector<std::filesystem::path>& files,
     provenance.emplace_back("topic." + JoinTopic(arm.prefix, "measured_js"),
                             "measured_js of " + arm.name);
   }
-  const DatasetHeader data =
+  DatasetHeader data =
       RecordingHeader(config, record.captures.at(0).frame.camera, std::move(provenance));
+  if (stereo_pair) data.camera_right = dataset::StereoRightOf(*stereo_pair);
   return DatasetOfRecord(record, data, image_dir);
 }
 

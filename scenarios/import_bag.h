@@ -17,7 +17,8 @@
 //     Windows after the last ones needed (a PSM parked out of the camera's view) are not used;
 //   - a touch is the mean pose over its whole window; a capture's ECM pose the mean over its
 //     first still_window_s (what `record` averages after the ECM arrives), and its frame the first
-//     colour and depth pair stamped within camera.sync_tolerance_s of each other, both at or after
+//     colour and depth pair (the stereo endoscope's: left and right, rectified from each eye's
+//     camera_info) stamped within camera.sync_tolerance_s of each other, both at or after
 //     the reading that completed that window and inside the window, as `record` takes it
 //     (Camera::capture_after). When the bag holds the ECM's move_jp commands (a commanded
 //     procedure, `rosbag record -a`), a capture's window is `record`'s exactly, by the stamps
@@ -41,11 +42,13 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bag/recording.h"
+#include "calib/stereo_marker.h"
 #include "dataset/dataset.h"
 #include "rig/ros/record_config.h"
 #include "rig/touching.h"
@@ -85,11 +88,16 @@ std::vector<StillWindow> FindStillWindows(const std::vector<bag::StampedPose>& p
 /// The bag's touches and captures, found as the top of this file says (by the still windows in the
 /// procedure's order, or, given `events`, by the windows that hold them: one event per step of
 /// ProcedureSteps(config)); `log` gets the bag's first stamp and one line per window used (arm,
-/// target, times from the bag's first stamp, readings). Throws ImportRefused.
+/// target, times from the bag's first stamp, readings). A stereo endoscope's recording
+/// (config.camera.type stereo) gives each capture both eyes, rectified from their camera_info as
+/// `record` rectifies them (vision/stereo_rectification.h; none when config.camera.rectified), and
+/// the rectified pair in `stereo_pair` when given. Throws ImportRefused, also for a camera_info
+/// whose calibration changes during the recording or a pair that is not a stereo calibration.
 rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader,
                                         const rig::ros_backend::RecordConfig& config,
                                         std::vector<std::string>* log = nullptr,
-                                        const std::vector<ProcedureEvent>* events = nullptr);
+                                        const std::vector<ProcedureEvent>* events = nullptr,
+                                        std::optional<RectifiedStereo>* stereo_pair = nullptr);
 
 /// The whole job: reads the bags, finds the procedure, writes the captures' images into
 /// `image_dir`/images/ and returns the dataset (its provenance: the generator, the bag files, the

@@ -102,7 +102,8 @@ endif()
 # `rigidcal import` of a ROS 1 bag and of an MCAP file (tests/ros_bag_import.sh): `rosbag record`
 # (tests/rosbag_record.cc, rosbag's recorder library, which Debian ships without its executable)
 # records the topics while `rigidcal record --auto` runs against `rigidcal sim-node`; the bag, or
-# its MCAP rewrite, imported, must calibrate within 0.01 mm of the live recording.
+# its MCAP rewrite, imported, must calibrate within 0.01 mm of the live recording; and the stereo
+# endoscope's recording likewise.
 if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
   find_library(RIGIDCAL_ROSBAG_LIBRARY rosbag)
   find_library(RIGIDCAL_TOPIC_TOOLS_LIBRARY topic_tools)
@@ -123,6 +124,12 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
                      $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_mcap_import)
     set_tests_properties(ros_mcap_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
                          SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # The stereo endoscope's recording (both eyes and their camera_info) imported.
+    add_test(NAME ros_bag_import_stereo
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh stereo $<TARGET_FILE:rigidcal>
+                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import_stereo)
+    set_tests_properties(ros_bag_import_stereo PROPERTIES LABELS ros TIMEOUT 500
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endif()
 

@@ -10,6 +10,10 @@
 #               ros2msg schemas, zstd chunks: what `ros2 bag record -s mcap` writes) and imports
 #               that. Skipped (exit 77) when node or scripts/mcap's npm packages are absent
 #               (scripts/setup.sh installs them).
+#   stereo      the stereo endoscope: sim-node on models/cell_endoscope.yaml, recorded with
+#               tests/ros_record_stereo.yaml (dvrk_video's topics: both eyes and each eye's
+#               camera_info), the ROS 1 bag imported; both eyes' images byte-identical,
+#               camera_right.yaml identical, the calibrations as above.
 # Both datasets are calibrated. The bag holds the very messages `record` read, so the import must
 # find the same touches and the same frames: every selected transform of the two calibrations
 # within 0.01 mm of each other at the board (the issue's bar; the touches' windows may differ by a
@@ -21,7 +25,7 @@
 # of this computer's clock; input that ends early writes nothing), its file given the middle of
 # each window the import took, and `import --events` with it: the same dataset, file for file; an
 # event moved to where the tip was moving is refused, naming the event.
-# Usage: ros_bag_import.sh calibrates|mcap RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
+# Usage: ros_bag_import.sh calibrates|mcap|stereo RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -29,9 +33,26 @@ recorder=$(realpath "$3")
 work=$4
 tests_dir=$(dirname "$(realpath "$0")")
 config=$tests_dir/ros_record_fast.yaml
+# The cell of ros_end_to_end.sh (tests/ros_sim_cell.yaml: no path-dependent ECM stops).
+cell=$tests_dir/ros_sim_cell.yaml
 mcap_dir=$(realpath "$tests_dir/../scripts/mcap")
+# The camera's topics, and where the calibrations are compared (below): the board's dot radius and
+# the camera's distance from it.
+camera_topics=(/camera/color/image_raw /camera/aligned_depth_to_color/image_raw /camera/color/camera_info)
+dot_radius_m=0.05
+view_distance_m=0.37
 case "$mode" in
   calibrates) ;;
+  stereo)
+    config=$tests_dir/ros_record_stereo.yaml
+    # The endoscope cell as a lab's would be (its ChArUco session is not recorded here: the
+    # recording configuration has none).
+    cell=$tests_dir/../models/cell_endoscope.yaml
+    camera_topics=(/jhu_daVinci/left/image_raw /jhu_daVinci/right/image_raw
+                   /jhu_daVinci/left/camera_info /jhu_daVinci/right/camera_info)
+    dot_radius_m=0.035
+    view_distance_m=0.12
+    ;;
   mcap)
     command -v node > /dev/null || { echo "skipped: node is not installed (scripts/setup.sh installs nodejs)"; exit 77; }
     missing=$(cd "$mcap_dir" && node --input-type=module -e '
@@ -51,15 +72,14 @@ cd "$work"
 source "$tests_dir/ros_graph.sh"
 
 mkdir -p node_truth
-# The cell of ros_end_to_end.sh (tests/ros_sim_cell.yaml: no path-dependent ECM stops).
-setsid "$rigidcal" sim-node --seed 7 --config "$tests_dir/ros_sim_cell.yaml" --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
+setsid "$rigidcal" sim-node --seed 7 --config "$cell" --truth-out node_truth/truth.yaml > sim-node.log 2>&1 &
 pids+=($!)
 topics=()
 for arm in PSM1 PSM2 ECM; do topics+=("/$arm/local/measured_cp" "/$arm/measured_js"); done
 # The ECM's commands too (what `rosbag record -a` would hold): the import counts a commanded arm as
 # arrived as record does (scenarios/import_bag.h).
 topics+=(/ECM/move_jp)
-topics+=(/camera/color/image_raw /camera/aligned_depth_to_color/image_raw /camera/color/camera_info)
+topics+=("${camera_topics[@]}")
 # lz4-compressed chunks, as a lab would record images (`rosbag record --lz4`).
 setsid "$recorder" -O cell.bag --lz4 "${topics[@]}" > recorder.log 2>&1 &
 recorder_pid=$!
@@ -100,19 +120,26 @@ grep -q 'generator: "rigidcal import"\|generator: rigidcal import' imported/data
 for image in recorded/images/*.png; do
   cmp -s "$image" "imported/images/$(basename "$image")" || { echo "$(basename "$image") differs: another frame was taken"; exit 1; }
 done
-echo "every capture's colour and depth image identical"
+echo "every capture's images identical ($(ls recorded/images | wc -l) files)"
+if [ "$mode" = stereo ]; then
+  [ -e recorded/images/right_000.png ] || { echo "the recording has no right eye's images"; exit 1; }
+  cmp recorded/camera_right.yaml imported/camera_right.yaml || { echo "camera_right.yaml differs"; exit 1; }
+  echo "camera_right.yaml identical"
+fi
 "$rigidcal" calibrate recorded -o recorded_calibration.yaml > recorded_calibrate.log
 "$rigidcal" calibrate imported -o imported_calibration.yaml > imported_calibrate.log
-python3 - <<'EOF_PY'
+python3 - "$dot_radius_m" "$view_distance_m" <<'EOF_PY'
 import math, sys, yaml
-# Where each transform is used: the board's points (centre and the 8 dots, R = 50 mm) for X_WB
-# and X_WC (compared through their inverses, as points of W seen from B or C), points 0.37 m in
-# front of the camera (the board's range) for X_KC. Plain Python: no numpy on a bare Debian.
+# Where each transform is used: the board's points (centre and the 8 dots on their circle, radius
+# argv[1]) for X_WB and X_WC (compared through their inverses, as points of W seen from B or C),
+# points argv[2] in front of the camera (the board's range) for X_KC. Plain Python: no numpy on a
+# bare Debian.
 a = yaml.safe_load(open("recorded_calibration.yaml"))
 b = yaml.safe_load(open("imported_calibration.yaml"))
-board_W = [(0.0, 0.0, 0.0)] + [(0.05 * math.cos(math.radians(t)), 0.05 * math.sin(math.radians(t)), 0.0)
+radius, distance = float(sys.argv[1]), float(sys.argv[2])
+board_W = [(0.0, 0.0, 0.0)] + [(radius * math.cos(math.radians(t)), radius * math.sin(math.radians(t)), 0.0)
                                for t in range(0, 360, 45)]
-view_C = [(x, y, 0.37) for x in (-0.05, 0, 0.05) for y in (-0.05, 0, 0.05)]
+view_C = [(x, y, distance) for x in (-radius, 0, radius) for y in (-radius, 0, radius)]
 def apply(X, p):
     return [sum(X[r][c] * p[c] for c in range(3)) + X[r][3] for r in range(3)]
 def apply_inverse(X, p):  # R^T (p - t)
@@ -156,11 +183,18 @@ refused() {  # refused NAME EXPECTED_TEXT: import with NAME.yaml must fail with 
   grep -qF "$2" "$1.log" || { echo "$1: the message does not say '$2'"; exit 1; }
   ! ls -a | grep -q "out_$1" || { echo "$1: a refused import left something at --out: $(ls -a)"; exit 1; }
 }
-{ cat "$config"; printf 'camera:\n  color_topic: /camera/color/image_rect\n'; } > no_colour.yaml
-refused no_colour "/camera/color/image_rect: not in the bag"
+if [ "$mode" = stereo ]; then
+  sed 's|^  type: stereo|&\n  left_topic: /jhu_daVinci/left/image_rect|' "$config" > no_colour.yaml
+  refused no_colour "/jhu_daVinci/left/image_rect: not in the bag"
+else
+  { cat "$config"; printf 'camera:\n  color_topic: /camera/color/image_rect\n'; } > no_colour.yaml
+  refused no_colour "/camera/color/image_rect: not in the bag"
+fi
 { cat "$config"; printf 'timing:\n  still_window_s: 0.7\n'; } > long_window.yaml
 refused long_window "the procedure needs 9 (9 touches: dots 1..8 and above): missing"
 echo "refusals ok"
+# The marked moments below do not depend on the camera: the other modes check them.
+[ "$mode" = stereo ] && exit 0
 
 # The marked moments (`rigidcal guide`, `import --events`). The guide, its Enters piped: a stamp per
 # step, in order, of this computer's clock; input that ends early writes nothing.

@@ -62,6 +62,39 @@ bool IsIdentity(const EyeCalibration& eye) {
 
 }  // namespace
 
+EyeCalibration EyeCalibrationOfCameraInfo(const CameraIntrinsics& raw,
+                                          const std::array<double, 9>& R,
+                                          const std::array<double, 12>& P, bool images_rectified) {
+  bool calibrated = false;
+  for (double p : P) calibrated = calibrated || p != 0.0;
+  if (!calibrated) {
+    throw std::invalid_argument(
+        "camera_info P is all zero: the eye has no stereo calibration (camera_calibration's "
+        "cameracalibrator.py with --approximate for a stereo pair)");
+  }
+  EyeCalibration eye;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) eye.P(r, c) = P[static_cast<size_t>(4 * r + c)];
+  }
+  if (images_rectified) {
+    eye.raw.camera_name = raw.camera_name;
+    eye.raw.width = raw.width;
+    eye.raw.height = raw.height;
+    eye.raw.fx = eye.P(0, 0);
+    eye.raw.fy = eye.P(1, 1);
+    eye.raw.cx = eye.P(0, 2);
+    eye.raw.cy = eye.P(1, 2);
+    if (const std::string why = eye.raw.WhyInvalid(); !why.empty())
+      throw std::invalid_argument("camera_info P: " + why);
+    return eye;  // R = I
+  }
+  eye.raw = raw;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) eye.R(r, c) = R[static_cast<size_t>(3 * r + c)];
+  }
+  return eye;
+}
+
 StereoRectifier::StereoRectifier(const EyeCalibration& left, const EyeCalibration& right) {
   for (const auto& [eye, name] : {std::pair{&left, "left"}, std::pair{&right, "right"}}) {
     if (const std::string why = WhyEyeInvalid(*eye, name); !why.empty()) {

@@ -12,6 +12,7 @@
 // eye's rectified camera is the camera frame C.
 
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -26,6 +27,18 @@ struct EyeCalibration {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< Raw eye to rectified eye.
   Eigen::Matrix<double, 3, 4> P = Eigen::Matrix<double, 3, 4>::Zero();  ///< Rectified projection.
 };
+
+/// One eye's calibration from its camera_info's fields (facts.md, "Stereo endoscopes"), the one
+/// conversion of that convention (rig/ros's live camera and `rigidcal import`'s bags both call it):
+/// `R` row-major 3 x 3, `P` row-major 3 x 4. For raw images (`images_rectified` false) `raw` is
+/// the raw camera (K and D, as the caller converted them), R and P the rectification; for
+/// rectified images (stereo_image_proc's image_rect_color, which keeps the raw camera_info) only P
+/// applies: the raw camera is P's 3 x 3 part without distortion (`raw`'s name and size kept), R
+/// the identity. Throws std::invalid_argument for an all-zero P (an eye without a stereo
+/// calibration) or a P whose camera is unusable; the rest is StereoRectifier's to check.
+EyeCalibration EyeCalibrationOfCameraInfo(const CameraIntrinsics& raw,
+                                          const std::array<double, 9>& R,
+                                          const std::array<double, 12>& P, bool images_rectified);
 
 /// The rectification of a calibrated pair: built once from both eyes' calibrations, then applied to
 /// every frame.

@@ -56,6 +56,9 @@ TEST_P(McapTest, ReadsWhatTheReferenceWriterWrote) {
   EXPECT_EQ(infos[0].intrinsics.fx, 920);
   EXPECT_EQ(infos[0].intrinsics.cy, 360);
   EXPECT_EQ(infos[0].intrinsics.camera_name, "camera_color_optical_frame");
+  // R and P as written (scripts/mcap/write_fixture.mjs): a stereo eye's rectification.
+  EXPECT_EQ(infos[0].R, (std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}));
+  EXPECT_EQ(infos[0].P, (std::array<double, 12>{920, 0, 640, 0, 0, 920, 360, 0, 0, 0, 1, 0}));
   std::vector<StampedImage>& depth = recording.images["/camera/aligned_depth_to_color/image_raw"];
   ASSERT_EQ(depth.size(), 20u);
   EXPECT_EQ(depth[7].width, 2);

@@ -75,6 +75,8 @@ class Ros1BagTest : public ::testing::Test {
       info.K = {920, 0, 640, 0, 920, 360, 0, 0, 1};
       info.D = {0, 0, 0, 0, 0};
       info.distortion_model = "plumb_bob";
+      info.R = {1, 0, 0, 0, 0.6, -0.8, 0, 0.8, 0.6};
+      info.P = {900, 0, 630, -3.87, 0, 900, 350, 0, 0, 0, 1, 0};
       bag.write("/camera/color/camera_info", ros::Time(100.5 + part), info);
       // CRTK's invalid reading: stamped 0, counted and dropped.
       bag.write("/PSM1/local/measured_cp", ros::Time(200), Pose(0, 9));
@@ -117,6 +119,11 @@ TEST_F(Ros1BagTest, ReadsEveryTypeFromSplitCompressedBagsInStampOrder) {
     EXPECT_DOUBLE_EQ(recording.joints["/PSM1/measured_js"][2].position[2], 2.05);
     ASSERT_EQ(recording.camera_infos["/camera/color/camera_info"].size(), 2u);
     EXPECT_EQ(recording.camera_infos["/camera/color/camera_info"][0].intrinsics.fx, 920);
+    // R and P row-major, as the message holds them (a stereo eye's rectification).
+    EXPECT_EQ(recording.camera_infos["/camera/color/camera_info"][0].R,
+              (std::array<double, 9>{1, 0, 0, 0, 0.6, -0.8, 0, 0.8, 0.6}));
+    EXPECT_EQ(recording.camera_infos["/camera/color/camera_info"][0].P,
+              (std::array<double, 12>{900, 0, 630, -3.87, 0, 900, 350, 0, 0, 0, 1, 0}));
     EXPECT_EQ(recording.topic_types["/ECM/local/measured_cp"], "geometry_msgs/TransformStamped");
     // Images: headers first, the payloads of the chosen ones on request.
     std::vector<StampedImage>& images =

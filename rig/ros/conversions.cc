@@ -2,6 +2,8 @@
 
 #include <sensor_msgs/image_encodings.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -220,34 +222,20 @@ sensor_msgs::CameraInfo CameraInfoFromIntrinsics(const CameraIntrinsics& camera)
 
 vision::EyeCalibration EyeCalibrationFromCameraInfo(const sensor_msgs::CameraInfo& info,
                                                     bool images_rectified) {
-  bool calibrated = false;
-  for (double p : info.P) calibrated = calibrated || p != 0.0;
-  if (!calibrated) {
-    throw std::invalid_argument(
-        "camera_info P is all zero: the eye has no stereo calibration (camera_calibration's "
-        "cameracalibrator.py with --approximate for a stereo pair)");
-  }
-  vision::EyeCalibration eye;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) eye.P(r, c) = info.P[4 * r + c];
-  }
+  std::array<double, 9> R;
+  std::array<double, 12> P;
+  std::copy(info.R.begin(), info.R.end(), R.begin());
+  std::copy(info.P.begin(), info.P.end(), P.begin());
+  // Rectified images take only P: the raw camera's K and D are not read (nor checked).
+  CameraIntrinsics raw;
   if (images_rectified) {
-    eye.raw.camera_name = info.header.frame_id.empty() ? "camera" : info.header.frame_id;
-    eye.raw.width = static_cast<int>(info.width);
-    eye.raw.height = static_cast<int>(info.height);
-    eye.raw.fx = eye.P(0, 0);
-    eye.raw.fy = eye.P(1, 1);
-    eye.raw.cx = eye.P(0, 2);
-    eye.raw.cy = eye.P(1, 2);
-    if (const std::string why = eye.raw.WhyInvalid(); !why.empty())
-      throw std::invalid_argument("camera_info P: " + why);
-    return eye;  // R = I
+    raw.camera_name = info.header.frame_id.empty() ? "camera" : info.header.frame_id;
+    raw.width = static_cast<int>(info.width);
+    raw.height = static_cast<int>(info.height);
+  } else {
+    raw = IntrinsicsFromCameraInfo(info);
   }
-  eye.raw = IntrinsicsFromCameraInfo(info);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) eye.R(r, c) = info.R[3 * r + c];
-  }
-  return eye;
+  return vision::EyeCalibrationOfCameraInfo(raw, R, P, images_rectified);
 }
 
 sensor_msgs::CameraInfo CameraInfoOfRectifiedEye(const RectifiedStereo& pair, bool right) {

@@ -6,8 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <opencv2/core.hpp>
+#include <optional>
 #include <random>
+
+#include "vision/stereo_rectification.h"
 
 namespace rigidcal::scenarios {
 namespace {
@@ -103,15 +108,19 @@ class ImportBagTest : public ::testing::Test {
             {stamp, stamp + 0.001, Eigen::VectorXd::Zero(arm == "ECM" ? 4 : 6)});
       }
     }
-    const std::string color = config_.camera.color_topic, depth = config_.camera.depth_topic;
+    // The camera's two streams: the RGB-D camera's colour and depth, or the stereo endoscope's
+    // two eyes (config_.camera.type stereo), each eye with its camera_info.
+    const bool stereo = config_.camera.stereo();
+    const std::string color = stereo ? config_.camera.left_topic : config_.camera.color_topic;
+    const std::string depth = stereo ? config_.camera.right_topic : config_.camera.depth_topic;
     bag_.recording.topic_types[color] = bag_.recording.topic_types[depth] = "sensor_msgs/Image";
-    bag_.recording.topic_types[config_.camera.camera_info_topic] = "sensor_msgs/CameraInfo";
     int ordinal = 0;
     // Frames every 0.5 s at 0.253 s past the arm readings' grid: never within a reading interval of
     // a window's completion (the dwells start on whole 0.1 s), so the expected frame is clear.
     for (double t = 0.253; t < end_s_; t += kCameraPeriodS, ++ordinal) {
       bag::StampedImage c{1000 + t, 1000 + t + 0.1, 4, 3, "rgb8", false, 12, {}, ordinal};
       bag::StampedImage d{1000 + t, 1000 + t + 0.1, 4, 3, "16UC1", false, 8, {}, ordinal};
+      if (stereo) d = c;
       bag_.recording.images[color].push_back(c);
       bag_.recording.images[depth].push_back(d);
     }
@@ -121,8 +130,25 @@ class ImportBagTest : public ::testing::Test {
     camera.fx = camera.fy = 3;
     camera.cx = 2;
     camera.cy = 1.5;
-    bag_.recording.camera_infos[config_.camera.camera_info_topic].push_back({1000, 1000, camera});
+    if (!stereo) {
+      bag_.recording.topic_types[config_.camera.camera_info_topic] = "sensor_msgs/CameraInfo";
+      bag_.recording.camera_infos[config_.camera.camera_info_topic].push_back({1000, 1000, camera});
+      return;
+    }
+    // A rectified pair's camera_info (as sim-node publishes it): K = P's 3 x 3 part, R = I, and
+    // the right eye's P[0][3] = Tx = -fx B, B = 4.3 mm.
+    for (const bool right : {false, true}) {
+      bag::StampedCameraInfo info{1000, 1000, camera};
+      info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      info.P = {3, 0, 2, right ? -3 * kBaselineM : 0, 0, 3, 1.5, 0, 0, 0, 1, 0};
+      const std::string& topic =
+          right ? config_.camera.right_camera_info_topic : config_.camera.left_camera_info_topic;
+      bag_.recording.topic_types[topic] = "sensor_msgs/CameraInfo";
+      bag_.recording.camera_infos[topic].push_back(info);
+    }
   }
+
+  static constexpr double kBaselineM = 0.0043;
 
   std::vector<std::string> Refusal() {
     try {
@@ -312,12 +338,81 @@ TEST_F(ImportBagTest, RefusesAMissingTopicNamingIt) {
       << ::testing::PrintToString(reasons);
 }
 
-// A stereo endoscope's recording configuration: the importer reads RGB-D recordings only, and says
-// so rather than looking for colour and depth topics the bag does not have.
-TEST_F(ImportBagTest, RefusesAStereoRecordingSayingSo) {
+// A stereo endoscope's recording (camera.type stereo): each capture has both eyes, rectified from
+// their camera_info as `record` rectifies them, and the import gives the rectified pair (the
+// dataset's camera.yaml and camera_right.yaml). Here the eyes are a rectified pair already (R = I,
+// K = P), so the rectification leaves the bytes as they are.
+TEST_F(ImportBagTest, AStereoRecordingGivesBothEyesAndThePair) {
   config_.camera.type = "stereo";
-  EXPECT_TRUE(
-      Mentions(Refusal(), "camera.type: stereo: rigidcal import reads RGB-D recordings only"));
+  Build();
+  std::optional<RectifiedStereo> pair;
+  const rig::TouchingRecord record = TouchingRecordOfBag(bag_, config_, nullptr, nullptr, &pair);
+  ASSERT_TRUE(pair.has_value());
+  EXPECT_DOUBLE_EQ(pair->left.fx, 3);
+  EXPECT_DOUBLE_EQ(pair->right_cx_px, 2);
+  EXPECT_NEAR(pair->baseline_m, kBaselineM, 1e-15);
+  ASSERT_EQ(record.captures.size(), 5u);
+  for (const rig::RecordedCapture& capture : record.captures) {
+    EXPECT_EQ(capture.frame.camera.fx, 3);
+    EXPECT_TRUE(capture.frame.depth_mm.empty());
+    // SyntheticBag's pixels: 7 in every byte of an image topic without "depth" in its name.
+    EXPECT_EQ(capture.frame.rgb, std::vector<std::uint8_t>(36, 7));
+    EXPECT_EQ(capture.frame.right_rgb, std::vector<std::uint8_t>(36, 7));
+  }
+}
+
+// Raw eyes (config.camera.rectified false, each camera_info's R turned): the eyes' images are
+// remapped by their own rectification, here with the image's border (OpenCV's constant 0) coming
+// into view on the turned side; the result is the rectifier's on the same calibration, byte for
+// byte, and not the raw image.
+TEST_F(ImportBagTest, AStereoRecordingsRawEyesAreRectifiedByTheirCameraInfo) {
+  config_.camera.type = "stereo";
+  Build();
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for (const std::string& topic :
+       {config_.camera.left_camera_info_topic, config_.camera.right_camera_info_topic}) {
+    bag_.recording.camera_infos.at(topic).front().R = {c, 0, s, 0, 1, 0, -s, 0, c};
+  }
+  const rig::TouchingRecord record = TouchingRecordOfBag(bag_, config_);
+  const auto eye = [&](const std::string& topic) {
+    const bag::StampedCameraInfo& info = bag_.recording.camera_infos.at(topic).front();
+    return vision::EyeCalibrationOfCameraInfo(info.intrinsics, info.R, info.P, false);
+  };
+  const vision::StereoRectifier rectifier(eye(config_.camera.left_camera_info_topic),
+                                          eye(config_.camera.right_camera_info_topic));
+  std::vector<std::uint8_t> raw(36, 7);
+  const cv::Mat left = rectifier.RectifyLeft(cv::Mat(3, 4, CV_8UC3, raw.data()));
+  const cv::Mat right = rectifier.RectifyRight(cv::Mat(3, 4, CV_8UC3, raw.data()));
+  const rig::RgbdFrame& frame = record.captures.at(0).frame;
+  EXPECT_EQ(frame.rgb, std::vector<std::uint8_t>(left.datastart, left.dataend));
+  EXPECT_EQ(frame.right_rgb, std::vector<std::uint8_t>(right.datastart, right.dataend));
+  EXPECT_NE(frame.rgb, raw);
+}
+
+// Refused, naming the topic: an eye's camera_info missing, a calibration that changes during the
+// recording (the import takes one for the whole bag), and an eye without a stereo calibration.
+TEST_F(ImportBagTest, RefusesAStereoRecordingsMissingOrChangingCalibration) {
+  config_.camera.type = "stereo";
+  Build();
+  const std::string right_info = config_.camera.right_camera_info_topic;
+  const auto infos = bag_.recording.camera_infos.at(right_info);
+  bag_.recording.camera_infos.erase(right_info);
+  bag_.recording.topic_types.erase(right_info);
+  EXPECT_TRUE(Mentions(Refusal(), right_info + ": not in the bag"));
+
+  bag_.recording.camera_infos[right_info] = infos;
+  bag_.recording.topic_types[right_info] = "sensor_msgs/CameraInfo";
+  bag::StampedCameraInfo recalibrated = infos.front();
+  recalibrated.stamp_s = 1005;
+  recalibrated.P[3] = -3 * 0.0045;
+  bag_.recording.camera_infos[right_info].push_back(recalibrated);
+  EXPECT_TRUE(Mentions(Refusal(), right_info + ": the calibration changes during the recording "
+                                               "(at 5.000 s after the bag's first stamp)"))
+      << ::testing::PrintToString(Refusal());
+
+  bag_.recording.camera_infos[right_info] = infos;
+  bag_.recording.camera_infos[right_info].front().P.fill(0);
+  EXPECT_TRUE(Mentions(Refusal(), "no stereo calibration")) << ::testing::PrintToString(Refusal());
 }
 
 TEST_F(ImportBagTest, RefusesATopicWhoseMessagesAreAllStampedZero) {
