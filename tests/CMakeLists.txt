@@ -130,6 +130,12 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
                      $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import_stereo)
     set_tests_properties(ros_bag_import_stereo PROPERTIES LABELS ros TIMEOUT 500
                          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # ...and rewritten as MCAP (a ROS 2 lab's), skipped as ros_mcap_import_calibrates is.
+    add_test(NAME ros_mcap_import_stereo
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh stereo-mcap $<TARGET_FILE:rigidcal>
+                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_mcap_import_stereo)
+    set_tests_properties(ros_mcap_import_stereo PROPERTIES LABELS ros TIMEOUT 500
+                         SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endif()
 

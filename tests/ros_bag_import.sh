@@ -13,7 +13,8 @@
 #   stereo      the stereo endoscope: sim-node on models/cell_endoscope.yaml, recorded with
 #               tests/ros_record_stereo.yaml (dvrk_video's topics: both eyes and each eye's
 #               camera_info), the ROS 1 bag imported; both eyes' images byte-identical,
-#               camera_right.yaml identical, the calibrations as above.
+#               camera_right.yaml identical, the calibrations as above;
+#   stereo-mcap the same recording rewritten as MCAP (as mcap) and imported.
 # Both datasets are calibrated. The bag holds the very messages `record` read, so the import must
 # find the same touches and the same frames: every selected transform of the two calibrations
 # within 0.01 mm of each other at the board (the issue's bar; the touches' windows may differ by a
@@ -25,7 +26,7 @@
 # of this computer's clock; input that ends early writes nothing), its file given the middle of
 # each window the import took, and `import --events` with it: the same dataset, file for file; an
 # event moved to where the tip was moving is refused, naming the event.
-# Usage: ros_bag_import.sh calibrates|mcap|stereo RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
+# Usage: ros_bag_import.sh calibrates|mcap|stereo|stereo-mcap RIGIDCAL_BINARY ROSBAG_RECORD_BINARY WORK_DIR
 set -euo pipefail
 mode=$1
 rigidcal=$(realpath "$2")
@@ -41,29 +42,33 @@ mcap_dir=$(realpath "$tests_dir/../scripts/mcap")
 camera_topics=(/camera/color/image_raw /camera/aligned_depth_to_color/image_raw /camera/color/camera_info)
 dot_radius_m=0.05
 view_distance_m=0.37
+# The mode's camera (rgbd or stereo) and bag format (ros1 or mcap).
 case "$mode" in
-  calibrates) ;;
-  stereo)
-    config=$tests_dir/ros_record_stereo.yaml
-    # The endoscope cell as a lab's would be (its ChArUco session is not recorded here: the
-    # recording configuration has none).
-    cell=$tests_dir/../models/cell_endoscope.yaml
-    camera_topics=(/jhu_daVinci/left/image_raw /jhu_daVinci/right/image_raw
-                   /jhu_daVinci/left/camera_info /jhu_daVinci/right/camera_info)
-    dot_radius_m=0.035
-    view_distance_m=0.12
-    ;;
-  mcap)
-    command -v node > /dev/null || { echo "skipped: node is not installed (scripts/setup.sh installs nodejs)"; exit 77; }
-    missing=$(cd "$mcap_dir" && node --input-type=module -e '
-      const missing = [];
-      for (const p of ["@mcap/core", "@foxglove/cdr", "@foxglove/rosbag", "@foxglove/wasm-zstd", "lz4js"])
-        await import(p).catch(() => missing.push(p));
-      console.log(missing.join(" "));')
-    [ -z "$missing" ] || { echo "skipped: npm packages missing in $mcap_dir: $missing (cd scripts/mcap && npm ci; scripts/setup.sh does it)"; exit 77; }
-    ;;
+  calibrates) camera=rgbd; format=ros1 ;;
+  mcap) camera=rgbd; format=mcap ;;
+  stereo) camera=stereo; format=ros1 ;;
+  stereo-mcap) camera=stereo; format=mcap ;;
   *) echo "unknown mode $mode"; exit 2 ;;
 esac
+if [ "$camera" = stereo ]; then
+  config=$tests_dir/ros_record_stereo.yaml
+  # The endoscope cell as a lab's would be (its ChArUco session is not recorded here: the
+  # recording configuration has none).
+  cell=$tests_dir/../models/cell_endoscope.yaml
+  camera_topics=(/jhu_daVinci/left/image_raw /jhu_daVinci/right/image_raw
+                 /jhu_daVinci/left/camera_info /jhu_daVinci/right/camera_info)
+  dot_radius_m=0.035
+  view_distance_m=0.12
+fi
+if [ "$format" = mcap ]; then
+  command -v node > /dev/null || { echo "skipped: node is not installed (scripts/setup.sh installs nodejs)"; exit 77; }
+  missing=$(cd "$mcap_dir" && node --input-type=module -e '
+    const missing = [];
+    for (const p of ["@mcap/core", "@foxglove/cdr", "@foxglove/rosbag", "@foxglove/wasm-zstd", "lz4js"])
+      await import(p).catch(() => missing.push(p));
+    console.log(missing.join(" "));')
+  [ -z "$missing" ] || { echo "skipped: npm packages missing in $mcap_dir: $missing (cd scripts/mcap && npm ci; scripts/setup.sh does it)"; exit 77; }
+fi
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -104,7 +109,7 @@ kill -INT "$recorder_pid"
 for _ in $(seq 1 100); do [ -e cell.bag ] && [ ! -e cell.bag.active ] && break; sleep 0.1; done
 ls -l cell.bag
 bag=cell.bag
-if [ "$mode" = mcap ]; then
+if [ "$format" = mcap ]; then
   t0=$(date +%s.%N)
   node "$mcap_dir/ros1_to_mcap.mjs" cell.bag cell.mcap
   t1=$(date +%s.%N)
@@ -121,7 +126,7 @@ for image in recorded/images/*.png; do
   cmp -s "$image" "imported/images/$(basename "$image")" || { echo "$(basename "$image") differs: another frame was taken"; exit 1; }
 done
 echo "every capture's images identical ($(ls recorded/images | wc -l) files)"
-if [ "$mode" = stereo ]; then
+if [ "$camera" = stereo ]; then
   [ -e recorded/images/right_000.png ] || { echo "the recording has no right eye's images"; exit 1; }
   cmp recorded/camera_right.yaml imported/camera_right.yaml || { echo "camera_right.yaml differs"; exit 1; }
   echo "camera_right.yaml identical"
@@ -183,7 +188,7 @@ refused() {  # refused NAME EXPECTED_TEXT: import with NAME.yaml must fail with 
   grep -qF "$2" "$1.log" || { echo "$1: the message does not say '$2'"; exit 1; }
   ! ls -a | grep -q "out_$1" || { echo "$1: a refused import left something at --out: $(ls -a)"; exit 1; }
 }
-if [ "$mode" = stereo ]; then
+if [ "$camera" = stereo ]; then
   sed 's|^  type: stereo|&\n  left_topic: /jhu_daVinci/left/image_rect|' "$config" > no_colour.yaml
   refused no_colour "/jhu_daVinci/left/image_rect: not in the bag"
 else
@@ -194,7 +199,7 @@ fi
 refused long_window "the procedure needs 9 (9 touches: dots 1..8 and above): missing"
 echo "refusals ok"
 # The marked moments below do not depend on the camera: the other modes check them.
-[ "$mode" = stereo ] && exit 0
+[ "$camera" = stereo ] && exit 0
 
 # The marked moments (`rigidcal guide`, `import --events`). The guide, its Enters piped: a stamp per
 # step, in order, of this computer's clock; input that ends early writes nothing.
