@@ -4,6 +4,8 @@
 #   results/bench/        rigidcal bench --seed 7 (the four benchmarks; docs/benchmarks.md)
 #   results/bench-seeds/  rigidcal bench --seeds 20 (every figure over 20 cells, with intervals and
 #                         paired differences); its per-trial CSVs (40 MB) are not kept
+#   results/bench-stereo-seeds/  the same on models/cell_endoscope.yaml (the stereo endoscope),
+#                         seeds 1..10, quick sizes (README, "The stereo endoscope")
 #   results/sweeps/KNOB/  rigidcal sweep --config examples/sweeps/KNOB.yaml, one per noise knob
 #                         (and the cell parameters working_distance_m, baseline_m)
 #                         (sweep/README.md); `--no-sweeps` skips them, `--only-sweeps` runs only them
@@ -42,6 +44,14 @@ for f in summary.json report.md per_seed.csv calibration_errors.csv calibration.
   cp "$work/bench-seeds/$f" results/bench-seeds/
 done
 cp "$work/bench-seeds/"*.png results/bench-seeds/
+"$rigidcal" bench --config models/cell_endoscope.yaml --out "$work/bench-stereo-seeds" --seeds 10 \
+  --quick
+find results/bench-stereo-seeds -mindepth 1 ! -name README.md -delete 2>/dev/null || true
+mkdir -p results/bench-stereo-seeds
+for f in summary.json report.md per_seed.csv calibration_errors.csv calibration.yaml; do
+  cp "$work/bench-stereo-seeds/$f" results/bench-stereo-seeds/
+done
+cp "$work/bench-stereo-seeds/"*.png results/bench-stereo-seeds/
 fi
 if [ $sweeps = yes ]; then
   for config in examples/sweeps/*.yaml; do
