@@ -141,6 +141,8 @@ procedure:
   # The ChArUco session (the practitioner's AX = XB baseline, charuco_captures.csv): this many ECM
   # poses chosen by rig/charuco_poses.h's rule (rotations spread over the ECM's envelope, roll
   # included, the target whole in view), after the paper's captures. 0: no session. 3 to 100.
+  # It starts at and plans about ecm_calibration_jp, or at `charuco_reference_jp` (4 joints) when
+  # given (a sweep of working_distance_m sets it: sweep/README.md).
   charuco_captures: 15
   park_jp:                        # PSM joints after touching, out of the camera's view
     PSM1: [0, 0, 0, 0, 0, 0]

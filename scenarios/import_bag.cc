@@ -487,8 +487,7 @@ rig::TouchingRecord TouchingRecordOfBag(bag::BagReader& reader, const rb::Record
   if (stereo) {
     try {
       rectifier.emplace(
-          vision::EyeCalibrationOfCameraInfo(first_info.intrinsics, first_info.R, first_info.P,
-                                             camera.rectified),
+          EyeCalibrationOf(first_info, camera.rectified),
           EyeCalibrationOf(recording.camera_infos.at(camera.right_camera_info_topic).front(),
                            camera.rectified));
     } catch (const std::invalid_argument& e) {

@@ -208,8 +208,9 @@ dataset::Truth TruthOf(const Simulator& simulator, const Eigen::VectorXd& q_ecm_
   return truth;
 }
 
-std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
-  const SimulationConfig& config = simulator.config();
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const SimulationConfig& config,
+                                                 const kinematics::ArmModel& nominal_ecm,
+                                                 const CameraIntrinsics& intrinsics) {
   const std::string ecm(kEcm);
   // What the lab knows: the ECM's nominal kinematics and designed placement, the mount's design and
   // where it laid the target.
@@ -218,29 +219,32 @@ std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
   rig::CharucoPoseRule rule;
   rule.count = config.procedure.charuco_captures;
   // The simulated lab's envelope is rig/ros/record.yaml's, which is set about an insertion of 0,
-  // moved along the shaft to the calibration pose's insertion (the endoscope cell works 0.1 m in):
-  // its joint range by the insertion, its tip box by the tip's travel. At insertion 0 it is
+  // moved along the shaft to the session's reference insertion (the endoscope cell works 0.1 m
+  // in): its joint range by the insertion, its tip box by the tip's travel. At insertion 0 it is
   // record.yaml's as written.
-  const Eigen::VectorXd& q_reference = config.procedure.ecm_calibration_jp;
+  const Eigen::VectorXd& q_reference = config.procedure.CharucoReferenceJp();
   Eigen::VectorXd q_retracted = q_reference;
   q_retracted[2] = 0;
-  const kinematics::ArmModel& ecm_model = simulator.nominal_arm(ecm);
   const Eigen::Vector3d tip_travel =
-      kinematics::ForwardKinematics(ecm_model, q_reference).translation() -
-      kinematics::ForwardKinematics(ecm_model, q_retracted).translation();
+      kinematics::ForwardKinematics(nominal_ecm, q_reference).translation() -
+      kinematics::ForwardKinematics(nominal_ecm, q_retracted).translation();
   rule.joint_lower[2] += q_reference[2];
   rule.joint_upper[2] += q_reference[2];
   rule.p_BkK_min += tip_travel;
   rule.p_BkK_max += tip_travel;
-  const rig::CharucoPosePlan plan =
-      rig::PlanCharucoPoses(ecm_model, q_reference, config.cell.X_KC, X_BkT, config.cell.charuco,
-                            simulator.intrinsics(), rule);
+  const rig::CharucoPosePlan plan = rig::PlanCharucoPoses(
+      nominal_ecm, q_reference, config.cell.X_KC, X_BkT, config.cell.charuco, intrinsics, rule);
   if (!plan.reason.empty()) {
     throw ConfigError("procedure.charuco_captures: " + std::to_string(rule.count) +
                       " ChArUco poses cannot be chosen: " + plan.reason +
                       " (fewer captures, a larger view or a smaller cell.charuco target)");
   }
   return plan.q;
+}
+
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const Simulator& simulator) {
+  return CharucoSessionPoses(simulator.config(), simulator.nominal_arm(std::string(kEcm)),
+                             simulator.intrinsics());
 }
 
 dataset::Dataset SimulateDataset(const SimulationConfig& config, std::uint64_t seed,

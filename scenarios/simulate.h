@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "calib/camera_model.h"
 #include "dataset/dataset.h"
+#include "kinematics/dvrk_kinematics.h"
 #include "sim/analytic_sensor.h"
 #include "sim/config.h"
 
@@ -72,8 +74,14 @@ struct AnalyticDataset {
 };
 
 /// The ECM poses of the configured cell's ChArUco session (rig/charuco_poses.h's rule, planned on
-/// the nominal ECM, the designed base placement and camera mount, and the configured X_WT).
-/// Throws ConfigError naming procedure.charuco_captures when the rule cannot find that many.
+/// the nominal ECM, the designed base placement and camera mount, and the configured X_WT, from
+/// procedure.CharucoReferenceJp(); the envelope rig/ros/record.yaml's moved along the shaft to
+/// that pose's insertion). Throws ConfigError naming procedure.charuco_captures when the rule
+/// cannot find that many.
+std::vector<Eigen::VectorXd> CharucoSessionPoses(const sim::SimulationConfig& config,
+                                                 const kinematics::ArmModel& nominal_ecm,
+                                                 const CameraIntrinsics& intrinsics);
+/// The same for the simulator's cell (its nominal ECM and intrinsics).
 std::vector<Eigen::VectorXd> CharucoSessionPoses(const sim::Simulator& simulator);
 
 /// The fast mode of SimulateDataset: the same simulator and touching procedure, but the

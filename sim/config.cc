@@ -465,6 +465,11 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
       }
     }
     procedure.Read("charuco_captures", p.charuco_captures);
+    if (procedure.Has("charuco_reference_jp")) {
+      Eigen::VectorXd q;
+      procedure.ReadVector("charuco_reference_jp", q, 4);
+      p.charuco_reference_jp = q;
+    }
     // Each capture is a rendered frame held until the dataset is written (see ecm_further_jp).
     if (p.charuco_captures < 0 || p.charuco_captures == 1 || p.charuco_captures == 2 ||
         p.charuco_captures > 100) {
@@ -544,7 +549,10 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   for (size_t i = 0; i < p.ecm_further_jp.size(); ++i) {
     y << (i ? ", " : "") << List(p.ecm_further_jp[i]);
   }
-  y << "]\n  charuco_captures: " << p.charuco_captures << "\n  park_jp:\n";
+  y << "]\n  charuco_captures: " << p.charuco_captures << "\n";
+  if (p.charuco_reference_jp)
+    y << "  charuco_reference_jp: " << List(*p.charuco_reference_jp) << "\n";
+  y << "  park_jp:\n";
   for (const auto& [arm, q] : p.park_jp) y << "    " << arm << ": " << List(q) << "\n";
   return y.str();
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -157,6 +158,14 @@ struct ProcedureConfig {
   std::map<std::string, Eigen::VectorXd> park_jp;  ///< PSM joints out of the view after touching.
   /// ECM poses of the ChArUco session (rig/charuco_poses.h's rule; 0: no session).
   int charuco_captures = 15;
+  /// The ECM joints the ChArUco session starts at and plans about; unset: ecm_calibration_jp. A
+  /// separate session with its own target sized for the view: a sweep of the paper's working
+  /// distance (sweep/cell_parameters.h) sets it to the cell's own calibration pose, so that the
+  /// session stays where its target fits the view while the paper's captures move.
+  std::optional<Eigen::VectorXd> charuco_reference_jp;
+  const Eigen::VectorXd& CharucoReferenceJp() const {
+    return charuco_reference_jp ? *charuco_reference_jp : ecm_calibration_jp;
+  }
 };
 
 struct SimulationConfig {

@@ -56,6 +56,11 @@ void SetWorkingDistance(sim::SimulationConfig& cell, double level) {
                                   " m puts the ECM's " + which + " out of its range (" + why + ")");
     }
   };
+  // The ChArUco session is a session of its own, its target sized for the cell's view: it stays
+  // at the cell's calibration pose (sim/config.h's charuco_reference_jp).
+  if (!cell.procedure.charuco_reference_jp) {
+    cell.procedure.charuco_reference_jp = cell.procedure.ecm_calibration_jp;
+  }
   move(cell.procedure.ecm_calibration_jp, "calibration pose");
   for (Eigen::VectorXd& jp : cell.procedure.ecm_further_jp) move(jp, "further capture's pose");
 }

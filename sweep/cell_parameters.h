@@ -11,7 +11,8 @@
 //                       (capture 0, the AX = XB captures, the benchmarks' moving-ECM poses, which
 //                       are offsets from capture 0) moves along the endoscope's shaft by the same
 //                       amount, so the views keep their turns; the board and its marker stay as
-//                       configured.
+//                       configured, and so does the ChArUco session (its own target, sized for
+//                       the cell's view: procedure.charuco_reference_jp is the cell's pose).
 //   baseline_m          the stereo endoscope's baseline (camera.baseline_m), metres; a stereo
 //                       cell's only (the D435's depth baseline is the noise knob depth_baseline_m).
 

@@ -23,9 +23,13 @@ TEST(ConfigTest, TextRoundTrips) {
   config.noise.depth_subpixel = 0.05;
   config.camera.width = 640;
   config.cell.arms["PSM1"].p_WB.x() = 0.01;
+  config.procedure.charuco_reference_jp = Eigen::Vector4d(0, 0, 0.01, 0);  // written only when set
   const std::filesystem::path file =
       WriteFile("rigidcal_config_round_trip.yaml", SimulationConfigYaml(config));
-  EXPECT_EQ(SimulationConfigYaml(LoadSimulationConfig(file)), SimulationConfigYaml(config));
+  const SimulationConfig read = LoadSimulationConfig(file);
+  EXPECT_EQ(SimulationConfigYaml(read), SimulationConfigYaml(config));
+  ASSERT_TRUE(read.procedure.charuco_reference_jp.has_value());
+  EXPECT_EQ(read.procedure.CharucoReferenceJp()[2], 0.01);
 }
 
 TEST(ConfigTest, UnknownKeysAndBadValuesAreRefusedWithFileAndKey) {

@@ -16,6 +16,7 @@
 #include "dataset/dataset.h"
 #include "dataset/files.h"
 #include "scenarios/evaluate.h"
+#include "scenarios/simulate.h"
 #include "sim/config.h"
 #include "sim/true_cell.h"
 #include "sweep/cell_parameters.h"
@@ -184,6 +185,22 @@ TEST(CellParameterTest, TheWorkingDistanceMovesEveryCaptureAlongTheShaft) {
     EXPECT_EQ(FindCellParameter("working_distance_m")->value(cell),
               CalibrationWorkingDistance(cell));
   }
+  // The ChArUco session stays at the cell's own calibration pose, where its 64 x 48 mm target fits
+  // the view: at 60 mm the view is 74 x 59 mm, and no 15 poses would see the target whole.
+  const sim::SimulationConfig near = TrialCell(config, "working_distance_m", 0.06);
+  ASSERT_TRUE(near.procedure.charuco_reference_jp.has_value());
+  EXPECT_TRUE(near.procedure.charuco_reference_jp->isApprox(
+      config.cell.procedure.ecm_calibration_jp, 1e-15));
+  const sim::TrueCell near_truth(near, 1);
+  const std::vector<Eigen::VectorXd> session =
+      scenarios::CharucoSessionPoses(near, near_truth.nominal_arm("ECM"), near_truth.intrinsics());
+  ASSERT_EQ(session.size(), 15u);
+  EXPECT_TRUE(session.front().isApprox(config.cell.procedure.ecm_calibration_jp, 1e-15));
+  sim::SimulationConfig moved = near;
+  moved.procedure.charuco_reference_jp.reset();  // the session moved with the paper's captures
+  EXPECT_THROW(
+      scenarios::CharucoSessionPoses(moved, near_truth.nominal_arm("ECM"), near_truth.intrinsics()),
+      sim::ConfigError);
   // Farther than the ECM's insertion allows (it would have to pull out past 0): refused, saying
   // which pose and joint.
   try {
