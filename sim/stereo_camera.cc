@@ -111,12 +111,20 @@ void ApplyWarpField(const WarpField& field, RenderedFrame& frame, int threads) {
           wu[k] = keys(su - (u0 - 1 + k));
           wv[k] = keys(sv - (v0 - 1 + k));
         }
+        // The 4 x 4 pixels' offsets in `in`: reflected at the border, plain inside (the same
+        // pixels and the same sums either way).
+        size_t rows[4], columns[4];
+        const bool inside = u0 >= 1 && u0 + 2 < w && v0 >= 1 && v0 + 2 < h;
+        for (int k = 0; k < 4; ++k) {
+          rows[k] = static_cast<size_t>(inside ? v0 - 1 + k : reflect(v0 - 1 + k, h)) * w * 3;
+          columns[k] = static_cast<size_t>(inside ? u0 - 1 + k : reflect(u0 - 1 + k, w)) * 3;
+        }
         double out[3] = {0, 0, 0};
         for (int j = 0; j < 4; ++j) {
-          const std::uint8_t* row = &in[static_cast<size_t>(reflect(v0 - 1 + j, h)) * w * 3];
+          const std::uint8_t* row = &in[rows[j]];
           for (int k = 0; k < 4; ++k) {
             const double weight = wv[j] * wu[k];
-            const std::uint8_t* pixel = row + static_cast<size_t>(reflect(u0 - 1 + k, w)) * 3;
+            const std::uint8_t* pixel = row + columns[k];
             for (int c = 0; c < 3; ++c) out[c] += weight * pixel[c];
           }
         }

@@ -9,11 +9,19 @@
 //            to uint16 millimetres (Simulator's camera().capture()), and then each of its steps
 //            timed alone
 //   rigidcal_render_speed [FRAMES] [WIDTH HEIGHT]
+// With `stereo` first, the stereo endoscope of models/cell_endoscope.yaml instead (its
+// configuration's size, 1280 x 1024 per eye):
+//   bare:    Renderer::RenderRaw of both eyes
+//   ours:    Simulator's camera().capture(): both eyes rendered, each warped (image_warp_px),
+//            blurred (lens_blur_px) and given its colour noise (sim/stereo_camera.h), and then
+//            each step timed alone for one eye
+//   rigidcal_render_speed stereo [FRAMES]
 // Prints one line per loop; not a test.
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "sim/config.h"
@@ -21,6 +29,7 @@
 #include "sim/renderer.h"
 #include "sim/rgbd_noise.h"
 #include "sim/simulator.h"
+#include "sim/stereo_camera.h"
 
 namespace {
 
@@ -40,10 +49,73 @@ double FramesPerSecond(int frames, F&& render) {
   return frames / elapsed.count();
 }
 
+// The stereo endoscope's capture against the bare render of its two eyes (the header).
+int StereoSpeed(int frames) {
+  using namespace rigidcal::sim;
+  const SimulationConfig config =
+      LoadSimulationConfig(DefaultConfigPath().parent_path() / "cell_endoscope.yaml");
+  Simulator simulator(config, 1);
+  const mjModel& model = simulator.model();
+  const int left_id = simulator.cell().camera_id(), right_id = simulator.cell().right_camera_id();
+  DataPtr data = MakeData(model);
+  mju_copy(data->qpos, simulator.data().qpos, model.nq);
+  mj_forward(&model, data.get());
+  const int width = config.camera.width, height = config.camera.height;
+  Renderer bare(model, simulator.gl_context(), width, height);
+  std::vector<std::uint8_t> rgb(static_cast<size_t>(width) * height * 3);
+  std::vector<float> depth(static_cast<size_t>(width) * height);
+  const double bare_fps = FramesPerSecond(frames, [&] {
+    bare.RenderRaw(*data, left_id, rgb.data(), depth.data());
+    bare.RenderRaw(*data, right_id, rgb.data(), depth.data());
+  });
+  const double bare_cpu_ms = last_cpu_ms_per_frame;
+  const double ours_fps = FramesPerSecond(frames, [&] { (void)simulator.camera().capture(); });
+  const double ours_cpu_ms = last_cpu_ms_per_frame;
+  // One eye's steps alone (a capture does each twice).
+  const NoiseConfig& noise = config.noise;
+  const int threads = PixelPassThreads();
+  double stage_ms[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i <= frames; ++i) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    RenderedFrame frame = bare.Render(*data, left_id);
+    const auto t1 = Clock::now();
+    const WarpField field =
+        ImageWarpField(width, height, noise.image_warp_px, static_cast<std::uint64_t>(i));
+    const auto t2 = Clock::now();
+    ApplyWarpField(field, frame, threads);
+    const auto t3 = Clock::now();
+    ApplyLensBlur(noise.lens_blur_px, frame);
+    const auto t4 = Clock::now();
+    ApplyColorNoise(noise, frame, static_cast<std::uint64_t>(i), threads);
+    const auto t5 = Clock::now();
+    if (i == 0) continue;  // the warm-up
+    const Clock::time_point t[] = {t0, t1, t2, t3, t4, t5};
+    for (int k = 0; k < 5; ++k) {
+      stage_ms[k] += std::chrono::duration<double, std::milli>(t[k + 1] - t[k]).count() / frames;
+    }
+  }
+  std::cout << "renderer: " << simulator.gl_context()->description() << "\n"
+            << "stereo endoscope (models/cell_endoscope.yaml): " << width << " x " << height
+            << " per eye, " << frames << " frames each; image_warp_px " << noise.image_warp_px
+            << ", lens_blur_px " << noise.lens_blur_px << "\n"
+            << "bare renderer, both eyes (update + colour pass + depth pass, twice): " << bare_fps
+            << " fps, " << 1e3 / bare_fps << " ms/frame (CPU " << bare_cpu_ms << " ms/frame)\n"
+            << "rigidcal stereo capture (+ flip, warp, blur, colour noise, both eyes): " << ours_fps
+            << " fps, " << 1e3 / ours_fps << " ms/frame (CPU " << ours_cpu_ms << " ms/frame)\n"
+            << "one eye's steps alone, ms: render + flip " << stage_ms[0] << ", warp field "
+            << stage_ms[1] << ", warp resampling " << stage_ms[2] << ", blur " << stage_ms[3]
+            << ", colour noise " << stage_ms[4] << " (" << threads << " threads)\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace rigidcal::sim;
+  if (argc > 1 && std::string(argv[1]) == "stereo") {
+    return StereoSpeed(argc > 2 ? std::atoi(argv[2]) : 10);
+  }
   const int frames = argc > 1 ? std::atoi(argv[1]) : 20;
   SimulationConfig config = DefaultSimulationConfig();
   if (argc > 3) {

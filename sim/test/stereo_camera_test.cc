@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <set>
 
 #include "calib/test/testing.h"
@@ -299,6 +300,57 @@ TEST(StereoCameraTest, TheImageWarpMovesTheImageByItsField) {
   one.width = one.height = 1;
   one.dx = one.dy = {0.5f};
   EXPECT_THROW(ApplyWarpField(one, one_pixel), std::invalid_argument);
+}
+
+// The resampling takes the pixels inside the image without reflecting their indices (its fast
+// path): the bytes must be those of the plain loop that reflects every tap, here written out, on a
+// random image under fields that reach the border (3 px) and that do not (0.1 px).
+TEST(StereoCameraTest, TheImageWarpsFastPathGivesThePlainLoopsBytes) {
+  constexpr int w = 61, h = 47;
+  RenderedFrame image;
+  image.width = w;
+  image.height = h;
+  std::mt19937 random(5);
+  for (int i = 0; i < w * h * 3; ++i) image.rgb.push_back(static_cast<std::uint8_t>(random()));
+  const auto keys = [](double x) {
+    x = std::abs(x);
+    if (x < 1) return (1.5 * x - 2.5) * x * x + 1;
+    if (x < 2) return ((-0.5 * x + 2.5) * x - 4) * x + 2;
+    return 0.0;
+  };
+  const auto reflect = [](int i, int n) {
+    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * (n - 1) - i;
+    return i;
+  };
+  for (const double rms : {3.0, 0.1}) {
+    const WarpField field = ImageWarpField(w, h, rms, 9);
+    RenderedFrame plain = image;
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t i = static_cast<size_t>(v) * w + u;
+        const double su = std::clamp(u - static_cast<double>(field.dx[i]), -2.0, w + 1.0);
+        const double sv = std::clamp(v - static_cast<double>(field.dy[i]), -2.0, h + 1.0);
+        const int u0 = static_cast<int>(std::floor(su)), v0 = static_cast<int>(std::floor(sv));
+        double out[3] = {0, 0, 0};
+        for (int j = 0; j < 4; ++j) {
+          for (int k = 0; k < 4; ++k) {
+            const double weight = keys(sv - (v0 - 1 + j)) * keys(su - (u0 - 1 + k));
+            const size_t at = (static_cast<size_t>(reflect(v0 - 1 + j, h)) * w +
+                               static_cast<size_t>(reflect(u0 - 1 + k, w))) *
+                              3;
+            for (int c = 0; c < 3; ++c) out[c] += weight * image.rgb[at + c];
+          }
+        }
+        for (int c = 0; c < 3; ++c)
+          plain.rgb[i * 3 + c] =
+              static_cast<std::uint8_t>(std::clamp(std::lround(out[c]), 0L, 255L));
+      }
+    }
+    RenderedFrame fast = image;
+    ApplyWarpField(field, fast, 2);
+    EXPECT_EQ(fast.rgb, plain.rgb) << rms << " px";
+    EXPECT_NE(fast.rgb, image.rgb);  // the test can fail
+  }
 }
 
 // What the warp is for: it puts the rendered marker corners off by about its level, as a real
