@@ -1,7 +1,8 @@
 # Speed measurements, not the paper's benchmarks (those are bench/) and not tests: run by hand, their
 # figures are in docs/performance.md.
 #   rigidcal_render_speed FRAMES [WIDTH HEIGHT]  the renderer alone against the bare MuJoCo loop
-#   rigidcal_render_speed stereo [FRAMES]         the stereo endoscope's capture against its two eyes' bare render
+#   rigidcal_render_speed stereo [FRAMES]       the stereo endoscope's capture against the bare
+#                                               render of its two eyes
 #   rigidcal_speed                              Google Benchmark: the calibration core, the image
 #                                               pipeline, the simulator (built with the tests)
 add_executable(rigidcal_render_speed render_speed.cc)
