@@ -112,30 +112,20 @@ if(RIGIDCAL_ROS_ENABLED AND RIGIDCAL_BAG_ROS1)
     target_link_libraries(rosbag_record PRIVATE ${RIGIDCAL_ROSBAG_LIBRARY} ${RIGIDCAL_TOPIC_TOOLS_LIBRARY}
                           rigidcal_rosbag_storage rigidcal_warnings)
     set_target_properties(rosbag_record PROPERTIES CXX_STANDARD 17)
-    add_test(NAME ros_bag_import_calibrates
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh calibrates $<TARGET_FILE:rigidcal>
-                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import)
-    set_tests_properties(ros_bag_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
-                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    # The same recording rewritten as a ROS 2 MCAP file by the MCAP reference writer
-    # (scripts/mcap/ros1_to_mcap.mjs); skipped when node or scripts/mcap's npm packages are absent.
-    add_test(NAME ros_mcap_import_calibrates
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh mcap $<TARGET_FILE:rigidcal>
-                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_mcap_import)
-    set_tests_properties(ros_mcap_import_calibrates PROPERTIES LABELS ros TIMEOUT 500
-                         SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    # The stereo endoscope's recording (both eyes and their camera_info) imported.
-    add_test(NAME ros_bag_import_stereo
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh stereo $<TARGET_FILE:rigidcal>
-                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_import_stereo)
-    set_tests_properties(ros_bag_import_stereo PROPERTIES LABELS ros TIMEOUT 500
-                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    # ...and rewritten as MCAP (a ROS 2 lab's), skipped as ros_mcap_import_calibrates is.
-    add_test(NAME ros_mcap_import_stereo
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh stereo-mcap $<TARGET_FILE:rigidcal>
-                     $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/ros_mcap_import_stereo)
-    set_tests_properties(ros_mcap_import_stereo PROPERTIES LABELS ros TIMEOUT 500
-                         SKIP_RETURN_CODE 77 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # Each test's name and ros_bag_import.sh's mode. The MCAP ones rewrite the recording, every
+    # message, as a ROS 2 MCAP file with the MCAP reference writer (scripts/mcap/ros1_to_mcap.mjs)
+    # and are skipped (exit 77) when node or scripts/mcap's npm packages are absent.
+    foreach(test IN ITEMS "ros_bag_import_calibrates calibrates" "ros_mcap_import_calibrates mcap"
+                          "ros_bag_import_stereo stereo" "ros_mcap_import_stereo stereo-mcap")
+      separate_arguments(test)
+      list(GET test 0 name)
+      list(GET test 1 mode)
+      add_test(NAME ${name}
+               COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_bag_import.sh ${mode} $<TARGET_FILE:rigidcal>
+                       $<TARGET_FILE:rosbag_record> ${CMAKE_CURRENT_BINARY_DIR}/${name})
+      set_tests_properties(${name} PROPERTIES LABELS ros TIMEOUT 500 SKIP_RETURN_CODE 77
+                           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    endforeach()
   endif()
 endif()
 
