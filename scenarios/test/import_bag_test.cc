@@ -111,9 +111,9 @@ class ImportBagTest : public ::testing::Test {
     // The camera's two streams: the RGB-D camera's colour and depth, or the stereo endoscope's
     // two eyes (config_.camera.type stereo), each eye with its camera_info.
     const bool stereo = config_.camera.stereo();
-    const std::string color = stereo ? config_.camera.left_topic : config_.camera.color_topic;
-    const std::string depth = stereo ? config_.camera.right_topic : config_.camera.depth_topic;
-    bag_.recording.topic_types[color] = bag_.recording.topic_types[depth] = "sensor_msgs/Image";
+    const std::string first = stereo ? config_.camera.left_topic : config_.camera.color_topic;
+    const std::string second = stereo ? config_.camera.right_topic : config_.camera.depth_topic;
+    bag_.recording.topic_types[first] = bag_.recording.topic_types[second] = "sensor_msgs/Image";
     int ordinal = 0;
     // Frames every 0.5 s at 0.253 s past the arm readings' grid: never within a reading interval of
     // a window's completion (the dwells start on whole 0.1 s), so the expected frame is clear.
@@ -121,8 +121,8 @@ class ImportBagTest : public ::testing::Test {
       bag::StampedImage c{1000 + t, 1000 + t + 0.1, 4, 3, "rgb8", false, 12, {}, ordinal};
       bag::StampedImage d{1000 + t, 1000 + t + 0.1, 4, 3, "16UC1", false, 8, {}, ordinal};
       if (stereo) d = c;
-      bag_.recording.images[color].push_back(c);
-      bag_.recording.images[depth].push_back(d);
+      bag_.recording.images[first].push_back(c);
+      bag_.recording.images[second].push_back(d);
     }
     CameraIntrinsics camera;
     camera.width = 4;
