@@ -22,6 +22,33 @@ Eigen::Matrix3Xd Board::DotsInBoard() const {
   return p_WD;
 }
 
+const char* BoardPatternName(BoardPattern pattern) {
+  return pattern == BoardPattern::kCharuco ? "charuco" : "aruco";
+}
+
+std::optional<BoardPattern> BoardPatternFromName(const std::string& name) {
+  for (BoardPattern pattern : {BoardPattern::kAruco, BoardPattern::kCharuco}) {
+    if (name == BoardPatternName(pattern)) return pattern;
+  }
+  return std::nullopt;
+}
+
+CharucoTarget Board::CharucoPatch() const {
+  CharucoTarget patch;
+  patch.aruco_dictionary = aruco_dictionary;
+  patch.squares_x = patch.squares_y = charuco_squares;
+  patch.square_length_m = marker_size_m / charuco_squares;
+  patch.marker_length_m = charuco_marker_size_m;
+  return patch;
+}
+
+Eigen::Isometry3d Board::X_MT() const {
+  Eigen::Isometry3d X_MT = Eigen::Isometry3d::Identity();
+  X_MT.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  X_MT.translation() = Eigen::Vector3d(-marker_size_m / 2, marker_size_m / 2, 0);
+  return X_MT;
+}
+
 int ArucoDictionarySize(const std::string& name) {
   // OpenCV 4.6's PREDEFINED_DICTIONARY_NAME (aruco/dictionary.hpp) and their sizes.
   static const std::pair<const char*, int> kDictionaries[] = {
@@ -44,7 +71,20 @@ std::string Board::WhyInvalid() const {
   if (dictionary_size == 0) {
     why << "aruco_dictionary '" << aruco_dictionary
         << "' is not one of OpenCV's predefined dictionaries (e.g. DICT_4X4_50)";
-  } else if (marker_id < 0 || marker_id >= dictionary_size) {
+  } else if (pattern == BoardPattern::kCharuco) {
+    if (!(marker_size_m > 0) || !std::isfinite(marker_size_m)) {
+      why << "marker_size_m = " << marker_size_m << " is not a positive length";
+    } else if (const std::string patch = CharucoPatch().WhyInvalid(); !patch.empty()) {
+      why << "the ChArUco patch (charuco_squares " << charuco_squares << ", charuco_marker_size_m "
+          << charuco_marker_size_m << "): " << patch;
+    } else if (const int markers = charuco_squares * charuco_squares / 2;
+               markers > dictionary_size) {
+      why << "the ChArUco patch has " << markers << " markers; " << aruco_dictionary << " has "
+          << dictionary_size;
+    }
+  }
+  if (!why.str().empty()) return why.str();
+  if (pattern == BoardPattern::kAruco && (marker_id < 0 || marker_id >= dictionary_size)) {
     why << "marker_id " << marker_id << " is not in " << aruco_dictionary << " (ids 0.."
         << dictionary_size - 1 << ")";
   } else if (dot_count() < 3) {

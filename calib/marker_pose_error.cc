@@ -126,4 +126,44 @@ double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrin
   return 0.5 * std::erfc(angle / sigma_rad / std::sqrt(2.0));
 }
 
+MarkerPosePrediction PropagatePixelErrorToBoard(
+    const Eigen::VectorXd& coordinates,
+    const std::function<Eigen::Isometry3d(const Eigen::VectorXd&)>& estimate, const Board& board,
+    double sigma_px) {
+  const Eigen::Isometry3d at = estimate(coordinates);
+  const int dots = board.dot_count();
+  const int outputs = 6 + 3 * (dots + 1);
+  // The outputs: the centre, the rotation off the nominal estimate, the generated points.
+  auto evaluate = [&](const Eigen::VectorXd& c) {
+    const Eigen::Isometry3d X_CM = estimate(c);
+    Eigen::VectorXd y(outputs);
+    y.head<3>() = X_CM.translation();
+    const Eigen::AngleAxisd turn(X_CM.linear() * at.linear().transpose());
+    y.segment<3>(3) = turn.angle() * turn.axis();
+    const BoardPoints points = BoardPointsInCamera(X_CM, board);
+    for (int i = 0; i < dots; ++i) y.segment<3>(6 + 3 * i) = points.p_FD.col(i);
+    y.segment<3>(6 + 3 * dots) = points.p_FAbove;
+    return y;
+  };
+  // Central differences: the estimators are smooth in the coordinates; 1e-4 px leaves truncation
+  // (h^2 times the third derivative) and round-off (1e-16 / 1e-4 of the 0.1 m outputs) far below
+  // the digits a prediction needs.
+  constexpr double h = 1e-4;
+  Eigen::MatrixXd J(outputs, coordinates.size());
+  for (Eigen::Index k = 0; k < coordinates.size(); ++k) {
+    Eigen::VectorXd plus = coordinates, minus = coordinates;
+    plus[k] += h;
+    minus[k] -= h;
+    J.col(k) = (evaluate(plus) - evaluate(minus)) / (2 * h);
+  }
+  const Eigen::MatrixXd covariance = sigma_px * sigma_px * J * J.transpose();
+  MarkerPosePrediction prediction;
+  prediction.centre_m = std::sqrt(covariance.block<3, 3>(0, 0).trace());
+  prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(3, 3).trace());
+  double points = 0;
+  for (int i = 0; i <= dots; ++i) points += covariance.block<3, 3>(6 + 3 * i, 6 + 3 * i).trace();
+  prediction.dots_m = std::sqrt(points / (dots + 1));
+  return prediction;
+}
+
 }  // namespace rigidcal

@@ -16,6 +16,7 @@
 // far sides, poorly for a small marker far away: a tilt error sigma_theta moves the dots at
 // distance r from the marker centre by r sigma_theta, and that is what limits the method.
 #include <Eigen/Geometry>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -65,5 +66,14 @@ double PredictMirrorTiltChance(const Eigen::Isometry3d& X_CM, const CameraIntrin
 MarkerPosePrediction MarkerPoseErrorFromJacobian(const Eigen::Matrix<double, Eigen::Dynamic, 6>& J,
                                                  const Eigen::Isometry3d& X_CM, const Board& board,
                                                  double sigma_px, const std::string& who);
+
+/// The first-order error of a marker pose estimated from n pixel coordinates with independent
+/// Gaussian errors of sigma_px, and of the board points Step 1 generates from it: `estimate` maps
+/// the coordinates to X_CM; its Jacobian is taken by central differences at `coordinates`. The
+/// stereo estimators' shared propagation.
+MarkerPosePrediction PropagatePixelErrorToBoard(
+    const Eigen::VectorXd& coordinates,
+    const std::function<Eigen::Isometry3d(const Eigen::VectorXd&)>& estimate, const Board& board,
+    double sigma_px);
 
 }  // namespace rigidcal

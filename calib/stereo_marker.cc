@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "calib/camera_registration.h"
 #include "calib/plane_fit.h"
 
 namespace rigidcal {
@@ -42,12 +41,6 @@ Eigen::Vector3d Triangulate(const RectifiedStereo& stereo, const Eigen::Vector2d
   const double z = c.fx * stereo.baseline_m / Disparity(stereo, left_px, right_px);
   const double v = 0.5 * (left_px.y() + right_px.y());
   return {(left_px.x() - c.cx) * z / c.fx, (v - c.cy) * z / c.fy, z};
-}
-
-// The rotation vector of R (angle times axis).
-Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
 }
 
 }  // namespace
@@ -154,40 +147,21 @@ MarkerPosePrediction PredictStereoMarkerError(const StereoCorners& corners,
       std::numeric_limits<double>::infinity();
   const StereoMarkerEstimate at = EstimateMarkerFromStereo(corners, stereo, board, lenient);
   if (!at.usable) throw std::invalid_argument("PredictStereoMarkerError: " + at.reason);
-  const int dots = board.dot_count();
-  const int outputs = 6 + 3 * (dots + 1);
-  // The estimate's outputs: the centre, the rotation off the nominal estimate, the generated points.
-  auto evaluate = [&](const StereoCorners& c) {
-    const StereoMarkerEstimate e = EstimateMarkerFromStereo(c, stereo, board, lenient);
-    Eigen::VectorXd y(outputs);
-    y.head<3>() = e.X_CM.translation();
-    y.segment<3>(3) = RotationVector(e.X_CM.linear() * at.X_CM.linear().transpose());
-    const BoardPoints points = BoardPointsInCamera(e.X_CM, board);
-    for (int i = 0; i < dots; ++i) y.segment<3>(6 + 3 * i) = points.p_FD.col(i);
-    y.segment<3>(6 + 3 * dots) = points.p_FAbove;
-    return y;
-  };
-  // Central differences: the estimator is smooth in the corners; 1e-4 px leaves truncation
-  // (h^2 times the third derivative) and round-off (1e-16 / 1e-4 of the 0.1 m outputs) far below
-  // the digits a prediction needs.
-  constexpr double h = 1e-4;
-  Eigen::MatrixXd J(outputs, 16);
-  for (int k = 0; k < 16; ++k) {
-    StereoCorners plus = corners, minus = corners;
-    auto& p = k < 8 ? plus.left_px[k / 2] : plus.right_px[(k - 8) / 2];
-    auto& m = k < 8 ? minus.left_px[k / 2] : minus.right_px[(k - 8) / 2];
-    p[k % 2] += h;
-    m[k % 2] -= h;
-    J.col(k) = (evaluate(plus) - evaluate(minus)) / (2 * h);
+  // The 16 coordinates: the left eye's corners, then the right's, (u, v) each.
+  Eigen::VectorXd coordinates(16);
+  for (int k = 0; k < 4; ++k) {
+    coordinates.segment<2>(2 * k) = corners.left_px[k];
+    coordinates.segment<2>(8 + 2 * k) = corners.right_px[k];
   }
-  const Eigen::MatrixXd covariance = sigma_px * sigma_px * J * J.transpose();
-  MarkerPosePrediction prediction;
-  prediction.centre_m = std::sqrt(covariance.block<3, 3>(0, 0).trace());
-  prediction.rotation_rad = std::sqrt(covariance.block<3, 3>(3, 3).trace());
-  double points = 0;
-  for (int i = 0; i <= dots; ++i) points += covariance.block<3, 3>(6 + 3 * i, 6 + 3 * i).trace();
-  prediction.dots_m = std::sqrt(points / (dots + 1));
-  return prediction;
+  auto estimate = [&](const Eigen::VectorXd& c) {
+    StereoCorners moved;
+    for (int k = 0; k < 4; ++k) {
+      moved.left_px[k] = c.segment<2>(2 * k);
+      moved.right_px[k] = c.segment<2>(8 + 2 * k);
+    }
+    return EstimateMarkerFromStereo(moved, stereo, board, lenient).X_CM;
+  };
+  return PropagatePixelErrorToBoard(coordinates, estimate, board, sigma_px);
 }
 
 }  // namespace rigidcal

@@ -23,6 +23,7 @@
 #include "calib/board.h"
 #include "calib/marker_pose_error.h"
 #include "calib/stereo_marker.h"
+#include "calib/stereo_target.h"
 
 namespace rigidcal {
 
@@ -60,10 +61,20 @@ struct StereoPoseOptions {
   int max_iterations = 50;
 };
 
+/// The pose X_CM that best fits N points of a planar target seen by both eyes (the header's method
+/// with 4N residuals: `points`' printed positions in M and where each eye sees them), from each
+/// pose of `starts`, keeping the fit of least squared residual; the checks as below. Throws
+/// std::invalid_argument for an invalid pair, no starts, no points, columns that disagree in
+/// number, or a point that is not finite.
+StereoPoseFit FitPoseToStereoPoints(const StereoTargetPoints& points, const RectifiedStereo& stereo,
+                                    const std::vector<Eigen::Isometry3d>& starts,
+                                    const StereoPoseOptions& options = {});
+
 /// The pose X_CM that best fits `corners` (the header's method), from each pose of `starts` (e.g.
 /// the left eye's one-image pose and the triangulated one, calib/stereo_marker.h), keeping the
 /// fit of least squared residual. Corners whose rows disagree beyond the options, a fit that
-/// does not converge to residuals within them, or no start in front of the camera come back with usable = false and the reason. Throws
+/// does not converge to residuals within them, or no start in front of the camera come back with
+/// usable = false and the reason. Throws
 /// std::invalid_argument for an invalid pair or board, no starts, or corners that are not finite.
 StereoPoseFit FitMarkerPoseToStereoCorners(const StereoCorners& corners,
                                            const RectifiedStereo& stereo, const Board& board,
@@ -77,5 +88,13 @@ StereoPoseFit FitMarkerPoseToStereoCorners(const StereoCorners& corners,
 MarkerPosePrediction PredictStereoPoseError(const Eigen::Isometry3d& X_CM,
                                             const RectifiedStereo& stereo, const Board& board,
                                             double sigma_px);
+
+/// The same for a target of N points printed at p_MQ (3 x N, in M): the joint fit's error, or with
+/// `left_eye_only` that of a pose fitted to the left eye's 2N coordinates alone (one image's
+/// perspective-n-point pose, calib/marker_pose_error.h's form). Throws as PredictStereoPoseError.
+MarkerPosePrediction PredictStereoPointsPoseError(const Eigen::Isometry3d& X_CM,
+                                                  const Eigen::Matrix3Xd& p_MQ,
+                                                  const RectifiedStereo& stereo, const Board& board,
+                                                  double sigma_px, bool left_eye_only = false);
 
 }  // namespace rigidcal
