@@ -67,10 +67,11 @@ void Flatten(const YAML::Node& node, const std::string& prefix, Provenance* out)
 }
 
 Board ReadBoard(const YAML::Node& node, const YamlContext& context) {
-  RejectUnknownKeys(node,
-                    {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m",
-                     "dot_angles_rad", "above_height_m"},
-                    context);
+  RejectUnknownKeys(
+      node,
+      {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m", "dot_angles_rad",
+       "above_height_m", "pattern", "charuco_squares", "charuco_marker_size_m"},
+      context);
   Board board;
   board.aruco_dictionary =
       ReadString(Require(node, "aruco_dictionary", context), context.Child("aruco_dictionary"));
@@ -83,6 +84,19 @@ Board ReadBoard(const YAML::Node& node, const YamlContext& context) {
       ReadNumbers(Require(node, "dot_angles_rad", context), context.Child("dot_angles_rad"));
   board.above_height_m =
       ReadNumber(Require(node, "above_height_m", context), context.Child("above_height_m"));
+  // The ChArUco pattern's keys (absent: the paper's single marker).
+  if (const YAML::Node pattern = node["pattern"]) {
+    const std::string name = ReadString(pattern, context.Child("pattern"));
+    const std::optional<BoardPattern> known = BoardPatternFromName(name);
+    if (!known) context.Child("pattern").Fail(pattern, "'" + name + "' is not aruco or charuco");
+    board.pattern = *known;
+  }
+  if (board.pattern == BoardPattern::kCharuco) {
+    board.charuco_squares =
+        ReadInteger(Require(node, "charuco_squares", context), context.Child("charuco_squares"));
+    board.charuco_marker_size_m = ReadNumber(Require(node, "charuco_marker_size_m", context),
+                                             context.Child("charuco_marker_size_m"));
+  }
   if (const std::string why = board.WhyInvalid(); !why.empty()) context.Fail(node, why);
   return board;
 }
@@ -287,6 +301,12 @@ void EmitBoard(YAML::Emitter& out, const Board& board) {
   out << YAML::Key << "dot_angles_rad" << YAML::Value;
   EmitNumbers(out, board.dot_angles_rad);
   out << YAML::Key << "above_height_m" << YAML::Value << YamlNumber(board.above_height_m);
+  if (board.pattern == BoardPattern::kCharuco) {
+    out << YAML::Key << "pattern" << YAML::Value << BoardPatternName(board.pattern);
+    out << YAML::Key << "charuco_squares" << YAML::Value << board.charuco_squares;
+    out << YAML::Key << "charuco_marker_size_m" << YAML::Value
+        << YamlNumber(board.charuco_marker_size_m);
+  }
   out << YAML::EndMap;
 }
 

@@ -293,6 +293,15 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
     board.Read("marker_size_m", c.board.marker_size_m);
     board.Read("dot_radius_m", c.board.dot_radius_m);
     board.Read("above_height_m", c.board.above_height_m);
+    if (board.Has("pattern")) {
+      std::string pattern;
+      board.Read("pattern", pattern);
+      const std::optional<BoardPattern> known = BoardPatternFromName(pattern);
+      if (!known) board.Fail("cell.board.pattern", "'" + pattern + "' is not aruco or charuco");
+      c.board.pattern = *known;
+    }
+    board.Read("charuco_squares", c.board.charuco_squares);
+    board.Read("charuco_marker_size_m", c.board.charuco_marker_size_m);
     if (board.Has("dot_angles_deg")) {
       std::vector<double> angles_deg;
       board.Read("dot_angles_deg", angles_deg);
@@ -376,6 +385,14 @@ SimulationConfig LoadSimulationConfig(const std::filesystem::path& file) {
   // most a RealSense's 50 mm.
   if (!(config.camera.baseline_m > 0 && config.camera.baseline_m <= 0.05)) {
     camera.Fail(camera.Key("baseline_m"), "must be in (0, 0.05] metres");
+  }
+  // The RGB-D camera's methods read the single marker (the depth alignment about it): a patch
+  // would be found in no capture.
+  if (config.cell.board.pattern == BoardPattern::kCharuco && !config.camera.stereo()) {
+    camera.Fail(camera.Key("model"),
+                "the board's ChArUco patch (cell.board.pattern: charuco) is read by the stereo "
+                "camera's methods only: use camera.model " +
+                    std::string(kCameraModelStereo) + " or the single marker");
   }
   if (config.camera.width <= 0 || config.camera.height <= 0 || config.camera.fovy_deg <= 0 ||
       config.camera.fovy_deg >= 180) {
@@ -502,7 +519,13 @@ std::string SimulationConfigYaml(const SimulationConfig& config) {
   for (size_t i = 0; i < c.board.dot_angles_rad.size(); ++i) {
     y << (i ? ", " : "") << Number(c.board.dot_angles_rad[i] / kRadPerDeg);
   }
-  y << "]\n  board_size_m: " << Number(c.board_size_m) << "\n"
+  y << "]\n";
+  if (c.board.pattern == BoardPattern::kCharuco) {
+    y << "    pattern: charuco\n"
+      << "    charuco_squares: " << c.board.charuco_squares << "\n"
+      << "    charuco_marker_size_m: " << Number(c.board.charuco_marker_size_m) << "\n";
+  }
+  y << "  board_size_m: " << Number(c.board_size_m) << "\n"
     << "  dot_diameter_m: " << Number(c.dot_diameter_m) << "\n"
     << "  ring_outer_diameter_m: " << Number(c.ring_outer_diameter_m) << "\n"
     << "  ring_tube_diameter_m: " << Number(c.ring_tube_diameter_m) << "\n"

@@ -147,7 +147,24 @@ int ArucoDictionaryId(const std::string& name) {
   return found->second;
 }
 
+namespace {
+
+std::vector<std::uint8_t> PngOfRgb(const cv::Mat& rgb) {
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<std::uint8_t> png;
+  cv::imencode(".png", bgr, png);
+  return png;
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> MarkerTexturePng(const Board& board) {
+  if (board.pattern == BoardPattern::kCharuco) {
+    // The patch fills the marker's square edge to edge (no margin): T's origin at its top left.
+    return PngOfRgb(
+        vision::CharucoTargetImage(board.CharucoPatch(), kCharucoTexturePxPerSquare, 0));
+  }
   const cv::Ptr<cv::aruco::Dictionary> dictionary =
       cv::aruco::getPredefinedDictionary(ArucoDictionaryId(board.aruco_dictionary));
   const int cells = dictionary->markerSize + 2;  // the bits and the black border
@@ -161,13 +178,8 @@ std::vector<std::uint8_t> MarkerTexturePng(const Board& board) {
 }
 
 std::vector<std::uint8_t> CharucoTexturePng(const CharucoTarget& target) {
-  const cv::Mat rgb = vision::CharucoTargetImage(target, kCharucoTexturePxPerSquare,
-                                                 kCharucoTexturePxPerSquare / 2);
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", bgr, png);
-  return png;
+  return PngOfRgb(vision::CharucoTargetImage(target, kCharucoTexturePxPerSquare,
+                                             kCharucoTexturePxPerSquare / 2));
 }
 
 Eigen::Isometry3d CharucoBodyPose(const CharucoTarget& target, const Eigen::Isometry3d& X_WT) {

@@ -66,8 +66,10 @@ struct CellTruthGeometry {
 std::string CellMjcf(const CellConfig& cell, const CameraConfig& camera,
                      const CellTruthGeometry& truth);
 
-/// The ArUco marker of `board` as a PNG image (cv::aruco::drawMarker), 100 pixels per marker cell.
-/// Throws std::invalid_argument for an unknown dictionary name.
+/// The ArUco marker of `board` as a PNG image (cv::aruco::drawMarker), 100 pixels per marker cell;
+/// with the ChArUco pattern its patch (vision::CharucoTargetImage, no margin,
+/// kCharucoTexturePxPerSquare a square). Throws std::invalid_argument for an unknown dictionary
+/// name.
 std::vector<std::uint8_t> MarkerTexturePng(const Board& board);
 
 /// The ChArUco target's print as a PNG (OpenCV 4.6 CharucoBoard::draw through

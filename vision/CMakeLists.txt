@@ -9,7 +9,7 @@ rigidcal_library(vision
     cv_conversions.cc images.cc aruco_detection.cc depth_points.cc depth_alignment.cc
     camera_pipeline.cc report_image.cc charuco_detection.cc ransac_plane.cc object_finders.cc
     stereo_marker.cc stereo_depth.cc corner_edge_fit.cc stereo_object_finders.cc
-    stereo_rectification.cc
+    stereo_rectification.cc stereo_charuco.cc
   PUBLIC_DEPENDS rigidcal::calib opencv_core
   PRIVATE_DEPENDS opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco
                   pcl_common pcl_sample_consensus pcl_search pcl_kdtree)

@@ -201,6 +201,29 @@ TEST_F(DatasetTest, MalformedYamlNamesTheLine) {
   EXPECT_NE(ReadError().find("YAML syntax error"), std::string::npos) << ReadError();
 }
 
+// A board with the ChArUco patch (calib/board.h) keeps its pattern's keys; the single marker's
+// board writes none of them (a dataset from before them reads the same); a pattern of another name,
+// or a patch without its size, is refused at its line.
+TEST_F(DatasetTest, BoardPatternIsKeptAndChecked) {
+  EXPECT_EQ(ReadTextFile(folder_ / "dataset.yaml").find("pattern"), std::string::npos);
+  Dataset with_patch = MakeDataset();
+  with_patch.board.pattern = BoardPattern::kCharuco;
+  with_patch.board.marker_size_m = 0.03;
+  with_patch.board.charuco_squares = 5;
+  with_patch.board.charuco_marker_size_m = 0.0045;
+  WriteDataset(with_patch, folder_);
+  const Board read = ReadDataset(folder_).board;
+  EXPECT_EQ(read.pattern, BoardPattern::kCharuco);
+  EXPECT_EQ(read.charuco_squares, 5);
+  EXPECT_EQ(read.charuco_marker_size_m, 0.0045);
+  Edit("dataset.yaml", "pattern: charuco", "pattern: chessboard");
+  EXPECT_NE(ReadError().find("'chessboard' is not aruco or charuco"), std::string::npos)
+      << ReadError();
+  Edit("dataset.yaml", "pattern: chessboard", "pattern: charuco");
+  Edit("dataset.yaml", " *charuco_squares: 5\n", "");
+  EXPECT_NE(ReadError().find("charuco_squares"), std::string::npos) << ReadError();
+}
+
 TEST_F(DatasetTest, MisspeltKeyIsRefused) {
   Edit("dataset.yaml", "dot_radius_m", "dot_radious_m");
   EXPECT_NE(ReadError().find("unknown key 'dot_radious_m'"), std::string::npos) << ReadError();

@@ -190,10 +190,11 @@ void ReadEnvelope(const YAML::Node& node, const YamlContext& context, RecordConf
 
 void ReadBoard(const YAML::Node& node, const YamlContext& context, Board* board) {
   if (!node.IsMap()) context.Fail(node, "expected a map");
-  dataset::RejectUnknownKeys(node,
-                             {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m",
-                              "above_height_m", "dot_angles_deg"},
-                             context);
+  dataset::RejectUnknownKeys(
+      node,
+      {"aruco_dictionary", "marker_id", "marker_size_m", "dot_radius_m", "above_height_m",
+       "dot_angles_deg", "pattern", "charuco_squares", "charuco_marker_size_m"},
+      context);
   ReadStringInto(node, "aruco_dictionary", &board->aruco_dictionary, context);
   if (const YAML::Node v = node["marker_id"]) {
     board->marker_id = dataset::ReadInteger(v, context.Child("marker_id"));
@@ -201,6 +202,16 @@ void ReadBoard(const YAML::Node& node, const YamlContext& context, Board* board)
   ReadNumberInto(node, "marker_size_m", &board->marker_size_m, context);
   ReadNumberInto(node, "dot_radius_m", &board->dot_radius_m, context);
   ReadNumberInto(node, "above_height_m", &board->above_height_m, context);
+  if (const YAML::Node v = node["pattern"]) {
+    const std::string name = dataset::ReadString(v, context.Child("pattern"));
+    const std::optional<BoardPattern> known = BoardPatternFromName(name);
+    if (!known) context.Child("pattern").Fail(v, "'" + name + "' is not aruco or charuco");
+    board->pattern = *known;
+  }
+  if (const YAML::Node v = node["charuco_squares"]) {
+    board->charuco_squares = dataset::ReadInteger(v, context.Child("charuco_squares"));
+  }
+  ReadNumberInto(node, "charuco_marker_size_m", &board->charuco_marker_size_m, context);
   if (const YAML::Node v = node["dot_angles_deg"]) {
     board->dot_angles_rad.clear();
     for (double angle_deg : dataset::ReadNumbers(v, context.Child("dot_angles_deg"))) {

@@ -32,6 +32,33 @@ TEST(ConfigTest, TextRoundTrips) {
   EXPECT_EQ(read.procedure.CharucoReferenceJp()[2], 0.01);
 }
 
+// The board's ChArUco patch (calib/board.h): its keys written only with it, read back; refused
+// for the RGB-D camera, whose methods read the single marker, naming the key.
+TEST(ConfigTest, TheBoardsPatchRoundTripsAndNeedsTheStereoCamera) {
+  EXPECT_EQ(SimulationConfigYaml(DefaultSimulationConfig()).find("pattern"), std::string::npos);
+  SimulationConfig config =
+      LoadSimulationConfig(DefaultConfigPath().parent_path() / "cell_endoscope.yaml");
+  config.cell.board.pattern = BoardPattern::kCharuco;
+  config.cell.board.marker_size_m = 0.03;
+  config.cell.board.charuco_squares = 5;
+  config.cell.board.charuco_marker_size_m = 0.0045;
+  const SimulationConfig read =
+      LoadSimulationConfig(WriteFile("rigidcal_config_patch.yaml", SimulationConfigYaml(config)));
+  EXPECT_EQ(SimulationConfigYaml(read), SimulationConfigYaml(config));
+  EXPECT_EQ(read.cell.board.pattern, BoardPattern::kCharuco);
+  EXPECT_EQ(read.cell.board.charuco_squares, 5);
+  try {
+    LoadSimulationConfig(WriteFile("rigidcal_config_patch_d435.yaml",
+                                   "cell: {board: {pattern: charuco, marker_size_m: 0.03}}\n"));
+    FAIL() << "a patch for the D435 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("camera.model"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadSimulationConfig(WriteFile("rigidcal_config_patch_name.yaml",
+                                              "cell: {board: {pattern: chessboard}}\n")),
+               ConfigError);
+}
+
 TEST(ConfigTest, UnknownKeysAndBadValuesAreRefusedWithFileAndKey) {
   const std::filesystem::path file =
       WriteFile("rigidcal_config_unknown.yaml", "noise:\n  depth_subpixle: 0.1\n");
