@@ -110,11 +110,13 @@ void AddCalibrateCommand(CLI::App& app) {
           "dataset's methods: stereo_aruco, its default (the marker's corners triangulated from\n"
           "the rectified pair), stereo_sgbm (the depth alignment on the pair's dense matching)\n"
           "stereo_left (the left eye's marker pose alone) and stereo_joint (the pose fitted to\n"
-          "both eyes' corners at once)")
+          "both eyes' corners at once); on a board with a ChArUco patch stereo_charuco, the\n"
+          "default there (the patch's corners triangulated)")
       ->check(
           CLI::IsMember({scenarios::kCameraMethodDepthPlane, scenarios::kCameraMethodColourRange,
                          scenarios::kCameraMethodStereo, scenarios::kCameraMethodStereoDense,
-                         scenarios::kCameraMethodStereoLeft, scenarios::kCameraMethodStereoJoint}))
+                         scenarios::kCameraMethodStereoLeft, scenarios::kCameraMethodStereoJoint,
+                         scenarios::kCameraMethodStereoCharuco}))
       ->capture_default_str();
   command->add_option("--report", options->report,
                       "calibration report image (PNG: the marker, its axes, the generated dots and "

@@ -43,7 +43,9 @@ bool IsChainHandEye(const std::string& hand_eye_method) {
 }
 
 std::string DefaultCameraMethod(const dataset::Dataset& dataset) {
-  return dataset.camera_right ? kCameraMethodStereo : kCameraMethodDepthPlane;
+  if (!dataset.camera_right) return kCameraMethodDepthPlane;
+  return dataset.board.pattern == BoardPattern::kCharuco ? kCameraMethodStereoCharuco
+                                                         : kCameraMethodStereo;
 }
 
 std::string SelectedHandEyeName(const std::string& arm_method, const std::string& camera_method) {
@@ -327,7 +329,9 @@ MarkerPoses PaperMarkerPosesFromImages(const dataset::Dataset& dataset,
       vision::CameraEstimate dense;
       poses.calibration = {
           std::move(stereo.pair),
-          MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense),
+          dataset.board.pattern == BoardPattern::kCharuco
+              ? RefusedOnPatch(kCameraMethodStereoDense, capture)
+              : MeasureCapture(frame, dataset, capture, kCameraMethodStereoDense, &dense),
           std::move(stereo.left), std::move(stereo.joint)};
       continue;
     }
@@ -602,17 +606,25 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
     }
     const Estimate* selected = result.Selected();
     if (selected == nullptr) {
-      if (dataset.camera_right) {
+      const bool on_patch = dataset.board.pattern == BoardPattern::kCharuco;
+      if (dataset.camera_right && options.camera_method == kCameraMethodStereoCharuco) {
         throw std::invalid_argument("camera method '" + options.camera_method +
-                                    "' needs depth images: this is a stereo dataset, whose "
-                                    "camera methods are " +
-                                    kCameraMethodStereo + ", " + kCameraMethodStereoDense + ", " +
-                                    kCameraMethodStereoLeft + " and " + kCameraMethodStereoJoint);
+                                    "' needs a board with a ChArUco patch (board.pattern: "
+                                    "charuco); this board carries the single ArUco marker");
+      }
+      if (dataset.camera_right) {
+        throw std::invalid_argument(
+            "camera method '" + options.camera_method +
+            "' needs depth images: this is a stereo dataset, whose camera methods are " +
+            (on_patch ? kCameraMethodStereoCharuco : kCameraMethodStereo) + ", " +
+            kCameraMethodStereoDense + ", " + kCameraMethodStereoLeft + " and " +
+            kCameraMethodStereoJoint);
       }
       if (options.camera_method == kCameraMethodStereo ||
           options.camera_method == kCameraMethodStereoDense ||
           options.camera_method == kCameraMethodStereoLeft ||
-          options.camera_method == kCameraMethodStereoJoint) {
+          options.camera_method == kCameraMethodStereoJoint ||
+          options.camera_method == kCameraMethodStereoCharuco) {
         throw std::invalid_argument("camera method '" + options.camera_method +
                                     "' needs a stereo dataset (camera_right.yaml and each "
                                     "capture's right image)");
@@ -649,12 +661,14 @@ CalibrationOutcome Calibrate(const dataset::Dataset& dataset, const MarkerPoses&
       refused_chains.insert(arm_method + "/" + camera_method);
     return estimate;
   };
-  // The paper's camera registration: the depth-aligned one, or a stereo dataset's triangulated one.
+  // The paper's camera registration: the depth-aligned one, or a stereo dataset's triangulated one
+  // (the single marker's corners, or the ChArUco patch's).
   const std::string paper_camera =
       !marker_poses.calibration.empty() &&
-              marker_poses.calibration.front().method == kCameraMethodStereo
-          ? kCameraMethodStereo
-          : kCameraMethodDepthPlane;
+              (marker_poses.calibration.front().method == kCameraMethodStereo ||
+               marker_poses.calibration.front().method == kCameraMethodStereoCharuco)
+          ? marker_poses.calibration.front().method
+          : std::string(kCameraMethodDepthPlane);
   file.hand_eye.emplace_back(kArmMethodDotOne, paper_hand_eye(kArmMethodDotOne, paper_camera));
   file.hand_eye.emplace_back(kArmMethodProcrustes,
                              paper_hand_eye(kArmMethodProcrustes, paper_camera));

@@ -50,12 +50,19 @@ const std::vector<std::string>& HandEyeMethods();
 ///                          in calib/marker_pose_error.h)
 ///   stereo_joint           a stereo dataset's fourth: the marker's pose fitted to both eyes'
 ///                          corners at once (calib/stereo_pose.h)
+///   stereo_charuco         a stereo dataset's on a board with the ChArUco pattern, in
+///                          stereo_aruco's place (its default, the paper's chain through it):
+///                          the patch's chessboard corners triangulated, the plane and the
+///                          in-plane fit of their layout (calib/stereo_target.h); stereo_left
+///                          and stereo_joint then read the patch's corners, stereo_sgbm's
+///                          alignment (it reads the single marker) refuses such a board
 inline constexpr const char* kCameraMethodDepthPlane = "rigidcal";
 inline constexpr const char* kCameraMethodColourRange = "rigidcal_colour_range";
 inline constexpr const char* kCameraMethodStereo = "stereo_aruco";
 inline constexpr const char* kCameraMethodStereoDense = "stereo_sgbm";
 inline constexpr const char* kCameraMethodStereoLeft = "stereo_left";
 inline constexpr const char* kCameraMethodStereoJoint = "stereo_joint";
+inline constexpr const char* kCameraMethodStereoCharuco = "stereo_charuco";
 
 /// The hand-eye estimate that a calibration with these arm and camera methods selects: the
 /// paper's chain through the arm method and the dataset's first camera method (rigidcal, or

@@ -41,6 +41,11 @@ RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset);
 /// by the left eye alone (kCameraMethodStereoLeft) and by the joint fit (kCameraMethodStereoJoint).
 /// `colour_only_X_CM` is the left eye's one-image pose under the checks the RGB-D camera's
 /// colour-only pose has (not the mirror-tilt one), which the AX = XB baselines use on both cameras.
+///
+/// On a board with the ChArUco pattern `pair` is kCameraMethodStereoCharuco's measurement (the
+/// patch's corners triangulated), `left` and `joint` the left eye's pose of the patch and the
+/// pose fitted to both eyes' corners of it (vision/stereo_charuco.h), and `colour_only_X_CM` the
+/// left eye's pose of the patch.
 struct StereoCaptureMeasurements {
   CameraMeasurement pair, left, joint;
   std::optional<Eigen::Isometry3d> colour_only_X_CM;
@@ -48,5 +53,9 @@ struct StereoCaptureMeasurements {
 StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                                                const dataset::Capture& capture,
                                                const cv::Mat& left_rgb8, const cv::Mat& right_rgb8);
+
+/// The measurement of a single marker's camera `method` on a board with a ChArUco patch: not
+/// measured, the reason naming the board and kCameraMethodStereoCharuco.
+CameraMeasurement RefusedOnPatch(const std::string& method, const dataset::Capture& capture);
 
 }  // namespace rigidcal::scenarios

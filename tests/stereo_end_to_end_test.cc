@@ -37,6 +37,20 @@ sim::SimulationConfig EndoscopeCell() {
   return config;
 }
 
+// The same cell on a board whose centre carries a ChArUco patch (calib/board.h) in place of the
+// single marker: 30 x 30 mm, 6 x 6 squares of 5 mm (43 px in the left eye at 119.3 mm), markers of
+// 3.75 mm (32 px, 5.4 px a cell of DICT_4X4_50's 6), 25 chessboard corners, inside the dots'
+// circle (its half diagonal 21 mm, the dots' inner edges 33.5 mm from the centre).
+sim::SimulationConfig EndoscopePatchCell() {
+  sim::SimulationConfig config = EndoscopeCell();
+  Board& board = config.cell.board;
+  board.pattern = BoardPattern::kCharuco;
+  board.marker_size_m = 0.03;
+  board.charuco_squares = 6;
+  board.charuco_marker_size_m = 0.00375;
+  return config;
+}
+
 struct StereoRun {
   dataset::Dataset data;
   scenarios::CalibrationOutcome outcome;
@@ -52,7 +66,7 @@ StereoRun SimulateAndCalibrate(const sim::SimulationConfig& config, std::uint64_
   StereoRun run;
   run.data = dataset::ReadDataset(folder);
   scenarios::CalibrateOptions options;
-  options.camera_method = scenarios::kCameraMethodStereo;
+  options.camera_method = scenarios::DefaultCameraMethod(run.data);
   run.outcome = scenarios::Calibrate(run.data, scenarios::MarkerPosesFromImages(run.data), options);
   fs::remove_all(staging);
   fs::remove_all(folder);
@@ -89,10 +103,11 @@ struct StereoErrors {
   TransformError camera, hand_eye;
 };
 
+// The dataset's triangulating method: stereo_aruco, or stereo_charuco on a board with the patch.
 StereoErrors ErrorsOf(const StereoRun& run) {
   const dataset::Truth& truth = *run.data.truth;
-  const dataset::Estimate* camera = dataset::Find(run.outcome.file.camera->by_method,
-                                                  std::string(scenarios::kCameraMethodStereo));
+  const dataset::Estimate* camera =
+      dataset::Find(run.outcome.file.camera->by_method, scenarios::DefaultCameraMethod(run.data));
   if (camera == nullptr || !camera->usable)
     throw std::runtime_error("stereo camera not usable: " + (camera ? camera->reason : ""));
   const dataset::Estimate* chain =
@@ -134,7 +149,8 @@ PoseMethodErrors PoseMethodErrorsOf(const StereoRun& run, const std::string& met
   PoseMethodErrors e;
   e.dots_m = DotsError(*camera->X, *run.data.truth->X_WC, run.data.board);
   e.predicted_dots_m = Diagnostic(*camera, "predicted_dots_mm") * 1e-3;
-  if (method == scenarios::kCameraMethodStereoLeft)
+  if (method == scenarios::kCameraMethodStereoLeft &&
+      run.data.board.pattern == BoardPattern::kAruco)
     e.ambiguity_ratio = Diagnostic(*camera, "ambiguity_ratio");
   e.camera = CompareTransforms(*camera->X, *run.data.truth->X_WC);
   e.hand_eye = CompareTransforms(*chain->X, *run.data.truth->X_KC);
@@ -489,6 +505,148 @@ TEST(StereoEndToEndTest, TheProgramCalibratesAStereoDataset) {
       << refused.str();
   EXPECT_FALSE(fs::exists(folder / "other.yaml"));
   fs::remove_all(folder);
+}
+
+// The ChArUco variant, noise-free (EndoscopePatchCell: the patch's 25 chessboard corners, found by
+// vision/charuco_detection.h, 0.001-0.002 px apart in rows between the eyes). Measured at
+// NoiseFreeCellIsExactToTheRenderersFloor's insertions 0.100, 0.103, 0.107 m (seed 7):
+//   stereo_charuco  off along C's z by -0.043, -0.086, +0.380 mm, across it by 2 um at most, in
+//                   orientation by 0.001 degrees: the single marker's depth floor (0.17, 0.71,
+//                   0.34 mm above) with 25 saddles in place of 4 outline-fitted corners, so it is
+//                   neither detector's; a disparity error of 0.01-0.12 px common to the patch,
+//                   cause unknown (the rows agree to 0.002 px)
+//   stereo_joint    0.002, 0.000, 0.049 mm at the dots, under 0.001 degrees
+//   stereo_left     0.054, 0.116, 0.071 mm at the dots, 0.13, 0.27, 0.04 degrees (the left eye's
+//                   solvePnP on corners that fit the joint pose to 0.002 px: its own floor, near
+//                   face-on, where one image's tilt is weakly determined)
+//   tsai            on the left eye's patch poses of the paper's 5 captures: 0.15, 0.23, 0.14 mm
+// The bounds are those with about 15 % margin. A patch printed turned or mirrored (X_MT wrong),
+// a corner matched to another's id, or a misplaced eye shows as millimetres.
+TEST(StereoEndToEndTest, CharucoPatchNoiseFreeIsExactToTheRenderersFloor) {
+  sim::SimulationConfig config = EndoscopePatchCell();
+  config.noise = sim::NoiseConfig::Zero();
+  for (double insertion_m : {0.1, 0.103, 0.107}) {
+    config.procedure.ecm_calibration_jp[2] = insertion_m;
+    const StereoRun run = SimulateAndCalibrate(config, 7);
+    ASSERT_TRUE(run.outcome.failures.empty()) << run.outcome.failures.front();
+    const StereoErrors e = ErrorsOf(run);
+    const Eigen::Vector3d p_C = e.centre_error_C;
+    EXPECT_LT(std::hypot(p_C.x(), p_C.y()), 5e-6) << "insertion " << insertion_m;
+    EXPECT_LT(std::abs(p_C.z()), 0.44e-3) << "insertion " << insertion_m;
+    EXPECT_LT(e.camera.rotation_rad, 0.01 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_NEAR(e.hand_eye.translation_m, e.camera.translation_m, 1e-5);
+    const PoseMethodErrors joint = PoseMethodErrorsOf(run, kJoint);
+    EXPECT_LT(joint.dots_m, 0.057e-3) << "insertion " << insertion_m;
+    EXPECT_LT(joint.camera.rotation_rad, 0.01 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_NEAR(joint.hand_eye.translation_m, joint.camera.translation_m, 1e-5);
+    const PoseMethodErrors left = PoseMethodErrorsOf(run, kLeft);
+    EXPECT_LT(left.dots_m, 0.135e-3) << "insertion " << insertion_m;
+    EXPECT_LT(left.camera.rotation_rad, 0.32 * kRadPerDeg) << "insertion " << insertion_m;
+    EXPECT_NEAR(left.hand_eye.translation_m, left.camera.translation_m, 1e-5);
+    // The dense method's alignment reads the single marker: refused, saying why.
+    const dataset::Estimate* dense = dataset::Find(
+        run.outcome.file.camera->by_method, std::string(scenarios::kCameraMethodStereoDense));
+    ASSERT_NE(dense, nullptr);
+    EXPECT_FALSE(dense->usable);
+    EXPECT_NE(dense->reason.find("ChArUco patch"), std::string::npos) << dense->reason;
+    // The AX = XB baseline takes the left eye's pose of the patch from every capture.
+    const dataset::Estimate* tsai = dataset::Find(run.outcome.file.hand_eye, std::string("tsai"));
+    ASSERT_NE(tsai, nullptr);
+    ASSERT_TRUE(tsai->usable) << tsai->reason;
+    const TransformError t = CompareTransforms(*tsai->X, *run.data.truth->X_KC);
+    std::printf("tsai on the patch's left-eye poses: %.3f mm %.3f deg\n", t.translation_m * 1e3,
+                t.rotation_rad * kDegPerRad);
+    EXPECT_LT(t.translation_m, 0.26e-3) << "insertion " << insertion_m;
+  }
+}
+
+// A camera method for the other pattern is bad usage that names the board's own method.
+TEST(StereoEndToEndTest, TheCameraMethodMustReadTheBoardsPattern) {
+  sim::SimulationConfig patch_config = EndoscopePatchCell();
+  patch_config.noise = sim::NoiseConfig::Zero();
+  for (const bool patch : {true, false}) {
+    const fs::path folder = testing::TestTempPath(patch ? "pattern_patch" : "pattern_marker");
+    fs::remove_all(folder);
+    const sim::SimulationConfig config = patch ? patch_config : EndoscopeCell();
+    dataset::WriteDataset(scenarios::SimulateDataset(config, 7, folder / "staging"),
+                          folder / "dataset", folder / "staging");
+    const dataset::Dataset data = dataset::ReadDataset(folder / "dataset");
+    EXPECT_EQ(data.board.pattern, config.cell.board.pattern);
+    EXPECT_EQ(scenarios::DefaultCameraMethod(data),
+              patch ? scenarios::kCameraMethodStereoCharuco : scenarios::kCameraMethodStereo);
+    scenarios::CalibrateOptions options;
+    options.camera_method =
+        patch ? scenarios::kCameraMethodStereo : scenarios::kCameraMethodStereoCharuco;
+    try {
+      scenarios::Calibrate(data, scenarios::MarkerPosesFromImages(data), options);
+      ADD_FAILURE() << options.camera_method << " accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string why = e.what();
+      EXPECT_NE(why.find(patch ? "stereo_charuco" : "needs a board with a ChArUco patch"),
+                std::string::npos)
+          << why;
+    }
+    fs::remove_all(folder);
+  }
+}
+
+// The corners' errors against the predictions, as RealSizedCornersGiveThePredictedErrors (the
+// same noise: the image warp's real-sized corners, no row error or print scale) on the patch.
+// Measured over seeds 1-8 (corners 0.096 px from the rows): RMS error at the dots
+//   stereo_charuco 0.585 mm (1.41 of its prediction), stereo_left 0.167 mm (1.62),
+//   stereo_joint 0.083 mm (1.15),
+// against the single marker's 1.111, 0.364 and 0.219 mm on the same seeds (above).
+// Each error adds, in quadrature, its noise-free floor (CharucoPatchNoiseFreeIsExact...: RMS over
+// its three views 0.225, 0.085 and 0.028 mm at the dots) to the corners' error, so the ratio to
+// expect is sqrt(1 + floor^2 / predicted^2): 1.14, 1.31 and 1.07 at the predictions' 0.414, 0.103
+// and 0.072 mm. The bounds on the ratio over that are RealSizedCornersGiveThePredictedErrors's
+// [0.5, 1.6] (chi^2 with 8 degrees of freedom and the corner noise's own uncertainty); they fail
+// on a prediction off by 1.6 or more.
+TEST(StereoEndToEndTest, CharucoPatchGivesThePredictedErrors) {
+  sim::SimulationConfig config = EndoscopePatchCell();
+  config.noise.image_warp_px = 0.14;
+  config.noise.stereo_epipolar_px = 0;
+  config.noise.board_print_scale = 0;
+  constexpr int kSeeds = 8;
+  const std::string triangulated = scenarios::kCameraMethodStereoCharuco;
+  const std::map<std::string, double> floor_m = {
+      {triangulated, 0.225e-3}, {kLeft, 0.085e-3}, {kJoint, 0.028e-3}};
+  double sigma_squares = 0;
+  std::map<std::string, double> error, predicted;  // By method: sums of squares.
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const StereoRun run = SimulateAndCalibrate(config, static_cast<std::uint64_t>(seed));
+    ASSERT_TRUE(run.outcome.failures.empty()) << run.outcome.failures.front();
+    const StereoErrors pair = ErrorsOf(run);
+    sigma_squares += std::pow(pair.corner_sigma_from_rows_px, 2);
+    error[triangulated] += std::pow(pair.dots_m, 2);
+    predicted[triangulated] += std::pow(pair.predicted_dots_m, 2);
+    for (const std::string& method : {kLeft, kJoint}) {
+      const PoseMethodErrors own = PoseMethodErrorsOf(run, method);
+      error[method] += own.dots_m * own.dots_m;
+      predicted[method] += own.predicted_dots_m * own.predicted_dots_m;
+    }
+  }
+  const double sigma_px = std::sqrt(sigma_squares / kSeeds);
+  std::printf("patch corners from the rows: %.3f px\n", sigma_px);
+  EXPECT_GT(sigma_px, 0.05);
+  EXPECT_LT(sigma_px, 0.13);
+  for (const auto& [method, squares] : error) {
+    const double predicted_rms = std::sqrt(predicted[method] / kSeeds) * sigma_px / 0.1;
+    const double ratio = std::sqrt(squares / kSeeds) / predicted_rms;
+    const double expected = std::sqrt(1 + std::pow(floor_m.at(method) / predicted_rms, 2));
+    std::printf(
+        "%s: RMS error at the dots %.3f mm, predicted at %.3f px %.3f mm: %.2f of it "
+        "(%.2f expected with the floor)\n",
+        method.c_str(), std::sqrt(squares / kSeeds) * 1e3, sigma_px, predicted_rms * 1e3, ratio,
+        expected);
+    EXPECT_GT(ratio / expected, 0.5) << method;
+    EXPECT_LT(ratio / expected, 1.6) << method;
+  }
+  // The patch's worth at the dots, against the single marker's on the same seeds (above): each
+  // method at least halves its error (measured: 1.9, 2.2 and 2.6 times).
+  EXPECT_LT(std::sqrt(error[triangulated] / kSeeds), 1.111e-3 / 1.5);
+  EXPECT_LT(std::sqrt(error[kLeft] / kSeeds), 0.364e-3 / 1.5);
+  EXPECT_LT(std::sqrt(error[kJoint] / kSeeds), 0.219e-3 / 1.5);
 }
 
 }  // namespace
