@@ -18,6 +18,12 @@ cell:
                                   # the view's 59 mm half-height
     above_height_m: 0.02          # the point above the board
     dot_angles_deg: [0, 45, 90, 135, 180, 225, 270, 315]
+    # The ChArUco patch in place of the single marker (calib/board.h; README, "The ChArUco
+    # patch"): these three keys and marker_size_m 0.03 print a 30 mm patch of 6 x 6 squares of
+    # 5 mm (43 px at 120 mm), DICT_4X4_50 markers of 3.75 mm, 25 corners inside the dots' circle.
+    # pattern: charuco
+    # charuco_squares: 6
+    # charuco_marker_size_m: 0.00375
   board_size_m: 0.15              # side of the square white board (wider than the view)
   dot_diameter_m: 0.003           # printed dots (26 px at 120 mm)
   ring_outer_diameter_m: 0.015    # the ring of benchmark 1 (found by stereo: bench/bench.h)

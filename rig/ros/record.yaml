@@ -90,6 +90,11 @@ board:                   # the calibration board (../shared/method.md, "The cell
   dot_radius_m: 0.05
   above_height_m: 0.03
   dot_angles_deg: [0, 45, 90, 135, 180, 225, 270, 315]
+  # With the stereo endoscope, a ChArUco patch of side marker_size_m in place of the single marker
+  # (docs/dataset-format.md, "board"; README, "The ChArUco patch"):
+  # pattern: charuco
+  # charuco_squares: 6
+  # charuco_marker_size_m: 0.00375
 
 adapter: {p_KA_m: [0, 0, 0.03]}  # the ECM touching adapter's tip A, as designed, in the straight scope's tip frame K0 (z along the shaft)
 
