@@ -522,6 +522,18 @@ Dataset ReadDataset(const fs::path& folder) {
     Flatten(provenance, "", &dataset.provenance);
   ReadTouches(&dataset);
   ReadCaptures(&dataset);
+  // The patch is read by the stereo methods; the RGB-D camera's align their depth about the single
+  // marker, which such a board does not have.
+  const bool monocular_images =
+      !dataset.camera_right &&
+      std::any_of(dataset.captures.begin(), dataset.captures.end(),
+                  [](const Capture& capture) { return !capture.color_file.empty(); });
+  if (dataset.board.pattern == BoardPattern::kCharuco && monocular_images) {
+    context.Child("board").Fail(
+        board,
+        "a board with a ChArUco patch needs a stereo dataset (camera_right): the RGB-D "
+        "camera's methods read the single marker");
+  }
   if (const YAML::Node target = root["charuco_target"]) {
     dataset.charuco_target = ReadCharucoTarget(target, context.Child("charuco_target"));
     ReadCharucoCaptures(&dataset);

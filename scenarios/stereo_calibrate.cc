@@ -93,8 +93,8 @@ StereoCaptureMeasurements MeasurePatchCapture(const dataset::Dataset& dataset,
   if (j.usable) {
     joint.X_CM = j.X_CM;
   } else {
-    joint.reason = where + ", " + capture.right_file +
-                   "): " + (result.corners_matched == 0 ? result.reason : j.reason);
+    joint.reason = where + ", " + capture.right_file + "): " +
+                   (result.left.ids.empty() || result.right.ids.empty() ? result.reason : j.reason);
   }
   CameraMeasurement& pair = out.pair;
   pair.method = kCameraMethodStereoCharuco;

@@ -79,8 +79,9 @@ StereoPatchResult EstimatePatchFromStereoImages(const cv::Mat& left_rgb8, const 
     starts.push_back(result.stereo.X_CM);
     start_names.push_back("triangulated pose");
   }
-  if (n == 0) {
-    result.joint.reason = "no corner seen by both eyes";
+  if (n < StereoTargetOptions{}.min_points) {
+    result.joint.reason = std::to_string(n) + " corners seen by both eyes (at least " +
+                          std::to_string(StereoTargetOptions{}.min_points) + ")";
   } else if (starts.empty()) {
     result.joint.reason = "no starting pose: " + result.left.reason + "; " + result.stereo.reason;
   } else {

@@ -220,6 +220,13 @@ TEST_F(DatasetTest, BoardPatternIsKeptAndChecked) {
   EXPECT_NE(ReadError().find("'chessboard' is not aruco or charuco"), std::string::npos)
       << ReadError();
   Edit("dataset.yaml", "pattern: chessboard", "pattern: charuco");
+  // Images of a camera without a right eye: the RGB-D camera's methods read the single marker.
+  fs::create_directories(folder_ / "images");
+  WriteFileAtomically(folder_ / "images" / "color_001.png", "");
+  Edit("captures.csv", "\n1,([^,]*,){7},", "\n1,0,0,0,0,0,0,1,images/color_001.png,");
+  EXPECT_NE(ReadError().find("a board with a ChArUco patch needs a stereo dataset"),
+            std::string::npos)
+      << ReadError();
   Edit("dataset.yaml", " *charuco_squares: 5\n", "");
   EXPECT_NE(ReadError().find("charuco_squares"), std::string::npos) << ReadError();
 }

@@ -7,7 +7,8 @@ target_link_libraries(rigidcal_vision_testing PUBLIC rigidcal::vision
 
 foreach(name cv_conversions images aruco_detection depth_points depth_alignment camera_pipeline
              report_image synthetic_rgbd charuco_detection object_finders stereo_depth
-             corner_edge_fit stereo_object_finders stereo_marker stereo_rectification)
+             corner_edge_fit stereo_object_finders stereo_marker stereo_rectification
+             stereo_charuco)
   rigidcal_test(vision_${name}_test
     SOURCES ${name}_test.cc
     DEPENDS rigidcal::vision rigidcal::vision_testing rigidcal::calib_testing

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "vision/aruco_detection.h"
+#include "vision/charuco_detection.h"
 
 namespace rigidcal::vision::testing {
 namespace {
@@ -70,11 +71,18 @@ cv::Mat MakeBoardTexture(const Board& board, const SyntheticBoardOptions& option
           "MakeBoardTexture: board and marker sides in texture pixels must "
           "have the same parity, so that the marker is centred exactly");
     }
-    cv::Mat marker;
-    cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary)), id,
-                          side, marker, 1);
     cv::Mat marker_rgb;
-    cv::cvtColor(marker, marker_rgb, cv::COLOR_GRAY2RGB);
+    if (board.pattern == BoardPattern::kCharuco) {
+      // The patch, as the simulator prints it (sim/mjcf.h): no margin, T's origin at its top left.
+      if (side % board.charuco_squares != 0)
+        throw std::invalid_argument("MakeBoardTexture: the patch's squares must be whole pixels");
+      marker_rgb = CharucoTargetImage(board.CharucoPatch(), side / board.charuco_squares, 0);
+    } else {
+      cv::Mat marker;
+      cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(ArucoDictionaryId(dictionary)), id,
+                            side, marker, 1);
+      cv::cvtColor(marker, marker_rgb, cv::COLOR_GRAY2RGB);
+    }
     // Marker columns c0 .. c0 + side - 1 centred on (n - 1) / 2: c0 = (n - side) / 2.
     const int first = (n - side) / 2;
     marker_rgb.copyTo(texture(cv::Rect(first, first, side, side)));
