@@ -23,6 +23,19 @@ RectifiedStereo RectifiedStereoOf(const dataset::Dataset& dataset) {
   return stereo;
 }
 
+namespace {
+
+// The predicted error's diagnostics, for kStereoCornerSigmaPx per corner coordinate.
+void AddPrediction(const MarkerPosePrediction& predicted, dataset::Diagnostics* diagnostics) {
+  diagnostics->insert(diagnostics->end(),
+                      {{"predicted_corner_sigma_px", kStereoCornerSigmaPx},
+                       {"predicted_centre_mm", predicted.centre_m * kMmPerM},
+                       {"predicted_rotation_deg", predicted.rotation_rad * kDegPerRad},
+                       {"predicted_dots_mm", predicted.dots_m * kMmPerM}});
+}
+
+}  // namespace
+
 CameraMeasurement RefusedOnPatch(const std::string& method, const dataset::Capture& capture) {
   CameraMeasurement refused;
   refused.method = method;
@@ -58,11 +71,8 @@ StereoCaptureMeasurements MeasurePatchCapture(const dataset::Dataset& dataset,
                                              : vision::StereoPatchResult::kNaN;
   left.diagnostics = {{"patch_corners", static_cast<int>(result.left.ids.size())},
                       {"corner_reprojection_rms_px", result.left.reprojection_rms_px},
-                      {"viewing_angle_deg", left_angle * kDegPerRad},
-                      {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                      {"predicted_centre_mm", result.left_predicted.centre_m * kMmPerM},
-                      {"predicted_rotation_deg", result.left_predicted.rotation_rad * kDegPerRad},
-                      {"predicted_dots_mm", result.left_predicted.dots_m * kMmPerM}};
+                      {"viewing_angle_deg", left_angle * kDegPerRad}};
+  AddPrediction(result.left_predicted, &left.diagnostics);
   if (!result.left_X_CM) {
     left.reason = where + "): " + result.left.reason;
   } else if (const std::string oblique =
@@ -85,11 +95,8 @@ StereoCaptureMeasurements MeasurePatchCapture(const dataset::Dataset& dataset,
                        {"stereo_epipolar_rms_px", j.epipolar_rms_px},
                        {"viewing_angle_deg", result.joint_viewing_angle_rad * kDegPerRad},
                        {"fit_iterations", j.iterations},
-                       {"fit_start", result.joint_start},
-                       {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                       {"predicted_centre_mm", result.joint_predicted.centre_m * kMmPerM},
-                       {"predicted_rotation_deg", result.joint_predicted.rotation_rad * kDegPerRad},
-                       {"predicted_dots_mm", result.joint_predicted.dots_m * kMmPerM}};
+                       {"fit_start", result.joint_start}};
+  AddPrediction(result.joint_predicted, &joint.diagnostics);
   if (j.usable) {
     joint.X_CM = j.X_CM;
   } else {
@@ -115,11 +122,8 @@ StereoCaptureMeasurements MeasurePatchCapture(const dataset::Dataset& dataset,
                       {"stereo_corner_sigma_from_rows_px", s.epipolar_rms_px / std::sqrt(2.0)},
                       {"stereo_plane_rms_mm", s.plane_rms_m * kMmPerM},
                       {"stereo_fit_rms_mm", s.fit_rms_m * kMmPerM},
-                      {"stereo_depth_sigma_per_px_mm", s.depth_sigma_per_px_m * kMmPerM},
-                      {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                      {"predicted_centre_mm", result.predicted.centre_m * kMmPerM},
-                      {"predicted_rotation_deg", result.predicted.rotation_rad * kDegPerRad},
-                      {"predicted_dots_mm", result.predicted.dots_m * kMmPerM}};
+                      {"stereo_depth_sigma_per_px_mm", s.depth_sigma_per_px_m * kMmPerM}};
+  AddPrediction(result.predicted, &pair.diagnostics);
   if (result.usable) {
     pair.X_CM = s.X_CM;
   } else {
@@ -157,11 +161,8 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                       {"mirror_tilt_chance", mirror_chance},
                       {"corner_refinement", std::string("edge_fit")},
                       {"edge_fit_residual_rms", l.edge_fit_residual_rms},
-                      {"edge_fit_shift_px", l.edge_fit_shift_px},
-                      {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                      {"predicted_centre_mm", result.left_predicted.centre_m * kMmPerM},
-                      {"predicted_rotation_deg", result.left_predicted.rotation_rad * kDegPerRad},
-                      {"predicted_dots_mm", result.left_predicted.dots_m * kMmPerM}};
+                      {"edge_fit_shift_px", l.edge_fit_shift_px}};
+  AddPrediction(result.left_predicted, &left.diagnostics);
   if (l.usable) out.colour_only_X_CM = l.X_CM;
   if (!l.usable) {
     left.reason = where + "): " + l.reason;
@@ -198,11 +199,8 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                       {"stereo_corner_sigma_from_rows_px", s.epipolar_rms_px / std::sqrt(2.0)},
                       {"stereo_plane_rms_mm", s.plane_rms_m * kMmPerM},
                       {"stereo_side_rms_mm", s.side_rms_m * kMmPerM},
-                      {"stereo_depth_sigma_per_px_mm", s.depth_sigma_per_px_m * kMmPerM},
-                      {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                      {"predicted_centre_mm", result.predicted.centre_m * kMmPerM},
-                      {"predicted_rotation_deg", result.predicted.rotation_rad * kDegPerRad},
-                      {"predicted_dots_mm", result.predicted.dots_m * kMmPerM}};
+                      {"stereo_depth_sigma_per_px_mm", s.depth_sigma_per_px_m * kMmPerM}};
+  AddPrediction(result.predicted, &pair.diagnostics);
   if (result.usable) {
     pair.X_CM = s.X_CM;
   } else {
@@ -223,11 +221,8 @@ StereoCaptureMeasurements MeasureStereoCapture(const dataset::Dataset& dataset,
                        {"stereo_epipolar_rms_px", j.epipolar_rms_px},
                        {"viewing_angle_deg", result.joint_viewing_angle_rad * kDegPerRad},
                        {"fit_iterations", j.iterations},
-                       {"fit_start", result.joint_start},
-                       {"predicted_corner_sigma_px", kStereoCornerSigmaPx},
-                       {"predicted_centre_mm", result.joint_predicted.centre_m * kMmPerM},
-                       {"predicted_rotation_deg", result.joint_predicted.rotation_rad * kDegPerRad},
-                       {"predicted_dots_mm", result.joint_predicted.dots_m * kMmPerM}};
+                       {"fit_start", result.joint_start}};
+  AddPrediction(result.joint_predicted, &joint.diagnostics);
   if (j.usable) {
     joint.X_CM = j.X_CM;
   } else {
